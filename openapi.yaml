@@ -1,0 +1,462 @@
+openapi: 3.1.0
+info:
+  title: inbetween
+  version: 0.1.0
+  summary: Keyframe interpolation service
+  description: |
+    Send keyframes and a method; get back the in-between frames (a sampled
+    trajectory) or the polynomial pieces of the curve. All numbers are f64.
+
+    Choices where the contract is silent:
+    - A sample outside the domain with `extrapolate: "clamp"` or `"periodic"`
+      reports the requested `t` (the timeline), evaluated at the clamped or
+      wrapped parameter.
+    - A `samples` object with more than one mode is a 400 (schema); a mode
+      with a value out of range (count < 2, step <= 0, fps <= 0, duration < 0,
+      empty t) is a 422.
+    - A per-dimension keyframe field (a tangent) given as a bare number applies
+      to every dimension.
+    - Request time limit and load shedding answer 503 with `Retry-After: 1`.
+    - Problem `type`s are `tag:inbetween,2026:problem/<slug>` URIs; the slugs are
+      listed in the Problem schema.
+  license:
+    name: MIT
+servers:
+  - url: http://127.0.0.1:8080
+paths:
+  /healthz:
+    get:
+      summary: Liveness
+      operationId: healthz
+      responses:
+        "200":
+          description: The server is up.
+          content:
+            application/json:
+              schema:
+                type: object
+                required: [status]
+                properties:
+                  status:
+                    const: ok
+  /openapi.yaml:
+    get:
+      summary: This document, byte-identical to the repository's openapi.yaml
+      operationId: openapi
+      responses:
+        "200":
+          description: The OpenAPI 3.1 document.
+          content:
+            application/yaml:
+              schema:
+                type: string
+  /metrics:
+    get:
+      summary: Prometheus metrics (text exposition format 0.0.4)
+      description: |
+        `inbetween_http_requests_total{method,route,status}` (counter),
+        `inbetween_http_request_duration_seconds{route}` (histogram),
+        `inbetween_http_requests_in_flight` (gauge).
+      operationId: metrics
+      responses:
+        "200":
+          description: The metrics.
+          content:
+            text/plain:
+              schema:
+                type: string
+  /v1/methods:
+    get:
+      summary: Every method, its parameters, defaults and what it needs
+      operationId: methods
+      responses:
+        "200":
+          description: The method catalogue.
+          content:
+            application/json:
+              schema:
+                $ref: "#/components/schemas/MethodsResponse"
+        "503":
+          $ref: "#/components/responses/Unavailable"
+  /v1/sample:
+    post:
+      summary: Sampled trajectory of one curve
+      operationId: sample
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              $ref: "#/components/schemas/SampleRequest"
+            example:
+              method: hermite
+              keyframes:
+                - { t: 0, value: 1, tangent: 0 }
+                - { t: 1, value: 1, tangent: 1 }
+              samples: { count: 5 }
+              derivatives: 1
+      responses:
+        "200":
+          description: The samples.
+          content:
+            application/json:
+              schema:
+                $ref: "#/components/schemas/SampleResponse"
+        "400":
+          $ref: "#/components/responses/BadRequest"
+        "413":
+          $ref: "#/components/responses/TooLarge"
+        "415":
+          $ref: "#/components/responses/UnsupportedMediaType"
+        "422":
+          $ref: "#/components/responses/Unprocessable"
+        "503":
+          $ref: "#/components/responses/Unavailable"
+  /v1/coefficients:
+    post:
+      summary: Piecewise polynomial coefficients of one curve
+      operationId: coefficients
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              $ref: "#/components/schemas/CoefficientsRequest"
+            example:
+              method: lagrange
+              keyframes:
+                - { t: 1, value: 1 }
+                - { t: 2, value: 0.5 }
+                - { t: 3, value: 0.3333333333333333 }
+              variable: global
+      responses:
+        "200":
+          description: One entry per segment.
+          content:
+            application/json:
+              schema:
+                $ref: "#/components/schemas/CoefficientsResponse"
+        "400":
+          $ref: "#/components/responses/BadRequest"
+        "413":
+          $ref: "#/components/responses/TooLarge"
+        "415":
+          $ref: "#/components/responses/UnsupportedMediaType"
+        "422":
+          $ref: "#/components/responses/Unprocessable"
+        "503":
+          $ref: "#/components/responses/Unavailable"
+components:
+  responses:
+    BadRequest:
+      description: Not valid JSON, or not of the request schema (unknown field or param, wrong type, a number that overflows f64).
+      content:
+        application/problem+json:
+          schema:
+            $ref: "#/components/schemas/Problem"
+    TooLarge:
+      description: Body larger than the limit (default 8 MiB), or too many keyframes (default 100000) or samples (default 1000000).
+      content:
+        application/problem+json:
+          schema:
+            $ref: "#/components/schemas/Problem"
+    UnsupportedMediaType:
+      description: The body's Content-Type is not application/json (or application/*+json).
+      content:
+        application/problem+json:
+          schema:
+            $ref: "#/components/schemas/Problem"
+    Unprocessable:
+      description: Valid JSON that cannot be served (t not strictly increasing or missing, mixed dimensions, too few keys, bad params, a result that is not finite in f64).
+      content:
+        application/problem+json:
+          schema:
+            $ref: "#/components/schemas/Problem"
+    Unavailable:
+      description: Overloaded (concurrency limit reached), past the request time limit, or shutting down. Carries Retry-After.
+      content:
+        application/problem+json:
+          schema:
+            $ref: "#/components/schemas/Problem"
+    NotFound:
+      description: Unknown path.
+      content:
+        application/problem+json:
+          schema:
+            $ref: "#/components/schemas/Problem"
+    MethodNotAllowed:
+      description: Known path, wrong verb.
+      content:
+        application/problem+json:
+          schema:
+            $ref: "#/components/schemas/Problem"
+  schemas:
+    Problem:
+      description: RFC 9457 problem details. Every error body is one, also 404 and 405.
+      type: object
+      required: [type, title, status, detail]
+      properties:
+        type:
+          type: string
+          description: "tag:inbetween,2026:problem/<slug>, slug one of invalid-json, schema, too-large, unsupported-media-type, not-acceptable, unprocessable, not-found, method-not-allowed, overloaded, timeout, shutting-down, internal."
+          examples: ["tag:inbetween,2026:problem/unprocessable"]
+        title:
+          type: string
+        status:
+          type: integer
+        detail:
+          type: string
+        pointer:
+          type: string
+          description: JSON Pointer (RFC 6901) to the offending field, when there is one.
+          examples: ["/keyframes/3/t"]
+    Vector:
+      description: A number (dimension 1) or an array of 1 to 4 numbers.
+      oneOf:
+        - type: number
+        - type: array
+          items:
+            type: number
+          minItems: 1
+          maxItems: 4
+    Method:
+      type: string
+      enum: [step, linear, lagrange, hermite]
+    Keyframe:
+      type: object
+      additionalProperties: false
+      required: [value]
+      properties:
+        t:
+          type: number
+          description: Time of the key; required and strictly increasing (missing, 422).
+        value:
+          $ref: "#/components/schemas/Vector"
+        tangent:
+          description: hermite only; dP/dt at the key (a number applies to every dimension).
+          $ref: "#/components/schemas/Vector"
+        in_tangent:
+          description: hermite only; dP/dt arriving at the key (with out_tangent, instead of tangent).
+          $ref: "#/components/schemas/Vector"
+        out_tangent:
+          description: hermite only; dP/dt leaving the key.
+          $ref: "#/components/schemas/Vector"
+    Params:
+      description: |
+        Method-specific; unknown keys are a 400.
+        - step: `position` "start" (default; hold each key's value until the next key) or "end" (take the next key's value right after a key).
+        - linear, lagrange, hermite: none.
+      type: object
+      properties:
+        position:
+          type: string
+          enum: [start, end]
+          default: start
+    Samples:
+      description: |
+        Exactly one mode (more: 400). Default `{"count": 100}`. At most the
+        sample limit (default 1000000) points; more is a 413.
+        - count: N >= 2 points evenly spaced over the domain, both ends included.
+        - fps (default 24) with optional duration (default the domain's length):
+          frames at t0 + k/fps while k/fps <= duration (1e-9 relative tolerance);
+          without duration the last key's time is appended when the grid misses it.
+        - step: t0, t0 + h, ... while <= end (1e-9 relative tolerance); the end is
+          appended when the grid misses it.
+        - t: exactly these parameters, in this order, duplicates kept; outside the
+          domain follows `extrapolate`.
+      type: object
+      additionalProperties: false
+      properties:
+        count:
+          type: integer
+          minimum: 2
+        fps:
+          type: number
+          exclusiveMinimum: 0
+        duration:
+          type: number
+          minimum: 0
+        step:
+          type: number
+          exclusiveMinimum: 0
+        t:
+          type: array
+          items:
+            type: number
+          minItems: 1
+    Extrapolate:
+      type: string
+      enum: [clamp, extend, periodic, error]
+      default: clamp
+      description: |
+        For t outside the domain: clamp holds the end value with zero
+        derivatives; extend continues the end polynomial pieces (step holds);
+        periodic wraps t into the domain; error is a 422 pointing at the sample.
+    SampleRequest:
+      type: object
+      additionalProperties: false
+      required: [method, keyframes]
+      properties:
+        method:
+          $ref: "#/components/schemas/Method"
+        params:
+          $ref: "#/components/schemas/Params"
+        keyframes:
+          type: array
+          minItems: 1
+          maxItems: 100000
+          items:
+            $ref: "#/components/schemas/Keyframe"
+        samples:
+          $ref: "#/components/schemas/Samples"
+        derivatives:
+          type: integer
+          enum: [0, 1, 2]
+          default: 0
+          description: 1 adds first derivatives, 2 first and second, with respect to t.
+        extrapolate:
+          $ref: "#/components/schemas/Extrapolate"
+    SampleResponse:
+      type: object
+      required: [method, dimension, domain, count, t, values]
+      properties:
+        method:
+          $ref: "#/components/schemas/Method"
+        dimension:
+          type: integer
+        domain:
+          type: array
+          items:
+            type: number
+          minItems: 2
+          maxItems: 2
+        count:
+          type: integer
+        t:
+          type: array
+          items:
+            type: number
+        values:
+          type: array
+          description: One array of `dimension` numbers per sample, also in 1-D.
+          items:
+            type: array
+            items:
+              type: number
+        derivatives:
+          type: array
+          description: dP/dt per sample; present when derivatives >= 1.
+          items:
+            type: array
+            items:
+              type: number
+        second_derivatives:
+          type: array
+          description: d2P/dt2 per sample; present when derivatives = 2.
+          items:
+            type: array
+            items:
+              type: number
+    CoefficientsRequest:
+      type: object
+      additionalProperties: false
+      required: [method, keyframes]
+      properties:
+        method:
+          $ref: "#/components/schemas/Method"
+        params:
+          $ref: "#/components/schemas/Params"
+        keyframes:
+          type: array
+          minItems: 1
+          maxItems: 100000
+          items:
+            $ref: "#/components/schemas/Keyframe"
+        variable:
+          type: string
+          enum: [local, shifted, global]
+          default: local
+          description: "local: u = (t - t0)/(t1 - t0); shifted: t - t0 (scipy PPoly); global: t."
+        basis:
+          type: string
+          enum: [monomial, bernstein]
+          default: monomial
+          description: bernstein gives each segment's Bezier control values in local u (variable must be local, else 422).
+    CoefficientsResponse:
+      type: object
+      required: [method, dimension, variable, order, segments]
+      properties:
+        method:
+          $ref: "#/components/schemas/Method"
+        dimension:
+          type: integer
+        variable:
+          type: string
+          enum: [local, shifted, global]
+        order:
+          type: string
+          enum: [descending, control_points]
+        segments:
+          type: array
+          items:
+            type: object
+            required: [interval, degree, coefficients]
+            properties:
+              interval:
+                type: array
+                items:
+                  type: number
+                minItems: 2
+                maxItems: 2
+              degree:
+                type: integer
+                description: The method's nominal degree (step 0, linear 1, hermite 3, lagrange keys - 1).
+              coefficients:
+                type: array
+                description: Per dimension; highest power first, or control points P0..Pn.
+                items:
+                  type: array
+                  items:
+                    type: number
+    MethodsResponse:
+      type: object
+      required: [methods]
+      properties:
+        methods:
+          type: array
+          items:
+            type: object
+            required: [name, kind, continuity, degree, min_keys, needs_t, keyframe_fields, params]
+            properties:
+              name:
+                $ref: "#/components/schemas/Method"
+              kind:
+                type: string
+              continuity:
+                type: string
+              degree:
+                type: string
+              description:
+                type: string
+              min_keys:
+                type: integer
+              max_keys:
+                type: integer
+              needs_t:
+                type: boolean
+              keyframe_fields:
+                type: array
+                items:
+                  type: string
+              params:
+                type: array
+                items:
+                  type: object
+                  properties:
+                    name:
+                      type: string
+                    type:
+                      type: string
+                    default: {}
+                    description:
+                      type: string

@@ -1,0 +1,151 @@
+//! Request bodies of `/v1/sample` and `/v1/coefficients`, as they arrive.
+//! Shape only: ranges and cross-field rules are checked in `crate::compute`.
+
+use serde::Deserialize;
+use serde_json::{Map, Value};
+
+use super::vector::Vector;
+
+/// The interpolation methods this build serves.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum MethodName {
+    Step,
+    Linear,
+    Lagrange,
+    Hermite,
+}
+
+impl MethodName {
+    /// Every method, in the order `/v1/methods` lists them.
+    pub const ALL: [MethodName; 4] = [
+        MethodName::Step,
+        MethodName::Linear,
+        MethodName::Lagrange,
+        MethodName::Hermite,
+    ];
+
+    /// The name used on the wire.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            MethodName::Step => "step",
+            MethodName::Linear => "linear",
+            MethodName::Lagrange => "lagrange",
+            MethodName::Hermite => "hermite",
+        }
+    }
+}
+
+/// One keyframe (or control point). Which fields a method needs or refuses
+/// is checked after parsing, so that the error can name the method.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Keyframe {
+    #[serde(default)]
+    pub t: Option<f64>,
+    pub value: Vector,
+    #[serde(default)]
+    pub tangent: Option<Vector>,
+    #[serde(default)]
+    pub in_tangent: Option<Vector>,
+    #[serde(default)]
+    pub out_tangent: Option<Vector>,
+}
+
+/// `samples`: exactly one of the four modes must be present.
+#[derive(Debug, Clone, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SamplesSpec {
+    #[serde(default)]
+    pub count: Option<u64>,
+    #[serde(default)]
+    pub fps: Option<f64>,
+    #[serde(default)]
+    pub duration: Option<f64>,
+    #[serde(default)]
+    pub step: Option<f64>,
+    #[serde(default)]
+    pub t: Option<Vec<f64>>,
+}
+
+/// `extrapolate`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ExtrapolateName {
+    #[default]
+    Clamp,
+    Extend,
+    Periodic,
+    Error,
+}
+
+/// `variable` of `/v1/coefficients`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum VariableName {
+    #[default]
+    Local,
+    Shifted,
+    Global,
+}
+
+/// `basis` of `/v1/coefficients`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum BasisName {
+    #[default]
+    Monomial,
+    Bernstein,
+}
+
+/// Body of `POST /v1/sample`.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SampleRequest {
+    pub method: MethodName,
+    #[serde(default)]
+    pub params: Option<Map<String, Value>>,
+    pub keyframes: Vec<Keyframe>,
+    #[serde(default)]
+    pub samples: Option<SamplesSpec>,
+    #[serde(default)]
+    pub derivatives: u8,
+    #[serde(default)]
+    pub extrapolate: ExtrapolateName,
+}
+
+/// Body of `POST /v1/coefficients`.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CoefficientsRequest {
+    pub method: MethodName,
+    #[serde(default)]
+    pub params: Option<Map<String, Value>>,
+    pub keyframes: Vec<Keyframe>,
+    #[serde(default)]
+    pub variable: VariableName,
+    #[serde(default)]
+    pub basis: BasisName,
+}
+
+/// Params of `step`.
+#[derive(Debug, Clone, Copy, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct StepParams {
+    #[serde(default)]
+    pub position: StepPositionName,
+}
+
+/// `params.position` of `step`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum StepPositionName {
+    #[default]
+    Start,
+    End,
+}
+
+/// Params of a method that takes none: only `{}` is accepted.
+#[derive(Debug, Clone, Copy, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct NoParams {}

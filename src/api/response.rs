@@ -1,0 +1,87 @@
+//! Response bodies. Large arrays are serialised straight from the flat
+//! sample buffers, without an intermediate `serde_json::Value` tree.
+
+use serde::Serialize;
+use serde::ser::{SerializeSeq, Serializer};
+
+/// Rows of `dim` numbers taken from a flat buffer, serialised as `[[..], ..]`.
+#[derive(Debug, Clone, Copy)]
+pub struct Rows<'a> {
+    pub data: &'a [f64],
+    pub dim: usize,
+}
+
+impl Serialize for Rows<'_> {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        let mut seq = s.serialize_seq(Some(self.data.len() / self.dim.max(1)))?;
+        for row in self.data.chunks_exact(self.dim.max(1)) {
+            seq.serialize_element(row)?;
+        }
+        seq.end()
+    }
+}
+
+/// Body of a `/v1/sample` answer.
+#[derive(Debug, Serialize)]
+pub struct SampleResponse<'a> {
+    pub method: &'static str,
+    pub dimension: usize,
+    pub domain: [f64; 2],
+    pub count: usize,
+    pub t: &'a [f64],
+    pub values: Rows<'a>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub derivatives: Option<Rows<'a>>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub second_derivatives: Option<Rows<'a>>,
+}
+
+/// One polynomial piece of a `/v1/coefficients` answer.
+#[derive(Debug, Serialize)]
+pub struct SegmentOut {
+    pub interval: [f64; 2],
+    pub degree: usize,
+    pub coefficients: Vec<Vec<f64>>,
+}
+
+/// Body of a `/v1/coefficients` answer.
+#[derive(Debug, Serialize)]
+pub struct CoefficientsResponse {
+    pub method: &'static str,
+    pub dimension: usize,
+    pub variable: &'static str,
+    pub order: &'static str,
+    pub segments: Vec<SegmentOut>,
+}
+
+/// One parameter of a method, for `/v1/methods`.
+#[derive(Debug, Serialize)]
+pub struct ParamInfo {
+    pub name: &'static str,
+    #[serde(rename = "type")]
+    pub kind: &'static str,
+    pub default: serde_json::Value,
+    pub description: &'static str,
+}
+
+/// One method, for `/v1/methods`.
+#[derive(Debug, Serialize)]
+pub struct MethodInfo {
+    pub name: &'static str,
+    pub kind: &'static str,
+    pub continuity: &'static str,
+    pub degree: &'static str,
+    pub description: &'static str,
+    pub min_keys: usize,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub max_keys: Option<usize>,
+    pub needs_t: bool,
+    pub keyframe_fields: Vec<&'static str>,
+    pub params: Vec<ParamInfo>,
+}
+
+/// Body of `GET /v1/methods`.
+#[derive(Debug, Serialize)]
+pub struct MethodsResponse {
+    pub methods: Vec<MethodInfo>,
+}

@@ -1,0 +1,117 @@
+//! A keyframe value on the wire: a number (dimension 1) or an array of 1 to 4
+//! numbers, parsed without allocating.
+
+use std::fmt;
+
+use serde::de::{self, Deserialize, Deserializer, SeqAccess, Visitor};
+
+use crate::curve::{MAX_DIM, Point};
+
+/// A value of dimension 1 to 4; `scalar` records that it was a bare number
+/// (which broadcasts where a per-dimension quantity is expected).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Vector {
+    pub len: usize,
+    pub data: Point,
+    pub scalar: bool,
+}
+
+impl Vector {
+    /// The coordinates as a slice.
+    pub fn as_slice(&self) -> &[f64] {
+        &self.data[..self.len]
+    }
+
+    /// The value widened to `dim` coordinates: a bare number fills every
+    /// coordinate; otherwise the dimension must match.
+    pub fn broadcast(&self, dim: usize) -> Option<Point> {
+        if self.scalar {
+            Some([self.data[0]; MAX_DIM])
+        } else if self.len == dim {
+            Some(self.data)
+        } else {
+            None
+        }
+    }
+}
+
+impl<'de> Deserialize<'de> for Vector {
+    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        deserializer.deserialize_any(VectorVisitor)
+    }
+}
+
+struct VectorVisitor;
+
+impl VectorVisitor {
+    fn scalar(x: f64) -> Vector {
+        Vector {
+            len: 1,
+            data: [x, 0.0, 0.0, 0.0],
+            scalar: true,
+        }
+    }
+}
+
+impl<'de> Visitor<'de> for VectorVisitor {
+    type Value = Vector;
+
+    fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+        f.write_str("a number or an array of 1 to 4 numbers")
+    }
+
+    fn visit_f64<E: de::Error>(self, x: f64) -> Result<Vector, E> {
+        Ok(Self::scalar(x))
+    }
+
+    fn visit_i64<E: de::Error>(self, x: i64) -> Result<Vector, E> {
+        Ok(Self::scalar(x as f64))
+    }
+
+    fn visit_u64<E: de::Error>(self, x: u64) -> Result<Vector, E> {
+        Ok(Self::scalar(x as f64))
+    }
+
+    fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<Vector, A::Error> {
+        let mut data = [0.0; MAX_DIM];
+        let mut len = 0;
+        while let Some(x) = seq.next_element::<f64>()? {
+            if len == MAX_DIM {
+                return Err(de::Error::invalid_length(
+                    len + 1,
+                    &"an array of 1 to 4 numbers",
+                ));
+            }
+            data[len] = x;
+            len += 1;
+        }
+        if len == 0 {
+            return Err(de::Error::invalid_length(0, &"an array of 1 to 4 numbers"));
+        }
+        Ok(Vector {
+            len,
+            data,
+            scalar: false,
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn numbers_and_arrays() {
+        let v: Vector = serde_json::from_str("2").unwrap();
+        assert_eq!((v.len, v.scalar, v.as_slice()), (1, true, &[2.0][..]));
+        let v: Vector = serde_json::from_str("[1, 2.5, -3]").unwrap();
+        assert_eq!(
+            (v.len, v.scalar, v.as_slice()),
+            (3, false, &[1.0, 2.5, -3.0][..])
+        );
+        assert!(serde_json::from_str::<Vector>("[]").is_err());
+        assert!(serde_json::from_str::<Vector>("[1,2,3,4,5]").is_err());
+        assert!(serde_json::from_str::<Vector>("\"x\"").is_err());
+        assert!(serde_json::from_str::<Vector>("1e400").is_err());
+    }
+}

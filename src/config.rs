@@ -1,0 +1,89 @@
+//! Command-line flags and environment variables; `inbetween --help` lists them.
+
+use std::net::SocketAddr;
+use std::time::Duration;
+
+use clap::{Parser, ValueEnum};
+
+use crate::compute::Limits;
+
+/// How log lines are written.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum LogFormat {
+    /// Human-readable lines.
+    Text,
+    /// One JSON object per line.
+    Json,
+}
+
+/// The service's settings. Every limit has a default and can be changed by a
+/// flag or an environment variable.
+#[derive(Debug, Clone, Parser)]
+#[command(
+    name = "inbetween",
+    version,
+    about = "Keyframe interpolation service: in-between frames and polynomial pieces over HTTP"
+)]
+pub struct Config {
+    /// Address to listen on.
+    #[arg(long, env = "INBETWEEN_ADDR", default_value = "127.0.0.1:8080")]
+    pub addr: SocketAddr,
+
+    /// Largest accepted request body, in bytes (larger: 413).
+    #[arg(long, env = "INBETWEEN_MAX_BODY_BYTES", default_value_t = 8 * 1024 * 1024)]
+    pub max_body_bytes: usize,
+
+    /// Most keyframes in one request (more: 413).
+    #[arg(long, env = "INBETWEEN_MAX_KEYFRAMES", default_value_t = 100_000)]
+    pub max_keyframes: usize,
+
+    /// Most samples in one response (more: 413).
+    #[arg(long, env = "INBETWEEN_MAX_SAMPLES", default_value_t = 1_000_000)]
+    pub max_samples: usize,
+
+    /// Longest time one API request may take, in milliseconds (then: 503).
+    #[arg(long, env = "INBETWEEN_REQUEST_TIMEOUT_MS", default_value_t = 10_000)]
+    pub request_timeout_ms: u64,
+
+    /// Most API requests computed at once; more are shed with 503.
+    #[arg(long, env = "INBETWEEN_CONCURRENCY_LIMIT", default_value_t = 64)]
+    pub concurrency_limit: usize,
+
+    /// After SIGTERM or Ctrl-C, how long in-flight requests may take to
+    /// finish before the server exits anyway, in milliseconds.
+    #[arg(long, env = "INBETWEEN_SHUTDOWN_GRACE_MS", default_value_t = 30_000)]
+    pub shutdown_grace_ms: u64,
+
+    /// Origins allowed by CORS, comma-separated; `*` allows any.
+    #[arg(
+        long,
+        env = "INBETWEEN_CORS_ORIGINS",
+        value_delimiter = ',',
+        default_value = "*"
+    )]
+    pub cors_origins: Vec<String>,
+
+    /// Log line format.
+    #[arg(long, env = "INBETWEEN_LOG_FORMAT", value_enum, default_value_t = LogFormat::Text)]
+    pub log_format: LogFormat,
+}
+
+impl Config {
+    /// The defaults, as `inbetween` with no flags and no environment has them.
+    pub fn defaults() -> Self {
+        Self::parse_from(["inbetween"])
+    }
+
+    /// The per-request limits of the computation.
+    pub fn limits(&self) -> Limits {
+        Limits {
+            max_keyframes: self.max_keyframes,
+            max_samples: self.max_samples,
+        }
+    }
+
+    /// The request time limit.
+    pub fn request_timeout(&self) -> Duration {
+        Duration::from_millis(self.request_timeout_ms)
+    }
+}

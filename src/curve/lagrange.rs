@@ -1,0 +1,229 @@
+//! Lagrange's interpolating polynomial through every key (course notes,
+//! "Polinomio interpolador de Lagrange"): `P(x) = sum_j y_j L_j(x)`,
+//! `L_j(x) = prod_{m != j} (x - x_m) / (x_j - x_m)`.
+//!
+//! Evaluated in the second (true) barycentric form (Berrut & Trefethen 2004)
+//! `P(x) = sum_j a_j y_j / sum_j a_j`, `a_j = w_j / (x - x_j)`,
+//! `w_j = 1 / prod_{m != j} (x_j - x_m)`, on nodes rescaled to [0, 1].
+//! Derivatives use `P^(k)(x) / k! = sum_j a_j P[x,..,x, x_j] / sum_j a_j`
+//! away from the nodes and the differentiation matrices at them.
+
+use super::{Curve, Jet, MAX_DIM, Order, Point, Variable, poly};
+
+/// The largest number of keys accepted: beyond it the polynomial is a
+/// numerical hazard (Runge's phenomenon) and a spline is the right tool.
+pub const MAX_KEYS: usize = 64;
+
+/// The interpolating polynomial of degree `n - 1` through n keys.
+#[derive(Debug, Clone)]
+pub struct LagrangeCurve {
+    times: Vec<f64>,
+    breaks: [f64; 2],
+    /// Nodes rescaled to `u = (t - t0) / (tn - t0)`.
+    nodes: Vec<f64>,
+    weights: Vec<f64>,
+    values: Vec<Point>,
+    dim: usize,
+}
+
+impl LagrangeCurve {
+    /// Needs 1 to [`MAX_KEYS`] keys with strictly increasing times.
+    pub fn new(times: &[f64], values: &[Point], dim: usize) -> Self {
+        let n = times.len();
+        let (t0, tn) = (times[0], times[n - 1]);
+        let span = tn - t0;
+        let nodes: Vec<f64> = if n == 1 {
+            vec![0.0]
+        } else {
+            times.iter().map(|&t| (t - t0) / span).collect()
+        };
+        let mut weights: Vec<f64> = (0..n)
+            .map(|j| {
+                let prod: f64 = (0..n)
+                    .filter(|&m| m != j)
+                    .map(|m| nodes[j] - nodes[m])
+                    .product();
+                1.0 / prod
+            })
+            .collect();
+        // A common factor cancels in the barycentric quotient: keep them near 1.
+        let scale = weights.iter().fold(0.0_f64, |m, w| m.max(w.abs()));
+        if scale > 0.0 && scale.is_finite() {
+            weights.iter_mut().for_each(|w| *w /= scale);
+        }
+        Self {
+            times: times.to_vec(),
+            breaks: [t0, tn],
+            nodes,
+            weights,
+            values: values.to_vec(),
+            dim,
+        }
+    }
+
+    /// Value and u-derivatives at the node `i` itself.
+    fn at_node(&self, i: usize, order: Order) -> Jet {
+        let mut jet = Jet {
+            value: self.values[i],
+            ..Jet::default()
+        };
+        if order == Order::Value {
+            return jet;
+        }
+        let n = self.nodes.len();
+        let mut dii = 0.0;
+        let mut dij = [0.0; MAX_KEYS];
+        for j in (0..n).filter(|&j| j != i) {
+            dij[j] = self.weights[j] / self.weights[i] / (self.nodes[i] - self.nodes[j]);
+            dii -= dij[j];
+        }
+        for j in (0..n).filter(|&j| j != i) {
+            let d2ij = 2.0 * dij[j] * (dii - 1.0 / (self.nodes[i] - self.nodes[j]));
+            for d in 0..self.dim {
+                let dy = self.values[j][d] - self.values[i][d];
+                jet.d1[d] += dij[j] * dy;
+                if order == Order::Second {
+                    jet.d2[d] += d2ij * dy;
+                }
+            }
+        }
+        jet
+    }
+
+    /// Coefficients (lowest power first) of `sum_j y_j L_j` on the given nodes.
+    fn expand(&self, nodes: &[f64]) -> Vec<Vec<f64>> {
+        let n = nodes.len();
+        let mut out = vec![vec![0.0; n]; self.dim];
+        for j in 0..n {
+            let mut basis = vec![1.0];
+            let mut denom = 1.0;
+            for m in (0..n).filter(|&m| m != j) {
+                basis = poly::multiply(&basis, &[-nodes[m], 1.0]);
+                denom *= nodes[j] - nodes[m];
+            }
+            for (d, coeffs) in out.iter_mut().enumerate() {
+                let y = self.values[j][d];
+                for (c, b) in coeffs.iter_mut().zip(&basis) {
+                    *c += y * b / denom;
+                }
+            }
+        }
+        out
+    }
+}
+
+impl Curve for LagrangeCurve {
+    fn dimension(&self) -> usize {
+        self.dim
+    }
+
+    fn breaks(&self) -> &[f64] {
+        &self.breaks
+    }
+
+    fn degree(&self) -> usize {
+        self.nodes.len() - 1
+    }
+
+    fn evaluate(&self, _segment: usize, t: f64, order: Order) -> Jet {
+        let n = self.nodes.len();
+        let span = self.breaks[1] - self.breaks[0];
+        if n == 1 {
+            return Jet {
+                value: self.values[0],
+                ..Jet::default()
+            };
+        }
+        let u = (t - self.breaks[0]) / span;
+        let mut diff = [0.0; MAX_KEYS];
+        let mut a = [0.0; MAX_KEYS];
+        let mut denom = 0.0;
+        for j in 0..n {
+            diff[j] = u - self.nodes[j];
+            if diff[j] == 0.0 {
+                return scale_derivatives(self.at_node(j, order), 1.0 / span);
+            }
+            a[j] = self.weights[j] / diff[j];
+            denom += a[j];
+        }
+        let mut jet = Jet::default();
+        for d in 0..self.dim {
+            let p = (0..n).map(|j| a[j] * self.values[j][d]).sum::<f64>() / denom;
+            jet.value[d] = p;
+            if order == Order::Value {
+                continue;
+            }
+            let mut s1 = 0.0;
+            let mut r = [0.0; MAX_KEYS];
+            for j in 0..n {
+                r[j] = (p - self.values[j][d]) / diff[j];
+                s1 += a[j] * r[j];
+            }
+            let p1 = s1 / denom;
+            jet.d1[d] = p1;
+            if order == Order::Second {
+                let s2: f64 = (0..n).map(|j| a[j] * (p1 - r[j]) / diff[j]).sum();
+                jet.d2[d] = 2.0 * s2 / denom;
+            }
+        }
+        scale_derivatives(jet, 1.0 / span)
+    }
+
+    fn local_polynomial(&self, _segment: usize) -> Vec<Vec<f64>> {
+        self.expand(&self.nodes)
+    }
+
+    /// Expands the basis polynomials directly in the requested variable, so
+    /// that global coefficients carry no error from a change of variable.
+    fn polynomial(&self, _segment: usize, variable: Variable) -> Vec<Vec<f64>> {
+        let t0 = self.breaks[0];
+        let nodes: Vec<f64> = match variable {
+            Variable::Local => self.nodes.clone(),
+            Variable::Shifted => self.times.iter().map(|&t| t - t0).collect(),
+            Variable::Global => self.times.clone(),
+        };
+        self.expand(&nodes)
+    }
+}
+
+/// Turns derivatives in u into derivatives in t, `du/dt = inv_span`.
+fn scale_derivatives(mut jet: Jet, inv_span: f64) -> Jet {
+    for d in 0..MAX_DIM {
+        jet.d1[d] *= inv_span;
+        jet.d2[d] *= inv_span * inv_span;
+    }
+    jet
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn p(x: f64) -> Point {
+        [x, 0.0, 0.0, 0.0]
+    }
+
+    fn close(a: f64, b: f64) -> bool {
+        (a - b).abs() <= 1e-12 * b.abs().max(1.0)
+    }
+
+    #[test]
+    fn samples_of_one_over_x() {
+        // Seed example 2: P2(x) = x^2/6 - x + 11/6; P2(1.5) = 17/24.
+        let c = LagrangeCurve::new(&[1.0, 2.0, 3.0], &[p(1.0), p(0.5), p(1.0 / 3.0)], 1);
+        let g = &c.polynomial(0, Variable::Global)[0];
+        for (got, want) in g.iter().zip([11.0 / 6.0, -1.0, 1.0 / 6.0]) {
+            assert!(close(*got, want), "{got} vs {want}");
+        }
+        let j = c.evaluate(0, 1.5, Order::Second);
+        assert!(close(j.value[0], 17.0 / 24.0));
+        // P2' = x/3 - 1, P2'' = 1/3.
+        assert!(close(j.d1[0], 0.5 - 1.0));
+        assert!(close(j.d2[0], 1.0 / 3.0));
+        // At a node the differentiation matrices take over.
+        let j = c.evaluate(0, 3.0, Order::Second);
+        assert_eq!(j.value[0], 1.0 / 3.0);
+        assert!(close(j.d1[0], 0.0));
+        assert!(close(j.d2[0], 1.0 / 3.0));
+    }
+}

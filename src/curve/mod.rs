@@ -1,0 +1,106 @@
+//! The mathematics of interpolation: curves, their segments and how to sample them.
+//!
+//! Nothing here knows about HTTP or JSON. Every method builds a value that
+//! implements [`Curve`]: a sequence of segments over breakpoints
+//! `t_0 <= t_1 <= ... <= t_m`, each of which can be evaluated (value, first and
+//! second derivative with respect to `t`) and reported as a polynomial.
+
+pub mod hermite;
+pub mod lagrange;
+pub mod linear;
+pub mod piecewise;
+pub mod poly;
+pub mod sampling;
+pub mod step;
+
+pub use piecewise::PiecewisePolynomial;
+
+/// The largest dimension a curve value may have.
+pub const MAX_DIM: usize = 4;
+
+/// A point of dimension 1 to [`MAX_DIM`], stored inline (no allocation).
+pub type Point = [f64; MAX_DIM];
+
+/// Value and derivatives with respect to `t` at one parameter, for each dimension.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Jet {
+    pub value: Point,
+    pub d1: Point,
+    pub d2: Point,
+}
+
+/// How many derivatives an evaluation must compute.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+pub enum Order {
+    Value = 0,
+    First = 1,
+    Second = 2,
+}
+
+/// The variable in which a segment's polynomial is written.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Variable {
+    /// `u = (t - t0) / (t1 - t0)`, in [0, 1] on the segment.
+    Local,
+    /// `x = t - t0` (scipy's `PPoly` convention).
+    Shifted,
+    /// `t` itself (textbook worked examples).
+    Global,
+}
+
+/// A curve made of segments over increasing breakpoints.
+///
+/// Segment `i` spans `[breaks[i], breaks[i + 1]]`. A curve with a single key
+/// has the two equal breakpoints `[t0, t0]` and one constant segment.
+pub trait Curve: Send + Sync {
+    /// Number of coordinates of each value (1 to [`MAX_DIM`]).
+    fn dimension(&self) -> usize;
+
+    /// The breakpoints; there are `breaks().len() - 1 >= 1` segments.
+    fn breaks(&self) -> &[f64];
+
+    /// The method's nominal polynomial degree on each segment.
+    fn degree(&self) -> usize;
+
+    /// Evaluates segment `segment` at `t` (which may lie outside the segment:
+    /// that continues its polynomial piece, as `extrapolate: "extend"` needs).
+    /// Derivatives are with respect to `t` and computed up to `order`; the
+    /// others are left at 0.
+    fn evaluate(&self, segment: usize, t: f64, order: Order) -> Jet;
+
+    /// The polynomial of segment `segment` in the local variable `u`, one
+    /// vector per dimension, lowest power first, of length `degree() + 1`.
+    fn local_polynomial(&self, segment: usize) -> Vec<Vec<f64>>;
+
+    /// The polynomial of a segment in `variable`, lowest power first.
+    /// The default rewrites [`Curve::local_polynomial`]; a method whose
+    /// natural form is more accurate in another variable overrides it.
+    fn polynomial(&self, segment: usize, variable: Variable) -> Vec<Vec<f64>> {
+        let b = self.breaks();
+        let (t0, t1) = (b[segment], b[segment + 1]);
+        self.local_polynomial(segment)
+            .into_iter()
+            .map(|c| poly::change_variable(&c, t0, t1 - t0, variable))
+            .collect()
+    }
+
+    /// The segment's Bezier control values `P0..Pn` in the local variable,
+    /// one vector per dimension.
+    fn bernstein(&self, segment: usize) -> Vec<Vec<f64>> {
+        self.local_polynomial(segment)
+            .iter()
+            .map(|c| poly::monomial_to_bernstein(c))
+            .collect()
+    }
+
+    /// The domain `[t_first, t_last]`.
+    fn domain(&self) -> [f64; 2] {
+        let b = self.breaks();
+        [b[0], b[b.len() - 1]]
+    }
+
+    /// Number of segments.
+    fn segment_count(&self) -> usize {
+        self.breaks().len() - 1
+    }
+}

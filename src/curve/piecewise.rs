@@ -1,0 +1,95 @@
+//! A piecewise polynomial in each segment's local variable: the common form of
+//! every spline-like method, built once per request and evaluated many times.
+
+use super::{Curve, Jet, MAX_DIM, Order, poly};
+
+/// Segments over `breaks`, each a polynomial of `degree` in the local
+/// variable `u = (t - t_i) / (t_{i+1} - t_i)` for each dimension.
+///
+/// Coefficients are stored lowest power first, segment by segment, then
+/// dimension by dimension: `coef[(i * dim + d) * (degree + 1) + k]`.
+#[derive(Debug, Clone)]
+pub struct PiecewisePolynomial {
+    breaks: Vec<f64>,
+    dim: usize,
+    degree: usize,
+    coef: Vec<f64>,
+}
+
+impl PiecewisePolynomial {
+    /// Builds from breakpoints and a coefficient generator called once per
+    /// segment: `fill(i, out)` writes `dim * (degree + 1)` local coefficients
+    /// (dimension-major, lowest power first) for segment `i`.
+    pub fn from_segments(
+        breaks: Vec<f64>,
+        dim: usize,
+        degree: usize,
+        mut fill: impl FnMut(usize, &mut [f64]),
+    ) -> Self {
+        debug_assert!(breaks.len() >= 2 && (1..=MAX_DIM).contains(&dim));
+        let stride = dim * (degree + 1);
+        let segments = breaks.len() - 1;
+        let mut coef = vec![0.0; segments * stride];
+        for (i, chunk) in coef.chunks_exact_mut(stride).enumerate() {
+            fill(i, chunk);
+        }
+        Self {
+            breaks,
+            dim,
+            degree,
+            coef,
+        }
+    }
+
+    fn coefficients(&self, segment: usize, d: usize) -> &[f64] {
+        let n = self.degree + 1;
+        let start = (segment * self.dim + d) * n;
+        &self.coef[start..start + n]
+    }
+}
+
+impl Curve for PiecewisePolynomial {
+    fn dimension(&self) -> usize {
+        self.dim
+    }
+
+    fn breaks(&self) -> &[f64] {
+        &self.breaks
+    }
+
+    fn degree(&self) -> usize {
+        self.degree
+    }
+
+    fn evaluate(&self, segment: usize, t: f64, order: Order) -> Jet {
+        let t0 = self.breaks[segment];
+        let h = self.breaks[segment + 1] - t0;
+        // A zero-length segment only occurs for a single key: a constant.
+        let (u, inv_h) = if h > 0.0 {
+            ((t - t0) / h, 1.0 / h)
+        } else {
+            (0.0, 0.0)
+        };
+        let mut jet = Jet::default();
+        for d in 0..self.dim {
+            let c = self.coefficients(segment, d);
+            if order == Order::Value {
+                jet.value[d] = poly::eval(c, u);
+            } else {
+                let (p, dp, ddp) = poly::eval_with_derivatives(c, u);
+                jet.value[d] = p;
+                jet.d1[d] = dp * inv_h;
+                if order == Order::Second {
+                    jet.d2[d] = ddp * inv_h * inv_h;
+                }
+            }
+        }
+        jet
+    }
+
+    fn local_polynomial(&self, segment: usize) -> Vec<Vec<f64>> {
+        (0..self.dim)
+            .map(|d| self.coefficients(segment, d).to_vec())
+            .collect()
+    }
+}

@@ -1,0 +1,240 @@
+//! Sampling a curve: parameter grids, and evaluation of many parameters with
+//! a forward sweep over the segments (sorted input costs O(1) per sample).
+
+use super::{Curve, Order};
+
+/// What to do with a parameter outside the curve's domain.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Extrapolate {
+    /// Hold the end value; derivatives are 0.
+    #[default]
+    Clamp,
+    /// Continue the end polynomial pieces.
+    Extend,
+    /// Wrap the parameter into the domain (a looping animation).
+    Periodic,
+    /// Refuse the sample.
+    Error,
+}
+
+/// Evaluated samples, stored flat: row i of `values` is
+/// `values[i * dim..(i + 1) * dim]`. `d1` and `d2` are empty unless asked for.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct SampleSet {
+    pub dim: usize,
+    pub t: Vec<f64>,
+    pub values: Vec<f64>,
+    pub d1: Vec<f64>,
+    pub d2: Vec<f64>,
+}
+
+impl SampleSet {
+    /// Number of samples.
+    pub fn len(&self) -> usize {
+        self.t.len()
+    }
+
+    /// Whether there are no samples.
+    pub fn is_empty(&self) -> bool {
+        self.t.is_empty()
+    }
+
+    /// Index of the first sample with a non-finite number, if any.
+    pub fn first_non_finite(&self) -> Option<usize> {
+        let dim = self.dim;
+        (0..self.len()).find(|&i| {
+            !self.t[i].is_finite()
+                || [&self.values, &self.d1, &self.d2].iter().any(|col| {
+                    col.get(i * dim..(i + 1) * dim)
+                        .is_some_and(|row| row.iter().any(|x| !x.is_finite()))
+                })
+        })
+    }
+}
+
+/// Tracks the segment of the previous parameter, so that increasing
+/// parameters find theirs by stepping forward; others fall back to a binary
+/// search. Parameters outside the domain get the end segments.
+#[derive(Debug, Clone)]
+pub struct SegmentCursor<'a> {
+    breaks: &'a [f64],
+    segment: usize,
+}
+
+impl<'a> SegmentCursor<'a> {
+    /// A cursor at the first segment.
+    pub fn new(breaks: &'a [f64]) -> Self {
+        Self { breaks, segment: 0 }
+    }
+
+    /// The segment `i` with `breaks[i] <= t < breaks[i + 1]`, the last one for
+    /// `t >= breaks[last]` and the first for `t < breaks[0]`.
+    pub fn locate(&mut self, t: f64) -> usize {
+        let last = self.breaks.len() - 2;
+        let b = self.breaks;
+        let mut s = self.segment;
+        if t >= b[s] {
+            // A few linear steps cover sorted input; then search the rest.
+            let mut steps = 0;
+            while s < last && t >= b[s + 1] {
+                s += 1;
+                steps += 1;
+                if steps == 8 {
+                    s = search(b, t, s, last);
+                    break;
+                }
+            }
+        } else {
+            s = search(b, t, 0, s);
+        }
+        self.segment = s;
+        s
+    }
+}
+
+/// The last segment index in `lo..=hi` whose start is `<= t` (or `lo`).
+fn search(breaks: &[f64], t: f64, lo: usize, hi: usize) -> usize {
+    let n = breaks[lo + 1..=hi].partition_point(|&b| b <= t);
+    lo + n
+}
+
+/// Evaluates `curve` at every parameter of `ts`, in order. Returns the index
+/// of the first parameter outside the domain when `extrapolate` is `Error`.
+/// Reported `t` values are the requested ones (a clamped or wrapped sample
+/// echoes the time it was asked for).
+pub fn evaluate(
+    curve: &dyn Curve,
+    ts: Vec<f64>,
+    order: Order,
+    extrapolate: Extrapolate,
+) -> Result<SampleSet, usize> {
+    let dim = curve.dimension();
+    let n = ts.len();
+    let [a, b] = curve.domain();
+    let mut out = SampleSet {
+        dim,
+        values: Vec::with_capacity(n * dim),
+        d1: Vec::with_capacity(if order >= Order::First { n * dim } else { 0 }),
+        d2: Vec::with_capacity(if order >= Order::Second { n * dim } else { 0 }),
+        t: Vec::new(),
+    };
+    let mut cursor = SegmentCursor::new(curve.breaks());
+    for (i, &t) in ts.iter().enumerate() {
+        let inside = (a..=b).contains(&t);
+        let (at, flat) = match extrapolate {
+            _ if inside => (t, false),
+            Extrapolate::Clamp => (t.clamp(a, b), true),
+            Extrapolate::Extend => (t, false),
+            Extrapolate::Periodic => (wrap(t, a, b), false),
+            Extrapolate::Error => return Err(i),
+        };
+        let segment = cursor.locate(at);
+        let jet = curve.evaluate(segment, at, order);
+        out.values.extend_from_slice(&jet.value[..dim]);
+        if order >= Order::First {
+            let zero = [0.0; super::MAX_DIM];
+            out.d1
+                .extend_from_slice(if flat { &zero[..dim] } else { &jet.d1[..dim] });
+            if order == Order::Second {
+                out.d2
+                    .extend_from_slice(if flat { &zero[..dim] } else { &jet.d2[..dim] });
+            }
+        }
+    }
+    out.t = ts;
+    Ok(out)
+}
+
+/// `t` wrapped into `[a, b)` (or `a` for an empty domain).
+pub fn wrap(t: f64, a: f64, b: f64) -> f64 {
+    let span = b - a;
+    if span <= 0.0 {
+        return a;
+    }
+    (a + (t - a).rem_euclid(span)).clamp(a, b)
+}
+
+/// Relative tolerance with which a `step` or `fps` grid point counts as
+/// landing on the end of the range.
+pub const GRID_TOLERANCE: f64 = 1e-9;
+
+/// `count` points evenly spaced over `[a, b]`, both ends included exactly.
+pub fn count_grid(a: f64, b: f64, count: usize) -> Vec<f64> {
+    let last = count.saturating_sub(1).max(1) as f64;
+    let mut ts: Vec<f64> = (0..count)
+        .map(|k| a + (b - a) * (k as f64 / last))
+        .collect();
+    if let Some(end) = ts.last_mut().filter(|_| count >= 2) {
+        *end = b;
+    }
+    ts
+}
+
+/// How many points `start + k * spacing` for k = 0, 1, ... stay within
+/// `length` (with [`GRID_TOLERANCE`]), as f64 so that a huge count can be
+/// refused before anything is allocated.
+pub fn regular_grid_len(length: f64, spacing: f64) -> f64 {
+    (length / spacing * (1.0 + GRID_TOLERANCE)).floor() + 1.0
+}
+
+/// `start + offset(k)` for k < `len`; then `end`, appended when given and
+/// the last grid point misses it by more than the tolerance (a point that
+/// lands on it within the tolerance is set to it exactly).
+pub fn regular_grid(
+    start: f64,
+    len: usize,
+    end: Option<f64>,
+    offset: impl Fn(usize) -> f64,
+) -> Vec<f64> {
+    let mut ts: Vec<f64> = Vec::with_capacity(len + 1);
+    ts.extend((0..len).map(|k| start + offset(k)));
+    if let (Some(end), Some(last)) = (end, ts.last_mut()) {
+        let tolerance = GRID_TOLERANCE * (end - start).abs();
+        if (end - *last).abs() <= tolerance {
+            *last = end;
+        } else if *last < end {
+            ts.push(end);
+        }
+    }
+    ts
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn cursor_sweeps_forward_and_searches_back() {
+        let b = [
+            0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0, 10.0, 11.0, 12.0,
+        ];
+        let mut c = SegmentCursor::new(&b);
+        let want = |t: f64| (t.floor().clamp(0.0, 11.0)) as usize;
+        for t in [
+            -1.0, 0.0, 0.5, 1.0, 2.5, 11.5, 12.0, 13.0, 3.0, 0.2, 10.99, 0.0,
+        ] {
+            assert_eq!(c.locate(t), want(t), "t = {t}");
+        }
+        let single = [2.0, 2.0];
+        assert_eq!(SegmentCursor::new(&single).locate(5.0), 0);
+    }
+
+    #[test]
+    fn grids() {
+        assert_eq!(count_grid(0.0, 1.0, 5), vec![0.0, 0.25, 0.5, 0.75, 1.0]);
+        // 24 fps over [0, 2]: 49 frames (seed example 9).
+        assert_eq!(regular_grid_len(2.0, 1.0 / 24.0), 49.0);
+        let ts = regular_grid(0.0, regular_grid_len(1.0, 0.3) as usize, Some(1.0), |k| {
+            k as f64 * 0.3
+        });
+        assert_eq!(ts.len(), 5);
+        assert_eq!(ts[4], 1.0);
+        // 0.1 * 10 is not exactly 1 in f64; the end is snapped, not duplicated.
+        let ts = regular_grid(0.0, regular_grid_len(1.0, 0.1) as usize, Some(1.0), |k| {
+            k as f64 * 0.1
+        });
+        assert_eq!((ts.len(), ts[10]), (11, 1.0));
+        assert_eq!(wrap(2.5, 0.0, 2.0), 0.5);
+        assert_eq!(wrap(-0.5, 0.0, 2.0), 1.5);
+    }
+}

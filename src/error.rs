@@ -1,0 +1,194 @@
+//! The one error type of the service. Each variant knows its HTTP status and
+//! its RFC 9457 problem type; `src/http/problem.rs` turns it into a response.
+
+use std::fmt;
+
+/// Everything that can go wrong with a request.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Error {
+    /// 400: the body is not JSON at all.
+    InvalidJson {
+        detail: String,
+        pointer: Option<String>,
+    },
+    /// 400: JSON that does not fit the request schema (unknown field, wrong
+    /// type, a number that overflows f64).
+    Schema {
+        detail: String,
+        pointer: Option<String>,
+    },
+    /// 413: the body, the keyframes or the samples exceed a limit.
+    TooLarge {
+        detail: String,
+        pointer: Option<String>,
+    },
+    /// 415: the request body is not declared as JSON.
+    UnsupportedMediaType { detail: String },
+    /// 406: no representation the client accepts can be produced.
+    NotAcceptable { detail: String },
+    /// 422: well-formed, but cannot be served.
+    Unprocessable {
+        detail: String,
+        pointer: Option<String>,
+    },
+    /// 404: no such path.
+    NotFound { path: String },
+    /// 405: the path exists, the verb does not.
+    MethodNotAllowed { method: String, path: String },
+    /// 503: the concurrency limit is reached.
+    Overloaded,
+    /// 503: the request ran past the time limit.
+    Timeout { limit_ms: u64 },
+    /// 503: the server is draining before it exits.
+    ShuttingDown,
+    /// 500: a bug; never expected.
+    Internal { detail: String },
+}
+
+impl Error {
+    /// 422 with a pointer to the offending field.
+    pub fn unprocessable(pointer: impl Into<String>, detail: impl Into<String>) -> Self {
+        Error::Unprocessable {
+            detail: detail.into(),
+            pointer: Some(pointer.into()),
+        }
+    }
+
+    /// 400 with a pointer to the offending field.
+    pub fn schema(pointer: impl Into<String>, detail: impl Into<String>) -> Self {
+        Error::Schema {
+            detail: detail.into(),
+            pointer: Some(pointer.into()),
+        }
+    }
+
+    /// 413 with a pointer to the offending field.
+    pub fn too_large(pointer: impl Into<String>, detail: impl Into<String>) -> Self {
+        Error::TooLarge {
+            detail: detail.into(),
+            pointer: Some(pointer.into()),
+        }
+    }
+
+    /// The HTTP status code.
+    pub fn status(&self) -> u16 {
+        match self {
+            Error::InvalidJson { .. } | Error::Schema { .. } => 400,
+            Error::NotFound { .. } => 404,
+            Error::MethodNotAllowed { .. } => 405,
+            Error::NotAcceptable { .. } => 406,
+            Error::TooLarge { .. } => 413,
+            Error::UnsupportedMediaType { .. } => 415,
+            Error::Unprocessable { .. } => 422,
+            Error::Internal { .. } => 500,
+            Error::Overloaded | Error::Timeout { .. } | Error::ShuttingDown => 503,
+        }
+    }
+
+    /// A short, stable name of the problem type; the problem's `type` is
+    /// `tag:inbetween,2026:problem/<slug>` (a URI that needs no host).
+    pub fn slug(&self) -> &'static str {
+        match self {
+            Error::InvalidJson { .. } => "invalid-json",
+            Error::Schema { .. } => "schema",
+            Error::TooLarge { .. } => "too-large",
+            Error::UnsupportedMediaType { .. } => "unsupported-media-type",
+            Error::NotAcceptable { .. } => "not-acceptable",
+            Error::Unprocessable { .. } => "unprocessable",
+            Error::NotFound { .. } => "not-found",
+            Error::MethodNotAllowed { .. } => "method-not-allowed",
+            Error::Overloaded => "overloaded",
+            Error::Timeout { .. } => "timeout",
+            Error::ShuttingDown => "shutting-down",
+            Error::Internal { .. } => "internal",
+        }
+    }
+
+    /// The problem's human-readable summary, the same for every instance.
+    pub fn title(&self) -> &'static str {
+        match self {
+            Error::InvalidJson { .. } => "Body is not valid JSON",
+            Error::Schema { .. } => "Body does not match the request schema",
+            Error::TooLarge { .. } => "Request exceeds a limit",
+            Error::UnsupportedMediaType { .. } => "Content type is not JSON",
+            Error::NotAcceptable { .. } => "No acceptable representation",
+            Error::Unprocessable { .. } => "Request cannot be served",
+            Error::NotFound { .. } => "Not found",
+            Error::MethodNotAllowed { .. } => "Method not allowed",
+            Error::Overloaded => "Server overloaded",
+            Error::Timeout { .. } => "Request timed out",
+            Error::ShuttingDown => "Server shutting down",
+            Error::Internal { .. } => "Internal error",
+        }
+    }
+
+    /// The instance-specific explanation.
+    pub fn detail(&self) -> String {
+        match self {
+            Error::InvalidJson { detail, .. }
+            | Error::Schema { detail, .. }
+            | Error::TooLarge { detail, .. }
+            | Error::UnsupportedMediaType { detail }
+            | Error::NotAcceptable { detail }
+            | Error::Unprocessable { detail, .. }
+            | Error::Internal { detail } => detail.clone(),
+            Error::NotFound { path } => format!("no resource at {path}; see GET /openapi.yaml"),
+            Error::MethodNotAllowed { method, path } => {
+                format!("{method} is not allowed on {path}")
+            }
+            Error::Overloaded => "too many requests in flight; retry shortly".into(),
+            Error::Timeout { limit_ms } => {
+                format!("the request took longer than the {limit_ms} ms limit")
+            }
+            Error::ShuttingDown => "the server is draining before it exits".into(),
+        }
+    }
+
+    /// The JSON Pointer (RFC 6901) to the offending field, when there is one.
+    pub fn pointer(&self) -> Option<&str> {
+        match self {
+            Error::InvalidJson { pointer, .. }
+            | Error::Schema { pointer, .. }
+            | Error::TooLarge { pointer, .. }
+            | Error::Unprocessable { pointer, .. } => pointer.as_deref(),
+            _ => None,
+        }
+    }
+}
+
+impl fmt::Display for Error {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}: {}", self.title(), self.detail())?;
+        if let Some(p) = self.pointer() {
+            write!(f, " (at {p})")?;
+        }
+        Ok(())
+    }
+}
+
+impl std::error::Error for Error {}
+
+/// Appends one reference token to a JSON Pointer, escaping `~` and `/`.
+pub fn push_token(pointer: &mut String, token: &str) {
+    pointer.push('/');
+    for ch in token.chars() {
+        match ch {
+            '~' => pointer.push_str("~0"),
+            '/' => pointer.push_str("~1"),
+            c => pointer.push(c),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn pointer_tokens_are_escaped() {
+        let mut p = String::new();
+        push_token(&mut p, "params");
+        push_token(&mut p, "a/b~c");
+        assert_eq!(p, "/params/a~1b~0c");
+    }
+}

@@ -1,0 +1,173 @@
+//! Request counts, latencies and in-flight requests, in the Prometheus text
+//! exposition format (version 0.0.4); and the one log line per request.
+
+use std::collections::BTreeMap;
+use std::fmt::Write;
+use std::sync::Mutex;
+use std::sync::atomic::{AtomicI64, Ordering};
+use std::time::Instant;
+
+use axum::extract::{MatchedPath, Request, State};
+use axum::http::Method;
+use axum::middleware::Next;
+use axum::response::{IntoResponse, Response};
+
+use super::AppState;
+use crate::error::Error;
+
+/// Upper bounds of the latency histogram buckets, in seconds.
+const BUCKETS: [f64; 14] = [
+    0.0005, 0.001, 0.0025, 0.005, 0.01, 0.025, 0.05, 0.1, 0.25, 0.5, 1.0, 2.5, 5.0, 10.0,
+];
+
+#[derive(Debug, Default, Clone)]
+struct Histogram {
+    /// Cumulative counts per bucket of [`BUCKETS`].
+    buckets: [u64; BUCKETS.len()],
+    sum: f64,
+    count: u64,
+}
+
+#[derive(Debug, Default)]
+struct Counters {
+    /// (verb, route, status) -> requests.
+    requests: BTreeMap<(&'static str, String, u16), u64>,
+    /// route -> latency histogram.
+    latency: BTreeMap<String, Histogram>,
+}
+
+/// The server's metrics registry.
+#[derive(Debug, Default)]
+pub struct Metrics {
+    in_flight: AtomicI64,
+    counters: Mutex<Counters>,
+}
+
+/// A verb label that cannot grow without bound (custom verbs become "OTHER").
+fn verb(method: &Method) -> &'static str {
+    match *method {
+        Method::GET => "GET",
+        Method::POST => "POST",
+        Method::PUT => "PUT",
+        Method::DELETE => "DELETE",
+        Method::HEAD => "HEAD",
+        Method::OPTIONS => "OPTIONS",
+        Method::PATCH => "PATCH",
+        _ => "OTHER",
+    }
+}
+
+impl Metrics {
+    fn record(&self, verb: &'static str, route: &str, status: u16, seconds: f64) {
+        let mut c = self.counters.lock().unwrap_or_else(|e| e.into_inner());
+        *c.requests
+            .entry((verb, route.to_string(), status))
+            .or_default() += 1;
+        let h = c.latency.entry(route.to_string()).or_default();
+        for (bucket, &bound) in h.buckets.iter_mut().zip(&BUCKETS) {
+            if seconds <= bound {
+                *bucket += 1;
+            }
+        }
+        h.sum += seconds;
+        h.count += 1;
+    }
+
+    /// The exposition text.
+    pub fn render(&self) -> String {
+        let c = self.counters.lock().unwrap_or_else(|e| e.into_inner());
+        let mut out = String::new();
+        out.push_str("# HELP inbetween_http_requests_total HTTP requests answered.\n");
+        out.push_str("# TYPE inbetween_http_requests_total counter\n");
+        for ((verb, route, status), n) in &c.requests {
+            let _ = writeln!(
+                out,
+                "inbetween_http_requests_total{{method=\"{verb}\",route=\"{route}\",status=\"{status}\"}} {n}"
+            );
+        }
+        out.push_str("# HELP inbetween_http_request_duration_seconds Time to answer a request.\n");
+        out.push_str("# TYPE inbetween_http_request_duration_seconds histogram\n");
+        for (route, h) in &c.latency {
+            for (bound, n) in BUCKETS.iter().zip(&h.buckets) {
+                let _ = writeln!(
+                    out,
+                    "inbetween_http_request_duration_seconds_bucket{{route=\"{route}\",le=\"{bound}\"}} {n}"
+                );
+            }
+            let _ = writeln!(
+                out,
+                "inbetween_http_request_duration_seconds_bucket{{route=\"{route}\",le=\"+Inf\"}} {}",
+                h.count
+            );
+            let _ = writeln!(
+                out,
+                "inbetween_http_request_duration_seconds_sum{{route=\"{route}\"}} {}",
+                h.sum
+            );
+            let _ = writeln!(
+                out,
+                "inbetween_http_request_duration_seconds_count{{route=\"{route}\"}} {}",
+                h.count
+            );
+        }
+        out.push_str("# HELP inbetween_http_requests_in_flight Requests being answered now.\n");
+        out.push_str("# TYPE inbetween_http_requests_in_flight gauge\n");
+        let _ = writeln!(
+            out,
+            "inbetween_http_requests_in_flight {}",
+            self.in_flight.load(Ordering::Relaxed)
+        );
+        out
+    }
+}
+
+/// Counts a request as in flight until dropped (also when the client goes
+/// away and the request's future is dropped unfinished).
+struct InFlight<'a>(&'a AtomicI64);
+
+impl<'a> InFlight<'a> {
+    fn enter(gauge: &'a AtomicI64) -> Self {
+        gauge.fetch_add(1, Ordering::Relaxed);
+        Self(gauge)
+    }
+}
+
+impl Drop for InFlight<'_> {
+    fn drop(&mut self) {
+        self.0.fetch_sub(1, Ordering::Relaxed);
+    }
+}
+
+/// Middleware: refuses new work while draining, counts and times every
+/// request, and writes one log line for it.
+pub async fn track(State(state): State<AppState>, req: Request, next: Next) -> Response {
+    let start = Instant::now();
+    let verb = verb(req.method());
+    let route = req
+        .extensions()
+        .get::<MatchedPath>()
+        .map(|p| p.as_str().to_string())
+        .unwrap_or_else(|| "unmatched".to_string());
+    let path = req.uri().path().to_string();
+    let metrics = &state.metrics;
+    let guard = InFlight::enter(&metrics.in_flight);
+    let response = if state.is_draining() && route != "/healthz" {
+        Error::ShuttingDown.into_response()
+    } else {
+        next.run(req).await
+    };
+    drop(guard);
+    let seconds = start.elapsed().as_secs_f64();
+    let status = response.status().as_u16();
+    metrics.record(verb, &route, status, seconds);
+    tracing::info!(
+        target: "inbetween::access",
+        method = verb,
+        path = %path,
+        route = %route,
+        status,
+        latency_ms = seconds * 1e3,
+        "request"
+    );
+    response
+}

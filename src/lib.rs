@@ -1,0 +1,18 @@
+//! inbetween: a keyframe interpolation service.
+//!
+//! - [`curve`]: the mathematics, usable without a server.
+//! - [`api`]: the JSON wire types.
+//! - [`compute`]: a request served without HTTP (validation, sampling).
+//! - [`http`]: routes, middleware and error responses.
+//! - [`server`]: binding, serving and draining.
+
+pub mod api;
+pub mod compute;
+pub mod config;
+pub mod curve;
+pub mod error;
+pub mod http;
+pub mod server;
+
+pub use config::Config;
+pub use error::Error;

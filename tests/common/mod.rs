@@ -1,0 +1,167 @@
+//! Starts the real server in-process on 127.0.0.1:0 and talks to it over HTTP.
+#![allow(dead_code)]
+
+use std::time::Duration;
+
+use inbetween::Config;
+use reqwest::StatusCode;
+use reqwest::header::HeaderMap;
+use serde_json::Value;
+use tokio::sync::oneshot;
+use tokio::task::JoinHandle;
+
+pub struct Server {
+    pub base: String,
+    pub client: reqwest::Client,
+    shutdown: Option<oneshot::Sender<()>>,
+    handle: Option<JoinHandle<std::io::Result<()>>>,
+}
+
+pub struct Reply {
+    pub status: StatusCode,
+    pub headers: HeaderMap,
+    pub text: String,
+}
+
+impl Reply {
+    pub fn json(&self) -> Value {
+        serde_json::from_str(&self.text).unwrap_or_else(|e| panic!("not JSON ({e}): {}", self.text))
+    }
+
+    pub fn content_type(&self) -> &str {
+        self.headers
+            .get("content-type")
+            .and_then(|v| v.to_str().ok())
+            .unwrap_or("")
+    }
+
+    /// Asserts a problem+json error with this status and pointer.
+    pub fn assert_problem(&self, status: u16, pointer: Option<&str>) -> Value {
+        assert_eq!(self.status.as_u16(), status, "body: {}", self.text);
+        assert_eq!(self.content_type(), "application/problem+json");
+        let p = self.json();
+        assert_eq!(p["status"], status);
+        assert!(
+            p["type"]
+                .as_str()
+                .is_some_and(|t| t.starts_with("tag:inbetween"))
+        );
+        assert!(p["title"].is_string() && p["detail"].is_string());
+        assert_eq!(p["pointer"].as_str(), pointer, "body: {}", self.text);
+        p
+    }
+}
+
+pub async fn start() -> Server {
+    start_with(Config::defaults()).await
+}
+
+pub async fn start_with(config: Config) -> Server {
+    let listener = tokio::net::TcpListener::bind("127.0.0.1:0").await.unwrap();
+    let addr = listener.local_addr().unwrap();
+    let (tx, rx) = oneshot::channel::<()>();
+    let handle = tokio::spawn(inbetween::server::serve(listener, config, async move {
+        let _ = rx.await;
+    }));
+    let client = reqwest::Client::builder()
+        .no_proxy()
+        .timeout(Duration::from_secs(120))
+        .build()
+        .unwrap();
+    Server {
+        base: format!("http://{addr}"),
+        client,
+        shutdown: Some(tx),
+        handle: Some(handle),
+    }
+}
+
+impl Server {
+    pub fn url(&self, path: &str) -> String {
+        format!("{}{}", self.base, path)
+    }
+
+    pub async fn reply(&self, req: reqwest::RequestBuilder) -> Reply {
+        let r = req.send().await.expect("request failed");
+        Reply {
+            status: r.status(),
+            headers: r.headers().clone(),
+            text: r.text().await.unwrap(),
+        }
+    }
+
+    pub async fn post(&self, path: &str, body: &Value) -> Reply {
+        self.reply(self.client.post(self.url(path)).json(body))
+            .await
+    }
+
+    pub async fn post_raw(
+        &self,
+        path: &str,
+        content_type: &str,
+        body: impl Into<reqwest::Body>,
+    ) -> Reply {
+        self.reply(
+            self.client
+                .post(self.url(path))
+                .header("content-type", content_type)
+                .body(body),
+        )
+        .await
+    }
+
+    pub async fn get(&self, path: &str) -> Reply {
+        self.reply(self.client.get(self.url(path))).await
+    }
+
+    /// Posts to /v1/sample and returns the JSON body of a 200.
+    pub async fn sample(&self, body: &Value) -> Value {
+        let r = self.post("/v1/sample", body).await;
+        assert_eq!(r.status, 200, "body: {}", r.text);
+        r.json()
+    }
+
+    /// Posts to /v1/coefficients and returns the JSON body of a 200.
+    pub async fn coefficients(&self, body: &Value) -> Value {
+        let r = self.post("/v1/coefficients", body).await;
+        assert_eq!(r.status, 200, "body: {}", r.text);
+        r.json()
+    }
+
+    /// Triggers the shutdown and waits for the server to return.
+    pub async fn stop(mut self) -> std::io::Result<()> {
+        if let Some(tx) = self.shutdown.take() {
+            let _ = tx.send(());
+        }
+        self.handle.take().unwrap().await.unwrap()
+    }
+}
+
+/// `a` equals `b` to 1e-12 relative (plus 1e-14 absolute, for expected zeros).
+pub fn close(a: f64, b: f64) -> bool {
+    (a - b).abs() <= 1e-12 * b.abs() + 1e-14
+}
+
+#[track_caller]
+pub fn assert_close(a: &Value, b: f64) {
+    let a = a.as_f64().unwrap_or_else(|| panic!("not a number: {a}"));
+    assert!(close(a, b), "{a} != {b} (diff {})", a - b);
+}
+
+#[track_caller]
+pub fn assert_all_close(a: &Value, b: &[f64]) {
+    let a = a.as_array().unwrap_or_else(|| panic!("not an array: {a}"));
+    assert_eq!(a.len(), b.len(), "{a:?} vs {b:?}");
+    for (x, y) in a.iter().zip(b) {
+        assert_close(x, *y);
+    }
+}
+
+/// A column of a JSON array of numbers as f64.
+pub fn floats(v: &Value) -> Vec<f64> {
+    v.as_array()
+        .unwrap_or_else(|| panic!("not an array: {v}"))
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect()
+}

@@ -1,0 +1,303 @@
+//! Every error status of the contract, as problem+json with its pointer.
+
+mod common;
+
+use common::{start, start_with};
+use inbetween::Config;
+use serde_json::{Value, json};
+
+fn lin(keys: Value) -> Value {
+    json!({"method": "linear", "keyframes": keys})
+}
+
+#[tokio::test]
+async fn bad_json_and_schema_are_400() {
+    let s = start().await;
+    let r = s.post_raw("/v1/sample", "application/json", "{").await;
+    r.assert_problem(400, None);
+    let r = s.post_raw("/v1/sample", "application/json", "").await;
+    r.assert_problem(400, None);
+    let r = s
+        .post_raw(
+            "/v1/sample",
+            "application/json",
+            r#"{"method":"linear","keyframes":[]} trailing"#,
+        )
+        .await;
+    r.assert_problem(400, None);
+
+    let two = json!([{"t": 0, "value": 0}, {"t": 1, "value": 1}]);
+    let mut body = lin(two.clone());
+    body["colour"] = json!("red");
+    s.post("/v1/sample", &body)
+        .await
+        .assert_problem(400, Some("/colour"));
+
+    let mut body = lin(two.clone());
+    body["params"] = json!({"alpha": 0.5});
+    s.post("/v1/sample", &body)
+        .await
+        .assert_problem(400, Some("/params/alpha"));
+
+    let body = json!({"method": "step", "params": {"position": "middle"}, "keyframes": two});
+    s.post("/v1/sample", &body)
+        .await
+        .assert_problem(400, Some("/params/position"));
+
+    let body = lin(json!([{"t": 0, "value": 0}, {"t": "one", "value": 1}]));
+    s.post("/v1/sample", &body)
+        .await
+        .assert_problem(400, Some("/keyframes/1/t"));
+
+    let body = lin(json!([{"t": 0, "value": 0}, {"t": 1, "value": [1, 2, 3, 4, 5]}]));
+    s.post("/v1/sample", &body)
+        .await
+        .assert_problem(400, Some("/keyframes/1/value"));
+
+    let body = lin(json!([{"t": 0, "value": 0}, {"t": 1, "value": 1, "speed": 2}]));
+    s.post("/v1/sample", &body)
+        .await
+        .assert_problem(400, Some("/keyframes/1/speed"));
+
+    // A number that overflows f64.
+    let raw = r#"{"method":"linear","keyframes":[{"t":0,"value":1e400},{"t":1,"value":1}]}"#;
+    let r = s.post_raw("/v1/sample", "application/json", raw).await;
+    r.assert_problem(400, Some("/keyframes/0/value"));
+
+    let body = json!({"method": "cubic_magic", "keyframes": two});
+    s.post("/v1/sample", &body)
+        .await
+        .assert_problem(400, Some("/method"));
+
+    let s2 = json!({"method": "linear", "keyframes": two, "samples": {"count": 5, "step": 0.1}});
+    s.post("/v1/sample", &s2)
+        .await
+        .assert_problem(400, Some("/samples"));
+
+    let body = json!({"method": "linear", "keyframes": two, "samples": {"count": 2.5}});
+    s.post("/v1/sample", &body)
+        .await
+        .assert_problem(400, Some("/samples/count"));
+
+    let body = json!({"keyframes": two});
+    s.post("/v1/sample", &body)
+        .await
+        .assert_problem(400, Some("/method"));
+
+    let body = json!({"method": "linear", "keyframes": two, "samples": {"count": 3}});
+    s.post("/v1/coefficients", &body)
+        .await
+        .assert_problem(400, Some("/samples"));
+}
+
+#[tokio::test]
+async fn limits_are_413() {
+    let mut config = Config::defaults();
+    config.max_body_bytes = 5000;
+    config.max_keyframes = 3;
+    config.max_samples = 1000;
+    let s = start_with(config).await;
+    let keys: Vec<Value> = (0..200)
+        .map(|i| json!({"t": i, "value": [i, i, i]}))
+        .collect();
+    let r = s.post("/v1/sample", &lin(json!(keys))).await;
+    r.assert_problem(413, None);
+
+    let keys: Vec<Value> = (0..4).map(|i| json!({"t": i, "value": i})).collect();
+    let r = s.post("/v1/sample", &lin(json!(keys))).await;
+    r.assert_problem(413, Some("/keyframes"));
+
+    let two = json!([{"t": 0, "value": 0}, {"t": 1, "value": 1}]);
+    for (samples, pointer) in [
+        (json!({"count": 1001}), "/samples/count"),
+        (json!({"count": 1u64 << 62}), "/samples/count"),
+        (json!({"step": 1e-300}), "/samples/step"),
+        (json!({"fps": 1000, "duration": 1}), "/samples/fps"),
+        (json!({"t": vec![0.5; 1001]}), "/samples/t"),
+    ] {
+        let body = json!({"method": "linear", "keyframes": two, "samples": samples});
+        s.post("/v1/sample", &body)
+            .await
+            .assert_problem(413, Some(pointer));
+    }
+    // Exactly at the limit is fine.
+    let body = json!({"method": "linear", "keyframes": two, "samples": {"count": 1000}});
+    assert_eq!(s.post("/v1/sample", &body).await.status, 200);
+}
+
+#[tokio::test]
+async fn content_type_must_be_json() {
+    let s = start().await;
+    let body = r#"{"method":"linear","keyframes":[{"t":0,"value":0},{"t":1,"value":1}]}"#;
+    let r = s.post_raw("/v1/sample", "text/plain", body).await;
+    r.assert_problem(415, None);
+    let r = s
+        .reply(s.client.post(s.url("/v1/coefficients")).body(body))
+        .await;
+    r.assert_problem(415, None);
+    let r = s
+        .post_raw("/v1/sample", "application/json; charset=utf-8", body)
+        .await;
+    assert_eq!(r.status, 200);
+}
+
+#[tokio::test]
+async fn unservable_requests_are_422() {
+    let s = start().await;
+    let cases: Vec<(Value, &str)> = vec![
+        (
+            lin(json!([{"t": 0, "value": 0}, {"t": 1, "value": 1}, {"t": 1, "value": 2}])),
+            "/keyframes/2/t",
+        ),
+        (
+            lin(json!([{"t": 0, "value": 0}, {"t": -1, "value": 1}])),
+            "/keyframes/1/t",
+        ),
+        (
+            lin(json!([{"t": 0, "value": 0}, {"value": 1}])),
+            "/keyframes/1/t",
+        ),
+        (
+            lin(json!([{"t": 0, "value": [0, 0]}, {"t": 1, "value": [1, 1, 1]}])),
+            "/keyframes/1/value",
+        ),
+        (lin(json!([{"t": 0, "value": 0}])), "/keyframes"),
+        (lin(json!([])), "/keyframes"),
+        (
+            lin(json!([{"t": 0, "value": 0, "tangent": 1}, {"t": 1, "value": 1}])),
+            "/keyframes/0/tangent",
+        ),
+        (
+            json!({"method": "lagrange", "keyframes": (0..65).map(|i| json!({"t": i, "value": 0})).collect::<Vec<_>>()}),
+            "/keyframes",
+        ),
+        (
+            json!({"method": "hermite", "keyframes": [{"t": 0, "value": 0, "tangent": 1}, {"t": 1, "value": 1}]}),
+            "/keyframes/1/tangent",
+        ),
+        (
+            json!({"method": "hermite", "keyframes": [
+                {"t": 0, "value": 0, "tangent": 1},
+                {"t": 1, "value": 1, "out_tangent": 1},
+                {"t": 2, "value": 1, "tangent": 0}]}),
+            "/keyframes/1/in_tangent",
+        ),
+        (
+            json!({"method": "hermite", "keyframes": [
+                {"t": 0, "value": 0, "tangent": 1, "out_tangent": 2}, {"t": 1, "value": 1, "tangent": 0}]}),
+            "/keyframes/0/tangent",
+        ),
+        (
+            json!({"method": "hermite", "keyframes": [
+                {"t": 0, "value": [0, 0], "tangent": [1, 1, 1]}, {"t": 1, "value": [1, 1], "tangent": 0}]}),
+            "/keyframes/0/tangent",
+        ),
+        (
+            json!({"method": "linear", "keyframes": [{"t": 0, "value": 0}, {"t": 1, "value": 1}], "samples": {"count": 1}}),
+            "/samples/count",
+        ),
+        (
+            json!({"method": "linear", "keyframes": [{"t": 0, "value": 0}, {"t": 1, "value": 1}], "samples": {"step": 0}}),
+            "/samples/step",
+        ),
+        (
+            json!({"method": "linear", "keyframes": [{"t": 0, "value": 0}, {"t": 1, "value": 1}], "samples": {"fps": -24}}),
+            "/samples/fps",
+        ),
+        (
+            json!({"method": "linear", "keyframes": [{"t": 0, "value": 0}, {"t": 1, "value": 1}], "samples": {"duration": -1}}),
+            "/samples/duration",
+        ),
+        (
+            json!({"method": "linear", "keyframes": [{"t": 0, "value": 0}, {"t": 1, "value": 1}], "samples": {"t": []}}),
+            "/samples/t",
+        ),
+        (
+            json!({"method": "linear", "keyframes": [{"t": 0, "value": 0}, {"t": 1, "value": 1}],
+                   "samples": {"t": [0.5, 1.5]}, "extrapolate": "error"}),
+            "/samples/t/1",
+        ),
+        (
+            json!({"method": "linear", "keyframes": [{"t": 0, "value": 0}, {"t": 1, "value": 1}],
+                   "samples": {"fps": 10, "duration": 2}, "extrapolate": "error"}),
+            "/samples/duration",
+        ),
+        (
+            json!({"method": "linear", "keyframes": [{"t": 0, "value": 0}, {"t": 1, "value": 1}], "derivatives": 3}),
+            "/derivatives",
+        ),
+        // Finite inputs whose curve overflows f64: refused, never written as null.
+        (
+            json!({"method": "hermite", "keyframes": [
+                {"t": 0, "value": 1e308, "tangent": 1e308}, {"t": 1, "value": -1e308, "tangent": 1e308}]}),
+            "/keyframes",
+        ),
+        (
+            lin(json!([{"t": -1e308, "value": 0}, {"t": 1e308, "value": 1}])),
+            "/keyframes/1/t",
+        ),
+    ];
+    for (body, pointer) in cases {
+        let r = s.post("/v1/sample", &body).await;
+        assert_eq!(r.status, 422, "{body} -> {}", r.text);
+        r.assert_problem(422, Some(pointer));
+    }
+    let body = json!({"method": "linear", "keyframes": [{"t": 0, "value": 0}, {"t": 1, "value": 1}],
+                      "basis": "bernstein", "variable": "global"});
+    s.post("/v1/coefficients", &body)
+        .await
+        .assert_problem(422, Some("/variable"));
+    let body = json!({"method": "hermite", "keyframes": [
+        {"t": 0, "value": 1e308, "tangent": 1e308}, {"t": 1, "value": -1e308, "tangent": 1e308}]});
+    s.post("/v1/coefficients", &body)
+        .await
+        .assert_problem(422, Some("/keyframes"));
+}
+
+#[tokio::test]
+async fn unknown_paths_and_verbs() {
+    let s = start().await;
+    s.get("/nope").await.assert_problem(404, None);
+    s.get("/v1/sample/extra").await.assert_problem(404, None);
+    let r = s.get("/v1/sample").await;
+    r.assert_problem(405, None);
+    let r = s.reply(s.client.delete(s.url("/healthz"))).await;
+    r.assert_problem(405, None);
+}
+
+/// Arbitrary malformed bodies: always a 4xx problem, never a crash or a hang.
+#[tokio::test]
+async fn malformed_bodies_never_crash() {
+    let s = start().await;
+    let bodies: Vec<String> = vec![
+        "null".into(),
+        "[]".into(),
+        "42".into(),
+        "\"x\"".into(),
+        "{\"method\": null}".into(),
+        "{\"method\":\"linear\",\"keyframes\":{}}".into(),
+        "{\"method\":\"linear\",\"keyframes\":[null]}".into(),
+        "{\"method\":\"linear\",\"keyframes\":[{\"t\":0,\"value\":[]}]}".into(),
+        "{\"method\":\"linear\",\"keyframes\":[{\"t\":0,\"value\":{}}]}".into(),
+        "{\"method\":\"linear\",\"keyframes\":[{\"t\":0,\"value\":1}],\"samples\":null}".into(),
+        "{\"method\":\"linear\",\"keyframes\":[{\"t\":0,\"value\":1}],\"derivatives\":-1}".into(),
+        "{\"method\":\"linear\",\"keyframes\":[{\"t\":0,\"value\":1}],\"derivatives\":300}".into(),
+        format!("{}{}", "[".repeat(100_000), "]".repeat(100_000)),
+        format!("{{\"method\":\"linear\",\"keyframes\":{}{}}}", "[".repeat(5000), "]".repeat(5000)),
+        "\u{feff}{}".into(),
+        "{\"method\":\"linear\",\"keyframes\":[{\"t\":0,\"value\":1},{\"t\":1e-320,\"value\":2}],\"derivatives\":2}".into(),
+    ];
+    for body in bodies {
+        let r = s
+            .post_raw("/v1/sample", "application/json", body.clone())
+            .await;
+        let code = r.status.as_u16();
+        assert!(
+            (400..500).contains(&code),
+            "{code} for {}",
+            &body[..body.len().min(80)]
+        );
+        assert_eq!(r.content_type(), "application/problem+json");
+    }
+    assert_eq!(s.get("/healthz").await.status, 200);
+}

@@ -1,0 +1,274 @@
+//! The service around the maths: health, documents, metrics, CORS, limits, draining.
+
+mod common;
+
+use std::collections::BTreeSet;
+use std::time::Duration;
+
+use common::{start, start_with};
+use inbetween::Config;
+use inbetween::http::ROUTES;
+use serde_json::json;
+use yaml_rust2::{Yaml, YamlLoader};
+
+#[tokio::test]
+async fn healthz() {
+    let s = start().await;
+    let r = s.get("/healthz").await;
+    assert_eq!(r.status, 200);
+    assert_eq!(r.content_type(), "application/json");
+    assert_eq!(r.json(), json!({"status": "ok"}));
+}
+
+fn openapi_doc() -> Yaml {
+    let text =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/openapi.yaml")).unwrap();
+    let mut docs = YamlLoader::load_from_str(&text).expect("openapi.yaml is not valid YAML");
+    assert_eq!(docs.len(), 1);
+    docs.remove(0)
+}
+
+/// (verb, path) of every operation the document describes.
+fn documented_operations(doc: &Yaml) -> BTreeSet<(String, String)> {
+    let paths = doc["paths"].as_hash().expect("paths");
+    let mut ops = BTreeSet::new();
+    for (path, item) in paths {
+        for (verb, _) in item.as_hash().expect("path item") {
+            ops.insert((
+                verb.as_str().unwrap().to_uppercase(),
+                path.as_str().unwrap().to_string(),
+            ));
+        }
+    }
+    ops
+}
+
+#[tokio::test]
+async fn openapi_is_served_byte_identical_and_lists_every_route() {
+    let s = start().await;
+    let r = s.get("/openapi.yaml").await;
+    assert_eq!(r.status, 200);
+    assert_eq!(r.content_type(), "application/yaml");
+    let file =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/openapi.yaml")).unwrap();
+    assert_eq!(r.text, file);
+
+    let doc = openapi_doc();
+    assert_eq!(doc["openapi"].as_str(), Some("3.1.0"));
+    let documented = documented_operations(&doc);
+    let routes: BTreeSet<(String, String)> = ROUTES
+        .iter()
+        .map(|(v, p)| (v.to_string(), p.to_string()))
+        .collect();
+    assert_eq!(documented, routes, "openapi.yaml and the router disagree");
+    // And the route list is the router's: each answers something other than 404/405.
+    for (verb, path) in &routes {
+        let req = match verb.as_str() {
+            "GET" => s.client.get(s.url(path)),
+            "POST" => s
+                .client
+                .post(s.url(path))
+                .header("content-type", "application/json")
+                .body("{}"),
+            v => panic!("unexpected verb {v}"),
+        };
+        let r = s.reply(req).await;
+        assert!(
+            ![404, 405].contains(&r.status.as_u16()),
+            "{verb} {path}: {}",
+            r.status
+        );
+    }
+}
+
+/// Every `$ref` in the document resolves.
+#[test]
+fn openapi_refs_resolve() {
+    fn walk(node: &Yaml, doc: &Yaml, refs: &mut usize) {
+        match node {
+            Yaml::Hash(h) => {
+                for (k, v) in h {
+                    if k.as_str() == Some("$ref") {
+                        let target = v.as_str().unwrap().strip_prefix("#/").unwrap();
+                        let mut at = doc;
+                        for part in target.split('/') {
+                            at = &at[part];
+                        }
+                        assert!(!at.is_badvalue(), "dangling $ref {target}");
+                        *refs += 1;
+                    }
+                    walk(v, doc, refs);
+                }
+            }
+            Yaml::Array(a) => a.iter().for_each(|v| walk(v, doc, refs)),
+            _ => {}
+        }
+    }
+    let doc = openapi_doc();
+    let mut refs = 0;
+    walk(&doc, &doc, &mut refs);
+    assert!(refs > 10);
+}
+
+#[tokio::test]
+async fn methods_lists_every_method_with_its_params() {
+    let s = start().await;
+    let r = s.get("/v1/methods").await;
+    assert_eq!(r.status, 200);
+    let m = r.json();
+    let names: Vec<&str> = m["methods"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x["name"].as_str().unwrap())
+        .collect();
+    assert_eq!(names, ["step", "linear", "lagrange", "hermite"]);
+    let step = &m["methods"][0];
+    assert_eq!(step["min_keys"], 1);
+    assert_eq!(step["params"][0]["name"], "position");
+    assert_eq!(step["params"][0]["default"], "start");
+    assert_eq!(m["methods"][2]["max_keys"], 64);
+    // Every listed method is accepted by the API, with its own minimum of keys.
+    let doc = openapi_doc();
+    let enumerated: Vec<&str> = doc["components"]["schemas"]["Method"]["enum"]
+        .as_vec()
+        .unwrap()
+        .iter()
+        .map(|y| y.as_str().unwrap())
+        .collect();
+    assert_eq!(enumerated, names);
+}
+
+#[tokio::test]
+async fn metrics_count_requests() {
+    let s = start().await;
+    s.get("/healthz").await;
+    s.get("/nowhere").await;
+    let body =
+        json!({"method": "linear", "keyframes": [{"t": 0, "value": 0}, {"t": 1, "value": 1}]});
+    s.post("/v1/sample", &body).await;
+    let r = s.get("/metrics").await;
+    assert_eq!(r.status, 200);
+    assert!(r.content_type().starts_with("text/plain"));
+    let text = r.text;
+    assert!(
+        text.contains(
+            "inbetween_http_requests_total{method=\"GET\",route=\"/healthz\",status=\"200\"} 1"
+        ),
+        "{text}"
+    );
+    assert!(
+        text.contains(
+            "inbetween_http_requests_total{method=\"GET\",route=\"unmatched\",status=\"404\"} 1"
+        ),
+        "{text}"
+    );
+    assert!(
+        text.contains(
+            "inbetween_http_requests_total{method=\"POST\",route=\"/v1/sample\",status=\"200\"} 1"
+        ),
+        "{text}"
+    );
+    assert!(
+        text.contains("inbetween_http_request_duration_seconds_count{route=\"/v1/sample\"} 1"),
+        "{text}"
+    );
+    assert!(text.contains(
+        "inbetween_http_request_duration_seconds_bucket{route=\"/v1/sample\",le=\"+Inf\"} 1"
+    ));
+    // The metrics request itself is in flight while it renders.
+    assert!(
+        text.contains("inbetween_http_requests_in_flight 1"),
+        "{text}"
+    );
+}
+
+#[tokio::test]
+async fn cors_for_browsers() {
+    let s = start().await;
+    let r = s
+        .reply(
+            s.client
+                .request(reqwest::Method::OPTIONS, s.url("/v1/sample"))
+                .header("origin", "http://example.test")
+                .header("access-control-request-method", "POST")
+                .header("access-control-request-headers", "content-type"),
+        )
+        .await;
+    assert!(r.status.is_success(), "{}", r.status);
+    assert_eq!(r.headers["access-control-allow-origin"], "*");
+    let r = s
+        .reply(
+            s.client
+                .get(s.url("/healthz"))
+                .header("origin", "http://example.test"),
+        )
+        .await;
+    assert_eq!(r.headers["access-control-allow-origin"], "*");
+
+    let mut config = Config::defaults();
+    config.cors_origins = vec!["http://allowed.test".into()];
+    let s = start_with(config).await;
+    let r = s
+        .reply(
+            s.client
+                .get(s.url("/healthz"))
+                .header("origin", "http://allowed.test"),
+        )
+        .await;
+    assert_eq!(
+        r.headers["access-control-allow-origin"],
+        "http://allowed.test"
+    );
+    let r = s
+        .reply(
+            s.client
+                .get(s.url("/healthz"))
+                .header("origin", "http://other.test"),
+        )
+        .await;
+    assert!(r.headers.get("access-control-allow-origin").is_none());
+}
+
+fn big_request() -> serde_json::Value {
+    let keys: Vec<_> = (0..1000)
+        .map(|i| json!({"t": i, "value": [i, i * 2, 3]}))
+        .collect();
+    json!({"method": "linear", "keyframes": keys, "samples": {"count": 1_000_000}, "derivatives": 2})
+}
+
+#[tokio::test]
+async fn request_time_limit_is_a_503() {
+    let mut config = Config::defaults();
+    config.request_timeout_ms = 1;
+    let s = start_with(config).await;
+    let r = s.post("/v1/sample", &big_request()).await;
+    let p = r.assert_problem(503, None);
+    assert!(p["detail"].as_str().unwrap().contains("1 ms"));
+    assert_eq!(r.headers["retry-after"], "1");
+    // Health is not limited.
+    assert_eq!(s.get("/healthz").await.status, 200);
+}
+
+#[tokio::test]
+async fn shutdown_drains_in_flight_requests() {
+    let s = start().await;
+    let client = s.client.clone();
+    let url = s.url("/v1/sample");
+    let in_flight = tokio::spawn(async move {
+        let r = client.post(url).json(&big_request()).send().await?;
+        let status = r.status();
+        r.bytes().await.map(|body| (status, body))
+    });
+    // Let the request reach the server before the signal.
+    tokio::time::sleep(Duration::from_millis(300)).await;
+    let stopped = tokio::time::timeout(Duration::from_secs(120), s.stop()).await;
+    assert!(matches!(stopped, Ok(Ok(()))), "server did not stop cleanly");
+    let (status, body) = in_flight
+        .await
+        .unwrap()
+        .expect("in-flight request was cut off");
+    assert_eq!(status, 200);
+    let body: serde_json::Value = serde_json::from_slice(&body).unwrap();
+    assert_eq!(body["count"], 1_000_000);
+}
