@@ -221,7 +221,7 @@ components:
           maxItems: 4
     Method:
       type: string
-      enum: [step, linear, lagrange, hermite]
+      enum: [step, linear, lagrange, hermite, quadratic_spline, cubic_spline, monotone_cubic]
     Keyframe:
       type: object
       additionalProperties: false
@@ -246,12 +246,44 @@ components:
         Method-specific; unknown keys are a 400.
         - step: `position` "start" (default; hold each key's value until the next key) or "end" (take the next key's value right after a key).
         - linear, lagrange, hermite: none.
+        - quadratic_spline: `start` "linear" (default; the first piece's leading coefficient is 0) or `{"slope": s}` (dP/dt at t0; a number or one per dimension).
+        - cubic_spline: `bc` "not_a_knot" (default), "natural", "periodic" (the last value must repeat the first, else 422 at the last key's value) or `{"clamped": [s0, s1]}` (dP/dt at both ends; numbers or per-dimension arrays). Two and three keys behave as scipy's CubicSpline.
+        - monotone_cubic: `variant` "pchip" (default; scipy's PchipInterpolator, Fritsch-Butland 1984), "fritsch_carlson" (1980), "steffen" (1990), "akima" or "makima" (scipy's Akima1DInterpolator; these may overshoot slightly).
       type: object
       properties:
         position:
           type: string
           enum: [start, end]
           default: start
+        start:
+          oneOf:
+            - const: linear
+            - type: object
+              additionalProperties: false
+              required: [slope]
+              properties:
+                slope:
+                  $ref: "#/components/schemas/Vector"
+          default: linear
+        bc:
+          oneOf:
+            - type: string
+              enum: [not_a_knot, natural, periodic]
+            - type: object
+              additionalProperties: false
+              required: [clamped]
+              properties:
+                clamped:
+                  type: array
+                  minItems: 2
+                  maxItems: 2
+                  items:
+                    $ref: "#/components/schemas/Vector"
+          default: not_a_knot
+        variant:
+          type: string
+          enum: [pchip, fritsch_carlson, steffen, akima, makima]
+          default: pchip
     Samples:
       description: |
         Exactly one mode (more: 400). Default `{"count": 100}`. At most the
@@ -410,7 +442,7 @@ components:
                 maxItems: 2
               degree:
                 type: integer
-                description: The method's nominal degree (step 0, linear 1, hermite 3, lagrange keys - 1).
+                description: The method's nominal degree (step 0, linear 1, quadratic_spline 2, hermite and the cubic methods 3, lagrange keys - 1).
               coefficients:
                 type: array
                 description: Per dimension; highest power first, or control points P0..Pn.

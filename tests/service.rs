@@ -122,7 +122,18 @@ async fn methods_lists_every_method_with_its_params() {
         .iter()
         .map(|x| x["name"].as_str().unwrap())
         .collect();
-    assert_eq!(names, ["step", "linear", "lagrange", "hermite"]);
+    assert_eq!(
+        names,
+        [
+            "step",
+            "linear",
+            "lagrange",
+            "hermite",
+            "quadratic_spline",
+            "cubic_spline",
+            "monotone_cubic"
+        ]
+    );
     let step = &m["methods"][0];
     assert_eq!(step["min_keys"], 1);
     assert_eq!(step["params"][0]["name"], "position");

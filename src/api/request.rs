@@ -14,15 +14,21 @@ pub enum MethodName {
     Linear,
     Lagrange,
     Hermite,
+    QuadraticSpline,
+    CubicSpline,
+    MonotoneCubic,
 }
 
 impl MethodName {
     /// Every method, in the order `/v1/methods` lists them.
-    pub const ALL: [MethodName; 4] = [
+    pub const ALL: [MethodName; 7] = [
         MethodName::Step,
         MethodName::Linear,
         MethodName::Lagrange,
         MethodName::Hermite,
+        MethodName::QuadraticSpline,
+        MethodName::CubicSpline,
+        MethodName::MonotoneCubic,
     ];
 
     /// The name used on the wire.
@@ -32,6 +38,9 @@ impl MethodName {
             MethodName::Linear => "linear",
             MethodName::Lagrange => "lagrange",
             MethodName::Hermite => "hermite",
+            MethodName::QuadraticSpline => "quadratic_spline",
+            MethodName::CubicSpline => "cubic_spline",
+            MethodName::MonotoneCubic => "monotone_cubic",
         }
     }
 }
@@ -149,3 +158,60 @@ pub enum StepPositionName {
 #[derive(Debug, Clone, Copy, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct NoParams {}
+
+/// Params of `quadratic_spline`.
+#[derive(Debug, Clone, Copy, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct QuadraticParams {
+    #[serde(default)]
+    pub start: QuadraticStartName,
+}
+
+/// `params.start` of `quadratic_spline`: `"linear"` or `{"slope": s}`.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum QuadraticStartName {
+    #[default]
+    Linear,
+    Slope(Vector),
+}
+
+/// Params of `cubic_spline`.
+#[derive(Debug, Clone, Copy, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CubicSplineParams {
+    #[serde(default)]
+    pub bc: BoundaryConditionName,
+}
+
+/// `params.bc` of `cubic_spline`.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum BoundaryConditionName {
+    #[default]
+    NotAKnot,
+    Natural,
+    Periodic,
+    /// End slopes `[s0, s1]`, each a number or one number per dimension.
+    Clamped([Vector; 2]),
+}
+
+/// Params of `monotone_cubic`.
+#[derive(Debug, Clone, Copy, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MonotoneParams {
+    #[serde(default)]
+    pub variant: MonotoneVariantName,
+}
+
+/// `params.variant` of `monotone_cubic`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum MonotoneVariantName {
+    #[default]
+    Pchip,
+    FritschCarlson,
+    Steffen,
+    Akima,
+    Makima,
+}

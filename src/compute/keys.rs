@@ -100,6 +100,18 @@ pub fn validate(
     Ok(Keys { times, values, dim })
 }
 
+/// A closed curve needs the last key to repeat the first value.
+pub fn check_closed(keys: &Keys, what: &str) -> Result<(), Error> {
+    let n = keys.values.len();
+    if keys.values[n - 1][..keys.dim] != keys.values[0][..keys.dim] {
+        return Err(Error::unprocessable(
+            format!("/keyframes/{}/value", n - 1),
+            format!("{what} needs the last keyframe's value to repeat the first's"),
+        ));
+    }
+    Ok(())
+}
+
 /// A per-dimension vector of a key widened to `dim` (a number broadcasts).
 pub fn per_dimension(v: &Vector, dim: usize, pointer: String) -> Result<Point, Error> {
     v.broadcast(dim).ok_or_else(|| {

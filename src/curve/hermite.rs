@@ -47,6 +47,47 @@ pub fn hermite(
     })
 }
 
+/// The C1 piecewise cubic through the keys with derivative `slopes[i]`
+/// (dP/dt) at key i: the form of every spline that is fixed by its knot slopes.
+pub fn from_slopes(
+    times: &[f64],
+    values: &[Point],
+    slopes: &[Point],
+    dim: usize,
+) -> PiecewisePolynomial {
+    hermite(times, values, slopes, slopes, dim)
+}
+
+/// Coordinate `d` of every point.
+pub fn column(values: &[Point], d: usize) -> Vec<f64> {
+    values.iter().map(|p| p[d]).collect()
+}
+
+/// Per-dimension columns of slopes, gathered back into points.
+pub fn gather(columns: &[Vec<f64>]) -> Vec<Point> {
+    let n = columns.first().map_or(0, Vec::len);
+    (0..n)
+        .map(|i| {
+            let mut p = [0.0; crate::curve::MAX_DIM];
+            for (d, col) in columns.iter().enumerate() {
+                p[d] = col[i];
+            }
+            p
+        })
+        .collect()
+}
+
+/// Secant slopes `(y[i+1] - y[i]) / (x[i+1] - x[i])` and spacings.
+pub fn secants(x: &[f64], y: &[f64]) -> (Vec<f64>, Vec<f64>) {
+    let h: Vec<f64> = x.windows(2).map(|w| w[1] - w[0]).collect();
+    let m = y
+        .windows(2)
+        .zip(&h)
+        .map(|(w, h)| (w[1] - w[0]) / h)
+        .collect();
+    (h, m)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -5,13 +5,17 @@
 //! `t_0 <= t_1 <= ... <= t_m`, each of which can be evaluated (value, first and
 //! second derivative with respect to `t`) and reported as a polynomial.
 
+pub mod cubic_spline;
 pub mod hermite;
 pub mod lagrange;
 pub mod linear;
+pub mod monotone;
 pub mod piecewise;
 pub mod poly;
+pub mod quadratic;
 pub mod sampling;
 pub mod step;
+pub mod tridiagonal;
 
 pub use piecewise::PiecewisePolynomial;
 
