@@ -221,7 +221,8 @@ components:
           maxItems: 4
     Method:
       type: string
-      enum: [step, linear, lagrange, hermite, quadratic_spline, cubic_spline, monotone_cubic]
+      enum: [step, linear, lagrange, hermite, quadratic_spline, cubic_spline, monotone_cubic,
+             catmull_rom, kochanek_bartels, bezier, composite_bezier, bspline]
     Keyframe:
       type: object
       additionalProperties: false
@@ -229,18 +230,31 @@ components:
       properties:
         t:
           type: number
-          description: Time of the key; required and strictly increasing (missing, 422).
+          description: Time of the key; required and strictly increasing for the interpolating methods (missing, 422); refused (422) on the control points of bezier and bspline.
         value:
           $ref: "#/components/schemas/Vector"
         tangent:
-          description: hermite only; dP/dt at the key (a number applies to every dimension).
+          description: hermite and composite_bezier; dP/dt at the key (a number applies to every dimension).
           $ref: "#/components/schemas/Vector"
         in_tangent:
-          description: hermite only; dP/dt arriving at the key (with out_tangent, instead of tangent).
+          description: hermite and composite_bezier; dP/dt arriving at the key (instead of tangent).
           $ref: "#/components/schemas/Vector"
         out_tangent:
-          description: hermite only; dP/dt leaving the key.
+          description: hermite and composite_bezier; dP/dt leaving the key.
           $ref: "#/components/schemas/Vector"
+        in_handle:
+          description: composite_bezier; absolute position of the handle before the key (not with in_tangent).
+          $ref: "#/components/schemas/Vector"
+        out_handle:
+          description: composite_bezier; absolute position of the handle after the key (not with out_tangent).
+          $ref: "#/components/schemas/Vector"
+        tcb:
+          description: kochanek_bartels; this key's [tension, continuity, bias], each in [-1, 1].
+          type: array
+          items:
+            type: number
+          minItems: 3
+          maxItems: 3
     Params:
       description: |
         Method-specific; unknown keys are a 400.
@@ -249,6 +263,11 @@ components:
         - quadratic_spline: `start` "linear" (default; the first piece's leading coefficient is 0) or `{"slope": s}` (dP/dt at t0; a number or one per dimension).
         - cubic_spline: `bc` "not_a_knot" (default), "natural", "periodic" (the last value must repeat the first, else 422 at the last key's value) or `{"clamped": [s0, s1]}` (dP/dt at both ends; numbers or per-dimension arrays). Two and three keys behave as scipy's CubicSpline.
         - monotone_cubic: `variant` "pchip" (default; scipy's PchipInterpolator, Fritsch-Butland 1984), "fritsch_carlson" (1980), "steffen" (1990), "akima" or "makima" (scipy's Akima1DInterpolator; these may overshoot slightly).
+        - catmull_rom: `alpha` (absent: knots at the keyframe times, C1 in t; 0 uniform, 0.5 centripetal, 1 chordal: knots spaced |P[i+1] - P[i]|^alpha, each segment re-timed onto [t_i, t_i+1]), `tension` in [0, 1] (tangents scaled by 1 - tension), `closed` (the last key repeats the first), `ends` "reflect" (phantom 2 P0 - P1) or "clamp" (phantom = end point).
+        - kochanek_bartels: `tension`, `continuity`, `bias` in [-1, 1] (default 0); a key's `tcb` overrides them.
+        - bezier: `domain` [a, b] (default [0, 1]), `split_at` u in (0, 1): the same curve as two segments. At most 1024 control points.
+        - composite_bezier: `auto` "smooth" (default; C1) or "clamped" (flat at extrema, never overshooting) for the handles a key does not give. Responses carry `continuity`, one of C0/G1/C1 per interior key.
+        - bspline: `degree` 1..=10 (default 3), `knots` "clamped" (default), "uniform" or the full vector (n + degree + 1 non-decreasing numbers, a value repeated at most degree + 1 times), `weights` (positive, one per point: NURBS; /v1/coefficients refuses rational curves with 422), `closed` (periodic; the first point is not repeated; uniform knots), `domain` [a, b] (default [0, 1]).
       type: object
       properties:
         position:
@@ -284,6 +303,83 @@ components:
           type: string
           enum: [pchip, fritsch_carlson, steffen, akima, makima]
           default: pchip
+        alpha:
+          type: number
+          minimum: 0
+          maximum: 1
+        tension:
+          type: number
+          default: 0
+        continuity:
+          type: number
+          default: 0
+        bias:
+          type: number
+          default: 0
+        closed:
+          type: boolean
+          default: false
+        ends:
+          type: string
+          enum: [reflect, clamp]
+          default: reflect
+        domain:
+          type: array
+          items:
+            type: number
+          minItems: 2
+          maxItems: 2
+          default: [0, 1]
+        split_at:
+          type: number
+          exclusiveMinimum: 0
+          exclusiveMaximum: 1
+        auto:
+          type: string
+          enum: [smooth, clamped]
+          default: smooth
+        degree:
+          type: integer
+          minimum: 1
+          maximum: 10
+          default: 3
+        knots:
+          oneOf:
+            - type: string
+              enum: [clamped, uniform]
+            - type: array
+              items:
+                type: number
+          default: clamped
+        weights:
+          type: array
+          items:
+            type: number
+            exclusiveMinimum: 0
+    Transform:
+      description: |
+        An affine map of the resulting curve: the samples (and coefficients)
+        equal the mapped samples of the untransformed curve. Either
+        translate / rotate / scale, applied as T R S (scale first), or a
+        homogeneous matrix. Arc length is measured after it; derivatives are
+        mapped by its linear part.
+      type: object
+      additionalProperties: false
+      properties:
+        translate:
+          $ref: "#/components/schemas/Vector"
+        rotate:
+          description: 2-D, an angle in radians (counter-clockwise); 3-D, a quaternion [x, y, z, w] (normalised).
+          $ref: "#/components/schemas/Vector"
+        scale:
+          $ref: "#/components/schemas/Vector"
+        matrix:
+          description: dimension + 1 rows of dimension + 1 numbers; the last row is [0, ..., 0, 1].
+          type: array
+          items:
+            type: array
+            items:
+              type: number
     Samples:
       description: |
         Exactly one mode (more: 400). Default `{"count": 100}`. At most the
@@ -333,6 +429,8 @@ components:
           $ref: "#/components/schemas/Method"
         params:
           $ref: "#/components/schemas/Params"
+        transform:
+          $ref: "#/components/schemas/Transform"
         keyframes:
           type: array
           minItems: 1
@@ -389,6 +487,8 @@ components:
             type: array
             items:
               type: number
+        continuity:
+          $ref: "#/components/schemas/Continuity"
     CoefficientsRequest:
       type: object
       additionalProperties: false
@@ -398,6 +498,8 @@ components:
           $ref: "#/components/schemas/Method"
         params:
           $ref: "#/components/schemas/Params"
+        transform:
+          $ref: "#/components/schemas/Transform"
         keyframes:
           type: array
           minItems: 1
@@ -428,6 +530,8 @@ components:
         order:
           type: string
           enum: [descending, control_points]
+        continuity:
+          $ref: "#/components/schemas/Continuity"
         segments:
           type: array
           items:
@@ -442,7 +546,7 @@ components:
                 maxItems: 2
               degree:
                 type: integer
-                description: The method's nominal degree (step 0, linear 1, quadratic_spline 2, hermite and the cubic methods 3, lagrange keys - 1).
+                description: The method's nominal degree (step 0, linear 1, quadratic_spline 2, hermite and the cubic methods 3, lagrange and bezier keys - 1, bspline its degree; one bspline segment per non-empty knot span).
               coefficients:
                 type: array
                 description: Per dimension; highest power first, or control points P0..Pn.
@@ -450,6 +554,12 @@ components:
                   type: array
                   items:
                     type: number
+    Continuity:
+      description: composite_bezier only; how the pieces meet at each interior key.
+      type: array
+      items:
+        type: string
+        enum: [C0, G1, C1]
     MethodsResponse:
       type: object
       required: [methods]

@@ -4,6 +4,7 @@
 //! Run: `cargo bench --bench splines`
 
 use std::hint::black_box;
+use std::time::{Duration, Instant};
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use inbetween::curve::cubic_spline::{BoundaryCondition, cubic_spline};
@@ -66,6 +67,7 @@ fn bench(c: &mut Criterion) {
                     grid.clone(),
                     Order::Second,
                     Extrapolate::Clamp,
+                    Instant::now() + Duration::from_secs(3600),
                 );
                 black_box(out.map(|s| s.values.len()).unwrap_or(0))
             })

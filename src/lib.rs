@@ -6,6 +6,10 @@
 //! - [`http`]: routes, middleware and error responses.
 //! - [`server`]: binding, serving and draining.
 
+// The numeric kernels index several parallel arrays (coordinates, control
+// points, knots) by one index; range loops say that more plainly than zips.
+#![allow(clippy::needless_range_loop)]
+
 pub mod api;
 pub mod compute;
 pub mod config;

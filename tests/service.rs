@@ -131,7 +131,12 @@ async fn methods_lists_every_method_with_its_params() {
             "hermite",
             "quadratic_spline",
             "cubic_spline",
-            "monotone_cubic"
+            "monotone_cubic",
+            "catmull_rom",
+            "kochanek_bartels",
+            "bezier",
+            "composite_bezier",
+            "bspline"
         ]
     );
     let step = &m["methods"][0];
@@ -139,7 +144,7 @@ async fn methods_lists_every_method_with_its_params() {
     assert_eq!(step["params"][0]["name"], "position");
     assert_eq!(step["params"][0]["default"], "start");
     assert_eq!(m["methods"][2]["max_keys"], 64);
-    // Every listed method is accepted by the API, with its own minimum of keys.
+    // The OpenAPI Method enum lists the same methods in the same order.
     let doc = openapi_doc();
     let enumerated: Vec<&str> = doc["components"]["schemas"]["Method"]["enum"]
         .as_vec()

@@ -17,11 +17,16 @@ pub enum MethodName {
     QuadraticSpline,
     CubicSpline,
     MonotoneCubic,
+    CatmullRom,
+    KochanekBartels,
+    Bezier,
+    CompositeBezier,
+    Bspline,
 }
 
 impl MethodName {
     /// Every method, in the order `/v1/methods` lists them.
-    pub const ALL: [MethodName; 7] = [
+    pub const ALL: [MethodName; 12] = [
         MethodName::Step,
         MethodName::Linear,
         MethodName::Lagrange,
@@ -29,6 +34,11 @@ impl MethodName {
         MethodName::QuadraticSpline,
         MethodName::CubicSpline,
         MethodName::MonotoneCubic,
+        MethodName::CatmullRom,
+        MethodName::KochanekBartels,
+        MethodName::Bezier,
+        MethodName::CompositeBezier,
+        MethodName::Bspline,
     ];
 
     /// The name used on the wire.
@@ -41,6 +51,11 @@ impl MethodName {
             MethodName::QuadraticSpline => "quadratic_spline",
             MethodName::CubicSpline => "cubic_spline",
             MethodName::MonotoneCubic => "monotone_cubic",
+            MethodName::CatmullRom => "catmull_rom",
+            MethodName::KochanekBartels => "kochanek_bartels",
+            MethodName::Bezier => "bezier",
+            MethodName::CompositeBezier => "composite_bezier",
+            MethodName::Bspline => "bspline",
         }
     }
 }
@@ -59,6 +74,13 @@ pub struct Keyframe {
     pub in_tangent: Option<Vector>,
     #[serde(default)]
     pub out_tangent: Option<Vector>,
+    #[serde(default)]
+    pub in_handle: Option<Vector>,
+    #[serde(default)]
+    pub out_handle: Option<Vector>,
+    /// Per-key `[tension, continuity, bias]` of `kochanek_bartels`.
+    #[serde(default)]
+    pub tcb: Option<[f64; 3]>,
 }
 
 /// `samples`: exactly one of the four modes must be present.
@@ -116,6 +138,8 @@ pub struct SampleRequest {
     pub params: Option<Map<String, Value>>,
     pub keyframes: Vec<Keyframe>,
     #[serde(default)]
+    pub transform: Option<TransformSpec>,
+    #[serde(default)]
     pub samples: Option<SamplesSpec>,
     #[serde(default)]
     pub derivatives: u8,
@@ -131,6 +155,8 @@ pub struct CoefficientsRequest {
     #[serde(default)]
     pub params: Option<Map<String, Value>>,
     pub keyframes: Vec<Keyframe>,
+    #[serde(default)]
+    pub transform: Option<TransformSpec>,
     #[serde(default)]
     pub variable: VariableName,
     #[serde(default)]
@@ -214,4 +240,114 @@ pub enum MonotoneVariantName {
     Steffen,
     Akima,
     Makima,
+}
+
+/// `transform`: translate / rotate / scale (applied as T R S), or a matrix.
+#[derive(Debug, Clone, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TransformSpec {
+    #[serde(default)]
+    pub translate: Option<Vector>,
+    /// 2-D: an angle in radians (counter-clockwise); 3-D: a quaternion `[x, y, z, w]`.
+    #[serde(default)]
+    pub rotate: Option<Vector>,
+    #[serde(default)]
+    pub scale: Option<Vector>,
+    /// Homogeneous affine matrix, `dimension + 1` rows of `dimension + 1`.
+    #[serde(default)]
+    pub matrix: Option<Vec<Vec<f64>>>,
+}
+
+/// Params of `catmull_rom`.
+#[derive(Debug, Clone, Copy, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CatmullRomParams {
+    #[serde(default)]
+    pub alpha: Option<f64>,
+    #[serde(default)]
+    pub tension: f64,
+    #[serde(default)]
+    pub closed: bool,
+    #[serde(default)]
+    pub ends: EndsName,
+}
+
+/// `params.ends` of `catmull_rom`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum EndsName {
+    #[default]
+    Reflect,
+    Clamp,
+}
+
+/// Params of `kochanek_bartels` (per-key `tcb` overrides them).
+#[derive(Debug, Clone, Copy, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct KochanekBartelsParams {
+    #[serde(default)]
+    pub tension: f64,
+    #[serde(default)]
+    pub continuity: f64,
+    #[serde(default)]
+    pub bias: f64,
+}
+
+/// Params of `bezier`.
+#[derive(Debug, Clone, Copy, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BezierParams {
+    #[serde(default)]
+    pub domain: Option<[f64; 2]>,
+    #[serde(default)]
+    pub split_at: Option<f64>,
+}
+
+/// Params of `composite_bezier`.
+#[derive(Debug, Clone, Copy, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CompositeBezierParams {
+    #[serde(default)]
+    pub auto: AutoHandlesName,
+}
+
+/// `params.auto` of `composite_bezier`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum AutoHandlesName {
+    #[default]
+    Smooth,
+    Clamped,
+}
+
+/// Params of `bspline`.
+#[derive(Debug, Clone, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BsplineParams {
+    #[serde(default)]
+    pub degree: Option<u64>,
+    #[serde(default)]
+    pub knots: Option<KnotsSpec>,
+    #[serde(default)]
+    pub weights: Option<Vec<f64>>,
+    #[serde(default)]
+    pub closed: bool,
+    #[serde(default)]
+    pub domain: Option<[f64; 2]>,
+}
+
+/// `params.knots` of `bspline`: `"clamped"`, `"uniform"` or the full vector.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(untagged)]
+pub enum KnotsSpec {
+    Named(KnotsName),
+    Explicit(Vec<f64>),
+}
+
+/// The named knot vectors.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum KnotsName {
+    Clamped,
+    Uniform,
 }

@@ -34,6 +34,9 @@ pub struct SampleResponse<'a> {
     pub derivatives: Option<Rows<'a>>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub second_derivatives: Option<Rows<'a>>,
+    /// `composite_bezier`: how the pieces meet at each interior key.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub continuity: Option<&'a [&'static str]>,
 }
 
 /// One polynomial piece of a `/v1/coefficients` answer.
@@ -52,6 +55,9 @@ pub struct CoefficientsResponse {
     pub variable: &'static str,
     pub order: &'static str,
     pub segments: Vec<SegmentOut>,
+    /// `composite_bezier`: how the pieces meet at each interior key.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub continuity: Option<Vec<&'static str>>,
 }
 
 /// One parameter of a method, for `/v1/methods`.

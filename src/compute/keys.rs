@@ -14,10 +14,29 @@ pub struct Keys {
     pub dim: usize,
 }
 
-/// Which optional keyframe fields a method reads; any other present field is a 422.
-#[derive(Debug, Clone, Copy, Default)]
+/// What a method reads from keyframes; any other present field is a 422.
+#[derive(Debug, Clone, Copy)]
 pub struct KeyFields {
+    /// Interpolating methods need `t`; approximating ones refuse it.
+    pub timed: bool,
     pub tangents: bool,
+    pub handles: bool,
+    pub tcb: bool,
+}
+
+impl KeyFields {
+    /// Times and values only.
+    pub const PLAIN: KeyFields = KeyFields {
+        timed: true,
+        tangents: false,
+        handles: false,
+        tcb: false,
+    };
+    /// Control points: values only, no times.
+    pub const CONTROL_POINTS: KeyFields = KeyFields {
+        timed: false,
+        ..KeyFields::PLAIN
+    };
 }
 
 /// Checks count, dimension, times and the optional fields, for a method that
@@ -62,36 +81,49 @@ pub fn validate(
                 ),
             ));
         }
-        let Some(t) = key.t else {
-            return Err(Error::unprocessable(
-                format!("/keyframes/{i}/t"),
-                format!("{method} needs a time t on every keyframe"),
-            ));
-        };
-        if let Some(&prev) = times.last().filter(|&&prev| t <= prev) {
-            return Err(Error::unprocessable(
-                format!("/keyframes/{i}/t"),
-                format!("times must be strictly increasing: {t} follows {prev}"),
-            ));
-        }
-        if !fields.tangents {
-            for (name, field) in [
-                ("tangent", &key.tangent),
-                ("in_tangent", &key.in_tangent),
-                ("out_tangent", &key.out_tangent),
-            ] {
-                if field.is_some() {
+        match (key.t, fields.timed) {
+            (None, true) => {
+                return Err(Error::unprocessable(
+                    format!("/keyframes/{i}/t"),
+                    format!("{method} needs a time t on every keyframe"),
+                ));
+            }
+            (Some(_), false) => {
+                return Err(Error::unprocessable(
+                    format!("/keyframes/{i}/t"),
+                    format!(
+                        "{method} keyframes are control points and carry no t; use params.domain to set the parameter range"
+                    ),
+                ));
+            }
+            (Some(t), true) => {
+                if let Some(&prev) = times.last().filter(|&&prev| t <= prev) {
                     return Err(Error::unprocessable(
-                        format!("/keyframes/{i}/{name}"),
-                        format!("{method} does not use {name}; remove it"),
+                        format!("/keyframes/{i}/t"),
+                        format!("times must be strictly increasing: {t} follows {prev}"),
                     ));
                 }
+                times.push(t);
             }
+            (None, false) => {}
         }
-        times.push(t);
+        let optional = [
+            ("tangent", key.tangent.is_some(), fields.tangents),
+            ("in_tangent", key.in_tangent.is_some(), fields.tangents),
+            ("out_tangent", key.out_tangent.is_some(), fields.tangents),
+            ("in_handle", key.in_handle.is_some(), fields.handles),
+            ("out_handle", key.out_handle.is_some(), fields.handles),
+            ("tcb", key.tcb.is_some(), fields.tcb),
+        ];
+        if let Some((name, _, _)) = optional.iter().find(|(_, present, used)| *present && !used) {
+            return Err(Error::unprocessable(
+                format!("/keyframes/{i}/{name}"),
+                format!("{method} does not use {name}; remove it"),
+            ));
+        }
         values.push(key.value.data);
     }
-    if !(times[n - 1] - times[0]).is_finite() {
+    if fields.timed && !(times[n - 1] - times[0]).is_finite() {
         return Err(Error::unprocessable(
             format!("/keyframes/{}/t", n - 1),
             "the span of the times overflows f64",

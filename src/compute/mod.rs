@@ -3,14 +3,19 @@
 
 pub mod keys;
 pub mod methods;
+pub mod transform;
+
+use std::time::Instant;
 
 use crate::api::{
-    BasisName, CoefficientsRequest, ExtrapolateName, SampleRequest, SamplesSpec, SegmentOut,
-    VariableName,
+    BasisName, CoefficientsRequest, ExtrapolateName, Keyframe, MethodName, SampleRequest,
+    SamplesSpec, SegmentOut, TransformSpec, VariableName,
 };
-use crate::curve::sampling::{self, Extrapolate, SampleSet};
+use crate::curve::sampling::{self, EvaluateError, Extrapolate, SampleSet};
+use crate::curve::transform::Transformed;
 use crate::curve::{Order, Variable};
 use crate::error::Error;
+use methods::Built;
 
 /// Limits on what one request may ask for.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -33,17 +38,59 @@ pub const DEFAULT_COUNT: u64 = 100;
 /// The frame rate when `samples` has a `duration` but no `fps`.
 pub const DEFAULT_FPS: f64 = 24.0;
 
+/// When a computation must give up, and the limit to report then.
+#[derive(Debug, Clone, Copy)]
+pub struct Deadline {
+    pub at: Instant,
+    pub limit_ms: u64,
+}
+
+impl Deadline {
+    /// No practical limit (for library use and tests).
+    pub fn none() -> Self {
+        Self {
+            at: Instant::now() + std::time::Duration::from_secs(86_400 * 365),
+            limit_ms: u64::MAX,
+        }
+    }
+}
+
 /// A sampled curve, ready to be written in any representation.
 #[derive(Debug)]
 pub struct Sampled {
     pub method: &'static str,
     pub domain: [f64; 2],
     pub samples: SampleSet,
+    pub continuity: Option<Vec<&'static str>>,
+}
+
+/// Builds the request's curve and applies its transform.
+fn build(
+    method: MethodName,
+    params: Option<serde_json::Map<String, serde_json::Value>>,
+    keyframes: &[Keyframe],
+    transform: Option<&TransformSpec>,
+    limits: &Limits,
+) -> Result<Built, Error> {
+    let mut built = methods::build(method, params, keyframes, limits)?;
+    if let Some(spec) = transform {
+        let map = transform::affine(spec, built.curve.dimension())?;
+        built.curve = Box::new(Transformed::new(built.curve, map));
+    }
+    Ok(built)
 }
 
 /// Serves `/v1/sample`.
-pub fn sample(req: SampleRequest, limits: &Limits) -> Result<Sampled, Error> {
-    let curve = methods::build(req.method, req.params, &req.keyframes, limits)?;
+pub fn sample(req: SampleRequest, limits: &Limits, deadline: Deadline) -> Result<Sampled, Error> {
+    let Built {
+        curve, continuity, ..
+    } = build(
+        req.method,
+        req.params,
+        &req.keyframes,
+        req.transform.as_ref(),
+        limits,
+    )?;
     let order = match req.derivatives {
         0 => Order::Value,
         1 => Order::First,
@@ -64,19 +111,26 @@ pub fn sample(req: SampleRequest, limits: &Limits) -> Result<Sampled, Error> {
         ExtrapolateName::Error => Extrapolate::Error,
     };
     let domain = curve.domain();
-    let samples = sampling::evaluate(curve.as_ref(), ts, order, extrapolate).map_err(|i| {
-        let pointer = match outside_pointer {
-            OutsidePointer::Explicit => format!("/samples/t/{i}"),
-            OutsidePointer::Field(f) => f.to_string(),
-        };
-        Error::unprocessable(
-            pointer,
-            format!(
-                "sample {i} lies outside the domain [{}, {}] and extrapolate is \"error\"",
-                domain[0], domain[1]
-            ),
-        )
-    })?;
+    let samples = sampling::evaluate(curve.as_ref(), ts, order, extrapolate, deadline.at).map_err(
+        |e| match e {
+            EvaluateError::TimedOut => Error::Timeout {
+                limit_ms: deadline.limit_ms,
+            },
+            EvaluateError::Outside(i) => {
+                let pointer = match outside_pointer {
+                    OutsidePointer::Explicit => format!("/samples/t/{i}"),
+                    OutsidePointer::Field(f) => f.to_string(),
+                };
+                Error::unprocessable(
+                    pointer,
+                    format!(
+                        "sample {i} lies outside the domain [{}, {}] and extrapolate is \"error\"",
+                        domain[0], domain[1]
+                    ),
+                )
+            }
+        },
+    )?;
     if let Some(i) = samples.first_non_finite() {
         return Err(Error::unprocessable(
             "/keyframes",
@@ -90,6 +144,7 @@ pub fn sample(req: SampleRequest, limits: &Limits) -> Result<Sampled, Error> {
         method: req.method.as_str(),
         domain,
         samples,
+        continuity,
     })
 }
 
@@ -197,6 +252,7 @@ pub struct Coefficients {
     pub variable: &'static str,
     pub bernstein: bool,
     pub segments: Vec<SegmentOut>,
+    pub continuity: Option<Vec<&'static str>>,
 }
 
 /// Serves `/v1/coefficients`.
@@ -208,7 +264,23 @@ pub fn coefficients(req: CoefficientsRequest, limits: &Limits) -> Result<Coeffic
             "the bernstein basis is defined in the local variable only",
         ));
     }
-    let curve = methods::build(req.method, req.params, &req.keyframes, limits)?;
+    let Built {
+        curve,
+        continuity,
+        rational,
+    } = build(
+        req.method,
+        req.params,
+        &req.keyframes,
+        req.transform.as_ref(),
+        limits,
+    )?;
+    if rational {
+        return Err(Error::unprocessable(
+            "/params/weights",
+            "a weighted (NURBS) curve is rational: its pieces are not polynomials; sample it instead",
+        ));
+    }
     let (variable, name) = match req.variable {
         VariableName::Local => (Variable::Local, "local"),
         VariableName::Shifted => (Variable::Shifted, "shifted"),
@@ -245,5 +317,6 @@ pub fn coefficients(req: CoefficientsRequest, limits: &Limits) -> Result<Coeffic
         variable: name,
         bernstein,
         segments,
+        continuity,
     })
 }

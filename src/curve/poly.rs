@@ -87,6 +87,23 @@ pub fn monomial_to_bernstein(c: &[f64]) -> Vec<f64> {
         .collect()
 }
 
+/// Monomial coefficients in u of the Bezier curve with control values `b`:
+/// `a_k = C(n, k) sum_{i <= k} (-1)^(k - i) C(k, i) b_i`.
+pub fn bernstein_to_monomial(b: &[f64]) -> Vec<f64> {
+    let n = b.len().saturating_sub(1);
+    (0..=n)
+        .map(|k| {
+            let s: f64 = (0..=k)
+                .map(|i| {
+                    let sign = if (k - i) % 2 == 0 { 1.0 } else { -1.0 };
+                    sign * binomial(k, i) * b[i]
+                })
+                .sum();
+            binomial(n, k) * s
+        })
+        .collect()
+}
+
 /// Product of two polynomials.
 pub fn multiply(a: &[f64], b: &[f64]) -> Vec<f64> {
     if a.is_empty() || b.is_empty() {
@@ -135,6 +152,10 @@ mod tests {
         // P(u) = u^3 - u^2 + 1: controls P0 = 1, P1 = 1 + 0/3, P2 = 1 + 0 - 1/3, P3 = 1.
         let b = monomial_to_bernstein(&[1.0, 0.0, -1.0, 1.0]);
         assert_eq!(b, vec![1.0, 1.0, 1.0 - 1.0 / 3.0, 1.0]);
+        assert_eq!(
+            bernstein_to_monomial(&[1.0, 1.0, 2.0 / 3.0, 1.0]),
+            vec![1.0, 0.0, -1.0, 1.0]
+        );
         assert_eq!(binomial(10, 4), 210.0);
     }
 }

@@ -1,6 +1,8 @@
 //! Sampling a curve: parameter grids, and evaluation of many parameters with
 //! a forward sweep over the segments (sorted input costs O(1) per sample).
 
+use std::time::Instant;
+
 use super::{Curve, Order};
 
 /// What to do with a parameter outside the curve's domain.
@@ -98,16 +100,28 @@ fn search(breaks: &[f64], t: f64, lo: usize, hi: usize) -> usize {
     lo + n
 }
 
-/// Evaluates `curve` at every parameter of `ts`, in order. Returns the index
-/// of the first parameter outside the domain when `extrapolate` is `Error`.
-/// Reported `t` values are the requested ones (a clamped or wrapped sample
-/// echoes the time it was asked for).
+/// Why [`evaluate`] stopped.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum EvaluateError {
+    /// This sample lies outside the domain and extrapolation is `Error`.
+    Outside(usize),
+    /// The deadline passed.
+    TimedOut,
+}
+
+/// How many samples are evaluated between two looks at the clock.
+const DEADLINE_STRIDE: usize = 4096;
+
+/// Evaluates `curve` at every parameter of `ts`, in order, giving up once
+/// `deadline` has passed. Reported `t` values are the requested ones (a
+/// clamped or wrapped sample echoes the time it was asked for).
 pub fn evaluate(
     curve: &dyn Curve,
     ts: Vec<f64>,
     order: Order,
     extrapolate: Extrapolate,
-) -> Result<SampleSet, usize> {
+    deadline: Instant,
+) -> Result<SampleSet, EvaluateError> {
     let dim = curve.dimension();
     let n = ts.len();
     let [a, b] = curve.domain();
@@ -120,13 +134,16 @@ pub fn evaluate(
     };
     let mut cursor = SegmentCursor::new(curve.breaks());
     for (i, &t) in ts.iter().enumerate() {
+        if i % DEADLINE_STRIDE == DEADLINE_STRIDE - 1 && Instant::now() > deadline {
+            return Err(EvaluateError::TimedOut);
+        }
         let inside = (a..=b).contains(&t);
         let (at, flat) = match extrapolate {
             _ if inside => (t, false),
             Extrapolate::Clamp => (t.clamp(a, b), true),
             Extrapolate::Extend => (t, false),
             Extrapolate::Periodic => (wrap(t, a, b), false),
-            Extrapolate::Error => return Err(i),
+            Extrapolate::Error => return Err(EvaluateError::Outside(i)),
         };
         let segment = cursor.locate(at);
         let jet = curve.evaluate(segment, at, order);

@@ -58,6 +58,7 @@ pub fn sample_json(s: &Sampled) -> Result<Vec<u8>, Error> {
         values: rows(&set.values),
         derivatives: (!set.d1.is_empty()).then(|| rows(&set.d1)),
         second_derivatives: (!set.d2.is_empty()).then(|| rows(&set.d2)),
+        continuity: s.continuity.as_deref(),
     };
     // Numbers take about 20 bytes each; reserve once.
     let mut body = Vec::with_capacity(64 + set.len() * (1 + 3 * set.dim) * 20);
@@ -73,9 +74,10 @@ pub async fn sample(
     JsonBytes(body): JsonBytes,
 ) -> Result<Response, Error> {
     let limits = state.config.limits();
+    let deadline = state.deadline();
     let body = blocking(move || {
         let req = parse::from_slice(&body)?;
-        sample_json(&compute::sample(req, &limits)?)
+        sample_json(&compute::sample(req, &limits, deadline)?)
     })
     .await?;
     Ok(with_type(body, "application/json"))
@@ -95,6 +97,7 @@ pub async fn coefficients(
             variable,
             bernstein,
             segments,
+            continuity,
         } = compute::coefficients(req, &limits)?;
         let response = CoefficientsResponse {
             method,
@@ -106,6 +109,7 @@ pub async fn coefficients(
                 "descending"
             },
             segments,
+            continuity,
         };
         serde_json::to_vec(&response)
             .map(Bytes::from)

@@ -57,6 +57,14 @@ impl AppState {
         self.draining.store(true, Ordering::SeqCst);
     }
 
+    /// The deadline of a computation that starts now.
+    pub fn deadline(&self) -> crate::compute::Deadline {
+        crate::compute::Deadline {
+            at: std::time::Instant::now() + self.config.request_timeout(),
+            limit_ms: self.config.request_timeout_ms,
+        }
+    }
+
     /// Whether the server is draining.
     pub fn is_draining(&self) -> bool {
         self.draining.load(Ordering::SeqCst)

@@ -1,0 +1,150 @@
+//! Catmull-Rom splines (course notes, "Splines de Catmull-Rom"), in the
+//! Barry–Goldman (non-uniform) form on a knot sequence `s`: segment
+//! P1 -> P2 with neighbours P0, P3 is the cubic Hermite whose tangents
+//! (per unit of s) are
+//! `m1 = (P1 - P0)/(s1 - s0) - (P2 - P0)/(s2 - s0) + (P2 - P1)/(s2 - s1)`,
+//! `m2 = (P2 - P1)/(s2 - s1) - (P3 - P1)/(s3 - s1) + (P3 - P2)/(s3 - s2)`
+//! (three.js `CatmullRomCurve3`'s `initNonuniformCatmullRom`), scaled by
+//! `1 - tension`. On unit spacing this is the course's `(P[i+1] - P[i-1]) / 2`.
+//!
+//! Knots: the keyframe times, or (with `alpha`) spaced `|P_{i+1} - P_i|^alpha`,
+//! each segment then re-timed linearly onto `[t_i, t_{i+1}]`. A spacing under
+//! 1e-4 borrows its neighbour's (three.js's guard), so coincident points give
+//! no NaN.
+
+use super::hermite::hermite_cubic;
+use super::{MAX_DIM, PiecewisePolynomial, Point};
+
+/// How the open ends get their outer neighbours.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum CatmullRomEnds {
+    /// Phantom points `P_{-1} = 2 P_0 - P_1`, `P_n = 2 P_{n-1} - P_{n-2}`.
+    #[default]
+    Reflect,
+    /// Phantom points equal to the end points.
+    Clamp,
+}
+
+/// Options of [`catmull_rom`].
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct CatmullRomOptions {
+    /// `None`: knots at the keyframe times; `Some(a)`: knots spaced by distance^a.
+    pub alpha: Option<f64>,
+    pub tension: f64,
+    /// The last key repeats the first (checked by the caller); neighbours wrap.
+    pub closed: bool,
+    pub ends: CatmullRomEnds,
+}
+
+/// The spacing guard of three.js: below this a knot interval is degenerate.
+const MIN_SPACING: f64 = 1e-4;
+
+fn distance(a: &Point, b: &Point, dim: usize) -> f64 {
+    (0..dim).map(|d| (a[d] - b[d]).powi(2)).sum::<f64>().sqrt()
+}
+
+/// The Catmull-Rom curve through the keys (at least two).
+pub fn catmull_rom(
+    times: &[f64],
+    values: &[Point],
+    dim: usize,
+    options: CatmullRomOptions,
+) -> PiecewisePolynomial {
+    let n = values.len();
+    // Extended points Q[0..n+2] = (phantom or wrapped), P_0..P_{n-1}, (phantom or wrapped),
+    // with the time intervals between consecutive ones.
+    let mut points = Vec::with_capacity(n + 2);
+    let mut intervals = Vec::with_capacity(n + 1);
+    let h: Vec<f64> = times.windows(2).map(|w| w[1] - w[0]).collect();
+    let (before, after, h_before, h_after) = if options.closed && n >= 3 {
+        (values[n - 2], values[1], h[n - 2], h[0])
+    } else {
+        let reflect = |a: &Point, b: &Point| {
+            let mut p = [0.0; MAX_DIM];
+            for d in 0..dim {
+                p[d] = 2.0 * a[d] - b[d];
+            }
+            p
+        };
+        match options.ends {
+            CatmullRomEnds::Reflect => (
+                reflect(&values[0], &values[1]),
+                reflect(&values[n - 1], &values[n - 2]),
+                h[0],
+                h[n - 2],
+            ),
+            CatmullRomEnds::Clamp => (values[0], values[n - 1], h[0], h[n - 2]),
+        }
+    };
+    points.push(before);
+    points.extend_from_slice(values);
+    points.push(after);
+    intervals.push(h_before);
+    intervals.extend_from_slice(&h);
+    intervals.push(h_after);
+    // Knot spacing between Q[j] and Q[j+1].
+    let spacing: Vec<f64> = match options.alpha {
+        None => intervals,
+        Some(alpha) => points
+            .windows(2)
+            .map(|w| distance(&w[0], &w[1], dim).powf(alpha))
+            .collect(),
+    };
+    let scale = 1.0 - options.tension;
+    PiecewisePolynomial::from_segments(times.to_vec(), dim, 3, |i, out| {
+        // Segment i is Q[i+1] -> Q[i+2], neighbours Q[i], Q[i+3].
+        let (p0, p1, p2, p3) = (&points[i], &points[i + 1], &points[i + 2], &points[i + 3]);
+        let (mut dt0, mut dt1, mut dt2) = (spacing[i], spacing[i + 1], spacing[i + 2]);
+        if options.alpha.is_some() {
+            if dt1 < MIN_SPACING {
+                dt1 = 1.0;
+            }
+            if dt0 < MIN_SPACING {
+                dt0 = dt1;
+            }
+            if dt2 < MIN_SPACING {
+                dt2 = dt1;
+            }
+        }
+        for d in 0..dim {
+            let m1 = (p1[d] - p0[d]) / dt0 - (p2[d] - p0[d]) / (dt0 + dt1) + (p2[d] - p1[d]) / dt1;
+            let m2 = (p2[d] - p1[d]) / dt1 - (p3[d] - p1[d]) / (dt1 + dt2) + (p3[d] - p2[d]) / dt2;
+            let c = hermite_cubic(p1[d], p2[d], scale * dt1 * m1, scale * dt1 * m2);
+            out[4 * d..4 * d + 4].copy_from_slice(&c);
+        }
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::curve::Curve;
+
+    #[test]
+    fn uniform_tangents_are_the_course_ones() {
+        let p = |x: f64, y: f64| [x, y, 0.0, 0.0];
+        let keys = [p(0.0, 0.0), p(1.0, 2.0), p(3.0, 3.0), p(4.0, 0.0)];
+        for alpha in [None, Some(0.0)] {
+            let c = catmull_rom(
+                &[0.0, 1.0, 2.0, 3.0],
+                &keys,
+                2,
+                CatmullRomOptions {
+                    alpha,
+                    ..Default::default()
+                },
+            );
+            // Segment 1: h2 = (P2 - P0)/2, h3 = (P3 - P1)/2 in local u.
+            let local = c.local_polynomial(1);
+            for d in 0..2 {
+                let want = hermite_cubic(
+                    keys[1][d],
+                    keys[2][d],
+                    (keys[2][d] - keys[0][d]) / 2.0,
+                    (keys[3][d] - keys[1][d]) / 2.0,
+                );
+                assert_eq!(local[d], want.to_vec(), "alpha {alpha:?}");
+            }
+        }
+    }
+}

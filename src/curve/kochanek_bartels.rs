@@ -1,0 +1,105 @@
+//! Kochanek–Bartels (TCB) splines (Kochanek & Bartels 1984): cubic Hermite
+//! segments whose tangents at key i, from tension t, continuity c, bias b,
+//! are (for unit spacing)
+//! `out_i = (1-t)(1+b)(1-c)/2 (P_i - P_{i-1}) + (1-t)(1-b)(1+c)/2 (P_{i+1} - P_i)`,
+//! `in_i  = (1-t)(1+b)(1+c)/2 (P_i - P_{i-1}) + (1-t)(1-b)(1-c)/2 (P_{i+1} - P_i)`,
+//! adjusted for uneven key spacing as the paper does: `out_i` by
+//! `2 h_i / (h_{i-1} + h_i)` and `in_i` by `2 h_{i-1} / (h_{i-1} + h_i)`, which
+//! keeps the curve C1 in t when c = 0. All zero is the Catmull-Rom tangent.
+//! Open ends use the reflected phantom points `2 P_0 - P_1` and
+//! `2 P_{n-1} - P_{n-2}` with the end intervals.
+
+use super::hermite::hermite_cubic;
+use super::{PiecewisePolynomial, Point};
+
+/// Tension, continuity and bias of one key.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Tcb {
+    pub tension: f64,
+    pub continuity: f64,
+    pub bias: f64,
+}
+
+/// The TCB spline through the keys (at least two), with one [`Tcb`] per key.
+pub fn kochanek_bartels(
+    times: &[f64],
+    values: &[Point],
+    dim: usize,
+    tcb: &[Tcb],
+) -> PiecewisePolynomial {
+    let n = values.len();
+    let h: Vec<f64> = times.windows(2).map(|w| w[1] - w[0]).collect();
+    // Differences into and out of each key, and the intervals around it.
+    let step = |i: usize, d: usize| -> (f64, f64, f64, f64) {
+        let (h_in, h_out) = (h[i.saturating_sub(1).min(n - 2)], h[i.min(n - 2)]);
+        let into = if i == 0 {
+            values[1][d] - values[0][d]
+        } else {
+            values[i][d] - values[i - 1][d]
+        };
+        let out = if i == n - 1 {
+            values[n - 1][d] - values[n - 2][d]
+        } else {
+            values[i + 1][d] - values[i][d]
+        };
+        (into, out, h_in, h_out)
+    };
+    // Local Hermite data: leaving key i on its out-interval, arriving at key i on its in-interval.
+    let leaving = |i: usize, d: usize| {
+        let Tcb {
+            tension: t,
+            continuity: c,
+            bias: b,
+        } = tcb[i];
+        let (into, out, h_in, h_out) = step(i, d);
+        let raw = (1.0 - t) * (1.0 + b) * (1.0 - c) / 2.0 * into
+            + (1.0 - t) * (1.0 - b) * (1.0 + c) / 2.0 * out;
+        raw * 2.0 * h_out / (h_in + h_out)
+    };
+    let arriving = |i: usize, d: usize| {
+        let Tcb {
+            tension: t,
+            continuity: c,
+            bias: b,
+        } = tcb[i];
+        let (into, out, h_in, h_out) = step(i, d);
+        let raw = (1.0 - t) * (1.0 + b) * (1.0 + c) / 2.0 * into
+            + (1.0 - t) * (1.0 - b) * (1.0 - c) / 2.0 * out;
+        raw * 2.0 * h_in / (h_in + h_out)
+    };
+    PiecewisePolynomial::from_segments(times.to_vec(), dim, 3, |i, out| {
+        for d in 0..dim {
+            let c = hermite_cubic(
+                values[i][d],
+                values[i + 1][d],
+                leaving(i, d),
+                arriving(i + 1, d),
+            );
+            out[4 * d..4 * d + 4].copy_from_slice(&c);
+        }
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::curve::{Curve, Order};
+
+    #[test]
+    fn zero_tcb_is_catmull_rom_on_even_keys_and_c1_on_uneven() {
+        let p = |x: f64| [x, 0.0, 0.0, 0.0];
+        let keys = [p(0.0), p(1.0), p(3.0), p(2.0)];
+        let c = kochanek_bartels(&[0.0, 1.0, 2.0, 3.0], &keys, 1, &[Tcb::default(); 4]);
+        let local = c.local_polynomial(1);
+        assert_eq!(local[0], hermite_cubic(1.0, 3.0, 1.5, 0.5).to_vec());
+        let c = kochanek_bartels(&[0.0, 0.5, 2.0, 2.2], &keys, 1, &[Tcb::default(); 4]);
+        for i in 1..3 {
+            let t = [0.0, 0.5, 2.0, 2.2][i];
+            let (l, r) = (
+                c.evaluate(i - 1, t, Order::First),
+                c.evaluate(i, t, Order::First),
+            );
+            assert!((l.d1[0] - r.d1[0]).abs() < 1e-12);
+        }
+    }
+}

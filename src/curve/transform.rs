@@ -1,0 +1,170 @@
+//! Affine maps of a resulting curve: `x -> A x + b`. Applied to the curve's
+//! output (values, derivatives, coefficients), so the samples always equal
+//! the transformed samples of the untransformed curve, whatever the method.
+
+use super::{Curve, Jet, MAX_DIM, Order, Point, Variable};
+
+/// `x -> linear * x + offset` in `dim` dimensions.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Affine {
+    pub dim: usize,
+    pub linear: [[f64; MAX_DIM]; MAX_DIM],
+    pub offset: Point,
+}
+
+impl Affine {
+    /// The identity of dimension `dim`.
+    pub fn identity(dim: usize) -> Self {
+        let mut linear = [[0.0; MAX_DIM]; MAX_DIM];
+        for (i, row) in linear.iter_mut().enumerate() {
+            row[i] = 1.0;
+        }
+        Self {
+            dim,
+            linear,
+            offset: [0.0; MAX_DIM],
+        }
+    }
+
+    /// Translate, rotate, scale composed as `T R S` (scale first, as glTF).
+    /// `rotation` is a `dim x dim` rotation matrix (or `None`).
+    pub fn trs(
+        dim: usize,
+        translate: Point,
+        rotation: Option<[[f64; MAX_DIM]; MAX_DIM]>,
+        scale: Point,
+    ) -> Self {
+        let r = rotation.unwrap_or(Self::identity(dim).linear);
+        let mut linear = [[0.0; MAX_DIM]; MAX_DIM];
+        for i in 0..dim {
+            for j in 0..dim {
+                linear[i][j] = r[i][j] * scale[j];
+            }
+        }
+        Self {
+            dim,
+            linear,
+            offset: translate,
+        }
+    }
+
+    /// `A v` (a direction: derivatives, higher coefficients).
+    pub fn vector(&self, v: &Point) -> Point {
+        let mut out = [0.0; MAX_DIM];
+        for (i, o) in out.iter_mut().enumerate().take(self.dim) {
+            *o = (0..self.dim).map(|j| self.linear[i][j] * v[j]).sum();
+        }
+        out
+    }
+
+    /// `A p + b` (a position).
+    pub fn point(&self, p: &Point) -> Point {
+        let mut out = self.vector(p);
+        for (o, b) in out.iter_mut().zip(&self.offset).take(self.dim) {
+            *o += b;
+        }
+        out
+    }
+
+    /// Maps per-dimension coefficient vectors (lowest power first): power k
+    /// across the dimensions is a vector; the constant term also moves by b.
+    /// With `positions`, every entry is a position (Bezier control points).
+    fn coefficients(&self, c: Vec<Vec<f64>>, positions: bool) -> Vec<Vec<f64>> {
+        let len = c.first().map_or(0, Vec::len);
+        let mut out = vec![vec![0.0; len]; self.dim];
+        for k in 0..len {
+            let mut v = [0.0; MAX_DIM];
+            for d in 0..self.dim {
+                v[d] = c[d][k];
+            }
+            let w = if positions || k == 0 {
+                self.point(&v)
+            } else {
+                self.vector(&v)
+            };
+            for d in 0..self.dim {
+                out[d][k] = w[d];
+            }
+        }
+        out
+    }
+}
+
+/// A curve seen through an affine map.
+pub struct Transformed {
+    inner: Box<dyn Curve>,
+    map: Affine,
+}
+
+impl Transformed {
+    /// `map` must have the curve's dimension.
+    pub fn new(inner: Box<dyn Curve>, map: Affine) -> Self {
+        Self { inner, map }
+    }
+}
+
+impl Curve for Transformed {
+    fn dimension(&self) -> usize {
+        self.inner.dimension()
+    }
+
+    fn breaks(&self) -> &[f64] {
+        self.inner.breaks()
+    }
+
+    fn degree(&self) -> usize {
+        self.inner.degree()
+    }
+
+    fn evaluate(&self, segment: usize, t: f64, order: Order) -> Jet {
+        let j = self.inner.evaluate(segment, t, order);
+        Jet {
+            value: self.map.point(&j.value),
+            d1: self.map.vector(&j.d1),
+            d2: self.map.vector(&j.d2),
+        }
+    }
+
+    fn local_polynomial(&self, segment: usize) -> Vec<Vec<f64>> {
+        self.map
+            .coefficients(self.inner.local_polynomial(segment), false)
+    }
+
+    fn polynomial(&self, segment: usize, variable: Variable) -> Vec<Vec<f64>> {
+        self.map
+            .coefficients(self.inner.polynomial(segment, variable), false)
+    }
+
+    fn bernstein(&self, segment: usize) -> Vec<Vec<f64>> {
+        self.map.coefficients(self.inner.bernstein(segment), true)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::curve::linear::linear;
+
+    #[test]
+    fn maps_values_derivatives_and_coefficients() {
+        let c = linear(
+            &[0.0, 2.0],
+            &[[0.0, 0.0, 0.0, 0.0], [2.0, 0.0, 0.0, 0.0]],
+            2,
+        );
+        // Rotate by 90 degrees, scale x by 3, translate by (1, 1).
+        let rot = [
+            [0.0, -1.0, 0.0, 0.0],
+            [1.0, 0.0, 0.0, 0.0],
+            [0.0; 4],
+            [0.0; 4],
+        ];
+        let map = Affine::trs(2, [1.0, 1.0, 0.0, 0.0], Some(rot), [3.0, 1.0, 1.0, 1.0]);
+        let t = Transformed::new(Box::new(c), map);
+        let j = t.evaluate(0, 1.0, Order::First);
+        assert_eq!((j.value[0], j.value[1]), (1.0, 4.0));
+        assert_eq!((j.d1[0], j.d1[1]), (0.0, 3.0));
+        assert_eq!(t.local_polynomial(0), vec![vec![1.0, 0.0], vec![1.0, 6.0]]);
+        assert_eq!(t.bernstein(0), vec![vec![1.0, 1.0], vec![1.0, 7.0]]);
+    }
+}
