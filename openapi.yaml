@@ -146,6 +146,36 @@ paths:
           $ref: "#/components/responses/Unprocessable"
         "503":
           $ref: "#/components/responses/Unavailable"
+  /v1/easing:
+    post:
+      summary: Samples of one easing function on [0, 1]
+      operationId: easing
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              $ref: "#/components/schemas/EasingRequest"
+            example:
+              easing: ease_out_bounce
+              count: 60
+      responses:
+        "200":
+          description: x evenly spaced on [0, 1] (both ends), y the eased values.
+          content:
+            application/json:
+              schema:
+                $ref: "#/components/schemas/EasingResponse"
+        "400":
+          $ref: "#/components/responses/BadRequest"
+        "413":
+          $ref: "#/components/responses/TooLarge"
+        "415":
+          $ref: "#/components/responses/UnsupportedMediaType"
+        "422":
+          $ref: "#/components/responses/Unprocessable"
+        "503":
+          $ref: "#/components/responses/Unavailable"
 components:
   responses:
     BadRequest:
@@ -446,6 +476,92 @@ components:
           description: 1 adds first derivatives, 2 first and second, with respect to t.
         extrapolate:
           $ref: "#/components/schemas/Extrapolate"
+        parameterization:
+          type: string
+          enum: [time, arc_length]
+          default: time
+          description: |
+            arc_length spreads the samples evenly in distance along the curve
+            (after any transform): count N points evenly in distance, step h
+            a distance, fps frames covering the whole path in duration seconds
+            (default the domain's length). Each sample's t is the curve
+            parameter it maps to; arc_length and length are returned. Not with
+            samples.t (422). A path of length 0 is sampled in time.
+        easing:
+          $ref: "#/components/schemas/Easing"
+        include_arc_length:
+          type: boolean
+          default: false
+          description: Adds arc_length (distance from the start at each sample) and length to a time-parameterised result.
+    Easing:
+      description: |
+        A timing curve applied to the normalised position p of each grid point
+        (its offset over the grid's span: the domain for count and step, the
+        duration for fps, the length with arc_length) before it is mapped:
+        offset = span * ease(p). Not with samples.t (422). With arc_length it is
+        the distance-over-time curve. Eased distances outside [0, L] (back,
+        elastic) are clamped to the path's ends; eased times outside the domain
+        follow extrapolate.
+        Names: linear, and ease_in_, ease_out_, ease_in_out_ with quad, cubic,
+        quart, quint, sine, expo, circ, back, elastic, bounce (Penner: back
+        s = 1.70158, x1.525 in-out; bounce 7.5625 / 2.75; elastic period 0.3).
+        An unknown name or shape is a 400.
+      oneOf:
+        - type: string
+          examples: [ease_in_out_cubic]
+        - type: object
+          additionalProperties: false
+          required: [cubic_bezier]
+          properties:
+            cubic_bezier:
+              description: CSS cubic-bezier(x1, y1, x2, y2); x1, x2 in [0, 1] (else 422).
+              type: array
+              items:
+                type: number
+              minItems: 4
+              maxItems: 4
+        - type: object
+          additionalProperties: false
+          required: [steps]
+          properties:
+            steps:
+              description: CSS steps(); count >= 1 (>= 2 for none).
+              type: object
+              additionalProperties: false
+              required: [count]
+              properties:
+                count:
+                  type: integer
+                  minimum: 1
+                position:
+                  type: string
+                  enum: [end, start, none, both]
+                  default: end
+    EasingRequest:
+      type: object
+      additionalProperties: false
+      required: [easing]
+      properties:
+        easing:
+          $ref: "#/components/schemas/Easing"
+        count:
+          type: integer
+          minimum: 2
+          default: 100
+    EasingResponse:
+      type: object
+      required: [easing, x, y]
+      properties:
+        easing:
+          $ref: "#/components/schemas/Easing"
+        x:
+          type: array
+          items:
+            type: number
+        y:
+          type: array
+          items:
+            type: number
     SampleResponse:
       type: object
       required: [method, dimension, domain, count, t, values]
@@ -489,6 +605,14 @@ components:
               type: number
         continuity:
           $ref: "#/components/schemas/Continuity"
+        arc_length:
+          type: array
+          description: Distance from the start at each sample (arc_length parameterisation or include_arc_length).
+          items:
+            type: number
+        length:
+          type: number
+          description: Length of the whole curve over its domain.
     CoefficientsRequest:
       type: object
       additionalProperties: false

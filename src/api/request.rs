@@ -145,6 +145,31 @@ pub struct SampleRequest {
     pub derivatives: u8,
     #[serde(default)]
     pub extrapolate: ExtrapolateName,
+    #[serde(default)]
+    pub parameterization: ParameterizationName,
+    /// A name, `{"cubic_bezier": [..]}` or `{"steps": {..}}`; read by `compute::timing`.
+    #[serde(default)]
+    pub easing: Option<Value>,
+    #[serde(default)]
+    pub include_arc_length: bool,
+}
+
+/// `parameterization` of `/v1/sample`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ParameterizationName {
+    #[default]
+    Time,
+    ArcLength,
+}
+
+/// Body of `POST /v1/easing`.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct EasingRequest {
+    pub easing: Value,
+    #[serde(default)]
+    pub count: Option<u64>,
 }
 
 /// Body of `POST /v1/coefficients`.

@@ -34,9 +34,23 @@ pub struct SampleResponse<'a> {
     pub derivatives: Option<Rows<'a>>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub second_derivatives: Option<Rows<'a>>,
+    /// Distance from the start at each sample.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub arc_length: Option<&'a [f64]>,
+    /// Length of the whole curve.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub length: Option<f64>,
     /// `composite_bezier`: how the pieces meet at each interior key.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub continuity: Option<&'a [&'static str]>,
+}
+
+/// Body of a `/v1/easing` answer.
+#[derive(Debug, Serialize)]
+pub struct EasingResponse<'a> {
+    pub easing: &'a serde_json::Value,
+    pub x: &'a [f64],
+    pub y: &'a [f64],
 }
 
 /// One polynomial piece of a `/v1/coefficients` answer.

@@ -3,14 +3,17 @@
 
 pub mod keys;
 pub mod methods;
+pub mod timing;
 pub mod transform;
 
 use std::time::Instant;
 
 use crate::api::{
-    BasisName, CoefficientsRequest, ExtrapolateName, Keyframe, MethodName, SampleRequest,
-    SamplesSpec, SegmentOut, TransformSpec, VariableName,
+    BasisName, CoefficientsRequest, ExtrapolateName, Keyframe, MethodName, ParameterizationName,
+    SampleRequest, SamplesSpec, SegmentOut, TransformSpec, VariableName,
 };
+use crate::curve::Curve;
+use crate::curve::arc_length::{ArcLengthTable, piece_length};
 use crate::curve::sampling::{self, EvaluateError, Extrapolate, SampleSet};
 use crate::curve::transform::Transformed;
 use crate::curve::{Order, Variable};
@@ -62,6 +65,8 @@ pub struct Sampled {
     pub domain: [f64; 2],
     pub samples: SampleSet,
     pub continuity: Option<Vec<&'static str>>,
+    /// Distance from the start per sample, and the curve's length.
+    pub arc_length: Option<(Vec<f64>, f64)>,
 }
 
 /// Builds the request's curve and applies its transform.
@@ -91,6 +96,7 @@ pub fn sample(req: SampleRequest, limits: &Limits, deadline: Deadline) -> Result
         req.transform.as_ref(),
         limits,
     )?;
+    let curve = curve.as_ref();
     let order = match req.derivatives {
         0 => Order::Value,
         1 => Order::First,
@@ -103,34 +109,89 @@ pub fn sample(req: SampleRequest, limits: &Limits, deadline: Deadline) -> Result
         }
     };
     let spec = req.samples.unwrap_or_default();
-    let (ts, outside_pointer) = grid(&spec, curve.domain(), limits)?;
+    let by_distance = req.parameterization == ParameterizationName::ArcLength;
+    let easing = req
+        .easing
+        .as_ref()
+        .map(|e| timing::parse_easing(e, "/easing"))
+        .transpose()?;
+    if spec.t.is_some() {
+        if by_distance {
+            return Err(Error::unprocessable(
+                "/parameterization",
+                "arc_length spreads its own samples; it cannot be combined with samples.t",
+            ));
+        }
+        if easing.is_some() {
+            return Err(Error::unprocessable(
+                "/easing",
+                "easing retimes a sample grid; it cannot be combined with samples.t",
+            ));
+        }
+    }
+    let timed_out = |_| Error::Timeout {
+        limit_ms: deadline.limit_ms,
+    };
+    let table = if by_distance || req.include_arc_length {
+        Some(ArcLengthTable::new(curve, deadline.at).map_err(timed_out)?)
+    } else {
+        None
+    };
+    let domain = curve.domain();
+    let [a, b] = domain;
+    // A path of length 0 has no distance to spread samples over: use time.
+    let length = table
+        .as_ref()
+        .map(|t| t.length())
+        .filter(|&l| by_distance && l > 0.0);
+    let mut plan = grid(&spec, b - a, length, limits)?;
+    if let Some(e) = easing {
+        let span = plan.span;
+        if span > 0.0 {
+            plan.offsets
+                .iter_mut()
+                .for_each(|o| *o = span * e.apply(*o / span));
+        }
+    }
+    let (ts, distances) = match (&table, length) {
+        (Some(table), Some(l)) => {
+            let mut cursor = 0;
+            let distances: Vec<f64> = plan.offsets.iter().map(|o| o.clamp(0.0, l)).collect();
+            let ts = distances
+                .iter()
+                .map(|&s| table.parameter_at(curve, s, &mut cursor))
+                .collect();
+            (ts, Some(distances))
+        }
+        _ if plan.explicit => (plan.offsets, None),
+        _ => {
+            let span = plan.span;
+            let ts = plan
+                .offsets
+                .iter()
+                .map(|&o| if o == span && span == b - a { b } else { a + o })
+                .collect();
+            (ts, None)
+        }
+    };
     let extrapolate = match req.extrapolate {
         ExtrapolateName::Clamp => Extrapolate::Clamp,
         ExtrapolateName::Extend => Extrapolate::Extend,
         ExtrapolateName::Periodic => Extrapolate::Periodic,
         ExtrapolateName::Error => Extrapolate::Error,
     };
-    let domain = curve.domain();
-    let samples = sampling::evaluate(curve.as_ref(), ts, order, extrapolate, deadline.at).map_err(
-        |e| match e {
+    let samples =
+        sampling::evaluate(curve, ts, order, extrapolate, deadline.at).map_err(|e| match e {
             EvaluateError::TimedOut => Error::Timeout {
                 limit_ms: deadline.limit_ms,
             },
-            EvaluateError::Outside(i) => {
-                let pointer = match outside_pointer {
-                    OutsidePointer::Explicit => format!("/samples/t/{i}"),
-                    OutsidePointer::Field(f) => f.to_string(),
-                };
-                Error::unprocessable(
-                    pointer,
-                    format!(
-                        "sample {i} lies outside the domain [{}, {}] and extrapolate is \"error\"",
-                        domain[0], domain[1]
-                    ),
-                )
-            }
-        },
-    )?;
+            EvaluateError::Outside(i) => Error::unprocessable(
+                plan.pointer.at(i),
+                format!(
+                    "sample {i} lies outside the domain [{a}, {b}] and extrapolate is \"error\""
+                ),
+            ),
+        })?;
     if let Some(i) = samples.first_non_finite() {
         return Err(Error::unprocessable(
             "/keyframes",
@@ -140,15 +201,50 @@ pub fn sample(req: SampleRequest, limits: &Limits, deadline: Deadline) -> Result
             ),
         ));
     }
+    let arc_length = match (table, distances) {
+        (Some(table), Some(d)) => Some((d, table.length())),
+        (Some(table), None) => {
+            let d = distances_at(curve, &table, &samples.t, extrapolate);
+            Some((d, table.length()))
+        }
+        _ => None,
+    };
     Ok(Sampled {
         method: req.method.as_str(),
         domain,
         samples,
         continuity,
+        arc_length,
     })
 }
 
+/// Distance from the start at each (time-parameterised) sample. Outside the
+/// domain: clamped and wrapped samples take the distance of the parameter
+/// they were evaluated at; extended ones integrate the end piece (negative
+/// before the start).
+fn distances_at(
+    curve: &dyn Curve,
+    table: &ArcLengthTable,
+    ts: &[f64],
+    mode: Extrapolate,
+) -> Vec<f64> {
+    let [a, b] = curve.domain();
+    let last = curve.segment_count() - 1;
+    let mut cursor = 0;
+    ts.iter()
+        .map(|&t| match mode {
+            Extrapolate::Extend if t < a && b > a => -piece_length(curve, 0, t, a),
+            Extrapolate::Extend if t > b && b > a => {
+                table.length() + piece_length(curve, last, b, t)
+            }
+            Extrapolate::Periodic => table.distance_at(curve, sampling::wrap(t, a, b), &mut cursor),
+            _ => table.distance_at(curve, t.clamp(a, b), &mut cursor),
+        })
+        .collect()
+}
+
 /// Where an out-of-domain sample's error points.
+#[derive(Debug, Clone, Copy)]
 enum OutsidePointer {
     /// At the sample itself, `/samples/t/<i>`.
     Explicit,
@@ -156,13 +252,34 @@ enum OutsidePointer {
     Field(&'static str),
 }
 
-/// The parameters a `samples` spec asks for, checked against the limit
-/// before anything is allocated.
+impl OutsidePointer {
+    fn at(self, i: usize) -> String {
+        match self {
+            OutsidePointer::Explicit => format!("/samples/t/{i}"),
+            OutsidePointer::Field(f) => f.to_string(),
+        }
+    }
+}
+
+/// The sample grid: offsets from the start, in time (or, with a `length`,
+/// in distance along the curve), over a span of `span`; explicit `t` values
+/// are absolute times instead.
+struct GridPlan {
+    offsets: Vec<f64>,
+    span: f64,
+    explicit: bool,
+    pointer: OutsidePointer,
+}
+
+/// Builds the grid a `samples` spec asks for, checked against the limit
+/// before anything is allocated. `time_span` is the domain's length;
+/// `length`, when given, the curve's length (the grid is then in distance).
 fn grid(
     spec: &SamplesSpec,
-    [a, b]: [f64; 2],
+    time_span: f64,
+    length: Option<f64>,
     limits: &Limits,
-) -> Result<(Vec<f64>, OutsidePointer), Error> {
+) -> Result<GridPlan, Error> {
     let fps_mode = spec.fps.is_some() || spec.duration.is_some();
     let modes = [
         spec.count.is_some(),
@@ -188,13 +305,25 @@ fn grid(
             Ok(n as usize)
         }
     };
+    let span = length.unwrap_or(time_span);
     if let Some(ts) = &spec.t {
         if ts.is_empty() {
             return Err(Error::unprocessable("/samples/t", "give at least one t"));
         }
         check(ts.len() as f64, "/samples/t")?;
-        return Ok((ts.clone(), OutsidePointer::Explicit));
+        return Ok(GridPlan {
+            offsets: ts.clone(),
+            span,
+            explicit: true,
+            pointer: OutsidePointer::Explicit,
+        });
     }
+    let plan = |offsets, span, field| GridPlan {
+        offsets,
+        span,
+        explicit: false,
+        pointer: OutsidePointer::Field(field),
+    };
     if let Some(h) = spec.step {
         if h <= 0.0 {
             return Err(Error::unprocessable(
@@ -202,16 +331,16 @@ fn grid(
                 "step must be positive",
             ));
         }
-        let len = check(sampling::regular_grid_len(b - a, h) + 1.0, "/samples/step")? - 1;
-        let ts = sampling::regular_grid(a, len, Some(b), |k| k as f64 * h);
-        return Ok((ts, OutsidePointer::Field("/samples/step")));
+        let len = check(sampling::regular_grid_len(span, h) + 1.0, "/samples/step")? - 1;
+        let offsets = sampling::regular_grid(0.0, len, Some(span), |k| k as f64 * h);
+        return Ok(plan(offsets, span, "/samples/step"));
     }
     if fps_mode {
         let fps = spec.fps.unwrap_or(DEFAULT_FPS);
         if fps <= 0.0 {
             return Err(Error::unprocessable("/samples/fps", "fps must be positive"));
         }
-        let duration = spec.duration.unwrap_or(b - a);
+        let duration = spec.duration.unwrap_or(time_span);
         if duration < 0.0 {
             return Err(Error::unprocessable(
                 "/samples/duration",
@@ -222,13 +351,15 @@ fn grid(
             sampling::regular_grid_len(duration, 1.0 / fps) + 1.0,
             "/samples/fps",
         )? - 1;
-        let end = if spec.duration.is_none() {
-            Some(b)
-        } else {
-            None
+        // In distance, the frames cover the whole path in `duration` seconds.
+        let (span, per_second) = match length {
+            Some(l) if duration > 0.0 => (l, l / duration),
+            Some(l) => (l, 0.0),
+            None => (duration, 1.0),
         };
-        let ts = sampling::regular_grid(a, len, end, |k| k as f64 / fps);
-        return Ok((ts, OutsidePointer::Field("/samples/duration")));
+        let end = spec.duration.is_none().then_some(span);
+        let offsets = sampling::regular_grid(0.0, len, end, |k| k as f64 / fps * per_second);
+        return Ok(plan(offsets, span, "/samples/duration"));
     }
     let count = spec.count.unwrap_or(DEFAULT_COUNT);
     if count < 2 {
@@ -238,9 +369,10 @@ fn grid(
         ));
     }
     let count = check(count as f64, "/samples/count")?;
-    Ok((
-        sampling::count_grid(a, b, count),
-        OutsidePointer::Field("/samples/count"),
+    Ok(plan(
+        sampling::count_grid(0.0, span, count),
+        span,
+        "/samples/count",
     ))
 }
 

@@ -5,11 +5,13 @@
 //! `t_0 <= t_1 <= ... <= t_m`, each of which can be evaluated (value, first and
 //! second derivative with respect to `t`) and reported as a polynomial.
 
+pub mod arc_length;
 pub mod bezier;
 pub mod bspline;
 pub mod catmull_rom;
 pub mod composite_bezier;
 pub mod cubic_spline;
+pub mod easing;
 pub mod hermite;
 pub mod kochanek_bartels;
 pub mod lagrange;

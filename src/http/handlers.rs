@@ -58,6 +58,8 @@ pub fn sample_json(s: &Sampled) -> Result<Vec<u8>, Error> {
         values: rows(&set.values),
         derivatives: (!set.d1.is_empty()).then(|| rows(&set.d1)),
         second_derivatives: (!set.d2.is_empty()).then(|| rows(&set.d2)),
+        arc_length: s.arc_length.as_ref().map(|(d, _)| d.as_slice()),
+        length: s.arc_length.as_ref().map(|(_, l)| *l),
         continuity: s.continuity.as_deref(),
     };
     // Numbers take about 20 bytes each; reserve once.
@@ -116,6 +118,28 @@ pub async fn coefficients(
             .map_err(|e| Error::Internal {
                 detail: format!("could not serialise the response: {e}"),
             })
+    })
+    .await?;
+    Ok(with_type(body, "application/json"))
+}
+
+/// `POST /v1/easing`.
+pub async fn easing(
+    State(state): State<AppState>,
+    JsonBytes(body): JsonBytes,
+) -> Result<Response, Error> {
+    let limits = state.config.limits();
+    let body = blocking(move || {
+        let req: crate::api::EasingRequest = parse::from_slice(&body)?;
+        let (x, y) = compute::timing::easing_samples(&req, &limits)?;
+        serde_json::to_vec(&crate::api::EasingResponse {
+            easing: &req.easing,
+            x: &x,
+            y: &y,
+        })
+        .map_err(|e| Error::Internal {
+            detail: format!("could not serialise the response: {e}"),
+        })
     })
     .await?;
     Ok(with_type(body, "application/json"))

@@ -32,6 +32,7 @@ pub const ROUTES: &[(&str, &str)] = &[
     ("GET", "/v1/methods"),
     ("POST", "/v1/sample"),
     ("POST", "/v1/coefficients"),
+    ("POST", "/v1/easing"),
 ];
 
 /// What every handler can reach.
@@ -125,6 +126,7 @@ pub fn router(state: AppState) -> Router {
     let api = Router::new()
         .route("/v1/sample", post(handlers::sample))
         .route("/v1/coefficients", post(handlers::coefficients))
+        .route("/v1/easing", post(handlers::easing))
         .route("/v1/methods", get(handlers::methods))
         .route_layer(limited);
     Router::new()

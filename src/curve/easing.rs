@@ -1,0 +1,351 @@
+//! Easing (timing) functions on [0, 1]: the Penner set (as on easings.net:
+//! back s = 1.70158, x1.525 in-out; bounce 7.5625 / 2.75; elastic period 0.3,
+//! 0.45 in-out), CSS `cubic-bezier()` and CSS `steps()` (CSS Easing Functions
+//! Level 1). Every function maps 0 to 0 and 1 to 1; inputs are clamped to [0, 1].
+
+use std::f64::consts::PI;
+
+/// The Penner families.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Family {
+    Quad,
+    Cubic,
+    Quart,
+    Quint,
+    Sine,
+    Expo,
+    Circ,
+    Back,
+    Elastic,
+    Bounce,
+}
+
+impl Family {
+    /// Every family, in the order of the names.
+    pub const ALL: [Family; 10] = [
+        Family::Quad,
+        Family::Cubic,
+        Family::Quart,
+        Family::Quint,
+        Family::Sine,
+        Family::Expo,
+        Family::Circ,
+        Family::Back,
+        Family::Elastic,
+        Family::Bounce,
+    ];
+
+    /// The name used in `ease_in_<name>`.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Family::Quad => "quad",
+            Family::Cubic => "cubic",
+            Family::Quart => "quart",
+            Family::Quint => "quint",
+            Family::Sine => "sine",
+            Family::Expo => "expo",
+            Family::Circ => "circ",
+            Family::Back => "back",
+            Family::Elastic => "elastic",
+            Family::Bounce => "bounce",
+        }
+    }
+}
+
+/// Which end eases.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Mode {
+    In,
+    Out,
+    InOut,
+}
+
+impl Mode {
+    /// Every mode, in the order of the names.
+    pub const ALL: [Mode; 3] = [Mode::In, Mode::Out, Mode::InOut];
+
+    /// The prefix of the name, `ease_in_` etc.
+    pub fn prefix(self) -> &'static str {
+        match self {
+            Mode::In => "ease_in_",
+            Mode::Out => "ease_out_",
+            Mode::InOut => "ease_in_out_",
+        }
+    }
+}
+
+/// CSS `steps()` jump positions.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Jump {
+    /// `jump-start`: the first jump happens at 0.
+    Start,
+    /// `jump-end`: the last jump happens at 1.
+    End,
+    /// `jump-none`: no jump at either end (count - 1 jumps).
+    None,
+    /// `jump-both`: jumps at both ends (count + 1 levels).
+    Both,
+}
+
+/// A timing curve.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Easing {
+    Linear,
+    Penner(Family, Mode),
+    /// CSS `cubic-bezier(x1, y1, x2, y2)`; x1 and x2 in [0, 1].
+    CubicBezier([f64; 4]),
+    /// CSS `steps(count, position)`.
+    Steps(u32, Jump),
+}
+
+impl Easing {
+    /// Looks up `linear` or a Penner name such as `ease_in_out_cubic`.
+    pub fn named(name: &str) -> Option<Easing> {
+        if name == "linear" {
+            return Some(Easing::Linear);
+        }
+        // The longest prefix first: ease_in_out_ before ease_in_.
+        for mode in [Mode::InOut, Mode::In, Mode::Out] {
+            if let Some(rest) = name.strip_prefix(mode.prefix()) {
+                return Family::ALL
+                    .iter()
+                    .find(|f| f.as_str() == rest)
+                    .map(|&f| Easing::Penner(f, mode));
+            }
+        }
+        None
+    }
+
+    /// Every named easing.
+    pub fn names() -> Vec<String> {
+        let mut out = vec!["linear".to_string()];
+        for f in Family::ALL {
+            for m in Mode::ALL {
+                out.push(format!("{}{}", m.prefix(), f.as_str()));
+            }
+        }
+        out
+    }
+
+    /// The eased value of progress `x` (clamped to [0, 1]).
+    pub fn apply(&self, x: f64) -> f64 {
+        let x = x.clamp(0.0, 1.0);
+        match *self {
+            Easing::Linear => x,
+            Easing::Penner(family, mode) => {
+                if x == 0.0 || x == 1.0 {
+                    return x;
+                }
+                match mode {
+                    Mode::In => ease_in(family, x),
+                    Mode::Out => ease_out(family, x),
+                    Mode::InOut => ease_in_out(family, x),
+                }
+            }
+            Easing::CubicBezier(p) => cubic_bezier(p, x),
+            Easing::Steps(n, jump) => steps(n, jump, x),
+        }
+    }
+}
+
+const BACK: f64 = 1.70158;
+const BOUNCE_N: f64 = 7.5625;
+const BOUNCE_D: f64 = 2.75;
+
+fn ease_in(family: Family, x: f64) -> f64 {
+    match family {
+        Family::Quad => x * x,
+        Family::Cubic => x.powi(3),
+        Family::Quart => x.powi(4),
+        Family::Quint => x.powi(5),
+        Family::Sine => 1.0 - (x * PI / 2.0).cos(),
+        Family::Expo => 2f64.powf(10.0 * x - 10.0),
+        Family::Circ => 1.0 - (1.0 - x * x).sqrt(),
+        Family::Back => (BACK + 1.0) * x.powi(3) - BACK * x * x,
+        Family::Elastic => {
+            -(2f64.powf(10.0 * x - 10.0)) * ((10.0 * x - 10.75) * (2.0 * PI / 3.0)).sin()
+        }
+        Family::Bounce => 1.0 - bounce_out(1.0 - x),
+    }
+}
+
+fn ease_out(family: Family, x: f64) -> f64 {
+    match family {
+        Family::Sine => (x * PI / 2.0).sin(),
+        Family::Expo => 1.0 - 2f64.powf(-10.0 * x),
+        Family::Circ => (1.0 - (x - 1.0).powi(2)).sqrt(),
+        Family::Back => 1.0 + (BACK + 1.0) * (x - 1.0).powi(3) + BACK * (x - 1.0).powi(2),
+        Family::Elastic => {
+            2f64.powf(-10.0 * x) * ((10.0 * x - 0.75) * (2.0 * PI / 3.0)).sin() + 1.0
+        }
+        Family::Bounce => bounce_out(x),
+        // The polynomial families: 1 - (1 - x)^k.
+        _ => 1.0 - ease_in(family, 1.0 - x),
+    }
+}
+
+fn ease_in_out(family: Family, x: f64) -> f64 {
+    let lower = x < 0.5;
+    match family {
+        Family::Quad | Family::Cubic | Family::Quart | Family::Quint => {
+            let k = match family {
+                Family::Quad => 2,
+                Family::Cubic => 3,
+                Family::Quart => 4,
+                _ => 5,
+            };
+            if lower {
+                2f64.powi(k - 1) * x.powi(k)
+            } else {
+                1.0 - (-2.0 * x + 2.0).powi(k) / 2.0
+            }
+        }
+        Family::Sine => -((PI * x).cos() - 1.0) / 2.0,
+        Family::Expo => {
+            if lower {
+                2f64.powf(20.0 * x - 10.0) / 2.0
+            } else {
+                (2.0 - 2f64.powf(-20.0 * x + 10.0)) / 2.0
+            }
+        }
+        Family::Circ => {
+            if lower {
+                (1.0 - (1.0 - (2.0 * x).powi(2)).sqrt()) / 2.0
+            } else {
+                ((1.0 - (-2.0 * x + 2.0).powi(2)).sqrt() + 1.0) / 2.0
+            }
+        }
+        Family::Back => {
+            let c = BACK * 1.525;
+            if lower {
+                (2.0 * x).powi(2) * ((c + 1.0) * 2.0 * x - c) / 2.0
+            } else {
+                ((2.0 * x - 2.0).powi(2) * ((c + 1.0) * (2.0 * x - 2.0) + c) + 2.0) / 2.0
+            }
+        }
+        Family::Elastic => {
+            let c = 2.0 * PI / 4.5;
+            let s = ((20.0 * x - 11.125) * c).sin();
+            if lower {
+                -(2f64.powf(20.0 * x - 10.0) * s) / 2.0
+            } else {
+                2f64.powf(-20.0 * x + 10.0) * s / 2.0 + 1.0
+            }
+        }
+        Family::Bounce => {
+            if lower {
+                (1.0 - bounce_out(1.0 - 2.0 * x)) / 2.0
+            } else {
+                (1.0 + bounce_out(2.0 * x - 1.0)) / 2.0
+            }
+        }
+    }
+}
+
+fn bounce_out(x: f64) -> f64 {
+    let (n, d) = (BOUNCE_N, BOUNCE_D);
+    if x < 1.0 / d {
+        n * x * x
+    } else if x < 2.0 / d {
+        let x = x - 1.5 / d;
+        n * x * x + 0.75
+    } else if x < 2.5 / d {
+        let x = x - 2.25 / d;
+        n * x * x + 0.9375
+    } else {
+        let x = x - 2.625 / d;
+        n * x * x + 0.984375
+    }
+}
+
+/// The coordinate `3 (1-s)^2 s a + 3 (1-s) s^2 b + s^3` of a CSS timing curve.
+fn bezier_coordinate(a: f64, b: f64, s: f64) -> f64 {
+    ((1.0 + 3.0 * a - 3.0 * b) * s + (3.0 * b - 6.0 * a)) * s * s + 3.0 * a * s
+}
+
+fn bezier_slope(a: f64, b: f64, s: f64) -> f64 {
+    (3.0 * (1.0 + 3.0 * a - 3.0 * b) * s + 2.0 * (3.0 * b - 6.0 * a)) * s + 3.0 * a
+}
+
+/// CSS `cubic-bezier`: solve x(s) = x for s (Newton from s = x, keeping a
+/// bracket and bisecting whenever Newton would leave it or stalls on a flat
+/// spot), then return y(s). x(s) is monotone since x1, x2 are in [0, 1].
+pub fn cubic_bezier([x1, y1, x2, y2]: [f64; 4], x: f64) -> f64 {
+    if x <= 0.0 || x >= 1.0 {
+        return x.clamp(0.0, 1.0);
+    }
+    let (mut lo, mut hi) = (0.0_f64, 1.0_f64);
+    let mut s = x;
+    for _ in 0..100 {
+        let f = bezier_coordinate(x1, x2, s) - x;
+        if f.abs() <= 1e-15 {
+            break;
+        }
+        if f > 0.0 {
+            hi = s;
+        } else {
+            lo = s;
+        }
+        let slope = bezier_slope(x1, x2, s);
+        let newton = s - f / slope;
+        s = if slope.abs() > 1e-12 && newton > lo && newton < hi {
+            newton
+        } else {
+            0.5 * (lo + hi)
+        };
+        if hi - lo <= 1e-16 {
+            break;
+        }
+    }
+    bezier_coordinate(y1, y2, s)
+}
+
+/// CSS `steps(n, position)` (the "step easing function" algorithm, for
+/// progress in [0, 1]).
+pub fn steps(n: u32, jump: Jump, x: f64) -> f64 {
+    let n = n as f64;
+    let mut step = (x * n).floor();
+    if matches!(jump, Jump::Start | Jump::Both) {
+        step += 1.0;
+    }
+    let jumps = match jump {
+        Jump::Start | Jump::End => n,
+        Jump::None => n - 1.0,
+        Jump::Both => n + 1.0,
+    };
+    step.clamp(0.0, jumps) / jumps
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn css_ease_at_one_half() {
+        let y = cubic_bezier([0.25, 0.1, 0.25, 1.0], 0.5);
+        assert!((y - 0.802403387584857).abs() < 1e-9, "{y}");
+        // Flat ends (x'(0) = 0) and a steep middle still solve; this curve is
+        // point-symmetric about (1/2, 1/2).
+        for x in [0.001, 0.3, 0.5, 0.9] {
+            let (a, b) = (
+                cubic_bezier([1.0, 0.0, 0.0, 1.0], x),
+                cubic_bezier([1.0, 0.0, 0.0, 1.0], 1.0 - x),
+            );
+            assert!((a + b - 1.0).abs() < 1e-12, "{x}: {a} + {b}");
+        }
+    }
+
+    #[test]
+    fn names_round_trip() {
+        let names = Easing::names();
+        assert_eq!(names.len(), 31);
+        for n in &names {
+            assert!(Easing::named(n).is_some(), "{n}");
+        }
+        assert_eq!(
+            Easing::named("ease_in_out_back"),
+            Some(Easing::Penner(Family::Back, Mode::InOut))
+        );
+        assert_eq!(Easing::named("ease_sideways_quad"), None);
+    }
+}
