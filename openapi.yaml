@@ -176,6 +176,47 @@ paths:
           $ref: "#/components/responses/Unprocessable"
         "503":
           $ref: "#/components/responses/Unavailable"
+  /v1/camera-path:
+    post:
+      summary: Camera frames (position, orientation, fov) at a frame rate
+      description: |
+        Positions by any curve method (default catmull_rom; with no params,
+        centripetal: alpha 0.5) sampled at fps exactly as /v1/sample samples
+        (parameterization and easing apply; bezier and bspline take the key
+        positions as control points over [t0, tn]); orientations by slerp or
+        squad along the shorter arc, evaluated at each frame's t (held past
+        the last key); fov linearly or by the position's method. Output is
+        ready for three.js camera.position / camera.quaternion.
+      operationId: cameraPath
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              $ref: "#/components/schemas/CameraRequest"
+            example:
+              keyframes:
+                - { t: 0, position: [0, 2, 10], look_at: [0, 0, 0], fov: 50 }
+                - { t: 2, position: [8, 3, 6], orientation: [0, 0.38, 0, 0.92], fov: 50 }
+              orientation: squad
+              fps: 24
+      responses:
+        "200":
+          description: One frame per 1/fps.
+          content:
+            application/json:
+              schema:
+                $ref: "#/components/schemas/CameraResponse"
+        "400":
+          $ref: "#/components/responses/BadRequest"
+        "413":
+          $ref: "#/components/responses/TooLarge"
+        "415":
+          $ref: "#/components/responses/UnsupportedMediaType"
+        "422":
+          $ref: "#/components/responses/Unprocessable"
+        "503":
+          $ref: "#/components/responses/Unavailable"
 components:
   responses:
     BadRequest:
@@ -684,6 +725,120 @@ components:
       items:
         type: string
         enum: [C0, G1, C1]
+    CameraKeyframe:
+      type: object
+      additionalProperties: false
+      required: [t, position]
+      properties:
+        t:
+          type: number
+        position:
+          type: array
+          items:
+            type: number
+          minItems: 3
+          maxItems: 3
+        orientation:
+          description: Unit quaternion [x, y, z, w] (normalised on input). Exactly one of orientation and look_at.
+          type: array
+          items:
+            type: number
+          minItems: 4
+          maxItems: 4
+        look_at:
+          description: A target point; right-handed look-at, forward -Z, up as close to the request's up as possible. A target at the position, or straight along up, is a 422.
+          type: array
+          items:
+            type: number
+          minItems: 3
+          maxItems: 3
+        fov:
+          description: Vertical field of view in degrees, in (0, 180); on every key or on none (default 50).
+          type: number
+        roll:
+          description: Radians about the camera's local z (view) axis, applied after the orientation.
+          type: number
+    CameraRequest:
+      type: object
+      additionalProperties: false
+      required: [keyframes]
+      properties:
+        keyframes:
+          type: array
+          minItems: 1
+          items:
+            $ref: "#/components/schemas/CameraKeyframe"
+        position_method:
+          $ref: "#/components/schemas/Method"
+        params:
+          $ref: "#/components/schemas/Params"
+        orientation:
+          type: string
+          enum: [slerp, squad]
+          default: squad
+          description: squad's key tangents account for uneven key spacing, so its angular velocity is continuous in t.
+        fps:
+          type: number
+          exclusiveMinimum: 0
+          default: 24
+        duration:
+          type: number
+          minimum: 0
+          description: Seconds of frames (default the keys' time span).
+        parameterization:
+          type: string
+          enum: [time, arc_length]
+          default: time
+        easing:
+          $ref: "#/components/schemas/Easing"
+        up:
+          type: array
+          items:
+            type: number
+          minItems: 3
+          maxItems: 3
+          default: [0, 1, 0]
+        fov_interpolation:
+          type: string
+          enum: [linear, position]
+          default: linear
+    CameraResponse:
+      type: object
+      required: [fps, count, frames]
+      properties:
+        fps:
+          type: number
+        count:
+          type: integer
+        frames:
+          type: array
+          items:
+            type: object
+            required: [t, position, orientation, forward, up, fov]
+            properties:
+              t:
+                type: number
+              position:
+                type: array
+                items:
+                  type: number
+              orientation:
+                description: Unit quaternion [x, y, z, w].
+                type: array
+                items:
+                  type: number
+              forward:
+                description: Local -Z in world space.
+                type: array
+                items:
+                  type: number
+              up:
+                description: Local +Y in world space.
+                type: array
+                items:
+                  type: number
+              fov:
+                type: number
     MethodsResponse:
       type: object
       required: [methods]

@@ -376,3 +376,66 @@ pub enum KnotsName {
     Clamped,
     Uniform,
 }
+
+/// Body of `POST /v1/camera-path`.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CameraRequest {
+    pub keyframes: Vec<CameraKeyframe>,
+    #[serde(default)]
+    pub position_method: Option<MethodName>,
+    #[serde(default)]
+    pub params: Option<Map<String, Value>>,
+    #[serde(default)]
+    pub orientation: RotationName,
+    #[serde(default)]
+    pub fps: Option<f64>,
+    #[serde(default)]
+    pub duration: Option<f64>,
+    #[serde(default)]
+    pub parameterization: ParameterizationName,
+    #[serde(default)]
+    pub easing: Option<Value>,
+    #[serde(default)]
+    pub up: Option<Vector>,
+    #[serde(default)]
+    pub fov_interpolation: FovInterpolationName,
+}
+
+/// One camera keyframe: a position and an orientation (quaternion or target).
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CameraKeyframe {
+    #[serde(default)]
+    pub t: Option<f64>,
+    pub position: Vector,
+    /// `[x, y, z, w]`.
+    #[serde(default)]
+    pub orientation: Option<Vector>,
+    #[serde(default)]
+    pub look_at: Option<Vector>,
+    /// Vertical field of view, degrees.
+    #[serde(default)]
+    pub fov: Option<f64>,
+    /// Radians about the camera's local z (view) axis.
+    #[serde(default)]
+    pub roll: Option<f64>,
+}
+
+/// `orientation` of `/v1/camera-path`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum RotationName {
+    Slerp,
+    #[default]
+    Squad,
+}
+
+/// `fov_interpolation` of `/v1/camera-path`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum FovInterpolationName {
+    #[default]
+    Linear,
+    Position,
+}

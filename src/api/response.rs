@@ -105,3 +105,26 @@ pub struct MethodInfo {
 pub struct MethodsResponse {
     pub methods: Vec<MethodInfo>,
 }
+
+/// One camera frame, ready for three.js `camera.position` / `camera.quaternion`.
+#[derive(Debug, Clone, Serialize)]
+pub struct CameraFrame {
+    pub t: f64,
+    pub position: [f64; 3],
+    /// Unit quaternion `[x, y, z, w]`.
+    pub orientation: [f64; 4],
+    /// The view direction (local -Z).
+    pub forward: [f64; 3],
+    /// The camera's up (local +Y).
+    pub up: [f64; 3],
+    /// Vertical field of view, degrees.
+    pub fov: f64,
+}
+
+/// Body of a `/v1/camera-path` answer.
+#[derive(Debug, Serialize)]
+pub struct CameraResponse {
+    pub fps: f64,
+    pub count: usize,
+    pub frames: Vec<CameraFrame>,
+}

@@ -1,6 +1,7 @@
 //! Serving a request without HTTP: validate it, build the curve, sample it or
 //! report its pieces. Every failure is an [`Error`] with a pointer.
 
+pub mod camera;
 pub mod keys;
 pub mod methods;
 pub mod timing;

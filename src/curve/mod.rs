@@ -20,6 +20,7 @@ pub mod monotone;
 pub mod piecewise;
 pub mod poly;
 pub mod quadratic;
+pub mod rotation;
 pub mod sampling;
 pub mod step;
 pub mod transform;

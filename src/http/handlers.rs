@@ -145,6 +145,29 @@ pub async fn easing(
     Ok(with_type(body, "application/json"))
 }
 
+/// `POST /v1/camera-path`.
+pub async fn camera_path(
+    State(state): State<AppState>,
+    JsonBytes(body): JsonBytes,
+) -> Result<Response, Error> {
+    let limits = state.config.limits();
+    let deadline = state.deadline();
+    let body = blocking(move || {
+        let req = parse::from_slice(&body)?;
+        let path = compute::camera::camera_path(req, &limits, deadline)?;
+        let response = crate::api::CameraResponse {
+            fps: path.fps,
+            count: path.frames.len(),
+            frames: path.frames,
+        };
+        serde_json::to_vec(&response).map_err(|e| Error::Internal {
+            detail: format!("could not serialise the response: {e}"),
+        })
+    })
+    .await?;
+    Ok(with_type(body, "application/json"))
+}
+
 /// `GET /v1/methods`.
 pub async fn methods() -> Result<Response, Error> {
     json(&MethodsResponse {

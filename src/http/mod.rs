@@ -33,6 +33,7 @@ pub const ROUTES: &[(&str, &str)] = &[
     ("POST", "/v1/sample"),
     ("POST", "/v1/coefficients"),
     ("POST", "/v1/easing"),
+    ("POST", "/v1/camera-path"),
 ];
 
 /// What every handler can reach.
@@ -127,6 +128,7 @@ pub fn router(state: AppState) -> Router {
         .route("/v1/sample", post(handlers::sample))
         .route("/v1/coefficients", post(handlers::coefficients))
         .route("/v1/easing", post(handlers::easing))
+        .route("/v1/camera-path", post(handlers::camera_path))
         .route("/v1/methods", get(handlers::methods))
         .route_layer(limited);
     Router::new()

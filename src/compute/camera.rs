@@ -1,0 +1,348 @@
+//! `/v1/camera-path`: positions by any curve method (through the same sampler
+//! as `/v1/sample`), orientations by slerp or squad, fov by lerp or the
+//! position's method.
+
+use glam::{DMat3, DQuat, DVec3};
+use serde_json::{Map, Value, json};
+
+use crate::api::{
+    CameraFrame, CameraKeyframe, CameraRequest, ExtrapolateName, FovInterpolationName, Keyframe,
+    MethodName, RotationName, SampleRequest, SamplesSpec, Vector,
+};
+use crate::curve::rotation::{OrientationTrack, RotationMethod};
+use crate::error::Error;
+
+use super::{Deadline, Limits, sample};
+
+/// The default vertical field of view, degrees (three.js's PerspectiveCamera).
+pub const DEFAULT_FOV: f64 = 50.0;
+/// The default frame rate.
+pub const DEFAULT_FPS: f64 = 24.0;
+
+/// The frames of a camera flight.
+#[derive(Debug)]
+pub struct CameraPath {
+    pub fps: f64,
+    pub frames: Vec<CameraFrame>,
+}
+
+fn vec3(v: &Vector, pointer: String) -> Result<DVec3, Error> {
+    if v.len != 3 || v.scalar {
+        return Err(Error::unprocessable(
+            pointer,
+            "expected 3 numbers [x, y, z]",
+        ));
+    }
+    Ok(DVec3::new(v.data[0], v.data[1], v.data[2]))
+}
+
+/// The right-handed look-at rotation of a camera at `eye` looking at
+/// `target`: local -Z points at the target, local +Y as close to `up` as it
+/// can be (three.js's `Matrix4.lookAt` for cameras).
+pub fn look_at(eye: DVec3, target: DVec3, up: DVec3, pointer: &str) -> Result<DQuat, Error> {
+    let back = eye - target;
+    let scale = eye.length().max(target.length()).max(1.0);
+    if back.length() <= 1e-12 * scale {
+        return Err(Error::unprocessable(
+            pointer,
+            "look_at coincides with the position",
+        ));
+    }
+    let z = back.normalize();
+    let x = up.cross(z);
+    if x.length() <= 1e-9 * up.length() {
+        return Err(Error::unprocessable(
+            pointer,
+            "look_at is straight along up: the camera's roll is undefined; move the target or change up",
+        ));
+    }
+    let x = x.normalize();
+    let y = z.cross(x);
+    Ok(DQuat::from_mat3(&DMat3::from_cols(x, y, z)).normalize())
+}
+
+fn orientation(key: &CameraKeyframe, i: usize, up: DVec3) -> Result<DQuat, Error> {
+    let at = |f: &str| format!("/keyframes/{i}/{f}");
+    let q = match (&key.orientation, &key.look_at) {
+        (Some(_), Some(_)) => {
+            return Err(Error::unprocessable(
+                at("look_at"),
+                "give orientation or look_at, not both",
+            ));
+        }
+        (None, None) => {
+            return Err(Error::unprocessable(
+                at("orientation"),
+                "every camera key needs an orientation [x, y, z, w] or a look_at target",
+            ));
+        }
+        (Some(q), None) => {
+            if q.len != 4 || q.scalar {
+                return Err(Error::unprocessable(
+                    at("orientation"),
+                    "a quaternion is [x, y, z, w]",
+                ));
+            }
+            let q = DQuat::from_xyzw(q.data[0], q.data[1], q.data[2], q.data[3]);
+            let len = q.length();
+            if !(len > 1e-12 && len.is_finite()) {
+                return Err(Error::unprocessable(
+                    at("orientation"),
+                    "the quaternion has no length",
+                ));
+            }
+            q / len
+        }
+        (None, Some(target)) => {
+            let eye = vec3(&key.position, at("position"))?;
+            look_at(eye, vec3(target, at("look_at"))?, up, &at("look_at"))?
+        }
+    };
+    Ok(match key.roll {
+        Some(r) => (q * DQuat::from_rotation_z(r)).normalize(),
+        None => q,
+    })
+}
+
+/// Rewrites the pointers of an error from the inner sample request.
+fn repoint(e: Error) -> Error {
+    let fix = |p: String| -> String {
+        if let Some(rest) = p.strip_prefix("/samples/") {
+            return format!("/{rest}");
+        }
+        if p.starts_with("/keyframes/") && p.ends_with("/value") {
+            return format!("{}/position", &p[..p.len() - "/value".len()]);
+        }
+        p
+    };
+    match e {
+        Error::Unprocessable { detail, pointer } => Error::Unprocessable {
+            detail,
+            pointer: pointer.map(fix),
+        },
+        Error::Schema { detail, pointer } => Error::Schema {
+            detail,
+            pointer: pointer.map(fix),
+        },
+        Error::TooLarge { detail, pointer } => Error::TooLarge {
+            detail,
+            pointer: pointer.map(fix),
+        },
+        other => other,
+    }
+}
+
+fn is_approximating(m: MethodName) -> bool {
+    matches!(m, MethodName::Bezier | MethodName::Bspline)
+}
+
+/// One channel (position or fov) sampled through `/v1/sample`'s machinery.
+struct Channel<'a> {
+    method: MethodName,
+    params: Option<Map<String, Value>>,
+    times: &'a [f64],
+}
+
+impl Channel<'_> {
+    fn request(&self, values: Vec<Vector>, samples: SamplesSpec) -> SampleRequest {
+        let approximating = is_approximating(self.method);
+        let mut params = self.params.clone();
+        if approximating {
+            // Control points carry no t: the curve spans the keys' times.
+            let map = params.get_or_insert_with(Map::new);
+            if !map.contains_key("domain") {
+                map.insert(
+                    "domain".into(),
+                    json!([self.times[0], self.times[self.times.len() - 1]]),
+                );
+            }
+        }
+        let keyframes = self
+            .times
+            .iter()
+            .zip(values)
+            .map(|(&t, value)| Keyframe {
+                t: (!approximating).then_some(t),
+                value,
+                tangent: None,
+                in_tangent: None,
+                out_tangent: None,
+                in_handle: None,
+                out_handle: None,
+                tcb: None,
+            })
+            .collect();
+        SampleRequest {
+            method: self.method,
+            params,
+            keyframes,
+            transform: None,
+            samples: Some(samples),
+            derivatives: 0,
+            extrapolate: ExtrapolateName::Clamp,
+            parameterization: Default::default(),
+            easing: None,
+            include_arc_length: false,
+        }
+    }
+}
+
+/// Serves `/v1/camera-path`.
+pub fn camera_path(
+    req: CameraRequest,
+    limits: &Limits,
+    deadline: Deadline,
+) -> Result<CameraPath, Error> {
+    let n = req.keyframes.len();
+    if n == 0 {
+        return Err(Error::unprocessable(
+            "/keyframes",
+            "give at least one camera keyframe",
+        ));
+    }
+    if n > limits.max_keyframes {
+        return Err(Error::too_large(
+            "/keyframes",
+            format!("{n} keyframes exceed the limit of {}", limits.max_keyframes),
+        ));
+    }
+    let up = match &req.up {
+        Some(u) => vec3(u, "/up".into())?,
+        None => DVec3::Y,
+    };
+    if up.length() <= 1e-300 {
+        return Err(Error::unprocessable("/up", "up has no length"));
+    }
+    let mut times = Vec::with_capacity(n);
+    let mut quats = Vec::with_capacity(n);
+    for (i, key) in req.keyframes.iter().enumerate() {
+        let t = key.t.ok_or_else(|| {
+            Error::unprocessable(
+                format!("/keyframes/{i}/t"),
+                "every camera keyframe needs a time t",
+            )
+        })?;
+        if let Some(&prev) = times.last().filter(|&&p| t <= p) {
+            return Err(Error::unprocessable(
+                format!("/keyframes/{i}/t"),
+                format!("times must be strictly increasing: {t} follows {prev}"),
+            ));
+        }
+        times.push(t);
+        vec3(&key.position, format!("/keyframes/{i}/position"))?;
+        quats.push(orientation(key, i, up)?);
+    }
+    let fov_keys: Vec<Option<f64>> = req.keyframes.iter().map(|k| k.fov).collect();
+    if let Some(i) = fov_keys
+        .iter()
+        .position(|f| f.is_none())
+        .filter(|_| fov_keys.iter().any(|f| f.is_some()))
+    {
+        return Err(Error::unprocessable(
+            format!("/keyframes/{i}/fov"),
+            "give fov on every keyframe or on none",
+        ));
+    }
+    if let Some(i) = fov_keys
+        .iter()
+        .position(|f| f.is_some_and(|f| !(f > 0.0 && f < 180.0)))
+    {
+        return Err(Error::unprocessable(
+            format!("/keyframes/{i}/fov"),
+            "fov is in degrees, strictly between 0 and 180",
+        ));
+    }
+    let method = req.position_method.unwrap_or(MethodName::CatmullRom);
+    let params = match (&req.params, method) {
+        // The default path is centripetal Catmull-Rom: no cusps, no self-intersections.
+        (None, MethodName::CatmullRom) => Some(Map::from_iter([("alpha".to_string(), json!(0.5))])),
+        (p, _) => p.clone(),
+    };
+    let fps = req.fps.unwrap_or(DEFAULT_FPS);
+    let samples = SamplesSpec {
+        fps: Some(fps),
+        duration: req.duration,
+        ..Default::default()
+    };
+    let position = Channel {
+        method,
+        params,
+        times: &times,
+    };
+    let mut position_req = position.request(
+        req.keyframes.iter().map(|k| k.position).collect(),
+        samples.clone(),
+    );
+    position_req.parameterization = req.parameterization;
+    position_req.easing = req.easing.clone();
+    let sampled = sample(position_req, limits, deadline).map_err(repoint)?;
+    let ts = sampled.samples.t.clone();
+    // fov at the same parameters as the positions.
+    let fov: Vec<f64> = if fov_keys[0].is_none() {
+        vec![DEFAULT_FOV; ts.len()]
+    } else {
+        let values = fov_keys
+            .iter()
+            .map(|f| Vector {
+                len: 1,
+                data: [f.unwrap_or(DEFAULT_FOV), 0.0, 0.0, 0.0],
+                scalar: true,
+            })
+            .collect();
+        let channel = match (req.fov_interpolation, n) {
+            (_, 1) => Channel {
+                method: MethodName::Step,
+                params: None,
+                times: &times,
+            },
+            (FovInterpolationName::Linear, _) => Channel {
+                method: MethodName::Linear,
+                params: None,
+                times: &times,
+            },
+            (FovInterpolationName::Position, _) => Channel {
+                method,
+                params: position.params.clone(),
+                times: &times,
+            },
+        };
+        let fov_req = channel.request(
+            values,
+            SamplesSpec {
+                t: Some(ts.clone()),
+                ..Default::default()
+            },
+        );
+        sample(fov_req, limits, deadline)
+            .map_err(repoint)?
+            .samples
+            .values
+    };
+    let track = OrientationTrack::new(
+        &times,
+        &quats,
+        match req.orientation {
+            RotationName::Slerp => RotationMethod::Slerp,
+            RotationName::Squad => RotationMethod::Squad,
+        },
+    );
+    let values = &sampled.samples.values;
+    let frames = ts
+        .iter()
+        .enumerate()
+        .map(|(i, &t)| {
+            let q = track.at(t);
+            let forward = q * DVec3::NEG_Z;
+            let up = q * DVec3::Y;
+            CameraFrame {
+                t,
+                position: [values[3 * i], values[3 * i + 1], values[3 * i + 2]],
+                orientation: [q.x, q.y, q.z, q.w],
+                forward: forward.to_array(),
+                up: up.to_array(),
+                fov: fov[i],
+            }
+        })
+        .collect();
+    Ok(CameraPath { fps, frames })
+}

@@ -1,0 +1,154 @@
+//! Interpolation of orientations (unit quaternions `[x, y, z, w]`, glam and
+//! three.js order) over key times: slerp, and squad (Shoemake 1987) with
+//! per-key tangents chosen for uneven key spacing.
+//!
+//! Keys are first made hemisphere-consistent (`q_{i+1} -> -q_{i+1}` when
+//! `q_i . q_{i+1} < 0`), so every segment takes the shorter arc.
+//! Squad on segment i: `slerp(slerp(q_i, q_{i+1}, u), slerp(a_i, b_{i+1}, u), 2u(1-u))`.
+//! With `L+ = log(q_i^-1 q_{i+1})`, `L- = log(q_i^-1 q_{i-1})` and the
+//! Catmull-Rom-like angular velocity (per unit t, as a log)
+//! `w_i = -L-/h_{i-1} - (L+ - L-)/(h_{i-1} + h_i) + L+/h_i`, the controls are
+//! `a_i = q_i exp((h_i w_i - L+)/2)` and `b_i = q_i exp((-L- - h_{i-1} w_i)/2)`:
+//! the derivative in t is then `q_i w_i` from both sides (C1). On even
+//! spacing `a_i = b_i = q_i exp(-(L+ + L-)/4)`, Shoemake's squad. The end
+//! keys use `a_0 = q_0`, `b_n = q_n`.
+
+use glam::{DQuat, DVec3};
+
+/// How orientations are interpolated.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum RotationMethod {
+    Slerp,
+    #[default]
+    Squad,
+}
+
+/// `log q` of a unit quaternion: the vector part `theta * axis`, theta the half angle.
+pub fn log(q: DQuat) -> DVec3 {
+    let v = DVec3::new(q.x, q.y, q.z);
+    let s = v.length();
+    if s < 1e-300 {
+        return DVec3::ZERO;
+    }
+    v * (s.atan2(q.w) / s)
+}
+
+/// `exp v` of a pure quaternion: a unit quaternion.
+pub fn exp(v: DVec3) -> DQuat {
+    let theta = v.length();
+    if theta < 1e-300 {
+        return DQuat::IDENTITY;
+    }
+    let k = theta.sin() / theta;
+    DQuat::from_xyzw(v.x * k, v.y * k, v.z * k, theta.cos())
+}
+
+/// Slerp from p to q without choosing the shorter arc (squad's inner blends
+/// must not flip): `p (p^-1 q)^u`.
+pub fn slerp(p: DQuat, q: DQuat, u: f64) -> DQuat {
+    let d = p.dot(q).clamp(-1.0, 1.0);
+    if d > 1.0 - 1e-12 {
+        // Nearly equal: the chord is the arc to rounding.
+        return (p * (1.0 - u) + q * u).normalize();
+    }
+    let theta = d.acos();
+    let s = theta.sin();
+    p * (((1.0 - u) * theta).sin() / s) + q * ((u * theta).sin() / s)
+}
+
+/// Orientation keys over strictly increasing times.
+#[derive(Debug, Clone)]
+pub struct OrientationTrack {
+    times: Vec<f64>,
+    keys: Vec<DQuat>,
+    /// Squad controls leaving (a) and arriving at (b) each key.
+    out_controls: Vec<DQuat>,
+    in_controls: Vec<DQuat>,
+    method: RotationMethod,
+}
+
+impl OrientationTrack {
+    /// `keys` must be unit quaternions, one per time (at least one).
+    pub fn new(times: &[f64], keys: &[DQuat], method: RotationMethod) -> Self {
+        let mut aligned = Vec::with_capacity(keys.len());
+        for &q in keys {
+            let q = match aligned.last() {
+                Some(prev) if DQuat::dot(*prev, q) < 0.0 => -q,
+                _ => q,
+            };
+            aligned.push(q);
+        }
+        let n = aligned.len();
+        let mut out_controls = aligned.clone();
+        let mut in_controls = aligned.clone();
+        for i in 1..n.saturating_sub(1) {
+            let q = aligned[i];
+            let inv = q.conjugate();
+            let plus = log(inv * aligned[i + 1]);
+            let minus = log(inv * aligned[i - 1]);
+            let (h0, h1) = (times[i] - times[i - 1], times[i + 1] - times[i]);
+            let w = -minus / h0 - (plus - minus) / (h0 + h1) + plus / h1;
+            out_controls[i] = (q * exp((h1 * w - plus) * 0.5)).normalize();
+            in_controls[i] = (q * exp((-minus - h0 * w) * 0.5)).normalize();
+        }
+        Self {
+            times: times.to_vec(),
+            keys: aligned,
+            out_controls,
+            in_controls,
+            method,
+        }
+    }
+
+    /// The orientation at time t (held at the ends outside the keys), unit length.
+    pub fn at(&self, t: f64) -> DQuat {
+        let n = self.keys.len();
+        if n == 1 || t <= self.times[0] {
+            return self.keys[0];
+        }
+        if t >= self.times[n - 1] {
+            return self.keys[n - 1];
+        }
+        let i = self.times.partition_point(|&x| x <= t) - 1;
+        let u = (t - self.times[i]) / (self.times[i + 1] - self.times[i]);
+        let (p, q) = (self.keys[i], self.keys[i + 1]);
+        let r = match self.method {
+            RotationMethod::Slerp => slerp(p, q, u),
+            RotationMethod::Squad => slerp(
+                slerp(p, q, u),
+                slerp(self.out_controls[i], self.in_controls[i + 1], u),
+                2.0 * u * (1.0 - u),
+            ),
+        };
+        r.normalize()
+    }
+
+    /// The key orientations after hemisphere alignment.
+    pub fn keys(&self) -> &[DQuat] {
+        &self.keys
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn log_and_exp_invert() {
+        let q = DQuat::from_axis_angle(DVec3::new(1.0, 2.0, -0.5).normalize(), 1.3);
+        let back = exp(log(q));
+        assert!((back.dot(q) - 1.0).abs() < 1e-15);
+        assert!((log(q).length() - 0.65).abs() < 1e-15);
+    }
+
+    #[test]
+    fn passes_through_keys_and_takes_the_short_way() {
+        let a = DQuat::IDENTITY;
+        let b = -DQuat::from_rotation_y(0.5);
+        let track = OrientationTrack::new(&[0.0, 1.0], &[a, b], RotationMethod::Slerp);
+        let mid = track.at(0.5);
+        // Halfway along the short arc: a quarter radian about y.
+        assert!((mid.dot(DQuat::from_rotation_y(0.25)).abs() - 1.0).abs() < 1e-15);
+        assert_eq!(track.at(0.0), a);
+    }
+}
