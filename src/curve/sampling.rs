@@ -28,6 +28,8 @@ pub struct SampleSet {
     pub values: Vec<f64>,
     pub d1: Vec<f64>,
     pub d2: Vec<f64>,
+    /// Distance from the start per sample, when asked for.
+    pub arc_length: Vec<f64>,
 }
 
 impl SampleSet {
@@ -122,6 +124,19 @@ pub fn evaluate(
     extrapolate: Extrapolate,
     deadline: Instant,
 ) -> Result<SampleSet, EvaluateError> {
+    let mut cursor = SegmentCursor::new(curve.breaks());
+    evaluate_with(curve, ts, order, extrapolate, deadline, &mut cursor)
+}
+
+/// [`evaluate`] with a cursor kept across calls (a sweep in chunks).
+pub fn evaluate_with(
+    curve: &dyn Curve,
+    ts: Vec<f64>,
+    order: Order,
+    extrapolate: Extrapolate,
+    deadline: Instant,
+    cursor: &mut SegmentCursor,
+) -> Result<SampleSet, EvaluateError> {
     let dim = curve.dimension();
     let n = ts.len();
     let [a, b] = curve.domain();
@@ -131,8 +146,9 @@ pub fn evaluate(
         d1: Vec::with_capacity(if order >= Order::First { n * dim } else { 0 }),
         d2: Vec::with_capacity(if order >= Order::Second { n * dim } else { 0 }),
         t: Vec::new(),
+        arc_length: Vec::new(),
     };
-    let mut cursor = SegmentCursor::new(curve.breaks());
+    let zero = [0.0; super::MAX_DIM];
     for (i, &t) in ts.iter().enumerate() {
         if i % DEADLINE_STRIDE == DEADLINE_STRIDE - 1 && Instant::now() > deadline {
             return Err(EvaluateError::TimedOut);
@@ -149,7 +165,6 @@ pub fn evaluate(
         let jet = curve.evaluate(segment, at, order);
         out.values.extend_from_slice(&jet.value[..dim]);
         if order >= Order::First {
-            let zero = [0.0; super::MAX_DIM];
             out.d1
                 .extend_from_slice(if flat { &zero[..dim] } else { &jet.d1[..dim] });
             if order == Order::Second {
@@ -194,26 +209,104 @@ pub fn regular_grid_len(length: f64, spacing: f64) -> f64 {
     (length / spacing * (1.0 + GRID_TOLERANCE)).floor() + 1.0
 }
 
-/// `start + offset(k)` for k < `len`; then `end`, appended when given and
-/// the last grid point misses it by more than the tolerance (a point that
-/// lands on it within the tolerance is set to it exactly).
-pub fn regular_grid(
-    start: f64,
+/// How a [`Grid`] spaces its points.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Spacing {
+    /// `span * k / (n - 1)`, the last exactly `span`.
+    Count { n: usize, span: f64 },
+    /// `k * h`.
+    Step(f64),
+    /// `k / rate * scale` (frames at a rate; `scale` maps seconds to offsets).
+    Rate { rate: f64, scale: f64 },
+}
+
+/// A grid of offsets computed on demand (O(1) memory whatever its size):
+/// `len` regular points, the last replaced by `end` when it lands on it
+/// within [`GRID_TOLERANCE`], or `end` appended when the grid misses it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Grid {
     len: usize,
-    end: Option<f64>,
-    offset: impl Fn(usize) -> f64,
-) -> Vec<f64> {
-    let mut ts: Vec<f64> = Vec::with_capacity(len + 1);
-    ts.extend((0..len).map(|k| start + offset(k)));
-    if let (Some(end), Some(last)) = (end, ts.last_mut()) {
-        let tolerance = GRID_TOLERANCE * (end - start).abs();
-        if (end - *last).abs() <= tolerance {
-            *last = end;
-        } else if *last < end {
-            ts.push(end);
+    spacing: Spacing,
+    /// An end point to snap the last point to or to append.
+    snap: Option<f64>,
+    append: Option<f64>,
+}
+
+impl Grid {
+    /// `n` points evenly over `[0, span]`, both ends included exactly.
+    pub fn count(n: usize, span: f64) -> Self {
+        Self {
+            len: n,
+            spacing: Spacing::Count { n, span },
+            snap: None,
+            append: None,
         }
     }
-    ts
+
+    /// `k * h` for k < `len`, then `end` if given (snapped or appended).
+    pub fn step(len: usize, h: f64, end: Option<f64>) -> Self {
+        Self::regular(len, Spacing::Step(h), end)
+    }
+
+    /// `k / rate * scale` for k < `len`, then `end` if given.
+    pub fn rate(len: usize, rate: f64, scale: f64, end: Option<f64>) -> Self {
+        Self::regular(len, Spacing::Rate { rate, scale }, end)
+    }
+
+    fn regular(len: usize, spacing: Spacing, end: Option<f64>) -> Self {
+        let mut grid = Self {
+            len,
+            spacing,
+            snap: None,
+            append: None,
+        };
+        if let (Some(end), Some(k)) = (end, len.checked_sub(1)) {
+            let last = grid.regular_point(k);
+            if (end - last).abs() <= GRID_TOLERANCE * end.abs() {
+                grid.snap = Some(end);
+            } else if last < end {
+                grid.append = Some(end);
+            }
+        }
+        grid
+    }
+
+    fn regular_point(&self, k: usize) -> f64 {
+        match self.spacing {
+            Spacing::Count { n, span } => {
+                if k + 1 == n {
+                    span
+                } else {
+                    span * (k as f64 / (n - 1).max(1) as f64)
+                }
+            }
+            Spacing::Step(h) => k as f64 * h,
+            Spacing::Rate { rate, scale } => k as f64 / rate * scale,
+        }
+    }
+
+    /// Number of points.
+    pub fn len(&self) -> usize {
+        self.len + usize::from(self.append.is_some())
+    }
+
+    /// Whether the grid has no points.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// Point k.
+    pub fn get(&self, k: usize) -> f64 {
+        if k == self.len {
+            if let Some(end) = self.append {
+                return end;
+            }
+        }
+        match self.snap {
+            Some(end) if k + 1 == self.len => end,
+            _ => self.regular_point(k),
+        }
+    }
 }
 
 #[cfg(test)]
@@ -241,16 +334,24 @@ mod tests {
         assert_eq!(count_grid(0.0, 1.0, 5), vec![0.0, 0.25, 0.5, 0.75, 1.0]);
         // 24 fps over [0, 2]: 49 frames (seed example 9).
         assert_eq!(regular_grid_len(2.0, 1.0 / 24.0), 49.0);
-        let ts = regular_grid(0.0, regular_grid_len(1.0, 0.3) as usize, Some(1.0), |k| {
-            k as f64 * 0.3
-        });
-        assert_eq!(ts.len(), 5);
-        assert_eq!(ts[4], 1.0);
+        // 0, 0.3, 0.6, 0.9 and the end 1 appended.
+        let g = Grid::step(regular_grid_len(1.0, 0.3) as usize, 0.3, Some(1.0));
+        assert_eq!((g.len(), g.get(3), g.get(4)), (5, 0.8999999999999999, 1.0));
         // 0.1 * 10 is not exactly 1 in f64; the end is snapped, not duplicated.
-        let ts = regular_grid(0.0, regular_grid_len(1.0, 0.1) as usize, Some(1.0), |k| {
-            k as f64 * 0.1
-        });
-        assert_eq!((ts.len(), ts[10]), (11, 1.0));
+        let g = Grid::step(regular_grid_len(1.0, 0.1) as usize, 0.1, Some(1.0));
+        assert_eq!((g.len(), g.get(10)), (11, 1.0));
+        let g = Grid::rate(
+            regular_grid_len(2.0, 1.0 / 24.0) as usize,
+            24.0,
+            1.0,
+            Some(2.0),
+        );
+        assert_eq!((g.len(), g.get(5), g.get(48)), (49, 5.0 / 24.0, 2.0));
+        let g = Grid::count(5, 2.0);
+        assert_eq!(
+            (0..5).map(|k| g.get(k)).collect::<Vec<_>>(),
+            vec![0.0, 0.5, 1.0, 1.5, 2.0]
+        );
         assert_eq!(wrap(2.5, 0.0, 2.0), 0.5);
         assert_eq!(wrap(-0.5, 0.0, 2.0), 1.5);
     }

@@ -58,8 +58,8 @@ pub fn sample_json(s: &Sampled) -> Result<Vec<u8>, Error> {
         values: rows(&set.values),
         derivatives: (!set.d1.is_empty()).then(|| rows(&set.d1)),
         second_derivatives: (!set.d2.is_empty()).then(|| rows(&set.d2)),
-        arc_length: s.arc_length.as_ref().map(|(d, _)| d.as_slice()),
-        length: s.arc_length.as_ref().map(|(_, l)| *l),
+        arc_length: s.arc_length.map(|_| set.arc_length.as_slice()),
+        length: s.arc_length,
         continuity: s.continuity.as_deref(),
     };
     // Numbers take about 20 bytes each; reserve once.

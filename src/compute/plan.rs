@@ -1,0 +1,419 @@
+//! `/v1/sample` as a plan: the curve, a lazy grid and how its offsets become
+//! parameters. Samples are produced in chunks, so a streamed answer needs
+//! memory for one chunk, not for the whole request.
+
+use std::ops::Range;
+
+use crate::api::{ExtrapolateName, ParameterizationName, SampleRequest, SamplesSpec};
+use crate::curve::arc_length::{ArcLengthTable, piece_length};
+use crate::curve::easing::Easing;
+use crate::curve::sampling::{self, EvaluateError, Extrapolate, Grid, SampleSet, SegmentCursor};
+use crate::curve::{Curve, Order, Point};
+use crate::error::Error;
+
+use super::{DEFAULT_COUNT, DEFAULT_FPS, Deadline, Limits, Sampled, build, timing};
+
+/// Where an out-of-domain sample's error points.
+#[derive(Debug, Clone, Copy)]
+enum OutsidePointer {
+    /// At the sample itself, `/samples/t/<i>`.
+    Explicit,
+    /// At the field that made the grid reach past the domain.
+    Field(&'static str),
+}
+
+impl OutsidePointer {
+    fn at(self, i: usize) -> String {
+        match self {
+            OutsidePointer::Explicit => format!("/samples/t/{i}"),
+            OutsidePointer::Field(f) => f.to_string(),
+        }
+    }
+}
+
+/// The offsets of the samples.
+enum Offsets {
+    /// `samples.t`: absolute times.
+    Explicit(Vec<f64>),
+    /// Offsets from the start, in time or (with a length) in distance.
+    Grid(Grid),
+}
+
+/// Everything needed to produce the samples of one request.
+pub struct SamplePlan {
+    pub method: &'static str,
+    pub curve: Box<dyn Curve>,
+    pub continuity: Option<Vec<&'static str>>,
+    /// The keyframe values as drawn (after the transform).
+    pub keys: Vec<Point>,
+    pub order: Order,
+    extrapolate: Extrapolate,
+    offsets: Offsets,
+    /// The grid's span (domain length, duration, or curve length).
+    span: f64,
+    easing: Option<Easing>,
+    table: Option<ArcLengthTable>,
+    /// The grid is in distance along the curve.
+    by_distance: bool,
+    pointer: OutsidePointer,
+    deadline: Deadline,
+}
+
+/// Cursors carried from one chunk to the next.
+pub struct Cursors<'a> {
+    segment: SegmentCursor<'a>,
+    distance: usize,
+    inverse: usize,
+}
+
+impl SamplePlan {
+    /// Validates the request and plans its samples (nothing is evaluated yet,
+    /// except the arc-length table when one is needed).
+    pub fn new(req: SampleRequest, limits: &Limits, deadline: Deadline) -> Result<Self, Error> {
+        let (built, map) = build(
+            req.method,
+            req.params,
+            &req.keyframes,
+            req.transform.as_ref(),
+            limits,
+        )?;
+        let keys = req
+            .keyframes
+            .iter()
+            .map(|k| {
+                map.as_ref()
+                    .map_or(k.value.data, |m| m.point(&k.value.data))
+            })
+            .collect();
+        let curve = built.curve;
+        let order = match req.derivatives {
+            0 => Order::Value,
+            1 => Order::First,
+            2 => Order::Second,
+            n => {
+                return Err(Error::unprocessable(
+                    "/derivatives",
+                    format!("derivatives must be 0, 1 or 2, got {n}"),
+                ));
+            }
+        };
+        let spec = req.samples.unwrap_or_default();
+        let by_distance = req.parameterization == ParameterizationName::ArcLength;
+        let easing = req
+            .easing
+            .as_ref()
+            .map(|e| timing::parse_easing(e, "/easing"))
+            .transpose()?;
+        if spec.t.is_some() && by_distance {
+            return Err(Error::unprocessable(
+                "/parameterization",
+                "arc_length spreads its own samples; it cannot be combined with samples.t",
+            ));
+        }
+        if spec.t.is_some() && easing.is_some() {
+            return Err(Error::unprocessable(
+                "/easing",
+                "easing retimes a sample grid; it cannot be combined with samples.t",
+            ));
+        }
+        let table = if by_distance || req.include_arc_length {
+            Some(
+                ArcLengthTable::new(curve.as_ref(), deadline.at).map_err(|_| Error::Timeout {
+                    limit_ms: deadline.limit_ms,
+                })?,
+            )
+        } else {
+            None
+        };
+        let [a, b] = curve.domain();
+        // A path of length 0 has no distance to spread samples over: use time.
+        let length = table
+            .as_ref()
+            .map(|t| t.length())
+            .filter(|&l| by_distance && l > 0.0);
+        let (offsets, span, pointer) = grid(&spec, b - a, length, limits)?;
+        let extrapolate = match req.extrapolate {
+            ExtrapolateName::Clamp => Extrapolate::Clamp,
+            ExtrapolateName::Extend => Extrapolate::Extend,
+            ExtrapolateName::Periodic => Extrapolate::Periodic,
+            ExtrapolateName::Error => Extrapolate::Error,
+        };
+        let plan = Self {
+            method: req.method.as_str(),
+            curve,
+            continuity: built.continuity,
+            keys,
+            order,
+            extrapolate,
+            offsets,
+            span,
+            easing,
+            table,
+            by_distance: length.is_some(),
+            pointer,
+            deadline,
+        };
+        // Refuse out-of-domain samples before anything is produced.
+        if plan.extrapolate == Extrapolate::Error && !plan.by_distance {
+            let mut cursor = 0;
+            if let Some(i) =
+                (0..plan.len()).find(|&i| !(a..=b).contains(&plan.parameter(i, &mut cursor)))
+            {
+                return Err(Error::unprocessable(
+                    plan.pointer.at(i),
+                    format!(
+                        "sample {i} lies outside the domain [{a}, {b}] and extrapolate is \"error\""
+                    ),
+                ));
+            }
+        }
+        Ok(plan)
+    }
+
+    /// Number of samples.
+    pub fn len(&self) -> usize {
+        match &self.offsets {
+            Offsets::Explicit(t) => t.len(),
+            Offsets::Grid(g) => g.len(),
+        }
+    }
+
+    /// Whether there are no samples.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// The curve's domain.
+    pub fn domain(&self) -> [f64; 2] {
+        self.curve.domain()
+    }
+
+    /// The curve's length, when arc length was asked for.
+    pub fn length(&self) -> Option<f64> {
+        self.table.as_ref().map(|t| t.length())
+    }
+
+    /// Fresh cursors for a sweep.
+    pub fn cursors(&self) -> Cursors<'_> {
+        Cursors {
+            segment: SegmentCursor::new(self.curve.breaks()),
+            distance: 0,
+            inverse: 0,
+        }
+    }
+
+    /// Offset k after easing.
+    fn offset(&self, k: usize) -> f64 {
+        let o = match &self.offsets {
+            Offsets::Explicit(t) => return t[k],
+            Offsets::Grid(g) => g.get(k),
+        };
+        match self.easing {
+            Some(e) if self.span > 0.0 => self.span * e.apply(o / self.span),
+            _ => o,
+        }
+    }
+
+    /// The parameter of sample k (and its distance, in distance mode).
+    fn parameter(&self, k: usize, inverse: &mut usize) -> f64 {
+        let o = self.offset(k);
+        if matches!(self.offsets, Offsets::Explicit(_)) {
+            return o;
+        }
+        let [a, b] = self.curve.domain();
+        match (&self.table, self.by_distance) {
+            (Some(table), true) => {
+                table.parameter_at(self.curve.as_ref(), o.clamp(0.0, table.length()), inverse)
+            }
+            // The end of the span is the end of the domain exactly.
+            _ if o == self.span && self.span == b - a => b,
+            _ => a + o,
+        }
+    }
+
+    /// Evaluates samples `range` (in order; keep `cursors` across chunks).
+    pub fn chunk(&self, range: Range<usize>, cursors: &mut Cursors) -> Result<SampleSet, Error> {
+        let start = range.start;
+        let ts: Vec<f64> = range
+            .clone()
+            .map(|k| self.parameter(k, &mut cursors.inverse))
+            .collect();
+        let curve = self.curve.as_ref();
+        let mut set = sampling::evaluate_with(
+            curve,
+            ts,
+            self.order,
+            self.extrapolate,
+            self.deadline.at,
+            &mut cursors.segment,
+        )
+        .map_err(|e| match e {
+            EvaluateError::TimedOut => Error::Timeout {
+                limit_ms: self.deadline.limit_ms,
+            },
+            EvaluateError::Outside(i) => Error::unprocessable(
+                self.pointer.at(start + i),
+                "the sample lies outside the domain and extrapolate is \"error\"",
+            ),
+        })?;
+        if let Some(i) = set.first_non_finite() {
+            return Err(Error::unprocessable(
+                "/keyframes",
+                format!(
+                    "the curve is not finite in f64 at t = {} (sample {}): the inputs are too large or too close together",
+                    set.t[i],
+                    start + i
+                ),
+            ));
+        }
+        if let Some(table) = &self.table {
+            set.arc_length = if self.by_distance {
+                range
+                    .map(|k| self.offset(k).clamp(0.0, table.length()))
+                    .collect()
+            } else {
+                self.distances(table, &set.t, &mut cursors.distance)
+            };
+        }
+        Ok(set)
+    }
+
+    /// Distance from the start at each time-parameterised sample. Clamped and
+    /// wrapped samples take the distance of the parameter they were evaluated
+    /// at; extended ones integrate the end piece (negative before the start).
+    fn distances(&self, table: &ArcLengthTable, ts: &[f64], cursor: &mut usize) -> Vec<f64> {
+        let curve = self.curve.as_ref();
+        let [a, b] = curve.domain();
+        let last = curve.segment_count() - 1;
+        ts.iter()
+            .map(|&t| match self.extrapolate {
+                Extrapolate::Extend if t < a && b > a => -piece_length(curve, 0, t, a),
+                Extrapolate::Extend if t > b && b > a => {
+                    table.length() + piece_length(curve, last, b, t)
+                }
+                Extrapolate::Periodic => table.distance_at(curve, sampling::wrap(t, a, b), cursor),
+                _ => table.distance_at(curve, t.clamp(a, b), cursor),
+            })
+            .collect()
+    }
+
+    /// Every sample at once.
+    pub fn run(self) -> Result<Sampled, Error> {
+        let samples = {
+            let mut cursors = self.cursors();
+            self.chunk(0..self.len(), &mut cursors)?
+        };
+        Ok(Sampled {
+            method: self.method,
+            domain: self.curve.domain(),
+            arc_length: self.length(),
+            samples,
+            continuity: self.continuity,
+        })
+    }
+}
+
+/// Builds the grid a `samples` spec asks for, checked against the limit
+/// before anything is allocated. `time_span` is the domain's length;
+/// `length`, when given, the curve's length (the grid is then in distance).
+fn grid(
+    spec: &SamplesSpec,
+    time_span: f64,
+    length: Option<f64>,
+    limits: &Limits,
+) -> Result<(Offsets, f64, OutsidePointer), Error> {
+    let fps_mode = spec.fps.is_some() || spec.duration.is_some();
+    let modes = [
+        spec.count.is_some(),
+        fps_mode,
+        spec.step.is_some(),
+        spec.t.is_some(),
+    ];
+    if modes.iter().filter(|&&m| m).count() > 1 {
+        return Err(Error::schema(
+            "/samples",
+            "give exactly one of count, fps (with optional duration), step or t",
+        ));
+    }
+    let max = limits.max_samples;
+    let check = |n: f64, pointer: &str| {
+        if n > max as f64 {
+            Err(Error::too_large(
+                pointer,
+                format!("{n} samples exceed the limit of {max}"),
+            ))
+        } else {
+            Ok(n as usize)
+        }
+    };
+    let span = length.unwrap_or(time_span);
+    if let Some(ts) = &spec.t {
+        if ts.is_empty() {
+            return Err(Error::unprocessable("/samples/t", "give at least one t"));
+        }
+        check(ts.len() as f64, "/samples/t")?;
+        return Ok((
+            Offsets::Explicit(ts.clone()),
+            span,
+            OutsidePointer::Explicit,
+        ));
+    }
+    if let Some(h) = spec.step {
+        if h <= 0.0 {
+            return Err(Error::unprocessable(
+                "/samples/step",
+                "step must be positive",
+            ));
+        }
+        let len = check(sampling::regular_grid_len(span, h) + 1.0, "/samples/step")? - 1;
+        let grid = Grid::step(len, h, Some(span));
+        return Ok((
+            Offsets::Grid(grid),
+            span,
+            OutsidePointer::Field("/samples/step"),
+        ));
+    }
+    if fps_mode {
+        let fps = spec.fps.unwrap_or(DEFAULT_FPS);
+        if fps <= 0.0 {
+            return Err(Error::unprocessable("/samples/fps", "fps must be positive"));
+        }
+        let duration = spec.duration.unwrap_or(time_span);
+        if duration < 0.0 {
+            return Err(Error::unprocessable(
+                "/samples/duration",
+                "duration must not be negative",
+            ));
+        }
+        let len = check(
+            sampling::regular_grid_len(duration, 1.0 / fps) + 1.0,
+            "/samples/fps",
+        )? - 1;
+        // In distance, the frames cover the whole path in `duration` seconds.
+        let (span, per_second) = match length {
+            Some(l) if duration > 0.0 => (l, l / duration),
+            Some(l) => (l, 0.0),
+            None => (duration, 1.0),
+        };
+        let end = spec.duration.is_none().then_some(span);
+        let grid = Grid::rate(len, fps, per_second, end);
+        return Ok((
+            Offsets::Grid(grid),
+            span,
+            OutsidePointer::Field("/samples/duration"),
+        ));
+    }
+    let count = spec.count.unwrap_or(DEFAULT_COUNT);
+    if count < 2 {
+        return Err(Error::unprocessable(
+            "/samples/count",
+            "count must be at least 2",
+        ));
+    }
+    let count = check(count as f64, "/samples/count")?;
+    Ok((
+        Offsets::Grid(Grid::count(count, span)),
+        span,
+        OutsidePointer::Field("/samples/count"),
+    ))
+}
