@@ -297,10 +297,8 @@ impl Grid {
 
     /// Point k.
     pub fn get(&self, k: usize) -> f64 {
-        if k == self.len {
-            if let Some(end) = self.append {
-                return end;
-            }
+        if let Some(end) = self.append.filter(|_| k == self.len) {
+            return end;
         }
         match self.snap {
             Some(end) if k + 1 == self.len => end,
