@@ -19,11 +19,30 @@ info:
     - Request time limit and load shedding answer 503 with `Retry-After: 1`.
     - Problem `type`s are `tag:inbetween,2026:problem/<slug>` URIs; the slugs are
       listed in the Problem schema.
+    - Responses are compressed (gzip or br) when the request's Accept-Encoding asks.
+    - Representations follow Accept (quality values honoured; absent or */*:
+      JSON); one that cannot be produced is a 406. Errors are always
+      problem+json. CSV rows end in CRLF; in 1-D the columns are
+      t,value,dvalue,ddvalue,s. Streamed answers (CSV, NDJSON and f32 rows of
+      /v1/sample) compute their first rows before the status is sent; an error
+      after that ends the stream (NDJSON: with a last {"error": ...} line).
   license:
     name: MIT
 servers:
   - url: http://127.0.0.1:8080
 paths:
+  /:
+    get:
+      summary: The playground page
+      description: A self-contained page (no external assets) that draws the curves the API returns; click to add keyframes, drag to move them.
+      operationId: playground
+      responses:
+        "200":
+          description: The page.
+          content:
+            text/html:
+              schema:
+                type: string
   /healthz:
     get:
       summary: Liveness
@@ -97,13 +116,41 @@ paths:
               derivatives: 1
       responses:
         "200":
-          description: The samples.
+          description: The samples, in the representation Accept picks.
+          headers:
+            x-count:
+              description: Number of samples (streamed and binary representations).
+              schema:
+                type: integer
+            x-dimension:
+              description: Numbers per value (streamed and binary representations).
+              schema:
+                type: integer
           content:
             application/json:
               schema:
                 $ref: "#/components/schemas/SampleResponse"
+            text/csv:
+              schema:
+                type: string
+                description: Header t,x,y[,z[,w]] (t,value in 1-D), then dx.. and ddx.. with derivatives, s with arc length; one row per sample.
+            application/x-ndjson:
+              schema:
+                type: string
+                description: 'Streamed, one object per line: {"t", "value": [..], "derivative"?, "second_derivative"?, "arc_length"?}.'
+            application/octet-stream:
+              schema:
+                type: string
+                format: binary
+                description: Little-endian f32 rows t, values... (count * (dimension + 1) * 4 bytes).
+            image/svg+xml:
+              schema:
+                type: string
+                description: 2-D curves only (else 406); the curve as one path, keys as circles, control polygon dashed.
         "400":
           $ref: "#/components/responses/BadRequest"
+        "406":
+          $ref: "#/components/responses/NotAcceptable"
         "413":
           $ref: "#/components/responses/TooLarge"
         "415":
@@ -202,13 +249,28 @@ paths:
               fps: 24
       responses:
         "200":
-          description: One frame per 1/fps.
+          description: One frame per 1/fps, in the representation Accept picks.
           content:
             application/json:
               schema:
                 $ref: "#/components/schemas/CameraResponse"
+            text/csv:
+              schema:
+                type: string
+                description: Header t,x,y,z,qx,qy,qz,qw,fx,fy,fz,ux,uy,uz,fov.
+            application/x-ndjson:
+              schema:
+                type: string
+                description: One frame object per line.
+            application/octet-stream:
+              schema:
+                type: string
+                format: binary
+                description: Little-endian f32 rows t, x, y, z, qx, qy, qz, qw, fov (x-dimension 8, x-count).
         "400":
           $ref: "#/components/responses/BadRequest"
+        "406":
+          $ref: "#/components/responses/NotAcceptable"
         "413":
           $ref: "#/components/responses/TooLarge"
         "415":
@@ -245,6 +307,12 @@ components:
             $ref: "#/components/schemas/Problem"
     Unavailable:
       description: Overloaded (concurrency limit reached), past the request time limit, or shutting down. Carries Retry-After.
+      content:
+        application/problem+json:
+          schema:
+            $ref: "#/components/schemas/Problem"
+    NotAcceptable:
+      description: The Accept header names no representation this resource can produce (or SVG for a curve that is not 2-D).
       content:
         application/problem+json:
           schema:

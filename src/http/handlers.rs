@@ -1,16 +1,18 @@
 //! Route handlers. The computing ones parse, compute and serialise on the
 //! blocking pool, so that a large request never stalls the async threads.
 
-use axum::body::Bytes;
+use axum::body::{Body, Bytes};
 use axum::extract::State;
-use axum::http::{HeaderValue, Method, Uri, header};
+use axum::http::{HeaderMap, HeaderValue, Method, Uri, header};
 use axum::response::{IntoResponse, Response};
 use serde::Serialize;
+use tokio::sync::{mpsc, oneshot};
 
 use super::AppState;
 use super::extract::JsonBytes;
+use super::represent::{self, Representation, negotiate};
 use crate::api::{CoefficientsResponse, MethodsResponse, Rows, SampleResponse, parse};
-use crate::compute::{self, Coefficients, Sampled};
+use crate::compute::{self, Coefficients, SamplePlan, Sampled};
 use crate::error::Error;
 
 /// The OpenAPI document, served byte for byte as it is in the repository.
@@ -70,19 +72,148 @@ pub fn sample_json(s: &Sampled) -> Result<Vec<u8>, Error> {
     Ok(body)
 }
 
-/// `POST /v1/sample`.
+/// `POST /v1/sample`, in the representation the `Accept` header picks.
 pub async fn sample(
     State(state): State<AppState>,
+    headers: HeaderMap,
     JsonBytes(body): JsonBytes,
 ) -> Result<Response, Error> {
+    use Representation::*;
+    let representation = negotiate(&headers, &[Json, Csv, Ndjson, Binary, Svg])?;
     let limits = state.config.limits();
     let deadline = state.deadline();
-    let body = blocking(move || {
-        let req = parse::from_slice(&body)?;
-        sample_json(&compute::sample(req, &limits, deadline)?)
-    })
-    .await?;
-    Ok(with_type(body, "application/json"))
+    match representation {
+        Json => {
+            let body = blocking(move || {
+                let req = parse::from_slice(&body)?;
+                sample_json(&compute::sample(req, &limits, deadline)?)
+            })
+            .await?;
+            Ok(with_type(body, "application/json"))
+        }
+        Svg => {
+            let body = blocking(move || {
+                let plan = SamplePlan::new(parse::from_slice(&body)?, &limits, deadline)?;
+                let dim = plan.curve.dimension();
+                if dim != 2 {
+                    return Err(Error::NotAcceptable {
+                        detail: format!(
+                            "image/svg+xml draws 2-D curves; this one has dimension {dim}"
+                        ),
+                    });
+                }
+                let keys = plan.keys.clone();
+                Ok(represent::svg(&plan.run()?.samples.values, &keys))
+            })
+            .await?;
+            Ok(with_type(body, Svg.content_type()))
+        }
+        streamed => stream_samples(body, streamed, limits, deadline).await,
+    }
+}
+
+/// Samples per streamed chunk.
+const CHUNK: usize = 4096;
+/// Chunks buffered between the computation and the connection.
+const CHUNKS_IN_FLIGHT: usize = 4;
+
+/// What the first chunk tells about a streamed answer.
+struct StreamHead {
+    count: usize,
+    dim: usize,
+}
+
+/// Streams CSV, NDJSON or binary rows: the first chunk is computed before
+/// the answer starts (so its errors are still problems), the rest while the
+/// connection drains, with at most a few chunks in memory. An error after
+/// the first chunk ends the stream (with a last `{"error": ...}` line in NDJSON).
+async fn stream_samples(
+    body: Bytes,
+    representation: Representation,
+    limits: compute::Limits,
+    deadline: compute::Deadline,
+) -> Result<Response, Error> {
+    let (head_tx, head_rx) = oneshot::channel::<Result<StreamHead, Error>>();
+    let (tx, rx) = mpsc::channel::<Result<Bytes, std::io::Error>>(CHUNKS_IN_FLIGHT);
+    tokio::task::spawn_blocking(move || {
+        let plan = match parse::from_slice(&body)
+            .and_then(|req| SamplePlan::new(req, &limits, deadline))
+        {
+            Ok(plan) => plan,
+            Err(e) => {
+                let _ = head_tx.send(Err(e));
+                return;
+            }
+        };
+        let count = plan.len();
+        let mut cursors = plan.cursors();
+        let write =
+            |set: &crate::curve::sampling::SampleSet, out: &mut Vec<u8>| match representation {
+                Representation::Csv => represent::csv_rows(set, out),
+                Representation::Ndjson => represent::ndjson_rows(set, out),
+                _ => represent::binary_rows(set, out),
+            };
+        let mut out = Vec::new();
+        match plan.chunk(0..count.min(CHUNK), &mut cursors) {
+            Err(e) => {
+                let _ = head_tx.send(Err(e));
+                return;
+            }
+            Ok(set) => {
+                let _ = head_tx.send(Ok(StreamHead {
+                    count,
+                    dim: set.dim,
+                }));
+                if representation == Representation::Csv {
+                    out = represent::csv_header(
+                        set.dim,
+                        !set.d1.is_empty(),
+                        !set.d2.is_empty(),
+                        !set.arc_length.is_empty(),
+                    );
+                }
+                write(&set, &mut out);
+            }
+        }
+        if tx.blocking_send(Ok(Bytes::from(out))).is_err() {
+            return;
+        }
+        for start in (CHUNK..count).step_by(CHUNK) {
+            let item = match plan.chunk(start..(start + CHUNK).min(count), &mut cursors) {
+                Ok(set) => {
+                    let mut out = Vec::with_capacity(CHUNK * 64);
+                    write(&set, &mut out);
+                    Ok(Bytes::from(out))
+                }
+                Err(e) if representation == Representation::Ndjson => {
+                    let line = serde_json::json!({"error": {"status": e.status(), "title": e.title(), "detail": e.detail(), "pointer": e.pointer()}});
+                    let _ = tx.blocking_send(Ok(Bytes::from(format!("{line}\n"))));
+                    return;
+                }
+                Err(e) => Err(std::io::Error::other(e.to_string())),
+            };
+            let failed = item.is_err();
+            if tx.blocking_send(item).is_err() || failed {
+                return;
+            }
+        }
+    });
+    let head = head_rx.await.map_err(|_| Error::Internal {
+        detail: "the computation stopped before it began".into(),
+    })??;
+    // poll_fn keeps answering None once the channel is done (the body may be
+    // polled again after its end).
+    let mut rx = rx;
+    let stream = futures_util::stream::poll_fn(move |cx| rx.poll_recv(cx));
+    let mut response = Response::new(Body::from_stream(stream));
+    let h = response.headers_mut();
+    h.insert(
+        header::CONTENT_TYPE,
+        HeaderValue::from_static(representation.content_type()),
+    );
+    h.insert("x-count", HeaderValue::from(head.count));
+    h.insert("x-dimension", HeaderValue::from(head.dim));
+    Ok(response)
 }
 
 /// `POST /v1/coefficients`.
@@ -145,28 +276,60 @@ pub async fn easing(
     Ok(with_type(body, "application/json"))
 }
 
-/// `POST /v1/camera-path`.
+/// `POST /v1/camera-path`, as JSON, CSV, NDJSON or f32 rows.
 pub async fn camera_path(
     State(state): State<AppState>,
+    headers: HeaderMap,
     JsonBytes(body): JsonBytes,
 ) -> Result<Response, Error> {
+    use Representation::*;
+    let representation = negotiate(&headers, &[Json, Csv, Ndjson, Binary])?;
     let limits = state.config.limits();
     let deadline = state.deadline();
-    let body = blocking(move || {
+    let (body, count) = blocking(move || {
         let req = parse::from_slice(&body)?;
         let path = compute::camera::camera_path(req, &limits, deadline)?;
-        let response = crate::api::CameraResponse {
-            fps: path.fps,
-            count: path.frames.len(),
-            frames: path.frames,
-        };
-        serde_json::to_vec(&response).map_err(|e| Error::Internal {
-            detail: format!("could not serialise the response: {e}"),
-        })
+        let count = path.frames.len();
+        if representation == Json {
+            let response = crate::api::CameraResponse {
+                fps: path.fps,
+                count,
+                frames: path.frames,
+            };
+            let body = serde_json::to_vec(&response).map_err(|e| Error::Internal {
+                detail: format!("could not serialise the response: {e}"),
+            })?;
+            return Ok((body, count));
+        }
+        let mut out = Vec::with_capacity(count * 160);
+        if representation == Csv {
+            out.extend_from_slice(represent::CAMERA_CSV_HEADER.as_bytes());
+        }
+        for frame in &path.frames {
+            represent::camera_row(frame, representation, &mut out);
+        }
+        Ok((out, count))
     })
     .await?;
-    Ok(with_type(body, "application/json"))
+    let mut response = with_type(body, representation.content_type());
+    if representation == Binary {
+        let h = response.headers_mut();
+        h.insert("x-count", HeaderValue::from(count));
+        h.insert(
+            "x-dimension",
+            HeaderValue::from(represent::CAMERA_BINARY_DIMENSION),
+        );
+    }
+    Ok(response)
 }
+
+/// `GET /`: the playground page, self-contained.
+pub async fn playground() -> Response {
+    with_type(PLAYGROUND_HTML, "text/html; charset=utf-8")
+}
+
+/// The playground page (HTML, CSS and script in one file, no external assets).
+pub const PLAYGROUND_HTML: &str = include_str!("playground.html");
 
 /// `GET /v1/methods`.
 pub async fn methods() -> Result<Response, Error> {

@@ -4,6 +4,7 @@ pub mod extract;
 pub mod handlers;
 pub mod metrics;
 pub mod problem;
+pub mod represent;
 
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -17,6 +18,7 @@ use tower::limit::GlobalConcurrencyLimitLayer;
 use tower::load_shed::LoadShedLayer;
 use tower::timeout::TimeoutLayer;
 use tower::{BoxError, ServiceBuilder};
+use tower_http::compression::CompressionLayer;
 use tower_http::cors::{AllowOrigin, CorsLayer};
 
 use crate::config::Config;
@@ -26,6 +28,7 @@ use metrics::Metrics;
 /// Every route the server answers, as (verb, path). The OpenAPI document
 /// must list each of them; a test checks it.
 pub const ROUTES: &[(&str, &str)] = &[
+    ("GET", "/"),
     ("GET", "/healthz"),
     ("GET", "/openapi.yaml"),
     ("GET", "/metrics"),
@@ -132,6 +135,7 @@ pub fn router(state: AppState) -> Router {
         .route("/v1/methods", get(handlers::methods))
         .route_layer(limited);
     Router::new()
+        .route("/", get(handlers::playground))
         .route("/healthz", get(handlers::healthz))
         .route("/openapi.yaml", get(handlers::openapi))
         .route("/metrics", get(handlers::metrics))
@@ -139,6 +143,7 @@ pub fn router(state: AppState) -> Router {
         .fallback(handlers::not_found)
         .method_not_allowed_fallback(handlers::method_not_allowed)
         .layer(DefaultBodyLimit::max(config.max_body_bytes))
+        .layer(CompressionLayer::new())
         .layer(cors(&config))
         .layer(axum::middleware::from_fn_with_state(
             state.clone(),
