@@ -44,29 +44,23 @@ pub fn kochanek_bartels(
         };
         (into, out, h_in, h_out)
     };
-    // Local Hermite data: leaving key i on its out-interval, arriving at key i on its in-interval.
-    let leaving = |i: usize, d: usize| {
+    // Local Hermite data at key i: leaving (side +1, on its out-interval) or
+    // arriving (side -1, on its in-interval). The continuity term swaps sign
+    // between the two: (1 -/+ c) on the incoming difference, (1 +/- c) on the outgoing.
+    let tangent = |i: usize, d: usize, side: f64| {
         let Tcb {
             tension: t,
             continuity: c,
             bias: b,
         } = tcb[i];
         let (into, out, h_in, h_out) = step(i, d);
-        let raw = (1.0 - t) * (1.0 + b) * (1.0 - c) / 2.0 * into
-            + (1.0 - t) * (1.0 - b) * (1.0 + c) / 2.0 * out;
-        raw * 2.0 * h_out / (h_in + h_out)
+        let raw = (1.0 - t) * (1.0 + b) * (1.0 - side * c) / 2.0 * into
+            + (1.0 - t) * (1.0 - b) * (1.0 + side * c) / 2.0 * out;
+        let h = if side > 0.0 { h_out } else { h_in };
+        raw * 2.0 * h / (h_in + h_out)
     };
-    let arriving = |i: usize, d: usize| {
-        let Tcb {
-            tension: t,
-            continuity: c,
-            bias: b,
-        } = tcb[i];
-        let (into, out, h_in, h_out) = step(i, d);
-        let raw = (1.0 - t) * (1.0 + b) * (1.0 + c) / 2.0 * into
-            + (1.0 - t) * (1.0 - b) * (1.0 - c) / 2.0 * out;
-        raw * 2.0 * h_in / (h_in + h_out)
-    };
+    let leaving = |i, d| tangent(i, d, 1.0);
+    let arriving = |i, d| tangent(i, d, -1.0);
     PiecewisePolynomial::from_segments(times.to_vec(), dim, 3, |i, out| {
         for d in 0..dim {
             let c = hermite_cubic(
