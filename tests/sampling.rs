@@ -313,7 +313,24 @@ async fn every_method_passes_through_its_keys_in_every_dimension() {
             })
             .collect();
         let ts: Vec<f64> = keys.iter().map(|k| k["t"].as_f64().unwrap()).collect();
-        for method in ["step", "linear", "lagrange", "hermite"] {
+        for (method, params) in [
+            ("step", json!({})),
+            ("linear", json!({})),
+            ("lagrange", json!({})),
+            ("hermite", json!({})),
+            ("quadratic_spline", json!({})),
+            ("cubic_spline", json!({"bc": "natural"})),
+            ("cubic_spline", json!({})),
+            ("monotone_cubic", json!({"variant": "steffen"})),
+            ("monotone_cubic", json!({"variant": "makima"})),
+            ("catmull_rom", json!({})),
+            ("catmull_rom", json!({"alpha": 0.5, "tension": 0.3})),
+            (
+                "kochanek_bartels",
+                json!({"tension": 0.2, "continuity": -0.4, "bias": 0.5}),
+            ),
+            ("composite_bezier", json!({"auto": "clamped"})),
+        ] {
             let keys: Vec<Value> = keys
                 .iter()
                 .map(|k| {
@@ -325,7 +342,7 @@ async fn every_method_passes_through_its_keys_in_every_dimension() {
                 })
                 .collect();
             let r = s
-                .sample(&json!({"method": method, "keyframes": keys, "samples": {"t": ts}}))
+                .sample(&json!({"method": method, "params": params, "keyframes": keys, "samples": {"t": ts}}))
                 .await;
             assert_eq!(r["dimension"], dim);
             for (i, k) in keys.iter().enumerate() {

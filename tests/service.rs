@@ -288,3 +288,89 @@ async fn shutdown_drains_in_flight_requests() {
     let body: serde_json::Value = serde_json::from_slice(&body).unwrap();
     assert_eq!(body["count"], 1_000_000);
 }
+
+#[tokio::test]
+async fn over_the_concurrency_limit_is_a_503() {
+    let mut config = Config::defaults();
+    config.concurrency_limit = 1;
+    let s = start_with(config).await;
+    let client = s.client.clone();
+    let url = s.url("/v1/sample");
+    let slow = tokio::spawn(async move {
+        let r = client.post(url).json(&big_request()).send().await?;
+        let status = r.status();
+        r.bytes().await.map(|_| status)
+    });
+    // While the slow request holds the only permit, another API request is shed.
+    tokio::time::sleep(Duration::from_millis(300)).await;
+    let body =
+        json!({"method": "linear", "keyframes": [{"t": 0, "value": 0}, {"t": 1, "value": 1}]});
+    let r = s.post("/v1/sample", &body).await;
+    r.assert_problem(503, None);
+    assert_eq!(r.headers["retry-after"], "1");
+    // Health is outside the limit.
+    assert_eq!(s.get("/healthz").await.status, 200);
+    assert_eq!(slow.await.unwrap().unwrap(), 200);
+    // And once it is done, requests are served again.
+    assert_eq!(s.post("/v1/sample", &body).await.status, 200);
+}
+
+/// The real binary: serves on the address it is given, and SIGTERM makes it exit 0.
+#[cfg(unix)]
+#[test]
+fn the_binary_exits_cleanly_on_sigterm() {
+    use std::io::{BufRead, BufReader};
+    use std::process::{Command, Stdio};
+    let mut child = Command::new(env!("CARGO_BIN_EXE_inbetween"))
+        .args(["--addr", "127.0.0.1:0", "--log-format", "json"])
+        .stdout(Stdio::piped())
+        .spawn()
+        .expect("the binary starts");
+    let stdout = child.stdout.take().unwrap();
+    let mut lines = BufReader::new(stdout).lines();
+    let addr = loop {
+        let line = lines.next().expect("a log line").unwrap();
+        let entry: serde_json::Value = serde_json::from_str(&line).unwrap();
+        if entry["fields"]["message"] == "inbetween listening" {
+            break entry["fields"]["addr"].as_str().unwrap().to_string();
+        }
+    };
+    // One real request over TCP, by hand.
+    use std::io::{Read, Write};
+    let mut conn = std::net::TcpStream::connect(&addr).unwrap();
+    conn.write_all(b"GET /healthz HTTP/1.1\r\nhost: x\r\nconnection: close\r\n\r\n")
+        .unwrap();
+    let mut answer = String::new();
+    conn.read_to_string(&mut answer).unwrap();
+    assert!(answer.starts_with("HTTP/1.1 200"), "{answer}");
+    assert!(answer.ends_with(r#"{"status":"ok"}"#));
+    let killed = Command::new("kill")
+        .args(["-TERM", &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(killed.success());
+    let status = child.wait().unwrap();
+    assert_eq!(status.code(), Some(0));
+}
+
+#[test]
+fn help_lists_every_limit() {
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_inbetween"))
+        .arg("--help")
+        .output()
+        .unwrap();
+    let text = String::from_utf8(out.stdout).unwrap();
+    for flag in [
+        "--addr",
+        "--max-body-bytes",
+        "--max-keyframes",
+        "--max-samples",
+        "--request-timeout-ms",
+        "--concurrency-limit",
+        "--shutdown-grace-ms",
+        "--cors-origins",
+        "--log-format",
+    ] {
+        assert!(text.contains(flag), "--help lacks {flag}");
+    }
+}

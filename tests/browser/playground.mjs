@@ -12,8 +12,9 @@ import { chromium } from "playwright-core";
 const binary = process.argv[2] ?? "target/debug/inbetween";
 const screenshot = process.argv[3] ?? "target/playground.png";
 const browserPath = process.env.CHROMIUM ?? "/usr/bin/chromium";
+// A rejection after `ms`; unref'd, so a pending limit never keeps node alive.
 const limit = (ms, what) =>
-  new Promise((_, reject) => setTimeout(() => reject(new Error(`timed out: ${what}`)), ms));
+  new Promise((_, reject) => setTimeout(() => reject(new Error(`timed out: ${what}`)), ms).unref());
 
 function startServer() {
   const server = spawn(binary, ["--addr", "127.0.0.1:0", "--log-format", "json"], {
@@ -90,6 +91,7 @@ async function run() {
 try {
   await Promise.race([run(), limit(120000, "browser test")]);
   console.log("browser: 1 passed, 0 failed");
+  process.exit(0);
 } catch (e) {
   console.error(e.stack ?? String(e));
   console.log("browser: 0 passed, 1 failed");
