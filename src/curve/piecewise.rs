@@ -73,6 +73,17 @@ impl Curve for PiecewisePolynomial {
         let mut jet = Jet::default();
         for d in 0..self.dim {
             let c = self.coefficients(segment, d);
+            if let &[c0, c1, c2, c3] = c {
+                // Cubics (most methods): Horner unrolled.
+                jet.value[d] = ((c3 * u + c2) * u + c1) * u + c0;
+                if order >= Order::First {
+                    jet.d1[d] = ((3.0 * c3 * u + 2.0 * c2) * u + c1) * inv_h;
+                    if order == Order::Second {
+                        jet.d2[d] = (6.0 * c3 * u + 2.0 * c2) * inv_h * inv_h;
+                    }
+                }
+                continue;
+            }
             if order == Order::Value {
                 jet.value[d] = poly::eval(c, u);
             } else {
