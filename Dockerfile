@@ -3,9 +3,11 @@
 FROM rust:1-slim-bookworm AS build
 WORKDIR /src
 # Dependencies first, so that they are cached across source changes.
+# The manifest names its benches, so their files must be there too.
 COPY Cargo.toml Cargo.lock ./
+COPY benches ./benches
 RUN mkdir src && echo 'fn main() {}' > src/main.rs && touch src/lib.rs \
-    && cargo build --release --locked && rm -rf src
+    && cargo build --release --locked --bin inbetween && rm -rf src
 COPY openapi.yaml ./
 COPY src ./src
 RUN touch src/main.rs src/lib.rs && cargo build --release --locked --bin inbetween

@@ -8,9 +8,9 @@ info:
     trajectory) or the polynomial pieces of the curve. All numbers are f64.
 
     Choices where the contract is silent:
-    - A sample outside the domain with `extrapolate: "clamp"` or `"periodic"`
-      reports the requested `t` (the timeline), evaluated at the clamped or
-      wrapped parameter.
+    - A sample outside the domain with `extrapolate: "clamp"` reports the
+      requested `t` (the timeline), evaluated at the clamped parameter; with
+      `"periodic"` it reports the wrapped `t` it was evaluated at.
     - A `samples` object with more than one mode is a 400 (schema); a mode
       with a value out of range (count < 2, step <= 0, fps <= 0, duration < 0,
       empty t) is a 422.
@@ -406,7 +406,7 @@ components:
         - kochanek_bartels: `tension`, `continuity`, `bias` in [-1, 1] (default 0); a key's `tcb` overrides them.
         - bezier: `domain` [a, b] (default [0, 1]), `split_at` u in (0, 1): the same curve as two segments. At most 1024 control points.
         - composite_bezier: `auto` "smooth" (default; C1) or "clamped" (flat at extrema, never overshooting) for the handles a key does not give. Responses carry `continuity`, one of C0/G1/C1 per interior key.
-        - bspline: `degree` 1..=10 (default 3), `knots` "clamped" (default), "uniform" or the full vector (n + degree + 1 non-decreasing numbers, a value repeated at most degree + 1 times), `weights` (positive, one per point: NURBS; /v1/coefficients refuses rational curves with 422), `closed` (periodic; the first point is not repeated; uniform knots), `domain` [a, b] (default [0, 1]).
+        - bspline: `degree` 1..=10 (default 3), `knots` "clamped" (default), "uniform" or the full vector (n + degree + 1 non-decreasing numbers, a value repeated at most degree + 1 times), `weights` (positive, one per point: NURBS; /v1/coefficients refuses rational curves with 422), `closed` (periodic; the first point is not repeated; uniform knots), `domain` [a, b] (default [0, 1]; with explicit knots, their own [knots[degree], knots[n]]).
       type: object
       properties:
         position:
@@ -558,7 +558,10 @@ components:
       description: |
         For t outside the domain: clamp holds the end value with zero
         derivatives; extend continues the end polynomial pieces (step holds);
-        periodic wraps t into the domain; error is a 422 pointing at the sample.
+        periodic wraps t into the domain (and reports the wrapped t); error is
+        a 422 pointing at the sample (samples.t), or at the field whose grid
+        reached past the domain (duration, or easing when an overshooting
+        easing did).
     SampleRequest:
       type: object
       additionalProperties: false

@@ -278,6 +278,11 @@ async fn camera_errors() {
         (json!({"orientation": "lerp"}), 400, "/orientation"),
         (json!({"zoom": 2}), 400, "/zoom"),
         (json!({"easing": "ease_in_nope"}), 400, "/easing"),
+        (
+            json!({"position_method": "hermite"}),
+            422,
+            "/position_method",
+        ),
     ] {
         let mut body = json!({"keyframes": two});
         for (k, v) in extra.as_object().unwrap() {

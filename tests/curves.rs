@@ -743,3 +743,26 @@ async fn bad_bspline_and_transform_params() {
     assert!(close(y[0], 1.0) && y[1].abs() < 1e-15);
     assert_all_close(&c["segments"][0]["coefficients"][2], &[0.0, 5.0]);
 }
+
+#[tokio::test]
+async fn explicit_knots_keep_their_own_domain() {
+    let s = start().await;
+    let pts = control(&[[0.0, 0.0], [1.0, 2.0], [3.0, 3.0], [4.0, 0.0], [6.0, 1.0]]);
+    let knots = json!([0, 0, 0, 0, 2, 4, 4, 4, 4]);
+    let r = s
+        .sample(&json!({"method": "bspline", "params": {"knots": knots}, "keyframes": pts, "samples": {"count": 3}}))
+        .await;
+    assert_eq!(r["domain"], json!([0.0, 4.0]));
+    assert_eq!(floats(&r["t"]), vec![0.0, 2.0, 4.0]);
+    assert_eq!(floats(&r["values"][2]), vec![6.0, 1.0]);
+    let c = s
+        .coefficients(&json!({"method": "bspline", "params": {"knots": knots}, "keyframes": pts}))
+        .await;
+    assert_eq!(c["segments"][0]["interval"], json!([0.0, 2.0]));
+    assert_eq!(c["segments"][1]["interval"], json!([2.0, 4.0]));
+    // A domain given with them still rescales.
+    let r = s
+        .sample(&json!({"method": "bspline", "params": {"knots": knots, "domain": [0, 1]}, "keyframes": pts, "samples": {"count": 3}}))
+        .await;
+    assert_eq!(r["domain"], json!([0.0, 1.0]));
+}

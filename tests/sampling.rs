@@ -198,8 +198,8 @@ async fn extrapolation_modes() {
     assert_eq!(first(&r["values"]), vec![-1.0, 0.5, 3.0, 5.0, 8.0]);
     assert_eq!(first(&r["derivatives"]), vec![1.0, 1.0, 2.0, 2.0, 2.0]);
     let r = s.sample(&ask("periodic")).await;
-    // -1 wraps to 1, 3 to 1, 4.5 to 0.5.
-    assert_eq!(floats(&r["t"]), vec![-1.0, 0.5, 2.0, 3.0, 4.5]);
+    // -1 wraps to 1, 3 to 1, 4.5 to 0.5; the wrapped t is reported.
+    assert_eq!(floats(&r["t"]), vec![1.0, 0.5, 2.0, 1.0, 0.5]);
     assert_eq!(first(&r["values"]), vec![1.0, 0.5, 3.0, 1.0, 0.5]);
     let r = s.post("/v1/sample", &ask("error")).await;
     r.assert_problem(422, Some("/samples/t/0"));
@@ -208,6 +208,11 @@ async fn extrapolation_modes() {
         .sample(&json!({"method": "linear", "keyframes": keys, "samples": {"t": [0, 2]}, "extrapolate": "error"}))
         .await;
     assert_eq!(first(&r["values"]), vec![0.0, 3.0]);
+    // A parameter a hair from a node (1e-310 from 0) is that node, not a NaN.
+    let r = s
+        .sample(&json!({"method": "lagrange", "keyframes": keys, "samples": {"t": [1e-310]}, "derivatives": 2}))
+        .await;
+    assert_eq!(first(&r["values"]), vec![0.0]);
     // Lagrange extends its one polynomial: through (0,0), (1,1), (2,3) it is (t^2 + t)/2.
     let r = s
         .sample(&json!({"method": "lagrange", "keyframes": keys, "samples": {"t": [3, -2]}, "extrapolate": "extend"}))

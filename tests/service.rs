@@ -262,6 +262,24 @@ async fn request_time_limit_is_a_503() {
     let p = r.assert_problem(503, None);
     assert!(p["detail"].as_str().unwrap().contains("1 ms"));
     assert_eq!(r.headers["retry-after"], "1");
+    // Arc length counts too: the table and the inversions watch the clock.
+    let mut by_distance = big_request();
+    by_distance["parameterization"] = json!("arc_length");
+    by_distance["method"] = json!("catmull_rom");
+    s.post("/v1/sample", &by_distance)
+        .await
+        .assert_problem(503, None);
+    for accept in ["text/csv", "application/x-ndjson"] {
+        let r = s
+            .reply(
+                s.client
+                    .post(s.url("/v1/sample"))
+                    .header("accept", accept)
+                    .json(&by_distance),
+            )
+            .await;
+        r.assert_problem(503, None);
+    }
     // Health is not limited.
     assert_eq!(s.get("/healthz").await.status, 200);
 }

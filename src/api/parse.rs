@@ -16,6 +16,15 @@ pub fn from_slice<T: DeserializeOwned>(body: &[u8]) -> Result<T, Error> {
     Ok(parsed)
 }
 
+/// [`from_slice`] refusing (413) keyframe lists longer than `max_keyframes`
+/// while they are read.
+pub fn from_slice_limited<T: DeserializeOwned>(
+    body: &[u8],
+    max_keyframes: usize,
+) -> Result<T, Error> {
+    super::request::with_keyframe_limit(max_keyframes, || from_slice(body))
+}
+
 /// Parses an already-parsed JSON value found at `prefix` (e.g. `/params`).
 pub fn from_value<T: DeserializeOwned>(value: Value, prefix: &str) -> Result<T, Error> {
     serde_path_to_error::deserialize(value).map_err(|e| to_error(e, prefix))
@@ -46,6 +55,12 @@ fn to_error(e: serde_path_to_error::Error<serde_json::Error>, prefix: &str) -> E
                 pointer.push_str(&leaf);
             }
         }
+    }
+    if message.starts_with(super::request::KEYFRAME_LIMIT_MARKER) {
+        return Error::TooLarge {
+            detail: message,
+            pointer: Some("/keyframes".into()),
+        };
     }
     let pointer = Some(pointer).filter(|p| !p.is_empty());
     let detail = message;

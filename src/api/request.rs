@@ -1,10 +1,63 @@
 //! Request bodies of `/v1/sample` and `/v1/coefficients`, as they arrive.
 //! Shape only: ranges and cross-field rules are checked in `crate::compute`.
 
+use std::cell::Cell;
+use std::fmt;
+use std::marker::PhantomData;
+
 use serde::Deserialize;
+use serde::de::{self, Deserializer, SeqAccess, Visitor};
 use serde_json::{Map, Value};
 
 use super::vector::Vector;
+
+thread_local! {
+    /// The most keyframes a request parsed on this thread may carry.
+    static KEYFRAME_LIMIT: Cell<usize> = const { Cell::new(usize::MAX) };
+}
+
+/// Starts the message of the error a keyframe list over the limit raises.
+pub const KEYFRAME_LIMIT_MARKER: &str = "keyframe limit exceeded";
+
+/// Runs `parse` with keyframe lists cut off after `limit` items, so that an
+/// oversized list is refused while it is read, not after it is in memory.
+pub fn with_keyframe_limit<T>(limit: usize, parse: impl FnOnce() -> T) -> T {
+    let before = KEYFRAME_LIMIT.replace(limit);
+    let out = parse();
+    KEYFRAME_LIMIT.set(before);
+    out
+}
+
+/// Reads a keyframe list, failing as soon as it passes the thread's limit.
+fn bounded_keyframes<'de, D, T>(deserializer: D) -> Result<Vec<T>, D::Error>
+where
+    D: Deserializer<'de>,
+    T: Deserialize<'de>,
+{
+    struct Bounded<T>(PhantomData<T>);
+    impl<'de, T: Deserialize<'de>> Visitor<'de> for Bounded<T> {
+        type Value = Vec<T>;
+
+        fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+            f.write_str("an array of keyframes")
+        }
+
+        fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<Vec<T>, A::Error> {
+            let limit = KEYFRAME_LIMIT.get();
+            let mut out = Vec::with_capacity(seq.size_hint().unwrap_or(0).min(4096));
+            while let Some(key) = seq.next_element()? {
+                if out.len() == limit {
+                    return Err(de::Error::custom(format!(
+                        "{KEYFRAME_LIMIT_MARKER}: more than {limit} keyframes"
+                    )));
+                }
+                out.push(key);
+            }
+            Ok(out)
+        }
+    }
+    deserializer.deserialize_seq(Bounded(PhantomData))
+}
 
 /// The interpolation methods this build serves.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
@@ -136,6 +189,7 @@ pub struct SampleRequest {
     pub method: MethodName,
     #[serde(default)]
     pub params: Option<Map<String, Value>>,
+    #[serde(deserialize_with = "bounded_keyframes")]
     pub keyframes: Vec<Keyframe>,
     #[serde(default)]
     pub transform: Option<TransformSpec>,
@@ -179,6 +233,7 @@ pub struct CoefficientsRequest {
     pub method: MethodName,
     #[serde(default)]
     pub params: Option<Map<String, Value>>,
+    #[serde(deserialize_with = "bounded_keyframes")]
     pub keyframes: Vec<Keyframe>,
     #[serde(default)]
     pub transform: Option<TransformSpec>,
@@ -381,6 +436,7 @@ pub enum KnotsName {
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct CameraRequest {
+    #[serde(deserialize_with = "bounded_keyframes")]
     pub keyframes: Vec<CameraKeyframe>,
     #[serde(default)]
     pub position_method: Option<MethodName>,

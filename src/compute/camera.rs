@@ -253,6 +253,12 @@ pub fn camera_path(
         ));
     }
     let method = req.position_method.unwrap_or(MethodName::CatmullRom);
+    if method == MethodName::Hermite {
+        return Err(Error::unprocessable(
+            "/position_method",
+            "hermite needs tangents, which camera keyframes do not carry; use composite_bezier or catmull_rom",
+        ));
+    }
     let params = match (&req.params, method) {
         // The default path is centripetal Catmull-Rom: no cusps, no self-intersections.
         (None, MethodName::CatmullRom) => Some(Map::from_iter([("alpha".to_string(), json!(0.5))])),

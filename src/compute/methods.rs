@@ -403,7 +403,6 @@ fn bspline(p: BsplineParams, keyframes: &[Keyframe], limits: &Limits) -> Result<
             ));
         }
     }
-    let t_domain = domain(p.domain)?;
     let (points, weights, knots) = if p.closed {
         if p.knots.is_some() {
             return Err(Error::unprocessable(
@@ -432,6 +431,11 @@ fn bspline(p: BsplineParams, keyframes: &[Keyframe], limits: &Limits) -> Result<
             Some(KnotsSpec::Explicit(u)) => explicit_knots(u, n, degree)?,
         };
         (k.values.clone(), p.weights.clone(), knots)
+    };
+    // Explicit knots keep their own parameter range unless a domain is given.
+    let t_domain = match (p.domain, &p.knots) {
+        (None, Some(KnotsSpec::Explicit(_))) => knots.domain(),
+        (d, _) => domain(d)?,
     };
     let curve = BSplineCurve::new(&points, weights.as_deref(), k.dim, knots, t_domain);
     Ok(Built {

@@ -3,6 +3,7 @@
 //! memory for one chunk, not for the whole request.
 
 use std::ops::Range;
+use std::time::Instant;
 
 use crate::api::{ExtrapolateName, ParameterizationName, SampleRequest, SamplesSpec};
 use crate::curve::arc_length::{ArcLengthTable, piece_length};
@@ -12,6 +13,9 @@ use crate::curve::{Curve, Order, Point};
 use crate::error::Error;
 
 use super::{DEFAULT_COUNT, DEFAULT_FPS, Deadline, Limits, Sampled, build, timing};
+
+/// How many parameters are computed between two looks at the clock.
+const CLOCK_STRIDE: usize = 64;
 
 /// Where an out-of-domain sample's error points.
 #[derive(Debug, Clone, Copy)]
@@ -159,8 +163,15 @@ impl SamplePlan {
             if let Some(i) =
                 (0..plan.len()).find(|&i| !(a..=b).contains(&plan.parameter(i, &mut cursor)))
             {
+                // Blame the easing when the grid point itself was inside.
+                let uneased = plan.time_of(plan.grid_offset(i));
+                let pointer = if plan.easing.is_some() && (a..=b).contains(&uneased) {
+                    "/easing".to_string()
+                } else {
+                    plan.pointer.at(i)
+                };
                 return Err(Error::unprocessable(
-                    plan.pointer.at(i),
+                    pointer,
                     format!(
                         "sample {i} lies outside the domain [{a}, {b}] and extrapolate is \"error\""
                     ),
@@ -204,47 +215,85 @@ impl SamplePlan {
 
     /// Offset k after easing.
     fn offset(&self, k: usize) -> f64 {
-        let o = match &self.offsets {
-            Offsets::Explicit(t) => return t[k],
-            Offsets::Grid(g) => g.get(k),
-        };
+        let o = self.grid_offset(k);
         match self.easing {
-            Some(e) if self.span > 0.0 => self.span * e.apply(o / self.span),
+            Some(e) if self.span > 0.0 && !self.explicit() => self.span * e.apply(o / self.span),
             _ => o,
         }
     }
 
-    /// The parameter of sample k (and its distance, in distance mode).
-    fn parameter(&self, k: usize, inverse: &mut usize) -> f64 {
-        let o = self.offset(k);
-        if matches!(self.offsets, Offsets::Explicit(_)) {
+    /// Offset k before easing (explicit t: the time itself).
+    fn grid_offset(&self, k: usize) -> f64 {
+        match &self.offsets {
+            Offsets::Explicit(t) => t[k],
+            Offsets::Grid(g) => g.get(k),
+        }
+    }
+
+    fn explicit(&self) -> bool {
+        matches!(self.offsets, Offsets::Explicit(_))
+    }
+
+    /// The time of an offset on a time grid.
+    fn time_of(&self, o: f64) -> f64 {
+        if self.explicit() {
             return o;
         }
         let [a, b] = self.curve.domain();
+        // The end of the span is the end of the domain exactly.
+        if o == self.span && self.span == b - a {
+            b
+        } else {
+            a + o
+        }
+    }
+
+    /// The parameter of sample k.
+    fn parameter(&self, k: usize, inverse: &mut usize) -> f64 {
+        let o = self.offset(k);
         match (&self.table, self.by_distance) {
             (Some(table), true) => {
                 table.parameter_at(self.curve.as_ref(), o.clamp(0.0, table.length()), inverse)
             }
-            // The end of the span is the end of the domain exactly.
-            _ if o == self.span && self.span == b - a => b,
-            _ => a + o,
+            _ => self.time_of(o),
         }
     }
 
-    /// Evaluates samples `range` (in order; keep `cursors` across chunks).
-    pub fn chunk(&self, range: Range<usize>, cursors: &mut Cursors) -> Result<SampleSet, Error> {
+    /// The deadline the plan was made with.
+    pub fn deadline(&self) -> Deadline {
+        self.deadline
+    }
+
+    fn timed_out(&self) -> Error {
+        Error::Timeout {
+            limit_ms: self.deadline.limit_ms,
+        }
+    }
+
+    /// Evaluates samples `range` (in order; keep `cursors` across chunks),
+    /// giving up at `deadline`.
+    pub fn chunk(
+        &self,
+        range: Range<usize>,
+        cursors: &mut Cursors,
+        deadline: Instant,
+    ) -> Result<SampleSet, Error> {
         let start = range.start;
-        let ts: Vec<f64> = range
-            .clone()
-            .map(|k| self.parameter(k, &mut cursors.inverse))
-            .collect();
+        let mut ts = Vec::with_capacity(range.len());
+        for k in range.clone() {
+            // Inverting arc length can cost much per sample: look at the clock often.
+            if k % CLOCK_STRIDE == 0 && Instant::now() > deadline {
+                return Err(self.timed_out());
+            }
+            ts.push(self.parameter(k, &mut cursors.inverse));
+        }
         let curve = self.curve.as_ref();
         let mut set = sampling::evaluate_with(
             curve,
             ts,
             self.order,
             self.extrapolate,
-            self.deadline.at,
+            deadline,
             &mut cursors.segment,
         )
         .map_err(|e| match e {
@@ -272,7 +321,7 @@ impl SamplePlan {
                     .map(|k| self.offset(k).clamp(0.0, table.length()))
                     .collect()
             } else {
-                self.distances(table, &set.t, &mut cursors.distance)
+                self.distances(table, &set.t, &mut cursors.distance, deadline)?
             };
         }
         Ok(set)
@@ -281,18 +330,32 @@ impl SamplePlan {
     /// Distance from the start at each time-parameterised sample. Clamped and
     /// wrapped samples take the distance of the parameter they were evaluated
     /// at; extended ones integrate the end piece (negative before the start).
-    fn distances(&self, table: &ArcLengthTable, ts: &[f64], cursor: &mut usize) -> Vec<f64> {
+    fn distances(
+        &self,
+        table: &ArcLengthTable,
+        ts: &[f64],
+        cursor: &mut usize,
+        deadline: Instant,
+    ) -> Result<Vec<f64>, Error> {
         let curve = self.curve.as_ref();
         let [a, b] = curve.domain();
         let last = curve.segment_count() - 1;
         ts.iter()
-            .map(|&t| match self.extrapolate {
-                Extrapolate::Extend if t < a && b > a => -piece_length(curve, 0, t, a),
-                Extrapolate::Extend if t > b && b > a => {
-                    table.length() + piece_length(curve, last, b, t)
+            .enumerate()
+            .map(|(i, &t)| {
+                if i % CLOCK_STRIDE == 0 && Instant::now() > deadline {
+                    return Err(self.timed_out());
                 }
-                Extrapolate::Periodic => table.distance_at(curve, sampling::wrap(t, a, b), cursor),
-                _ => table.distance_at(curve, t.clamp(a, b), cursor),
+                Ok(match self.extrapolate {
+                    Extrapolate::Extend if t < a && b > a => -piece_length(curve, 0, t, a),
+                    Extrapolate::Extend if t > b && b > a => {
+                        table.length() + piece_length(curve, last, b, t)
+                    }
+                    Extrapolate::Periodic => {
+                        table.distance_at(curve, sampling::wrap(t, a, b), cursor)
+                    }
+                    _ => table.distance_at(curve, t.clamp(a, b), cursor),
+                })
             })
             .collect()
     }
@@ -301,7 +364,7 @@ impl SamplePlan {
     pub fn run(self) -> Result<Sampled, Error> {
         let samples = {
             let mut cursors = self.cursors();
-            self.chunk(0..self.len(), &mut cursors)?
+            self.chunk(0..self.len(), &mut cursors, self.deadline.at)?
         };
         Ok(Sampled {
             method: self.method,

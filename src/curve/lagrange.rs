@@ -14,6 +14,9 @@ use super::{Curve, Jet, MAX_DIM, Order, Point, Variable, poly};
 /// numerical hazard (Runge's phenomenon) and a spline is the right tool.
 pub const MAX_KEYS: usize = 64;
 
+/// Distances (in the rescaled variable) below which a parameter is its node.
+const NODE_TOLERANCE: f64 = 1e-280;
+
 /// The interpolating polynomial of degree `n - 1` through n keys.
 #[derive(Debug, Clone)]
 pub struct LagrangeCurve {
@@ -140,7 +143,9 @@ impl Curve for LagrangeCurve {
         let mut denom = 0.0;
         for j in 0..n {
             diff[j] = u - self.nodes[j];
-            if diff[j] == 0.0 {
+            // Closer than this, w / diff overflows; the value is the node's
+            // to every digit anyway.
+            if diff[j].abs() < NODE_TOLERANCE {
                 return scale_derivatives(self.at_node(j, order), 1.0 / span);
             }
             a[j] = self.weights[j] / diff[j];

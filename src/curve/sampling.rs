@@ -128,7 +128,8 @@ pub fn evaluate(
     evaluate_with(curve, ts, order, extrapolate, deadline, &mut cursor)
 }
 
-/// [`evaluate`] with a cursor kept across calls (a sweep in chunks).
+/// [`evaluate`] with a cursor kept across calls (a sweep in chunks). Clamped
+/// samples report the requested t, wrapped ones the t they were evaluated at.
 pub fn evaluate_with(
     curve: &dyn Curve,
     ts: Vec<f64>,
@@ -149,6 +150,11 @@ pub fn evaluate_with(
         arc_length: Vec::new(),
     };
     let zero = [0.0; super::MAX_DIM];
+    let mut wrapped = Vec::with_capacity(if extrapolate == Extrapolate::Periodic {
+        n
+    } else {
+        0
+    });
     for (i, &t) in ts.iter().enumerate() {
         if i % DEADLINE_STRIDE == DEADLINE_STRIDE - 1 && Instant::now() > deadline {
             return Err(EvaluateError::TimedOut);
@@ -163,6 +169,9 @@ pub fn evaluate_with(
         };
         let segment = cursor.locate(at);
         let jet = curve.evaluate(segment, at, order);
+        if extrapolate == Extrapolate::Periodic {
+            wrapped.push(at);
+        }
         out.values.extend_from_slice(&jet.value[..dim]);
         if order >= Order::First {
             out.d1
@@ -173,7 +182,11 @@ pub fn evaluate_with(
             }
         }
     }
-    out.t = ts;
+    out.t = if extrapolate == Extrapolate::Periodic {
+        wrapped
+    } else {
+        ts
+    };
     Ok(out)
 }
 

@@ -85,7 +85,7 @@ pub async fn sample(
     match representation {
         Json => {
             let body = blocking(move || {
-                let req = parse::from_slice(&body)?;
+                let req = parse::from_slice_limited(&body, limits.max_keyframes)?;
                 sample_json(&compute::sample(req, &limits, deadline)?)
             })
             .await?;
@@ -93,7 +93,11 @@ pub async fn sample(
         }
         Svg => {
             let body = blocking(move || {
-                let plan = SamplePlan::new(parse::from_slice(&body)?, &limits, deadline)?;
+                let plan = SamplePlan::new(
+                    parse::from_slice_limited(&body, limits.max_keyframes)?,
+                    &limits,
+                    deadline,
+                )?;
                 let dim = plan.curve.dimension();
                 if dim != 2 {
                     return Err(Error::NotAcceptable {
@@ -108,7 +112,7 @@ pub async fn sample(
             .await?;
             Ok(with_type(body, Svg.content_type()))
         }
-        streamed => stream_samples(body, streamed, limits, deadline).await,
+        streamed => stream_samples(&state, body, streamed).await,
     }
 }
 
@@ -125,18 +129,31 @@ struct StreamHead {
 
 /// Streams CSV, NDJSON or binary rows: the first chunk is computed before
 /// the answer starts (so its errors are still problems), the rest while the
-/// connection drains, with at most a few chunks in memory. An error after
-/// the first chunk ends the stream (with a last `{"error": ...}` line in NDJSON).
+/// connection drains, with at most a few chunks in memory. The time limit
+/// counts computing only, not waiting for a slow reader; a reader that takes
+/// no chunk for a whole time limit is dropped. Each stream holds a place of
+/// the stream limit (the concurrency limit) until it ends. An error after the
+/// first chunk ends the stream (with a last `{"error": ...}` line in NDJSON).
 async fn stream_samples(
+    state: &AppState,
     body: Bytes,
     representation: Representation,
-    limits: compute::Limits,
-    deadline: compute::Deadline,
 ) -> Result<Response, Error> {
+    let permit = state
+        .streams
+        .clone()
+        .try_acquire_owned()
+        .map_err(|_| Error::Overloaded)?;
+    let limits = state.config.limits();
+    let deadline = state.deadline();
+    let limit = state.config.request_timeout();
+    let runtime = tokio::runtime::Handle::current();
     let (head_tx, head_rx) = oneshot::channel::<Result<StreamHead, Error>>();
     let (tx, rx) = mpsc::channel::<Result<Bytes, std::io::Error>>(CHUNKS_IN_FLIGHT);
     tokio::task::spawn_blocking(move || {
-        let plan = match parse::from_slice(&body)
+        let _permit = permit;
+        let started = std::time::Instant::now();
+        let plan = match parse::from_slice_limited(&body, limits.max_keyframes)
             .and_then(|req| SamplePlan::new(req, &limits, deadline))
         {
             Ok(plan) => plan,
@@ -154,7 +171,7 @@ async fn stream_samples(
                 _ => represent::binary_rows(set, out),
             };
         let mut out = Vec::new();
-        match plan.chunk(0..count.min(CHUNK), &mut cursors) {
+        match plan.chunk(0..count.min(CHUNK), &mut cursors, deadline.at) {
             Err(e) => {
                 let _ = head_tx.send(Err(e));
                 return;
@@ -175,11 +192,24 @@ async fn stream_samples(
                 write(&set, &mut out);
             }
         }
-        if tx.blocking_send(Ok(Bytes::from(out))).is_err() {
+        // Computing time so far; waiting for the reader does not count.
+        let mut computing = started.elapsed();
+        let send = |item| {
+            runtime
+                .block_on(tokio::time::timeout(limit, tx.send(item)))
+                .is_ok_and(|sent| sent.is_ok())
+        };
+        if !send(Ok(Bytes::from(out))) {
             return;
         }
         for start in (CHUNK..count).step_by(CHUNK) {
-            let item = match plan.chunk(start..(start + CHUNK).min(count), &mut cursors) {
+            let began = std::time::Instant::now();
+            let chunk_deadline = began + limit.saturating_sub(computing);
+            let item = match plan.chunk(
+                start..(start + CHUNK).min(count),
+                &mut cursors,
+                chunk_deadline,
+            ) {
                 Ok(set) => {
                     let mut out = Vec::with_capacity(CHUNK * 64);
                     write(&set, &mut out);
@@ -187,13 +217,14 @@ async fn stream_samples(
                 }
                 Err(e) if representation == Representation::Ndjson => {
                     let line = serde_json::json!({"error": {"status": e.status(), "title": e.title(), "detail": e.detail(), "pointer": e.pointer()}});
-                    let _ = tx.blocking_send(Ok(Bytes::from(format!("{line}\n"))));
+                    send(Ok(Bytes::from(format!("{line}\n"))));
                     return;
                 }
                 Err(e) => Err(std::io::Error::other(e.to_string())),
             };
+            computing += began.elapsed();
             let failed = item.is_err();
-            if tx.blocking_send(item).is_err() || failed {
+            if !send(item) || failed {
                 return;
             }
         }
@@ -223,7 +254,7 @@ pub async fn coefficients(
 ) -> Result<Response, Error> {
     let limits = state.config.limits();
     let body: Bytes = blocking(move || {
-        let req = parse::from_slice(&body)?;
+        let req = parse::from_slice_limited(&body, limits.max_keyframes)?;
         let Coefficients {
             method,
             dimension,
@@ -261,7 +292,8 @@ pub async fn easing(
 ) -> Result<Response, Error> {
     let limits = state.config.limits();
     let body = blocking(move || {
-        let req: crate::api::EasingRequest = parse::from_slice(&body)?;
+        let req: crate::api::EasingRequest =
+            parse::from_slice_limited(&body, limits.max_keyframes)?;
         let (x, y) = compute::timing::easing_samples(&req, &limits)?;
         serde_json::to_vec(&crate::api::EasingResponse {
             easing: &req.easing,
@@ -287,7 +319,7 @@ pub async fn camera_path(
     let limits = state.config.limits();
     let deadline = state.deadline();
     let (body, count) = blocking(move || {
-        let req = parse::from_slice(&body)?;
+        let req = parse::from_slice_limited(&body, limits.max_keyframes)?;
         let path = compute::camera::camera_path(req, &limits, deadline)?;
         let count = path.frames.len();
         if representation == Json {

@@ -44,6 +44,8 @@ pub const ROUTES: &[(&str, &str)] = &[
 pub struct AppState {
     pub config: Arc<Config>,
     pub metrics: Arc<Metrics>,
+    /// Places for streamed answers, which outlive their handlers.
+    pub streams: Arc<tokio::sync::Semaphore>,
     draining: Arc<AtomicBool>,
 }
 
@@ -51,6 +53,7 @@ impl AppState {
     /// Fresh state for a server with `config`.
     pub fn new(config: Config) -> Self {
         Self {
+            streams: Arc::new(tokio::sync::Semaphore::new(config.concurrency_limit.max(1))),
             config: Arc::new(config),
             metrics: Arc::new(Metrics::default()),
             draining: Arc::new(AtomicBool::new(false)),
