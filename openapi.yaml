@@ -829,6 +829,25 @@ components:
         roll:
           description: Radians about the camera's local z (view) axis, applied after the orientation.
           type: number
+        tangent:
+          description: Position dP/dt, for position methods that read it (hermite, composite_bezier).
+          $ref: "#/components/schemas/Vector"
+        in_tangent:
+          $ref: "#/components/schemas/Vector"
+        out_tangent:
+          $ref: "#/components/schemas/Vector"
+        in_handle:
+          description: composite_bezier position handle before the key.
+          $ref: "#/components/schemas/Vector"
+        out_handle:
+          $ref: "#/components/schemas/Vector"
+        tcb:
+          description: kochanek_bartels [tension, continuity, bias] of the position.
+          type: array
+          items:
+            type: number
+          minItems: 3
+          maxItems: 3
     CameraRequest:
       type: object
       additionalProperties: false

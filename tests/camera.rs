@@ -219,6 +219,23 @@ async fn arc_length_timing_and_methods() {
     assert_eq!(floats(&f[0]["position"]), vec![0.0, 0.0, 0.0]);
     assert_eq!(floats(&f[f.len() - 1]["position"]), vec![5.0, 0.0, 0.0]);
     assert_eq!(f.len(), 73);
+    // Hermite positions take the keys' tangents (dP/dt).
+    let keys = json!([
+        {"t": 0, "position": [0, 0, 0], "look_at": [0, 0, -10], "tangent": [1, 0, 0]},
+        {"t": 2, "position": [4, 0, 0], "look_at": [4, 0, -10], "tangent": [3, 0, 0]}
+    ]);
+    let r = camera(
+        &s,
+        &json!({"keyframes": keys, "fps": 2, "position_method": "hermite"}),
+    )
+    .await;
+    // P(0)=0, P(2)=4, P'(0)=1, P'(2)=3 per unit t: in u = t/2 the Hermite data
+    // are 0, 4, 2, 6, so P = 2u^2 + 2u.
+    let x: Vec<f64> = frames(&r)
+        .iter()
+        .map(|f| f["position"][0].as_f64().unwrap())
+        .collect();
+    assert_eq!(x, vec![0.0, 0.625, 1.5, 2.625, 4.0]);
 }
 
 #[tokio::test]
@@ -281,7 +298,7 @@ async fn camera_errors() {
         (
             json!({"position_method": "hermite"}),
             422,
-            "/position_method",
+            "/keyframes/0/tangent",
         ),
     ] {
         let mut body = json!({"keyframes": two});

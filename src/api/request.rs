@@ -476,6 +476,21 @@ pub struct CameraKeyframe {
     /// Radians about the camera's local z (view) axis.
     #[serde(default)]
     pub roll: Option<f64>,
+    /// Position tangents and handles, for the position methods that read
+    /// them (hermite, composite_bezier), as on `/v1/sample` keyframes.
+    #[serde(default)]
+    pub tangent: Option<Vector>,
+    #[serde(default)]
+    pub in_tangent: Option<Vector>,
+    #[serde(default)]
+    pub out_tangent: Option<Vector>,
+    #[serde(default)]
+    pub in_handle: Option<Vector>,
+    #[serde(default)]
+    pub out_handle: Option<Vector>,
+    /// `kochanek_bartels` per-key `[tension, continuity, bias]` of the position.
+    #[serde(default)]
+    pub tcb: Option<[f64; 3]>,
 }
 
 /// `orientation` of `/v1/camera-path`.

@@ -132,6 +132,20 @@ fn repoint(e: Error) -> Error {
     }
 }
 
+/// A keyframe of `value` alone.
+fn plain_key(value: Vector) -> Keyframe {
+    Keyframe {
+        t: None,
+        value,
+        tangent: None,
+        in_tangent: None,
+        out_tangent: None,
+        in_handle: None,
+        out_handle: None,
+        tcb: None,
+    }
+}
+
 fn is_approximating(m: MethodName) -> bool {
     matches!(m, MethodName::Bezier | MethodName::Bspline)
 }
@@ -144,7 +158,8 @@ struct Channel<'a> {
 }
 
 impl Channel<'_> {
-    fn request(&self, values: Vec<Vector>, samples: SamplesSpec) -> SampleRequest {
+    /// A sample request on these keyframes (their times are filled in here).
+    fn request(&self, mut keyframes: Vec<Keyframe>, samples: SamplesSpec) -> SampleRequest {
         let approximating = is_approximating(self.method);
         let mut params = self.params.clone();
         if approximating {
@@ -157,21 +172,9 @@ impl Channel<'_> {
                 );
             }
         }
-        let keyframes = self
-            .times
-            .iter()
-            .zip(values)
-            .map(|(&t, value)| Keyframe {
-                t: (!approximating).then_some(t),
-                value,
-                tangent: None,
-                in_tangent: None,
-                out_tangent: None,
-                in_handle: None,
-                out_handle: None,
-                tcb: None,
-            })
-            .collect();
+        for (key, &t) in keyframes.iter_mut().zip(self.times) {
+            key.t = (!approximating).then_some(t);
+        }
         SampleRequest {
             method: self.method,
             params,
@@ -253,12 +256,6 @@ pub fn camera_path(
         ));
     }
     let method = req.position_method.unwrap_or(MethodName::CatmullRom);
-    if method == MethodName::Hermite {
-        return Err(Error::unprocessable(
-            "/position_method",
-            "hermite needs tangents, which camera keyframes do not carry; use composite_bezier or catmull_rom",
-        ));
-    }
     let params = match (&req.params, method) {
         // The default path is centripetal Catmull-Rom: no cusps, no self-intersections.
         (None, MethodName::CatmullRom) => Some(Map::from_iter([("alpha".to_string(), json!(0.5))])),
@@ -275,10 +272,21 @@ pub fn camera_path(
         params,
         times: &times,
     };
-    let mut position_req = position.request(
-        req.keyframes.iter().map(|k| k.position).collect(),
-        samples.clone(),
-    );
+    // Position keys carry the camera keys' tangents, handles and tcb through.
+    let position_keys = req
+        .keyframes
+        .iter()
+        .map(|k| Keyframe {
+            tangent: k.tangent,
+            in_tangent: k.in_tangent,
+            out_tangent: k.out_tangent,
+            in_handle: k.in_handle,
+            out_handle: k.out_handle,
+            tcb: k.tcb,
+            ..plain_key(k.position)
+        })
+        .collect();
+    let mut position_req = position.request(position_keys, samples.clone());
     position_req.parameterization = req.parameterization;
     position_req.easing = req.easing.clone();
     let sampled = sample(position_req, limits, deadline).map_err(repoint)?;
@@ -289,10 +297,12 @@ pub fn camera_path(
     } else {
         let values = fov_keys
             .iter()
-            .map(|f| Vector {
-                len: 1,
-                data: [f.unwrap_or(DEFAULT_FOV), 0.0, 0.0, 0.0],
-                scalar: true,
+            .map(|f| {
+                plain_key(Vector {
+                    len: 1,
+                    data: [f.unwrap_or(DEFAULT_FOV), 0.0, 0.0, 0.0],
+                    scalar: true,
+                })
             })
             .collect();
         let channel = match (req.fov_interpolation, n) {
