@@ -24,8 +24,10 @@ info:
       JSON); one that cannot be produced is a 406. Errors are always
       problem+json. CSV rows end in CRLF; in 1-D the columns are
       t,value,dvalue,ddvalue,s. Streamed answers (CSV, NDJSON and f32 rows of
-      /v1/sample) compute their first rows before the status is sent; an error
-      after that ends the stream (NDJSON: with a last {"error": ...} line).
+      /v1/sample and /v1/camera-path) compute their first rows before the
+      status is sent; an error after that ends the stream (NDJSON: with a last
+      {"error": ...} line). Their time limit counts computing, not a slow
+      reader; a reader that takes nothing for a whole time limit is dropped.
   license:
     name: MIT
 servers:

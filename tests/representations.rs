@@ -281,7 +281,27 @@ async fn camera_frames_in_every_representation() {
     assert_eq!(&parsed, frames);
     let r = ask(&s, "/v1/camera-path", "application/octet-stream", &body).await;
     assert_eq!(r.headers()["x-dimension"], "8");
+    assert_eq!(r.headers()["x-count"], "11");
     assert_eq!(r.bytes().await.unwrap().len(), 11 * 9 * 4);
+    // Many frames stream too: first bytes before the end, the last frame at the last key.
+    let mut long = body.clone();
+    long["fps"] = json!(50_000);
+    let mut r = ask(&s, "/v1/camera-path", "application/x-ndjson", &long).await;
+    assert_eq!(r.status(), 200);
+    assert_eq!(r.headers()["x-count"], "50001");
+    assert!(r.headers().get("content-length").is_none());
+    let mut chunks = 0;
+    let mut all = Vec::new();
+    while let Some(c) = r.chunk().await.unwrap() {
+        chunks += 1;
+        all.extend_from_slice(&c);
+    }
+    assert!(chunks > 5, "{chunks} chunks");
+    let text = String::from_utf8(all).unwrap();
+    assert_eq!(text.lines().count(), 50001);
+    let frame: Value = serde_json::from_str(text.lines().last().unwrap()).unwrap();
+    assert_eq!(frame["t"], 1.0);
+    assert_eq!(frame["position"], json!([8.0, 3.0, 6.0]));
 }
 
 #[tokio::test]

@@ -12,7 +12,13 @@ use crate::api::{
 use crate::curve::rotation::{OrientationTrack, RotationMethod};
 use crate::error::Error;
 
-use super::{Deadline, Limits, sample};
+use std::time::Instant;
+
+use crate::curve::sampling::{self, Extrapolate, SegmentCursor};
+use crate::curve::{Curve, Order};
+
+use super::plan::{Cursors, SamplePlan};
+use super::{Deadline, Limits};
 
 /// The default vertical field of view, degrees (three.js's PerspectiveCamera).
 pub const DEFAULT_FOV: f64 = 50.0;
@@ -190,175 +196,263 @@ impl Channel<'_> {
     }
 }
 
-/// Serves `/v1/camera-path`.
+impl CameraPlan {
+    /// Validates a camera request and plans its frames.
+    pub fn new(req: CameraRequest, limits: &Limits, deadline: Deadline) -> Result<Self, Error> {
+        let n = req.keyframes.len();
+        if n == 0 {
+            return Err(Error::unprocessable(
+                "/keyframes",
+                "give at least one camera keyframe",
+            ));
+        }
+        if n > limits.max_keyframes {
+            return Err(Error::too_large(
+                "/keyframes",
+                format!("{n} keyframes exceed the limit of {}", limits.max_keyframes),
+            ));
+        }
+        let up = match &req.up {
+            Some(u) => vec3(u, "/up".into())?,
+            None => DVec3::Y,
+        };
+        if up.length() <= 1e-300 {
+            return Err(Error::unprocessable("/up", "up has no length"));
+        }
+        let mut times = Vec::with_capacity(n);
+        let mut quats = Vec::with_capacity(n);
+        for (i, key) in req.keyframes.iter().enumerate() {
+            let t = key.t.ok_or_else(|| {
+                Error::unprocessable(
+                    format!("/keyframes/{i}/t"),
+                    "every camera keyframe needs a time t",
+                )
+            })?;
+            if let Some(&prev) = times.last().filter(|&&p| t <= p) {
+                return Err(Error::unprocessable(
+                    format!("/keyframes/{i}/t"),
+                    format!("times must be strictly increasing: {t} follows {prev}"),
+                ));
+            }
+            times.push(t);
+            vec3(&key.position, format!("/keyframes/{i}/position"))?;
+            quats.push(orientation(key, i, up)?);
+        }
+        let fov_keys: Vec<Option<f64>> = req.keyframes.iter().map(|k| k.fov).collect();
+        if let Some(i) = fov_keys
+            .iter()
+            .position(|f| f.is_none())
+            .filter(|_| fov_keys.iter().any(|f| f.is_some()))
+        {
+            return Err(Error::unprocessable(
+                format!("/keyframes/{i}/fov"),
+                "give fov on every keyframe or on none",
+            ));
+        }
+        if let Some(i) = fov_keys
+            .iter()
+            .position(|f| f.is_some_and(|f| !(f > 0.0 && f < 180.0)))
+        {
+            return Err(Error::unprocessable(
+                format!("/keyframes/{i}/fov"),
+                "fov is in degrees, strictly between 0 and 180",
+            ));
+        }
+        let method = req.position_method.unwrap_or(MethodName::CatmullRom);
+        let params = match (&req.params, method) {
+            // The default path is centripetal Catmull-Rom: no cusps, no self-intersections.
+            (None, MethodName::CatmullRom) => {
+                Some(Map::from_iter([("alpha".to_string(), json!(0.5))]))
+            }
+            (p, _) => p.clone(),
+        };
+        let fps = req.fps.unwrap_or(DEFAULT_FPS);
+        let samples = SamplesSpec {
+            fps: Some(fps),
+            duration: req.duration,
+            ..Default::default()
+        };
+        let position = Channel {
+            method,
+            params,
+            times: &times,
+        };
+        // Position keys carry the camera keys' tangents, handles and tcb through.
+        let position_keys = req
+            .keyframes
+            .iter()
+            .map(|k| Keyframe {
+                tangent: k.tangent,
+                in_tangent: k.in_tangent,
+                out_tangent: k.out_tangent,
+                in_handle: k.in_handle,
+                out_handle: k.out_handle,
+                tcb: k.tcb,
+                ..plain_key(k.position)
+            })
+            .collect();
+        let mut position_req = position.request(position_keys, samples);
+        position_req.parameterization = req.parameterization;
+        position_req.easing = req.easing.clone();
+        let position_plan = SamplePlan::new(position_req, limits, deadline).map_err(repoint)?;
+        // fov: a 1-D curve on the same key times, evaluated at the positions' t.
+        let fov = if fov_keys[0].is_none() {
+            None
+        } else {
+            let values = fov_keys
+                .iter()
+                .map(|f| {
+                    plain_key(Vector {
+                        len: 1,
+                        data: [f.unwrap_or(DEFAULT_FOV), 0.0, 0.0, 0.0],
+                        scalar: true,
+                    })
+                })
+                .collect();
+            let channel = match (req.fov_interpolation, n) {
+                (_, 1) => Channel {
+                    method: MethodName::Step,
+                    params: None,
+                    times: &times,
+                },
+                (FovInterpolationName::Linear, _) => Channel {
+                    method: MethodName::Linear,
+                    params: None,
+                    times: &times,
+                },
+                (FovInterpolationName::Position, _) => Channel {
+                    method,
+                    params: position.params.clone(),
+                    times: &times,
+                },
+            };
+            let fov_req = channel.request(values, SamplesSpec::default());
+            let (built, _) = super::build(
+                fov_req.method,
+                fov_req.params,
+                &fov_req.keyframes,
+                None,
+                limits,
+            )
+            .map_err(|e| match e {
+                // The fov channel's keyframe values are the keys' fov.
+                Error::Unprocessable {
+                    detail,
+                    pointer: Some(p),
+                } if p.ends_with("/value") => Error::Unprocessable {
+                    detail,
+                    pointer: Some(format!("{}/fov", &p[..p.len() - "/value".len()])),
+                },
+                other => repoint(other),
+            })?;
+            Some(built.curve)
+        };
+        let track = OrientationTrack::new(
+            &times,
+            &quats,
+            match req.orientation {
+                RotationName::Slerp => RotationMethod::Slerp,
+                RotationName::Squad => RotationMethod::Squad,
+            },
+        );
+        Ok(CameraPlan {
+            fps,
+            position: position_plan,
+            fov,
+            track,
+        })
+    }
+}
+
+/// A camera flight, planned: frames are produced in chunks.
+pub struct CameraPlan {
+    pub fps: f64,
+    position: SamplePlan,
+    fov: Option<Box<dyn Curve>>,
+    track: OrientationTrack,
+}
+
+/// Where a sweep over frames is.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct CameraCursors {
+    position: Cursors,
+    fov: usize,
+}
+
+impl CameraPlan {
+    /// Number of frames.
+    pub fn len(&self) -> usize {
+        self.position.len()
+    }
+
+    /// Whether there are no frames.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// Frames `range`, in order (keep `cursors` across chunks), giving up at `deadline`.
+    pub fn chunk(
+        &self,
+        range: std::ops::Range<usize>,
+        cursors: &mut CameraCursors,
+        deadline: Instant,
+    ) -> Result<Vec<CameraFrame>, Error> {
+        let set = self
+            .position
+            .chunk(range, &mut cursors.position, deadline)
+            .map_err(repoint)?;
+        let fov = match &self.fov {
+            None => vec![DEFAULT_FOV; set.len()],
+            Some(curve) => {
+                let mut cursor = SegmentCursor::resume(curve.breaks(), cursors.fov);
+                let out = sampling::evaluate_with(
+                    curve.as_ref(),
+                    set.t.clone(),
+                    Order::Value,
+                    Extrapolate::Clamp,
+                    deadline,
+                    &mut cursor,
+                )
+                .map_err(|_| Error::Timeout {
+                    limit_ms: self.position.deadline().limit_ms,
+                })?;
+                cursors.fov = cursor.segment();
+                out.values
+            }
+        };
+        let values = &set.values;
+        Ok(set
+            .t
+            .iter()
+            .enumerate()
+            .map(|(i, &t)| {
+                let q = self.track.at(t);
+                let forward = q * DVec3::NEG_Z;
+                let up = q * DVec3::Y;
+                CameraFrame {
+                    t,
+                    position: [values[3 * i], values[3 * i + 1], values[3 * i + 2]],
+                    orientation: [q.x, q.y, q.z, q.w],
+                    forward: forward.to_array(),
+                    up: up.to_array(),
+                    fov: fov[i],
+                }
+            })
+            .collect())
+    }
+}
+
+/// Serves `/v1/camera-path` in one go.
 pub fn camera_path(
     req: CameraRequest,
     limits: &Limits,
     deadline: Deadline,
 ) -> Result<CameraPath, Error> {
-    let n = req.keyframes.len();
-    if n == 0 {
-        return Err(Error::unprocessable(
-            "/keyframes",
-            "give at least one camera keyframe",
-        ));
-    }
-    if n > limits.max_keyframes {
-        return Err(Error::too_large(
-            "/keyframes",
-            format!("{n} keyframes exceed the limit of {}", limits.max_keyframes),
-        ));
-    }
-    let up = match &req.up {
-        Some(u) => vec3(u, "/up".into())?,
-        None => DVec3::Y,
-    };
-    if up.length() <= 1e-300 {
-        return Err(Error::unprocessable("/up", "up has no length"));
-    }
-    let mut times = Vec::with_capacity(n);
-    let mut quats = Vec::with_capacity(n);
-    for (i, key) in req.keyframes.iter().enumerate() {
-        let t = key.t.ok_or_else(|| {
-            Error::unprocessable(
-                format!("/keyframes/{i}/t"),
-                "every camera keyframe needs a time t",
-            )
-        })?;
-        if let Some(&prev) = times.last().filter(|&&p| t <= p) {
-            return Err(Error::unprocessable(
-                format!("/keyframes/{i}/t"),
-                format!("times must be strictly increasing: {t} follows {prev}"),
-            ));
-        }
-        times.push(t);
-        vec3(&key.position, format!("/keyframes/{i}/position"))?;
-        quats.push(orientation(key, i, up)?);
-    }
-    let fov_keys: Vec<Option<f64>> = req.keyframes.iter().map(|k| k.fov).collect();
-    if let Some(i) = fov_keys
-        .iter()
-        .position(|f| f.is_none())
-        .filter(|_| fov_keys.iter().any(|f| f.is_some()))
-    {
-        return Err(Error::unprocessable(
-            format!("/keyframes/{i}/fov"),
-            "give fov on every keyframe or on none",
-        ));
-    }
-    if let Some(i) = fov_keys
-        .iter()
-        .position(|f| f.is_some_and(|f| !(f > 0.0 && f < 180.0)))
-    {
-        return Err(Error::unprocessable(
-            format!("/keyframes/{i}/fov"),
-            "fov is in degrees, strictly between 0 and 180",
-        ));
-    }
-    let method = req.position_method.unwrap_or(MethodName::CatmullRom);
-    let params = match (&req.params, method) {
-        // The default path is centripetal Catmull-Rom: no cusps, no self-intersections.
-        (None, MethodName::CatmullRom) => Some(Map::from_iter([("alpha".to_string(), json!(0.5))])),
-        (p, _) => p.clone(),
-    };
-    let fps = req.fps.unwrap_or(DEFAULT_FPS);
-    let samples = SamplesSpec {
-        fps: Some(fps),
-        duration: req.duration,
-        ..Default::default()
-    };
-    let position = Channel {
-        method,
-        params,
-        times: &times,
-    };
-    // Position keys carry the camera keys' tangents, handles and tcb through.
-    let position_keys = req
-        .keyframes
-        .iter()
-        .map(|k| Keyframe {
-            tangent: k.tangent,
-            in_tangent: k.in_tangent,
-            out_tangent: k.out_tangent,
-            in_handle: k.in_handle,
-            out_handle: k.out_handle,
-            tcb: k.tcb,
-            ..plain_key(k.position)
-        })
-        .collect();
-    let mut position_req = position.request(position_keys, samples.clone());
-    position_req.parameterization = req.parameterization;
-    position_req.easing = req.easing.clone();
-    let sampled = sample(position_req, limits, deadline).map_err(repoint)?;
-    let ts = sampled.samples.t.clone();
-    // fov at the same parameters as the positions.
-    let fov: Vec<f64> = if fov_keys[0].is_none() {
-        vec![DEFAULT_FOV; ts.len()]
-    } else {
-        let values = fov_keys
-            .iter()
-            .map(|f| {
-                plain_key(Vector {
-                    len: 1,
-                    data: [f.unwrap_or(DEFAULT_FOV), 0.0, 0.0, 0.0],
-                    scalar: true,
-                })
-            })
-            .collect();
-        let channel = match (req.fov_interpolation, n) {
-            (_, 1) => Channel {
-                method: MethodName::Step,
-                params: None,
-                times: &times,
-            },
-            (FovInterpolationName::Linear, _) => Channel {
-                method: MethodName::Linear,
-                params: None,
-                times: &times,
-            },
-            (FovInterpolationName::Position, _) => Channel {
-                method,
-                params: position.params.clone(),
-                times: &times,
-            },
-        };
-        let fov_req = channel.request(
-            values,
-            SamplesSpec {
-                t: Some(ts.clone()),
-                ..Default::default()
-            },
-        );
-        sample(fov_req, limits, deadline)
-            .map_err(repoint)?
-            .samples
-            .values
-    };
-    let track = OrientationTrack::new(
-        &times,
-        &quats,
-        match req.orientation {
-            RotationName::Slerp => RotationMethod::Slerp,
-            RotationName::Squad => RotationMethod::Squad,
-        },
-    );
-    let values = &sampled.samples.values;
-    let frames = ts
-        .iter()
-        .enumerate()
-        .map(|(i, &t)| {
-            let q = track.at(t);
-            let forward = q * DVec3::NEG_Z;
-            let up = q * DVec3::Y;
-            CameraFrame {
-                t,
-                position: [values[3 * i], values[3 * i + 1], values[3 * i + 2]],
-                orientation: [q.x, q.y, q.z, q.w],
-                forward: forward.to_array(),
-                up: up.to_array(),
-                fov: fov[i],
-            }
-        })
-        .collect();
-    Ok(CameraPath { fps, frames })
+    let plan = CameraPlan::new(req, limits, deadline)?;
+    let mut cursors = CameraCursors::default();
+    let frames = plan.chunk(0..plan.len(), &mut cursors, deadline.at)?;
+    Ok(CameraPath {
+        fps: plan.fps,
+        frames,
+    })
 }

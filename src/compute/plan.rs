@@ -63,9 +63,10 @@ pub struct SamplePlan {
     deadline: Deadline,
 }
 
-/// Cursors carried from one chunk to the next.
-pub struct Cursors<'a> {
-    segment: SegmentCursor<'a>,
+/// Where a sweep is, carried from one chunk to the next.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Cursors {
+    segment: usize,
     distance: usize,
     inverse: usize,
 }
@@ -205,12 +206,13 @@ impl SamplePlan {
     }
 
     /// Fresh cursors for a sweep.
-    pub fn cursors(&self) -> Cursors<'_> {
-        Cursors {
-            segment: SegmentCursor::new(self.curve.breaks()),
-            distance: 0,
-            inverse: 0,
-        }
+    pub fn cursors(&self) -> Cursors {
+        Cursors::default()
+    }
+
+    /// Whether samples carry their distance from the start.
+    pub fn has_arc_length(&self) -> bool {
+        self.table.is_some()
     }
 
     /// Offset k after easing.
@@ -288,15 +290,17 @@ impl SamplePlan {
             ts.push(self.parameter(k, &mut cursors.inverse));
         }
         let curve = self.curve.as_ref();
-        let mut set = sampling::evaluate_with(
+        let mut segment = SegmentCursor::resume(curve.breaks(), cursors.segment);
+        let evaluated = sampling::evaluate_with(
             curve,
             ts,
             self.order,
             self.extrapolate,
             deadline,
-            &mut cursors.segment,
-        )
-        .map_err(|e| match e {
+            &mut segment,
+        );
+        cursors.segment = segment.segment();
+        let mut set = evaluated.map_err(|e| match e {
             EvaluateError::TimedOut => Error::Timeout {
                 limit_ms: self.deadline.limit_ms,
             },

@@ -71,6 +71,19 @@ impl<'a> SegmentCursor<'a> {
         Self { breaks, segment: 0 }
     }
 
+    /// A cursor at `segment` (as left by an earlier sweep).
+    pub fn resume(breaks: &'a [f64], segment: usize) -> Self {
+        Self {
+            breaks,
+            segment: segment.min(breaks.len().saturating_sub(2)),
+        }
+    }
+
+    /// The segment it is at.
+    pub fn segment(&self) -> usize {
+        self.segment
+    }
+
     /// The segment `i` with `breaks[i] <= t < breaks[i + 1]`, the last one for
     /// `t >= breaks[last]` and the first for `t < breaks[0]`.
     pub fn locate(&mut self, t: f64) -> usize {

@@ -6,13 +6,19 @@ use axum::extract::State;
 use axum::http::{HeaderMap, HeaderValue, Method, Uri, header};
 use axum::response::{IntoResponse, Response};
 use serde::Serialize;
+use std::ops::Range;
+use std::time::Instant;
+
 use tokio::sync::{mpsc, oneshot};
 
 use super::AppState;
 use super::extract::JsonBytes;
 use super::represent::{self, Representation, negotiate};
 use crate::api::{CoefficientsResponse, MethodsResponse, Rows, SampleResponse, parse};
+use crate::compute::camera::{CameraCursors, CameraPlan};
+use crate::compute::plan::Cursors;
 use crate::compute::{self, Coefficients, SamplePlan, Sampled};
+use crate::curve::Order;
 use crate::error::Error;
 
 /// The OpenAPI document, served byte for byte as it is in the repository.
@@ -112,7 +118,16 @@ pub async fn sample(
             .await?;
             Ok(with_type(body, Svg.content_type()))
         }
-        streamed => stream_samples(&state, body, streamed).await,
+        streamed => {
+            stream_rows(&state, streamed, move |limits, deadline| {
+                let req = parse::from_slice_limited(&body, limits.max_keyframes)?;
+                Ok(SampleRows {
+                    plan: SamplePlan::new(req, limits, deadline)?,
+                    cursors: Cursors::default(),
+                })
+            })
+            .await
+        }
     }
 }
 
@@ -121,10 +136,97 @@ const CHUNK: usize = 4096;
 /// Chunks buffered between the computation and the connection.
 const CHUNKS_IN_FLIGHT: usize = 4;
 
-/// What the first chunk tells about a streamed answer.
-struct StreamHead {
-    count: usize,
-    dim: usize,
+/// Something that writes the rows of a streamed answer, chunk by chunk.
+trait RowSource: Send + 'static {
+    /// Number of rows.
+    fn count(&self) -> usize;
+    /// Numbers per row after t (the `x-dimension` header).
+    fn dimension(&self) -> usize;
+    /// The CSV header row.
+    fn csv_header(&self) -> Vec<u8>;
+    /// Appends rows `range` in `representation` to `out`.
+    fn write(
+        &mut self,
+        range: Range<usize>,
+        deadline: Instant,
+        representation: Representation,
+        out: &mut Vec<u8>,
+    ) -> Result<(), Error>;
+}
+
+/// The rows of `/v1/sample`.
+struct SampleRows {
+    plan: SamplePlan,
+    cursors: Cursors,
+}
+
+impl RowSource for SampleRows {
+    fn count(&self) -> usize {
+        self.plan.len()
+    }
+
+    fn dimension(&self) -> usize {
+        self.plan.curve.dimension()
+    }
+
+    fn csv_header(&self) -> Vec<u8> {
+        let order = self.plan.order;
+        represent::csv_header(
+            self.dimension(),
+            order >= Order::First,
+            order == Order::Second,
+            self.plan.has_arc_length(),
+        )
+    }
+
+    fn write(
+        &mut self,
+        range: Range<usize>,
+        deadline: Instant,
+        representation: Representation,
+        out: &mut Vec<u8>,
+    ) -> Result<(), Error> {
+        let set = self.plan.chunk(range, &mut self.cursors, deadline)?;
+        match representation {
+            Representation::Csv => represent::csv_rows(&set, out),
+            Representation::Ndjson => represent::ndjson_rows(&set, out),
+            _ => represent::binary_rows(&set, out),
+        }
+        Ok(())
+    }
+}
+
+/// The frames of `/v1/camera-path`.
+struct CameraRows {
+    plan: CameraPlan,
+    cursors: CameraCursors,
+}
+
+impl RowSource for CameraRows {
+    fn count(&self) -> usize {
+        self.plan.len()
+    }
+
+    fn dimension(&self) -> usize {
+        represent::CAMERA_BINARY_DIMENSION
+    }
+
+    fn csv_header(&self) -> Vec<u8> {
+        represent::CAMERA_CSV_HEADER.as_bytes().to_vec()
+    }
+
+    fn write(
+        &mut self,
+        range: Range<usize>,
+        deadline: Instant,
+        representation: Representation,
+        out: &mut Vec<u8>,
+    ) -> Result<(), Error> {
+        for frame in self.plan.chunk(range, &mut self.cursors, deadline)? {
+            represent::camera_row(&frame, representation, out);
+        }
+        Ok(())
+    }
 }
 
 /// Streams CSV, NDJSON or binary rows: the first chunk is computed before
@@ -134,10 +236,10 @@ struct StreamHead {
 /// no chunk for a whole time limit is dropped. Each stream holds a place of
 /// the stream limit (the concurrency limit) until it ends. An error after the
 /// first chunk ends the stream (with a last `{"error": ...}` line in NDJSON).
-async fn stream_samples(
+async fn stream_rows<R: RowSource>(
     state: &AppState,
-    body: Bytes,
     representation: Representation,
+    build: impl FnOnce(&compute::Limits, compute::Deadline) -> Result<R, Error> + Send + 'static,
 ) -> Result<Response, Error> {
     let permit = state
         .streams
@@ -148,50 +250,29 @@ async fn stream_samples(
     let deadline = state.deadline();
     let limit = state.config.request_timeout();
     let runtime = tokio::runtime::Handle::current();
-    let (head_tx, head_rx) = oneshot::channel::<Result<StreamHead, Error>>();
+    let (head_tx, head_rx) = oneshot::channel::<Result<(usize, usize), Error>>();
     let (tx, rx) = mpsc::channel::<Result<Bytes, std::io::Error>>(CHUNKS_IN_FLIGHT);
     tokio::task::spawn_blocking(move || {
         let _permit = permit;
-        let started = std::time::Instant::now();
-        let plan = match parse::from_slice_limited(&body, limits.max_keyframes)
-            .and_then(|req| SamplePlan::new(req, &limits, deadline))
-        {
-            Ok(plan) => plan,
+        let started = Instant::now();
+        let mut source = match build(&limits, deadline) {
+            Ok(source) => source,
             Err(e) => {
                 let _ = head_tx.send(Err(e));
                 return;
             }
         };
-        let count = plan.len();
-        let mut cursors = plan.cursors();
-        let write =
-            |set: &crate::curve::sampling::SampleSet, out: &mut Vec<u8>| match representation {
-                Representation::Csv => represent::csv_rows(set, out),
-                Representation::Ndjson => represent::ndjson_rows(set, out),
-                _ => represent::binary_rows(set, out),
-            };
-        let mut out = Vec::new();
-        match plan.chunk(0..count.min(CHUNK), &mut cursors, deadline.at) {
-            Err(e) => {
-                let _ = head_tx.send(Err(e));
-                return;
-            }
-            Ok(set) => {
-                let _ = head_tx.send(Ok(StreamHead {
-                    count,
-                    dim: set.dim,
-                }));
-                if representation == Representation::Csv {
-                    out = represent::csv_header(
-                        set.dim,
-                        !set.d1.is_empty(),
-                        !set.d2.is_empty(),
-                        !set.arc_length.is_empty(),
-                    );
-                }
-                write(&set, &mut out);
-            }
+        let count = source.count();
+        let mut out = if representation == Representation::Csv {
+            source.csv_header()
+        } else {
+            Vec::new()
+        };
+        if let Err(e) = source.write(0..count.min(CHUNK), deadline.at, representation, &mut out) {
+            let _ = head_tx.send(Err(e));
+            return;
         }
+        let _ = head_tx.send(Ok((count, source.dimension())));
         // Computing time so far; waiting for the reader does not count.
         let mut computing = started.elapsed();
         let send = |item| {
@@ -203,18 +284,16 @@ async fn stream_samples(
             return;
         }
         for start in (CHUNK..count).step_by(CHUNK) {
-            let began = std::time::Instant::now();
+            let began = Instant::now();
             let chunk_deadline = began + limit.saturating_sub(computing);
-            let item = match plan.chunk(
+            let mut out = Vec::with_capacity(CHUNK * 64);
+            let item = match source.write(
                 start..(start + CHUNK).min(count),
-                &mut cursors,
                 chunk_deadline,
+                representation,
+                &mut out,
             ) {
-                Ok(set) => {
-                    let mut out = Vec::with_capacity(CHUNK * 64);
-                    write(&set, &mut out);
-                    Ok(Bytes::from(out))
-                }
+                Ok(()) => Ok(Bytes::from(out)),
                 Err(e) if representation == Representation::Ndjson => {
                     let line = serde_json::json!({"error": {"status": e.status(), "title": e.title(), "detail": e.detail(), "pointer": e.pointer()}});
                     send(Ok(Bytes::from(format!("{line}\n"))));
@@ -229,7 +308,7 @@ async fn stream_samples(
             }
         }
     });
-    let head = head_rx.await.map_err(|_| Error::Internal {
+    let (count, dimension) = head_rx.await.map_err(|_| Error::Internal {
         detail: "the computation stopped before it began".into(),
     })??;
     // poll_fn keeps answering None once the channel is done (the body may be
@@ -242,8 +321,8 @@ async fn stream_samples(
         header::CONTENT_TYPE,
         HeaderValue::from_static(representation.content_type()),
     );
-    h.insert("x-count", HeaderValue::from(head.count));
-    h.insert("x-dimension", HeaderValue::from(head.dim));
+    h.insert("x-count", HeaderValue::from(count));
+    h.insert("x-dimension", HeaderValue::from(dimension));
     Ok(response)
 }
 
@@ -308,7 +387,7 @@ pub async fn easing(
     Ok(with_type(body, "application/json"))
 }
 
-/// `POST /v1/camera-path`, as JSON, CSV, NDJSON or f32 rows.
+/// `POST /v1/camera-path`, as JSON, or streamed CSV, NDJSON or f32 rows.
 pub async fn camera_path(
     State(state): State<AppState>,
     headers: HeaderMap,
@@ -316,43 +395,32 @@ pub async fn camera_path(
 ) -> Result<Response, Error> {
     use Representation::*;
     let representation = negotiate(&headers, &[Json, Csv, Ndjson, Binary])?;
+    if representation != Json {
+        return stream_rows(&state, representation, move |limits, deadline| {
+            let req = parse::from_slice_limited(&body, limits.max_keyframes)?;
+            Ok(CameraRows {
+                plan: CameraPlan::new(req, limits, deadline)?,
+                cursors: CameraCursors::default(),
+            })
+        })
+        .await;
+    }
     let limits = state.config.limits();
     let deadline = state.deadline();
-    let (body, count) = blocking(move || {
+    let body = blocking(move || {
         let req = parse::from_slice_limited(&body, limits.max_keyframes)?;
         let path = compute::camera::camera_path(req, &limits, deadline)?;
-        let count = path.frames.len();
-        if representation == Json {
-            let response = crate::api::CameraResponse {
-                fps: path.fps,
-                count,
-                frames: path.frames,
-            };
-            let body = serde_json::to_vec(&response).map_err(|e| Error::Internal {
-                detail: format!("could not serialise the response: {e}"),
-            })?;
-            return Ok((body, count));
-        }
-        let mut out = Vec::with_capacity(count * 160);
-        if representation == Csv {
-            out.extend_from_slice(represent::CAMERA_CSV_HEADER.as_bytes());
-        }
-        for frame in &path.frames {
-            represent::camera_row(frame, representation, &mut out);
-        }
-        Ok((out, count))
+        let response = crate::api::CameraResponse {
+            fps: path.fps,
+            count: path.frames.len(),
+            frames: path.frames,
+        };
+        serde_json::to_vec(&response).map_err(|e| Error::Internal {
+            detail: format!("could not serialise the response: {e}"),
+        })
     })
     .await?;
-    let mut response = with_type(body, representation.content_type());
-    if representation == Binary {
-        let h = response.headers_mut();
-        h.insert("x-count", HeaderValue::from(count));
-        h.insert(
-            "x-dimension",
-            HeaderValue::from(represent::CAMERA_BINARY_DIMENSION),
-        );
-    }
-    Ok(response)
+    Ok(with_type(body, "application/json"))
 }
 
 /// `GET /`: the playground page, self-contained.
