@@ -33,12 +33,19 @@ fn with_type(body: impl Into<axum::body::Body>, content_type: &'static str) -> R
     response
 }
 
-/// A JSON body, serialised without an intermediate value tree.
-fn json<T: Serialize>(value: &T) -> Result<Response, Error> {
-    let body = serde_json::to_vec(value).map_err(|e| Error::Internal {
+/// `value` as JSON bytes, serialised without an intermediate value tree,
+/// into a buffer of `capacity` bytes to start with.
+fn json_bytes<T: Serialize>(value: &T, capacity: usize) -> Result<Vec<u8>, Error> {
+    let mut body = Vec::with_capacity(capacity);
+    serde_json::to_writer(&mut body, value).map_err(|e| Error::Internal {
         detail: format!("could not serialise the response: {e}"),
     })?;
-    Ok(with_type(body, "application/json"))
+    Ok(body)
+}
+
+/// A JSON response.
+fn json<T: Serialize>(value: &T) -> Result<Response, Error> {
+    Ok(with_type(json_bytes(value, 256)?, "application/json"))
 }
 
 /// Runs `work` on the blocking pool.
@@ -71,11 +78,7 @@ pub fn sample_json(s: &Sampled) -> Result<Vec<u8>, Error> {
         continuity: s.continuity.as_deref(),
     };
     // Numbers take about 20 bytes each; reserve once.
-    let mut body = Vec::with_capacity(64 + set.len() * (1 + 3 * set.dim) * 20);
-    serde_json::to_writer(&mut body, &response).map_err(|e| Error::Internal {
-        detail: format!("could not serialise the response: {e}"),
-    })?;
-    Ok(body)
+    json_bytes(&response, 64 + set.len() * (1 + 3 * set.dim) * 20)
 }
 
 /// `POST /v1/sample`, in the representation the `Accept` header picks.
@@ -332,7 +335,7 @@ pub async fn coefficients(
     JsonBytes(body): JsonBytes,
 ) -> Result<Response, Error> {
     let limits = state.config.limits();
-    let body: Bytes = blocking(move || {
+    let body = blocking(move || {
         let req = parse::from_slice_limited(&body, limits.max_keyframes)?;
         let Coefficients {
             method,
@@ -354,11 +357,7 @@ pub async fn coefficients(
             segments,
             continuity,
         };
-        serde_json::to_vec(&response)
-            .map(Bytes::from)
-            .map_err(|e| Error::Internal {
-                detail: format!("could not serialise the response: {e}"),
-            })
+        json_bytes(&response, 256 + response.segments.len() * 128)
     })
     .await?;
     Ok(with_type(body, "application/json"))
@@ -374,14 +373,12 @@ pub async fn easing(
         let req: crate::api::EasingRequest =
             parse::from_slice_limited(&body, limits.max_keyframes)?;
         let (x, y) = compute::timing::easing_samples(&req, &limits)?;
-        serde_json::to_vec(&crate::api::EasingResponse {
+        let response = crate::api::EasingResponse {
             easing: &req.easing,
             x: &x,
             y: &y,
-        })
-        .map_err(|e| Error::Internal {
-            detail: format!("could not serialise the response: {e}"),
-        })
+        };
+        json_bytes(&response, 64 + x.len() * 40)
     })
     .await?;
     Ok(with_type(body, "application/json"))
@@ -415,9 +412,7 @@ pub async fn camera_path(
             count: path.frames.len(),
             frames: path.frames,
         };
-        serde_json::to_vec(&response).map_err(|e| Error::Internal {
-            detail: format!("could not serialise the response: {e}"),
-        })
+        json_bytes(&response, 64 + response.count * 200)
     })
     .await?;
     Ok(with_type(body, "application/json"))
