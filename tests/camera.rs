@@ -224,6 +224,13 @@ async fn arc_length_timing_and_methods() {
         {"t": 0, "position": [0, 0, 0], "look_at": [0, 0, -10], "tangent": [1, 0, 0]},
         {"t": 2, "position": [4, 0, 0], "look_at": [4, 0, -10], "tangent": [3, 0, 0]}
     ]);
+    let mut with_fov = keys.clone();
+    with_fov[0]["fov"] = json!(40);
+    with_fov[1]["fov"] = json!(60);
+    let r = s
+        .post("/v1/camera-path", &json!({"keyframes": with_fov, "position_method": "hermite", "fov_interpolation": "position"}))
+        .await;
+    r.assert_problem(422, Some("/fov_interpolation"));
     let r = camera(
         &s,
         &json!({"keyframes": keys, "fps": 2, "position_method": "hermite"}),

@@ -358,3 +358,43 @@ async fn playground_is_self_contained() {
         assert!(!html.contains(needle), "external asset: {needle}");
     }
 }
+
+#[tokio::test]
+async fn a_stalled_reader_gets_a_cut_stream_not_a_complete_looking_one() {
+    let mut config = inbetween::Config::defaults();
+    config.request_timeout_ms = 1000;
+    let s = common::start_with(config).await;
+    // About 36 MB of NDJSON, far more than the socket and channel buffers hold.
+    let body = json!({"method": "linear", "keyframes": [{"t": 0, "value": [0, 0, 0]}, {"t": 1, "value": [1, 2, 3]}],
+                      "samples": {"count": 300_000}, "derivatives": 2});
+    // Without compression, so that the transfer framing is what the client sees.
+    let raw = reqwest::Client::builder()
+        .no_proxy()
+        .no_gzip()
+        .build()
+        .unwrap();
+    let mut r = raw
+        .post(s.url("/v1/sample"))
+        .header("accept", "application/x-ndjson")
+        .json(&body)
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(r.status(), 200);
+    let mut total = r.chunk().await.unwrap().map_or(0, |c| c.len());
+    // Stop reading for much longer than the time limit: the server gives up on us.
+    tokio::time::sleep(std::time::Duration::from_secs(3)).await;
+    let outcome = loop {
+        match r.chunk().await {
+            Ok(Some(c)) => total += c.len(),
+            Ok(None) => break Ok(total),
+            Err(e) => break Err(e),
+        }
+    };
+    assert!(
+        outcome.is_err(),
+        "the body ended cleanly after {total} bytes"
+    );
+    // The server is fine afterwards.
+    assert_eq!(s.get("/healthz").await.status, 200);
+}

@@ -69,6 +69,20 @@ async fn parabola_length_matches_its_closed_form() {
         );
         assert!((p[1] - p[0] * p[0]).abs() < 1e-12);
     }
+    // Large but finite coordinates: the speed is scaled, the length finite.
+    let big = json!({"method": "linear", "keyframes": [{"t": 0, "value": [0, 0]}, {"t": 1, "value": [3e155, 4e155]}],
+                     "samples": {"count": 2}, "include_arc_length": true});
+    let r = s.sample(&big).await;
+    assert!((r["length"].as_f64().unwrap() - 5e155).abs() <= 1e-12 * 5e155);
+    // Extended samples integrate the end pieces: signed distance from the start.
+    let line = json!({"method": "linear", "keyframes": [{"t": 0, "value": [0, 0]}, {"t": 1, "value": [3, 4]}],
+                      "samples": {"t": [-1, 0.5, 2]}, "extrapolate": "extend", "include_arc_length": true});
+    let r = s.sample(&line).await;
+    let d = floats(&r["arc_length"]);
+    assert!(
+        (d[0] + 5.0).abs() < 1e-12 && (d[1] - 2.5).abs() < 1e-12 && (d[2] - 10.0).abs() < 1e-12,
+        "{d:?}"
+    );
     // include_arc_length on a time grid: the distance at each t.
     let r = s
         .sample(&json!({"method": "bezier", "keyframes": keys, "samples": {"count": 5}, "include_arc_length": true}))

@@ -299,10 +299,21 @@ impl CameraPlan {
         let fov = if fov_keys[0].is_none() {
             None
         } else {
+            if req.fov_interpolation == FovInterpolationName::Position
+                && method == MethodName::Hermite
+            {
+                return Err(Error::unprocessable(
+                    "/fov_interpolation",
+                    "hermite needs fov tangents, which keys do not carry; use linear fov interpolation",
+                ));
+            }
+            // The fov keys share the position keys' tcb (kochanek_bartels).
             let values = fov_keys
                 .iter()
-                .map(|f| {
-                    plain_key(Vector {
+                .zip(&req.keyframes)
+                .map(|(f, key)| Keyframe {
+                    tcb: key.tcb,
+                    ..plain_key(Vector {
                         len: 1,
                         data: [f.unwrap_or(DEFAULT_FOV), 0.0, 0.0, 0.0],
                         scalar: true,

@@ -6,7 +6,7 @@ use std::ops::Range;
 use std::time::Instant;
 
 use crate::api::{ExtrapolateName, ParameterizationName, SampleRequest, SamplesSpec};
-use crate::curve::arc_length::{ArcLengthTable, piece_length};
+use crate::curve::arc_length::{ArcLengthError, ArcLengthTable, piece_length};
 use crate::curve::easing::Easing;
 use crate::curve::sampling::{self, EvaluateError, Extrapolate, Grid, SampleSet, SegmentCursor};
 use crate::curve::{Curve, Order, Point};
@@ -123,9 +123,8 @@ impl SamplePlan {
         }
         let table = if by_distance || req.include_arc_length {
             Some(
-                ArcLengthTable::new(curve.as_ref(), deadline.at).map_err(|_| Error::Timeout {
-                    limit_ms: deadline.limit_ms,
-                })?,
+                ArcLengthTable::new(curve.as_ref(), deadline.at)
+                    .map_err(|e| arc_error(e, deadline))?,
             )
         } else {
             None
@@ -272,6 +271,10 @@ impl SamplePlan {
         }
     }
 
+    fn arc_error(&self, e: ArcLengthError) -> Error {
+        arc_error(e, self.deadline)
+    }
+
     /// Evaluates samples `range` (in order; keep `cursors` across chunks),
     /// giving up at `deadline`.
     pub fn chunk(
@@ -351,9 +354,13 @@ impl SamplePlan {
                     return Err(self.timed_out());
                 }
                 Ok(match self.extrapolate {
-                    Extrapolate::Extend if t < a && b > a => -piece_length(curve, 0, t, a),
+                    Extrapolate::Extend if t < a && b > a => {
+                        piece_length(curve, 0, a, t, deadline).map_err(|e| self.arc_error(e))?
+                    }
                     Extrapolate::Extend if t > b && b > a => {
-                        table.length() + piece_length(curve, last, b, t)
+                        table.length()
+                            + piece_length(curve, last, b, t, deadline)
+                                .map_err(|e| self.arc_error(e))?
                     }
                     Extrapolate::Periodic => {
                         table.distance_at(curve, sampling::wrap(t, a, b), cursor)
@@ -377,6 +384,19 @@ impl SamplePlan {
             samples,
             continuity: self.continuity,
         })
+    }
+}
+
+/// The error of a failed arc-length integration.
+fn arc_error(e: ArcLengthError, deadline: Deadline) -> Error {
+    match e {
+        ArcLengthError::TimedOut => Error::Timeout {
+            limit_ms: deadline.limit_ms,
+        },
+        ArcLengthError::NotFinite => Error::unprocessable(
+            "/keyframes",
+            "the curve's length is not finite in f64: the coordinates are too large",
+        ),
     }
 }
 

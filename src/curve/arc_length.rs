@@ -58,17 +58,24 @@ pub struct ArcLengthTable {
     domain: [f64; 2],
 }
 
-/// The deadline passed while building or inverting.
+/// Why an integration stopped.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct TimedOut;
+pub enum ArcLengthError {
+    /// The deadline passed.
+    TimedOut,
+    /// The length is not finite in f64 (coordinates too large).
+    NotFinite,
+}
 
+/// |C'(t)|, scaled so that squaring cannot overflow (as `hypot` does).
 fn speed(curve: &dyn Curve, segment: usize, t: f64) -> f64 {
     let d = curve.evaluate(segment, t, Order::First).d1;
-    d[..curve.dimension()]
-        .iter()
-        .map(|x| x * x)
-        .sum::<f64>()
-        .sqrt()
+    let d = &d[..curve.dimension()];
+    let big = d.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+    if big == 0.0 || !big.is_finite() {
+        return big;
+    }
+    big * d.iter().map(|x| (x / big).powi(2)).sum::<f64>().sqrt()
 }
 
 /// 8-point Gauss–Legendre of the speed over [a, b] on one segment's piece.
@@ -81,7 +88,41 @@ fn gauss(curve: &dyn Curve, segment: usize, a: f64, b: f64) -> f64 {
         .sum::<f64>()
 }
 
+/// What one integration may spend: a deadline, and a number of leaves
+/// (which bounds both memory and time whatever the integrand).
+struct Budget {
+    deadline: Instant,
+    leaves: usize,
+    steps: u32,
+}
+
+/// The most leaves of one table beyond two per segment (40 bytes each).
+const MAX_LEAVES: usize = 1 << 20;
+/// The most leaves of one extended piece.
+const MAX_PIECE_LEAVES: usize = 1 << 12;
+
+impl Budget {
+    fn new(deadline: Instant, leaves: usize) -> Self {
+        Self {
+            deadline,
+            leaves,
+            steps: 0,
+        }
+    }
+
+    /// Whether an interval may be split again (not once the leaves are
+    /// spent); the clock is looked at every 64 splits.
+    fn may_split(&mut self) -> Result<bool, ArcLengthError> {
+        self.steps = self.steps.wrapping_add(1);
+        if self.steps % 64 == 0 && Instant::now() > self.deadline {
+            return Err(ArcLengthError::TimedOut);
+        }
+        Ok(self.leaves > 2)
+    }
+}
+
 /// Adaptive integration of [a, b] on one piece; accepted halves go to `out`.
+#[allow(clippy::too_many_arguments)]
 fn adaptive(
     curve: &dyn Curve,
     segment: usize,
@@ -89,36 +130,73 @@ fn adaptive(
     whole: f64,
     tolerance: f64,
     depth: u32,
+    budget: &mut Budget,
     out: &mut Vec<(f64, f64, f64)>,
-) {
+) -> Result<(), ArcLengthError> {
     let m = 0.5 * (a + b);
     let (left, right) = (gauss(curve, segment, a, m), gauss(curve, segment, m, b));
-    if depth >= MAX_DEPTH || (left + right - whole).abs() <= tolerance || m <= a || m >= b {
+    if !(left + right).is_finite() {
+        return Err(ArcLengthError::NotFinite);
+    }
+    let converged = (left + right - whole).abs() <= tolerance;
+    if converged || depth >= MAX_DEPTH || m <= a || m >= b || !budget.may_split()? {
         out.push((a, m, left));
         out.push((m, b, right));
+        budget.leaves = budget.leaves.saturating_sub(2);
+        Ok(())
     } else {
-        adaptive(curve, segment, (a, m), left, tolerance, depth + 1, out);
-        adaptive(curve, segment, (m, b), right, tolerance, depth + 1, out);
+        adaptive(
+            curve,
+            segment,
+            (a, m),
+            left,
+            tolerance,
+            depth + 1,
+            budget,
+            out,
+        )?;
+        adaptive(
+            curve,
+            segment,
+            (m, b),
+            right,
+            tolerance,
+            depth + 1,
+            budget,
+            out,
+        )
     }
 }
 
 /// The length of `[a, b]` on one piece (which may lie outside the segment:
-/// the extended piece), adaptively.
-pub fn piece_length(curve: &dyn Curve, segment: usize, a: f64, b: f64) -> f64 {
+/// the extended piece), adaptively within a small budget of leaves;
+/// negative when `b < a`.
+pub fn piece_length(
+    curve: &dyn Curve,
+    segment: usize,
+    a: f64,
+    b: f64,
+    deadline: Instant,
+) -> Result<f64, ArcLengthError> {
     let (lo, hi) = if a <= b { (a, b) } else { (b, a) };
     let whole = gauss(curve, segment, lo, hi);
+    if !whole.is_finite() {
+        return Err(ArcLengthError::NotFinite);
+    }
     let mut parts = Vec::new();
+    let mut budget = Budget::new(deadline, MAX_PIECE_LEAVES);
     adaptive(
         curve,
         segment,
         (lo, hi),
         whole,
-        TOLERANCE * whole.abs(),
+        TOLERANCE * whole,
         0,
+        &mut budget,
         &mut parts,
-    );
+    )?;
     let s: f64 = parts.iter().map(|p| p.2).sum();
-    if a <= b { s } else { -s }
+    Ok(if a <= b { s } else { -s })
 }
 
 /// Index of the last leaf whose key is `<= x` (or 0), stepping forward from
@@ -147,20 +225,24 @@ fn locate(leaves: &[Leaf], key: impl Fn(&Leaf) -> f64, x: f64, cursor: &mut usiz
 
 impl ArcLengthTable {
     /// Integrates every segment of `curve`.
-    pub fn new(curve: &dyn Curve, deadline: Instant) -> Result<Self, TimedOut> {
+    pub fn new(curve: &dyn Curve, deadline: Instant) -> Result<Self, ArcLengthError> {
         let breaks = curve.breaks();
         let mut leaves = Vec::with_capacity(8 * curve.segment_count());
         let mut s = 0.0;
         let mut parts = Vec::new();
+        let mut budget = Budget::new(deadline, MAX_LEAVES);
         for segment in 0..curve.segment_count() {
             if segment % 256 == 255 && Instant::now() > deadline {
-                return Err(TimedOut);
+                return Err(ArcLengthError::TimedOut);
             }
             let (a, b) = (breaks[segment], breaks[segment + 1]);
             if b <= a {
                 continue;
             }
             let whole = gauss(curve, segment, a, b);
+            if !whole.is_finite() {
+                return Err(ArcLengthError::NotFinite);
+            }
             parts.clear();
             adaptive(
                 curve,
@@ -169,8 +251,9 @@ impl ArcLengthTable {
                 whole,
                 TOLERANCE * whole,
                 0,
+                &mut budget,
                 &mut parts,
-            );
+            )?;
             for &(t0, t1, length) in &parts {
                 leaves.push(Leaf {
                     t0,

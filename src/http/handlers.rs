@@ -7,6 +7,8 @@ use axum::http::{HeaderMap, HeaderValue, Method, Uri, header};
 use axum::response::{IntoResponse, Response};
 use serde::Serialize;
 use std::ops::Range;
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
 
 use tokio::sync::{mpsc, oneshot};
@@ -255,6 +257,8 @@ async fn stream_rows<R: RowSource>(
     let runtime = tokio::runtime::Handle::current();
     let (head_tx, head_rx) = oneshot::channel::<Result<(usize, usize), Error>>();
     let (tx, rx) = mpsc::channel::<Result<Bytes, std::io::Error>>(CHUNKS_IN_FLIGHT);
+    let finished = Arc::new(AtomicBool::new(false));
+    let done = finished.clone();
     tokio::task::spawn_blocking(move || {
         let _permit = permit;
         let started = Instant::now();
@@ -299,7 +303,10 @@ async fn stream_rows<R: RowSource>(
                 Ok(()) => Ok(Bytes::from(out)),
                 Err(e) if representation == Representation::Ndjson => {
                     let line = serde_json::json!({"error": {"status": e.status(), "title": e.title(), "detail": e.detail(), "pointer": e.pointer()}});
-                    send(Ok(Bytes::from(format!("{line}\n"))));
+                    // The error line is the stream's honest end.
+                    if send(Ok(Bytes::from(format!("{line}\n")))) {
+                        done.store(true, Ordering::Release);
+                    }
                     return;
                 }
                 Err(e) => Err(std::io::Error::other(e.to_string())),
@@ -310,14 +317,25 @@ async fn stream_rows<R: RowSource>(
                 return;
             }
         }
+        done.store(true, Ordering::Release);
     });
     let (count, dimension) = head_rx.await.map_err(|_| Error::Internal {
         detail: "the computation stopped before it began".into(),
     })??;
     // poll_fn keeps answering None once the channel is done (the body may be
-    // polled again after its end).
+    // polled again after its end). A channel that closes before the producer
+    // said it was done (a dropped reader timed out, or a panic) ends the body
+    // with an error, so the connection is cut rather than the answer looking
+    // complete.
     let mut rx = rx;
-    let stream = futures_util::stream::poll_fn(move |cx| rx.poll_recv(cx));
+    let mut aborted = false;
+    let stream = futures_util::stream::poll_fn(move |cx| match rx.poll_recv(cx) {
+        std::task::Poll::Ready(None) if !aborted && !finished.load(Ordering::Acquire) => {
+            aborted = true;
+            std::task::Poll::Ready(Some(Err(std::io::Error::other("the stream was cut short"))))
+        }
+        other => other,
+    });
     let mut response = Response::new(Body::from_stream(stream));
     let h = response.headers_mut();
     h.insert(
