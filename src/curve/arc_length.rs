@@ -114,7 +114,7 @@ impl Budget {
     /// spent); the clock is looked at every 64 splits.
     fn may_split(&mut self) -> Result<bool, ArcLengthError> {
         self.steps = self.steps.wrapping_add(1);
-        if self.steps % 64 == 0 && Instant::now() > self.deadline {
+        if self.steps.is_multiple_of(64) && Instant::now() > self.deadline {
             return Err(ArcLengthError::TimedOut);
         }
         Ok(self.leaves > 2)
