@@ -395,7 +395,7 @@ fn arc_error(e: ArcLengthError, deadline: Deadline) -> Error {
         },
         ArcLengthError::NotFinite => Error::unprocessable(
             "/keyframes",
-            "the curve's length is not finite in f64: the coordinates are too large",
+            "the curve is too large to measure in f64 (speeds beyond about 1e154); scale it down",
         ),
     }
 }

@@ -63,19 +63,20 @@ pub struct ArcLengthTable {
 pub enum ArcLengthError {
     /// The deadline passed.
     TimedOut,
-    /// The length is not finite in f64 (coordinates too large).
+    /// The length cannot be computed in f64 (speeds beyond about 1e154).
     NotFinite,
 }
 
-/// |C'(t)|, scaled so that squaring cannot overflow (as `hypot` does).
+/// |C'(t)|. (Plainly: this is the hot loop of arc length, and a guarded
+/// version measured twice as slow. A speed whose square overflows makes the
+/// integral infinite, which the callers refuse as `NotFinite`.)
 fn speed(curve: &dyn Curve, segment: usize, t: f64) -> f64 {
     let d = curve.evaluate(segment, t, Order::First).d1;
-    let d = &d[..curve.dimension()];
-    let big = d.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
-    if big == 0.0 || !big.is_finite() {
-        return big;
-    }
-    big * d.iter().map(|x| (x / big).powi(2)).sum::<f64>().sqrt()
+    d[..curve.dimension()]
+        .iter()
+        .map(|x| x * x)
+        .sum::<f64>()
+        .sqrt()
 }
 
 /// 8-point Gauss–Legendre of the speed over [a, b] on one segment's piece.
