@@ -49,16 +49,6 @@ pub struct Deadline {
     pub limit_ms: u64,
 }
 
-impl Deadline {
-    /// No practical limit (for library use and tests).
-    pub fn none() -> Self {
-        Self {
-            at: Instant::now() + std::time::Duration::from_secs(86_400 * 365),
-            limit_ms: u64::MAX,
-        }
-    }
-}
-
 /// A sampled curve, ready to be written in any representation.
 #[derive(Debug)]
 pub struct Sampled {

@@ -161,7 +161,7 @@ impl SamplePlan {
         if plan.extrapolate == Extrapolate::Error && !plan.by_distance {
             let mut cursor = 0;
             if let Some(i) =
-                (0..plan.len()).find(|&i| !(a..=b).contains(&plan.parameter(i, &mut cursor)))
+                (0..plan.len()).find(|&i| !(a..=b).contains(&plan.parameter(i, &mut cursor).0))
             {
                 // Blame the easing when the grid point itself was inside.
                 let uneased = plan.time_of(plan.grid_offset(i));
@@ -249,14 +249,16 @@ impl SamplePlan {
         }
     }
 
-    /// The parameter of sample k.
-    fn parameter(&self, k: usize, inverse: &mut usize) -> f64 {
+    /// The parameter of sample k, and in distance mode its distance from
+    /// the start (the target the parameter was solved for).
+    fn parameter(&self, k: usize, inverse: &mut usize) -> (f64, Option<f64>) {
         let o = self.offset(k);
         match (&self.table, self.by_distance) {
             (Some(table), true) => {
-                table.parameter_at(self.curve.as_ref(), o.clamp(0.0, table.length()), inverse)
+                let s = o.clamp(0.0, table.length());
+                (table.parameter_at(self.curve.as_ref(), s, inverse), Some(s))
             }
-            _ => self.time_of(o),
+            _ => (self.time_of(o), None),
         }
     }
 
@@ -285,12 +287,15 @@ impl SamplePlan {
     ) -> Result<SampleSet, Error> {
         let start = range.start;
         let mut ts = Vec::with_capacity(range.len());
-        for k in range.clone() {
+        let mut distances = Vec::new();
+        for k in range {
             // Inverting arc length can cost much per sample: look at the clock often.
             if k % CLOCK_STRIDE == 0 && Instant::now() > deadline {
                 return Err(self.timed_out());
             }
-            ts.push(self.parameter(k, &mut cursors.inverse));
+            let (t, s) = self.parameter(k, &mut cursors.inverse);
+            ts.push(t);
+            distances.extend(s);
         }
         let curve = self.curve.as_ref();
         let mut segment = SegmentCursor::resume(curve.breaks(), cursors.segment);
@@ -324,9 +329,7 @@ impl SamplePlan {
         }
         if let Some(table) = &self.table {
             set.arc_length = if self.by_distance {
-                range
-                    .map(|k| self.offset(k).clamp(0.0, table.length()))
-                    .collect()
+                distances
             } else {
                 self.distances(table, &set.t, &mut cursors.distance, deadline)?
             };

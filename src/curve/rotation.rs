@@ -122,11 +122,6 @@ impl OrientationTrack {
         };
         r.normalize()
     }
-
-    /// The key orientations after hemisphere alignment.
-    pub fn keys(&self) -> &[DQuat] {
-        &self.keys
-    }
 }
 
 #[cfg(test)]
