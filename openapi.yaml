@@ -351,317 +351,6 @@ components:
           type: string
           description: JSON Pointer (RFC 6901) to the offending field, when there is one.
           examples: ["/keyframes/3/t"]
-    Vector:
-      description: A number (dimension 1) or an array of 1 to 4 numbers.
-      oneOf:
-        - type: number
-        - type: array
-          items:
-            type: number
-          minItems: 1
-          maxItems: 4
-    Method:
-      type: string
-      enum: [step, linear, lagrange, hermite, quadratic_spline, cubic_spline, monotone_cubic,
-             catmull_rom, kochanek_bartels, bezier, composite_bezier, bspline]
-    Keyframe:
-      type: object
-      additionalProperties: false
-      required: [value]
-      properties:
-        t:
-          type: number
-          description: Time of the key; required and strictly increasing for the interpolating methods (missing, 422); refused (422) on the control points of bezier and bspline.
-        value:
-          $ref: "#/components/schemas/Vector"
-        tangent:
-          description: hermite and composite_bezier; dP/dt at the key (a number applies to every dimension).
-          $ref: "#/components/schemas/Vector"
-        in_tangent:
-          description: hermite and composite_bezier; dP/dt arriving at the key (instead of tangent).
-          $ref: "#/components/schemas/Vector"
-        out_tangent:
-          description: hermite and composite_bezier; dP/dt leaving the key.
-          $ref: "#/components/schemas/Vector"
-        in_handle:
-          description: composite_bezier; absolute position of the handle before the key (not with in_tangent).
-          $ref: "#/components/schemas/Vector"
-        out_handle:
-          description: composite_bezier; absolute position of the handle after the key (not with out_tangent).
-          $ref: "#/components/schemas/Vector"
-        tcb:
-          description: kochanek_bartels; this key's [tension, continuity, bias], each in [-1, 1].
-          type: array
-          items:
-            type: number
-          minItems: 3
-          maxItems: 3
-    Params:
-      description: |
-        Method-specific; unknown keys are a 400.
-        - step: `position` "start" (default; hold each key's value until the next key) or "end" (take the next key's value right after a key).
-        - linear, lagrange, hermite: none.
-        - quadratic_spline: `start` "linear" (default; the first piece's leading coefficient is 0) or `{"slope": s}` (dP/dt at t0; a number or one per dimension).
-        - cubic_spline: `bc` "not_a_knot" (default), "natural", "periodic" (the last value must repeat the first, else 422 at the last key's value) or `{"clamped": [s0, s1]}` (dP/dt at both ends; numbers or per-dimension arrays). Two and three keys behave as scipy's CubicSpline.
-        - monotone_cubic: `variant` "pchip" (default; scipy's PchipInterpolator, Fritsch-Butland 1984), "fritsch_carlson" (1980), "steffen" (1990), "akima" or "makima" (scipy's Akima1DInterpolator; these may overshoot slightly).
-        - catmull_rom: `alpha` (absent: knots at the keyframe times, C1 in t; 0 uniform, 0.5 centripetal, 1 chordal: knots spaced |P[i+1] - P[i]|^alpha, each segment re-timed onto [t_i, t_i+1]), `tension` in [0, 1] (tangents scaled by 1 - tension), `closed` (the last key repeats the first), `ends` "reflect" (phantom 2 P0 - P1) or "clamp" (phantom = end point).
-        - kochanek_bartels: `tension`, `continuity`, `bias` in [-1, 1] (default 0); a key's `tcb` overrides them.
-        - bezier: `domain` [a, b] (default [0, 1]), `split_at` u in (0, 1): the same curve as two segments. At most 1024 control points.
-        - composite_bezier: `auto` "smooth" (default; C1) or "clamped" (flat at extrema, never overshooting) for the handles a key does not give. Responses carry `continuity`, one of C0/G1/C1 per interior key.
-        - bspline: `degree` 1..=10 (default 3), `knots` "clamped" (default), "uniform" or the full vector (n + degree + 1 non-decreasing numbers, a value repeated at most degree + 1 times), `weights` (positive, one per point: NURBS; /v1/coefficients refuses rational curves with 422), `closed` (periodic; the first point is not repeated; uniform knots), `domain` [a, b] (default [0, 1]; with explicit knots, their own [knots[degree], knots[n]]).
-      type: object
-      properties:
-        position:
-          type: string
-          enum: [start, end]
-          default: start
-        start:
-          oneOf:
-            - const: linear
-            - type: object
-              additionalProperties: false
-              required: [slope]
-              properties:
-                slope:
-                  $ref: "#/components/schemas/Vector"
-          default: linear
-        bc:
-          oneOf:
-            - type: string
-              enum: [not_a_knot, natural, periodic]
-            - type: object
-              additionalProperties: false
-              required: [clamped]
-              properties:
-                clamped:
-                  type: array
-                  minItems: 2
-                  maxItems: 2
-                  items:
-                    $ref: "#/components/schemas/Vector"
-          default: not_a_knot
-        variant:
-          type: string
-          enum: [pchip, fritsch_carlson, steffen, akima, makima]
-          default: pchip
-        alpha:
-          type: number
-          minimum: 0
-          maximum: 1
-        tension:
-          type: number
-          default: 0
-        continuity:
-          type: number
-          default: 0
-        bias:
-          type: number
-          default: 0
-        closed:
-          type: boolean
-          default: false
-        ends:
-          type: string
-          enum: [reflect, clamp]
-          default: reflect
-        domain:
-          type: array
-          items:
-            type: number
-          minItems: 2
-          maxItems: 2
-          default: [0, 1]
-        split_at:
-          type: number
-          exclusiveMinimum: 0
-          exclusiveMaximum: 1
-        auto:
-          type: string
-          enum: [smooth, clamped]
-          default: smooth
-        degree:
-          type: integer
-          minimum: 1
-          maximum: 10
-          default: 3
-        knots:
-          oneOf:
-            - type: string
-              enum: [clamped, uniform]
-            - type: array
-              items:
-                type: number
-          default: clamped
-        weights:
-          type: array
-          items:
-            type: number
-            exclusiveMinimum: 0
-    Transform:
-      description: |
-        An affine map of the resulting curve: the samples (and coefficients)
-        equal the mapped samples of the untransformed curve. Either
-        translate / rotate / scale, applied as T R S (scale first), or a
-        homogeneous matrix. Arc length is measured after it; derivatives are
-        mapped by its linear part.
-      type: object
-      additionalProperties: false
-      properties:
-        translate:
-          $ref: "#/components/schemas/Vector"
-        rotate:
-          description: 2-D, an angle in radians (counter-clockwise); 3-D, a quaternion [x, y, z, w] (normalised).
-          $ref: "#/components/schemas/Vector"
-        scale:
-          $ref: "#/components/schemas/Vector"
-        matrix:
-          description: dimension + 1 rows of dimension + 1 numbers; the last row is [0, ..., 0, 1].
-          type: array
-          items:
-            type: array
-            items:
-              type: number
-    Samples:
-      description: |
-        Exactly one mode (more: 400). Default `{"count": 100}`. At most the
-        sample limit (default 1000000) points; more is a 413.
-        - count: N >= 2 points evenly spaced over the domain, both ends included.
-        - fps (default 24) with optional duration (default the domain's length):
-          frames at t0 + k/fps while k/fps <= duration (1e-9 relative tolerance);
-          without duration the last key's time is appended when the grid misses it.
-        - step: t0, t0 + h, ... while <= end (1e-9 relative tolerance); the end is
-          appended when the grid misses it.
-        - t: exactly these parameters, in this order, duplicates kept; outside the
-          domain follows `extrapolate`.
-      type: object
-      additionalProperties: false
-      properties:
-        count:
-          type: integer
-          minimum: 2
-        fps:
-          type: number
-          exclusiveMinimum: 0
-        duration:
-          type: number
-          minimum: 0
-        step:
-          type: number
-          exclusiveMinimum: 0
-        t:
-          type: array
-          items:
-            type: number
-          minItems: 1
-    Extrapolate:
-      type: string
-      enum: [clamp, extend, periodic, error]
-      default: clamp
-      description: |
-        For t outside the domain: clamp holds the end value with zero
-        derivatives; extend continues the end polynomial pieces (step holds);
-        periodic wraps t into the domain (and reports the wrapped t); error is
-        a 422 pointing at the sample (samples.t), or at the field whose grid
-        reached past the domain (duration, or easing when an overshooting
-        easing did).
-    SampleRequest:
-      type: object
-      additionalProperties: false
-      required: [method, keyframes]
-      properties:
-        method:
-          $ref: "#/components/schemas/Method"
-        params:
-          $ref: "#/components/schemas/Params"
-        transform:
-          $ref: "#/components/schemas/Transform"
-        keyframes:
-          type: array
-          minItems: 1
-          maxItems: 100000
-          items:
-            $ref: "#/components/schemas/Keyframe"
-        samples:
-          $ref: "#/components/schemas/Samples"
-        derivatives:
-          type: integer
-          enum: [0, 1, 2]
-          default: 0
-          description: 1 adds first derivatives, 2 first and second, with respect to t.
-        extrapolate:
-          $ref: "#/components/schemas/Extrapolate"
-        parameterization:
-          type: string
-          enum: [time, arc_length]
-          default: time
-          description: |
-            arc_length spreads the samples evenly in distance along the curve
-            (after any transform): count N points evenly in distance, step h
-            a distance, fps frames covering the whole path in duration seconds
-            (default the domain's length). Each sample's t is the curve
-            parameter it maps to; arc_length and length are returned. Not with
-            samples.t (422). A path of length 0 is sampled in time.
-        easing:
-          $ref: "#/components/schemas/Easing"
-        include_arc_length:
-          type: boolean
-          default: false
-          description: Adds arc_length (distance from the start at each sample) and length to a time-parameterised result.
-    Easing:
-      description: |
-        A timing curve applied to the normalised position p of each grid point
-        (its offset over the grid's span: the domain for count and step, the
-        duration for fps, the length with arc_length) before it is mapped:
-        offset = span * ease(p). Not with samples.t (422). With arc_length it is
-        the distance-over-time curve. Eased distances outside [0, L] (back,
-        elastic) are clamped to the path's ends; eased times outside the domain
-        follow extrapolate.
-        Names: linear, and ease_in_, ease_out_, ease_in_out_ with quad, cubic,
-        quart, quint, sine, expo, circ, back, elastic, bounce (Penner: back
-        s = 1.70158, x1.525 in-out; bounce 7.5625 / 2.75; elastic period 0.3).
-        An unknown name or shape is a 400.
-      oneOf:
-        - type: string
-          examples: [ease_in_out_cubic]
-        - type: object
-          additionalProperties: false
-          required: [cubic_bezier]
-          properties:
-            cubic_bezier:
-              description: CSS cubic-bezier(x1, y1, x2, y2); x1, x2 in [0, 1] (else 422).
-              type: array
-              items:
-                type: number
-              minItems: 4
-              maxItems: 4
-        - type: object
-          additionalProperties: false
-          required: [steps]
-          properties:
-            steps:
-              description: CSS steps(); count >= 1 (>= 2 for none).
-              type: object
-              additionalProperties: false
-              required: [count]
-              properties:
-                count:
-                  type: integer
-                  minimum: 1
-                position:
-                  type: string
-                  enum: [end, start, none, both]
-                  default: end
-    EasingRequest:
-      type: object
-      additionalProperties: false
-      required: [easing]
-      properties:
-        easing:
-          $ref: "#/components/schemas/Easing"
-        count:
-          type: integer
-          minimum: 2
-          default: 100
     EasingResponse:
       type: object
       required: [easing, x, y]
@@ -727,33 +416,6 @@ components:
         length:
           type: number
           description: Length of the whole curve over its domain.
-    CoefficientsRequest:
-      type: object
-      additionalProperties: false
-      required: [method, keyframes]
-      properties:
-        method:
-          $ref: "#/components/schemas/Method"
-        params:
-          $ref: "#/components/schemas/Params"
-        transform:
-          $ref: "#/components/schemas/Transform"
-        keyframes:
-          type: array
-          minItems: 1
-          maxItems: 100000
-          items:
-            $ref: "#/components/schemas/Keyframe"
-        variable:
-          type: string
-          enum: [local, shifted, global]
-          default: local
-          description: "local: u = (t - t0)/(t1 - t0); shifted: t - t0 (scipy PPoly); global: t."
-        basis:
-          type: string
-          enum: [monomial, bernstein]
-          default: monomial
-          description: bernstein gives each segment's Bezier control values in local u (variable must be local, else 422).
     CoefficientsResponse:
       type: object
       required: [method, dimension, variable, order, segments]
@@ -798,102 +460,6 @@ components:
       items:
         type: string
         enum: [C0, G1, C1]
-    CameraKeyframe:
-      type: object
-      additionalProperties: false
-      required: [t, position]
-      properties:
-        t:
-          type: number
-        position:
-          type: array
-          items:
-            type: number
-          minItems: 3
-          maxItems: 3
-        orientation:
-          description: Unit quaternion [x, y, z, w] (normalised on input). Exactly one of orientation and look_at.
-          type: array
-          items:
-            type: number
-          minItems: 4
-          maxItems: 4
-        look_at:
-          description: A target point; right-handed look-at, forward -Z, up as close to the request's up as possible. A target at the position, or straight along up, is a 422.
-          type: array
-          items:
-            type: number
-          minItems: 3
-          maxItems: 3
-        fov:
-          description: Vertical field of view in degrees, in (0, 180); on every key or on none (default 50).
-          type: number
-        roll:
-          description: Radians about the camera's local z (view) axis, applied after the orientation.
-          type: number
-        tangent:
-          description: Position dP/dt, for position methods that read it (hermite, composite_bezier).
-          $ref: "#/components/schemas/Vector"
-        in_tangent:
-          $ref: "#/components/schemas/Vector"
-        out_tangent:
-          $ref: "#/components/schemas/Vector"
-        in_handle:
-          description: composite_bezier position handle before the key.
-          $ref: "#/components/schemas/Vector"
-        out_handle:
-          $ref: "#/components/schemas/Vector"
-        tcb:
-          description: kochanek_bartels [tension, continuity, bias] of the position.
-          type: array
-          items:
-            type: number
-          minItems: 3
-          maxItems: 3
-    CameraRequest:
-      type: object
-      additionalProperties: false
-      required: [keyframes]
-      properties:
-        keyframes:
-          type: array
-          minItems: 1
-          items:
-            $ref: "#/components/schemas/CameraKeyframe"
-        position_method:
-          $ref: "#/components/schemas/Method"
-        params:
-          $ref: "#/components/schemas/Params"
-        orientation:
-          type: string
-          enum: [slerp, squad]
-          default: squad
-          description: squad's key tangents account for uneven key spacing, so its angular velocity is continuous in t.
-        fps:
-          type: number
-          exclusiveMinimum: 0
-          default: 24
-        duration:
-          type: number
-          minimum: 0
-          description: Seconds of frames (default the keys' time span).
-        parameterization:
-          type: string
-          enum: [time, arc_length]
-          default: time
-        easing:
-          $ref: "#/components/schemas/Easing"
-        up:
-          type: array
-          items:
-            type: number
-          minItems: 3
-          maxItems: 3
-          default: [0, 1, 0]
-        fov_interpolation:
-          type: string
-          enum: [linear, position]
-          default: linear
     CameraResponse:
       type: object
       required: [fps, count, frames]
@@ -933,43 +499,2259 @@ components:
                 type: number
     MethodsResponse:
       type: object
-      required: [methods]
+      required: [methods, sample_options, camera_path_options]
       properties:
         methods:
           type: array
           items:
             type: object
-            required: [name, kind, continuity, degree, min_keys, needs_t, keyframe_fields, params]
+            required: [name, kind, continuity, degree, description, min_keys, min_keys_rule, needs_t, keyframe_fields, params]
             properties:
               name:
                 $ref: "#/components/schemas/Method"
               kind:
                 type: string
+                enum: [interpolating, approximating]
               continuity:
                 type: string
               degree:
-                type: string
+                description: 'The nominal degree of each segment: an integer, {"keys_minus": 1} (keys - 1) or {"param": name} (the value of that param).'
+                oneOf:
+                  - type: integer
+                  - type: object
+                    additionalProperties: false
+                    required: [keys_minus]
+                    properties:
+                      keys_minus:
+                        type: integer
+                  - type: object
+                    additionalProperties: false
+                    required: [param]
+                    properties:
+                      param:
+                        type: string
               description:
                 type: string
               min_keys:
                 type: integer
+                description: The least number of keys with the default params.
+              min_keys_rule:
+                type: string
+                description: 'The least number of keys as a formula over the params, e.g. "degree + 1" or "2 (closed: 3)".'
               max_keys:
                 type: integer
               needs_t:
                 type: boolean
               keyframe_fields:
                 type: array
+                description: The keyframe fields the method reads; any other is a 422.
                 items:
                   type: string
               params:
-                type: array
-                items:
-                  type: object
-                  properties:
-                    name:
-                      type: string
-                    type:
-                      type: string
-                    default: {}
-                    description:
-                      type: string
+                description: The JSON Schema (2020-12) of the method's params, derived from the same type the server parses; the same schema as the document's <Method>Params.
+                type: object
+        sample_options:
+          type: object
+          description: The request-level options of /v1/sample, as JSON Schemas (samples, extrapolate, parameterization) and the easing names.
+        camera_path_options:
+          type: object
+          description: The options of /v1/camera-path (position methods, their default, orientation and fov interpolation schemas, default fps and fov).
+    # Generated from the types by `cargo run --example openapi`; do not edit below.
+    AutoHandles:
+      description: How missing handles are chosen.
+      oneOf:
+        - type: string
+          const: smooth
+          description: "C1, Catmull-Rom-like: dP/dt = (P_{i+1} - P_{i-1}) / (t_{i+1} - t_{i-1})."
+        - type: string
+          const: clamped
+          description: "Per dimension: flat at local extrema, and elsewhere the smooth slope\nlimited so that both handles stay between the neighbouring keys'\nvalues: the control polygon, so the curve, never overshoots\n(Blender's auto-clamped handles)."
+    Basis:
+      description: "`basis` of `/v1/coefficients`."
+      oneOf:
+        - type: string
+          const: monomial
+          description: Powers of the variable, highest first.
+        - type: string
+          const: bernstein
+          description: Bezier control values P0..Pn in local u.
+    BezierCameraKeyframe:
+      type: object
+      description: "One camera keyframe: a position, an orientation (quaternion or\ntarget), and the position's tangents and handles for the methods that\nread them."
+      required: [t, position]
+      properties:
+        fov:
+          type: number
+          description: Vertical field of view, degrees.
+        look_at:
+          $ref: "#/components/schemas/Vector"
+          description: A point to look at (right-handed, forward -Z).
+        orientation:
+          $ref: "#/components/schemas/Vector"
+          description: "Unit quaternion `[x, y, z, w]` (normalised on input)."
+        position:
+          $ref: "#/components/schemas/Vector"
+          description: "`[x, y, z]`."
+        roll:
+          type: number
+          description: "Radians about the camera's local z (view) axis."
+        t:
+          type: number
+          description: "Time of the key, strictly increasing (missing: 422 with its pointer)."
+      additionalProperties: false
+    BezierCameraRequest:
+      title: CameraRequest with position_method bezier
+      type: object
+      required: [position_method, keyframes]
+      properties:
+        duration:
+          type: number
+          description: "Seconds of frames (default the keys' time span)."
+          minimum: 0
+        easing:
+          $ref: "#/components/schemas/Easing"
+        fov_interpolation:
+          $ref: "#/components/schemas/FovInterpolation"
+          default: linear
+        fps:
+          type: number
+          description: Frames per second (default 24).
+          exclusiveMinimum: 0
+        keyframes:
+          type: array
+          items:
+            $ref: "#/components/schemas/BezierCameraKeyframe"
+          minItems: 1
+        orientation:
+          $ref: "#/components/schemas/RotationMethod"
+          default: squad
+        parameterization:
+          $ref: "#/components/schemas/Parameterization"
+          default: time
+        params:
+          $ref: "#/components/schemas/BezierParams"
+        position_method:
+          const: bezier
+        up:
+          $ref: "#/components/schemas/Vector"
+          description: "The world's up, `[x, y, z]` (default +Y)."
+      additionalProperties: false
+    BezierCoefficientsRequest:
+      title: CoefficientsRequest with method bezier
+      type: object
+      required: [method, keyframes]
+      properties:
+        basis:
+          $ref: "#/components/schemas/Basis"
+          default: monomial
+        keyframes:
+          type: array
+          items:
+            $ref: "#/components/schemas/BezierKeyframe"
+          maxItems: 1024
+          minItems: 2
+        method:
+          const: bezier
+        params:
+          $ref: "#/components/schemas/BezierParams"
+        transform:
+          $ref: "#/components/schemas/Transform"
+          description: An affine map of the resulting curve.
+        variable:
+          $ref: "#/components/schemas/Variable"
+          default: local
+      additionalProperties: false
+    BezierKeyframe:
+      type: object
+      description: One keyframe (or control point) of a curve.
+      required: [value]
+      properties:
+        value:
+          $ref: "#/components/schemas/Vector"
+      additionalProperties: false
+    BezierParams:
+      type: object
+      description: "Params of `bezier`."
+      properties:
+        domain:
+          type: array
+          description: "The parameter range the curve is drawn over (default [0, 1])."
+          items:
+            type: number
+          maxItems: 2
+          minItems: 2
+        split_at:
+          type: number
+          description: "Split the curve at this local parameter into two segments (their\ncontrol points from /v1/coefficients with basis bernstein)."
+          exclusiveMaximum: 1
+          exclusiveMinimum: 0
+      additionalProperties: false
+    BezierSampleRequest:
+      title: SampleRequest with method bezier
+      type: object
+      required: [method, keyframes]
+      properties:
+        derivatives:
+          type: integer
+          description: "0, 1 (first) or 2 (first and second), with respect to t."
+          default: 0
+          maximum: 2
+          minimum: 0
+        easing:
+          $ref: "#/components/schemas/Easing"
+          description: "A timing curve applied to the normalised position p of each grid\npoint (its offset over the grid's span: the domain for count and\nstep, the duration for fps, the length with arc_length) before it\nis mapped: offset = span * ease(p). Not with samples.t (422). With\narc_length it is the distance-over-time curve. Eased distances\noutside [0, L] (back, elastic) are clamped to the path's ends;\neased times outside the domain follow extrapolate."
+        extrapolate:
+          $ref: "#/components/schemas/Extrapolate"
+          description: "For t outside the domain: clamp holds the end value with zero\nderivatives; extend continues the end polynomial pieces (step\nholds); periodic wraps t into the domain; error is a 422 pointing\nat the sample (samples.t), or at the field whose grid reached past\nthe domain (duration, or easing when an overshooting easing did)."
+          default: clamp
+        include_arc_length:
+          type: boolean
+          description: "Adds `arc_length` and `length` to a time-parameterised result."
+          default: false
+        keyframes:
+          type: array
+          items:
+            $ref: "#/components/schemas/BezierKeyframe"
+          maxItems: 1024
+          minItems: 2
+        method:
+          const: bezier
+        parameterization:
+          $ref: "#/components/schemas/Parameterization"
+          description: "arc_length spreads the samples evenly in distance along the curve\n(after any transform): count N points evenly in distance, step h a\ndistance, fps frames covering the whole path in duration seconds\n(default the domain's length). Each sample's t is the curve\nparameter it maps to; arc_length and length are returned. Not with\nsamples.t (422). A path of length 0 is sampled in time."
+          default: time
+        params:
+          $ref: "#/components/schemas/BezierParams"
+        samples:
+          $ref: "#/components/schemas/Samples"
+        transform:
+          $ref: "#/components/schemas/Transform"
+          description: An affine map of the resulting curve.
+      additionalProperties: false
+    BoundaryCondition:
+      description: "The end conditions of the spline. (The slopes of `Clamped` are points\nhere; on the wire each is a number or one number per dimension.)"
+      oneOf:
+        - type: string
+          const: not_a_knot
+          description: The first two and the last two pieces are one cubic each.
+        - type: string
+          const: natural
+          description: Zero second derivative at both ends.
+        - type: string
+          const: periodic
+          description: C2 across the join of the last key to the first (which must repeat it).
+        - type: object
+          description: Given first derivatives (dP/dt) at the start and at the end.
+          required: [clamped]
+          properties:
+            clamped:
+              type: array
+              maxItems: 2
+              minItems: 2
+              prefixItems:
+                - $ref: "#/components/schemas/Vector"
+                - $ref: "#/components/schemas/Vector"
+          additionalProperties: false
+    BsplineCameraKeyframe:
+      type: object
+      description: "One camera keyframe: a position, an orientation (quaternion or\ntarget), and the position's tangents and handles for the methods that\nread them."
+      required: [t, position]
+      properties:
+        fov:
+          type: number
+          description: Vertical field of view, degrees.
+        look_at:
+          $ref: "#/components/schemas/Vector"
+          description: A point to look at (right-handed, forward -Z).
+        orientation:
+          $ref: "#/components/schemas/Vector"
+          description: "Unit quaternion `[x, y, z, w]` (normalised on input)."
+        position:
+          $ref: "#/components/schemas/Vector"
+          description: "`[x, y, z]`."
+        roll:
+          type: number
+          description: "Radians about the camera's local z (view) axis."
+        t:
+          type: number
+          description: "Time of the key, strictly increasing (missing: 422 with its pointer)."
+      additionalProperties: false
+    BsplineCameraRequest:
+      title: CameraRequest with position_method bspline
+      type: object
+      required: [position_method, keyframes]
+      properties:
+        duration:
+          type: number
+          description: "Seconds of frames (default the keys' time span)."
+          minimum: 0
+        easing:
+          $ref: "#/components/schemas/Easing"
+        fov_interpolation:
+          $ref: "#/components/schemas/FovInterpolation"
+          default: linear
+        fps:
+          type: number
+          description: Frames per second (default 24).
+          exclusiveMinimum: 0
+        keyframes:
+          type: array
+          items:
+            $ref: "#/components/schemas/BsplineCameraKeyframe"
+          minItems: 1
+        orientation:
+          $ref: "#/components/schemas/RotationMethod"
+          default: squad
+        parameterization:
+          $ref: "#/components/schemas/Parameterization"
+          default: time
+        params:
+          $ref: "#/components/schemas/BsplineParams"
+        position_method:
+          const: bspline
+        up:
+          $ref: "#/components/schemas/Vector"
+          description: "The world's up, `[x, y, z]` (default +Y)."
+      additionalProperties: false
+    BsplineCoefficientsRequest:
+      title: CoefficientsRequest with method bspline
+      type: object
+      required: [method, keyframes]
+      properties:
+        basis:
+          $ref: "#/components/schemas/Basis"
+          default: monomial
+        keyframes:
+          type: array
+          items:
+            $ref: "#/components/schemas/BsplineKeyframe"
+          minItems: 4
+        method:
+          const: bspline
+        params:
+          $ref: "#/components/schemas/BsplineParams"
+        transform:
+          $ref: "#/components/schemas/Transform"
+          description: An affine map of the resulting curve.
+        variable:
+          $ref: "#/components/schemas/Variable"
+          default: local
+      additionalProperties: false
+    BsplineKeyframe:
+      type: object
+      description: One keyframe (or control point) of a curve.
+      required: [value]
+      properties:
+        value:
+          $ref: "#/components/schemas/Vector"
+      additionalProperties: false
+    BsplineParams:
+      type: object
+      description: "Params of `bspline`."
+      properties:
+        closed:
+          type: boolean
+          description: "Periodic: the control polygon wraps around (uniform knots)."
+          default: false
+        degree:
+          type: integer
+          description: "Polynomial degree; needs degree + 1 control points."
+          default: 3
+          maximum: 10
+          minimum: 1
+        domain:
+          type: array
+          description: "The parameter range the knot domain maps onto (default [0, 1]; with\nexplicit knots, their own [knots[degree], knots[n]])."
+          items:
+            type: number
+          maxItems: 2
+          minItems: 2
+        knots:
+          $ref: "#/components/schemas/Knots"
+          description: "The knot vector (default \"clamped\"; not with closed)."
+          default: clamped
+        weights:
+          type: array
+          description: "One positive weight per control point: a rational (NURBS) curve."
+          items:
+            type: number
+            exclusiveMinimum: 0
+      additionalProperties: false
+    BsplineSampleRequest:
+      title: SampleRequest with method bspline
+      type: object
+      required: [method, keyframes]
+      properties:
+        derivatives:
+          type: integer
+          description: "0, 1 (first) or 2 (first and second), with respect to t."
+          default: 0
+          maximum: 2
+          minimum: 0
+        easing:
+          $ref: "#/components/schemas/Easing"
+          description: "A timing curve applied to the normalised position p of each grid\npoint (its offset over the grid's span: the domain for count and\nstep, the duration for fps, the length with arc_length) before it\nis mapped: offset = span * ease(p). Not with samples.t (422). With\narc_length it is the distance-over-time curve. Eased distances\noutside [0, L] (back, elastic) are clamped to the path's ends;\neased times outside the domain follow extrapolate."
+        extrapolate:
+          $ref: "#/components/schemas/Extrapolate"
+          description: "For t outside the domain: clamp holds the end value with zero\nderivatives; extend continues the end polynomial pieces (step\nholds); periodic wraps t into the domain; error is a 422 pointing\nat the sample (samples.t), or at the field whose grid reached past\nthe domain (duration, or easing when an overshooting easing did)."
+          default: clamp
+        include_arc_length:
+          type: boolean
+          description: "Adds `arc_length` and `length` to a time-parameterised result."
+          default: false
+        keyframes:
+          type: array
+          items:
+            $ref: "#/components/schemas/BsplineKeyframe"
+          minItems: 4
+        method:
+          const: bspline
+        parameterization:
+          $ref: "#/components/schemas/Parameterization"
+          description: "arc_length spreads the samples evenly in distance along the curve\n(after any transform): count N points evenly in distance, step h a\ndistance, fps frames covering the whole path in duration seconds\n(default the domain's length). Each sample's t is the curve\nparameter it maps to; arc_length and length are returned. Not with\nsamples.t (422). A path of length 0 is sampled in time."
+          default: time
+        params:
+          $ref: "#/components/schemas/BsplineParams"
+        samples:
+          $ref: "#/components/schemas/Samples"
+        transform:
+          $ref: "#/components/schemas/Transform"
+          description: An affine map of the resulting curve.
+      additionalProperties: false
+    CameraRequest:
+      description: "Body of `POST /v1/camera-path`."
+      oneOf:
+        - $ref: "#/components/schemas/StepCameraRequest"
+        - $ref: "#/components/schemas/LinearCameraRequest"
+        - $ref: "#/components/schemas/LagrangeCameraRequest"
+        - $ref: "#/components/schemas/HermiteCameraRequest"
+        - $ref: "#/components/schemas/QuadraticSplineCameraRequest"
+        - $ref: "#/components/schemas/CubicSplineCameraRequest"
+        - $ref: "#/components/schemas/MonotoneCubicCameraRequest"
+        - $ref: "#/components/schemas/CatmullRomCameraRequest"
+        - $ref: "#/components/schemas/KochanekBartelsCameraRequest"
+        - $ref: "#/components/schemas/BezierCameraRequest"
+        - $ref: "#/components/schemas/CompositeBezierCameraRequest"
+        - $ref: "#/components/schemas/BsplineCameraRequest"
+    CatmullRomCameraKeyframe:
+      type: object
+      description: "One camera keyframe: a position, an orientation (quaternion or\ntarget), and the position's tangents and handles for the methods that\nread them."
+      required: [t, position]
+      properties:
+        fov:
+          type: number
+          description: Vertical field of view, degrees.
+        look_at:
+          $ref: "#/components/schemas/Vector"
+          description: A point to look at (right-handed, forward -Z).
+        orientation:
+          $ref: "#/components/schemas/Vector"
+          description: "Unit quaternion `[x, y, z, w]` (normalised on input)."
+        position:
+          $ref: "#/components/schemas/Vector"
+          description: "`[x, y, z]`."
+        roll:
+          type: number
+          description: "Radians about the camera's local z (view) axis."
+        t:
+          type: number
+          description: "Time of the key, strictly increasing (missing: 422 with its pointer)."
+      additionalProperties: false
+    CatmullRomCameraRequest:
+      title: CameraRequest with position_method catmull_rom
+      type: object
+      required: [keyframes]
+      properties:
+        duration:
+          type: number
+          description: "Seconds of frames (default the keys' time span)."
+          minimum: 0
+        easing:
+          $ref: "#/components/schemas/Easing"
+        fov_interpolation:
+          $ref: "#/components/schemas/FovInterpolation"
+          default: linear
+        fps:
+          type: number
+          description: Frames per second (default 24).
+          exclusiveMinimum: 0
+        keyframes:
+          type: array
+          items:
+            $ref: "#/components/schemas/CatmullRomCameraKeyframe"
+          minItems: 1
+        orientation:
+          $ref: "#/components/schemas/RotationMethod"
+          default: squad
+        parameterization:
+          $ref: "#/components/schemas/Parameterization"
+          default: time
+        params:
+          $ref: "#/components/schemas/CatmullRomParams"
+        position_method:
+          const: catmull_rom
+        up:
+          $ref: "#/components/schemas/Vector"
+          description: "The world's up, `[x, y, z]` (default +Y)."
+      additionalProperties: false
+    CatmullRomCoefficientsRequest:
+      title: CoefficientsRequest with method catmull_rom
+      type: object
+      required: [method, keyframes]
+      properties:
+        basis:
+          $ref: "#/components/schemas/Basis"
+          default: monomial
+        keyframes:
+          type: array
+          items:
+            $ref: "#/components/schemas/CatmullRomKeyframe"
+          minItems: 2
+        method:
+          const: catmull_rom
+        params:
+          $ref: "#/components/schemas/CatmullRomParams"
+        transform:
+          $ref: "#/components/schemas/Transform"
+          description: An affine map of the resulting curve.
+        variable:
+          $ref: "#/components/schemas/Variable"
+          default: local
+      additionalProperties: false
+    CatmullRomEnds:
+      description: How the open ends get their outer neighbours.
+      oneOf:
+        - type: string
+          const: reflect
+          description: "Phantom points `P_{-1} = 2 P_0 - P_1`, `P_n = 2 P_{n-1} - P_{n-2}`."
+        - type: string
+          const: clamp
+          description: Phantom points equal to the end points.
+    CatmullRomKeyframe:
+      type: object
+      description: One keyframe (or control point) of a curve.
+      required: [t, value]
+      properties:
+        t:
+          type: number
+          description: "Time of the key: required and strictly increasing for the\ninterpolating methods, refused on control points."
+        value:
+          $ref: "#/components/schemas/Vector"
+      additionalProperties: false
+    CatmullRomParams:
+      type: object
+      description: "Params of `catmull_rom`."
+      properties:
+        alpha:
+          type: number
+          description: "Absent: knots at the keyframe times (C1 in t). A number: knots spaced\n|P[i+1] - P[i]|^alpha (0 uniform, 0.5 centripetal, 1 chordal), each\nsegment re-timed onto its keys' times."
+          maximum: 1
+          minimum: 0
+        closed:
+          type: boolean
+          description: "The last key repeats the first; the curve is C1 across the join."
+          default: false
+        ends:
+          $ref: "#/components/schemas/CatmullRomEnds"
+          description: The phantom points beyond the open ends.
+          default: reflect
+        tension:
+          type: number
+          description: Scales every tangent by (1 - tension).
+          default: 0.0
+          maximum: 1
+          minimum: 0
+      additionalProperties: false
+    CatmullRomSampleRequest:
+      title: SampleRequest with method catmull_rom
+      type: object
+      required: [method, keyframes]
+      properties:
+        derivatives:
+          type: integer
+          description: "0, 1 (first) or 2 (first and second), with respect to t."
+          default: 0
+          maximum: 2
+          minimum: 0
+        easing:
+          $ref: "#/components/schemas/Easing"
+          description: "A timing curve applied to the normalised position p of each grid\npoint (its offset over the grid's span: the domain for count and\nstep, the duration for fps, the length with arc_length) before it\nis mapped: offset = span * ease(p). Not with samples.t (422). With\narc_length it is the distance-over-time curve. Eased distances\noutside [0, L] (back, elastic) are clamped to the path's ends;\neased times outside the domain follow extrapolate."
+        extrapolate:
+          $ref: "#/components/schemas/Extrapolate"
+          description: "For t outside the domain: clamp holds the end value with zero\nderivatives; extend continues the end polynomial pieces (step\nholds); periodic wraps t into the domain; error is a 422 pointing\nat the sample (samples.t), or at the field whose grid reached past\nthe domain (duration, or easing when an overshooting easing did)."
+          default: clamp
+        include_arc_length:
+          type: boolean
+          description: "Adds `arc_length` and `length` to a time-parameterised result."
+          default: false
+        keyframes:
+          type: array
+          items:
+            $ref: "#/components/schemas/CatmullRomKeyframe"
+          minItems: 2
+        method:
+          const: catmull_rom
+        parameterization:
+          $ref: "#/components/schemas/Parameterization"
+          description: "arc_length spreads the samples evenly in distance along the curve\n(after any transform): count N points evenly in distance, step h a\ndistance, fps frames covering the whole path in duration seconds\n(default the domain's length). Each sample's t is the curve\nparameter it maps to; arc_length and length are returned. Not with\nsamples.t (422). A path of length 0 is sampled in time."
+          default: time
+        params:
+          $ref: "#/components/schemas/CatmullRomParams"
+        samples:
+          $ref: "#/components/schemas/Samples"
+        transform:
+          $ref: "#/components/schemas/Transform"
+          description: An affine map of the resulting curve.
+      additionalProperties: false
+    CoefficientsRequest:
+      description: "Body of `POST /v1/coefficients`."
+      discriminator:
+        mapping:
+          bezier: "#/components/schemas/BezierCoefficientsRequest"
+          bspline: "#/components/schemas/BsplineCoefficientsRequest"
+          catmull_rom: "#/components/schemas/CatmullRomCoefficientsRequest"
+          composite_bezier: "#/components/schemas/CompositeBezierCoefficientsRequest"
+          cubic_spline: "#/components/schemas/CubicSplineCoefficientsRequest"
+          hermite: "#/components/schemas/HermiteCoefficientsRequest"
+          kochanek_bartels: "#/components/schemas/KochanekBartelsCoefficientsRequest"
+          lagrange: "#/components/schemas/LagrangeCoefficientsRequest"
+          linear: "#/components/schemas/LinearCoefficientsRequest"
+          monotone_cubic: "#/components/schemas/MonotoneCubicCoefficientsRequest"
+          quadratic_spline: "#/components/schemas/QuadraticSplineCoefficientsRequest"
+          step: "#/components/schemas/StepCoefficientsRequest"
+        propertyName: method
+      oneOf:
+        - $ref: "#/components/schemas/StepCoefficientsRequest"
+        - $ref: "#/components/schemas/LinearCoefficientsRequest"
+        - $ref: "#/components/schemas/LagrangeCoefficientsRequest"
+        - $ref: "#/components/schemas/HermiteCoefficientsRequest"
+        - $ref: "#/components/schemas/QuadraticSplineCoefficientsRequest"
+        - $ref: "#/components/schemas/CubicSplineCoefficientsRequest"
+        - $ref: "#/components/schemas/MonotoneCubicCoefficientsRequest"
+        - $ref: "#/components/schemas/CatmullRomCoefficientsRequest"
+        - $ref: "#/components/schemas/KochanekBartelsCoefficientsRequest"
+        - $ref: "#/components/schemas/BezierCoefficientsRequest"
+        - $ref: "#/components/schemas/CompositeBezierCoefficientsRequest"
+        - $ref: "#/components/schemas/BsplineCoefficientsRequest"
+    CompositeBezierCameraKeyframe:
+      type: object
+      description: "One camera keyframe: a position, an orientation (quaternion or\ntarget), and the position's tangents and handles for the methods that\nread them."
+      required: [t, position]
+      properties:
+        fov:
+          type: number
+          description: Vertical field of view, degrees.
+        in_handle:
+          $ref: "#/components/schemas/Vector"
+          description: The absolute position of the handle before the key (Blender / SVG style).
+        in_tangent:
+          $ref: "#/components/schemas/Vector"
+          description: dP/dt arriving at the key, where the tangent breaks.
+        look_at:
+          $ref: "#/components/schemas/Vector"
+          description: A point to look at (right-handed, forward -Z).
+        orientation:
+          $ref: "#/components/schemas/Vector"
+          description: "Unit quaternion `[x, y, z, w]` (normalised on input)."
+        out_handle:
+          $ref: "#/components/schemas/Vector"
+          description: The absolute position of the handle after the key.
+        out_tangent:
+          $ref: "#/components/schemas/Vector"
+          description: dP/dt leaving the key, where the tangent breaks.
+        position:
+          $ref: "#/components/schemas/Vector"
+          description: "`[x, y, z]`."
+        roll:
+          type: number
+          description: "Radians about the camera's local z (view) axis."
+        t:
+          type: number
+          description: "Time of the key, strictly increasing (missing: 422 with its pointer)."
+        tangent:
+          $ref: "#/components/schemas/Vector"
+          description: dP/dt at the key, arriving and leaving (a number applies to every dimension).
+      additionalProperties: false
+    CompositeBezierCameraRequest:
+      title: CameraRequest with position_method composite_bezier
+      type: object
+      required: [position_method, keyframes]
+      properties:
+        duration:
+          type: number
+          description: "Seconds of frames (default the keys' time span)."
+          minimum: 0
+        easing:
+          $ref: "#/components/schemas/Easing"
+        fov_interpolation:
+          $ref: "#/components/schemas/FovInterpolation"
+          default: linear
+        fps:
+          type: number
+          description: Frames per second (default 24).
+          exclusiveMinimum: 0
+        keyframes:
+          type: array
+          items:
+            $ref: "#/components/schemas/CompositeBezierCameraKeyframe"
+          minItems: 1
+        orientation:
+          $ref: "#/components/schemas/RotationMethod"
+          default: squad
+        parameterization:
+          $ref: "#/components/schemas/Parameterization"
+          default: time
+        params:
+          $ref: "#/components/schemas/CompositeBezierParams"
+        position_method:
+          const: composite_bezier
+        up:
+          $ref: "#/components/schemas/Vector"
+          description: "The world's up, `[x, y, z]` (default +Y)."
+      additionalProperties: false
+    CompositeBezierCoefficientsRequest:
+      title: CoefficientsRequest with method composite_bezier
+      type: object
+      required: [method, keyframes]
+      properties:
+        basis:
+          $ref: "#/components/schemas/Basis"
+          default: monomial
+        keyframes:
+          type: array
+          items:
+            $ref: "#/components/schemas/CompositeBezierKeyframe"
+          minItems: 2
+        method:
+          const: composite_bezier
+        params:
+          $ref: "#/components/schemas/CompositeBezierParams"
+        transform:
+          $ref: "#/components/schemas/Transform"
+          description: An affine map of the resulting curve.
+        variable:
+          $ref: "#/components/schemas/Variable"
+          default: local
+      additionalProperties: false
+    CompositeBezierKeyframe:
+      type: object
+      description: One keyframe (or control point) of a curve.
+      required: [t, value]
+      properties:
+        in_handle:
+          $ref: "#/components/schemas/Vector"
+          description: The absolute position of the handle before the key (Blender / SVG style).
+        in_tangent:
+          $ref: "#/components/schemas/Vector"
+          description: dP/dt arriving at the key, where the tangent breaks.
+        out_handle:
+          $ref: "#/components/schemas/Vector"
+          description: The absolute position of the handle after the key.
+        out_tangent:
+          $ref: "#/components/schemas/Vector"
+          description: dP/dt leaving the key, where the tangent breaks.
+        t:
+          type: number
+          description: "Time of the key: required and strictly increasing for the\ninterpolating methods, refused on control points."
+        tangent:
+          $ref: "#/components/schemas/Vector"
+          description: dP/dt at the key, arriving and leaving (a number applies to every dimension).
+        value:
+          $ref: "#/components/schemas/Vector"
+      additionalProperties: false
+    CompositeBezierParams:
+      type: object
+      description: "Params of `composite_bezier`."
+      properties:
+        auto:
+          $ref: "#/components/schemas/AutoHandles"
+          description: How the handles a key does not give are chosen.
+          default: smooth
+      additionalProperties: false
+    CompositeBezierSampleRequest:
+      title: SampleRequest with method composite_bezier
+      type: object
+      required: [method, keyframes]
+      properties:
+        derivatives:
+          type: integer
+          description: "0, 1 (first) or 2 (first and second), with respect to t."
+          default: 0
+          maximum: 2
+          minimum: 0
+        easing:
+          $ref: "#/components/schemas/Easing"
+          description: "A timing curve applied to the normalised position p of each grid\npoint (its offset over the grid's span: the domain for count and\nstep, the duration for fps, the length with arc_length) before it\nis mapped: offset = span * ease(p). Not with samples.t (422). With\narc_length it is the distance-over-time curve. Eased distances\noutside [0, L] (back, elastic) are clamped to the path's ends;\neased times outside the domain follow extrapolate."
+        extrapolate:
+          $ref: "#/components/schemas/Extrapolate"
+          description: "For t outside the domain: clamp holds the end value with zero\nderivatives; extend continues the end polynomial pieces (step\nholds); periodic wraps t into the domain; error is a 422 pointing\nat the sample (samples.t), or at the field whose grid reached past\nthe domain (duration, or easing when an overshooting easing did)."
+          default: clamp
+        include_arc_length:
+          type: boolean
+          description: "Adds `arc_length` and `length` to a time-parameterised result."
+          default: false
+        keyframes:
+          type: array
+          items:
+            $ref: "#/components/schemas/CompositeBezierKeyframe"
+          minItems: 2
+        method:
+          const: composite_bezier
+        parameterization:
+          $ref: "#/components/schemas/Parameterization"
+          description: "arc_length spreads the samples evenly in distance along the curve\n(after any transform): count N points evenly in distance, step h a\ndistance, fps frames covering the whole path in duration seconds\n(default the domain's length). Each sample's t is the curve\nparameter it maps to; arc_length and length are returned. Not with\nsamples.t (422). A path of length 0 is sampled in time."
+          default: time
+        params:
+          $ref: "#/components/schemas/CompositeBezierParams"
+        samples:
+          $ref: "#/components/schemas/Samples"
+        transform:
+          $ref: "#/components/schemas/Transform"
+          description: An affine map of the resulting curve.
+      additionalProperties: false
+    CubicSplineCameraKeyframe:
+      type: object
+      description: "One camera keyframe: a position, an orientation (quaternion or\ntarget), and the position's tangents and handles for the methods that\nread them."
+      required: [t, position]
+      properties:
+        fov:
+          type: number
+          description: Vertical field of view, degrees.
+        look_at:
+          $ref: "#/components/schemas/Vector"
+          description: A point to look at (right-handed, forward -Z).
+        orientation:
+          $ref: "#/components/schemas/Vector"
+          description: "Unit quaternion `[x, y, z, w]` (normalised on input)."
+        position:
+          $ref: "#/components/schemas/Vector"
+          description: "`[x, y, z]`."
+        roll:
+          type: number
+          description: "Radians about the camera's local z (view) axis."
+        t:
+          type: number
+          description: "Time of the key, strictly increasing (missing: 422 with its pointer)."
+      additionalProperties: false
+    CubicSplineCameraRequest:
+      title: CameraRequest with position_method cubic_spline
+      type: object
+      required: [position_method, keyframes]
+      properties:
+        duration:
+          type: number
+          description: "Seconds of frames (default the keys' time span)."
+          minimum: 0
+        easing:
+          $ref: "#/components/schemas/Easing"
+        fov_interpolation:
+          $ref: "#/components/schemas/FovInterpolation"
+          default: linear
+        fps:
+          type: number
+          description: Frames per second (default 24).
+          exclusiveMinimum: 0
+        keyframes:
+          type: array
+          items:
+            $ref: "#/components/schemas/CubicSplineCameraKeyframe"
+          minItems: 1
+        orientation:
+          $ref: "#/components/schemas/RotationMethod"
+          default: squad
+        parameterization:
+          $ref: "#/components/schemas/Parameterization"
+          default: time
+        params:
+          $ref: "#/components/schemas/CubicSplineParams"
+        position_method:
+          const: cubic_spline
+        up:
+          $ref: "#/components/schemas/Vector"
+          description: "The world's up, `[x, y, z]` (default +Y)."
+      additionalProperties: false
+    CubicSplineCoefficientsRequest:
+      title: CoefficientsRequest with method cubic_spline
+      type: object
+      required: [method, keyframes]
+      properties:
+        basis:
+          $ref: "#/components/schemas/Basis"
+          default: monomial
+        keyframes:
+          type: array
+          items:
+            $ref: "#/components/schemas/CubicSplineKeyframe"
+          minItems: 2
+        method:
+          const: cubic_spline
+        params:
+          $ref: "#/components/schemas/CubicSplineParams"
+        transform:
+          $ref: "#/components/schemas/Transform"
+          description: An affine map of the resulting curve.
+        variable:
+          $ref: "#/components/schemas/Variable"
+          default: local
+      additionalProperties: false
+    CubicSplineKeyframe:
+      type: object
+      description: One keyframe (or control point) of a curve.
+      required: [t, value]
+      properties:
+        t:
+          type: number
+          description: "Time of the key: required and strictly increasing for the\ninterpolating methods, refused on control points."
+        value:
+          $ref: "#/components/schemas/Vector"
+      additionalProperties: false
+    CubicSplineParams:
+      type: object
+      description: "Params of `cubic_spline`."
+      properties:
+        bc:
+          $ref: "#/components/schemas/BoundaryCondition"
+          description: "End conditions: `periodic` needs the last value to repeat the first;\n`{\"clamped\": [s0, s1]}` gives dP/dt at both ends."
+          default: not_a_knot
+      additionalProperties: false
+    CubicSplineSampleRequest:
+      title: SampleRequest with method cubic_spline
+      type: object
+      required: [method, keyframes]
+      properties:
+        derivatives:
+          type: integer
+          description: "0, 1 (first) or 2 (first and second), with respect to t."
+          default: 0
+          maximum: 2
+          minimum: 0
+        easing:
+          $ref: "#/components/schemas/Easing"
+          description: "A timing curve applied to the normalised position p of each grid\npoint (its offset over the grid's span: the domain for count and\nstep, the duration for fps, the length with arc_length) before it\nis mapped: offset = span * ease(p). Not with samples.t (422). With\narc_length it is the distance-over-time curve. Eased distances\noutside [0, L] (back, elastic) are clamped to the path's ends;\neased times outside the domain follow extrapolate."
+        extrapolate:
+          $ref: "#/components/schemas/Extrapolate"
+          description: "For t outside the domain: clamp holds the end value with zero\nderivatives; extend continues the end polynomial pieces (step\nholds); periodic wraps t into the domain; error is a 422 pointing\nat the sample (samples.t), or at the field whose grid reached past\nthe domain (duration, or easing when an overshooting easing did)."
+          default: clamp
+        include_arc_length:
+          type: boolean
+          description: "Adds `arc_length` and `length` to a time-parameterised result."
+          default: false
+        keyframes:
+          type: array
+          items:
+            $ref: "#/components/schemas/CubicSplineKeyframe"
+          minItems: 2
+        method:
+          const: cubic_spline
+        parameterization:
+          $ref: "#/components/schemas/Parameterization"
+          description: "arc_length spreads the samples evenly in distance along the curve\n(after any transform): count N points evenly in distance, step h a\ndistance, fps frames covering the whole path in duration seconds\n(default the domain's length). Each sample's t is the curve\nparameter it maps to; arc_length and length are returned. Not with\nsamples.t (422). A path of length 0 is sampled in time."
+          default: time
+        params:
+          $ref: "#/components/schemas/CubicSplineParams"
+        samples:
+          $ref: "#/components/schemas/Samples"
+        transform:
+          $ref: "#/components/schemas/Transform"
+          description: An affine map of the resulting curve.
+      additionalProperties: false
+    Easing:
+      description: "A timing curve on [0, 1]: a Penner name (Penner: back s = 1.70158, x1.525 in-out; bounce 7.5625 / 2.75; elastic period 0.3), CSS cubic-bezier(x1, y1, x2, y2) with x1, x2 in [0, 1] (x is time, solved for y), or CSS steps() with each jump position. An unknown name or shape is a 400."
+      oneOf:
+        - type: string
+          enum: [linear, ease_in_quad, ease_out_quad, ease_in_out_quad, ease_in_cubic, ease_out_cubic, ease_in_out_cubic, ease_in_quart, ease_out_quart, ease_in_out_quart, ease_in_quint, ease_out_quint, ease_in_out_quint, ease_in_sine, ease_out_sine, ease_in_out_sine, ease_in_expo, ease_out_expo, ease_in_out_expo, ease_in_circ, ease_out_circ, ease_in_out_circ, ease_in_back, ease_out_back, ease_in_out_back, ease_in_elastic, ease_out_elastic, ease_in_out_elastic, ease_in_bounce, ease_out_bounce, ease_in_out_bounce]
+        - type: object
+          required: [cubic_bezier]
+          properties:
+            cubic_bezier:
+              type: array
+              items: false
+              maxItems: 4
+              minItems: 4
+              prefixItems:
+                - type: number
+                  maximum: 1
+                  minimum: 0
+                - type: number
+                - type: number
+                  maximum: 1
+                  minimum: 0
+                - type: number
+          additionalProperties: false
+        - type: object
+          required: [steps]
+          properties:
+            steps:
+              type: object
+              required: [count]
+              properties:
+                count:
+                  type: integer
+                  description: At least 2 with position none.
+                  maximum: 4294967295
+                  minimum: 1
+                position:
+                  type: string
+                  enum: [end, start, none, both]
+                  default: end
+              additionalProperties: false
+          additionalProperties: false
+    EasingRequest:
+      type: object
+      description: "Body of `POST /v1/easing`."
+      required: [easing]
+      properties:
+        count:
+          type: integer
+          description: "Points evenly spaced on [0, 1] (default 100)."
+          minimum: 2
+        easing:
+          $ref: "#/components/schemas/Easing"
+      additionalProperties: false
+    Extrapolate:
+      description: "What to do with a parameter outside the curve's domain."
+      oneOf:
+        - type: string
+          const: clamp
+          description: "Hold the end value; derivatives are 0."
+        - type: string
+          const: extend
+          description: Continue the end polynomial pieces.
+        - type: string
+          const: periodic
+          description: Wrap the parameter into the domain (a looping animation).
+        - type: string
+          const: error
+          description: Refuse the sample.
+    FovInterpolation:
+      description: "`fov_interpolation` of `/v1/camera-path`."
+      oneOf:
+        - type: string
+          const: linear
+          description: Straight between keys.
+        - type: string
+          const: position
+          description: "By the position's method."
+    HermiteCameraKeyframe:
+      type: object
+      description: "One camera keyframe: a position, an orientation (quaternion or\ntarget), and the position's tangents and handles for the methods that\nread them."
+      required: [t, position]
+      properties:
+        fov:
+          type: number
+          description: Vertical field of view, degrees.
+        in_tangent:
+          $ref: "#/components/schemas/Vector"
+          description: dP/dt arriving at the key, where the tangent breaks.
+        look_at:
+          $ref: "#/components/schemas/Vector"
+          description: A point to look at (right-handed, forward -Z).
+        orientation:
+          $ref: "#/components/schemas/Vector"
+          description: "Unit quaternion `[x, y, z, w]` (normalised on input)."
+        out_tangent:
+          $ref: "#/components/schemas/Vector"
+          description: dP/dt leaving the key, where the tangent breaks.
+        position:
+          $ref: "#/components/schemas/Vector"
+          description: "`[x, y, z]`."
+        roll:
+          type: number
+          description: "Radians about the camera's local z (view) axis."
+        t:
+          type: number
+          description: "Time of the key, strictly increasing (missing: 422 with its pointer)."
+        tangent:
+          $ref: "#/components/schemas/Vector"
+          description: dP/dt at the key, arriving and leaving (a number applies to every dimension).
+      additionalProperties: false
+    HermiteCameraRequest:
+      title: CameraRequest with position_method hermite
+      type: object
+      required: [position_method, keyframes]
+      properties:
+        duration:
+          type: number
+          description: "Seconds of frames (default the keys' time span)."
+          minimum: 0
+        easing:
+          $ref: "#/components/schemas/Easing"
+        fov_interpolation:
+          $ref: "#/components/schemas/FovInterpolation"
+          default: linear
+        fps:
+          type: number
+          description: Frames per second (default 24).
+          exclusiveMinimum: 0
+        keyframes:
+          type: array
+          items:
+            $ref: "#/components/schemas/HermiteCameraKeyframe"
+          minItems: 1
+        orientation:
+          $ref: "#/components/schemas/RotationMethod"
+          default: squad
+        parameterization:
+          $ref: "#/components/schemas/Parameterization"
+          default: time
+        params:
+          $ref: "#/components/schemas/NoParams"
+        position_method:
+          const: hermite
+        up:
+          $ref: "#/components/schemas/Vector"
+          description: "The world's up, `[x, y, z]` (default +Y)."
+      additionalProperties: false
+    HermiteCoefficientsRequest:
+      title: CoefficientsRequest with method hermite
+      type: object
+      required: [method, keyframes]
+      properties:
+        basis:
+          $ref: "#/components/schemas/Basis"
+          default: monomial
+        keyframes:
+          type: array
+          items:
+            $ref: "#/components/schemas/HermiteKeyframe"
+          minItems: 2
+        method:
+          const: hermite
+        params:
+          $ref: "#/components/schemas/NoParams"
+        transform:
+          $ref: "#/components/schemas/Transform"
+          description: An affine map of the resulting curve.
+        variable:
+          $ref: "#/components/schemas/Variable"
+          default: local
+      additionalProperties: false
+    HermiteKeyframe:
+      type: object
+      description: One keyframe (or control point) of a curve.
+      required: [t, value]
+      properties:
+        in_tangent:
+          $ref: "#/components/schemas/Vector"
+          description: dP/dt arriving at the key, where the tangent breaks.
+        out_tangent:
+          $ref: "#/components/schemas/Vector"
+          description: dP/dt leaving the key, where the tangent breaks.
+        t:
+          type: number
+          description: "Time of the key: required and strictly increasing for the\ninterpolating methods, refused on control points."
+        tangent:
+          $ref: "#/components/schemas/Vector"
+          description: dP/dt at the key, arriving and leaving (a number applies to every dimension).
+        value:
+          $ref: "#/components/schemas/Vector"
+      additionalProperties: false
+    HermiteSampleRequest:
+      title: SampleRequest with method hermite
+      type: object
+      required: [method, keyframes]
+      properties:
+        derivatives:
+          type: integer
+          description: "0, 1 (first) or 2 (first and second), with respect to t."
+          default: 0
+          maximum: 2
+          minimum: 0
+        easing:
+          $ref: "#/components/schemas/Easing"
+          description: "A timing curve applied to the normalised position p of each grid\npoint (its offset over the grid's span: the domain for count and\nstep, the duration for fps, the length with arc_length) before it\nis mapped: offset = span * ease(p). Not with samples.t (422). With\narc_length it is the distance-over-time curve. Eased distances\noutside [0, L] (back, elastic) are clamped to the path's ends;\neased times outside the domain follow extrapolate."
+        extrapolate:
+          $ref: "#/components/schemas/Extrapolate"
+          description: "For t outside the domain: clamp holds the end value with zero\nderivatives; extend continues the end polynomial pieces (step\nholds); periodic wraps t into the domain; error is a 422 pointing\nat the sample (samples.t), or at the field whose grid reached past\nthe domain (duration, or easing when an overshooting easing did)."
+          default: clamp
+        include_arc_length:
+          type: boolean
+          description: "Adds `arc_length` and `length` to a time-parameterised result."
+          default: false
+        keyframes:
+          type: array
+          items:
+            $ref: "#/components/schemas/HermiteKeyframe"
+          minItems: 2
+        method:
+          const: hermite
+        parameterization:
+          $ref: "#/components/schemas/Parameterization"
+          description: "arc_length spreads the samples evenly in distance along the curve\n(after any transform): count N points evenly in distance, step h a\ndistance, fps frames covering the whole path in duration seconds\n(default the domain's length). Each sample's t is the curve\nparameter it maps to; arc_length and length are returned. Not with\nsamples.t (422). A path of length 0 is sampled in time."
+          default: time
+        params:
+          $ref: "#/components/schemas/NoParams"
+        samples:
+          $ref: "#/components/schemas/Samples"
+        transform:
+          $ref: "#/components/schemas/Transform"
+          description: An affine map of the resulting curve.
+      additionalProperties: false
+    KnotRule:
+      description: "A named knot vector: clamped or uniform."
+      oneOf:
+        - type: string
+          const: clamped
+          description: "p + 1 equal knots at each end: the curve starts and ends at the end points."
+        - type: string
+          const: uniform
+          description: "Evenly spaced knots; the curve lives on their inner span."
+    Knots:
+      description: "`params.knots`: a named rule or the full knot vector."
+      anyOf:
+        - $ref: "#/components/schemas/KnotRule"
+        - type: array
+          description: n + degree + 1 non-decreasing numbers, none repeated more than degree + 1 times.
+          items:
+            type: number
+    KochanekBartelsCameraKeyframe:
+      type: object
+      description: "One camera keyframe: a position, an orientation (quaternion or\ntarget), and the position's tangents and handles for the methods that\nread them."
+      required: [t, position]
+      properties:
+        fov:
+          type: number
+          description: Vertical field of view, degrees.
+        look_at:
+          $ref: "#/components/schemas/Vector"
+          description: A point to look at (right-handed, forward -Z).
+        orientation:
+          $ref: "#/components/schemas/Vector"
+          description: "Unit quaternion `[x, y, z, w]` (normalised on input)."
+        position:
+          $ref: "#/components/schemas/Vector"
+          description: "`[x, y, z]`."
+        roll:
+          type: number
+          description: "Radians about the camera's local z (view) axis."
+        t:
+          type: number
+          description: "Time of the key, strictly increasing (missing: 422 with its pointer)."
+        tcb:
+          type: array
+          description: "This key's `[tension, continuity, bias]`, each in [-1, 1]."
+          items:
+            type: number
+          maxItems: 3
+          minItems: 3
+      additionalProperties: false
+    KochanekBartelsCameraRequest:
+      title: CameraRequest with position_method kochanek_bartels
+      type: object
+      required: [position_method, keyframes]
+      properties:
+        duration:
+          type: number
+          description: "Seconds of frames (default the keys' time span)."
+          minimum: 0
+        easing:
+          $ref: "#/components/schemas/Easing"
+        fov_interpolation:
+          $ref: "#/components/schemas/FovInterpolation"
+          default: linear
+        fps:
+          type: number
+          description: Frames per second (default 24).
+          exclusiveMinimum: 0
+        keyframes:
+          type: array
+          items:
+            $ref: "#/components/schemas/KochanekBartelsCameraKeyframe"
+          minItems: 1
+        orientation:
+          $ref: "#/components/schemas/RotationMethod"
+          default: squad
+        parameterization:
+          $ref: "#/components/schemas/Parameterization"
+          default: time
+        params:
+          $ref: "#/components/schemas/KochanekBartelsParams"
+        position_method:
+          const: kochanek_bartels
+        up:
+          $ref: "#/components/schemas/Vector"
+          description: "The world's up, `[x, y, z]` (default +Y)."
+      additionalProperties: false
+    KochanekBartelsCoefficientsRequest:
+      title: CoefficientsRequest with method kochanek_bartels
+      type: object
+      required: [method, keyframes]
+      properties:
+        basis:
+          $ref: "#/components/schemas/Basis"
+          default: monomial
+        keyframes:
+          type: array
+          items:
+            $ref: "#/components/schemas/KochanekBartelsKeyframe"
+          minItems: 2
+        method:
+          const: kochanek_bartels
+        params:
+          $ref: "#/components/schemas/KochanekBartelsParams"
+        transform:
+          $ref: "#/components/schemas/Transform"
+          description: An affine map of the resulting curve.
+        variable:
+          $ref: "#/components/schemas/Variable"
+          default: local
+      additionalProperties: false
+    KochanekBartelsKeyframe:
+      type: object
+      description: One keyframe (or control point) of a curve.
+      required: [t, value]
+      properties:
+        t:
+          type: number
+          description: "Time of the key: required and strictly increasing for the\ninterpolating methods, refused on control points."
+        tcb:
+          type: array
+          description: "This key's `[tension, continuity, bias]`, each in [-1, 1]."
+          items:
+            type: number
+          maxItems: 3
+          minItems: 3
+        value:
+          $ref: "#/components/schemas/Vector"
+      additionalProperties: false
+    KochanekBartelsParams:
+      type: object
+      description: "Params of `kochanek_bartels` (a key's `tcb` overrides them)."
+      properties:
+        bias:
+          type: number
+          description: Overshoot (1) or undershoot (-1) the key.
+          default: 0.0
+          maximum: 1
+          minimum: -1
+        continuity:
+          type: number
+          description: "0 keeps C1; other values make corners."
+          default: 0.0
+          maximum: 1
+          minimum: -1
+        tension:
+          type: number
+          description: Tighter (1) or rounder (-1) turns.
+          default: 0.0
+          maximum: 1
+          minimum: -1
+      additionalProperties: false
+    KochanekBartelsSampleRequest:
+      title: SampleRequest with method kochanek_bartels
+      type: object
+      required: [method, keyframes]
+      properties:
+        derivatives:
+          type: integer
+          description: "0, 1 (first) or 2 (first and second), with respect to t."
+          default: 0
+          maximum: 2
+          minimum: 0
+        easing:
+          $ref: "#/components/schemas/Easing"
+          description: "A timing curve applied to the normalised position p of each grid\npoint (its offset over the grid's span: the domain for count and\nstep, the duration for fps, the length with arc_length) before it\nis mapped: offset = span * ease(p). Not with samples.t (422). With\narc_length it is the distance-over-time curve. Eased distances\noutside [0, L] (back, elastic) are clamped to the path's ends;\neased times outside the domain follow extrapolate."
+        extrapolate:
+          $ref: "#/components/schemas/Extrapolate"
+          description: "For t outside the domain: clamp holds the end value with zero\nderivatives; extend continues the end polynomial pieces (step\nholds); periodic wraps t into the domain; error is a 422 pointing\nat the sample (samples.t), or at the field whose grid reached past\nthe domain (duration, or easing when an overshooting easing did)."
+          default: clamp
+        include_arc_length:
+          type: boolean
+          description: "Adds `arc_length` and `length` to a time-parameterised result."
+          default: false
+        keyframes:
+          type: array
+          items:
+            $ref: "#/components/schemas/KochanekBartelsKeyframe"
+          minItems: 2
+        method:
+          const: kochanek_bartels
+        parameterization:
+          $ref: "#/components/schemas/Parameterization"
+          description: "arc_length spreads the samples evenly in distance along the curve\n(after any transform): count N points evenly in distance, step h a\ndistance, fps frames covering the whole path in duration seconds\n(default the domain's length). Each sample's t is the curve\nparameter it maps to; arc_length and length are returned. Not with\nsamples.t (422). A path of length 0 is sampled in time."
+          default: time
+        params:
+          $ref: "#/components/schemas/KochanekBartelsParams"
+        samples:
+          $ref: "#/components/schemas/Samples"
+        transform:
+          $ref: "#/components/schemas/Transform"
+          description: An affine map of the resulting curve.
+      additionalProperties: false
+    LagrangeCameraKeyframe:
+      type: object
+      description: "One camera keyframe: a position, an orientation (quaternion or\ntarget), and the position's tangents and handles for the methods that\nread them."
+      required: [t, position]
+      properties:
+        fov:
+          type: number
+          description: Vertical field of view, degrees.
+        look_at:
+          $ref: "#/components/schemas/Vector"
+          description: A point to look at (right-handed, forward -Z).
+        orientation:
+          $ref: "#/components/schemas/Vector"
+          description: "Unit quaternion `[x, y, z, w]` (normalised on input)."
+        position:
+          $ref: "#/components/schemas/Vector"
+          description: "`[x, y, z]`."
+        roll:
+          type: number
+          description: "Radians about the camera's local z (view) axis."
+        t:
+          type: number
+          description: "Time of the key, strictly increasing (missing: 422 with its pointer)."
+      additionalProperties: false
+    LagrangeCameraRequest:
+      title: CameraRequest with position_method lagrange
+      type: object
+      required: [position_method, keyframes]
+      properties:
+        duration:
+          type: number
+          description: "Seconds of frames (default the keys' time span)."
+          minimum: 0
+        easing:
+          $ref: "#/components/schemas/Easing"
+        fov_interpolation:
+          $ref: "#/components/schemas/FovInterpolation"
+          default: linear
+        fps:
+          type: number
+          description: Frames per second (default 24).
+          exclusiveMinimum: 0
+        keyframes:
+          type: array
+          items:
+            $ref: "#/components/schemas/LagrangeCameraKeyframe"
+          minItems: 1
+        orientation:
+          $ref: "#/components/schemas/RotationMethod"
+          default: squad
+        parameterization:
+          $ref: "#/components/schemas/Parameterization"
+          default: time
+        params:
+          $ref: "#/components/schemas/NoParams"
+        position_method:
+          const: lagrange
+        up:
+          $ref: "#/components/schemas/Vector"
+          description: "The world's up, `[x, y, z]` (default +Y)."
+      additionalProperties: false
+    LagrangeCoefficientsRequest:
+      title: CoefficientsRequest with method lagrange
+      type: object
+      required: [method, keyframes]
+      properties:
+        basis:
+          $ref: "#/components/schemas/Basis"
+          default: monomial
+        keyframes:
+          type: array
+          items:
+            $ref: "#/components/schemas/LagrangeKeyframe"
+          maxItems: 64
+          minItems: 1
+        method:
+          const: lagrange
+        params:
+          $ref: "#/components/schemas/NoParams"
+        transform:
+          $ref: "#/components/schemas/Transform"
+          description: An affine map of the resulting curve.
+        variable:
+          $ref: "#/components/schemas/Variable"
+          default: local
+      additionalProperties: false
+    LagrangeKeyframe:
+      type: object
+      description: One keyframe (or control point) of a curve.
+      required: [t, value]
+      properties:
+        t:
+          type: number
+          description: "Time of the key: required and strictly increasing for the\ninterpolating methods, refused on control points."
+        value:
+          $ref: "#/components/schemas/Vector"
+      additionalProperties: false
+    LagrangeSampleRequest:
+      title: SampleRequest with method lagrange
+      type: object
+      required: [method, keyframes]
+      properties:
+        derivatives:
+          type: integer
+          description: "0, 1 (first) or 2 (first and second), with respect to t."
+          default: 0
+          maximum: 2
+          minimum: 0
+        easing:
+          $ref: "#/components/schemas/Easing"
+          description: "A timing curve applied to the normalised position p of each grid\npoint (its offset over the grid's span: the domain for count and\nstep, the duration for fps, the length with arc_length) before it\nis mapped: offset = span * ease(p). Not with samples.t (422). With\narc_length it is the distance-over-time curve. Eased distances\noutside [0, L] (back, elastic) are clamped to the path's ends;\neased times outside the domain follow extrapolate."
+        extrapolate:
+          $ref: "#/components/schemas/Extrapolate"
+          description: "For t outside the domain: clamp holds the end value with zero\nderivatives; extend continues the end polynomial pieces (step\nholds); periodic wraps t into the domain; error is a 422 pointing\nat the sample (samples.t), or at the field whose grid reached past\nthe domain (duration, or easing when an overshooting easing did)."
+          default: clamp
+        include_arc_length:
+          type: boolean
+          description: "Adds `arc_length` and `length` to a time-parameterised result."
+          default: false
+        keyframes:
+          type: array
+          items:
+            $ref: "#/components/schemas/LagrangeKeyframe"
+          maxItems: 64
+          minItems: 1
+        method:
+          const: lagrange
+        parameterization:
+          $ref: "#/components/schemas/Parameterization"
+          description: "arc_length spreads the samples evenly in distance along the curve\n(after any transform): count N points evenly in distance, step h a\ndistance, fps frames covering the whole path in duration seconds\n(default the domain's length). Each sample's t is the curve\nparameter it maps to; arc_length and length are returned. Not with\nsamples.t (422). A path of length 0 is sampled in time."
+          default: time
+        params:
+          $ref: "#/components/schemas/NoParams"
+        samples:
+          $ref: "#/components/schemas/Samples"
+        transform:
+          $ref: "#/components/schemas/Transform"
+          description: An affine map of the resulting curve.
+      additionalProperties: false
+    LinearCameraKeyframe:
+      type: object
+      description: "One camera keyframe: a position, an orientation (quaternion or\ntarget), and the position's tangents and handles for the methods that\nread them."
+      required: [t, position]
+      properties:
+        fov:
+          type: number
+          description: Vertical field of view, degrees.
+        look_at:
+          $ref: "#/components/schemas/Vector"
+          description: A point to look at (right-handed, forward -Z).
+        orientation:
+          $ref: "#/components/schemas/Vector"
+          description: "Unit quaternion `[x, y, z, w]` (normalised on input)."
+        position:
+          $ref: "#/components/schemas/Vector"
+          description: "`[x, y, z]`."
+        roll:
+          type: number
+          description: "Radians about the camera's local z (view) axis."
+        t:
+          type: number
+          description: "Time of the key, strictly increasing (missing: 422 with its pointer)."
+      additionalProperties: false
+    LinearCameraRequest:
+      title: CameraRequest with position_method linear
+      type: object
+      required: [position_method, keyframes]
+      properties:
+        duration:
+          type: number
+          description: "Seconds of frames (default the keys' time span)."
+          minimum: 0
+        easing:
+          $ref: "#/components/schemas/Easing"
+        fov_interpolation:
+          $ref: "#/components/schemas/FovInterpolation"
+          default: linear
+        fps:
+          type: number
+          description: Frames per second (default 24).
+          exclusiveMinimum: 0
+        keyframes:
+          type: array
+          items:
+            $ref: "#/components/schemas/LinearCameraKeyframe"
+          minItems: 1
+        orientation:
+          $ref: "#/components/schemas/RotationMethod"
+          default: squad
+        parameterization:
+          $ref: "#/components/schemas/Parameterization"
+          default: time
+        params:
+          $ref: "#/components/schemas/NoParams"
+        position_method:
+          const: linear
+        up:
+          $ref: "#/components/schemas/Vector"
+          description: "The world's up, `[x, y, z]` (default +Y)."
+      additionalProperties: false
+    LinearCoefficientsRequest:
+      title: CoefficientsRequest with method linear
+      type: object
+      required: [method, keyframes]
+      properties:
+        basis:
+          $ref: "#/components/schemas/Basis"
+          default: monomial
+        keyframes:
+          type: array
+          items:
+            $ref: "#/components/schemas/LinearKeyframe"
+          minItems: 2
+        method:
+          const: linear
+        params:
+          $ref: "#/components/schemas/NoParams"
+        transform:
+          $ref: "#/components/schemas/Transform"
+          description: An affine map of the resulting curve.
+        variable:
+          $ref: "#/components/schemas/Variable"
+          default: local
+      additionalProperties: false
+    LinearKeyframe:
+      type: object
+      description: One keyframe (or control point) of a curve.
+      required: [t, value]
+      properties:
+        t:
+          type: number
+          description: "Time of the key: required and strictly increasing for the\ninterpolating methods, refused on control points."
+        value:
+          $ref: "#/components/schemas/Vector"
+      additionalProperties: false
+    LinearSampleRequest:
+      title: SampleRequest with method linear
+      type: object
+      required: [method, keyframes]
+      properties:
+        derivatives:
+          type: integer
+          description: "0, 1 (first) or 2 (first and second), with respect to t."
+          default: 0
+          maximum: 2
+          minimum: 0
+        easing:
+          $ref: "#/components/schemas/Easing"
+          description: "A timing curve applied to the normalised position p of each grid\npoint (its offset over the grid's span: the domain for count and\nstep, the duration for fps, the length with arc_length) before it\nis mapped: offset = span * ease(p). Not with samples.t (422). With\narc_length it is the distance-over-time curve. Eased distances\noutside [0, L] (back, elastic) are clamped to the path's ends;\neased times outside the domain follow extrapolate."
+        extrapolate:
+          $ref: "#/components/schemas/Extrapolate"
+          description: "For t outside the domain: clamp holds the end value with zero\nderivatives; extend continues the end polynomial pieces (step\nholds); periodic wraps t into the domain; error is a 422 pointing\nat the sample (samples.t), or at the field whose grid reached past\nthe domain (duration, or easing when an overshooting easing did)."
+          default: clamp
+        include_arc_length:
+          type: boolean
+          description: "Adds `arc_length` and `length` to a time-parameterised result."
+          default: false
+        keyframes:
+          type: array
+          items:
+            $ref: "#/components/schemas/LinearKeyframe"
+          minItems: 2
+        method:
+          const: linear
+        parameterization:
+          $ref: "#/components/schemas/Parameterization"
+          description: "arc_length spreads the samples evenly in distance along the curve\n(after any transform): count N points evenly in distance, step h a\ndistance, fps frames covering the whole path in duration seconds\n(default the domain's length). Each sample's t is the curve\nparameter it maps to; arc_length and length are returned. Not with\nsamples.t (422). A path of length 0 is sampled in time."
+          default: time
+        params:
+          $ref: "#/components/schemas/NoParams"
+        samples:
+          $ref: "#/components/schemas/Samples"
+        transform:
+          $ref: "#/components/schemas/Transform"
+          description: An affine map of the resulting curve.
+      additionalProperties: false
+    Method:
+      type: string
+      enum: [step, linear, lagrange, hermite, quadratic_spline, cubic_spline, monotone_cubic, catmull_rom, kochanek_bartels, bezier, composite_bezier, bspline]
+      description: "An interpolation method; GET /v1/methods describes each."
+    MonotoneCubicCameraKeyframe:
+      type: object
+      description: "One camera keyframe: a position, an orientation (quaternion or\ntarget), and the position's tangents and handles for the methods that\nread them."
+      required: [t, position]
+      properties:
+        fov:
+          type: number
+          description: Vertical field of view, degrees.
+        look_at:
+          $ref: "#/components/schemas/Vector"
+          description: A point to look at (right-handed, forward -Z).
+        orientation:
+          $ref: "#/components/schemas/Vector"
+          description: "Unit quaternion `[x, y, z, w]` (normalised on input)."
+        position:
+          $ref: "#/components/schemas/Vector"
+          description: "`[x, y, z]`."
+        roll:
+          type: number
+          description: "Radians about the camera's local z (view) axis."
+        t:
+          type: number
+          description: "Time of the key, strictly increasing (missing: 422 with its pointer)."
+      additionalProperties: false
+    MonotoneCubicCameraRequest:
+      title: CameraRequest with position_method monotone_cubic
+      type: object
+      required: [position_method, keyframes]
+      properties:
+        duration:
+          type: number
+          description: "Seconds of frames (default the keys' time span)."
+          minimum: 0
+        easing:
+          $ref: "#/components/schemas/Easing"
+        fov_interpolation:
+          $ref: "#/components/schemas/FovInterpolation"
+          default: linear
+        fps:
+          type: number
+          description: Frames per second (default 24).
+          exclusiveMinimum: 0
+        keyframes:
+          type: array
+          items:
+            $ref: "#/components/schemas/MonotoneCubicCameraKeyframe"
+          minItems: 1
+        orientation:
+          $ref: "#/components/schemas/RotationMethod"
+          default: squad
+        parameterization:
+          $ref: "#/components/schemas/Parameterization"
+          default: time
+        params:
+          $ref: "#/components/schemas/MonotoneCubicParams"
+        position_method:
+          const: monotone_cubic
+        up:
+          $ref: "#/components/schemas/Vector"
+          description: "The world's up, `[x, y, z]` (default +Y)."
+      additionalProperties: false
+    MonotoneCubicCoefficientsRequest:
+      title: CoefficientsRequest with method monotone_cubic
+      type: object
+      required: [method, keyframes]
+      properties:
+        basis:
+          $ref: "#/components/schemas/Basis"
+          default: monomial
+        keyframes:
+          type: array
+          items:
+            $ref: "#/components/schemas/MonotoneCubicKeyframe"
+          minItems: 2
+        method:
+          const: monotone_cubic
+        params:
+          $ref: "#/components/schemas/MonotoneCubicParams"
+        transform:
+          $ref: "#/components/schemas/Transform"
+          description: An affine map of the resulting curve.
+        variable:
+          $ref: "#/components/schemas/Variable"
+          default: local
+      additionalProperties: false
+    MonotoneCubicKeyframe:
+      type: object
+      description: One keyframe (or control point) of a curve.
+      required: [t, value]
+      properties:
+        t:
+          type: number
+          description: "Time of the key: required and strictly increasing for the\ninterpolating methods, refused on control points."
+        value:
+          $ref: "#/components/schemas/Vector"
+      additionalProperties: false
+    MonotoneCubicParams:
+      type: object
+      description: "Params of `monotone_cubic`."
+      properties:
+        variant:
+          $ref: "#/components/schemas/MonotoneVariant"
+          description: The rule that picks the slopes.
+          default: pchip
+      additionalProperties: false
+    MonotoneCubicSampleRequest:
+      title: SampleRequest with method monotone_cubic
+      type: object
+      required: [method, keyframes]
+      properties:
+        derivatives:
+          type: integer
+          description: "0, 1 (first) or 2 (first and second), with respect to t."
+          default: 0
+          maximum: 2
+          minimum: 0
+        easing:
+          $ref: "#/components/schemas/Easing"
+          description: "A timing curve applied to the normalised position p of each grid\npoint (its offset over the grid's span: the domain for count and\nstep, the duration for fps, the length with arc_length) before it\nis mapped: offset = span * ease(p). Not with samples.t (422). With\narc_length it is the distance-over-time curve. Eased distances\noutside [0, L] (back, elastic) are clamped to the path's ends;\neased times outside the domain follow extrapolate."
+        extrapolate:
+          $ref: "#/components/schemas/Extrapolate"
+          description: "For t outside the domain: clamp holds the end value with zero\nderivatives; extend continues the end polynomial pieces (step\nholds); periodic wraps t into the domain; error is a 422 pointing\nat the sample (samples.t), or at the field whose grid reached past\nthe domain (duration, or easing when an overshooting easing did)."
+          default: clamp
+        include_arc_length:
+          type: boolean
+          description: "Adds `arc_length` and `length` to a time-parameterised result."
+          default: false
+        keyframes:
+          type: array
+          items:
+            $ref: "#/components/schemas/MonotoneCubicKeyframe"
+          minItems: 2
+        method:
+          const: monotone_cubic
+        parameterization:
+          $ref: "#/components/schemas/Parameterization"
+          description: "arc_length spreads the samples evenly in distance along the curve\n(after any transform): count N points evenly in distance, step h a\ndistance, fps frames covering the whole path in duration seconds\n(default the domain's length). Each sample's t is the curve\nparameter it maps to; arc_length and length are returned. Not with\nsamples.t (422). A path of length 0 is sampled in time."
+          default: time
+        params:
+          $ref: "#/components/schemas/MonotoneCubicParams"
+        samples:
+          $ref: "#/components/schemas/Samples"
+        transform:
+          $ref: "#/components/schemas/Transform"
+          description: An affine map of the resulting curve.
+      additionalProperties: false
+    MonotoneVariant:
+      description: Which rule picks the slopes.
+      oneOf:
+        - type: string
+          const: pchip
+          description: "scipy's PchipInterpolator (Fritsch–Butland 1984 weighted harmonic mean, one-sided shape-preserving ends)."
+        - type: string
+          const: fritsch_carlson
+          description: "Fritsch–Carlson (1980)."
+        - type: string
+          const: steffen
+          description: Steffen (1990).
+        - type: string
+          const: akima
+          description: "scipy's Akima1DInterpolator (may overshoot slightly)."
+        - type: string
+          const: makima
+          description: "scipy's Akima1DInterpolator with method \"makima\" (may overshoot slightly)."
+    NoParams:
+      type: object
+      description: "Params of a method that takes none: only `{}` is accepted."
+      additionalProperties: false
+    Parameterization:
+      description: "`parameterization` of `/v1/sample` and `/v1/camera-path`."
+      oneOf:
+        - type: string
+          const: time
+          description: The grid is in time.
+        - type: string
+          const: arc_length
+          description: The grid is in distance along the curve (constant speed).
+    QuadraticSplineCameraKeyframe:
+      type: object
+      description: "One camera keyframe: a position, an orientation (quaternion or\ntarget), and the position's tangents and handles for the methods that\nread them."
+      required: [t, position]
+      properties:
+        fov:
+          type: number
+          description: Vertical field of view, degrees.
+        look_at:
+          $ref: "#/components/schemas/Vector"
+          description: A point to look at (right-handed, forward -Z).
+        orientation:
+          $ref: "#/components/schemas/Vector"
+          description: "Unit quaternion `[x, y, z, w]` (normalised on input)."
+        position:
+          $ref: "#/components/schemas/Vector"
+          description: "`[x, y, z]`."
+        roll:
+          type: number
+          description: "Radians about the camera's local z (view) axis."
+        t:
+          type: number
+          description: "Time of the key, strictly increasing (missing: 422 with its pointer)."
+      additionalProperties: false
+    QuadraticSplineCameraRequest:
+      title: CameraRequest with position_method quadratic_spline
+      type: object
+      required: [position_method, keyframes]
+      properties:
+        duration:
+          type: number
+          description: "Seconds of frames (default the keys' time span)."
+          minimum: 0
+        easing:
+          $ref: "#/components/schemas/Easing"
+        fov_interpolation:
+          $ref: "#/components/schemas/FovInterpolation"
+          default: linear
+        fps:
+          type: number
+          description: Frames per second (default 24).
+          exclusiveMinimum: 0
+        keyframes:
+          type: array
+          items:
+            $ref: "#/components/schemas/QuadraticSplineCameraKeyframe"
+          minItems: 1
+        orientation:
+          $ref: "#/components/schemas/RotationMethod"
+          default: squad
+        parameterization:
+          $ref: "#/components/schemas/Parameterization"
+          default: time
+        params:
+          $ref: "#/components/schemas/QuadraticSplineParams"
+        position_method:
+          const: quadratic_spline
+        up:
+          $ref: "#/components/schemas/Vector"
+          description: "The world's up, `[x, y, z]` (default +Y)."
+      additionalProperties: false
+    QuadraticSplineCoefficientsRequest:
+      title: CoefficientsRequest with method quadratic_spline
+      type: object
+      required: [method, keyframes]
+      properties:
+        basis:
+          $ref: "#/components/schemas/Basis"
+          default: monomial
+        keyframes:
+          type: array
+          items:
+            $ref: "#/components/schemas/QuadraticSplineKeyframe"
+          minItems: 2
+        method:
+          const: quadratic_spline
+        params:
+          $ref: "#/components/schemas/QuadraticSplineParams"
+        transform:
+          $ref: "#/components/schemas/Transform"
+          description: An affine map of the resulting curve.
+        variable:
+          $ref: "#/components/schemas/Variable"
+          default: local
+      additionalProperties: false
+    QuadraticSplineKeyframe:
+      type: object
+      description: One keyframe (or control point) of a curve.
+      required: [t, value]
+      properties:
+        t:
+          type: number
+          description: "Time of the key: required and strictly increasing for the\ninterpolating methods, refused on control points."
+        value:
+          $ref: "#/components/schemas/Vector"
+      additionalProperties: false
+    QuadraticSplineParams:
+      type: object
+      description: "Params of `quadratic_spline`."
+      properties:
+        start:
+          $ref: "#/components/schemas/QuadraticStart"
+          description: "`\"linear\"`: the first piece's leading coefficient is 0;\n`{\"slope\": s}`: the first piece's dP/dt at t0 (a number or one per dimension)."
+          default: linear
+      additionalProperties: false
+    QuadraticSplineSampleRequest:
+      title: SampleRequest with method quadratic_spline
+      type: object
+      required: [method, keyframes]
+      properties:
+        derivatives:
+          type: integer
+          description: "0, 1 (first) or 2 (first and second), with respect to t."
+          default: 0
+          maximum: 2
+          minimum: 0
+        easing:
+          $ref: "#/components/schemas/Easing"
+          description: "A timing curve applied to the normalised position p of each grid\npoint (its offset over the grid's span: the domain for count and\nstep, the duration for fps, the length with arc_length) before it\nis mapped: offset = span * ease(p). Not with samples.t (422). With\narc_length it is the distance-over-time curve. Eased distances\noutside [0, L] (back, elastic) are clamped to the path's ends;\neased times outside the domain follow extrapolate."
+        extrapolate:
+          $ref: "#/components/schemas/Extrapolate"
+          description: "For t outside the domain: clamp holds the end value with zero\nderivatives; extend continues the end polynomial pieces (step\nholds); periodic wraps t into the domain; error is a 422 pointing\nat the sample (samples.t), or at the field whose grid reached past\nthe domain (duration, or easing when an overshooting easing did)."
+          default: clamp
+        include_arc_length:
+          type: boolean
+          description: "Adds `arc_length` and `length` to a time-parameterised result."
+          default: false
+        keyframes:
+          type: array
+          items:
+            $ref: "#/components/schemas/QuadraticSplineKeyframe"
+          minItems: 2
+        method:
+          const: quadratic_spline
+        parameterization:
+          $ref: "#/components/schemas/Parameterization"
+          description: "arc_length spreads the samples evenly in distance along the curve\n(after any transform): count N points evenly in distance, step h a\ndistance, fps frames covering the whole path in duration seconds\n(default the domain's length). Each sample's t is the curve\nparameter it maps to; arc_length and length are returned. Not with\nsamples.t (422). A path of length 0 is sampled in time."
+          default: time
+        params:
+          $ref: "#/components/schemas/QuadraticSplineParams"
+        samples:
+          $ref: "#/components/schemas/Samples"
+        transform:
+          $ref: "#/components/schemas/Transform"
+          description: An affine map of the resulting curve.
+      additionalProperties: false
+    QuadraticStart:
+      description: "How the first piece starts. (The slope is a point here; on the wire a\nnumber or one number per dimension.)"
+      oneOf:
+        - type: string
+          const: linear
+          description: The first piece is the straight line through the first two keys.
+        - type: object
+          description: "The first piece leaves `t0` with these slopes (dP/dt, per dimension)."
+          required: [slope]
+          properties:
+            slope:
+              $ref: "#/components/schemas/Vector"
+          additionalProperties: false
+    RotationMethod:
+      description: How orientations are interpolated.
+      oneOf:
+        - type: string
+          const: slerp
+          description: Spherical linear interpolation between consecutive keys (C0).
+        - type: string
+          const: squad
+          description: "Shoemake's squad with tangents for uneven key spacing (C1 in t)."
+    SampleRequest:
+      description: "Body of `POST /v1/sample`."
+      discriminator:
+        mapping:
+          bezier: "#/components/schemas/BezierSampleRequest"
+          bspline: "#/components/schemas/BsplineSampleRequest"
+          catmull_rom: "#/components/schemas/CatmullRomSampleRequest"
+          composite_bezier: "#/components/schemas/CompositeBezierSampleRequest"
+          cubic_spline: "#/components/schemas/CubicSplineSampleRequest"
+          hermite: "#/components/schemas/HermiteSampleRequest"
+          kochanek_bartels: "#/components/schemas/KochanekBartelsSampleRequest"
+          lagrange: "#/components/schemas/LagrangeSampleRequest"
+          linear: "#/components/schemas/LinearSampleRequest"
+          monotone_cubic: "#/components/schemas/MonotoneCubicSampleRequest"
+          quadratic_spline: "#/components/schemas/QuadraticSplineSampleRequest"
+          step: "#/components/schemas/StepSampleRequest"
+        propertyName: method
+      oneOf:
+        - $ref: "#/components/schemas/StepSampleRequest"
+        - $ref: "#/components/schemas/LinearSampleRequest"
+        - $ref: "#/components/schemas/LagrangeSampleRequest"
+        - $ref: "#/components/schemas/HermiteSampleRequest"
+        - $ref: "#/components/schemas/QuadraticSplineSampleRequest"
+        - $ref: "#/components/schemas/CubicSplineSampleRequest"
+        - $ref: "#/components/schemas/MonotoneCubicSampleRequest"
+        - $ref: "#/components/schemas/CatmullRomSampleRequest"
+        - $ref: "#/components/schemas/KochanekBartelsSampleRequest"
+        - $ref: "#/components/schemas/BezierSampleRequest"
+        - $ref: "#/components/schemas/CompositeBezierSampleRequest"
+        - $ref: "#/components/schemas/BsplineSampleRequest"
+    Samples:
+      type: object
+      description: "Exactly one mode (more: 400). Default `{\"count\": 100}`. At most the\nsample limit (default 1000000) points; more is a 413.\n- count: N >= 2 points evenly spaced over the domain, both ends included.\n- fps (default 24) with optional duration (default the domain's length):\n  frames at t0 + k/fps while k/fps <= duration (1e-9 relative tolerance);\n  without duration the last key's time is appended when the grid misses it.\n- step: t0, t0 + h, ... while <= end (1e-9 relative tolerance); the end is\n  appended when the grid misses it.\n- t: exactly these parameters, in this order, duplicates kept; outside the\n  domain follows `extrapolate`."
+      properties:
+        count:
+          type: integer
+          description: N points evenly spaced over the domain, both ends included.
+          minimum: 2
+        duration:
+          type: number
+          description: "Seconds of frames (default the domain's length)."
+          minimum: 0
+        fps:
+          type: number
+          description: Frames per second (default 24 when only duration is given).
+          exclusiveMinimum: 0
+        step:
+          type: number
+          description: Spacing of the points (a distance with arc_length).
+          exclusiveMinimum: 0
+        t:
+          type: array
+          description: Exactly these parameter values, in this order.
+          items:
+            type: number
+          minItems: 1
+      additionalProperties: false
+    StepCameraKeyframe:
+      type: object
+      description: "One camera keyframe: a position, an orientation (quaternion or\ntarget), and the position's tangents and handles for the methods that\nread them."
+      required: [t, position]
+      properties:
+        fov:
+          type: number
+          description: Vertical field of view, degrees.
+        look_at:
+          $ref: "#/components/schemas/Vector"
+          description: A point to look at (right-handed, forward -Z).
+        orientation:
+          $ref: "#/components/schemas/Vector"
+          description: "Unit quaternion `[x, y, z, w]` (normalised on input)."
+        position:
+          $ref: "#/components/schemas/Vector"
+          description: "`[x, y, z]`."
+        roll:
+          type: number
+          description: "Radians about the camera's local z (view) axis."
+        t:
+          type: number
+          description: "Time of the key, strictly increasing (missing: 422 with its pointer)."
+      additionalProperties: false
+    StepCameraRequest:
+      title: CameraRequest with position_method step
+      type: object
+      required: [position_method, keyframes]
+      properties:
+        duration:
+          type: number
+          description: "Seconds of frames (default the keys' time span)."
+          minimum: 0
+        easing:
+          $ref: "#/components/schemas/Easing"
+        fov_interpolation:
+          $ref: "#/components/schemas/FovInterpolation"
+          default: linear
+        fps:
+          type: number
+          description: Frames per second (default 24).
+          exclusiveMinimum: 0
+        keyframes:
+          type: array
+          items:
+            $ref: "#/components/schemas/StepCameraKeyframe"
+          minItems: 1
+        orientation:
+          $ref: "#/components/schemas/RotationMethod"
+          default: squad
+        parameterization:
+          $ref: "#/components/schemas/Parameterization"
+          default: time
+        params:
+          $ref: "#/components/schemas/StepParams"
+        position_method:
+          const: step
+        up:
+          $ref: "#/components/schemas/Vector"
+          description: "The world's up, `[x, y, z]` (default +Y)."
+      additionalProperties: false
+    StepCoefficientsRequest:
+      title: CoefficientsRequest with method step
+      type: object
+      required: [method, keyframes]
+      properties:
+        basis:
+          $ref: "#/components/schemas/Basis"
+          default: monomial
+        keyframes:
+          type: array
+          items:
+            $ref: "#/components/schemas/StepKeyframe"
+          minItems: 1
+        method:
+          const: step
+        params:
+          $ref: "#/components/schemas/StepParams"
+        transform:
+          $ref: "#/components/schemas/Transform"
+          description: An affine map of the resulting curve.
+        variable:
+          $ref: "#/components/schemas/Variable"
+          default: local
+      additionalProperties: false
+    StepKeyframe:
+      type: object
+      description: One keyframe (or control point) of a curve.
+      required: [t, value]
+      properties:
+        t:
+          type: number
+          description: "Time of the key: required and strictly increasing for the\ninterpolating methods, refused on control points."
+        value:
+          $ref: "#/components/schemas/Vector"
+      additionalProperties: false
+    StepParams:
+      type: object
+      description: "Params of `step`."
+      properties:
+        position:
+          $ref: "#/components/schemas/StepPosition"
+          description: "Which key's value a segment holds."
+          default: start
+      additionalProperties: false
+    StepPosition:
+      description: "Which key's value a segment holds."
+      oneOf:
+        - type: string
+          const: start
+          description: "Segment i holds `P_i` (the value before the jump at `t_{i+1}`)."
+        - type: string
+          const: end
+          description: "Segment i holds `P_{i+1}` (the jump happens just after `t_i`)."
+    StepSampleRequest:
+      title: SampleRequest with method step
+      type: object
+      required: [method, keyframes]
+      properties:
+        derivatives:
+          type: integer
+          description: "0, 1 (first) or 2 (first and second), with respect to t."
+          default: 0
+          maximum: 2
+          minimum: 0
+        easing:
+          $ref: "#/components/schemas/Easing"
+          description: "A timing curve applied to the normalised position p of each grid\npoint (its offset over the grid's span: the domain for count and\nstep, the duration for fps, the length with arc_length) before it\nis mapped: offset = span * ease(p). Not with samples.t (422). With\narc_length it is the distance-over-time curve. Eased distances\noutside [0, L] (back, elastic) are clamped to the path's ends;\neased times outside the domain follow extrapolate."
+        extrapolate:
+          $ref: "#/components/schemas/Extrapolate"
+          description: "For t outside the domain: clamp holds the end value with zero\nderivatives; extend continues the end polynomial pieces (step\nholds); periodic wraps t into the domain; error is a 422 pointing\nat the sample (samples.t), or at the field whose grid reached past\nthe domain (duration, or easing when an overshooting easing did)."
+          default: clamp
+        include_arc_length:
+          type: boolean
+          description: "Adds `arc_length` and `length` to a time-parameterised result."
+          default: false
+        keyframes:
+          type: array
+          items:
+            $ref: "#/components/schemas/StepKeyframe"
+          minItems: 1
+        method:
+          const: step
+        parameterization:
+          $ref: "#/components/schemas/Parameterization"
+          description: "arc_length spreads the samples evenly in distance along the curve\n(after any transform): count N points evenly in distance, step h a\ndistance, fps frames covering the whole path in duration seconds\n(default the domain's length). Each sample's t is the curve\nparameter it maps to; arc_length and length are returned. Not with\nsamples.t (422). A path of length 0 is sampled in time."
+          default: time
+        params:
+          $ref: "#/components/schemas/StepParams"
+        samples:
+          $ref: "#/components/schemas/Samples"
+        transform:
+          $ref: "#/components/schemas/Transform"
+          description: An affine map of the resulting curve.
+      additionalProperties: false
+    Transform:
+      type: object
+      description: "An affine map of the resulting curve: the samples (and coefficients)\nequal the mapped samples of the untransformed curve. Either translate /\nrotate / scale, applied as T R S (scale first), or a homogeneous matrix.\nArc length is measured after it; derivatives are mapped by its linear part."
+      properties:
+        matrix:
+          type: array
+          description: "Homogeneous affine matrix: `dimension + 1` rows of `dimension + 1`\nnumbers, the last row `[0, ..., 0, 1]`."
+          items:
+            type: array
+            items:
+              type: number
+        rotate:
+          $ref: "#/components/schemas/Vector"
+          description: "2-D: an angle in radians (counter-clockwise); 3-D: a quaternion `[x, y, z, w]`."
+        scale:
+          $ref: "#/components/schemas/Vector"
+        translate:
+          $ref: "#/components/schemas/Vector"
+      additionalProperties: false
+    Variable:
+      description: "The variable in which a segment's polynomial is written."
+      oneOf:
+        - type: string
+          const: local
+          description: "`u = (t - t0) / (t1 - t0)`, in [0, 1] on the segment."
+        - type: string
+          const: shifted
+          description: "`x = t - t0` (scipy's `PPoly` convention)."
+        - type: string
+          const: global
+          description: "`t` itself (textbook worked examples)."
+    Vector:
+      description: A number (dimension 1, or the same number for every dimension) or an array of 1 to 4 numbers.
+      oneOf:
+        - type: number
+        - type: array
+          items:
+            type: number
+          maxItems: 4
+          minItems: 1

@@ -2,6 +2,7 @@
 //!
 //! - [`curve`]: the mathematics, usable without a server.
 //! - [`api`]: the JSON wire types.
+//! - [`method`]: every interpolation method, one file each, and their registry.
 //! - [`compute`]: a request served without HTTP (validation, sampling).
 //! - [`http`]: routes, middleware and error responses.
 //! - [`server`]: binding, serving and draining.
@@ -16,6 +17,9 @@ pub mod config;
 pub mod curve;
 pub mod error;
 pub mod http;
+pub mod method;
+pub mod openapi;
+pub mod schema;
 pub mod server;
 
 pub use config::Config;

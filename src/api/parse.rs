@@ -25,6 +25,12 @@ pub fn from_slice_limited<T: DeserializeOwned>(
     super::request::with_keyframe_limit(max_keyframes, || from_slice(body))
 }
 
+/// Parses a JSON text found at `prefix` of the body (e.g. `/params`).
+pub fn from_raw<T: DeserializeOwned>(text: &str, prefix: &str) -> Result<T, Error> {
+    let mut de = serde_json::Deserializer::from_str(text);
+    serde_path_to_error::deserialize(&mut de).map_err(|e| to_error(e, prefix))
+}
+
 /// Parses an already-parsed JSON value found at `prefix` (e.g. `/params`).
 pub fn from_value<T: DeserializeOwned>(value: Value, prefix: &str) -> Result<T, Error> {
     serde_path_to_error::deserialize(value).map_err(|e| to_error(e, prefix))
@@ -87,8 +93,6 @@ mod tests {
         assert_eq!(e.pointer(), Some("/colour"));
         let e = err(r#"{"method":"linear"}"#);
         assert_eq!(e.pointer(), Some("/keyframes"));
-        let e = err(r#"{"method":"spline9","keyframes":[]}"#);
-        assert_eq!(e.pointer(), Some("/method"));
         let e = err(r#"{"method":"linear","keyframes":[{"t":1e400,"value":1}]}"#);
         assert_eq!((e.status(), e.pointer()), (400, Some("/keyframes/0/t")));
         let e = err(r#"{"method":"linear","#);

@@ -1,15 +1,24 @@
-//! Request bodies of `/v1/sample` and `/v1/coefficients`, as they arrive.
-//! Shape only: ranges and cross-field rules are checked in `crate::compute`.
+//! Request bodies, as they arrive. Shape only: ranges and cross-field rules
+//! are checked in `crate::method` and `crate::compute`.
+//!
+//! The request types derive their JSON Schema (`schemars`) from the same
+//! definition serde reads, so the OpenAPI document cannot drift from the
+//! parser. Optional fields are `Option`s that refuse an explicit `null`
+//! ([`present`]): absent means the default, and `null` is not a number.
 
 use std::cell::Cell;
 use std::fmt;
 use std::marker::PhantomData;
 
-use serde::Deserialize;
+use schemars::JsonSchema;
 use serde::de::{self, Deserializer, SeqAccess, Visitor};
-use serde_json::{Map, Value};
+use serde::{Deserialize, Serialize};
+use serde_json::value::RawValue;
 
 use super::vector::Vector;
+use crate::curve::Variable;
+use crate::curve::rotation::RotationMethod;
+use crate::curve::sampling::Extrapolate;
 
 thread_local! {
     /// The most keyframes a request parsed on this thread may carry.
@@ -59,454 +68,382 @@ where
     deserializer.deserialize_seq(Bounded(PhantomData))
 }
 
-/// The interpolation methods this build serves.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum MethodName {
-    Step,
-    Linear,
-    Lagrange,
-    Hermite,
-    QuadraticSpline,
-    CubicSpline,
-    MonotoneCubic,
-    CatmullRom,
-    KochanekBartels,
-    Bezier,
-    CompositeBezier,
-    Bspline,
+/// An optional field that is present: `null` is refused like any other
+/// value of the wrong type (use with `#[serde(default)]`).
+pub fn present<'de, D, T>(deserializer: D) -> Result<Option<T>, D::Error>
+where
+    D: Deserializer<'de>,
+    T: Deserialize<'de>,
+{
+    T::deserialize(deserializer).map(Some)
 }
 
-impl MethodName {
-    /// Every method, in the order `/v1/methods` lists them.
-    pub const ALL: [MethodName; 12] = [
-        MethodName::Step,
-        MethodName::Linear,
-        MethodName::Lagrange,
-        MethodName::Hermite,
-        MethodName::QuadraticSpline,
-        MethodName::CubicSpline,
-        MethodName::MonotoneCubic,
-        MethodName::CatmullRom,
-        MethodName::KochanekBartels,
-        MethodName::Bezier,
-        MethodName::CompositeBezier,
-        MethodName::Bspline,
-    ];
-
-    /// The name used on the wire.
-    pub fn as_str(self) -> &'static str {
-        match self {
-            MethodName::Step => "step",
-            MethodName::Linear => "linear",
-            MethodName::Lagrange => "lagrange",
-            MethodName::Hermite => "hermite",
-            MethodName::QuadraticSpline => "quadratic_spline",
-            MethodName::CubicSpline => "cubic_spline",
-            MethodName::MonotoneCubic => "monotone_cubic",
-            MethodName::CatmullRom => "catmull_rom",
-            MethodName::KochanekBartels => "kochanek_bartels",
-            MethodName::Bezier => "bezier",
-            MethodName::CompositeBezier => "composite_bezier",
-            MethodName::Bspline => "bspline",
+/// Declares a keyframe type: its own fields, then the fields every curve key
+/// may carry (tangents, handles, tcb), defined here once. serde's `flatten`
+/// cannot be combined with `deny_unknown_fields`, so the shared fields are
+/// spliced in rather than nested. Which of them a method reads is its
+/// [`KeyRule`](crate::method::KeyRule); the others are refused.
+macro_rules! keyframe_type {
+    (
+        $(#[$meta:meta])*
+        pub struct $name:ident { $($(#[$fmeta:meta])* pub $field:ident: $ty:ty,)* }
+    ) => {
+        $(#[$meta])*
+        #[derive(Debug, Clone, Default, Deserialize, JsonSchema)]
+        #[serde(deny_unknown_fields)]
+        pub struct $name {
+            $($(#[$fmeta])* pub $field: $ty,)*
+            /// dP/dt at the key, arriving and leaving (a number applies to every dimension).
+            #[serde(default, deserialize_with = "present")]
+            pub tangent: Option<Vector>,
+            /// dP/dt arriving at the key, where the tangent breaks.
+            #[serde(default, deserialize_with = "present")]
+            pub in_tangent: Option<Vector>,
+            /// dP/dt leaving the key, where the tangent breaks.
+            #[serde(default, deserialize_with = "present")]
+            pub out_tangent: Option<Vector>,
+            /// The absolute position of the handle before the key (Blender / SVG style).
+            #[serde(default, deserialize_with = "present")]
+            pub in_handle: Option<Vector>,
+            /// The absolute position of the handle after the key.
+            #[serde(default, deserialize_with = "present")]
+            pub out_handle: Option<Vector>,
+            /// This key's `[tension, continuity, bias]`, each in [-1, 1].
+            #[serde(default, deserialize_with = "present")]
+            pub tcb: Option<[f64; 3]>,
         }
+
+        impl $name {
+            /// The shared optional fields, by name, and whether each is present.
+            pub fn optional_fields(&self) -> [(&'static str, bool); 6] {
+                [
+                    ("tangent", self.tangent.is_some()),
+                    ("in_tangent", self.in_tangent.is_some()),
+                    ("out_tangent", self.out_tangent.is_some()),
+                    ("in_handle", self.in_handle.is_some()),
+                    ("out_handle", self.out_handle.is_some()),
+                    ("tcb", self.tcb.is_some()),
+                ]
+            }
+
+            /// A curve keyframe at `t` with `value` and this key's shared fields.
+            pub fn curve_key(&self, t: Option<f64>, value: Vector) -> Keyframe {
+                Keyframe {
+                    t,
+                    value,
+                    tangent: self.tangent,
+                    in_tangent: self.in_tangent,
+                    out_tangent: self.out_tangent,
+                    in_handle: self.in_handle,
+                    out_handle: self.out_handle,
+                    tcb: self.tcb,
+                }
+            }
+        }
+    };
+}
+
+keyframe_type! {
+    /// One keyframe (or control point) of a curve.
+    pub struct Keyframe {
+        /// Time of the key: required and strictly increasing for the
+        /// interpolating methods, refused on control points.
+        #[serde(default, deserialize_with = "present")]
+        pub t: Option<f64>,
+        pub value: Vector,
     }
 }
 
-/// One keyframe (or control point). Which fields a method needs or refuses
-/// is checked after parsing, so that the error can name the method.
-#[derive(Debug, Clone, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct Keyframe {
-    #[serde(default)]
-    pub t: Option<f64>,
-    pub value: Vector,
-    #[serde(default)]
-    pub tangent: Option<Vector>,
-    #[serde(default)]
-    pub in_tangent: Option<Vector>,
-    #[serde(default)]
-    pub out_tangent: Option<Vector>,
-    #[serde(default)]
-    pub in_handle: Option<Vector>,
-    #[serde(default)]
-    pub out_handle: Option<Vector>,
-    /// Per-key `[tension, continuity, bias]` of `kochanek_bartels`.
-    #[serde(default)]
-    pub tcb: Option<[f64; 3]>,
+keyframe_type! {
+    /// One camera keyframe: a position, an orientation (quaternion or
+    /// target), and the position's tangents and handles for the methods that
+    /// read them.
+    pub struct CameraKeyframe {
+        /// Time of the key, strictly increasing (missing: 422 with its pointer).
+        #[serde(default, deserialize_with = "present")]
+        pub t: Option<f64>,
+        /// `[x, y, z]`.
+        pub position: Vector,
+        /// Unit quaternion `[x, y, z, w]` (normalised on input).
+        #[serde(default, deserialize_with = "present")]
+        pub orientation: Option<Vector>,
+        /// A point to look at (right-handed, forward -Z).
+        #[serde(default, deserialize_with = "present")]
+        pub look_at: Option<Vector>,
+        /// Vertical field of view, degrees.
+        #[serde(default, deserialize_with = "present")]
+        pub fov: Option<f64>,
+        /// Radians about the camera's local z (view) axis.
+        #[serde(default, deserialize_with = "present")]
+        pub roll: Option<f64>,
+    }
 }
 
-/// `samples`: exactly one of the four modes must be present.
-#[derive(Debug, Clone, Default, Deserialize)]
+/// A method's `params` as they arrive: parsed by the method once it is known
+/// (the object may come before `method` in the body).
+#[derive(Debug, Clone)]
+pub struct RawParams(pub Box<RawValue>);
+
+impl<'de> Deserialize<'de> for RawParams {
+    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        Box::<RawValue>::deserialize(deserializer).map(RawParams)
+    }
+}
+
+impl JsonSchema for RawParams {
+    fn schema_name() -> std::borrow::Cow<'static, str> {
+        "Params".into()
+    }
+
+    fn json_schema(_: &mut schemars::SchemaGenerator) -> schemars::Schema {
+        schemars::json_schema!({
+            "type": "object",
+            "description": "The method's params; each method's own schema is selected by `method`."
+        })
+    }
+}
+
+/// Declares a request type that describes one curve: the fields of the curve
+/// description (method, params, keyframes, transform), defined here once,
+/// then the request's own. [`CurveSpec`] borrows them.
+macro_rules! curve_request {
+    (
+        $(#[$meta:meta])*
+        pub struct $name:ident { $($(#[$fmeta:meta])* pub $field:ident: $ty:ty,)* }
+    ) => {
+        $(#[$meta])*
+        #[derive(Debug, Clone, Deserialize, JsonSchema)]
+        #[serde(deny_unknown_fields)]
+        pub struct $name {
+            /// The interpolation method (`GET /v1/methods` lists them).
+            pub method: String,
+            /// The method's params (unknown keys: 400).
+            #[serde(default, deserialize_with = "present")]
+            pub params: Option<RawParams>,
+            #[serde(deserialize_with = "bounded_keyframes")]
+            pub keyframes: Vec<Keyframe>,
+            /// An affine map of the resulting curve.
+            #[serde(default, deserialize_with = "present")]
+            pub transform: Option<Transform>,
+            $($(#[$fmeta])* pub $field: $ty,)*
+        }
+
+        impl $name {
+            /// The curve this request describes.
+            pub fn curve(&self) -> CurveSpec<'_> {
+                CurveSpec {
+                    method: &self.method,
+                    params: self.params.as_ref(),
+                    keyframes: &self.keyframes,
+                    transform: self.transform.as_ref(),
+                }
+            }
+        }
+    };
+}
+
+/// The curve a request describes.
+#[derive(Debug, Clone, Copy)]
+pub struct CurveSpec<'a> {
+    pub method: &'a str,
+    pub params: Option<&'a RawParams>,
+    pub keyframes: &'a [Keyframe],
+    pub transform: Option<&'a Transform>,
+}
+
+/// Exactly one mode (more: 400). Default `{"count": 100}`. At most the
+/// sample limit (default 1000000) points; more is a 413.
+/// - count: N >= 2 points evenly spaced over the domain, both ends included.
+/// - fps (default 24) with optional duration (default the domain's length):
+///   frames at t0 + k/fps while k/fps <= duration (1e-9 relative tolerance);
+///   without duration the last key's time is appended when the grid misses it.
+/// - step: t0, t0 + h, ... while <= end (1e-9 relative tolerance); the end is
+///   appended when the grid misses it.
+/// - t: exactly these parameters, in this order, duplicates kept; outside the
+///   domain follows `extrapolate`.
+#[derive(Debug, Clone, Default, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
-pub struct SamplesSpec {
-    #[serde(default)]
+pub struct Samples {
+    /// N points evenly spaced over the domain, both ends included.
+    #[serde(default, deserialize_with = "present")]
+    #[schemars(range(min = 2))]
     pub count: Option<u64>,
-    #[serde(default)]
+    /// Frames per second (default 24 when only duration is given).
+    #[serde(default, deserialize_with = "present")]
+    #[schemars(extend("exclusiveMinimum" = 0))]
     pub fps: Option<f64>,
-    #[serde(default)]
+    /// Seconds of frames (default the domain's length).
+    #[serde(default, deserialize_with = "present")]
+    #[schemars(range(min = 0))]
     pub duration: Option<f64>,
-    #[serde(default)]
+    /// Spacing of the points (a distance with arc_length).
+    #[serde(default, deserialize_with = "present")]
+    #[schemars(extend("exclusiveMinimum" = 0))]
     pub step: Option<f64>,
-    #[serde(default)]
+    /// Exactly these parameter values, in this order.
+    #[serde(default, deserialize_with = "present")]
+    #[schemars(length(min = 1))]
     pub t: Option<Vec<f64>>,
 }
 
-/// `extrapolate`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum ExtrapolateName {
-    #[default]
-    Clamp,
-    Extend,
-    Periodic,
-    Error,
-}
-
-/// `variable` of `/v1/coefficients`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum VariableName {
-    #[default]
-    Local,
-    Shifted,
-    Global,
-}
-
 /// `basis` of `/v1/coefficients`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize, Serialize, JsonSchema)]
 #[serde(rename_all = "snake_case")]
-pub enum BasisName {
+pub enum Basis {
+    /// Powers of the variable, highest first.
     #[default]
     Monomial,
+    /// Bezier control values P0..Pn in local u.
     Bernstein,
 }
 
-/// Body of `POST /v1/sample`.
-#[derive(Debug, Clone, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct SampleRequest {
-    pub method: MethodName,
-    #[serde(default)]
-    pub params: Option<Map<String, Value>>,
-    #[serde(deserialize_with = "bounded_keyframes")]
-    pub keyframes: Vec<Keyframe>,
-    #[serde(default)]
-    pub transform: Option<TransformSpec>,
-    #[serde(default)]
-    pub samples: Option<SamplesSpec>,
-    #[serde(default)]
-    pub derivatives: u8,
-    #[serde(default)]
-    pub extrapolate: ExtrapolateName,
-    #[serde(default)]
-    pub parameterization: ParameterizationName,
-    /// A name, `{"cubic_bezier": [..]}` or `{"steps": {..}}`; read by `compute::timing`.
-    #[serde(default)]
-    pub easing: Option<Value>,
-    #[serde(default)]
-    pub include_arc_length: bool,
-}
-
-/// `parameterization` of `/v1/sample`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
+/// `parameterization` of `/v1/sample` and `/v1/camera-path`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize, Serialize, JsonSchema)]
 #[serde(rename_all = "snake_case")]
-pub enum ParameterizationName {
+pub enum Parameterization {
+    /// The grid is in time.
     #[default]
     Time,
+    /// The grid is in distance along the curve (constant speed).
     ArcLength,
 }
 
-/// Body of `POST /v1/easing`.
-#[derive(Debug, Clone, Deserialize)]
+/// An affine map of the resulting curve: the samples (and coefficients)
+/// equal the mapped samples of the untransformed curve. Either translate /
+/// rotate / scale, applied as T R S (scale first), or a homogeneous matrix.
+/// Arc length is measured after it; derivatives are mapped by its linear part.
+#[derive(Debug, Clone, Default, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
-pub struct EasingRequest {
-    pub easing: Value,
-    #[serde(default)]
-    pub count: Option<u64>,
-}
-
-/// Body of `POST /v1/coefficients`.
-#[derive(Debug, Clone, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct CoefficientsRequest {
-    pub method: MethodName,
-    #[serde(default)]
-    pub params: Option<Map<String, Value>>,
-    #[serde(deserialize_with = "bounded_keyframes")]
-    pub keyframes: Vec<Keyframe>,
-    #[serde(default)]
-    pub transform: Option<TransformSpec>,
-    #[serde(default)]
-    pub variable: VariableName,
-    #[serde(default)]
-    pub basis: BasisName,
-}
-
-/// Params of `step`.
-#[derive(Debug, Clone, Copy, Default, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct StepParams {
-    #[serde(default)]
-    pub position: StepPositionName,
-}
-
-/// `params.position` of `step`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum StepPositionName {
-    #[default]
-    Start,
-    End,
-}
-
-/// Params of a method that takes none: only `{}` is accepted.
-#[derive(Debug, Clone, Copy, Default, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct NoParams {}
-
-/// Params of `quadratic_spline`.
-#[derive(Debug, Clone, Copy, Default, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct QuadraticParams {
-    #[serde(default)]
-    pub start: QuadraticStartName,
-}
-
-/// `params.start` of `quadratic_spline`: `"linear"` or `{"slope": s}`.
-#[derive(Debug, Clone, Copy, PartialEq, Default, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum QuadraticStartName {
-    #[default]
-    Linear,
-    Slope(Vector),
-}
-
-/// Params of `cubic_spline`.
-#[derive(Debug, Clone, Copy, Default, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct CubicSplineParams {
-    #[serde(default)]
-    pub bc: BoundaryConditionName,
-}
-
-/// `params.bc` of `cubic_spline`.
-#[derive(Debug, Clone, Copy, PartialEq, Default, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum BoundaryConditionName {
-    #[default]
-    NotAKnot,
-    Natural,
-    Periodic,
-    /// End slopes `[s0, s1]`, each a number or one number per dimension.
-    Clamped([Vector; 2]),
-}
-
-/// Params of `monotone_cubic`.
-#[derive(Debug, Clone, Copy, Default, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct MonotoneParams {
-    #[serde(default)]
-    pub variant: MonotoneVariantName,
-}
-
-/// `params.variant` of `monotone_cubic`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum MonotoneVariantName {
-    #[default]
-    Pchip,
-    FritschCarlson,
-    Steffen,
-    Akima,
-    Makima,
-}
-
-/// `transform`: translate / rotate / scale (applied as T R S), or a matrix.
-#[derive(Debug, Clone, Default, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct TransformSpec {
-    #[serde(default)]
+pub struct Transform {
+    #[serde(default, deserialize_with = "present")]
     pub translate: Option<Vector>,
     /// 2-D: an angle in radians (counter-clockwise); 3-D: a quaternion `[x, y, z, w]`.
-    #[serde(default)]
+    #[serde(default, deserialize_with = "present")]
     pub rotate: Option<Vector>,
-    #[serde(default)]
+    #[serde(default, deserialize_with = "present")]
     pub scale: Option<Vector>,
-    /// Homogeneous affine matrix, `dimension + 1` rows of `dimension + 1`.
-    #[serde(default)]
+    /// Homogeneous affine matrix: `dimension + 1` rows of `dimension + 1`
+    /// numbers, the last row `[0, ..., 0, 1]`.
+    #[serde(default, deserialize_with = "present")]
     pub matrix: Option<Vec<Vec<f64>>>,
 }
 
-/// Params of `catmull_rom`.
-#[derive(Debug, Clone, Copy, Default, Deserialize)]
+/// An easing as it arrives: a name, `{"cubic_bezier": [..]}` or
+/// `{"steps": {..}}`; read by `compute::timing`, which gives precise errors.
+#[derive(Debug, Clone, Deserialize)]
+pub struct EasingSpec(pub serde_json::Value);
+
+impl JsonSchema for EasingSpec {
+    fn schema_name() -> std::borrow::Cow<'static, str> {
+        "Easing".into()
+    }
+
+    fn json_schema(_: &mut schemars::SchemaGenerator) -> schemars::Schema {
+        crate::compute::timing::easing_schema()
+    }
+}
+
+curve_request! {
+    /// Body of `POST /v1/sample`.
+    pub struct SampleRequest {
+        #[serde(default, deserialize_with = "present")]
+        pub samples: Option<Samples>,
+        /// 0, 1 (first) or 2 (first and second), with respect to t.
+        #[serde(default)]
+        #[schemars(range(max = 2))]
+        pub derivatives: u8,
+        /// For t outside the domain: clamp holds the end value with zero
+        /// derivatives; extend continues the end polynomial pieces (step
+        /// holds); periodic wraps t into the domain; error is a 422 pointing
+        /// at the sample (samples.t), or at the field whose grid reached past
+        /// the domain (duration, or easing when an overshooting easing did).
+        #[serde(default)]
+        pub extrapolate: Extrapolate,
+        /// arc_length spreads the samples evenly in distance along the curve
+        /// (after any transform): count N points evenly in distance, step h a
+        /// distance, fps frames covering the whole path in duration seconds
+        /// (default the domain's length). Each sample's t is the curve
+        /// parameter it maps to; arc_length and length are returned. Not with
+        /// samples.t (422). A path of length 0 is sampled in time.
+        #[serde(default)]
+        pub parameterization: Parameterization,
+        /// A timing curve applied to the normalised position p of each grid
+        /// point (its offset over the grid's span: the domain for count and
+        /// step, the duration for fps, the length with arc_length) before it
+        /// is mapped: offset = span * ease(p). Not with samples.t (422). With
+        /// arc_length it is the distance-over-time curve. Eased distances
+        /// outside [0, L] (back, elastic) are clamped to the path's ends;
+        /// eased times outside the domain follow extrapolate.
+        #[serde(default, deserialize_with = "present")]
+        pub easing: Option<EasingSpec>,
+        /// Adds `arc_length` and `length` to a time-parameterised result.
+        #[serde(default)]
+        pub include_arc_length: bool,
+    }
+}
+
+curve_request! {
+    /// Body of `POST /v1/coefficients`.
+    pub struct CoefficientsRequest {
+        #[serde(default)]
+        pub variable: Variable,
+        #[serde(default)]
+        pub basis: Basis,
+    }
+}
+
+/// Body of `POST /v1/easing`.
+#[derive(Debug, Clone, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
-pub struct CatmullRomParams {
-    #[serde(default)]
-    pub alpha: Option<f64>,
-    #[serde(default)]
-    pub tension: f64,
-    #[serde(default)]
-    pub closed: bool,
-    #[serde(default)]
-    pub ends: EndsName,
-}
-
-/// `params.ends` of `catmull_rom`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum EndsName {
-    #[default]
-    Reflect,
-    Clamp,
-}
-
-/// Params of `kochanek_bartels` (per-key `tcb` overrides them).
-#[derive(Debug, Clone, Copy, Default, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct KochanekBartelsParams {
-    #[serde(default)]
-    pub tension: f64,
-    #[serde(default)]
-    pub continuity: f64,
-    #[serde(default)]
-    pub bias: f64,
-}
-
-/// Params of `bezier`.
-#[derive(Debug, Clone, Copy, Default, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct BezierParams {
-    #[serde(default)]
-    pub domain: Option<[f64; 2]>,
-    #[serde(default)]
-    pub split_at: Option<f64>,
-}
-
-/// Params of `composite_bezier`.
-#[derive(Debug, Clone, Copy, Default, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct CompositeBezierParams {
-    #[serde(default)]
-    pub auto: AutoHandlesName,
-}
-
-/// `params.auto` of `composite_bezier`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum AutoHandlesName {
-    #[default]
-    Smooth,
-    Clamped,
-}
-
-/// Params of `bspline`.
-#[derive(Debug, Clone, Default, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct BsplineParams {
-    #[serde(default)]
-    pub degree: Option<u64>,
-    #[serde(default)]
-    pub knots: Option<KnotsSpec>,
-    #[serde(default)]
-    pub weights: Option<Vec<f64>>,
-    #[serde(default)]
-    pub closed: bool,
-    #[serde(default)]
-    pub domain: Option<[f64; 2]>,
-}
-
-/// `params.knots` of `bspline`: `"clamped"`, `"uniform"` or the full vector.
-#[derive(Debug, Clone, PartialEq, Deserialize)]
-#[serde(untagged)]
-pub enum KnotsSpec {
-    Named(KnotsName),
-    Explicit(Vec<f64>),
-}
-
-/// The named knot vectors.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum KnotsName {
-    Clamped,
-    Uniform,
+pub struct EasingRequest {
+    pub easing: EasingSpec,
+    /// Points evenly spaced on [0, 1] (default 100).
+    #[serde(default, deserialize_with = "present")]
+    #[schemars(range(min = 2))]
+    pub count: Option<u64>,
 }
 
 /// Body of `POST /v1/camera-path`.
-#[derive(Debug, Clone, Deserialize)]
+#[derive(Debug, Clone, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct CameraRequest {
     #[serde(deserialize_with = "bounded_keyframes")]
+    #[schemars(length(min = 1))]
     pub keyframes: Vec<CameraKeyframe>,
+    /// The method of the position curve (default `catmull_rom`, centripetal).
+    #[serde(default, deserialize_with = "present")]
+    pub position_method: Option<String>,
+    /// The position method's params.
+    #[serde(default, deserialize_with = "present")]
+    pub params: Option<RawParams>,
     #[serde(default)]
-    pub position_method: Option<MethodName>,
-    #[serde(default)]
-    pub params: Option<Map<String, Value>>,
-    #[serde(default)]
-    pub orientation: RotationName,
-    #[serde(default)]
+    pub orientation: RotationMethod,
+    /// Frames per second (default 24).
+    #[serde(default, deserialize_with = "present")]
+    #[schemars(extend("exclusiveMinimum" = 0))]
     pub fps: Option<f64>,
-    #[serde(default)]
+    /// Seconds of frames (default the keys' time span).
+    #[serde(default, deserialize_with = "present")]
+    #[schemars(range(min = 0))]
     pub duration: Option<f64>,
     #[serde(default)]
-    pub parameterization: ParameterizationName,
-    #[serde(default)]
-    pub easing: Option<Value>,
-    #[serde(default)]
+    pub parameterization: Parameterization,
+    #[serde(default, deserialize_with = "present")]
+    pub easing: Option<EasingSpec>,
+    /// The world's up, `[x, y, z]` (default +Y).
+    #[serde(default, deserialize_with = "present")]
     pub up: Option<Vector>,
     #[serde(default)]
-    pub fov_interpolation: FovInterpolationName,
-}
-
-/// One camera keyframe: a position and an orientation (quaternion or target).
-#[derive(Debug, Clone, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct CameraKeyframe {
-    #[serde(default)]
-    pub t: Option<f64>,
-    pub position: Vector,
-    /// `[x, y, z, w]`.
-    #[serde(default)]
-    pub orientation: Option<Vector>,
-    #[serde(default)]
-    pub look_at: Option<Vector>,
-    /// Vertical field of view, degrees.
-    #[serde(default)]
-    pub fov: Option<f64>,
-    /// Radians about the camera's local z (view) axis.
-    #[serde(default)]
-    pub roll: Option<f64>,
-    /// Position tangents and handles, for the position methods that read
-    /// them (hermite, composite_bezier), as on `/v1/sample` keyframes.
-    #[serde(default)]
-    pub tangent: Option<Vector>,
-    #[serde(default)]
-    pub in_tangent: Option<Vector>,
-    #[serde(default)]
-    pub out_tangent: Option<Vector>,
-    #[serde(default)]
-    pub in_handle: Option<Vector>,
-    #[serde(default)]
-    pub out_handle: Option<Vector>,
-    /// `kochanek_bartels` per-key `[tension, continuity, bias]` of the position.
-    #[serde(default)]
-    pub tcb: Option<[f64; 3]>,
-}
-
-/// `orientation` of `/v1/camera-path`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum RotationName {
-    Slerp,
-    #[default]
-    Squad,
+    pub fov_interpolation: FovInterpolation,
 }
 
 /// `fov_interpolation` of `/v1/camera-path`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize, Serialize, JsonSchema)]
 #[serde(rename_all = "snake_case")]
-pub enum FovInterpolationName {
+pub enum FovInterpolation {
+    /// Straight between keys.
     #[default]
     Linear,
+    /// By the position's method.
     Position,
 }

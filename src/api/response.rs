@@ -66,44 +66,12 @@ pub struct SegmentOut {
 pub struct CoefficientsResponse {
     pub method: &'static str,
     pub dimension: usize,
-    pub variable: &'static str,
+    pub variable: crate::curve::Variable,
     pub order: &'static str,
     pub segments: Vec<SegmentOut>,
     /// `composite_bezier`: how the pieces meet at each interior key.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub continuity: Option<Vec<&'static str>>,
-}
-
-/// One parameter of a method, for `/v1/methods`.
-#[derive(Debug, Serialize)]
-pub struct ParamInfo {
-    pub name: &'static str,
-    #[serde(rename = "type")]
-    pub kind: &'static str,
-    pub default: serde_json::Value,
-    pub description: &'static str,
-}
-
-/// One method, for `/v1/methods`.
-#[derive(Debug, Serialize)]
-pub struct MethodInfo {
-    pub name: &'static str,
-    pub kind: &'static str,
-    pub continuity: &'static str,
-    pub degree: &'static str,
-    pub description: &'static str,
-    pub min_keys: usize,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub max_keys: Option<usize>,
-    pub needs_t: bool,
-    pub keyframe_fields: Vec<&'static str>,
-    pub params: Vec<ParamInfo>,
-}
-
-/// Body of `GET /v1/methods`.
-#[derive(Debug, Serialize)]
-pub struct MethodsResponse {
-    pub methods: Vec<MethodInfo>,
 }
 
 /// One camera frame, ready for three.js `camera.position` / `camera.quaternion`.

@@ -3,6 +3,7 @@
 
 use std::fmt;
 
+use schemars::{JsonSchema, Schema, SchemaGenerator, json_schema};
 use serde::de::{self, Deserialize, Deserializer, SeqAccess, Visitor};
 
 use crate::curve::{MAX_DIM, Point};
@@ -14,6 +15,13 @@ pub struct Vector {
     pub len: usize,
     pub data: Point,
     pub scalar: bool,
+}
+
+impl Default for Vector {
+    /// The number 0.
+    fn default() -> Self {
+        VectorVisitor::scalar(0.0)
+    }
 }
 
 impl Vector {
@@ -38,6 +46,32 @@ impl Vector {
 impl<'de> Deserialize<'de> for Vector {
     fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
         deserializer.deserialize_any(VectorVisitor)
+    }
+}
+
+impl JsonSchema for Vector {
+    fn schema_name() -> std::borrow::Cow<'static, str> {
+        "Vector".into()
+    }
+
+    fn json_schema(_: &mut SchemaGenerator) -> Schema {
+        json_schema!({
+            "description": "A number (dimension 1, or the same number for every dimension) or an array of 1 to 4 numbers.",
+            "oneOf": [
+                {"type": "number"},
+                {"type": "array", "items": {"type": "number"}, "minItems": 1, "maxItems": 4}
+            ]
+        })
+    }
+}
+
+impl serde::Serialize for Vector {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        if self.scalar {
+            serializer.serialize_f64(self.data[0])
+        } else {
+            self.as_slice().serialize(serializer)
+        }
     }
 }
 

@@ -3,14 +3,15 @@
 //! position's method.
 
 use glam::{DMat3, DQuat, DVec3};
-use serde_json::{Map, Value, json};
+use serde_json::value::RawValue;
 
 use crate::api::{
-    CameraFrame, CameraKeyframe, CameraRequest, ExtrapolateName, FovInterpolationName, Keyframe,
-    MethodName, RotationName, SampleRequest, SamplesSpec, Vector,
+    CameraFrame, CameraKeyframe, CameraRequest, FovInterpolation, Keyframe, RawParams,
+    SampleRequest, Samples, Vector,
 };
-use crate::curve::rotation::{OrientationTrack, RotationMethod};
+use crate::curve::rotation::OrientationTrack;
 use crate::error::Error;
+use crate::method::{self, Entry, Kind};
 
 use std::time::Instant;
 
@@ -138,57 +139,46 @@ fn repoint(e: Error) -> Error {
     }
 }
 
-/// A keyframe of `value` alone.
-fn plain_key(value: Vector) -> Keyframe {
-    Keyframe {
-        t: None,
-        value,
-        tangent: None,
-        in_tangent: None,
-        out_tangent: None,
-        in_handle: None,
-        out_handle: None,
-        tcb: None,
-    }
-}
-
-fn is_approximating(m: MethodName) -> bool {
-    matches!(m, MethodName::Bezier | MethodName::Bspline)
-}
+/// The position method when the request names none: centripetal Catmull-Rom
+/// (no cusps, no self-intersections).
+pub const DEFAULT_POSITION_METHOD: &str = "catmull_rom";
+/// The params of the default position method when the request gives none.
+pub const DEFAULT_POSITION_PARAMS: &str = r#"{"alpha":0.5}"#;
 
 /// One channel (position or fov) sampled through `/v1/sample`'s machinery.
 struct Channel<'a> {
-    method: MethodName,
-    params: Option<Map<String, Value>>,
+    method: &'static dyn Entry,
+    params: Option<RawParams>,
     times: &'a [f64],
 }
 
 impl Channel<'_> {
+    /// Whether the method's keys are control points (they carry no t and the
+    /// curve spans the keys' times).
+    fn approximating(&self) -> bool {
+        self.method.about().kind == Kind::Approximating
+    }
+
+    /// The parameter range of control points: the keys' times.
+    fn domain(&self) -> Option<[f64; 2]> {
+        self.approximating()
+            .then(|| [self.times[0], self.times[self.times.len() - 1]])
+    }
+
     /// A sample request on these keyframes (their times are filled in here).
-    fn request(&self, mut keyframes: Vec<Keyframe>, samples: SamplesSpec) -> SampleRequest {
-        let approximating = is_approximating(self.method);
-        let mut params = self.params.clone();
-        if approximating {
-            // Control points carry no t: the curve spans the keys' times.
-            let map = params.get_or_insert_with(Map::new);
-            if !map.contains_key("domain") {
-                map.insert(
-                    "domain".into(),
-                    json!([self.times[0], self.times[self.times.len() - 1]]),
-                );
-            }
-        }
+    fn request(&self, mut keyframes: Vec<Keyframe>, samples: Samples) -> SampleRequest {
+        let approximating = self.approximating();
         for (key, &t) in keyframes.iter_mut().zip(self.times) {
             key.t = (!approximating).then_some(t);
         }
         SampleRequest {
-            method: self.method,
-            params,
+            method: self.method.name().to_string(),
+            params: self.params.clone(),
             keyframes,
             transform: None,
             samples: Some(samples),
             derivatives: 0,
-            extrapolate: ExtrapolateName::Clamp,
+            extrapolate: Extrapolate::Clamp,
             parameterization: Default::default(),
             easing: None,
             include_arc_length: false,
@@ -258,16 +248,23 @@ impl CameraPlan {
                 "fov is in degrees, strictly between 0 and 180",
             ));
         }
-        let method = req.position_method.unwrap_or(MethodName::CatmullRom);
-        let params = match (&req.params, method) {
-            // The default path is centripetal Catmull-Rom: no cusps, no self-intersections.
-            (None, MethodName::CatmullRom) => {
-                Some(Map::from_iter([("alpha".to_string(), json!(0.5))]))
-            }
-            (p, _) => p.clone(),
+        let name = req
+            .position_method
+            .as_deref()
+            .unwrap_or(DEFAULT_POSITION_METHOD);
+        let method = method::find(name, "/position_method")?;
+        let params = match &req.params {
+            None if method.name() == DEFAULT_POSITION_METHOD => Some(RawParams(
+                RawValue::from_string(DEFAULT_POSITION_PARAMS.into()).map_err(|e| {
+                    Error::Internal {
+                        detail: format!("the default position params: {e}"),
+                    }
+                })?,
+            )),
+            p => p.clone(),
         };
         let fps = req.fps.unwrap_or(DEFAULT_FPS);
-        let samples = SamplesSpec {
+        let samples = Samples {
             fps: Some(fps),
             duration: req.duration,
             ..Default::default()
@@ -281,91 +278,80 @@ impl CameraPlan {
         let position_keys = req
             .keyframes
             .iter()
-            .map(|k| Keyframe {
-                tangent: k.tangent,
-                in_tangent: k.in_tangent,
-                out_tangent: k.out_tangent,
-                in_handle: k.in_handle,
-                out_handle: k.out_handle,
-                tcb: k.tcb,
-                ..plain_key(k.position)
-            })
+            .map(|k| k.curve_key(None, k.position))
             .collect();
         let mut position_req = position.request(position_keys, samples);
         position_req.parameterization = req.parameterization;
         position_req.easing = req.easing.clone();
-        let position_plan = SamplePlan::new(position_req, limits, deadline).map_err(repoint)?;
+        let position_plan =
+            SamplePlan::with_domain(position_req, limits, deadline, position.domain())
+                .map_err(repoint)?;
         // fov: a 1-D curve on the same key times, evaluated at the positions' t.
         let fov = if fov_keys[0].is_none() {
             None
         } else {
-            if req.fov_interpolation == FovInterpolationName::Position
-                && method == MethodName::Hermite
+            if req.fov_interpolation == FovInterpolation::Position
+                && method.default_rule().needs_tangents
             {
                 return Err(Error::unprocessable(
                     "/fov_interpolation",
-                    "hermite needs fov tangents, which keys do not carry; use linear fov interpolation",
+                    format!(
+                        "{} needs fov tangents, which keys do not carry; use linear fov interpolation",
+                        method.name()
+                    ),
                 ));
             }
             // The fov keys share the position keys' tcb (kochanek_bartels).
             let values = fov_keys
                 .iter()
                 .zip(&req.keyframes)
-                .map(|(f, key)| Keyframe {
-                    tcb: key.tcb,
-                    ..plain_key(Vector {
+                .map(|(f, key)| {
+                    let fov = Vector {
                         len: 1,
                         data: [f.unwrap_or(DEFAULT_FOV), 0.0, 0.0, 0.0],
                         scalar: true,
-                    })
+                    };
+                    // Only tcb (kochanek_bartels) is shared with the position keys.
+                    Keyframe {
+                        tcb: key.tcb,
+                        value: fov,
+                        ..Keyframe::default()
+                    }
                 })
                 .collect();
             let channel = match (req.fov_interpolation, n) {
                 (_, 1) => Channel {
-                    method: MethodName::Step,
+                    method: method::find("step", "/fov_interpolation")?,
                     params: None,
                     times: &times,
                 },
-                (FovInterpolationName::Linear, _) => Channel {
-                    method: MethodName::Linear,
+                (FovInterpolation::Linear, _) => Channel {
+                    method: method::find("linear", "/fov_interpolation")?,
                     params: None,
                     times: &times,
                 },
-                (FovInterpolationName::Position, _) => Channel {
+                (FovInterpolation::Position, _) => Channel {
                     method,
                     params: position.params.clone(),
                     times: &times,
                 },
             };
-            let fov_req = channel.request(values, SamplesSpec::default());
-            let (built, _) = super::build(
-                fov_req.method,
-                fov_req.params,
-                &fov_req.keyframes,
-                None,
-                limits,
-            )
-            .map_err(|e| match e {
-                // The fov channel's keyframe values are the keys' fov.
-                Error::Unprocessable {
-                    detail,
-                    pointer: Some(p),
-                } if p.ends_with("/value") => Error::Unprocessable {
-                    detail,
-                    pointer: Some(format!("{}/fov", &p[..p.len() - "/value".len()])),
-                },
-                other => repoint(other),
-            })?;
+            let fov_req = channel.request(values, Samples::default());
+            let (_, built, _) =
+                super::build(fov_req.curve(), limits, channel.domain()).map_err(|e| match e {
+                    // The fov channel's keyframe values are the keys' fov.
+                    Error::Unprocessable {
+                        detail,
+                        pointer: Some(p),
+                    } if p.ends_with("/value") => Error::Unprocessable {
+                        detail,
+                        pointer: Some(format!("{}/fov", &p[..p.len() - "/value".len()])),
+                    },
+                    other => repoint(other),
+                })?;
             Some(built.curve)
         };
-        let track = OrientationTrack::new(
-            &times,
-            &quats,
-            match req.orientation {
-                RotationName::Slerp => RotationMethod::Slerp,
-                RotationName::Squad => RotationMethod::Squad,
-            },
-        );
+        let track = OrientationTrack::new(&times, &quats, req.orientation);
         Ok(CameraPlan {
             fps,
             position: position_plan,

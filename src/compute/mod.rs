@@ -2,23 +2,18 @@
 //! report its pieces. Every failure is an [`Error`] with a pointer.
 
 pub mod camera;
-pub mod keys;
-pub mod methods;
 pub mod plan;
 pub mod timing;
 pub mod transform;
 
 use std::time::Instant;
 
-use crate::api::{
-    BasisName, CoefficientsRequest, Keyframe, MethodName, SampleRequest, SegmentOut, TransformSpec,
-    VariableName,
-};
+use crate::api::{Basis, CoefficientsRequest, CurveSpec, SampleRequest, SegmentOut};
 use crate::curve::Variable;
 use crate::curve::sampling::SampleSet;
 use crate::curve::transform::{Affine, Transformed};
 use crate::error::Error;
-use methods::Built;
+use crate::method::{self, Built, Context};
 pub use plan::SamplePlan;
 
 /// Limits on what one request may ask for.
@@ -61,16 +56,21 @@ pub struct Sampled {
     pub arc_length: Option<f64>,
 }
 
-/// Builds the request's curve and applies its transform (returned too).
+/// Builds the curve `spec` describes and applies its transform (returned
+/// too). `default_domain` is the parameter range of control points whose
+/// params give none (default [0, 1]).
 fn build(
-    method: MethodName,
-    params: Option<serde_json::Map<String, serde_json::Value>>,
-    keyframes: &[Keyframe],
-    transform: Option<&TransformSpec>,
+    spec: CurveSpec,
     limits: &Limits,
-) -> Result<(Built, Option<Affine>), Error> {
-    let mut built = methods::build(method, params, keyframes, limits)?;
-    let map = match transform {
+    default_domain: Option<[f64; 2]>,
+) -> Result<(&'static str, Built, Option<Affine>), Error> {
+    let method = method::find(spec.method, "/method")?;
+    let context = Context {
+        limits,
+        default_domain,
+    };
+    let mut built = method.build(spec.params, spec.keyframes, context)?;
+    let map = match spec.transform {
         Some(spec) => {
             let map = transform::affine(spec, built.curve.dimension())?;
             built.curve = Box::new(Transformed::new(built.curve, map));
@@ -78,7 +78,7 @@ fn build(
         }
         None => None,
     };
-    Ok((built, map))
+    Ok((method.name(), built, map))
 }
 
 /// Serves `/v1/sample` in one go.
@@ -91,7 +91,7 @@ pub fn sample(req: SampleRequest, limits: &Limits, deadline: Deadline) -> Result
 pub struct Coefficients {
     pub method: &'static str,
     pub dimension: usize,
-    pub variable: &'static str,
+    pub variable: Variable,
     pub bernstein: bool,
     pub segments: Vec<SegmentOut>,
     pub continuity: Option<Vec<&'static str>>,
@@ -99,20 +99,14 @@ pub struct Coefficients {
 
 /// Serves `/v1/coefficients`.
 pub fn coefficients(req: CoefficientsRequest, limits: &Limits) -> Result<Coefficients, Error> {
-    let bernstein = req.basis == BasisName::Bernstein;
-    if bernstein && req.variable != VariableName::Local {
+    let bernstein = req.basis == Basis::Bernstein;
+    if bernstein && req.variable != Variable::Local {
         return Err(Error::unprocessable(
             "/variable",
             "the bernstein basis is defined in the local variable only",
         ));
     }
-    let (built, _) = build(
-        req.method,
-        req.params,
-        &req.keyframes,
-        req.transform.as_ref(),
-        limits,
-    )?;
+    let (method, built, _) = build(req.curve(), limits, None)?;
     let Built {
         curve,
         continuity,
@@ -124,11 +118,7 @@ pub fn coefficients(req: CoefficientsRequest, limits: &Limits) -> Result<Coeffic
             "a weighted (NURBS) curve is rational: its pieces are not polynomials; sample it instead",
         ));
     }
-    let (variable, name) = match req.variable {
-        VariableName::Local => (Variable::Local, "local"),
-        VariableName::Shifted => (Variable::Shifted, "shifted"),
-        VariableName::Global => (Variable::Global, "global"),
-    };
+    let variable = req.variable;
     let breaks = curve.breaks();
     let mut segments = Vec::with_capacity(curve.segment_count());
     for i in 0..curve.segment_count() {
@@ -155,9 +145,9 @@ pub fn coefficients(req: CoefficientsRequest, limits: &Limits) -> Result<Coeffic
         });
     }
     Ok(Coefficients {
-        method: req.method.as_str(),
+        method,
         dimension: curve.dimension(),
-        variable: name,
+        variable,
         bernstein,
         segments,
         continuity,

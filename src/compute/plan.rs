@@ -5,7 +5,7 @@
 use std::ops::Range;
 use std::time::Instant;
 
-use crate::api::{ExtrapolateName, ParameterizationName, SampleRequest, SamplesSpec};
+use crate::api::{Parameterization, SampleRequest, Samples};
 use crate::curve::arc_length::{ArcLengthError, ArcLengthTable, piece_length};
 use crate::curve::easing::Easing;
 use crate::curve::sampling::{self, EvaluateError, Extrapolate, Grid, SampleSet, SegmentCursor};
@@ -75,13 +75,18 @@ impl SamplePlan {
     /// Validates the request and plans its samples (nothing is evaluated yet,
     /// except the arc-length table when one is needed).
     pub fn new(req: SampleRequest, limits: &Limits, deadline: Deadline) -> Result<Self, Error> {
-        let (built, map) = build(
-            req.method,
-            req.params,
-            &req.keyframes,
-            req.transform.as_ref(),
-            limits,
-        )?;
+        Self::with_domain(req, limits, deadline, None)
+    }
+
+    /// [`SamplePlan::new`], with the parameter range that control points
+    /// span when their params give none (default [0, 1]).
+    pub fn with_domain(
+        req: SampleRequest,
+        limits: &Limits,
+        deadline: Deadline,
+        default_domain: Option<[f64; 2]>,
+    ) -> Result<Self, Error> {
+        let (method, built, map) = build(req.curve(), limits, default_domain)?;
         let keys = req
             .keyframes
             .iter()
@@ -103,11 +108,11 @@ impl SamplePlan {
             }
         };
         let spec = req.samples.unwrap_or_default();
-        let by_distance = req.parameterization == ParameterizationName::ArcLength;
+        let by_distance = req.parameterization == Parameterization::ArcLength;
         let easing = req
             .easing
             .as_ref()
-            .map(|e| timing::parse_easing(e, "/easing"))
+            .map(|e| timing::parse_easing(&e.0, "/easing"))
             .transpose()?;
         if spec.t.is_some() && by_distance {
             return Err(Error::unprocessable(
@@ -136,14 +141,9 @@ impl SamplePlan {
             .map(|t| t.length())
             .filter(|&l| by_distance && l > 0.0);
         let (offsets, span, pointer) = grid(&spec, b - a, length, limits)?;
-        let extrapolate = match req.extrapolate {
-            ExtrapolateName::Clamp => Extrapolate::Clamp,
-            ExtrapolateName::Extend => Extrapolate::Extend,
-            ExtrapolateName::Periodic => Extrapolate::Periodic,
-            ExtrapolateName::Error => Extrapolate::Error,
-        };
+        let extrapolate = req.extrapolate;
         let plan = Self {
-            method: req.method.as_str(),
+            method,
             curve,
             continuity: built.continuity,
             keys,
@@ -407,7 +407,7 @@ fn arc_error(e: ArcLengthError, deadline: Deadline) -> Error {
 /// before anything is allocated. `time_span` is the domain's length;
 /// `length`, when given, the curve's length (the grid is then in distance).
 fn grid(
-    spec: &SamplesSpec,
+    spec: &Samples,
     time_span: f64,
     length: Option<f64>,
     limits: &Limits,

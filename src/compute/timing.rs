@@ -84,12 +84,59 @@ fn parse_steps(value: &Value, at: &str) -> Result<Easing, Error> {
     Ok(Easing::Steps(steps.count, jump))
 }
 
+/// The JSON Schema of what [`parse_easing`] reads: the names of
+/// [`Easing::names`], `{"cubic_bezier": [x1, y1, x2, y2]}` or
+/// `{"steps": {"count": n, "position": ..}}`.
+pub fn easing_schema() -> schemars::Schema {
+    schemars::json_schema!({
+        "description": "A timing curve on [0, 1]: a Penner name (Penner: back s = 1.70158, x1.525 in-out; bounce 7.5625 / 2.75; elastic period 0.3), CSS cubic-bezier(x1, y1, x2, y2) with x1, x2 in [0, 1] (x is time, solved for y), or CSS steps() with each jump position. An unknown name or shape is a 400.",
+        "oneOf": [
+            {"type": "string", "enum": Easing::names()},
+            {
+                "type": "object",
+                "additionalProperties": false,
+                "required": ["cubic_bezier"],
+                "properties": {
+                    "cubic_bezier": {
+                        "type": "array",
+                        "prefixItems": [
+                            {"type": "number", "minimum": 0, "maximum": 1},
+                            {"type": "number"},
+                            {"type": "number", "minimum": 0, "maximum": 1},
+                            {"type": "number"}
+                        ],
+                        "items": false,
+                        "minItems": 4,
+                        "maxItems": 4
+                    }
+                }
+            },
+            {
+                "type": "object",
+                "additionalProperties": false,
+                "required": ["steps"],
+                "properties": {
+                    "steps": {
+                        "type": "object",
+                        "additionalProperties": false,
+                        "required": ["count"],
+                        "properties": {
+                            "count": {"type": "integer", "minimum": 1, "maximum": u32::MAX, "description": "At least 2 with position none."},
+                            "position": {"type": "string", "enum": ["end", "start", "none", "both"], "default": "end"}
+                        }
+                    }
+                }
+            }
+        ]
+    })
+}
+
 /// The default number of points of `/v1/easing`.
 pub const DEFAULT_EASING_COUNT: u64 = 100;
 
 /// Serves `/v1/easing`: `(x, y)` with x evenly spaced on [0, 1].
 pub fn easing_samples(req: &EasingRequest, limits: &Limits) -> Result<(Vec<f64>, Vec<f64>), Error> {
-    let easing = parse_easing(&req.easing, "/easing")?;
+    let easing = parse_easing(&req.easing.0, "/easing")?;
     let count = req.count.unwrap_or(DEFAULT_EASING_COUNT);
     if count < 2 {
         return Err(Error::unprocessable("/count", "count must be at least 2"));

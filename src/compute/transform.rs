@@ -2,15 +2,15 @@
 
 use glam::{DMat3, DQuat};
 
-use crate::api::TransformSpec;
+use crate::api::Transform;
 use crate::curve::MAX_DIM;
 use crate::curve::transform::Affine;
 use crate::error::Error;
 
-use super::keys::per_dimension;
+use crate::method::keys::per_dimension;
 
 /// Checks `spec` against the curve's dimension and builds the map.
-pub fn affine(spec: &TransformSpec, dim: usize) -> Result<Affine, Error> {
+pub fn affine(spec: &Transform, dim: usize) -> Result<Affine, Error> {
     if let Some(m) = &spec.matrix {
         if spec.translate.is_some() || spec.rotate.is_some() || spec.scale.is_some() {
             return Err(Error::unprocessable(

@@ -9,6 +9,18 @@ use super::{Curve, Jet, MAX_DIM, Order, Point, poly};
 /// Homogeneous control point: up to 4 coordinates, then the weight.
 type Homogeneous = [f64; MAX_DIM + 1];
 
+/// A named knot vector: clamped or uniform.
+#[derive(
+    Debug, Clone, Copy, PartialEq, Eq, serde::Deserialize, serde::Serialize, schemars::JsonSchema,
+)]
+#[serde(rename_all = "snake_case")]
+pub enum KnotRule {
+    /// p + 1 equal knots at each end: the curve starts and ends at the end points.
+    Clamped,
+    /// Evenly spaced knots; the curve lives on their inner span.
+    Uniform,
+}
+
 /// A non-decreasing knot vector for `n` control points of degree `p`
 /// (`n + p + 1` knots); the curve lives on `[knots[p], knots[n]]`.
 #[derive(Debug, Clone, PartialEq)]

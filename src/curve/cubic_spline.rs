@@ -10,17 +10,30 @@ use super::hermite::{column, from_slopes, gather, secants};
 use super::tridiagonal::{CyclicTridiagonal, Tridiagonal};
 use super::{PiecewisePolynomial, Point};
 
-/// The end conditions.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum BoundaryCondition {
+/// The end conditions of the spline. (The slopes of `Clamped` are points
+/// here; on the wire each is a number or one number per dimension.)
+#[derive(
+    Debug,
+    Clone,
+    Copy,
+    PartialEq,
+    Default,
+    serde::Deserialize,
+    serde::Serialize,
+    schemars::JsonSchema,
+)]
+#[serde(rename_all = "snake_case")]
+#[schemars(rename = "BoundaryCondition")]
+pub enum BoundaryCondition<S = Point> {
     /// The first two and the last two pieces are one cubic each.
+    #[default]
     NotAKnot,
     /// Zero second derivative at both ends.
     Natural,
     /// C2 across the join of the last key to the first (which must repeat it).
     Periodic,
     /// Given first derivatives (dP/dt) at the start and at the end.
-    Clamped(Point, Point),
+    Clamped(S, S),
 }
 
 /// The cubic spline through the keys (at least two; periodic needs the last

@@ -51,9 +51,21 @@ pub enum Order {
 }
 
 /// The variable in which a segment's polynomial is written.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(
+    Debug,
+    Clone,
+    Copy,
+    PartialEq,
+    Eq,
+    Default,
+    serde::Deserialize,
+    serde::Serialize,
+    schemars::JsonSchema,
+)]
+#[serde(rename_all = "snake_case")]
 pub enum Variable {
     /// `u = (t - t0) / (t1 - t0)`, in [0, 1] on the segment.
+    #[default]
     Local,
     /// `x = t - t0` (scipy's `PPoly` convention).
     Shifted,

@@ -22,13 +22,29 @@ use super::hermite::{column, from_slopes, gather, secants};
 use super::{PiecewisePolynomial, Point};
 
 /// Which rule picks the slopes.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[derive(
+    Debug,
+    Clone,
+    Copy,
+    PartialEq,
+    Eq,
+    Default,
+    serde::Deserialize,
+    serde::Serialize,
+    schemars::JsonSchema,
+)]
+#[serde(rename_all = "snake_case")]
 pub enum MonotoneVariant {
+    /// scipy's PchipInterpolator (Fritsch–Butland 1984 weighted harmonic mean, one-sided shape-preserving ends).
     #[default]
     Pchip,
+    /// Fritsch–Carlson (1980).
     FritschCarlson,
+    /// Steffen (1990).
     Steffen,
+    /// scipy's Akima1DInterpolator (may overshoot slightly).
     Akima,
+    /// scipy's Akima1DInterpolator with method "makima" (may overshoot slightly).
     Makima,
 }
 

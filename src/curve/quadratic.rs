@@ -8,13 +8,26 @@
 
 use super::{PiecewisePolynomial, Point};
 
-/// How the first piece starts.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum QuadraticStart {
+/// How the first piece starts. (The slope is a point here; on the wire a
+/// number or one number per dimension.)
+#[derive(
+    Debug,
+    Clone,
+    Copy,
+    PartialEq,
+    Default,
+    serde::Deserialize,
+    serde::Serialize,
+    schemars::JsonSchema,
+)]
+#[serde(rename_all = "snake_case")]
+#[schemars(rename = "QuadraticStart")]
+pub enum QuadraticStart<S = Point> {
     /// The first piece is the straight line through the first two keys.
+    #[default]
     Linear,
     /// The first piece leaves `t0` with these slopes (dP/dt, per dimension).
-    Slope(Point),
+    Slope(S),
 }
 
 /// The C1 quadratic spline through the keys (at least two).

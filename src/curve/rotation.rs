@@ -16,9 +16,22 @@
 use glam::{DQuat, DVec3};
 
 /// How orientations are interpolated.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[derive(
+    Debug,
+    Clone,
+    Copy,
+    PartialEq,
+    Eq,
+    Default,
+    serde::Deserialize,
+    serde::Serialize,
+    schemars::JsonSchema,
+)]
+#[serde(rename_all = "snake_case")]
 pub enum RotationMethod {
+    /// Spherical linear interpolation between consecutive keys (C0).
     Slerp,
+    /// Shoemake's squad with tangents for uneven key spacing (C1 in t).
     #[default]
     Squad,
 }

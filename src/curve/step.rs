@@ -7,7 +7,18 @@
 use super::{Curve, Jet, Order, Point};
 
 /// Which key's value a segment holds.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[derive(
+    Debug,
+    Clone,
+    Copy,
+    PartialEq,
+    Eq,
+    Default,
+    serde::Deserialize,
+    serde::Serialize,
+    schemars::JsonSchema,
+)]
+#[serde(rename_all = "snake_case")]
 pub enum StepPosition {
     /// Segment i holds `P_i` (the value before the jump at `t_{i+1}`).
     #[default]

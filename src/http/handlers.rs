@@ -16,7 +16,7 @@ use tokio::sync::{mpsc, oneshot};
 use super::AppState;
 use super::extract::JsonBytes;
 use super::represent::{self, Representation, negotiate};
-use crate::api::{CoefficientsResponse, MethodsResponse, Rows, SampleResponse, parse};
+use crate::api::{CoefficientsResponse, Rows, SampleResponse, parse};
 use crate::compute::camera::{CameraCursors, CameraPlan};
 use crate::compute::plan::Cursors;
 use crate::compute::{self, Coefficients, SamplePlan, Sampled};
@@ -392,7 +392,7 @@ pub async fn easing(
             parse::from_slice_limited(&body, limits.max_keyframes)?;
         let (x, y) = compute::timing::easing_samples(&req, &limits)?;
         let response = crate::api::EasingResponse {
-            easing: &req.easing,
+            easing: &req.easing.0,
             x: &x,
             y: &y,
         };
@@ -446,9 +446,7 @@ pub const PLAYGROUND_HTML: &str = include_str!("playground.html");
 
 /// `GET /v1/methods`.
 pub async fn methods() -> Result<Response, Error> {
-    json(&MethodsResponse {
-        methods: compute::methods::catalogue(),
-    })
+    json(&crate::method::catalogue::catalogue())
 }
 
 /// `GET /healthz`.

@@ -1,0 +1,360 @@
+//! The part of `openapi.yaml` that is derived from the types: every request
+//! schema, and for every method of the registry its params, its keyframes
+//! and its request variants, selected by `method` (a discriminated `oneOf`).
+//!
+//! The committed document is what the server serves (byte for byte); its
+//! tail after [`MARKER`] is written by `cargo run --example openapi`, and a
+//! test fails when it differs from what the types give.
+
+use schemars::SchemaGenerator;
+use serde_json::{Map, Value, json};
+
+use crate::api::{
+    CameraKeyframe, CameraRequest, CoefficientsRequest, EasingRequest, Keyframe, SampleRequest,
+};
+use crate::method::{Entry, KeyRule, METHODS};
+use crate::schema;
+
+/// The line after which the document is generated (inside `components.schemas`).
+pub const MARKER: &str =
+    "    # Generated from the types by `cargo run --example openapi`; do not edit below.\n";
+
+/// `catmull_rom` -> `CatmullRom`.
+fn pascal(name: &str) -> String {
+    name.split('_')
+        .map(|w| {
+            let mut c = w.chars();
+            c.next()
+                .map(|f| f.to_ascii_uppercase().to_string() + c.as_str())
+                .unwrap_or_default()
+        })
+        .collect()
+}
+
+/// A `$ref` to a component.
+fn reference(name: &str) -> Value {
+    json!({"$ref": format!("#{}/{name}", schema::COMPONENTS)})
+}
+
+/// The keyframe schema of one method: the shared keyframe type's properties,
+/// only those its rule reads, `t` required or absent.
+fn method_keyframe(base: &Value, rule: &KeyRule, timed_field: Option<&str>) -> Value {
+    let mut out = base.clone();
+    let Some(obj) = out.as_object_mut() else {
+        return out;
+    };
+    if let Some(Value::Object(props)) = obj.get_mut("properties") {
+        let keep = |k: &str| {
+            Keyframe::default()
+                .optional_fields()
+                .iter()
+                .all(|(name, _)| *name != k)
+                || rule.reads.contains(&k)
+        };
+        props.retain(|k, _| keep(k) && (rule.timed || Some(k.as_str()) != timed_field));
+    }
+    let mut required: Vec<Value> = obj
+        .get("required")
+        .and_then(Value::as_array)
+        .cloned()
+        .unwrap_or_default();
+    if let Some(t) = timed_field.filter(|t| rule.timed && !required.iter().any(|r| r == t)) {
+        required.insert(0, json!(t));
+    }
+    obj.insert("required".into(), Value::Array(required));
+    out
+}
+
+/// A request schema specialised to one method.
+fn method_request(
+    base: &Value,
+    title: &str,
+    method: &dyn Entry,
+    method_field: &str,
+    required_method: bool,
+    params: &Value,
+    keyframe: &str,
+) -> Value {
+    let rule = method.default_rule();
+    let mut out = base.clone();
+    let Some(obj) = out.as_object_mut() else {
+        return out;
+    };
+    obj.remove("description");
+    obj.insert(
+        "title".into(),
+        json!(format!("{title} with {method_field} {}", method.name())),
+    );
+    if let Some(Value::Object(props)) = obj.get_mut("properties") {
+        props.insert(method_field.into(), json!({"const": method.name()}));
+        props.insert("params".into(), params.clone());
+        if let Some(Value::Object(keys)) = props.get_mut("keyframes") {
+            keys.insert("items".into(), reference(keyframe));
+            keys.insert("minItems".into(), json!(rule.min));
+            if let Some(max) = rule.max {
+                keys.insert("maxItems".into(), json!(max));
+            }
+        }
+    }
+    let required = obj
+        .entry("required")
+        .or_insert_with(|| Value::Array(Vec::new()));
+    if let Value::Array(r) = required {
+        r.retain(|x| x != method_field);
+        if required_method {
+            r.insert(0, json!(method_field));
+        }
+    }
+    out
+}
+
+/// Takes the schema of `T` out of `definitions` (where the generator put it).
+fn take(definitions: &mut Map<String, Value>, name: &str) -> Value {
+    definitions.remove(name).unwrap_or(Value::Null)
+}
+
+/// Every generated component schema, by name (sorted).
+pub fn components() -> Map<String, Value> {
+    let mut generator: SchemaGenerator = schema::generator(false);
+    generator.subschema_for::<SampleRequest>();
+    generator.subschema_for::<CoefficientsRequest>();
+    generator.subschema_for::<EasingRequest>();
+    generator.subschema_for::<CameraRequest>();
+    generator.subschema_for::<Keyframe>();
+    generator.subschema_for::<CameraKeyframe>();
+    let params: Vec<Value> = METHODS
+        .iter()
+        .map(|m| m.params_schema_ref(&mut generator).to_value())
+        .collect();
+    let mut defs = generator.take_definitions(true);
+    let sample = take(&mut defs, "SampleRequest");
+    let coefficients = take(&mut defs, "CoefficientsRequest");
+    let camera = take(&mut defs, "CameraRequest");
+    let keyframe = take(&mut defs, "Keyframe");
+    let camera_keyframe = take(&mut defs, "CameraKeyframe");
+    defs.remove("Params");
+
+    defs.insert(
+        "Method".into(),
+        json!({
+            "type": "string",
+            "description": "An interpolation method; GET /v1/methods describes each.",
+            "enum": METHODS.iter().map(|m| m.name()).collect::<Vec<_>>(),
+        }),
+    );
+    let mut alternatives: Map<String, Value> = Map::new();
+    for (kind, base) in [
+        ("SampleRequest", &sample),
+        ("CoefficientsRequest", &coefficients),
+    ] {
+        let mut one_of = Vec::new();
+        let mut mapping = Map::new();
+        for (m, params) in METHODS.iter().zip(&params) {
+            let p = pascal(m.name());
+            let name = format!("{p}{kind}");
+            let keyframe = format!("{p}Keyframe");
+            let schema = method_request(base, kind, *m, "method", true, params, &keyframe);
+            alternatives.insert(name.clone(), schema);
+            one_of.push(reference(&name));
+            mapping.insert(
+                m.name().into(),
+                json!(format!("#{}/{name}", schema::COMPONENTS)),
+            );
+        }
+        let description = base.get("description").cloned().unwrap_or(Value::Null);
+        defs.insert(
+            kind.into(),
+            json!({
+                "description": description,
+                "oneOf": one_of,
+                "discriminator": {"propertyName": "method", "mapping": mapping},
+            }),
+        );
+    }
+    let mut camera_one_of = Vec::new();
+    for (m, params) in METHODS.iter().zip(&params) {
+        let p = pascal(m.name());
+        let rule = m.default_rule();
+        defs.insert(
+            format!("{p}Keyframe"),
+            method_keyframe(&keyframe, &rule, Some("t")),
+        );
+        defs.insert(
+            format!("{p}CameraKeyframe"),
+            method_keyframe(
+                &camera_keyframe,
+                &KeyRule {
+                    timed: true,
+                    ..rule
+                },
+                Some("t"),
+            ),
+        );
+        let name = format!("{p}CameraRequest");
+        // A request without position_method takes the default method.
+        let default = m.name() == crate::compute::camera::DEFAULT_POSITION_METHOD;
+        let mut schema = method_request(
+            &camera,
+            "CameraRequest",
+            *m,
+            "position_method",
+            !default,
+            params,
+            &format!("{p}CameraKeyframe"),
+        );
+        if let Some(Value::Object(keys)) = schema.pointer_mut("/properties/keyframes") {
+            // Camera keys are timed whatever the method: the at-least-one rule stands.
+            keys.insert("minItems".into(), json!(1));
+            keys.remove("maxItems");
+        }
+        alternatives.insert(name.clone(), schema);
+        camera_one_of.push(reference(&name));
+    }
+    defs.insert(
+        "CameraRequest".into(),
+        json!({
+            "description": camera.get("description").cloned().unwrap_or(Value::Null),
+            "oneOf": camera_one_of,
+        }),
+    );
+    defs.extend(alternatives);
+    defs.sort_keys();
+    defs
+}
+
+/// The generated tail of the document: [`MARKER`], then every component
+/// schema as YAML under `components.schemas`.
+pub fn generated() -> String {
+    let mut out = String::from(MARKER);
+    for (name, schema) in components() {
+        out.push_str("    ");
+        out.push_str(&yaml_key(&name));
+        out.push(':');
+        yaml_value(&schema, 6, &mut out);
+    }
+    out
+}
+
+/// `document` with everything after [`MARKER`] generated anew; `None` when
+/// the document has no marker.
+pub fn regenerate(document: &str) -> Option<String> {
+    let at = document.find(MARKER)?;
+    Some(format!("{}{}", &document[..at], generated()))
+}
+
+/// The order in which a schema's keywords are written (others follow, sorted).
+const KEY_ORDER: &[&str] = &[
+    "$ref",
+    "title",
+    "type",
+    "const",
+    "enum",
+    "description",
+    "default",
+    "required",
+    "properties",
+    "additionalProperties",
+];
+
+fn ordered(map: &Map<String, Value>) -> Vec<(&String, &Value)> {
+    let mut entries: Vec<_> = map.iter().collect();
+    entries.sort_by_key(|(k, _)| {
+        (
+            KEY_ORDER
+                .iter()
+                .position(|o| o == k)
+                .unwrap_or(KEY_ORDER.len()),
+            k.to_string(),
+        )
+    });
+    entries
+}
+
+fn yaml_key(key: &str) -> String {
+    let plain = key
+        .chars()
+        .next()
+        .is_some_and(|c| c.is_ascii_alphabetic() || c == '_' || c == '$')
+        && key
+            .chars()
+            .all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '$' || c == '-');
+    if plain {
+        key.to_string()
+    } else {
+        json!(key).to_string()
+    }
+}
+
+/// A scalar as YAML: JSON's own text (a JSON string is a valid YAML
+/// double-quoted scalar), strings plain where YAML reads them back unchanged.
+fn yaml_scalar(value: &Value) -> String {
+    if let Value::String(s) = value {
+        let reserved = ["true", "false", "null", "yes", "no", "on", "off", "~", ""];
+        let plain = s
+            .chars()
+            .all(|c| c.is_ascii_alphanumeric() || " _-./()+,".contains(c))
+            && s.chars().next().is_some_and(|c| c.is_ascii_alphabetic())
+            && !s.ends_with(' ')
+            && !reserved.contains(&s.to_ascii_lowercase().as_str());
+        if plain {
+            return s.clone();
+        }
+    }
+    value.to_string()
+}
+
+fn is_scalar(v: &Value) -> bool {
+    !matches!(v, Value::Array(_) | Value::Object(_))
+}
+
+/// Writes `value` after a `key:` (or `-`) at `indent` columns of nesting.
+fn yaml_value(value: &Value, indent: usize, out: &mut String) {
+    let pad = " ".repeat(indent);
+    match value {
+        Value::Object(map) if map.is_empty() => out.push_str(" {}\n"),
+        Value::Object(map) => {
+            out.push('\n');
+            for (k, v) in ordered(map) {
+                out.push_str(&pad);
+                out.push_str(&yaml_key(k));
+                out.push(':');
+                yaml_value(v, indent + 2, out);
+            }
+        }
+        Value::Array(items) if items.iter().all(is_scalar) => {
+            let inner: Vec<String> = items.iter().map(yaml_scalar).collect();
+            out.push_str(&format!(" [{}]\n", inner.join(", ")));
+        }
+        Value::Array(items) => {
+            out.push('\n');
+            for item in items {
+                out.push_str(&pad);
+                out.push('-');
+                match item {
+                    Value::Object(map) if !map.is_empty() => {
+                        // The first entry shares the dash's line.
+                        let mut first = true;
+                        for (k, v) in ordered(map) {
+                            if first {
+                                out.push(' ');
+                                first = false;
+                            } else {
+                                out.push_str(&pad);
+                                out.push_str("  ");
+                            }
+                            out.push_str(&yaml_key(k));
+                            out.push(':');
+                            yaml_value(v, indent + 4, out);
+                        }
+                    }
+                    other => yaml_value(other, indent + 2, out),
+                }
+            }
+        }
+        scalar => {
+            out.push(' ');
+            out.push_str(&yaml_scalar(scalar));
+            out.push('\n');
+        }
+    }
+}
