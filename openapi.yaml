@@ -8,9 +8,10 @@ info:
     trajectory) or the polynomial pieces of the curve. All numbers are f64.
 
     Choices where the contract is silent:
-    - A sample outside the domain with `extrapolate: "clamp"` reports the
-      requested `t` (the timeline), evaluated at the clamped parameter; with
-      `"periodic"` it reports the wrapped `t` it was evaluated at.
+    - A sample outside the domain with `extrapolate: "clamp"` or
+      `"periodic"` reports the requested `t` (the client's clock), evaluated
+      at the clamped or wrapped parameter (the contract). A `t` within 4 ulp
+      of a domain end is evaluated at that end, as inside the domain.
     - A `samples` object with more than one mode is a 400 (schema); a mode
       with a value out of range (count < 2, step <= 0, fps <= 0, duration < 0,
       empty t) is a 422.
@@ -702,7 +703,7 @@ components:
           description: "A timing curve applied to the normalised position p of each grid\npoint (its offset over the grid's span: the domain for count and\nstep, the duration for fps, the length with arc_length) before it\nis mapped: offset = span * ease(p). Not with samples.t (422). With\narc_length it is the distance-over-time curve. Eased distances\noutside [0, L] (back, elastic) are clamped to the path's ends;\neased times outside the domain follow extrapolate."
         extrapolate:
           $ref: "#/components/schemas/Extrapolate"
-          description: "For t outside the domain: clamp holds the end value with zero\nderivatives; extend continues the end polynomial pieces (step\nholds); periodic wraps t into the domain; error is a 422 pointing\nat the sample (samples.t), or at the field whose grid reached past\nthe domain (duration, or easing when an overshooting easing did)."
+          description: "For t outside the domain: clamp holds the end value with zero\nderivatives; extend continues the end polynomial pieces (step\nholds); periodic wraps t into the domain (a loop); error is a 422\npointing at the sample (samples.t), or at the field whose grid\nreached past the domain (duration, or easing when an overshooting\neasing did). Under clamp and periodic the answer's t is the time\nthat was asked for. A t within 4 ulp of a domain end counts as\nthat end."
           default: clamp
         include_arc_length:
           type: boolean
@@ -851,7 +852,7 @@ components:
       properties:
         closed:
           type: boolean
-          description: "Periodic: the control polygon wraps around (uniform knots)."
+          description: "Periodic: the control polygon wraps around (uniform knots). As for\nevery closed curve, the keys go once around and end where they\nstarted; the repeated point is dropped before the polygon wraps."
           default: false
         degree:
           type: integer
@@ -893,7 +894,7 @@ components:
           description: "A timing curve applied to the normalised position p of each grid\npoint (its offset over the grid's span: the domain for count and\nstep, the duration for fps, the length with arc_length) before it\nis mapped: offset = span * ease(p). Not with samples.t (422). With\narc_length it is the distance-over-time curve. Eased distances\noutside [0, L] (back, elastic) are clamped to the path's ends;\neased times outside the domain follow extrapolate."
         extrapolate:
           $ref: "#/components/schemas/Extrapolate"
-          description: "For t outside the domain: clamp holds the end value with zero\nderivatives; extend continues the end polynomial pieces (step\nholds); periodic wraps t into the domain; error is a 422 pointing\nat the sample (samples.t), or at the field whose grid reached past\nthe domain (duration, or easing when an overshooting easing did)."
+          description: "For t outside the domain: clamp holds the end value with zero\nderivatives; extend continues the end polynomial pieces (step\nholds); periodic wraps t into the domain (a loop); error is a 422\npointing at the sample (samples.t), or at the field whose grid\nreached past the domain (duration, or easing when an overshooting\neasing did). Under clamp and periodic the answer's t is the time\nthat was asked for. A t within 4 ulp of a domain end counts as\nthat end."
           default: clamp
         include_arc_length:
           type: boolean
@@ -1078,7 +1079,7 @@ components:
           description: "A timing curve applied to the normalised position p of each grid\npoint (its offset over the grid's span: the domain for count and\nstep, the duration for fps, the length with arc_length) before it\nis mapped: offset = span * ease(p). Not with samples.t (422). With\narc_length it is the distance-over-time curve. Eased distances\noutside [0, L] (back, elastic) are clamped to the path's ends;\neased times outside the domain follow extrapolate."
         extrapolate:
           $ref: "#/components/schemas/Extrapolate"
-          description: "For t outside the domain: clamp holds the end value with zero\nderivatives; extend continues the end polynomial pieces (step\nholds); periodic wraps t into the domain; error is a 422 pointing\nat the sample (samples.t), or at the field whose grid reached past\nthe domain (duration, or easing when an overshooting easing did)."
+          description: "For t outside the domain: clamp holds the end value with zero\nderivatives; extend continues the end polynomial pieces (step\nholds); periodic wraps t into the domain (a loop); error is a 422\npointing at the sample (samples.t), or at the field whose grid\nreached past the domain (duration, or easing when an overshooting\neasing did). Under clamp and periodic the answer's t is the time\nthat was asked for. A t within 4 ulp of a domain end counts as\nthat end."
           default: clamp
         include_arc_length:
           type: boolean
@@ -1284,7 +1285,7 @@ components:
           description: "A timing curve applied to the normalised position p of each grid\npoint (its offset over the grid's span: the domain for count and\nstep, the duration for fps, the length with arc_length) before it\nis mapped: offset = span * ease(p). Not with samples.t (422). With\narc_length it is the distance-over-time curve. Eased distances\noutside [0, L] (back, elastic) are clamped to the path's ends;\neased times outside the domain follow extrapolate."
         extrapolate:
           $ref: "#/components/schemas/Extrapolate"
-          description: "For t outside the domain: clamp holds the end value with zero\nderivatives; extend continues the end polynomial pieces (step\nholds); periodic wraps t into the domain; error is a 422 pointing\nat the sample (samples.t), or at the field whose grid reached past\nthe domain (duration, or easing when an overshooting easing did)."
+          description: "For t outside the domain: clamp holds the end value with zero\nderivatives; extend continues the end polynomial pieces (step\nholds); periodic wraps t into the domain (a loop); error is a 422\npointing at the sample (samples.t), or at the field whose grid\nreached past the domain (duration, or easing when an overshooting\neasing did). Under clamp and periodic the answer's t is the time\nthat was asked for. A t within 4 ulp of a domain end counts as\nthat end."
           default: clamp
         include_arc_length:
           type: boolean
@@ -1430,7 +1431,7 @@ components:
           description: "A timing curve applied to the normalised position p of each grid\npoint (its offset over the grid's span: the domain for count and\nstep, the duration for fps, the length with arc_length) before it\nis mapped: offset = span * ease(p). Not with samples.t (422). With\narc_length it is the distance-over-time curve. Eased distances\noutside [0, L] (back, elastic) are clamped to the path's ends;\neased times outside the domain follow extrapolate."
         extrapolate:
           $ref: "#/components/schemas/Extrapolate"
-          description: "For t outside the domain: clamp holds the end value with zero\nderivatives; extend continues the end polynomial pieces (step\nholds); periodic wraps t into the domain; error is a 422 pointing\nat the sample (samples.t), or at the field whose grid reached past\nthe domain (duration, or easing when an overshooting easing did)."
+          description: "For t outside the domain: clamp holds the end value with zero\nderivatives; extend continues the end polynomial pieces (step\nholds); periodic wraps t into the domain (a loop); error is a 422\npointing at the sample (samples.t), or at the field whose grid\nreached past the domain (duration, or easing when an overshooting\neasing did). Under clamp and periodic the answer's t is the time\nthat was asked for. A t within 4 ulp of a domain end counts as\nthat end."
           default: clamp
         include_arc_length:
           type: boolean
@@ -1662,7 +1663,7 @@ components:
           description: "A timing curve applied to the normalised position p of each grid\npoint (its offset over the grid's span: the domain for count and\nstep, the duration for fps, the length with arc_length) before it\nis mapped: offset = span * ease(p). Not with samples.t (422). With\narc_length it is the distance-over-time curve. Eased distances\noutside [0, L] (back, elastic) are clamped to the path's ends;\neased times outside the domain follow extrapolate."
         extrapolate:
           $ref: "#/components/schemas/Extrapolate"
-          description: "For t outside the domain: clamp holds the end value with zero\nderivatives; extend continues the end polynomial pieces (step\nholds); periodic wraps t into the domain; error is a 422 pointing\nat the sample (samples.t), or at the field whose grid reached past\nthe domain (duration, or easing when an overshooting easing did)."
+          description: "For t outside the domain: clamp holds the end value with zero\nderivatives; extend continues the end polynomial pieces (step\nholds); periodic wraps t into the domain (a loop); error is a 422\npointing at the sample (samples.t), or at the field whose grid\nreached past the domain (duration, or easing when an overshooting\neasing did). Under clamp and periodic the answer's t is the time\nthat was asked for. A t within 4 ulp of a domain end counts as\nthat end."
           default: clamp
         include_arc_length:
           type: boolean
@@ -1853,7 +1854,7 @@ components:
           description: "A timing curve applied to the normalised position p of each grid\npoint (its offset over the grid's span: the domain for count and\nstep, the duration for fps, the length with arc_length) before it\nis mapped: offset = span * ease(p). Not with samples.t (422). With\narc_length it is the distance-over-time curve. Eased distances\noutside [0, L] (back, elastic) are clamped to the path's ends;\neased times outside the domain follow extrapolate."
         extrapolate:
           $ref: "#/components/schemas/Extrapolate"
-          description: "For t outside the domain: clamp holds the end value with zero\nderivatives; extend continues the end polynomial pieces (step\nholds); periodic wraps t into the domain; error is a 422 pointing\nat the sample (samples.t), or at the field whose grid reached past\nthe domain (duration, or easing when an overshooting easing did)."
+          description: "For t outside the domain: clamp holds the end value with zero\nderivatives; extend continues the end polynomial pieces (step\nholds); periodic wraps t into the domain (a loop); error is a 422\npointing at the sample (samples.t), or at the field whose grid\nreached past the domain (duration, or easing when an overshooting\neasing did). Under clamp and periodic the answer's t is the time\nthat was asked for. A t within 4 ulp of a domain end counts as\nthat end."
           default: clamp
         include_arc_length:
           type: boolean
@@ -1991,7 +1992,7 @@ components:
           description: "A timing curve applied to the normalised position p of each grid\npoint (its offset over the grid's span: the domain for count and\nstep, the duration for fps, the length with arc_length) before it\nis mapped: offset = span * ease(p). Not with samples.t (422). With\narc_length it is the distance-over-time curve. Eased distances\noutside [0, L] (back, elastic) are clamped to the path's ends;\neased times outside the domain follow extrapolate."
         extrapolate:
           $ref: "#/components/schemas/Extrapolate"
-          description: "For t outside the domain: clamp holds the end value with zero\nderivatives; extend continues the end polynomial pieces (step\nholds); periodic wraps t into the domain; error is a 422 pointing\nat the sample (samples.t), or at the field whose grid reached past\nthe domain (duration, or easing when an overshooting easing did)."
+          description: "For t outside the domain: clamp holds the end value with zero\nderivatives; extend continues the end polynomial pieces (step\nholds); periodic wraps t into the domain (a loop); error is a 422\npointing at the sample (samples.t), or at the field whose grid\nreached past the domain (duration, or easing when an overshooting\neasing did). Under clamp and periodic the answer's t is the time\nthat was asked for. A t within 4 ulp of a domain end counts as\nthat end."
           default: clamp
         include_arc_length:
           type: boolean
@@ -2129,7 +2130,7 @@ components:
           description: "A timing curve applied to the normalised position p of each grid\npoint (its offset over the grid's span: the domain for count and\nstep, the duration for fps, the length with arc_length) before it\nis mapped: offset = span * ease(p). Not with samples.t (422). With\narc_length it is the distance-over-time curve. Eased distances\noutside [0, L] (back, elastic) are clamped to the path's ends;\neased times outside the domain follow extrapolate."
         extrapolate:
           $ref: "#/components/schemas/Extrapolate"
-          description: "For t outside the domain: clamp holds the end value with zero\nderivatives; extend continues the end polynomial pieces (step\nholds); periodic wraps t into the domain; error is a 422 pointing\nat the sample (samples.t), or at the field whose grid reached past\nthe domain (duration, or easing when an overshooting easing did)."
+          description: "For t outside the domain: clamp holds the end value with zero\nderivatives; extend continues the end polynomial pieces (step\nholds); periodic wraps t into the domain (a loop); error is a 422\npointing at the sample (samples.t), or at the field whose grid\nreached past the domain (duration, or easing when an overshooting\neasing did). Under clamp and periodic the answer's t is the time\nthat was asked for. A t within 4 ulp of a domain end counts as\nthat end."
           default: clamp
         include_arc_length:
           type: boolean
@@ -2279,7 +2280,7 @@ components:
           description: "A timing curve applied to the normalised position p of each grid\npoint (its offset over the grid's span: the domain for count and\nstep, the duration for fps, the length with arc_length) before it\nis mapped: offset = span * ease(p). Not with samples.t (422). With\narc_length it is the distance-over-time curve. Eased distances\noutside [0, L] (back, elastic) are clamped to the path's ends;\neased times outside the domain follow extrapolate."
         extrapolate:
           $ref: "#/components/schemas/Extrapolate"
-          description: "For t outside the domain: clamp holds the end value with zero\nderivatives; extend continues the end polynomial pieces (step\nholds); periodic wraps t into the domain; error is a 422 pointing\nat the sample (samples.t), or at the field whose grid reached past\nthe domain (duration, or easing when an overshooting easing did)."
+          description: "For t outside the domain: clamp holds the end value with zero\nderivatives; extend continues the end polynomial pieces (step\nholds); periodic wraps t into the domain (a loop); error is a 422\npointing at the sample (samples.t), or at the field whose grid\nreached past the domain (duration, or easing when an overshooting\neasing did). Under clamp and periodic the answer's t is the time\nthat was asked for. A t within 4 ulp of a domain end counts as\nthat end."
           default: clamp
         include_arc_length:
           type: boolean
@@ -2456,7 +2457,7 @@ components:
           description: "A timing curve applied to the normalised position p of each grid\npoint (its offset over the grid's span: the domain for count and\nstep, the duration for fps, the length with arc_length) before it\nis mapped: offset = span * ease(p). Not with samples.t (422). With\narc_length it is the distance-over-time curve. Eased distances\noutside [0, L] (back, elastic) are clamped to the path's ends;\neased times outside the domain follow extrapolate."
         extrapolate:
           $ref: "#/components/schemas/Extrapolate"
-          description: "For t outside the domain: clamp holds the end value with zero\nderivatives; extend continues the end polynomial pieces (step\nholds); periodic wraps t into the domain; error is a 422 pointing\nat the sample (samples.t), or at the field whose grid reached past\nthe domain (duration, or easing when an overshooting easing did)."
+          description: "For t outside the domain: clamp holds the end value with zero\nderivatives; extend continues the end polynomial pieces (step\nholds); periodic wraps t into the domain (a loop); error is a 422\npointing at the sample (samples.t), or at the field whose grid\nreached past the domain (duration, or easing when an overshooting\neasing did). Under clamp and periodic the answer's t is the time\nthat was asked for. A t within 4 ulp of a domain end counts as\nthat end."
           default: clamp
         include_arc_length:
           type: boolean
@@ -2645,6 +2646,15 @@ components:
           $ref: "#/components/schemas/Variable"
           default: local
       additionalProperties: false
+    StepHold:
+      description: "Which key's value a segment holds between two keys."
+      oneOf:
+        - type: string
+          const: previous
+          description: "Hold each key's value until the next key (glTF STEP, scipy kind=\"previous\")."
+        - type: string
+          const: next
+          description: "Take the next key's value right after a key (scipy kind=\"next\")."
     StepKeyframe:
       type: object
       description: One keyframe (or control point) of a curve.
@@ -2660,20 +2670,11 @@ components:
       type: object
       description: "Params of `step`."
       properties:
-        position:
-          $ref: "#/components/schemas/StepPosition"
-          description: "Which key's value a segment holds."
-          default: start
+        hold:
+          $ref: "#/components/schemas/StepHold"
+          description: "Which key's value the curve holds between two keys."
+          default: previous
       additionalProperties: false
-    StepPosition:
-      description: "Which key's value a segment holds."
-      oneOf:
-        - type: string
-          const: start
-          description: "Segment i holds `P_i` (the value before the jump at `t_{i+1}`)."
-        - type: string
-          const: end
-          description: "Segment i holds `P_{i+1}` (the jump happens just after `t_i`)."
     StepSampleRequest:
       title: SampleRequest with method step
       type: object
@@ -2690,7 +2691,7 @@ components:
           description: "A timing curve applied to the normalised position p of each grid\npoint (its offset over the grid's span: the domain for count and\nstep, the duration for fps, the length with arc_length) before it\nis mapped: offset = span * ease(p). Not with samples.t (422). With\narc_length it is the distance-over-time curve. Eased distances\noutside [0, L] (back, elastic) are clamped to the path's ends;\neased times outside the domain follow extrapolate."
         extrapolate:
           $ref: "#/components/schemas/Extrapolate"
-          description: "For t outside the domain: clamp holds the end value with zero\nderivatives; extend continues the end polynomial pieces (step\nholds); periodic wraps t into the domain; error is a 422 pointing\nat the sample (samples.t), or at the field whose grid reached past\nthe domain (duration, or easing when an overshooting easing did)."
+          description: "For t outside the domain: clamp holds the end value with zero\nderivatives; extend continues the end polynomial pieces (step\nholds); periodic wraps t into the domain (a loop); error is a 422\npointing at the sample (samples.t), or at the field whose grid\nreached past the domain (duration, or easing when an overshooting\neasing did). Under clamp and periodic the answer's t is the time\nthat was asked for. A t within 4 ulp of a domain end counts as\nthat end."
           default: clamp
         include_arc_length:
           type: boolean

@@ -640,8 +640,9 @@ async fn bsplines_and_nurbs() {
             assert!((v - want).abs() < 1e-12 * (1.0 + want.abs()), "t {t}");
         }
     }
-    // Closed: periodic, the first point not repeated; value and slopes meet at the ends.
-    let square = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
+    // Closed: periodic, the keys end by repeating the first point (dropped
+    // before the polygon wraps); value and slopes meet at the ends.
+    let square = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0], [0.0, 0.0]];
     let r = bspline(&s, json!({"closed": true}), &square, &[0.0, 1.0], 2).await;
     let (v, d1, d2) = (
         rows(&r["values"]),
@@ -674,7 +675,9 @@ async fn bad_bspline_and_transform_params() {
         ),
         (json!({"weights": [1, 1, 0, 1]}), "/params/weights/2"),
         (json!({"weights": [1, 1]}), "/params/weights"),
-        (json!({"closed": true, "knots": "uniform"}), "/params/knots"),
+        (json!({"closed": true, "knots": "uniform", "degree": 2}), "/params/knots"),
+        // The former rule (first point not repeated) states the rule.
+        (json!({"closed": true, "degree": 2}), "/keyframes/3/value"),
     ];
     for (params, pointer) in cases {
         let r = s

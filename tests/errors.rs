@@ -39,10 +39,17 @@ async fn bad_json_and_schema_are_400() {
         .await
         .assert_problem(400, Some("/params/alpha"));
 
-    let body = json!({"method": "step", "params": {"position": "middle"}, "keyframes": two});
+    let body = json!({"method": "step", "params": {"hold": "middle"}, "keyframes": two});
     s.post("/v1/sample", &body)
         .await
+        .assert_problem(400, Some("/params/hold"));
+    // The former name is refused with a message that names the new one.
+    let body = json!({"method": "step", "params": {"position": "end"}, "keyframes": two});
+    let p = s
+        .post("/v1/sample", &body)
+        .await
         .assert_problem(400, Some("/params/position"));
+    assert!(p["detail"].as_str().unwrap().contains("hold"), "{p}");
 
     let body = lin(json!([{"t": 0, "value": 0}, {"t": "one", "value": 1}]));
     s.post("/v1/sample", &body)

@@ -198,9 +198,15 @@ async fn extrapolation_modes() {
     assert_eq!(first(&r["values"]), vec![-1.0, 0.5, 3.0, 5.0, 8.0]);
     assert_eq!(first(&r["derivatives"]), vec![1.0, 1.0, 2.0, 2.0, 2.0]);
     let r = s.sample(&ask("periodic")).await;
-    // -1 wraps to 1, 3 to 1, 4.5 to 0.5; the wrapped t is reported.
-    assert_eq!(floats(&r["t"]), vec![1.0, 0.5, 2.0, 1.0, 0.5]);
+    // -1 wraps to 1, 3 to 1, 4.5 to 0.5; the asked-for t is reported (the
+    // contract: rows line up with the client's clock).
+    assert_eq!(floats(&r["t"]), vec![-1.0, 0.5, 2.0, 3.0, 4.5]);
     assert_eq!(first(&r["values"]), vec![1.0, 0.5, 3.0, 1.0, 0.5]);
+    let r = s
+        .sample(&json!({"method": "linear", "keyframes": keys, "samples": {"t": [-0.5, 0.5, 2.5, 3.5]}, "extrapolate": "periodic"}))
+        .await;
+    assert_eq!(floats(&r["t"]), vec![-0.5, 0.5, 2.5, 3.5]);
+    assert_eq!(first(&r["values"]), vec![2.0, 0.5, 0.5, 2.0]);
     let r = s.post("/v1/sample", &ask("error")).await;
     r.assert_problem(422, Some("/samples/t/0"));
     // Inside the domain, "error" is no error.
@@ -222,7 +228,7 @@ async fn extrapolation_modes() {
 }
 
 #[tokio::test]
-async fn step_positions() {
+async fn step_holds() {
     let s = start().await;
     let keys = json!([{"t": 0, "value": 1}, {"t": 1, "value": 2}, {"t": 2, "value": 3}]);
     let ts = json!([-1, 0, 0.5, 1, 1.5, 2, 3]);
@@ -232,11 +238,11 @@ async fn step_positions() {
     assert_eq!(first(&r["values"]), vec![1.0, 1.0, 1.0, 2.0, 2.0, 3.0, 3.0]);
     assert!(first(&r["derivatives"]).iter().all(|&d| d == 0.0));
     let r = s
-        .sample(&json!({"method": "step", "params": {"position": "end"}, "keyframes": keys, "samples": {"t": ts}}))
+        .sample(&json!({"method": "step", "params": {"hold": "next"}, "keyframes": keys, "samples": {"t": ts}}))
         .await;
     assert_eq!(first(&r["values"]), vec![1.0, 1.0, 2.0, 2.0, 3.0, 3.0, 3.0]);
     let c = s
-        .coefficients(&json!({"method": "step", "params": {"position": "end"}, "keyframes": keys}))
+        .coefficients(&json!({"method": "step", "params": {"hold": "next"}, "keyframes": keys}))
         .await;
     assert_eq!(c["segments"][0]["degree"], 0);
     assert_eq!(c["segments"][0]["coefficients"], json!([[2.0]]));

@@ -141,7 +141,7 @@ async fn methods_lists_every_method_with_its_params() {
     );
     let step = &m["methods"][0];
     assert_eq!(step["min_keys"], 1);
-    assert_eq!(step["params"]["properties"]["position"]["default"], "start");
+    assert_eq!(step["params"]["properties"]["hold"]["default"], "previous");
     assert_eq!(m["methods"][2]["max_keys"], 64);
     // The OpenAPI Method enum lists the same methods in the same order.
     let doc = openapi_doc();

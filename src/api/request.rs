@@ -354,9 +354,12 @@ curve_request! {
         pub derivatives: u8,
         /// For t outside the domain: clamp holds the end value with zero
         /// derivatives; extend continues the end polynomial pieces (step
-        /// holds); periodic wraps t into the domain; error is a 422 pointing
-        /// at the sample (samples.t), or at the field whose grid reached past
-        /// the domain (duration, or easing when an overshooting easing did).
+        /// holds); periodic wraps t into the domain (a loop); error is a 422
+        /// pointing at the sample (samples.t), or at the field whose grid
+        /// reached past the domain (duration, or easing when an overshooting
+        /// easing did). Under clamp and periodic the answer's t is the time
+        /// that was asked for. A t within 4 ulp of a domain end counts as
+        /// that end.
         #[serde(default)]
         pub extrapolate: Extrapolate,
         /// arc_length spreads the samples evenly in distance along the curve

@@ -160,12 +160,11 @@ impl SamplePlan {
         // Refuse out-of-domain samples before anything is produced.
         if plan.extrapolate == Extrapolate::Error && !plan.by_distance {
             let mut cursor = 0;
-            if let Some(i) =
-                (0..plan.len()).find(|&i| !(a..=b).contains(&plan.parameter(i, &mut cursor).0))
-            {
+            let outside = |t: f64| !(a..=b).contains(&sampling::snap_to_ends(t, a, b));
+            if let Some(i) = (0..plan.len()).find(|&i| outside(plan.parameter(i, &mut cursor).0)) {
                 // Blame the easing when the grid point itself was inside.
                 let uneased = plan.time_of(plan.grid_offset(i));
-                let pointer = if plan.easing.is_some() && (a..=b).contains(&uneased) {
+                let pointer = if plan.easing.is_some() && !outside(uneased) {
                     "/easing".to_string()
                 } else {
                     plan.pointer.at(i)
@@ -356,6 +355,7 @@ impl SamplePlan {
                 if i % CLOCK_STRIDE == 0 && Instant::now() > deadline {
                     return Err(self.timed_out());
                 }
+                let t = sampling::snap_to_ends(t, a, b);
                 Ok(match self.extrapolate {
                     Extrapolate::Extend if t < a && b > a => {
                         piece_length(curve, 0, a, t, deadline).map_err(|e| self.arc_error(e))?

@@ -124,6 +124,7 @@ pub fn catmull_rom(
             out[4 * d..4 * d + 4].copy_from_slice(&c);
         }
     })
+    .ending_at(values[values.len() - 1])
 }
 
 #[cfg(test)]

@@ -45,6 +45,7 @@ pub fn hermite(
             out[4 * d..4 * d + 4].copy_from_slice(&c);
         }
     })
+    .ending_at(values[values.len() - 1])
 }
 
 /// The C1 piecewise cubic through the keys with derivative `slopes[i]`

@@ -72,6 +72,7 @@ pub fn kochanek_bartels(
             out[4 * d..4 * d + 4].copy_from_slice(&c);
         }
     })
+    .ending_at(values[values.len() - 1])
 }
 
 #[cfg(test)]

@@ -10,6 +10,7 @@ pub fn linear(times: &[f64], values: &[Point], dim: usize) -> PiecewisePolynomia
             out[2 * d + 1] = values[i + 1][d] - values[i][d];
         }
     })
+    .ending_at(values[values.len() - 1])
 }
 
 #[cfg(test)]

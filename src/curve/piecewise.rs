@@ -1,19 +1,25 @@
 //! A piecewise polynomial in each segment's local variable: the common form of
 //! every spline-like method, built once per request and evaluated many times.
 
-use super::{Curve, Jet, MAX_DIM, Order, poly};
+use super::{Curve, Jet, MAX_DIM, Order, Point, poly};
 
 /// Segments over `breaks`, each a polynomial of `degree` in the local
 /// variable `u = (t - t_i) / (t_{i+1} - t_i)` for each dimension.
 ///
 /// Coefficients are stored lowest power first, segment by segment, then
 /// dimension by dimension: `coef[(i * dim + d) * (degree + 1) + k]`.
+///
+/// An interpolating curve passes through its keys bit for bit: every
+/// segment's constant coefficient is its first key (the segment cursor
+/// evaluates a key's time on the segment that starts there), and the last
+/// key, which Horner's sum at u = 1 may miss by an ulp, is kept as `end`.
 #[derive(Debug, Clone)]
 pub struct PiecewisePolynomial {
     breaks: Vec<f64>,
     dim: usize,
     degree: usize,
     coef: Vec<f64>,
+    end: Option<Point>,
 }
 
 impl PiecewisePolynomial {
@@ -38,6 +44,16 @@ impl PiecewisePolynomial {
             dim,
             degree,
             coef,
+            end: None,
+        }
+    }
+
+    /// The same curve, reporting exactly `end` (the last key) at the end of
+    /// the domain.
+    pub fn ending_at(self, end: Point) -> Self {
+        Self {
+            end: Some(end),
+            ..self
         }
     }
 
@@ -94,6 +110,12 @@ impl Curve for PiecewisePolynomial {
                     jet.d2[d] = ddp * inv_h * inv_h;
                 }
             }
+        }
+        if let Some(end) = self
+            .end
+            .filter(|_| u == 1.0 && segment + 2 == self.breaks.len())
+        {
+            jet.value = end;
         }
         jet
     }

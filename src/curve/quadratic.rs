@@ -59,6 +59,7 @@ pub fn quadratic_spline(
             slope[d] = 2.0 * (y1 - y0) / h - slope[d];
         }
     })
+    .ending_at(values[values.len() - 1])
 }
 
 #[cfg(test)]

@@ -140,7 +140,9 @@ const DEADLINE_STRIDE: usize = 4096;
 
 /// Evaluates `curve` at every parameter of `ts`, in order, giving up once
 /// `deadline` has passed. Reported `t` values are the requested ones (a
-/// clamped or wrapped sample echoes the time it was asked for).
+/// clamped or wrapped sample echoes the time it was asked for, so rows line
+/// up with the client's clock). A parameter within [`END_ULPS`] of a domain
+/// end counts as that end.
 pub fn evaluate(
     curve: &dyn Curve,
     ts: Vec<f64>,
@@ -152,8 +154,7 @@ pub fn evaluate(
     evaluate_with(curve, ts, order, extrapolate, deadline, &mut cursor)
 }
 
-/// [`evaluate`] with a cursor kept across calls (a sweep in chunks). Clamped
-/// samples report the requested t, wrapped ones the t they were evaluated at.
+/// [`evaluate`] with a cursor kept across calls (a sweep in chunks).
 pub fn evaluate_with(
     curve: &dyn Curve,
     ts: Vec<f64>,
@@ -174,15 +175,11 @@ pub fn evaluate_with(
         arc_length: Vec::new(),
     };
     let zero = [0.0; super::MAX_DIM];
-    let mut wrapped = Vec::with_capacity(if extrapolate == Extrapolate::Periodic {
-        n
-    } else {
-        0
-    });
     for (i, &t) in ts.iter().enumerate() {
         if i % DEADLINE_STRIDE == DEADLINE_STRIDE - 1 && Instant::now() > deadline {
             return Err(EvaluateError::TimedOut);
         }
+        let t = snap_to_ends(t, a, b);
         let inside = (a..=b).contains(&t);
         let (at, flat) = match extrapolate {
             _ if inside => (t, false),
@@ -193,9 +190,6 @@ pub fn evaluate_with(
         };
         let segment = cursor.locate(at);
         let jet = curve.evaluate(segment, at, order);
-        if extrapolate == Extrapolate::Periodic {
-            wrapped.push(at);
-        }
         out.values.extend_from_slice(&jet.value[..dim]);
         if order >= Order::First {
             out.d1
@@ -206,12 +200,33 @@ pub fn evaluate_with(
             }
         }
     }
-    out.t = if extrapolate == Extrapolate::Periodic {
-        wrapped
-    } else {
-        ts
-    };
+    out.t = ts;
     Ok(out)
+}
+
+/// How many units in the last place a parameter may lie past a domain end
+/// and still count as that end.
+pub const END_ULPS: u64 = 4;
+
+/// The distance between two finite floats in units in the last place.
+pub fn ulps_between(x: f64, y: f64) -> u64 {
+    // Floats ordered as integers: negative ones mirrored below zero.
+    let key = |v: f64| {
+        let bits = v.to_bits() as i64;
+        if bits < 0 { i64::MIN - bits } else { bits }
+    };
+    key(x).abs_diff(key(y))
+}
+
+/// `t`, or the domain end it lies within [`END_ULPS`] of.
+pub fn snap_to_ends(t: f64, a: f64, b: f64) -> f64 {
+    if t < a && ulps_between(t, a) <= END_ULPS {
+        a
+    } else if t > b && ulps_between(t, b) <= END_ULPS {
+        b
+    } else {
+        t
+    }
 }
 
 /// `t` wrapped into `[a, b)` (or `a` for an empty domain).
@@ -388,6 +403,14 @@ mod tests {
             vec![0.0, 0.5, 1.0, 1.5, 2.0]
         );
         assert_eq!(wrap(2.5, 0.0, 2.0), 0.5);
+        // Within 4 ulp of an end is the end; 5 is not.
+        let past = |x: f64, k: u64| f64::from_bits(x.to_bits() + k);
+        assert_eq!(snap_to_ends(past(2.0, 4), 0.0, 2.0), 2.0);
+        assert_eq!(snap_to_ends(past(2.0, 5), 0.0, 2.0), past(2.0, 5));
+        assert_eq!(snap_to_ends(-f64::from_bits(3), 0.0, 2.0), 0.0);
+        assert_eq!(ulps_between(-0.0, 0.0), 0);
+        assert_eq!(ulps_between(-f64::from_bits(1), f64::from_bits(1)), 2);
+        assert_eq!(ulps_between(1.0, 1.0), 0);
         assert_eq!(wrap(-0.5, 0.0, 2.0), 1.5);
     }
 }

@@ -1,12 +1,13 @@
 //! Step ("constant", glTF `STEP`) interpolation.
 //!
-//! `position: start` holds each key's value until the next key
-//! (right-continuous); `position: end` takes the next key's value just after
-//! each key (left-continuous). Either way the curve equals key i at `t_i`.
+//! `hold: previous` holds each key's value until the next key
+//! (right-continuous; glTF STEP, scipy `kind="previous"`); `hold: next`
+//! takes the next key's value just after each key (left-continuous; scipy
+//! `kind="next"`). Either way the curve equals key i at `t_i`.
 
 use super::{Curve, Jet, Order, Point};
 
-/// Which key's value a segment holds.
+/// Which key's value a segment holds between two keys.
 #[derive(
     Debug,
     Clone,
@@ -19,12 +20,12 @@ use super::{Curve, Jet, Order, Point};
     schemars::JsonSchema,
 )]
 #[serde(rename_all = "snake_case")]
-pub enum StepPosition {
-    /// Segment i holds `P_i` (the value before the jump at `t_{i+1}`).
+pub enum StepHold {
+    /// Hold each key's value until the next key (glTF STEP, scipy kind="previous").
     #[default]
-    Start,
-    /// Segment i holds `P_{i+1}` (the jump happens just after `t_i`).
-    End,
+    Previous,
+    /// Take the next key's value right after a key (scipy kind="next").
+    Next,
 }
 
 /// A piecewise constant curve.
@@ -33,12 +34,12 @@ pub struct StepCurve {
     breaks: Vec<f64>,
     values: Vec<Point>,
     dim: usize,
-    position: StepPosition,
+    hold: StepHold,
 }
 
 impl StepCurve {
     /// Needs at least one key; a single key gives the constant curve on `[t0, t0]`.
-    pub fn new(times: &[f64], values: &[Point], dim: usize, position: StepPosition) -> Self {
+    pub fn new(times: &[f64], values: &[Point], dim: usize, hold: StepHold) -> Self {
         let breaks = if times.len() == 1 {
             vec![times[0], times[0]]
         } else {
@@ -48,15 +49,15 @@ impl StepCurve {
             breaks,
             values: values.to_vec(),
             dim,
-            position,
+            hold,
         }
     }
 
     /// Index of the key whose value the segment holds in its interior.
     fn held_key(&self, segment: usize) -> usize {
-        match self.position {
-            StepPosition::Start => segment,
-            StepPosition::End => (segment + 1).min(self.values.len() - 1),
+        match self.hold {
+            StepHold::Previous => segment,
+            StepHold::Next => (segment + 1).min(self.values.len() - 1),
         }
     }
 }
@@ -106,10 +107,10 @@ mod tests {
     }
 
     #[test]
-    fn start_and_end_positions() {
+    fn previous_and_next() {
         let keys = [p(1.0), p(2.0), p(3.0)];
-        let start = StepCurve::new(&[0.0, 1.0, 2.0], &keys, 1, StepPosition::Start);
-        let end = StepCurve::new(&[0.0, 1.0, 2.0], &keys, 1, StepPosition::End);
+        let start = StepCurve::new(&[0.0, 1.0, 2.0], &keys, 1, StepHold::Previous);
+        let end = StepCurve::new(&[0.0, 1.0, 2.0], &keys, 1, StepHold::Next);
         let v = |c: &StepCurve, seg, t| c.evaluate(seg, t, Order::Second).value[0];
         assert_eq!(
             [v(&start, 0, 0.0), v(&start, 0, 0.5), v(&start, 1, 1.0)],

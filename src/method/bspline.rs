@@ -5,6 +5,7 @@
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
+use super::keys::check_closed;
 use super::{About, Built, Degree, Input, KeyRule, Kind, Method};
 use crate::api::present;
 use crate::curve::bspline::{BSplineCurve, KnotRule, KnotVector};
@@ -55,7 +56,9 @@ pub struct BsplineParams {
     )]
     #[schemars(extend("items" = {"type": "number", "exclusiveMinimum": 0}))]
     pub weights: Option<Vec<f64>>,
-    /// Periodic: the control polygon wraps around (uniform knots).
+    /// Periodic: the control polygon wraps around (uniform knots). As for
+    /// every closed curve, the keys go once around and end where they
+    /// started; the repeated point is dropped before the polygon wraps.
     #[serde(default)]
     pub closed: bool,
     /// The parameter range the knot domain maps onto (default [0, 1]; with
@@ -87,7 +90,7 @@ impl Method for Bspline {
         continuity: "C(degree - 1) at simple knots",
         degree: Degree::Param("degree"),
         description: "B-spline (de Boor) or NURBS with weights; clamped ones pass through the first and last control point.",
-        min_keys_rule: "degree + 1",
+        min_keys_rule: "degree + 1 (closed: degree + 2, the first point repeated at the end)",
     };
     type Params = BsplineParams;
 
@@ -99,9 +102,19 @@ impl Method for Bspline {
                 format!("degree must be 1 to {MAX_DEGREE}, got {degree}"),
             ));
         }
-        Ok(KeyRule {
-            why_min: Some(format!("degree {degree} needs degree + 1")),
-            ..KeyRule::control_points(degree as usize + 1)
+        let degree = degree as usize;
+        Ok(if p.closed {
+            KeyRule {
+                why_min: Some(format!(
+                    "closed, degree {degree} needs degree + 1 points and the first repeated at the end"
+                )),
+                ..KeyRule::control_points(degree + 2)
+            }
+        } else {
+            KeyRule {
+                why_min: Some(format!("degree {degree} needs degree + 1")),
+                ..KeyRule::control_points(degree + 1)
+            }
         })
     }
 
@@ -130,7 +143,20 @@ impl Method for Bspline {
                     "a closed B-spline uses periodic uniform knots; leave knots out",
                 ));
             }
-            // The control polygon wraps: P_0..P_{n-1}, P_0..P_{p-1}; uniform knots (i - p)/n.
+            check_closed(&input.keys, "closed")?;
+            if let Some(w) = p.weights.as_ref().filter(|w| w[n - 1] != w[0]) {
+                return Err(Error::unprocessable(
+                    format!("/params/weights/{}", n - 1),
+                    format!(
+                        "closed: the last key repeats the first, and so must its weight ({} is not {})",
+                        w[n - 1],
+                        w[0]
+                    ),
+                ));
+            }
+            // The repeated point is dropped; the control polygon wraps:
+            // P_0..P_{n-1}, P_0..P_{p-1}; uniform knots (i - p)/n.
+            let n = n - 1;
             let wrap = |i: usize| i % n;
             let points: Vec<_> = (0..n + degree).map(|i| values[wrap(i)]).collect();
             let weights = p

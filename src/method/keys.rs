@@ -109,13 +109,17 @@ pub fn validate(
     Ok(Keys { times, values, dim })
 }
 
-/// A closed curve needs the last key to repeat the first value.
+/// A closed curve's keys go once around the loop and end where they
+/// started: the last key repeats the first value (the contract's one rule
+/// for every closed curve).
 pub fn check_closed(keys: &Keys, what: &str) -> Result<(), Error> {
     let n = keys.values.len();
     if keys.values[n - 1][..keys.dim] != keys.values[0][..keys.dim] {
         return Err(Error::unprocessable(
             format!("/keyframes/{}/value", n - 1),
-            format!("{what} needs the last keyframe's value to repeat the first's"),
+            format!(
+                "{what}: the keys go once around and end where they started, so the last keyframe's value must repeat the first's"
+            ),
         ));
     }
     Ok(())

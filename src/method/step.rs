@@ -4,18 +4,23 @@ use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
 use super::{About, Built, Degree, Input, KeyRule, Kind, Method};
-use crate::curve::step::{StepCurve, StepPosition};
+use crate::curve::step::{StepCurve, StepHold};
 use crate::error::Error;
 
 pub struct Step;
 
 /// Params of `step`.
-#[derive(Debug, Clone, Copy, Default, Deserialize, Serialize, JsonSchema)]
+#[derive(Debug, Clone, Default, Deserialize, Serialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct StepParams {
-    /// Which key's value a segment holds.
+    /// Which key's value the curve holds between two keys.
     #[serde(default)]
-    pub position: StepPosition,
+    pub hold: StepHold,
+    /// The former name of `hold` (it meant the opposite of easing's steps
+    /// `position`): refused with a message that names `hold`.
+    #[serde(default, skip_serializing)]
+    #[schemars(skip)]
+    position: Option<serde::de::IgnoredAny>,
 }
 
 impl Method for Step {
@@ -29,7 +34,13 @@ impl Method for Step {
     };
     type Params = StepParams;
 
-    fn keys(_: &StepParams) -> Result<KeyRule, Error> {
+    fn keys(p: &StepParams) -> Result<KeyRule, Error> {
+        if p.position.is_some() {
+            return Err(Error::schema(
+                "/params/position",
+                "step has no position param: it is hold, \"previous\" (the default: hold each key's value until the next) or \"next\" (take the next key's value right after a key)",
+            ));
+        }
         Ok(KeyRule::timed(1))
     }
 
@@ -38,7 +49,7 @@ impl Method for Step {
             input.times(),
             input.values(),
             input.dim(),
-            p.position,
+            p.hold,
         )))
     }
 }
