@@ -129,6 +129,10 @@ paths:
               description: Numbers per value (streamed and binary representations).
               schema:
                 type: integer
+            x-columns:
+              description: The columns of an f32 row, comma-separated (application/octet-stream), e.g. t,x,y,dx,dy,ddx,ddy,s.
+              schema:
+                type: string
           content:
             application/json:
               schema:
@@ -145,7 +149,7 @@ paths:
               schema:
                 type: string
                 format: binary
-                description: Little-endian f32 rows t, values... (count * (dimension + 1) * 4 bytes).
+                description: Little-endian f32 rows with the columns named in x-columns, the same as the CSV header, t, the values, dx.. and ddx.. when derivatives are asked, s with arc length (count * columns * 4 bytes).
             image/svg+xml:
               schema:
                 type: string
@@ -253,6 +257,11 @@ paths:
       responses:
         "200":
           description: One frame per 1/fps, in the representation Accept picks.
+          headers:
+            x-columns:
+              description: The columns of an f32 row (application/octet-stream), t,x,y,z,qx,qy,qz,qw,fov.
+              schema:
+                type: string
           content:
             application/json:
               schema:
@@ -291,7 +300,7 @@ components:
           schema:
             $ref: "#/components/schemas/Problem"
     TooLarge:
-      description: Body larger than the limit (default 8 MiB), or too many keyframes (default 100000) or samples (default 1000000).
+      description: Body larger than the limit (default 16 MiB, which fits 100000 4-D keys at full precision), or too many keyframes (default 100000) or samples (default 1000000, counted on the grid that is produced).
       content:
         application/problem+json:
           schema:

@@ -29,8 +29,10 @@ pub struct Config {
     #[arg(long, env = "INBETWEEN_ADDR", default_value = "127.0.0.1:8080")]
     pub addr: SocketAddr,
 
-    /// Largest accepted request body, in bytes (larger: 413).
-    #[arg(long, env = "INBETWEEN_MAX_BODY_BYTES", default_value_t = 8 * 1024 * 1024)]
+    /// Largest accepted request body, in bytes (larger: 413). The default
+    /// fits the keyframe limit in 4-D at full precision: 100000 keys of five
+    /// 24-character numbers are 13.8 MB.
+    #[arg(long, env = "INBETWEEN_MAX_BODY_BYTES", default_value_t = 16 * 1024 * 1024)]
     pub max_body_bytes: usize,
 
     /// Most keyframes in one request (more: 413).

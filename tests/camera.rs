@@ -315,6 +315,21 @@ async fn camera_errors() {
         let r = s.post("/v1/camera-path", &body).await;
         r.assert_problem(status, Some(pointer));
     }
+    // One key: the message names the default method and the field.
+    let one = json!({"keyframes": [{"t": 0, "position": [0, 0, 0], "orientation": [0, 0, 0, 1]}]});
+    let p = s
+        .post("/v1/camera-path", &one)
+        .await
+        .assert_problem(422, Some("/keyframes"));
+    let detail = p["detail"].as_str().unwrap();
+    assert!(
+        detail.contains("position_method") && detail.contains("catmull_rom"),
+        "{detail}"
+    );
+    let mut held = one.clone();
+    held["position_method"] = json!("step");
+    let r = s.post("/v1/camera-path", &held).await;
+    assert_eq!(r.status, 200, "{}", r.text);
     // Up parallel to the view for a look_at key with a custom up.
     let r = s
         .post(

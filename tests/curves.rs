@@ -493,6 +493,14 @@ async fn seed_example_8_joins_and_transforms() {
         [sc[0] * angle.sin(), sc[1] * angle.cos(), tr[1]],
         [0, 0, 1]]});
     let of_matrix = s.sample(&ask(control(&pts), matrix)).await;
+    // A 2-D angle given as a one-element array, as the schema allows.
+    let of_array = s
+        .sample(&ask(
+            control(&pts),
+            json!({"translate": tr, "rotate": [angle], "scale": sc}),
+        ))
+        .await;
+    assert_eq!(of_array["values"], of_curve["values"]);
     for k in 0..17 {
         let want = map(&floats(&plain["values"][k]));
         for got in [&of_keys, &of_curve, &of_matrix] {
@@ -675,7 +683,10 @@ async fn bad_bspline_and_transform_params() {
         ),
         (json!({"weights": [1, 1, 0, 1]}), "/params/weights/2"),
         (json!({"weights": [1, 1]}), "/params/weights"),
-        (json!({"closed": true, "knots": "uniform", "degree": 2}), "/params/knots"),
+        (
+            json!({"closed": true, "knots": "uniform", "degree": 2}),
+            "/params/knots",
+        ),
         // The former rule (first point not repeated) states the rule.
         (json!({"closed": true, "degree": 2}), "/keyframes/3/value"),
     ];

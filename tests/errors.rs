@@ -308,3 +308,74 @@ async fn malformed_bodies_never_crash() {
     }
     assert_eq!(s.get("/healthz").await.status, 200);
 }
+
+/// Only objects are requests, and error texts are in a client's words, not
+/// Rust's (no struct names, no u64 / f64).
+#[tokio::test]
+async fn only_objects_are_requests_and_errors_speak_json() {
+    let s = start().await;
+    let cases = [
+        // A request as an array of its fields in order.
+        (
+            r#"["linear", null, [{"t": 0, "value": 0}, {"t": 1, "value": 1}], null, {"count": 3}, 0, "clamp", "time", null, false]"#,
+            None,
+        ),
+        (
+            r#"{"method": "linear", "keyframes": [[0, 0], [1, 1]]}"#,
+            Some("/keyframes/0"),
+        ),
+        (
+            r#"{"method": "linear", "keyframes": [{"t": 0, "value": 0}, {"t": 1, "value": 1}], "samples": [3]}"#,
+            Some("/samples"),
+        ),
+        (
+            r#"{"method": "linear", "keyframes": [{"t": 0, "value": 0}, {"t": 1, "value": 1}], "transform": [[1]]}"#,
+            Some("/transform"),
+        ),
+        (
+            r#"{"method": "linear", "keyframes": [{"t": 0, "value": 0}, {"t": 1, "value": 1}], "params": []}"#,
+            Some("/params"),
+        ),
+        (
+            r#"{"method": "linear", "keyframes": [{"t": 0, "value": 0}, {"t": 1, "value": 1}], "samples": {"count": -3}}"#,
+            Some("/samples/count"),
+        ),
+        (
+            r#"{"method": "linear", "keyframes": [{"t": 0, "value": 0}, {"t": 1, "value": 1}], "samples": {"count": 2.5}}"#,
+            Some("/samples/count"),
+        ),
+        (
+            r#"{"method": "linear", "keyframes": [{"t": "zero", "value": 0}, {"t": 1, "value": 1}]}"#,
+            Some("/keyframes/0/t"),
+        ),
+        (
+            r#"{"method": "linear", "keyframes": [{"t": 0, "value": 0}, {"t": 1, "value": 1}], "derivatives": 300}"#,
+            Some("/derivatives"),
+        ),
+        (
+            r#"{"method": "linear", "keyframes": [{"t": 0, "value": 0}, {"t": 1, "value": 1}], "samples": {"count": null}}"#,
+            Some("/samples/count"),
+        ),
+        (
+            r#"{"method": "linear", "keyframes": [{"t": null, "value": 0}, {"t": 1, "value": 1}]}"#,
+            Some("/keyframes/0/t"),
+        ),
+    ];
+    for (body, pointer) in cases {
+        let r = s.post_raw("/v1/sample", "application/json", body).await;
+        let p = r.assert_problem(400, pointer);
+        let detail = p["detail"].as_str().unwrap();
+        for rust in ["struct ", "u64", "f64", "u8", "sequence", " map", "Request"] {
+            assert!(!detail.contains(rust), "{body}: {detail}");
+        }
+    }
+    // A body may start with a UTF-8 byte order mark.
+    let r = s
+        .post_raw(
+            "/v1/sample",
+            "application/json",
+            "\u{feff}{\"method\":\"linear\",\"keyframes\":[{\"t\":0,\"value\":0},{\"t\":1,\"value\":1}]}",
+        )
+        .await;
+    assert_eq!(r.status, 200, "{}", r.text);
+}

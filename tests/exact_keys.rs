@@ -10,7 +10,13 @@ use serde_json::{Value, json};
 /// Keys whose values and times are not exact in binary (0.1, 1/3, ...).
 fn keys(with_tangent: bool) -> Vec<Value> {
     let ts = [0.1, 0.7, 1.3, 3.1, 4.0000000000000001];
-    let vs = [[0.1, 4.0], [1.0 / 3.0, -2.2], [2.7, 0.3], [-1.1, 4.4], [4.0, 1.0 / 7.0]];
+    let vs = [
+        [0.1, 4.0],
+        [1.0 / 3.0, -2.2],
+        [2.7, 0.3],
+        [-1.1, 4.4],
+        [4.0, 1.0 / 7.0],
+    ];
     ts.iter()
         .zip(vs)
         .map(|(t, v)| {
@@ -33,7 +39,10 @@ async fn every_interpolating_method_returns_its_keys_bit_for_bit() {
             continue;
         }
         let name = m["name"].as_str().unwrap();
-        let tangent = m["keyframe_fields"].as_array().unwrap().contains(&json!("tangent"))
+        let tangent = m["keyframe_fields"]
+            .as_array()
+            .unwrap()
+            .contains(&json!("tangent"))
             && name == "hermite";
         let keys = keys(tangent);
         let times: Vec<Value> = keys.iter().map(|k| k["t"].clone()).collect();

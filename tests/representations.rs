@@ -150,6 +150,46 @@ async fn binary_rows_for_webgl() {
     }
 }
 
+/// f32 rows carry every column that was asked for, named in `x-columns`.
+#[tokio::test]
+async fn binary_rows_carry_derivatives_and_arc_length() {
+    let s = start().await;
+    let mut body = curve(2);
+    body["derivatives"] = json!(2);
+    body["include_arc_length"] = json!(true);
+    let j = s.sample(&body).await;
+    let r = ask(&s, "/v1/sample", "application/octet-stream", &body).await;
+    assert_eq!(r.status(), 200);
+    assert_eq!(r.headers()["x-columns"], "t,x,y,dx,dy,ddx,ddy,s");
+    let f: Vec<f32> = r
+        .bytes()
+        .await
+        .unwrap()
+        .chunks_exact(4)
+        .map(|b| f32::from_le_bytes([b[0], b[1], b[2], b[3]]))
+        .collect();
+    assert_eq!(f.len(), 9 * 8);
+    for (i, row) in f.chunks_exact(8).enumerate() {
+        let want: Vec<f32> = [
+            vec![j["t"][i].as_f64().unwrap()],
+            floats(&j["values"][i]),
+            floats(&j["derivatives"][i]),
+            floats(&j["second_derivatives"][i]),
+            vec![j["arc_length"][i].as_f64().unwrap()],
+        ]
+        .concat()
+        .into_iter()
+        .map(|x| x as f32)
+        .collect();
+        assert_eq!(row, want.as_slice(), "row {i}");
+    }
+    let camera = json!({"keyframes": [
+        {"t": 0, "position": [0, 0, 0], "orientation": [0, 0, 0, 1]},
+        {"t": 1, "position": [1, 0, 0], "orientation": [0, 0, 0, 1]}]});
+    let r = ask(&s, "/v1/camera-path", "application/octet-stream", &camera).await;
+    assert_eq!(r.headers()["x-columns"], "t,x,y,z,qx,qy,qz,qw,fov");
+}
+
 #[tokio::test]
 async fn svg_of_a_2d_curve() {
     let s = start().await;

@@ -142,6 +142,31 @@ async fn methods_lists_every_method_with_its_params() {
     let step = &m["methods"][0];
     assert_eq!(step["min_keys"], 1);
     assert_eq!(step["params"]["properties"]["hold"]["default"], "previous");
+    // Params are JSON Schema; minimum keys are the real rule; the request
+    // options are listed.
+    let bspline = &m["methods"][11];
+    assert_eq!(bspline["params"]["properties"]["degree"]["type"], "integer");
+    assert_eq!(bspline["params"]["properties"]["degree"]["maximum"], 10);
+    assert!(
+        bspline["min_keys_rule"]
+            .as_str()
+            .unwrap()
+            .starts_with("degree + 1")
+    );
+    assert_eq!(bspline["degree"], json!({"param": "degree"}));
+    assert_eq!(m["methods"][1]["degree"], 1);
+    assert!(m["methods"][0]["params"]["properties"]["hold"]["oneOf"].is_array());
+    assert!(
+        m["sample_options"]["easing_names"]
+            .as_array()
+            .unwrap()
+            .contains(&json!("ease_in_out_cubic"))
+    );
+    assert!(m["sample_options"]["samples"]["properties"]["fps"].is_object());
+    assert_eq!(
+        m["camera_path_options"]["default_position_method"],
+        "catmull_rom"
+    );
     assert_eq!(m["methods"][2]["max_keys"], 64);
     // The OpenAPI Method enum lists the same methods in the same order.
     let doc = openapi_doc();

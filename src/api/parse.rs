@@ -1,14 +1,76 @@
-//! JSON parsing that reports where it failed, as a JSON Pointer.
+//! JSON parsing that reports where it failed, as a JSON Pointer, in words a
+//! client understands, and that reads request objects only as objects.
 
-use serde::de::DeserializeOwned;
+use std::marker::PhantomData;
+
+use serde::de::{DeserializeOwned, DeserializeSeed, Deserializer, Visitor};
+use serde::{Deserialize, forward_to_deserialize_any};
 use serde_json::Value;
 
 use crate::error::{Error, push_token};
 
+/// A deserializer that reads a struct only from a JSON object. serde's
+/// derived structs also accept an array of their fields in order, which a
+/// JSON API must not: `["linear", null, ...]` is not a request.
+pub struct ObjectsOnly<D>(pub D);
+
+impl<'de, D: Deserializer<'de>> Deserializer<'de> for ObjectsOnly<D> {
+    type Error = D::Error;
+
+    fn deserialize_any<V: Visitor<'de>>(self, visitor: V) -> Result<V::Value, D::Error> {
+        self.0.deserialize_any(visitor)
+    }
+
+    fn deserialize_struct<V: Visitor<'de>>(
+        self,
+        _name: &'static str,
+        _fields: &'static [&'static str],
+        visitor: V,
+    ) -> Result<V::Value, D::Error> {
+        self.0.deserialize_map(visitor)
+    }
+
+    fn is_human_readable(&self) -> bool {
+        self.0.is_human_readable()
+    }
+
+    forward_to_deserialize_any! {
+        bool i8 i16 i32 i64 i128 u8 u16 u32 u64 u128 f32 f64 char str string
+        bytes byte_buf option unit unit_struct newtype_struct seq tuple
+        tuple_struct map enum identifier ignored_any
+    }
+}
+
+/// Deserializes a `T` through [`ObjectsOnly`] (for sequence elements).
+pub struct ObjectSeed<T>(pub PhantomData<T>);
+
+impl<'de, T: Deserialize<'de>> DeserializeSeed<'de> for ObjectSeed<T> {
+    type Value = T;
+
+    fn deserialize<D: Deserializer<'de>>(self, deserializer: D) -> Result<T, D::Error> {
+        T::deserialize(ObjectsOnly(deserializer))
+    }
+}
+
+/// An optional struct field that, when present, is an object (use with
+/// `#[serde(default)]`; `null` is refused as for [`super::present`]).
+pub fn present_object<'de, D, T>(deserializer: D) -> Result<Option<T>, D::Error>
+where
+    D: Deserializer<'de>,
+    T: Deserialize<'de>,
+{
+    T::deserialize(ObjectsOnly(deserializer)).map(Some)
+}
+
+/// The byte order mark some editors write first; a body may start with it.
+const BOM: &[u8] = "\u{feff}".as_bytes();
+
 /// Parses a request body; failures are 400 with the pointer of the field.
 pub fn from_slice<T: DeserializeOwned>(body: &[u8]) -> Result<T, Error> {
+    let body = body.strip_prefix(BOM).unwrap_or(body);
     let mut de = serde_json::Deserializer::from_slice(body);
-    let parsed: T = serde_path_to_error::deserialize(&mut de).map_err(|e| to_error(e, ""))?;
+    let parsed: T =
+        serde_path_to_error::deserialize(ObjectsOnly(&mut de)).map_err(|e| to_error(e, ""))?;
     de.end().map_err(|e| Error::InvalidJson {
         detail: e.to_string(),
         pointer: None,
@@ -28,12 +90,48 @@ pub fn from_slice_limited<T: DeserializeOwned>(
 /// Parses a JSON text found at `prefix` of the body (e.g. `/params`).
 pub fn from_raw<T: DeserializeOwned>(text: &str, prefix: &str) -> Result<T, Error> {
     let mut de = serde_json::Deserializer::from_str(text);
-    serde_path_to_error::deserialize(&mut de).map_err(|e| to_error(e, prefix))
+    serde_path_to_error::deserialize(ObjectsOnly(&mut de)).map_err(|e| to_error(e, prefix))
 }
 
 /// Parses an already-parsed JSON value found at `prefix` (e.g. `/params`).
 pub fn from_value<T: DeserializeOwned>(value: Value, prefix: &str) -> Result<T, Error> {
-    serde_path_to_error::deserialize(value).map_err(|e| to_error(e, prefix))
+    serde_path_to_error::deserialize(ObjectsOnly(value)).map_err(|e| to_error(e, prefix))
+}
+
+/// What kind of JSON value a (trimmed) JSON text is, in words.
+pub fn kind_of(text: &str) -> &'static str {
+    match text.as_bytes().first() {
+        Some(b'[') => "an array",
+        Some(b'"') => "a string",
+        Some(b't' | b'f') => "a boolean",
+        Some(b'n') => "null",
+        Some(b'{') => "an object",
+        _ => "a number",
+    }
+}
+
+/// serde's words for Rust types, and the words a client reads instead.
+const PLAIN_WORDS: &[(&str, &str)] = &[
+    ("expected u64", "expected a non-negative integer"),
+    ("expected u32", "expected a non-negative integer below 2^32"),
+    ("expected u8", "expected a small non-negative integer"),
+    ("expected usize", "expected a non-negative integer"),
+    ("expected f64", "expected a number"),
+    ("expected a borrowed string", "expected a string"),
+    ("expected a sequence", "expected an array"),
+    ("expected a map", "expected an object"),
+    ("invalid type: sequence", "invalid type: array"),
+    ("invalid type: map", "invalid type: object"),
+    ("invalid type: unit value", "invalid type: null"),
+    ("invalid type: floating point", "invalid type: number"),
+    ("invalid value: floating point", "invalid value: number"),
+];
+
+/// A serde message in a client's words.
+fn plain(message: String) -> String {
+    PLAIN_WORDS
+        .iter()
+        .fold(message, |m, (rust, words)| m.replace(rust, words))
 }
 
 fn to_error(e: serde_path_to_error::Error<serde_json::Error>, prefix: &str) -> Error {
@@ -47,7 +145,7 @@ fn to_error(e: serde_path_to_error::Error<serde_json::Error>, prefix: &str) -> E
         }
     }
     let inner = e.into_inner();
-    let message = inner.to_string();
+    let message = plain(inner.to_string());
     // serde names the field itself in these two messages: point at it
     // (the tracked path already ends with an unknown field's name).
     for lead in ["unknown field `", "missing field `"] {

@@ -15,6 +15,7 @@ use serde::de::{self, Deserializer, SeqAccess, Visitor};
 use serde::{Deserialize, Serialize};
 use serde_json::value::RawValue;
 
+use super::parse::{ObjectSeed, present_object};
 use super::vector::Vector;
 use crate::curve::Variable;
 use crate::curve::rotation::RotationMethod;
@@ -54,7 +55,7 @@ where
         fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<Vec<T>, A::Error> {
             let limit = KEYFRAME_LIMIT.get();
             let mut out = Vec::with_capacity(seq.size_hint().unwrap_or(0).min(4096));
-            while let Some(key) = seq.next_element()? {
+            while let Some(key) = seq.next_element_seed(ObjectSeed(PhantomData))? {
                 if out.len() == limit {
                     return Err(de::Error::custom(format!(
                         "{KEYFRAME_LIMIT_MARKER}: more than {limit} keyframes"
@@ -90,7 +91,7 @@ macro_rules! keyframe_type {
     ) => {
         $(#[$meta])*
         #[derive(Debug, Clone, Default, Deserialize, JsonSchema)]
-        #[serde(deny_unknown_fields)]
+        #[serde(deny_unknown_fields, expecting = "a keyframe object")]
         pub struct $name {
             $($(#[$fmeta])* pub $field: $ty,)*
             /// dP/dt at the key, arriving and leaving (a number applies to every dimension).
@@ -186,7 +187,14 @@ pub struct RawParams(pub Box<RawValue>);
 
 impl<'de> Deserialize<'de> for RawParams {
     fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
-        Box::<RawValue>::deserialize(deserializer).map(RawParams)
+        let raw = Box::<RawValue>::deserialize(deserializer)?;
+        if !raw.get().starts_with('{') {
+            return Err(de::Error::custom(format!(
+                "invalid type: params must be an object (the method's params), not {}",
+                super::parse::kind_of(raw.get())
+            )));
+        }
+        Ok(RawParams(raw))
     }
 }
 
@@ -213,7 +221,7 @@ macro_rules! curve_request {
     ) => {
         $(#[$meta])*
         #[derive(Debug, Clone, Deserialize, JsonSchema)]
-        #[serde(deny_unknown_fields)]
+        #[serde(deny_unknown_fields, expecting = "a request object")]
         pub struct $name {
             /// The interpolation method (`GET /v1/methods` lists them).
             pub method: String,
@@ -223,7 +231,7 @@ macro_rules! curve_request {
             #[serde(deserialize_with = "bounded_keyframes")]
             pub keyframes: Vec<Keyframe>,
             /// An affine map of the resulting curve.
-            #[serde(default, deserialize_with = "present")]
+            #[serde(default, deserialize_with = "present_object")]
             pub transform: Option<Transform>,
             $($(#[$fmeta])* pub $field: $ty,)*
         }
@@ -262,7 +270,7 @@ pub struct CurveSpec<'a> {
 /// - t: exactly these parameters, in this order, duplicates kept; outside the
 ///   domain follows `extrapolate`.
 #[derive(Debug, Clone, Default, Deserialize, JsonSchema)]
-#[serde(deny_unknown_fields)]
+#[serde(deny_unknown_fields, expecting = "a samples object")]
 pub struct Samples {
     /// N points evenly spaced over the domain, both ends included.
     #[serde(default, deserialize_with = "present")]
@@ -313,7 +321,7 @@ pub enum Parameterization {
 /// rotate / scale, applied as T R S (scale first), or a homogeneous matrix.
 /// Arc length is measured after it; derivatives are mapped by its linear part.
 #[derive(Debug, Clone, Default, Deserialize, JsonSchema)]
-#[serde(deny_unknown_fields)]
+#[serde(deny_unknown_fields, expecting = "a transform object")]
 pub struct Transform {
     #[serde(default, deserialize_with = "present")]
     pub translate: Option<Vector>,
@@ -346,7 +354,7 @@ impl JsonSchema for EasingSpec {
 curve_request! {
     /// Body of `POST /v1/sample`.
     pub struct SampleRequest {
-        #[serde(default, deserialize_with = "present")]
+        #[serde(default, deserialize_with = "present_object")]
         pub samples: Option<Samples>,
         /// 0, 1 (first) or 2 (first and second), with respect to t.
         #[serde(default)]
@@ -397,7 +405,7 @@ curve_request! {
 
 /// Body of `POST /v1/easing`.
 #[derive(Debug, Clone, Deserialize, JsonSchema)]
-#[serde(deny_unknown_fields)]
+#[serde(deny_unknown_fields, expecting = "a request object")]
 pub struct EasingRequest {
     pub easing: EasingSpec,
     /// Points evenly spaced on [0, 1] (default 100).
@@ -408,7 +416,7 @@ pub struct EasingRequest {
 
 /// Body of `POST /v1/camera-path`.
 #[derive(Debug, Clone, Deserialize, JsonSchema)]
-#[serde(deny_unknown_fields)]
+#[serde(deny_unknown_fields, expecting = "a request object")]
 pub struct CameraRequest {
     #[serde(deserialize_with = "bounded_keyframes")]
     #[schemars(length(min = 1))]

@@ -263,6 +263,21 @@ impl CameraPlan {
             )),
             p => p.clone(),
         };
+        // The user may not have named the method: say which one needs more keys.
+        let rule = method.rule(params.as_ref()).map_err(repoint)?;
+        if n < rule.min {
+            let which = match &req.position_method {
+                Some(_) => format!("position_method {}", method.name()),
+                None => format!("the default position_method, {}", method.name()),
+            };
+            return Err(Error::unprocessable(
+                "/keyframes",
+                format!(
+                    "{which} needs at least {} keyframes, got {n}; add keys or choose another position_method (step takes one)",
+                    rule.min
+                ),
+            ));
+        }
         let fps = req.fps.unwrap_or(DEFAULT_FPS);
         let samples = Samples {
             fps: Some(fps),

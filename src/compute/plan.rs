@@ -126,6 +126,13 @@ impl SamplePlan {
                 "easing retimes a sample grid; it cannot be combined with samples.t",
             ));
         }
+        // Every limit the request alone decides is checked before the
+        // arc-length table is built: the grid in time has the same size in
+        // distance except for a step (a distance, known with the length).
+        if !(by_distance && spec.step.is_some()) {
+            let [a, b] = curve.domain();
+            grid(&spec, b - a, None, limits)?;
+        }
         let table = if by_distance || req.include_arc_length {
             Some(
                 ArcLengthTable::new(curve.as_ref(), deadline.at)
@@ -426,6 +433,9 @@ fn grid(
         ));
     }
     let max = limits.max_samples;
+    // The limit is checked against the grid that is produced (its end
+    // snapped or appended), counted in f64 first so that a huge request is
+    // refused before anything is allocated.
     let check = |n: f64, pointer: &str| {
         if n > max as f64 {
             Err(Error::too_large(
@@ -435,6 +445,10 @@ fn grid(
         } else {
             Ok(n as usize)
         }
+    };
+    let checked = |grid: Grid, pointer: &'static str| {
+        check(grid.len() as f64, pointer)?;
+        Ok((Offsets::Grid(grid), OutsidePointer::Field(pointer)))
     };
     let span = length.unwrap_or(time_span);
     if let Some(ts) = &spec.t {
@@ -455,13 +469,9 @@ fn grid(
                 "step must be positive",
             ));
         }
-        let len = check(sampling::regular_grid_len(span, h) + 1.0, "/samples/step")? - 1;
-        let grid = Grid::step(len, h, Some(span));
-        return Ok((
-            Offsets::Grid(grid),
-            span,
-            OutsidePointer::Field("/samples/step"),
-        ));
+        let len = check(sampling::regular_grid_len(span, h), "/samples/step")?;
+        let (offsets, pointer) = checked(Grid::step(len, h, Some(span)), "/samples/step")?;
+        return Ok((offsets, span, pointer));
     }
     if fps_mode {
         let fps = spec.fps.unwrap_or(DEFAULT_FPS);
@@ -476,9 +486,9 @@ fn grid(
             ));
         }
         let len = check(
-            sampling::regular_grid_len(duration, 1.0 / fps) + 1.0,
+            sampling::regular_grid_len(duration, 1.0 / fps),
             "/samples/fps",
-        )? - 1;
+        )?;
         // In distance, the frames cover the whole path in `duration` seconds.
         let (span, per_second) = match length {
             Some(l) if duration > 0.0 => (l, l / duration),
@@ -487,6 +497,7 @@ fn grid(
         };
         let end = spec.duration.is_none().then_some(span);
         let grid = Grid::rate(len, fps, per_second, end);
+        check(grid.len() as f64, "/samples/fps")?;
         return Ok((
             Offsets::Grid(grid),
             span,

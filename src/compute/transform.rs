@@ -37,7 +37,7 @@ fn rotation(r: &crate::api::Vector, dim: usize) -> Result<[[f64; MAX_DIM]; MAX_D
     let pointer = "/transform/rotate";
     let mut m = [[0.0; MAX_DIM]; MAX_DIM];
     match (dim, r.len, r.scalar) {
-        (2, 1, true) => {
+        (2, 1, _) => {
             let (s, c) = r.data[0].sin_cos();
             m[0][0] = c;
             m[0][1] = -s;

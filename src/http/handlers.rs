@@ -147,8 +147,9 @@ trait RowSource: Send + 'static {
     fn count(&self) -> usize;
     /// Numbers per row after t (the `x-dimension` header).
     fn dimension(&self) -> usize;
-    /// The CSV header row.
-    fn csv_header(&self) -> Vec<u8>;
+    /// The names of the columns of a row in `representation` (the CSV
+    /// header row; the `x-columns` header of binary rows).
+    fn columns(&self, representation: Representation) -> String;
     /// Appends rows `range` in `representation` to `out`.
     fn write(
         &mut self,
@@ -174,9 +175,9 @@ impl RowSource for SampleRows {
         self.plan.curve.dimension()
     }
 
-    fn csv_header(&self) -> Vec<u8> {
+    fn columns(&self, _: Representation) -> String {
         let order = self.plan.order;
-        represent::csv_header(
+        represent::sample_columns(
             self.dimension(),
             order >= Order::First,
             order == Order::Second,
@@ -216,8 +217,12 @@ impl RowSource for CameraRows {
         represent::CAMERA_BINARY_DIMENSION
     }
 
-    fn csv_header(&self) -> Vec<u8> {
-        represent::CAMERA_CSV_HEADER.as_bytes().to_vec()
+    fn columns(&self, representation: Representation) -> String {
+        match representation {
+            Representation::Binary => represent::CAMERA_BINARY_COLUMNS,
+            _ => represent::CAMERA_CSV_COLUMNS,
+        }
+        .to_string()
     }
 
     fn write(
@@ -255,7 +260,7 @@ async fn stream_rows<R: RowSource>(
     let deadline = state.deadline();
     let limit = state.config.request_timeout();
     let runtime = tokio::runtime::Handle::current();
-    let (head_tx, head_rx) = oneshot::channel::<Result<(usize, usize), Error>>();
+    let (head_tx, head_rx) = oneshot::channel::<Result<(usize, usize, String), Error>>();
     let (tx, rx) = mpsc::channel::<Result<Bytes, std::io::Error>>(CHUNKS_IN_FLIGHT);
     let finished = Arc::new(AtomicBool::new(false));
     let done = finished.clone();
@@ -270,16 +275,17 @@ async fn stream_rows<R: RowSource>(
             }
         };
         let count = source.count();
-        let mut out = if representation == Representation::Csv {
-            source.csv_header()
-        } else {
-            Vec::new()
-        };
+        let columns = source.columns(representation);
+        let mut out = Vec::new();
+        if representation == Representation::Csv {
+            out.extend_from_slice(columns.as_bytes());
+            out.extend_from_slice(b"\r\n");
+        }
         if let Err(e) = source.write(0..count.min(CHUNK), deadline.at, representation, &mut out) {
             let _ = head_tx.send(Err(e));
             return;
         }
-        let _ = head_tx.send(Ok((count, source.dimension())));
+        let _ = head_tx.send(Ok((count, source.dimension(), columns)));
         // Computing time so far; waiting for the reader does not count.
         let mut computing = started.elapsed();
         let send = |item| {
@@ -319,7 +325,7 @@ async fn stream_rows<R: RowSource>(
         }
         done.store(true, Ordering::Release);
     });
-    let (count, dimension) = head_rx.await.map_err(|_| Error::Internal {
+    let (count, dimension, columns) = head_rx.await.map_err(|_| Error::Internal {
         detail: "the computation stopped before it began".into(),
     })??;
     // poll_fn keeps answering None once the channel is done (the body may be
@@ -344,6 +350,11 @@ async fn stream_rows<R: RowSource>(
     );
     h.insert("x-count", HeaderValue::from(count));
     h.insert("x-dimension", HeaderValue::from(dimension));
+    if representation == Representation::Binary
+        && let Ok(v) = HeaderValue::from_str(&columns)
+    {
+        h.insert("x-columns", v);
+    }
     Ok(response)
 }
 

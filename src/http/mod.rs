@@ -112,6 +112,7 @@ fn cors(config: &Config) -> CorsLayer {
         .expose_headers([
             HeaderName::from_static("x-dimension"),
             HeaderName::from_static("x-count"),
+            HeaderName::from_static("x-columns"),
         ])
 }
 

@@ -125,8 +125,10 @@ fn names(dim: usize) -> Vec<&'static str> {
     }
 }
 
-/// The CSV header row of samples.
-pub fn csv_header(set_dim: usize, d1: bool, d2: bool, s: bool) -> Vec<u8> {
+/// The column names of samples, in row order: `t`, the values, then `d..`
+/// and `dd..` for derivatives and `s` for arc length when present (the CSV
+/// header row and the `x-columns` header of f32 rows).
+pub fn sample_columns(set_dim: usize, d1: bool, d2: bool, s: bool) -> String {
     let mut cols = vec!["t".to_string()];
     let n = names(set_dim);
     cols.extend(n.iter().map(|c| c.to_string()));
@@ -139,9 +141,7 @@ pub fn csv_header(set_dim: usize, d1: bool, d2: bool, s: bool) -> Vec<u8> {
     if s {
         cols.push("s".into());
     }
-    let mut out = cols.join(",").into_bytes();
-    out.extend_from_slice(b"\r\n");
-    out
+    cols.join(",")
 }
 
 /// CSV rows of a chunk of samples.
@@ -192,19 +192,30 @@ pub fn ndjson_rows(set: &SampleSet, out: &mut Vec<u8>) {
     }
 }
 
-/// Little-endian f32 rows `t, values...` of a chunk of samples.
+/// Little-endian f32 rows of a chunk of samples, with the columns of
+/// [`sample_columns`]: t, the values, the derivatives asked for, the
+/// distance from the start.
 pub fn binary_rows(set: &SampleSet, out: &mut Vec<u8>) {
     let dim = set.dim;
-    for i in 0..set.len() {
-        out.extend_from_slice(&(set.t[i] as f32).to_le_bytes());
-        for &x in &set.values[i * dim..(i + 1) * dim] {
+    let f32s = |out: &mut Vec<u8>, xs: &[f64]| {
+        for &x in xs {
             out.extend_from_slice(&(x as f32).to_le_bytes());
         }
+    };
+    for i in 0..set.len() {
+        let row = i * dim..(i + 1) * dim;
+        f32s(out, &[set.t[i]]);
+        for col in [&set.values, &set.d1, &set.d2] {
+            f32s(out, col.get(row.clone()).unwrap_or(&[]));
+        }
+        f32s(out, set.arc_length.get(i..i + 1).unwrap_or(&[]));
     }
 }
 
-/// The CSV header of camera frames.
-pub const CAMERA_CSV_HEADER: &str = "t,x,y,z,qx,qy,qz,qw,fx,fy,fz,ux,uy,uz,fov\r\n";
+/// The CSV columns of camera frames.
+pub const CAMERA_CSV_COLUMNS: &str = "t,x,y,z,qx,qy,qz,qw,fx,fy,fz,ux,uy,uz,fov";
+/// The columns of a binary camera row: t, position, quaternion, fov.
+pub const CAMERA_BINARY_COLUMNS: &str = "t,x,y,z,qx,qy,qz,qw,fov";
 /// Numbers after t in a binary camera row: position 3, quaternion 4, fov 1.
 pub const CAMERA_BINARY_DIMENSION: usize = 8;
 
@@ -365,14 +376,8 @@ mod tests {
     }
 
     #[test]
-    fn csv_columns() {
-        assert_eq!(
-            csv_header(1, true, false, true),
-            b"t,value,dvalue,s\r\n".to_vec()
-        );
-        assert_eq!(
-            csv_header(3, false, true, false),
-            b"t,x,y,z,ddx,ddy,ddz\r\n".to_vec()
-        );
+    fn columns() {
+        assert_eq!(sample_columns(1, true, false, true), "t,value,dvalue,s");
+        assert_eq!(sample_columns(3, false, true, false), "t,x,y,z,ddx,ddy,ddz");
     }
 }
