@@ -31,6 +31,7 @@ info:
       reader; a reader that takes nothing for a whole time limit is dropped.
   license:
     name: MIT
+    identifier: MIT
 servers:
   - url: http://127.0.0.1:8080
 paths:

@@ -1,9 +1,9 @@
 //! Command-line flags and environment variables; `inbetween --help` lists them.
 
-use std::net::SocketAddr;
 use std::time::Duration;
 
-use clap::{Parser, ValueEnum};
+use clap::error::{ContextKind, ContextValue, ErrorKind};
+use clap::{CommandFactory, Parser, ValueEnum};
 
 use crate::compute::Limits;
 
@@ -25,9 +25,10 @@ pub enum LogFormat {
     about = "Keyframe interpolation service: in-between frames and polynomial pieces over HTTP"
 )]
 pub struct Config {
-    /// Address to listen on.
+    /// Address to listen on, `host:port`; a host name is resolved (the
+    /// first address that binds is used).
     #[arg(long, env = "INBETWEEN_ADDR", default_value = "127.0.0.1:8080")]
-    pub addr: SocketAddr,
+    pub addr: String,
 
     /// Largest accepted request body, in bytes (larger: 413). The default
     /// fits the keyframe limit in 4-D at full precision: 100000 keys of five
@@ -68,12 +69,35 @@ pub struct Config {
     /// Log line format.
     #[arg(long, env = "INBETWEEN_LOG_FORMAT", value_enum, default_value_t = LogFormat::Text)]
     pub log_format: LogFormat,
+
+    /// Which log lines are written: a tracing filter such as `info`, `warn`
+    /// or `inbetween=debug,tower_http=info` (`inbetween::access` is the one
+    /// line per request).
+    #[arg(long, env = "INBETWEEN_LOG", default_value = "info")]
+    pub log: String,
 }
 
 impl Config {
     /// The defaults, as `inbetween` with no flags and no environment has them.
     pub fn defaults() -> Self {
         Self::parse_from(["inbetween"])
+    }
+
+    /// The command line and environment of this process; on an error, the
+    /// message (naming the environment variable when the bad value came
+    /// from one) and exit status 2.
+    pub fn from_process() -> Self {
+        let args: Vec<String> = std::env::args().collect();
+        match Self::try_parse_from(&args) {
+            Ok(config) => config,
+            Err(e) => match from_environment(&e, &args) {
+                Some(message) => {
+                    eprint!("{message}");
+                    std::process::exit(2);
+                }
+                None => e.exit(),
+            },
+        }
     }
 
     /// The per-request limits of the computation.
@@ -88,4 +112,38 @@ impl Config {
     pub fn request_timeout(&self) -> Duration {
         Duration::from_millis(self.request_timeout_ms)
     }
+}
+
+/// When a bad value came from an environment variable rather than the
+/// command line, clap's message rewritten to name the variable.
+fn from_environment(e: &clap::Error, args: &[String]) -> Option<String> {
+    if !matches!(
+        e.kind(),
+        ErrorKind::ValueValidation | ErrorKind::InvalidValue
+    ) {
+        return None;
+    }
+    let Some(ContextValue::String(shown)) = e.get(ContextKind::InvalidArg) else {
+        return None;
+    };
+    let long = shown.split_whitespace().next()?.strip_prefix("--")?;
+    let flag = format!("--{long}");
+    if args
+        .iter()
+        .any(|a| *a == flag || a.starts_with(&format!("{flag}=")))
+    {
+        return None;
+    }
+    let command = Config::command();
+    let env = command
+        .get_arguments()
+        .find(|a| a.get_long() == Some(long))?
+        .get_env()?
+        .to_string_lossy()
+        .into_owned();
+    let rendered = e.render().to_string();
+    Some(rendered.replace(
+        &format!("for '{shown}'"),
+        &format!("in the environment variable {env} (the value of {flag})"),
+    ))
 }

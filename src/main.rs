@@ -1,12 +1,19 @@
-use clap::Parser;
 use inbetween::config::{Config, LogFormat};
 use tracing_subscriber::EnvFilter;
 
 #[tokio::main]
 async fn main() -> std::process::ExitCode {
-    let config = Config::parse();
-    let filter =
-        EnvFilter::try_from_env("INBETWEEN_LOG").unwrap_or_else(|_| EnvFilter::new("info"));
+    let config = Config::from_process();
+    let filter = match EnvFilter::try_new(&config.log) {
+        Ok(f) => f,
+        Err(e) => {
+            eprintln!(
+                "error: invalid log filter {:?} (--log / INBETWEEN_LOG): {e}",
+                config.log
+            );
+            return std::process::ExitCode::from(2);
+        }
+    };
     let ansi = std::io::IsTerminal::is_terminal(&std::io::stdout());
     let builder = tracing_subscriber::fmt()
         .with_env_filter(filter)
@@ -15,7 +22,7 @@ async fn main() -> std::process::ExitCode {
         LogFormat::Json => builder.json().init(),
         LogFormat::Text => builder.init(),
     }
-    let listener = match tokio::net::TcpListener::bind(config.addr).await {
+    let listener = match inbetween::server::bind(&config).await {
         Ok(l) => l,
         Err(e) => {
             tracing::error!("cannot listen on {}: {e}", config.addr);

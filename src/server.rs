@@ -10,6 +10,24 @@ use tokio::sync::oneshot;
 use crate::config::Config;
 use crate::http::{AppState, router};
 
+/// Resolves `config.addr` (`host:port`; a host name may have several
+/// addresses) and listens on the first address that binds.
+pub async fn bind(config: &Config) -> std::io::Result<TcpListener> {
+    let mut last = None;
+    for addr in tokio::net::lookup_host(config.addr.as_str()).await? {
+        match TcpListener::bind(addr).await {
+            Ok(listener) => return Ok(listener),
+            Err(e) => last = Some(e),
+        }
+    }
+    Err(last.unwrap_or_else(|| {
+        std::io::Error::new(
+            std::io::ErrorKind::AddrNotAvailable,
+            format!("{} resolves to no address", config.addr),
+        )
+    }))
+}
+
 /// Serves on `listener` until `shutdown` completes; then refuses new requests
 /// with 503, lets in-flight ones finish (for at most the configured grace
 /// period) and returns.

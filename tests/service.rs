@@ -209,6 +209,12 @@ async fn metrics_count_requests() {
         ),
         "{text}"
     );
+    // Sums are rounded to microseconds: no float noise.
+    for line in text.lines().filter(|l| l.contains("_sum{")) {
+        let value = line.rsplit(' ').next().unwrap();
+        let decimals = value.split('.').nth(1).map_or(0, str::len);
+        assert!(decimals <= 6 && !value.contains('e'), "{line}");
+    }
     assert!(
         text.contains("inbetween_http_request_duration_seconds_count{route=\"/v1/sample\"} 1"),
         "{text}"
@@ -363,8 +369,9 @@ async fn over_the_concurrency_limit_is_a_503() {
 fn the_binary_exits_cleanly_on_sigterm() {
     use std::io::{BufRead, BufReader};
     use std::process::{Command, Stdio};
+    // A host name is resolved.
     let mut child = Command::new(env!("CARGO_BIN_EXE_inbetween"))
-        .args(["--addr", "127.0.0.1:0", "--log-format", "json"])
+        .args(["--addr", "localhost:0", "--log-format", "json"])
         .stdout(Stdio::piped())
         .spawn()
         .expect("the binary starts");
@@ -386,6 +393,19 @@ fn the_binary_exits_cleanly_on_sigterm() {
     conn.read_to_string(&mut answer).unwrap();
     assert!(answer.starts_with("HTTP/1.1 200"), "{answer}");
     assert!(answer.ends_with(r#"{"status":"ok"}"#));
+    // Its log line gives the latency in milliseconds to the microsecond.
+    let access = loop {
+        let line = lines.next().expect("a log line").unwrap();
+        let entry: serde_json::Value = serde_json::from_str(&line).unwrap();
+        if entry["target"] == "inbetween::access" {
+            break entry;
+        }
+    };
+    let latency = access["fields"]["latency_ms"].to_string();
+    assert!(
+        latency.split('.').nth(1).map_or(0, str::len) <= 3 && !latency.contains('e'),
+        "{access}"
+    );
     let killed = Command::new("kill")
         .args(["-TERM", &child.id().to_string()])
         .status()
@@ -412,7 +432,38 @@ fn help_lists_every_limit() {
         "--shutdown-grace-ms",
         "--cors-origins",
         "--log-format",
+        "--log",
+        "INBETWEEN_LOG",
     ] {
         assert!(text.contains(flag), "--help lacks {flag}");
     }
+}
+
+/// A bad value from the environment is reported under the variable's name;
+/// from the command line, under the flag's.
+#[test]
+fn bad_settings_name_where_they_came_from() {
+    let run = |args: &[&str], env: &[(&str, &str)]| {
+        let out = std::process::Command::new(env!("CARGO_BIN_EXE_inbetween"))
+            .args(args)
+            .envs(env.iter().copied())
+            .output()
+            .unwrap();
+        (out.status.code(), String::from_utf8(out.stderr).unwrap())
+    };
+    let (code, err) = run(&[], &[("INBETWEEN_MAX_SAMPLES", "abc")]);
+    assert_eq!(code, Some(2));
+    assert!(
+        err.contains("INBETWEEN_MAX_SAMPLES") && err.contains("'abc'"),
+        "{err}"
+    );
+    let (code, err) = run(&["--max-samples", "abc"], &[]);
+    assert_eq!(code, Some(2));
+    assert!(
+        err.contains("--max-samples") && !err.contains("INBETWEEN_"),
+        "{err}"
+    );
+    let (code, err) = run(&["--log", "=="], &[]);
+    assert_eq!(code, Some(2));
+    assert!(err.contains("log filter"), "{err}");
 }

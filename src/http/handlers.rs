@@ -118,7 +118,7 @@ pub async fn sample(
                     });
                 }
                 let keys = plan.keys.clone();
-                Ok(represent::svg(&plan.run()?.samples.values, &keys))
+                represent::svg(&plan.run()?.samples.values, &keys)
             })
             .await?;
             Ok(with_type(body, Svg.content_type()))

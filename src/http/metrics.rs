@@ -102,7 +102,7 @@ impl Metrics {
             let _ = writeln!(
                 out,
                 "inbetween_http_request_duration_seconds_sum{{route=\"{route}\"}} {}",
-                h.sum
+                round_to(h.sum, 1e6)
             );
             let _ = writeln!(
                 out,
@@ -118,6 +118,23 @@ impl Metrics {
             self.in_flight.load(Ordering::Relaxed)
         );
         out
+    }
+}
+
+/// `x` rounded to a multiple of `1 / per_unit` (microseconds, say), so that
+/// logs and metrics print the digits a person reads, not float noise.
+fn round_to(x: f64, per_unit: f64) -> f64 {
+    (x * per_unit).round() / per_unit
+}
+
+/// The longest path a log line repeats.
+const LOGGED_PATH: usize = 256;
+
+/// A path cut to [`LOGGED_PATH`] characters for the log.
+fn shortened(path: &str) -> String {
+    match path.char_indices().nth(LOGGED_PATH) {
+        Some((at, _)) => format!("{}…", &path[..at]),
+        None => path.to_string(),
     }
 }
 
@@ -148,7 +165,7 @@ pub async fn track(State(state): State<AppState>, req: Request, next: Next) -> R
         .get::<MatchedPath>()
         .map(|p| p.as_str().to_string())
         .unwrap_or_else(|| "unmatched".to_string());
-    let path = req.uri().path().to_string();
+    let path = shortened(req.uri().path());
     let metrics = &state.metrics;
     let guard = InFlight::enter(&metrics.in_flight);
     let response = if state.is_draining() && route != "/healthz" {
@@ -166,7 +183,7 @@ pub async fn track(State(state): State<AppState>, req: Request, next: Next) -> R
         path = %path,
         route = %route,
         status,
-        latency_ms = seconds * 1e3,
+        latency_ms = round_to(seconds * 1e3, 1e3),
         "request"
     );
     response
