@@ -62,6 +62,24 @@ paths:
                 properties:
                   status:
                     const: ok
+  /readyz:
+    get:
+      summary: Readiness
+      description: 200 while the server takes requests; 503 from the moment it starts draining (SIGTERM), while /healthz stays 200, so that a load balancer stops sending before the listener closes.
+      operationId: readyz
+      responses:
+        "200":
+          description: Ready.
+          content:
+            application/json:
+              schema:
+                type: object
+                required: [status]
+                properties:
+                  status:
+                    const: ready
+        "503":
+          $ref: "#/components/responses/Unavailable"
   /openapi.yaml:
     get:
       summary: This document, byte-identical to the repository's openapi.yaml
@@ -159,6 +177,8 @@ paths:
           $ref: "#/components/responses/BadRequest"
         "406":
           $ref: "#/components/responses/NotAcceptable"
+        "408":
+          $ref: "#/components/responses/BodyTimeout"
         "413":
           $ref: "#/components/responses/TooLarge"
         "415":
@@ -193,6 +213,8 @@ paths:
                 $ref: "#/components/schemas/CoefficientsResponse"
         "400":
           $ref: "#/components/responses/BadRequest"
+        "408":
+          $ref: "#/components/responses/BodyTimeout"
         "413":
           $ref: "#/components/responses/TooLarge"
         "415":
@@ -223,6 +245,8 @@ paths:
                 $ref: "#/components/schemas/EasingResponse"
         "400":
           $ref: "#/components/responses/BadRequest"
+        "408":
+          $ref: "#/components/responses/BodyTimeout"
         "413":
           $ref: "#/components/responses/TooLarge"
         "415":
@@ -284,6 +308,8 @@ paths:
           $ref: "#/components/responses/BadRequest"
         "406":
           $ref: "#/components/responses/NotAcceptable"
+        "408":
+          $ref: "#/components/responses/BodyTimeout"
         "413":
           $ref: "#/components/responses/TooLarge"
         "415":
@@ -318,8 +344,14 @@ components:
         application/problem+json:
           schema:
             $ref: "#/components/schemas/Problem"
+    BodyTimeout:
+      description: The request body did not arrive within the body read timeout (default 10 s); the connection closes.
+      content:
+        application/problem+json:
+          schema:
+            $ref: "#/components/schemas/Problem"
     Unavailable:
-      description: Overloaded (concurrency limit reached), past the request time limit, or shutting down. Carries Retry-After.
+      description: Overloaded (every compute slot busy and the wait queue full, or no slot within the queue's wait limit; or the memory budget spent by answers in progress), past the request time limit, or draining. Carries Retry-After.
       content:
         application/problem+json:
           schema:
@@ -350,7 +382,7 @@ components:
       properties:
         type:
           type: string
-          description: "tag:inbetween,2026:problem/<slug>, slug one of invalid-json, schema, too-large, unsupported-media-type, not-acceptable, unprocessable, not-found, method-not-allowed, overloaded, timeout, shutting-down, internal."
+          description: "tag:inbetween,2026:problem/<slug>, slug one of invalid-json, schema, too-large, unsupported-media-type, not-acceptable, unprocessable, not-found, method-not-allowed, overloaded, body-timeout, timeout, shutting-down, internal."
           examples: ["tag:inbetween,2026:problem/unprocessable"]
         title:
           type: string

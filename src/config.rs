@@ -48,9 +48,55 @@ pub struct Config {
     #[arg(long, env = "INBETWEEN_REQUEST_TIMEOUT_MS", default_value_t = 10_000)]
     pub request_timeout_ms: u64,
 
-    /// Most API requests computed at once; more are shed with 503.
-    #[arg(long, env = "INBETWEEN_CONCURRENCY_LIMIT", default_value_t = 64)]
+    /// Compute slots: API requests computed at once (0: one per core). A
+    /// request takes a slot once its body has been read whole.
+    #[arg(long, env = "INBETWEEN_CONCURRENCY_LIMIT", default_value_t = 0)]
     pub concurrency_limit: usize,
+
+    /// Requests that may wait for a compute slot; beyond, 503 with Retry-After.
+    #[arg(long, env = "INBETWEEN_QUEUE_LENGTH", default_value_t = 1024)]
+    pub queue_length: usize,
+
+    /// Longest wait for a compute slot, in milliseconds (never past the
+    /// request's time limit); then 503 with Retry-After.
+    #[arg(long, env = "INBETWEEN_QUEUE_WAIT_MS", default_value_t = 5_000)]
+    pub queue_wait_ms: u64,
+
+    /// Memory the answers being computed and written may take together, in
+    /// bytes; a request whose answer would pass it gets 503 with
+    /// Retry-After before any work.
+    #[arg(long, env = "INBETWEEN_MEMORY_BUDGET_BYTES", default_value_t = 512 * 1024 * 1024)]
+    pub memory_budget_bytes: usize,
+
+    /// Longest time a request body may take to arrive, in milliseconds
+    /// (then 408); it does not hold a compute slot meanwhile.
+    #[arg(long, env = "INBETWEEN_BODY_READ_TIMEOUT_MS", default_value_t = 10_000)]
+    pub body_read_timeout_ms: u64,
+
+    /// Longest time from a request's first byte to its last header, in
+    /// milliseconds; a slower client's connection is closed.
+    #[arg(long, env = "INBETWEEN_HEADER_READ_TIMEOUT_MS", default_value_t = 10_000)]
+    pub header_read_timeout_ms: u64,
+
+    /// How long a kept-alive connection may sit idle between requests, in
+    /// milliseconds.
+    #[arg(long, env = "INBETWEEN_KEEP_ALIVE_TIMEOUT_MS", default_value_t = 75_000)]
+    pub keep_alive_timeout_ms: u64,
+
+    /// Most connections open at once; more wait in the listen backlog. Kept
+    /// below the process's open-file limit.
+    #[arg(long, env = "INBETWEEN_MAX_CONNECTIONS", default_value_t = 4096)]
+    pub max_connections: usize,
+
+    /// The listen backlog: connections the kernel queues before they are
+    /// accepted (capped by net.core.somaxconn).
+    #[arg(long, env = "INBETWEEN_LISTEN_BACKLOG", default_value_t = 4096)]
+    pub listen_backlog: u32,
+
+    /// After draining starts, how long an idle kept-alive connection stays
+    /// open for a request already on its way, in milliseconds.
+    #[arg(long, env = "INBETWEEN_DRAIN_IDLE_MS", default_value_t = 500)]
+    pub drain_idle_ms: u64,
 
     /// After SIGTERM or Ctrl-C, how long in-flight requests may take to
     /// finish before the server exits anyway, in milliseconds.
@@ -112,6 +158,28 @@ impl Config {
     pub fn request_timeout(&self) -> Duration {
         Duration::from_millis(self.request_timeout_ms)
     }
+
+    /// The number of compute slots (`--concurrency-limit`, or the cores).
+    pub fn compute_slots(&self) -> usize {
+        match self.concurrency_limit {
+            0 => std::thread::available_parallelism().map_or(2, |n| n.get()),
+            n => n,
+        }
+    }
+
+    /// `--max-connections`, kept 64 below the open-file limit (for the
+    /// listener, logs and whatever else the process opens).
+    pub fn effective_max_connections(&self) -> usize {
+        let room = open_file_limit().map_or(usize::MAX, |n| n.saturating_sub(64).max(16));
+        self.max_connections.min(room).max(1)
+    }
+}
+
+/// The soft limit on open files (`ulimit -n`), from /proc on Linux.
+fn open_file_limit() -> Option<usize> {
+    let limits = std::fs::read_to_string("/proc/self/limits").ok()?;
+    let line = limits.lines().find(|l| l.starts_with("Max open files"))?;
+    line.split_whitespace().nth(3)?.parse().ok()
 }
 
 /// When a bad value came from an environment variable rather than the

@@ -35,8 +35,10 @@ pub enum Error {
     NotFound { path: String },
     /// 405: the path exists, the verb does not.
     MethodNotAllowed { method: String, path: String },
-    /// 503: the concurrency limit is reached.
-    Overloaded,
+    /// 503: no compute slot, a full wait queue, or the memory budget spent.
+    Overloaded { detail: String },
+    /// 408: the request body did not arrive within its time limit.
+    BodyTimeout { limit_ms: u64 },
     /// 503: the request ran past the time limit.
     Timeout { limit_ms: u64 },
     /// 503: the server is draining before it exits.
@@ -81,7 +83,8 @@ impl Error {
             Error::UnsupportedMediaType { .. } => 415,
             Error::Unprocessable { .. } => 422,
             Error::Internal { .. } => 500,
-            Error::Overloaded | Error::Timeout { .. } | Error::ShuttingDown => 503,
+            Error::BodyTimeout { .. } => 408,
+            Error::Overloaded { .. } | Error::Timeout { .. } | Error::ShuttingDown => 503,
         }
     }
 
@@ -97,7 +100,8 @@ impl Error {
             Error::Unprocessable { .. } => "unprocessable",
             Error::NotFound { .. } => "not-found",
             Error::MethodNotAllowed { .. } => "method-not-allowed",
-            Error::Overloaded => "overloaded",
+            Error::Overloaded { .. } => "overloaded",
+            Error::BodyTimeout { .. } => "body-timeout",
             Error::Timeout { .. } => "timeout",
             Error::ShuttingDown => "shutting-down",
             Error::Internal { .. } => "internal",
@@ -115,7 +119,8 @@ impl Error {
             Error::Unprocessable { .. } => "Request cannot be served",
             Error::NotFound { .. } => "Not found",
             Error::MethodNotAllowed { .. } => "Method not allowed",
-            Error::Overloaded => "Server overloaded",
+            Error::Overloaded { .. } => "Server overloaded",
+            Error::BodyTimeout { .. } => "Request body too slow",
             Error::Timeout { .. } => "Request timed out",
             Error::ShuttingDown => "Server shutting down",
             Error::Internal { .. } => "Internal error",
@@ -131,12 +136,22 @@ impl Error {
             | Error::UnsupportedMediaType { detail }
             | Error::NotAcceptable { detail }
             | Error::Unprocessable { detail, .. }
+            | Error::Overloaded { detail }
             | Error::Internal { detail } => detail.clone(),
-            Error::NotFound { path } => format!("no resource at {path}; see GET /openapi.yaml"),
+            Error::NotFound { path } => format!(
+                "no resource at {}; see GET /openapi.yaml",
+                shortened(path, ECHO_LIMIT)
+            ),
             Error::MethodNotAllowed { method, path } => {
-                format!("{method} is not allowed on {path}")
+                format!(
+                    "{} is not allowed on {}",
+                    shortened(method, ECHO_LIMIT),
+                    shortened(path, ECHO_LIMIT)
+                )
             }
-            Error::Overloaded => "too many requests in flight; retry shortly".into(),
+            Error::BodyTimeout { limit_ms } => {
+                format!("the request body did not arrive within {limit_ms} ms")
+            }
             Error::Timeout { limit_ms } => {
                 format!("the request took longer than the {limit_ms} ms limit")
             }
@@ -167,6 +182,18 @@ impl fmt::Display for Error {
 }
 
 impl std::error::Error for Error {}
+
+/// The most characters of a client's own text (a path, a name) an error
+/// repeats back.
+pub const ECHO_LIMIT: usize = 256;
+
+/// `text` cut to `max` characters, with an ellipsis when cut.
+pub fn shortened(text: &str, max: usize) -> String {
+    match text.char_indices().nth(max) {
+        Some((at, _)) => format!("{}…", &text[..at]),
+        None => text.to_string(),
+    }
+}
 
 /// Appends one reference token to a JSON Pointer, escaping `~` and `/`.
 pub fn push_token(pointer: &mut String, token: &str) {

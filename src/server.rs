@@ -1,62 +1,408 @@
-//! Running the service: bind, serve, drain on a signal.
+//! Running the service: bind, accept, serve each connection, drain on a signal.
+//!
+//! The accept loop is our own (on hyper-util) so that every connection is
+//! bounded as nginx and envoy bound theirs:
+//! - a cap on open connections (beyond it, new ones wait in the listen
+//!   backlog), and a backlog of its own size;
+//! - a header-read timeout, from a request's first byte to its last header
+//!   (a slowloris client is cut);
+//! - a keep-alive idle timeout between requests.
+//!
+//! Draining (SIGTERM, Ctrl-C): `/readyz` turns 503, the listener closes,
+//! idle and half-read connections are closed, a request that arrives on a
+//! kept-alive connection within the drain window is still answered (with
+//! `connection: close`), in-flight requests finish. When the grace period
+//! runs out with work still running, [`serve`] says so with an error.
 
 use std::future::Future;
+use std::io;
+use std::pin::Pin;
+use std::sync::Arc;
+use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering};
+use std::task::{Context, Poll};
+use std::time::{Duration, Instant};
 
-use std::time::Duration;
-
-use tokio::net::TcpListener;
-use tokio::sync::oneshot;
+use axum::Router;
+use axum::body::Body;
+use axum::http::{HeaderValue, Request, Version, header};
+use hyper::body::{Frame, Incoming, SizeHint};
+use hyper_util::rt::{TokioExecutor, TokioIo};
+use hyper_util::server::conn::auto;
+use hyper_util::service::TowerToHyperService;
+use tokio::io::{AsyncRead, AsyncWrite, ReadBuf};
+use tokio::net::{TcpListener, TcpSocket, TcpStream};
+use tokio::sync::{Semaphore, watch};
+use tower::ServiceExt;
 
 use crate::config::Config;
 use crate::http::{AppState, router};
 
+/// How often a connection looks at its clocks.
+const TICK: Duration = Duration::from_millis(100);
+
 /// Resolves `config.addr` (`host:port`; a host name may have several
-/// addresses) and listens on the first address that binds.
-pub async fn bind(config: &Config) -> std::io::Result<TcpListener> {
+/// addresses) and listens on the first address that binds, with the
+/// configured backlog.
+pub async fn bind(config: &Config) -> io::Result<TcpListener> {
     let mut last = None;
     for addr in tokio::net::lookup_host(config.addr.as_str()).await? {
-        match TcpListener::bind(addr).await {
+        let socket = if addr.is_ipv4() {
+            TcpSocket::new_v4()?
+        } else {
+            TcpSocket::new_v6()?
+        };
+        socket.set_reuseaddr(true)?;
+        match socket
+            .bind(addr)
+            .and_then(|()| socket.listen(config.listen_backlog))
+        {
             Ok(listener) => return Ok(listener),
             Err(e) => last = Some(e),
         }
     }
     Err(last.unwrap_or_else(|| {
-        std::io::Error::new(
-            std::io::ErrorKind::AddrNotAvailable,
+        io::Error::new(
+            io::ErrorKind::AddrNotAvailable,
             format!("{} resolves to no address", config.addr),
         )
     }))
 }
 
-/// Serves on `listener` until `shutdown` completes; then refuses new requests
-/// with 503, lets in-flight ones finish (for at most the configured grace
-/// period) and returns.
+/// Milliseconds since the server started: the clock connections share.
+#[derive(Clone, Copy)]
+struct Clock(Instant);
+
+impl Clock {
+    fn now(self) -> u64 {
+        self.0.elapsed().as_millis() as u64 + 1
+    }
+}
+
+/// What a connection's task and its IO and service share.
+struct ConnectionState {
+    clock: Clock,
+    /// Requests whose answer is not yet fully written.
+    pending: AtomicUsize,
+    /// When a byte was last read or a response finished (ms).
+    last_activity: AtomicU64,
+    /// When the first byte of a request not yet handed to the service
+    /// arrived (ms), 0 when none is being read.
+    head_started: AtomicU64,
+}
+
+impl ConnectionState {
+    fn new(clock: Clock) -> Self {
+        Self {
+            clock,
+            pending: AtomicUsize::new(0),
+            last_activity: AtomicU64::new(clock.now()),
+            head_started: AtomicU64::new(0),
+        }
+    }
+
+    fn touch(&self) {
+        self.last_activity
+            .store(self.clock.now(), Ordering::Relaxed);
+    }
+}
+
+/// A TCP stream that records when bytes arrive.
+struct Watched {
+    stream: TcpStream,
+    state: Arc<ConnectionState>,
+}
+
+impl AsyncRead for Watched {
+    fn poll_read(
+        mut self: Pin<&mut Self>,
+        cx: &mut Context<'_>,
+        buf: &mut ReadBuf<'_>,
+    ) -> Poll<io::Result<()>> {
+        let before = buf.filled().len();
+        let result = Pin::new(&mut self.stream).poll_read(cx, buf);
+        if buf.filled().len() > before {
+            let s = &self.state;
+            s.touch();
+            if s.pending.load(Ordering::Relaxed) == 0 {
+                let _ = s.head_started.compare_exchange(
+                    0,
+                    s.clock.now(),
+                    Ordering::Relaxed,
+                    Ordering::Relaxed,
+                );
+            }
+        }
+        result
+    }
+}
+
+impl AsyncWrite for Watched {
+    fn poll_write(
+        mut self: Pin<&mut Self>,
+        cx: &mut Context<'_>,
+        buf: &[u8],
+    ) -> Poll<io::Result<usize>> {
+        Pin::new(&mut self.stream).poll_write(cx, buf)
+    }
+
+    fn poll_flush(mut self: Pin<&mut Self>, cx: &mut Context<'_>) -> Poll<io::Result<()>> {
+        Pin::new(&mut self.stream).poll_flush(cx)
+    }
+
+    fn poll_shutdown(mut self: Pin<&mut Self>, cx: &mut Context<'_>) -> Poll<io::Result<()>> {
+        Pin::new(&mut self.stream).poll_shutdown(cx)
+    }
+
+    fn poll_write_vectored(
+        mut self: Pin<&mut Self>,
+        cx: &mut Context<'_>,
+        bufs: &[io::IoSlice<'_>],
+    ) -> Poll<io::Result<usize>> {
+        Pin::new(&mut self.stream).poll_write_vectored(cx, bufs)
+    }
+
+    fn is_write_vectored(&self) -> bool {
+        self.stream.is_write_vectored()
+    }
+}
+
+/// Counts a request as pending until its response body is dropped (written
+/// whole, or abandoned).
+struct PendingGuard(Arc<ConnectionState>);
+
+impl Drop for PendingGuard {
+    fn drop(&mut self) {
+        self.0.pending.fetch_sub(1, Ordering::Relaxed);
+        self.0.touch();
+    }
+}
+
+/// A response body that holds its request's [`PendingGuard`].
+struct GuardedBody {
+    inner: Body,
+    _guard: PendingGuard,
+}
+
+impl hyper::body::Body for GuardedBody {
+    type Data = axum::body::Bytes;
+    type Error = axum::Error;
+
+    fn poll_frame(
+        mut self: Pin<&mut Self>,
+        cx: &mut Context<'_>,
+    ) -> Poll<Option<Result<Frame<Self::Data>, Self::Error>>> {
+        Pin::new(&mut self.inner).poll_frame(cx)
+    }
+
+    fn is_end_stream(&self) -> bool {
+        self.inner.is_end_stream()
+    }
+
+    fn size_hint(&self) -> SizeHint {
+        self.inner.size_hint()
+    }
+}
+
+/// Time limits and caps of connections.
+#[derive(Debug, Clone, Copy)]
+struct ConnectionLimits {
+    header_read: Duration,
+    keep_alive: Duration,
+    /// After draining starts, how long an idle connection is kept for a
+    /// request that may already be on its way.
+    drain_idle: Duration,
+}
+
+/// Serves one connection until it ends, is idle too long, reads a request
+/// head too slowly, or the drain closes it.
+async fn connection(
+    stream: TcpStream,
+    app: Router,
+    state: AppState,
+    builder: Arc<auto::Builder<TokioExecutor>>,
+    limits: ConnectionLimits,
+    clock: Clock,
+    mut draining: watch::Receiver<bool>,
+) {
+    let _ = stream.set_nodelay(true);
+    let shared = Arc::new(ConnectionState::new(clock));
+    let io = TokioIo::new(Watched {
+        stream,
+        state: shared.clone(),
+    });
+    let per_request = shared.clone();
+    let service = tower::service_fn(move |req: Request<Incoming>| {
+        let app = app.clone();
+        let conn = per_request.clone();
+        let state = state.clone();
+        conn.pending.fetch_add(1, Ordering::Relaxed);
+        conn.head_started.store(0, Ordering::Relaxed);
+        let guard = PendingGuard(conn);
+        let http1 = req.version() < Version::HTTP_2;
+        async move {
+            let mut response = app.oneshot(req.map(Body::new)).await?;
+            // While draining, HTTP/1 connections close after this answer.
+            if http1 && state.is_draining() {
+                response
+                    .headers_mut()
+                    .insert(header::CONNECTION, HeaderValue::from_static("close"));
+            }
+            Ok::<_, std::convert::Infallible>(response.map(|inner| GuardedBody {
+                inner,
+                _guard: guard,
+            }))
+        }
+    });
+    let conn = builder.serve_connection(io, TowerToHyperService::new(service));
+    tokio::pin!(conn);
+    let mut tick = tokio::time::interval(TICK);
+    let mut drain_started: Option<u64> = None;
+    let mut closing = false;
+    loop {
+        tokio::select! {
+            _ = conn.as_mut() => return,
+            changed = draining.changed(), if drain_started.is_none() => {
+                if changed.is_err() || *draining.borrow() {
+                    drain_started = Some(clock.now());
+                }
+            }
+            _ = tick.tick() => {}
+        }
+        let now = clock.now();
+        let s = &shared;
+        if s.pending.load(Ordering::Relaxed) > 0 {
+            if drain_started.is_some() && !closing {
+                // Finish what is in flight, then close.
+                conn.as_mut().graceful_shutdown();
+                closing = true;
+            }
+            continue;
+        }
+        let head = s.head_started.load(Ordering::Relaxed);
+        let quiet = now.saturating_sub(s.last_activity.load(Ordering::Relaxed));
+        let cut = if head != 0 {
+            // A half-read request: too slow, or the server is draining.
+            drain_started.is_some() || now - head > limits.header_read.as_millis() as u64
+        } else {
+            quiet > limits.keep_alive.as_millis() as u64
+                || drain_started.is_some_and(|d| now - d > limits.drain_idle.as_millis() as u64)
+        };
+        if cut {
+            return;
+        }
+    }
+}
+
+/// Logs accept errors at most once a second (a full file table fails every
+/// accept until a connection closes).
+struct AcceptErrors {
+    last: Option<Instant>,
+    suppressed: u64,
+}
+
+impl AcceptErrors {
+    fn report(&mut self, e: &io::Error) {
+        if self.last.is_some_and(|t| t.elapsed() < Duration::from_secs(1)) {
+            self.suppressed += 1;
+            return;
+        }
+        tracing::warn!(suppressed = self.suppressed, "accept error: {e}");
+        self.last = Some(Instant::now());
+        self.suppressed = 0;
+    }
+}
+
+/// Serves on `listener` until `shutdown` completes; then drains (see the
+/// module doc) for at most the configured grace period. An error when the
+/// grace period ran out with requests still in flight.
 pub async fn serve(
     listener: TcpListener,
     config: Config,
     shutdown: impl Future<Output = ()> + Send + 'static,
-) -> std::io::Result<()> {
+) -> io::Result<()> {
     let grace = Duration::from_millis(config.shutdown_grace_ms);
+    let limits = ConnectionLimits {
+        header_read: Duration::from_millis(config.header_read_timeout_ms),
+        keep_alive: Duration::from_millis(config.keep_alive_timeout_ms),
+        drain_idle: Duration::from_millis(config.drain_idle_ms),
+    };
+    let max_connections = config.effective_max_connections();
     let state = AppState::new(config);
     let app = router(state.clone());
-    let (fired, on_fire) = oneshot::channel::<()>();
-    let graceful = axum::serve(listener, app).with_graceful_shutdown(async move {
-        shutdown.await;
-        tracing::info!("shutting down: draining in-flight requests");
-        state.start_draining();
-        let _ = fired.send(());
-    });
-    let deadline = async move {
-        match on_fire.await {
-            Ok(()) => tokio::time::sleep(grace).await,
-            Err(_) => std::future::pending().await,
-        }
+    let mut builder = auto::Builder::new(TokioExecutor::new());
+    builder.http1().timer(hyper_util::rt::TokioTimer::new());
+    builder.http2().timer(hyper_util::rt::TokioTimer::new());
+    let builder = Arc::new(builder);
+    let clock = Clock(Instant::now());
+    let (drain_tx, drain_rx) = watch::channel(false);
+    let slots = Arc::new(Semaphore::new(max_connections));
+    let mut tasks = tokio::task::JoinSet::new();
+    let mut errors = AcceptErrors {
+        last: None,
+        suppressed: 0,
     };
-    tokio::select! {
-        result = graceful => result,
-        () = deadline => {
-            tracing::warn!("grace period over: exiting with requests still in flight");
-            Ok(())
+    tokio::pin!(shutdown);
+    loop {
+        // At the cap, wait for a connection to close before accepting.
+        let permit = tokio::select! {
+            p = slots.clone().acquire_owned() => match p {
+                Ok(p) => p,
+                Err(_) => break,
+            },
+            () = &mut shutdown => break,
+        };
+        let stream = tokio::select! {
+            accepted = listener.accept() => match accepted {
+                Ok((stream, _)) => stream,
+                Err(e) => {
+                    errors.report(&e);
+                    // Out of file descriptors or similar: let closes catch up.
+                    tokio::time::sleep(Duration::from_millis(50)).await;
+                    continue;
+                }
+            },
+            () = &mut shutdown => break,
+        };
+        // Reap finished connections without waiting.
+        while tasks.try_join_next().is_some() {}
+        let task = connection(
+            stream,
+            app.clone(),
+            state.clone(),
+            builder.clone(),
+            limits,
+            clock,
+            drain_rx.clone(),
+        );
+        tasks.spawn(async move {
+            let _permit = permit;
+            task.await;
+        });
+    }
+    tracing::info!(
+        connections = tasks.len(),
+        "shutting down: draining connections"
+    );
+    state.start_draining();
+    drop(listener);
+    let _ = drain_tx.send(true);
+    let drained = tokio::time::timeout(grace, async {
+        while tasks.join_next().await.is_some() {}
+    })
+    .await;
+    match drained {
+        Ok(()) => Ok(()),
+        Err(_) => {
+            let open = tasks.len();
+            tracing::error!(
+                connections = open,
+                "grace period over with requests still in flight: exiting anyway"
+            );
+            tasks.abort_all();
+            Err(io::Error::other(format!(
+                "the {} ms grace period ran out with {open} connection(s) still busy",
+                grace.as_millis()
+            )))
         }
     }
 }

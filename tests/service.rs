@@ -341,6 +341,8 @@ async fn shutdown_drains_in_flight_requests() {
 async fn over_the_concurrency_limit_is_a_503() {
     let mut config = Config::defaults();
     config.concurrency_limit = 1;
+    // No queue: a request that finds every slot busy is refused at once.
+    config.queue_length = 0;
     let s = start_with(config).await;
     let client = s.client.clone();
     let url = s.url("/v1/sample");

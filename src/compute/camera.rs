@@ -432,25 +432,42 @@ impl CameraPlan {
                 out.values
             }
         };
+        if let Some(i) = fov.iter().position(|&f| !(f > 0.0 && f < 180.0)) {
+            return Err(Error::unprocessable(
+                "/fov_interpolation",
+                format!(
+                    "the interpolated fov is {:?} degrees at t = {:?}, outside (0, 180): the fov method overshoots between these keys; use linear fov interpolation",
+                    fov[i], set.t[i]
+                ),
+            ));
+        }
         let values = &set.values;
-        Ok(set
-            .t
+        set.t
             .iter()
             .enumerate()
             .map(|(i, &t)| {
                 let q = self.track.at(t);
                 let forward = q * DVec3::NEG_Z;
                 let up = q * DVec3::Y;
-                CameraFrame {
+                let frame = CameraFrame {
                     t,
                     position: [values[3 * i], values[3 * i + 1], values[3 * i + 2]],
                     orientation: [q.x, q.y, q.z, q.w],
                     forward: forward.to_array(),
                     up: up.to_array(),
                     fov: fov[i],
+                };
+                let numbers = frame.orientation.iter().chain(&frame.forward).chain(&frame.up);
+                if numbers.clone().all(|x| x.is_finite()) {
+                    Ok(frame)
+                } else {
+                    Err(Error::unprocessable(
+                        "/keyframes",
+                        format!("the orientation is not finite in f64 at t = {t:?}"),
+                    ))
                 }
             })
-            .collect())
+            .collect()
     }
 }
 

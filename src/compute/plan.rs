@@ -71,6 +71,13 @@ pub struct Cursors {
     inverse: usize,
 }
 
+impl Cursors {
+    /// Back to the first segment, for another evaluating pass.
+    pub fn rewind_segment(&mut self) {
+        self.segment = 0;
+    }
+}
+
 impl SamplePlan {
     /// Validates the request and plans its samples (nothing is evaluated yet,
     /// except the arc-length table when one is needed).
@@ -134,10 +141,12 @@ impl SamplePlan {
             grid(&spec, b - a, None, limits)?;
         }
         let table = if by_distance || req.include_arc_length {
-            Some(
-                ArcLengthTable::new(curve.as_ref(), deadline.at)
-                    .map_err(|e| arc_error(e, deadline))?,
-            )
+            let table = ArcLengthTable::new(curve.as_ref(), deadline.at)
+                .map_err(|e| arc_error(e, deadline))?;
+            if !table.length().is_finite() {
+                return Err(arc_error(ArcLengthError::NotFinite, deadline));
+            }
+            Some(table)
         } else {
             None
         };
@@ -292,6 +301,18 @@ impl SamplePlan {
         deadline: Instant,
     ) -> Result<SampleSet, Error> {
         let start = range.start;
+        let (ts, distances) = self.parameters(range, cursors, deadline)?;
+        self.evaluate(start, ts, distances, self.order, cursors, deadline)
+    }
+
+    /// The parameters `t` of samples `range` and, with arc length, their
+    /// distances from the start (in order; keep `cursors` across chunks).
+    pub fn parameters(
+        &self,
+        range: Range<usize>,
+        cursors: &mut Cursors,
+        deadline: Instant,
+    ) -> Result<(Vec<f64>, Vec<f64>), Error> {
         let mut ts = Vec::with_capacity(range.len());
         let mut distances = Vec::new();
         for k in range {
@@ -303,16 +324,37 @@ impl SamplePlan {
             ts.push(t);
             distances.extend(s);
         }
+        if let Some(table) = self.table.as_ref().filter(|_| !self.by_distance) {
+            distances = self.distances(table, &ts, &mut cursors.distance, deadline)?;
+        }
+        if let Some(i) = distances.iter().position(|s| !s.is_finite()) {
+            return Err(Error::unprocessable(
+                "/include_arc_length",
+                format!(
+                    "the distance along the curve is not finite in f64 at t = {:?}: the curve is too large to measure",
+                    ts[i]
+                ),
+            ));
+        }
+        Ok((ts, distances))
+    }
+
+    /// Evaluates the curve at `ts` (samples `start..` of the plan, from
+    /// [`SamplePlan::parameters`]) up to `order`; `distances` become the
+    /// set's arc lengths.
+    pub fn evaluate(
+        &self,
+        start: usize,
+        ts: Vec<f64>,
+        distances: Vec<f64>,
+        order: Order,
+        cursors: &mut Cursors,
+        deadline: Instant,
+    ) -> Result<SampleSet, Error> {
         let curve = self.curve.as_ref();
         let mut segment = SegmentCursor::resume(curve.breaks(), cursors.segment);
-        let evaluated = sampling::evaluate_with(
-            curve,
-            ts,
-            self.order,
-            self.extrapolate,
-            deadline,
-            &mut segment,
-        );
+        let evaluated =
+            sampling::evaluate_with(curve, ts, order, self.extrapolate, deadline, &mut segment);
         cursors.segment = segment.segment();
         let mut set = evaluated.map_err(|e| match e {
             EvaluateError::TimedOut => Error::Timeout {
@@ -327,19 +369,13 @@ impl SamplePlan {
             return Err(Error::unprocessable(
                 "/keyframes",
                 format!(
-                    "the curve is not finite in f64 at t = {} (sample {}): the inputs are too large or too close together",
+                    "the curve is not finite in f64 at t = {:?} (sample {}): the inputs are too large or too close together",
                     set.t[i],
                     start + i
                 ),
             ));
         }
-        if let Some(table) = &self.table {
-            set.arc_length = if self.by_distance {
-                distances
-            } else {
-                self.distances(table, &set.t, &mut cursors.distance, deadline)?
-            };
-        }
+        set.arc_length = distances;
         Ok(set)
     }
 

@@ -1,21 +1,21 @@
-//! Route handlers. The computing ones parse, compute and serialise on the
-//! blocking pool, so that a large request never stalls the async threads.
+//! Route handlers. A computing request takes a compute slot once its body
+//! has been read, is charged to the memory budget before its answer is
+//! computed, and is parsed, computed and written on the blocking pool (see
+//! `stream`), so that a large request never stalls the async threads.
 
-use axum::body::{Body, Bytes};
 use axum::extract::State;
-use axum::http::{HeaderMap, HeaderValue, Method, Uri, header};
+use axum::http::{HeaderMap, HeaderName, HeaderValue, Method, Uri, header};
 use axum::response::{IntoResponse, Response};
 use serde::Serialize;
-use std::ops::Range;
 use std::sync::Arc;
-use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
 
-use tokio::sync::{mpsc, oneshot};
-
 use super::AppState;
+use super::admission;
 use super::extract::JsonBytes;
+use super::pieces;
 use super::represent::{self, Representation, negotiate};
+use super::stream::{self, Head, Hold, Pieces};
 use crate::api::{CoefficientsResponse, Rows, SampleResponse, parse};
 use crate::compute::camera::{CameraCursors, CameraPlan};
 use crate::compute::plan::Cursors;
@@ -50,18 +50,9 @@ fn json<T: Serialize>(value: &T) -> Result<Response, Error> {
     Ok(with_type(json_bytes(value, 256)?, "application/json"))
 }
 
-/// Runs `work` on the blocking pool.
-async fn blocking<T: Send + 'static>(
-    work: impl FnOnce() -> Result<T, Error> + Send + 'static,
-) -> Result<T, Error> {
-    tokio::task::spawn_blocking(work)
-        .await
-        .map_err(|e| Error::Internal {
-            detail: format!("the computation failed: {e}"),
-        })?
-}
-
-/// The JSON body of a sampled curve.
+/// The JSON document of a sampled curve, built whole in memory: the
+/// reference the streamed writer ([`pieces::SampleJson`]) matches byte for
+/// byte.
 pub fn sample_json(s: &Sampled) -> Result<Vec<u8>, Error> {
     let set = &s.samples;
     let dim = set.dim;
@@ -83,6 +74,190 @@ pub fn sample_json(s: &Sampled) -> Result<Vec<u8>, Error> {
     json_bytes(&response, 64 + set.len() * (1 + 3 * set.dim) * 20)
 }
 
+/// What a request's parsing and curve may take besides its answer, per
+/// byte of body (the parsed keys, their arrays, the curve's pieces).
+const MEMORY_PER_BODY_BYTE: usize = 8;
+/// What a streamed answer holds at once: the first pieces, the pieces in
+/// flight, one being written.
+const STREAM_BUFFER: usize = 8 * 1024 * 1024;
+
+/// Takes a compute slot for a request whose body has been read, and charges
+/// its parsing to the memory budget.
+async fn admit(state: &AppState, body: &[u8], deadline: crate::compute::Deadline) -> Result<Hold, Error> {
+    let slot = state.admission.slot(deadline.at).await?;
+    let charge = state
+        .admission
+        .memory()
+        .charge(body.len().saturating_mul(MEMORY_PER_BODY_BYTE))?;
+    Ok(Hold {
+        slot,
+        charges: vec![charge],
+    })
+}
+
+/// Answers `build`'s pieces (see [`stream::answer`]); `build` runs on the
+/// blocking pool and may charge the memory budget for its answer.
+async fn respond<P: Pieces>(
+    state: &AppState,
+    hold: Hold,
+    deadline: crate::compute::Deadline,
+    build: impl FnOnce(&MemoryBudgetRef) -> Result<(Head, P), Error> + Send + 'static,
+) -> Result<Response, Error> {
+    let memory = state.admission.memory().clone();
+    let charges = Arc::new(std::sync::Mutex::new(Vec::new()));
+    let kept = charges.clone();
+    stream::answer(
+        hold,
+        deadline.at,
+        state.config.request_timeout(),
+        move || {
+            let budget = MemoryBudgetRef { memory, charges: kept };
+            build(&budget)
+        },
+    )
+    .await
+}
+
+/// The memory budget as a build sees it: charges it makes live as long as
+/// the answer.
+pub struct MemoryBudgetRef {
+    memory: Arc<admission::MemoryBudget>,
+    charges: Arc<std::sync::Mutex<Vec<admission::Charge>>>,
+}
+
+impl MemoryBudgetRef {
+    /// Charges `bytes` for the rest of the answer (503 over the budget).
+    fn charge(&self, bytes: usize) -> Result<(), Error> {
+        let charge = self.memory.charge(bytes)?;
+        self.charges
+            .lock()
+            .unwrap_or_else(|e| e.into_inner())
+            .push(charge);
+        Ok(())
+    }
+}
+
+/// An answer already written whole.
+struct Whole(Option<Vec<u8>>);
+
+impl Pieces for Whole {
+    fn next(&mut self, _: Instant, out: &mut Vec<u8>) -> Result<bool, Error> {
+        if let Some(mut bytes) = self.0.take() {
+            out.append(&mut bytes);
+        }
+        Ok(false)
+    }
+}
+
+/// Header `name: value` of an answer.
+fn extra(name: &'static str, value: impl ToString) -> Option<(HeaderName, HeaderValue)> {
+    HeaderValue::from_str(&value.to_string())
+        .ok()
+        .map(|v| (HeaderName::from_static(name), v))
+}
+
+/// Bytes a row of `numbers` numbers takes in `representation`, about.
+fn row_bytes(representation: Representation, numbers: usize) -> usize {
+    match representation {
+        Representation::Binary => 4 * numbers,
+        _ => 24 * numbers + 16,
+    }
+}
+
+/// The answer of `/v1/sample` in `representation`, planned and charged.
+fn sample_pieces(
+    body: &[u8],
+    representation: Representation,
+    limits: &crate::compute::Limits,
+    deadline: crate::compute::Deadline,
+    memory: &MemoryBudgetRef,
+) -> Result<(Head, Box<dyn Pieces>), Error> {
+    let req = parse::from_slice_limited(body, limits.max_keyframes)?;
+    let plan = SamplePlan::new(req, limits, deadline)?;
+    let n = plan.len();
+    let dim = plan.curve.dimension();
+    let order = plan.order;
+    let arc = plan.has_arc_length();
+    let numbers = 1 + dim * (1 + order as usize) + usize::from(arc);
+    let whole = n.saturating_mul(row_bytes(representation, numbers));
+    match representation {
+        Representation::Json => {
+            memory.charge(
+                n.saturating_mul(pieces::SampleJson::BYTES_PER_SAMPLE)
+                    + whole.min(STREAM_BUFFER),
+            )?;
+            Ok((
+                Head {
+                    content_type: "application/json",
+                    extra: Vec::new(),
+                },
+                Box::new(pieces::SampleJson::new(plan)),
+            ))
+        }
+        Representation::Svg => {
+            if dim != 2 {
+                return Err(Error::NotAcceptable {
+                    detail: format!("image/svg+xml draws 2-D curves; this one has dimension {dim}"),
+                });
+            }
+            // Drawn whole: the samples, their path, the keys.
+            memory.charge(n.saturating_mul(8 * numbers + 24 * 2))?;
+            let keys = plan.keys.clone();
+            let svg = represent::svg(&plan.run()?.samples.values, &keys)?;
+            Ok((
+                Head {
+                    content_type: Representation::Svg.content_type(),
+                    extra: Vec::new(),
+                },
+                Box::new(Whole(Some(svg))),
+            ))
+        }
+        streamed => {
+            memory.charge(whole.min(STREAM_BUFFER))?;
+            let columns = represent::sample_columns(
+                dim,
+                order >= Order::First,
+                order == Order::Second,
+                arc,
+            );
+            let mut extra_headers: Vec<_> = [extra("x-count", n), extra("x-dimension", dim)]
+                .into_iter()
+                .flatten()
+                .collect();
+            let mut prefix = Vec::new();
+            match streamed {
+                Representation::Csv => {
+                    prefix.extend_from_slice(columns.as_bytes());
+                    prefix.extend_from_slice(b"\r\n");
+                }
+                Representation::Binary => extra_headers.extend(extra("x-columns", &columns)),
+                _ => {}
+            }
+            let rows = pieces::SampleRows {
+                plan,
+                cursors: Cursors::default(),
+            };
+            Ok((
+                Head {
+                    content_type: streamed.content_type(),
+                    extra: extra_headers,
+                },
+                Box::new(pieces::RowPieces::new(rows, streamed, prefix, b"")),
+            ))
+        }
+    }
+}
+
+impl Pieces for Box<dyn Pieces> {
+    fn next(&mut self, deadline: Instant, out: &mut Vec<u8>) -> Result<bool, Error> {
+        (**self).next(deadline, out)
+    }
+
+    fn error_line(&self, error: &Error) -> Option<Vec<u8>> {
+        (**self).error_line(error)
+    }
+}
+
 /// `POST /v1/sample`, in the representation the `Accept` header picks.
 pub async fn sample(
     State(state): State<AppState>,
@@ -91,271 +266,13 @@ pub async fn sample(
 ) -> Result<Response, Error> {
     use Representation::*;
     let representation = negotiate(&headers, &[Json, Csv, Ndjson, Binary, Svg])?;
-    let limits = state.config.limits();
     let deadline = state.deadline();
-    match representation {
-        Json => {
-            let body = blocking(move || {
-                let req = parse::from_slice_limited(&body, limits.max_keyframes)?;
-                sample_json(&compute::sample(req, &limits, deadline)?)
-            })
-            .await?;
-            Ok(with_type(body, "application/json"))
-        }
-        Svg => {
-            let body = blocking(move || {
-                let plan = SamplePlan::new(
-                    parse::from_slice_limited(&body, limits.max_keyframes)?,
-                    &limits,
-                    deadline,
-                )?;
-                let dim = plan.curve.dimension();
-                if dim != 2 {
-                    return Err(Error::NotAcceptable {
-                        detail: format!(
-                            "image/svg+xml draws 2-D curves; this one has dimension {dim}"
-                        ),
-                    });
-                }
-                let keys = plan.keys.clone();
-                represent::svg(&plan.run()?.samples.values, &keys)
-            })
-            .await?;
-            Ok(with_type(body, Svg.content_type()))
-        }
-        streamed => {
-            stream_rows(&state, streamed, move |limits, deadline| {
-                let req = parse::from_slice_limited(&body, limits.max_keyframes)?;
-                Ok(SampleRows {
-                    plan: SamplePlan::new(req, limits, deadline)?,
-                    cursors: Cursors::default(),
-                })
-            })
-            .await
-        }
-    }
-}
-
-/// Samples per streamed chunk.
-const CHUNK: usize = 4096;
-/// Chunks buffered between the computation and the connection.
-const CHUNKS_IN_FLIGHT: usize = 4;
-
-/// Something that writes the rows of a streamed answer, chunk by chunk.
-trait RowSource: Send + 'static {
-    /// Number of rows.
-    fn count(&self) -> usize;
-    /// Numbers per row after t (the `x-dimension` header).
-    fn dimension(&self) -> usize;
-    /// The names of the columns of a row in `representation` (the CSV
-    /// header row; the `x-columns` header of binary rows).
-    fn columns(&self, representation: Representation) -> String;
-    /// Appends rows `range` in `representation` to `out`.
-    fn write(
-        &mut self,
-        range: Range<usize>,
-        deadline: Instant,
-        representation: Representation,
-        out: &mut Vec<u8>,
-    ) -> Result<(), Error>;
-}
-
-/// The rows of `/v1/sample`.
-struct SampleRows {
-    plan: SamplePlan,
-    cursors: Cursors,
-}
-
-impl RowSource for SampleRows {
-    fn count(&self) -> usize {
-        self.plan.len()
-    }
-
-    fn dimension(&self) -> usize {
-        self.plan.curve.dimension()
-    }
-
-    fn columns(&self, _: Representation) -> String {
-        let order = self.plan.order;
-        represent::sample_columns(
-            self.dimension(),
-            order >= Order::First,
-            order == Order::Second,
-            self.plan.has_arc_length(),
-        )
-    }
-
-    fn write(
-        &mut self,
-        range: Range<usize>,
-        deadline: Instant,
-        representation: Representation,
-        out: &mut Vec<u8>,
-    ) -> Result<(), Error> {
-        let set = self.plan.chunk(range, &mut self.cursors, deadline)?;
-        match representation {
-            Representation::Csv => represent::csv_rows(&set, out),
-            Representation::Ndjson => represent::ndjson_rows(&set, out),
-            _ => represent::binary_rows(&set, out),
-        }
-        Ok(())
-    }
-}
-
-/// The frames of `/v1/camera-path`.
-struct CameraRows {
-    plan: CameraPlan,
-    cursors: CameraCursors,
-}
-
-impl RowSource for CameraRows {
-    fn count(&self) -> usize {
-        self.plan.len()
-    }
-
-    fn dimension(&self) -> usize {
-        represent::CAMERA_BINARY_DIMENSION
-    }
-
-    fn columns(&self, representation: Representation) -> String {
-        match representation {
-            Representation::Binary => represent::CAMERA_BINARY_COLUMNS,
-            _ => represent::CAMERA_CSV_COLUMNS,
-        }
-        .to_string()
-    }
-
-    fn write(
-        &mut self,
-        range: Range<usize>,
-        deadline: Instant,
-        representation: Representation,
-        out: &mut Vec<u8>,
-    ) -> Result<(), Error> {
-        for frame in self.plan.chunk(range, &mut self.cursors, deadline)? {
-            represent::camera_row(&frame, representation, out);
-        }
-        Ok(())
-    }
-}
-
-/// Streams CSV, NDJSON or binary rows: the first chunk is computed before
-/// the answer starts (so its errors are still problems), the rest while the
-/// connection drains, with at most a few chunks in memory. The time limit
-/// counts computing only, not waiting for a slow reader; a reader that takes
-/// no chunk for a whole time limit is dropped. Each stream holds a place of
-/// the stream limit (the concurrency limit) until it ends. An error after the
-/// first chunk ends the stream (with a last `{"error": ...}` line in NDJSON).
-async fn stream_rows<R: RowSource>(
-    state: &AppState,
-    representation: Representation,
-    build: impl FnOnce(&compute::Limits, compute::Deadline) -> Result<R, Error> + Send + 'static,
-) -> Result<Response, Error> {
-    let permit = state
-        .streams
-        .clone()
-        .try_acquire_owned()
-        .map_err(|_| Error::Overloaded)?;
+    let hold = admit(&state, &body, deadline).await?;
     let limits = state.config.limits();
-    let deadline = state.deadline();
-    let limit = state.config.request_timeout();
-    let runtime = tokio::runtime::Handle::current();
-    let (head_tx, head_rx) = oneshot::channel::<Result<(usize, usize, String), Error>>();
-    let (tx, rx) = mpsc::channel::<Result<Bytes, std::io::Error>>(CHUNKS_IN_FLIGHT);
-    let finished = Arc::new(AtomicBool::new(false));
-    let done = finished.clone();
-    tokio::task::spawn_blocking(move || {
-        let _permit = permit;
-        let started = Instant::now();
-        let mut source = match build(&limits, deadline) {
-            Ok(source) => source,
-            Err(e) => {
-                let _ = head_tx.send(Err(e));
-                return;
-            }
-        };
-        let count = source.count();
-        let columns = source.columns(representation);
-        let mut out = Vec::new();
-        if representation == Representation::Csv {
-            out.extend_from_slice(columns.as_bytes());
-            out.extend_from_slice(b"\r\n");
-        }
-        if let Err(e) = source.write(0..count.min(CHUNK), deadline.at, representation, &mut out) {
-            let _ = head_tx.send(Err(e));
-            return;
-        }
-        let _ = head_tx.send(Ok((count, source.dimension(), columns)));
-        // Computing time so far; waiting for the reader does not count.
-        let mut computing = started.elapsed();
-        let send = |item| {
-            runtime
-                .block_on(tokio::time::timeout(limit, tx.send(item)))
-                .is_ok_and(|sent| sent.is_ok())
-        };
-        if !send(Ok(Bytes::from(out))) {
-            return;
-        }
-        for start in (CHUNK..count).step_by(CHUNK) {
-            let began = Instant::now();
-            let chunk_deadline = began + limit.saturating_sub(computing);
-            let mut out = Vec::with_capacity(CHUNK * 64);
-            let item = match source.write(
-                start..(start + CHUNK).min(count),
-                chunk_deadline,
-                representation,
-                &mut out,
-            ) {
-                Ok(()) => Ok(Bytes::from(out)),
-                Err(e) if representation == Representation::Ndjson => {
-                    let line = serde_json::json!({"error": {"status": e.status(), "title": e.title(), "detail": e.detail(), "pointer": e.pointer()}});
-                    // The error line is the stream's honest end.
-                    if send(Ok(Bytes::from(format!("{line}\n")))) {
-                        done.store(true, Ordering::Release);
-                    }
-                    return;
-                }
-                Err(e) => Err(std::io::Error::other(e.to_string())),
-            };
-            computing += began.elapsed();
-            let failed = item.is_err();
-            if !send(item) || failed {
-                return;
-            }
-        }
-        done.store(true, Ordering::Release);
-    });
-    let (count, dimension, columns) = head_rx.await.map_err(|_| Error::Internal {
-        detail: "the computation stopped before it began".into(),
-    })??;
-    // poll_fn keeps answering None once the channel is done (the body may be
-    // polled again after its end). A channel that closes before the producer
-    // said it was done (a dropped reader timed out, or a panic) ends the body
-    // with an error, so the connection is cut rather than the answer looking
-    // complete.
-    let mut rx = rx;
-    let mut aborted = false;
-    let stream = futures_util::stream::poll_fn(move |cx| match rx.poll_recv(cx) {
-        std::task::Poll::Ready(None) if !aborted && !finished.load(Ordering::Acquire) => {
-            aborted = true;
-            std::task::Poll::Ready(Some(Err(std::io::Error::other("the stream was cut short"))))
-        }
-        other => other,
-    });
-    let mut response = Response::new(Body::from_stream(stream));
-    let h = response.headers_mut();
-    h.insert(
-        header::CONTENT_TYPE,
-        HeaderValue::from_static(representation.content_type()),
-    );
-    h.insert("x-count", HeaderValue::from(count));
-    h.insert("x-dimension", HeaderValue::from(dimension));
-    if representation == Representation::Binary
-        && let Ok(v) = HeaderValue::from_str(&columns)
-    {
-        h.insert("x-columns", v);
-    }
-    Ok(response)
+    respond(&state, hold, deadline, move |memory| {
+        sample_pieces(&body, representation, &limits, deadline, memory)
+    })
+    .await
 }
 
 /// `POST /v1/coefficients`.
@@ -363,8 +280,10 @@ pub async fn coefficients(
     State(state): State<AppState>,
     JsonBytes(body): JsonBytes,
 ) -> Result<Response, Error> {
+    let deadline = state.deadline();
+    let hold = admit(&state, &body, deadline).await?;
     let limits = state.config.limits();
-    let body = blocking(move || {
+    respond(&state, hold, deadline, move |_| {
         let req = parse::from_slice_limited(&body, limits.max_keyframes)?;
         let Coefficients {
             method,
@@ -386,10 +305,16 @@ pub async fn coefficients(
             segments,
             continuity,
         };
-        json_bytes(&response, 256 + response.segments.len() * 128)
+        let bytes = json_bytes(&response, 256 + response.segments.len() * 128)?;
+        Ok((
+            Head {
+                content_type: "application/json",
+                extra: Vec::new(),
+            },
+            Whole(Some(bytes)),
+        ))
     })
-    .await?;
-    Ok(with_type(body, "application/json"))
+    .await
 }
 
 /// `POST /v1/easing`.
@@ -397,23 +322,33 @@ pub async fn easing(
     State(state): State<AppState>,
     JsonBytes(body): JsonBytes,
 ) -> Result<Response, Error> {
+    let deadline = state.deadline();
+    let hold = admit(&state, &body, deadline).await?;
     let limits = state.config.limits();
-    let body = blocking(move || {
+    respond(&state, hold, deadline, move |memory| {
         let req: crate::api::EasingRequest =
             parse::from_slice_limited(&body, limits.max_keyframes)?;
+        let count = req.count.unwrap_or(compute::timing::DEFAULT_EASING_COUNT) as usize;
+        memory.charge(count.saturating_mul(64))?;
         let (x, y) = compute::timing::easing_samples(&req, &limits)?;
         let response = crate::api::EasingResponse {
             easing: &req.easing.0,
             x: &x,
             y: &y,
         };
-        json_bytes(&response, 64 + x.len() * 40)
+        let bytes = json_bytes(&response, 64 + x.len() * 40)?;
+        Ok((
+            Head {
+                content_type: "application/json",
+                extra: Vec::new(),
+            },
+            Whole(Some(bytes)),
+        ))
     })
-    .await?;
-    Ok(with_type(body, "application/json"))
+    .await
 }
 
-/// `POST /v1/camera-path`, as JSON, or streamed CSV, NDJSON or f32 rows.
+/// `POST /v1/camera-path`, as JSON, CSV, NDJSON or f32 rows.
 pub async fn camera_path(
     State(state): State<AppState>,
     headers: HeaderMap,
@@ -421,30 +356,60 @@ pub async fn camera_path(
 ) -> Result<Response, Error> {
     use Representation::*;
     let representation = negotiate(&headers, &[Json, Csv, Ndjson, Binary])?;
-    if representation != Json {
-        return stream_rows(&state, representation, move |limits, deadline| {
-            let req = parse::from_slice_limited(&body, limits.max_keyframes)?;
-            Ok(CameraRows {
-                plan: CameraPlan::new(req, limits, deadline)?,
-                cursors: CameraCursors::default(),
-            })
-        })
-        .await;
-    }
-    let limits = state.config.limits();
     let deadline = state.deadline();
-    let body = blocking(move || {
+    let hold = admit(&state, &body, deadline).await?;
+    let limits = state.config.limits();
+    respond(&state, hold, deadline, move |memory| {
         let req = parse::from_slice_limited(&body, limits.max_keyframes)?;
-        let path = compute::camera::camera_path(req, &limits, deadline)?;
-        let response = crate::api::CameraResponse {
-            fps: path.fps,
-            count: path.frames.len(),
-            frames: path.frames,
+        let plan = CameraPlan::new(req, &limits, deadline)?;
+        let n = plan.len();
+        let numbers = 15;
+        memory.charge(
+            n.saturating_mul(row_bytes(representation, numbers))
+                .min(STREAM_BUFFER),
+        )?;
+        let (prefix, suffix, extra_headers) = match representation {
+            Json => {
+                let mut prefix = b"{\"fps\":".to_vec();
+                represent::number(&mut prefix, plan.fps);
+                prefix.extend_from_slice(format!(",\"count\":{n},\"frames\":[").as_bytes());
+                (prefix, &b"]}"[..], Vec::new())
+            }
+            Csv => {
+                let mut prefix = represent::CAMERA_CSV_COLUMNS.as_bytes().to_vec();
+                prefix.extend_from_slice(b"\r\n");
+                (prefix, &b""[..], Vec::new())
+            }
+            Binary => (
+                Vec::new(),
+                &b""[..],
+                [
+                    extra("x-columns", represent::CAMERA_BINARY_COLUMNS),
+                    extra("x-dimension", represent::CAMERA_BINARY_DIMENSION),
+                ]
+                .into_iter()
+                .flatten()
+                .collect(),
+            ),
+            _ => (Vec::new(), &b""[..], Vec::new()),
         };
-        json_bytes(&response, 64 + response.count * 200)
+        let mut extra_headers: Vec<_> = extra_headers;
+        if representation != Json {
+            extra_headers.extend(extra("x-count", n));
+        }
+        let rows = pieces::CameraRows {
+            plan,
+            cursors: CameraCursors::default(),
+        };
+        Ok((
+            Head {
+                content_type: representation.content_type(),
+                extra: extra_headers,
+            },
+            pieces::RowPieces::new(rows, representation, prefix, suffix),
+        ))
     })
-    .await?;
-    Ok(with_type(body, "application/json"))
+    .await
 }
 
 /// `GET /`: the playground page, self-contained.
@@ -460,9 +425,19 @@ pub async fn methods() -> Result<Response, Error> {
     json(&crate::method::catalogue::catalogue())
 }
 
-/// `GET /healthz`.
+/// `GET /healthz`: the process is alive (also while draining).
 pub async fn healthz() -> Response {
     with_type(r#"{"status":"ok"}"#, "application/json")
+}
+
+/// `GET /readyz`: whether to send this server requests; 503 from the moment
+/// draining starts, so that a load balancer stops before the listener closes.
+pub async fn readyz(State(state): State<AppState>) -> Response {
+    if state.is_draining() {
+        Error::ShuttingDown.into_response()
+    } else {
+        with_type(r#"{"status":"ready"}"#, "application/json")
+    }
 }
 
 /// `GET /openapi.yaml`.

@@ -10,10 +10,10 @@ use std::time::Instant;
 use axum::extract::{MatchedPath, Request, State};
 use axum::http::Method;
 use axum::middleware::Next;
-use axum::response::{IntoResponse, Response};
+use axum::response::Response;
 
 use super::AppState;
-use crate::error::Error;
+use crate::error::{ECHO_LIMIT, shortened};
 
 /// Upper bounds of the latency histogram buckets, in seconds.
 const BUCKETS: [f64; 14] = [
@@ -127,17 +127,6 @@ fn round_to(x: f64, per_unit: f64) -> f64 {
     (x * per_unit).round() / per_unit
 }
 
-/// The longest path a log line repeats.
-const LOGGED_PATH: usize = 256;
-
-/// A path cut to [`LOGGED_PATH`] characters for the log.
-fn shortened(path: &str) -> String {
-    match path.char_indices().nth(LOGGED_PATH) {
-        Some((at, _)) => format!("{}…", &path[..at]),
-        None => path.to_string(),
-    }
-}
-
 /// Counts a request as in flight until dropped (also when the client goes
 /// away and the request's future is dropped unfinished).
 struct InFlight<'a>(&'a AtomicI64);
@@ -165,14 +154,10 @@ pub async fn track(State(state): State<AppState>, req: Request, next: Next) -> R
         .get::<MatchedPath>()
         .map(|p| p.as_str().to_string())
         .unwrap_or_else(|| "unmatched".to_string());
-    let path = shortened(req.uri().path());
+    let path = shortened(req.uri().path(), ECHO_LIMIT);
     let metrics = &state.metrics;
     let guard = InFlight::enter(&metrics.in_flight);
-    let response = if state.is_draining() && route != "/healthz" {
-        Error::ShuttingDown.into_response()
-    } else {
-        next.run(req).await
-    };
+    let response = next.run(req).await;
     drop(guard);
     let seconds = start.elapsed().as_secs_f64();
     let status = response.status().as_u16();

@@ -1,28 +1,26 @@
 //! The HTTP face of the service: routes, middleware, limits.
 
+pub mod admission;
 pub mod extract;
 pub mod handlers;
 pub mod metrics;
+pub mod pieces;
 pub mod problem;
 pub mod represent;
+pub mod stream;
 
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
 
 use axum::Router;
-use axum::error_handling::HandleErrorLayer;
 use axum::extract::DefaultBodyLimit;
 use axum::http::{HeaderName, HeaderValue, Method, header};
 use axum::routing::{get, post};
-use tower::limit::GlobalConcurrencyLimitLayer;
-use tower::load_shed::LoadShedLayer;
-use tower::timeout::TimeoutLayer;
-use tower::{BoxError, ServiceBuilder};
 use tower_http::compression::CompressionLayer;
 use tower_http::cors::{AllowOrigin, CorsLayer};
 
 use crate::config::Config;
-use crate::error::Error;
+use admission::Admission;
 use metrics::Metrics;
 
 /// Every route the server answers, as (verb, path). The OpenAPI document
@@ -30,6 +28,7 @@ use metrics::Metrics;
 pub const ROUTES: &[(&str, &str)] = &[
     ("GET", "/"),
     ("GET", "/healthz"),
+    ("GET", "/readyz"),
     ("GET", "/openapi.yaml"),
     ("GET", "/metrics"),
     ("GET", "/v1/methods"),
@@ -44,8 +43,8 @@ pub const ROUTES: &[(&str, &str)] = &[
 pub struct AppState {
     pub config: Arc<Config>,
     pub metrics: Arc<Metrics>,
-    /// Places for streamed answers, which outlive their handlers.
-    pub streams: Arc<tokio::sync::Semaphore>,
+    /// Compute slots, their queue and the memory budget.
+    pub admission: Arc<Admission>,
     draining: Arc<AtomicBool>,
 }
 
@@ -53,14 +52,20 @@ impl AppState {
     /// Fresh state for a server with `config`.
     pub fn new(config: Config) -> Self {
         Self {
-            streams: Arc::new(tokio::sync::Semaphore::new(config.concurrency_limit.max(1))),
+            admission: Arc::new(Admission::new(
+                config.compute_slots(),
+                config.queue_length,
+                std::time::Duration::from_millis(config.queue_wait_ms),
+                config.memory_budget_bytes,
+            )),
             config: Arc::new(config),
             metrics: Arc::new(Metrics::default()),
             draining: Arc::new(AtomicBool::new(false)),
         }
     }
 
-    /// From now on, new requests get 503 while in-flight ones finish.
+    /// From now on `/readyz` answers 503 (a load balancer stops sending);
+    /// requests still arriving are served, with `connection: close`.
     pub fn start_draining(&self) {
         self.draining.store(true, Ordering::SeqCst);
     }
@@ -76,21 +81,6 @@ impl AppState {
     /// Whether the server is draining.
     pub fn is_draining(&self) -> bool {
         self.draining.load(Ordering::SeqCst)
-    }
-}
-
-/// Maps the errors of the load-shedding and timeout layers.
-async fn layer_error(state: AppState, err: BoxError) -> Error {
-    if err.is::<tower::timeout::error::Elapsed>() {
-        Error::Timeout {
-            limit_ms: state.config.request_timeout_ms,
-        }
-    } else if err.is::<tower::load_shed::error::Overloaded>() {
-        Error::Overloaded
-    } else {
-        Error::Internal {
-            detail: err.to_string(),
-        }
     }
 }
 
@@ -113,34 +103,25 @@ fn cors(config: &Config) -> CorsLayer {
             HeaderName::from_static("x-dimension"),
             HeaderName::from_static("x-count"),
             HeaderName::from_static("x-columns"),
+            HeaderName::from_static("retry-after"),
         ])
 }
 
 /// The application: every route with its middleware.
 pub fn router(state: AppState) -> Router {
     let config = state.config.clone();
-    let shed_state = state.clone();
-    // Only the computing routes are limited: health and metrics stay
-    // answerable under load.
-    let limited = ServiceBuilder::new()
-        .layer(HandleErrorLayer::new(move |err: BoxError| {
-            layer_error(shed_state.clone(), err)
-        }))
-        .layer(LoadShedLayer::new())
-        .layer(GlobalConcurrencyLimitLayer::new(
-            config.concurrency_limit.max(1),
-        ))
-        .layer(TimeoutLayer::new(config.request_timeout()));
+    // The computing routes take a compute slot in their handlers, once the
+    // body is read; health, readiness and metrics never wait for one.
     let api = Router::new()
         .route("/v1/sample", post(handlers::sample))
         .route("/v1/coefficients", post(handlers::coefficients))
         .route("/v1/easing", post(handlers::easing))
         .route("/v1/camera-path", post(handlers::camera_path))
-        .route("/v1/methods", get(handlers::methods))
-        .route_layer(limited);
+        .route("/v1/methods", get(handlers::methods));
     Router::new()
         .route("/", get(handlers::playground))
         .route("/healthz", get(handlers::healthz))
+        .route("/readyz", get(handlers::readyz))
         .route("/openapi.yaml", get(handlers::openapi))
         .route("/metrics", get(handlers::metrics))
         .merge(api)

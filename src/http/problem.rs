@@ -4,7 +4,7 @@ use axum::http::{HeaderValue, StatusCode, header};
 use axum::response::{IntoResponse, Response};
 use serde::Serialize;
 
-use crate::error::Error;
+use crate::error::{ECHO_LIMIT, Error, shortened};
 
 /// The media type of every error body.
 pub const PROBLEM_JSON: &str = "application/problem+json";
@@ -24,12 +24,15 @@ impl IntoResponse for Error {
     fn into_response(self) -> Response {
         let status =
             StatusCode::from_u16(self.status()).unwrap_or(StatusCode::INTERNAL_SERVER_ERROR);
+        // A detail or pointer that repeats a client's text (an unknown field
+        // of megabytes) is cut.
+        let pointer = self.pointer().map(|p| shortened(p, 4 * ECHO_LIMIT));
         let problem = Problem {
             kind: format!("tag:inbetween,2026:problem/{}", self.slug()),
             title: self.title(),
             status: self.status(),
-            detail: self.detail(),
-            pointer: self.pointer(),
+            detail: shortened(&self.detail(), 4 * ECHO_LIMIT),
+            pointer: pointer.as_deref(),
         };
         let body = serde_json::to_vec(&problem).unwrap_or_default();
         let mut response = (status, body).into_response();
@@ -37,6 +40,11 @@ impl IntoResponse for Error {
         headers.insert(header::CONTENT_TYPE, HeaderValue::from_static(PROBLEM_JSON));
         if status == StatusCode::SERVICE_UNAVAILABLE {
             headers.insert(header::RETRY_AFTER, HeaderValue::from_static("1"));
+        }
+        // A body refused for its size is being thrown away: the connection
+        // closes after this answer.
+        if matches!(self, Error::TooLarge { pointer: None, .. } | Error::BodyTimeout { .. }) {
+            headers.insert(header::CONNECTION, HeaderValue::from_static("close"));
         }
         response
     }

@@ -5,7 +5,6 @@ use std::io::Write;
 
 use axum::http::HeaderMap;
 use axum::http::header::ACCEPT;
-use serde::Serialize;
 
 use crate::api::CameraFrame;
 use crate::curve::Point;
@@ -110,10 +109,24 @@ pub fn negotiate(headers: &HeaderMap, offered: &[Representation]) -> Result<Repr
     })
 }
 
-/// Writes a number as JSON does (shortest round trip; exponent form for large ones).
-fn number(out: &mut Vec<u8>, x: f64) {
-    // Writing into a Vec cannot fail.
-    let _ = serde_json::to_writer(&mut *out, &x);
+/// Writes a finite number as serde_json does (ryu's shortest round trip,
+/// exponent form for large and small ones), so that every writer of an
+/// answer prints the same bytes. Callers check finiteness first.
+pub fn number(out: &mut Vec<u8>, x: f64) {
+    debug_assert!(x.is_finite());
+    out.extend_from_slice(ryu::Buffer::new().format_finite(x).as_bytes());
+}
+
+/// `[x0,x1,...]` as JSON.
+pub fn number_array(out: &mut Vec<u8>, xs: &[f64]) {
+    out.push(b'[');
+    for (i, &x) in xs.iter().enumerate() {
+        if i > 0 {
+            out.push(b',');
+        }
+        number(out, x);
+    }
+    out.push(b']');
 }
 
 /// Column names of one coordinate set: `value` in 1-D, else x, y, z, w.
@@ -163,53 +176,71 @@ pub fn csv_rows(set: &SampleSet, out: &mut Vec<u8>) {
     }
 }
 
-#[derive(Serialize)]
-struct NdjsonSample<'a> {
-    t: f64,
-    value: &'a [f64],
-    #[serde(skip_serializing_if = "Option::is_none")]
-    derivative: Option<&'a [f64]>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    second_derivative: Option<&'a [f64]>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    arc_length: Option<f64>,
-}
-
-/// NDJSON lines of a chunk of samples.
+/// NDJSON lines of a chunk of samples:
+/// `{"t":..,"value":[..],"derivative":[..],"second_derivative":[..],"arc_length":..}`.
 pub fn ndjson_rows(set: &SampleSet, out: &mut Vec<u8>) {
     let dim = set.dim;
     for i in 0..set.len() {
         let range = i * dim..(i + 1) * dim;
-        let line = NdjsonSample {
-            t: set.t[i],
-            value: &set.values[range.clone()],
-            derivative: set.d1.get(range.clone()),
-            second_derivative: set.d2.get(range),
-            arc_length: set.arc_length.get(i).copied(),
-        };
-        let _ = serde_json::to_writer(&mut *out, &line);
-        out.push(b'\n');
+        out.extend_from_slice(b"{\"t\":");
+        number(out, set.t[i]);
+        out.extend_from_slice(b",\"value\":");
+        number_array(out, &set.values[range.clone()]);
+        if let Some(d1) = set.d1.get(range.clone()) {
+            out.extend_from_slice(b",\"derivative\":");
+            number_array(out, d1);
+        }
+        if let Some(d2) = set.d2.get(range) {
+            out.extend_from_slice(b",\"second_derivative\":");
+            number_array(out, d2);
+        }
+        if let Some(&s) = set.arc_length.get(i) {
+            out.extend_from_slice(b",\"arc_length\":");
+            number(out, s);
+        }
+        out.extend_from_slice(b"}\n");
     }
 }
 
-/// Little-endian f32 rows of a chunk of samples, with the columns of
-/// [`sample_columns`]: t, the values, the derivatives asked for, the
-/// distance from the start.
-pub fn binary_rows(set: &SampleSet, out: &mut Vec<u8>) {
-    let dim = set.dim;
-    let f32s = |out: &mut Vec<u8>, xs: &[f64]| {
-        for &x in xs {
-            out.extend_from_slice(&(x as f32).to_le_bytes());
+/// Appends `xs` as little-endian f32; a number outside f32's range (which
+/// would become an infinity) is refused.
+fn f32s(out: &mut Vec<u8>, xs: &[f64]) -> Result<(), f64> {
+    for &x in xs {
+        let y = x as f32;
+        if !y.is_finite() {
+            return Err(x);
         }
-    };
+        out.extend_from_slice(&y.to_le_bytes());
+    }
+    Ok(())
+}
+
+/// The error of a number that f32 rows cannot carry.
+fn outside_f32(x: f64, row: usize) -> Error {
+    Error::unprocessable(
+        "/keyframes",
+        format!(
+            "row {row} holds {x:?}, outside f32's range (about 3.4e38): application/octet-stream cannot carry it; ask for JSON, CSV or NDJSON"
+        ),
+    )
+}
+
+/// Little-endian f32 rows of a chunk of samples (rows `first..`), with the
+/// columns of [`sample_columns`]: t, the values, the derivatives asked
+/// for, the distance from the start.
+pub fn binary_rows(set: &SampleSet, first: usize, out: &mut Vec<u8>) -> Result<(), Error> {
+    let dim = set.dim;
     for i in 0..set.len() {
         let row = i * dim..(i + 1) * dim;
-        f32s(out, &[set.t[i]]);
-        for col in [&set.values, &set.d1, &set.d2] {
-            f32s(out, col.get(row.clone()).unwrap_or(&[]));
-        }
-        f32s(out, set.arc_length.get(i..i + 1).unwrap_or(&[]));
+        let written = f32s(out, &[set.t[i]]).and_then(|()| {
+            for col in [&set.values, &set.d1, &set.d2] {
+                f32s(out, col.get(row.clone()).unwrap_or(&[]))?;
+            }
+            f32s(out, set.arc_length.get(i..i + 1).unwrap_or(&[]))
+        });
+        written.map_err(|x| outside_f32(x, first + i))?;
     }
+    Ok(())
 }
 
 /// The CSV columns of camera frames.
@@ -219,8 +250,14 @@ pub const CAMERA_BINARY_COLUMNS: &str = "t,x,y,z,qx,qy,qz,qw,fov";
 /// Numbers after t in a binary camera row: position 3, quaternion 4, fov 1.
 pub const CAMERA_BINARY_DIMENSION: usize = 8;
 
-/// One camera frame in CSV, NDJSON or binary.
-pub fn camera_row(frame: &CameraFrame, representation: Representation, out: &mut Vec<u8>) {
+/// One camera frame (row `row`) in CSV, NDJSON, JSON (an element of
+/// `frames`) or binary.
+pub fn camera_row(
+    frame: &CameraFrame,
+    row: usize,
+    representation: Representation,
+    out: &mut Vec<u8>,
+) -> Result<(), Error> {
     match representation {
         Representation::Csv => {
             number(out, frame.t);
@@ -237,22 +274,28 @@ pub fn camera_row(frame: &CameraFrame, representation: Representation, out: &mut
             }
             out.extend_from_slice(b"\r\n");
         }
-        Representation::Ndjson => {
+        Representation::Ndjson | Representation::Json => {
+            if representation == Representation::Json && row > 0 {
+                out.push(b',');
+            }
             let _ = serde_json::to_writer(&mut *out, frame);
-            out.push(b'\n');
+            if representation == Representation::Ndjson {
+                out.push(b'\n');
+            }
         }
         Representation::Binary => {
-            for x in [frame.t]
+            let row_values: Vec<f64> = [frame.t]
                 .iter()
                 .chain(&frame.position)
                 .chain(&frame.orientation)
                 .chain([&frame.fov])
-            {
-                out.extend_from_slice(&(*x as f32).to_le_bytes());
-            }
+                .copied()
+                .collect();
+            f32s(out, &row_values).map_err(|x| outside_f32(x, row))?;
         }
-        Representation::Json | Representation::Svg => {}
+        Representation::Svg => {}
     }
+    Ok(())
 }
 
 /// Pixel sizes of the SVG drawing: its width, margins around the data (room
