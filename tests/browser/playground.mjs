@@ -1,23 +1,49 @@
-// Browser test of the playground page (GET /) in headless Chromium, driven by
-// playwright-core: load the page, add three keyframes by clicking the canvas,
-// and find a successful /v1/sample call and the drawn curve. Saves a
-// screenshot. Run by .ci/run (needs /usr/bin/chromium); cargo test does not.
+// Browser tests in headless Chromium, driven by playwright-core. Run by .ci/run
+// (needs /usr/bin/chromium and rsvg-convert); cargo test does not.
 //
 //   node tests/browser/playground.mjs [path/to/inbetween] [screenshot.png]
+//
+// 1. The playground page (GET /): the worked example, its timing plots, play,
+//    compare, the 3-D camera view, adding / dragging / removing keys, the curl
+//    line; any console error fails. Saves a screenshot of the example paused
+//    mid-path (docs/playground.png is made with PLAYGROUND_ADDR=127.0.0.1:8080).
+// 2. The server's SVG of a 2-D curve draws the same curve in rsvg-convert and
+//    in Chromium.
+//
+// Environment:
+//   PLAYGROUND_ADDR  address the server listens on (default 127.0.0.1:0, any port)
+//   PLAYGROUND_HTML  development aid: serve this file for GET / instead of the
+//                    page built into the binary (to try a page without a rebuild)
+//   RSVG_CONVERT     rsvg-convert binary (default rsvg-convert)
+//   CHROMIUM         browser binary (default /usr/bin/chromium)
 
-import { spawn } from "node:child_process";
+import { execFile, spawn } from "node:child_process";
+import { mkdtemp, readFile, rm, writeFile } from "node:fs/promises";
+import { tmpdir } from "node:os";
+import { join } from "node:path";
 import { createInterface } from "node:readline";
+import { promisify } from "node:util";
 import { chromium } from "playwright-core";
 
 const binary = process.argv[2] ?? "target/debug/inbetween";
 const screenshot = process.argv[3] ?? "target/playground.png";
+const listenAddr = process.env.PLAYGROUND_ADDR ?? "127.0.0.1:0";
+const pageOverride = process.env.PLAYGROUND_HTML;
+const rsvgConvert = process.env.RSVG_CONVERT ?? "rsvg-convert";
 const browserPath = process.env.CHROMIUM ?? "/usr/bin/chromium";
+const COLORS = { curve: [0x0b, 0x63, 0xce], compare: [0x2f, 0x9e, 0x44], marker: [0xfc, 0xc4, 0x19], ink: [0x1d, 0x24, 0x33] };
+
 // A rejection after `ms`; unref'd, so a pending limit never keeps node alive.
 const limit = (ms, what) =>
   new Promise((_, reject) => setTimeout(() => reject(new Error(`timed out: ${what}`)), ms).unref());
+const sleep = ms => new Promise(resolve => setTimeout(resolve, ms));
+
+function check(condition, message) {
+  if (!condition) throw new Error(message);
+}
 
 function startServer() {
-  const server = spawn(binary, ["--addr", "127.0.0.1:0", "--log-format", "json"], {
+  const server = spawn(binary, ["--addr", listenAddr, "--log-format", "json"], {
     stdio: ["ignore", "pipe", "inherit"],
   });
   const address = new Promise((resolve, reject) => {
@@ -35,9 +61,322 @@ function startServer() {
   return { server, address: Promise.race([address, limit(30000, "server start")]) };
 }
 
+// In the page: pixels of a canvas near an RGB colour, their count and centroid (CSS pixels).
+function pixelsNear(page, selector, rgb, tolerance = 40) {
+  return page.evaluate(([selector, rgb, tolerance]) => {
+    const c = document.querySelector(selector);
+    const data = c.getContext("2d").getImageData(0, 0, c.width, c.height).data;
+    const ratio = c.width / c.clientWidth;
+    let count = 0, sx = 0, sy = 0;
+    for (let i = 0; i < data.length; i += 4) {
+      if (data[i + 3] < 128) continue;
+      const d = Math.hypot(data[i] - rgb[0], data[i + 1] - rgb[1], data[i + 2] - rgb[2]);
+      if (d > tolerance) continue;
+      const p = i / 4;
+      count++; sx += p % c.width; sy += Math.floor(p / c.width);
+    }
+    return { count, x: count ? sx / count / ratio : NaN, y: count ? sy / count / ratio : NaN };
+  }, [selector, rgb, tolerance]);
+}
+
+// In the page: a digest of a canvas's pixels, to tell whether it changed.
+function canvasDigest(page, selector) {
+  return page.evaluate(selector => {
+    const c = document.querySelector(selector);
+    const data = c.getContext("2d").getImageData(0, 0, c.width, c.height).data;
+    let h = 0;
+    for (let i = 0; i < data.length; i++) h = (h * 31 + data[i]) | 0;
+    return h;
+  }, selector);
+}
+
+// The request of a curl line as the page shows it: `curl -s URL -H '...' -d '<json>'`.
+function parseCurl(line) {
+  const m = /^curl -s (\S+) -H 'content-type: application\/json' -d '(.*)'$/.exec(line);
+  check(m, `curl line not of the expected form: ${line}`);
+  return { url: m[1], body: m[2].replaceAll("'\\''", "'") };
+}
+
+async function postJson(url, body) {
+  const res = await fetch(url, { method: "POST", headers: { "content-type": "application/json" }, body });
+  return { status: res.status, data: await res.json() };
+}
+
+const waitForSample = (page, test) =>
+  page.waitForResponse(r => r.url().endsWith("/v1/sample") && r.request().method() === "POST" &&
+    test(JSON.parse(r.request().postData() ?? "{}")));
+
+const easeInOutCubic = x => (x < 0.5 ? 4 * x ** 3 : 1 - (-2 * x + 2) ** 3 / 2);
+
+async function testPlayground(browser, addr, log) {
+  const origin = `http://${addr}`;
+  const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
+  page.setDefaultTimeout(30000);
+  const errors = [];
+  page.on("console", m => { if (m.type() === "error") errors.push(`console error: ${m.text()}`); });
+  page.on("pageerror", e => errors.push(`page error: ${e.message}`));
+  page.on("request", r => {
+    if (!r.url().startsWith(origin + "/")) errors.push(`request outside the service: ${r.url()}`);
+    if (r.url().endsWith("/favicon.ico")) errors.push("the page asked for /favicon.ico");
+  });
+  if (pageOverride) {
+    const html = await readFile(pageOverride, "utf8");
+    await page.route(`${origin}/`, route => route.fulfill({ contentType: "text/html; charset=utf-8", body: html }));
+  }
+  try {
+    await exercise(page, origin, log);
+  } catch (e) {
+    throw errors.length ? new Error(`${e.message}; ${errors.join("; ")}`, { cause: e }) : e;
+  }
+  await page.close();
+  check(errors.length === 0, errors.join("; "));
+}
+
+// The page's checks, in order; the screenshot is taken in the middle, before the keys are edited.
+async function exercise(page, origin, log) {
+  const firstSample = waitForSample(page, () => true);
+  await page.goto(`${origin}/`);
+
+  // The worked example is drawn without any input: path, distance and speed plots.
+  const example = await (await firstSample).json();
+  check(example.method === "catmull_rom" && example.count > 24, `example answer: ${example.method}, ${example.count}`);
+  await page.waitForFunction(n => document.querySelector("#canvas").dataset.samples === String(n), example.count);
+  const drawn = {};
+  for (const id of ["canvas", "distance", "speed"]) {
+    drawn[id] = (await pixelsNear(page, `#${id}`, COLORS.curve)).count;
+    check(drawn[id] > 150, `#${id}: only ${drawn[id]} pixels in the curve's colour`);
+  }
+  log(`example: ${example.count} frames; curve pixels: path ${drawn.canvas}, distance ${drawn.distance}, speed ${drawn.speed}`);
+
+  // The icon is inline, so the browser asks for no /favicon.ico (a 404 and a console error otherwise).
+  const icon = await page.locator('link[rel="icon"]').getAttribute("href");
+  check(icon?.startsWith("data:image/svg+xml,"), `icon link: ${icon}`);
+
+  // The first curl line is the example's request, and it works when pasted.
+  const curl = await page.locator("#curl").textContent();
+  const first = parseCurl(curl.split("\n")[0]);
+  check(first.url === `${origin}/v1/sample`, `curl url ${first.url}`);
+  const pasted = await postJson(first.url, first.body);
+  check(pasted.status === 200, `the curl line's request answered ${pasted.status}: ${JSON.stringify(pasted.data)}`);
+  const request = JSON.parse(first.body);
+  check(request.params?.alpha === 0.5 && request.samples?.fps === 24 && request.include_arc_length && request.derivatives === 1,
+    `example request: ${first.body}`);
+  log(`curl: the first line answers 200 (${pasted.data.count} samples)`);
+
+  // Play: the marker moves along the path, one frame per 1/24 s (not faster).
+  const before = await pixelsNear(page, "#canvas", COLORS.marker);
+  const started = Date.now();
+  await page.click("#play");
+  await sleep(400);
+  const after = await pixelsNear(page, "#canvas", COLORS.marker);
+  const playedFrame = Number(await page.locator("#canvas").getAttribute("data-frame"));
+  const due = Math.ceil((Date.now() - started) / 1000 * 24);
+  const moved = Math.hypot(after.x - before.x, after.y - before.y);
+  check(before.count > 30 && after.count > 30, `marker pixels: ${before.count}, ${after.count}`);
+  check(moved > 5 && playedFrame > 0, `marker moved ${moved.toFixed(1)} px to frame ${playedFrame}`);
+  check(playedFrame <= due + 1, `frame ${playedFrame} after ${due} frames' time: faster than 24 fps`);
+  log(`play: marker moved ${moved.toFixed(1)} px, (${before.x.toFixed(0)}, ${before.y.toFixed(0)}) -> (${after.x.toFixed(0)}, ${after.y.toFixed(0)}), frame ${playedFrame}`);
+
+  // Compare: a second method on the same keys, in its own colour on every plot.
+  const compared = waitForSample(page, body => body.method === "bspline");
+  await page.selectOption("#compare", "bspline");
+  check((await compared).status() === 200, "compare request failed");
+  await page.waitForFunction(() => Number(document.querySelector("#canvas").dataset.compareSamples) > 0);
+  const second = {};
+  for (const id of ["canvas", "distance", "speed"]) {
+    second[id] = (await pixelsNear(page, `#${id}`, COLORS.compare)).count;
+    check(second[id] > 150, `#${id}: only ${second[id]} pixels in the compare colour`);
+  }
+  log(`compare bspline: pixels path ${second.canvas}, distance ${second.distance}, speed ${second.speed}`);
+
+  // Camera: the 3-D camera path draws its path and the camera's frustum, and orbits with the mouse.
+  const cameraCall = page.waitForResponse(r => r.url().endsWith("/v1/camera-path"));
+  await page.check("#camera3d");
+  check((await cameraCall).status() === 200, "camera-path request failed");
+  await page.waitForFunction(() => Number(document.querySelector("#camera").dataset.frames) > 0);
+  const cameraPath = (await pixelsNear(page, "#camera", COLORS.curve)).count;
+  const frustum = (await pixelsNear(page, "#camera", COLORS.ink, 30)).count;
+  check(cameraPath > 100 && frustum > 40, `camera view: path ${cameraPath} px, frustum ${frustum} px`);
+  await pause(page);
+  const unorbited = await canvasDigest(page, "#camera");
+  const camBox = await page.locator("#camera").boundingBox();
+  await page.mouse.move(camBox.x + camBox.width / 2, camBox.y + camBox.height / 2);
+  await page.mouse.down();
+  await page.mouse.move(camBox.x + camBox.width / 2 + 60, camBox.y + camBox.height / 2 + 20, { steps: 5 });
+  await page.mouse.up();
+  check(await canvasDigest(page, "#camera") !== unorbited, "dragging the camera view did not orbit it");
+  log(`camera: path ${cameraPath} px, frustum ${frustum} px, orbits`);
+
+  // Paused mid-path for the screenshot.
+  const mid = Math.floor(example.count / 2);
+  await page.locator("#time").fill(String(mid));
+  await page.waitForFunction(n => document.querySelector("#canvas").dataset.frame === String(n), mid);
+  await page.screenshot({ path: screenshot });
+  log(`screenshot at frame ${mid}: ${screenshot}`);
+
+  // A narrow window: one column, nothing wider than the window, the plots redrawn at their new size.
+  await page.setViewportSize({ width: 400, height: 900 });
+  await page.waitForFunction(() => document.querySelector("#canvas").width <= 400 * devicePixelRatio);
+  const overflow = await page.evaluate(() => document.documentElement.scrollWidth - window.innerWidth);
+  const narrow = (await pixelsNear(page, "#canvas", COLORS.curve)).count;
+  check(overflow <= 0 && narrow > 150, `narrow window: ${overflow} px too wide, ${narrow} curve pixels`);
+  await page.setViewportSize({ width: 1280, height: 800 });
+  log(`narrow window (400 px): fits, curve redrawn (${narrow} pixels)`);
+
+  await testEditing(page, log);
+}
+
+async function pause(page) {
+  if ((await page.locator("#play").getAttribute("aria-pressed")) === "true") await page.click("#play");
+}
+
+// Timing controls, then the keys: click to add, drag to move, shift-click to remove.
+async function testEditing(page, log) {
+  // Arc length with an easing: the distance travelled has the easing's shape.
+  const eased = waitForSample(page, body => body.easing === "ease_in_out_cubic" && body.parameterization === "arc_length");
+  await page.check("#arc");
+  await page.selectOption("#easing", "ease_in_out_cubic");
+  const shape = await (await eased).json();
+  const worst = Math.max(...shape.arc_length.map((s, k) =>
+    Math.abs(s / shape.length - easeInOutCubic(k / (shape.count - 1)))));
+  check(worst < 1e-3, `eased distance is off the easing by ${worst}`);
+  await page.uncheck("#arc");
+  await page.selectOption("#easing", "none");
+  await page.selectOption("#compare", "none");
+  await page.uncheck("#camera3d");
+  log(`easing: distance / length within ${worst.toExponential(1)} of ease_in_out_cubic`);
+
+  // Params and frame rate apply as they are typed.
+  const typedParams = waitForSample(page, body => body.params?.alpha === 1);
+  await page.locator("#params").fill('{"alpha": 1}');
+  await typedParams;
+  const typedFps = waitForSample(page, body => body.samples?.fps === 12);
+  await page.locator("#fps").fill("12");
+  const at12 = await (await typedFps).json();
+  check(at12.count === 49, `12 fps over 4 s: expected 49 frames, got ${at12.count}`);
+  await page.locator("#fps").fill("24");
+
+  // New keys by clicking.
+  await page.click("#clear");
+  const box = await page.locator("#canvas").boundingBox();
+  const three = waitForSample(page, body => body.keyframes?.length === 3);
+  for (const [fx, fy] of [[0.15, 0.7], [0.5, 0.2], [0.85, 0.6]]) {
+    await page.mouse.click(box.x + fx * box.width, box.y + fy * box.height);
+  }
+  const response = await three;
+  check(response.status() === 200, `/v1/sample answered ${response.status()}`);
+  const body = await response.json();
+  check(body.count === 49, `3 keys at 24 fps: expected 49 frames, got ${body.count}`);
+  await page.waitForFunction(() => document.querySelector("#canvas").dataset.samples === "49");
+  const clicked = JSON.parse(response.request().postData()).keyframes;
+
+  // Drag the middle key down.
+  const dragged = waitForSample(page, b => b.keyframes?.length === 3 && b.keyframes[1].value[1] < clicked[1].value[1] - 1);
+  await page.mouse.move(box.x + 0.5 * box.width, box.y + 0.2 * box.height);
+  await page.mouse.down();
+  await page.mouse.move(box.x + 0.5 * box.width, box.y + 0.5 * box.height, { steps: 5 });
+  await page.mouse.up();
+  await dragged;
+  const moved = JSON.parse(parseCurl((await page.locator("#curl").textContent()).split("\n")[0]).body).keyframes[1].value;
+  check(moved[1] < clicked[1].value[1] - 1, `the dragged key is at ${moved}`);
+
+  // Shift-click removes the last key.
+  const removed = waitForSample(page, b => b.keyframes?.length === 2);
+  await page.keyboard.down("Shift");
+  await page.mouse.click(box.x + 0.85 * box.width, box.y + 0.6 * box.height);
+  await page.keyboard.up("Shift");
+  await removed;
+  const curl = await page.locator("#curl").textContent();
+  check(curl.startsWith(`curl -s http://`) && curl.includes('"keyframes"'), `curl line: ${curl}`);
+  log(`keys: 3 clicked (49 frames), middle dragged to [${moved}], one shift-clicked away`);
+}
+
+// The curve of an SVG image: its pixels near #0b63ce, as drawn in this page at the SVG's size.
+function curveMask(page, dataUrl, width, height) {
+  return page.evaluate(async ([dataUrl, width, height]) => {
+    const image = new Image();
+    image.src = dataUrl;
+    await image.decode();
+    const c = document.createElement("canvas");
+    c.width = width; c.height = height;
+    const ctx = c.getContext("2d");
+    ctx.fillStyle = "#fff";
+    ctx.fillRect(0, 0, width, height);
+    ctx.drawImage(image, 0, 0, width, height);
+    const data = ctx.getImageData(0, 0, width, height).data;
+    const mask = [];
+    for (let i = 0; i < data.length; i += 4) {
+      mask.push(Math.hypot(data[i] - 0x0b, data[i + 1] - 0x63, data[i + 2] - 0xce) < 80 ? 1 : 0);
+    }
+    return mask;
+  }, [dataUrl, width, height]);
+}
+
+// How many of a's set pixels lie within `radius` px of a set pixel of b.
+function nearCount(a, b, width, height, radius) {
+  let near = 0;
+  for (let i = 0; i < a.length; i++) {
+    if (!a[i]) continue;
+    const x = i % width, y = Math.floor(i / width);
+    search: for (let dy = -radius; dy <= radius; dy++) {
+      for (let dx = -radius; dx <= radius; dx++) {
+        const nx = x + dx, ny = y + dy;
+        if (dx * dx + dy * dy > radius * radius || nx < 0 || ny < 0 || nx >= width || ny >= height) continue;
+        if (b[ny * width + nx]) { near++; break search; }
+      }
+    }
+  }
+  return near;
+}
+
+async function testSvg(browser, addr, log) {
+  const request = {
+    method: "catmull_rom",
+    params: { alpha: 0.5 },
+    keyframes: [[0, 0], [2, 3], [4, -1], [6, 4], [8, -2], [10, 2], [12, 0]].map((value, t) => ({ t, value })),
+    samples: { count: 400 },
+  };
+  const res = await fetch(`http://${addr}/v1/sample`, {
+    method: "POST",
+    headers: { "content-type": "application/json", accept: "image/svg+xml" },
+    body: JSON.stringify(request),
+  });
+  check(res.status === 200 && res.headers.get("content-type").startsWith("image/svg+xml"),
+    `SVG request: ${res.status} ${res.headers.get("content-type")}`);
+  const svg = await res.text();
+  const viewBox = /viewBox="0 0 800 (\d+(?:\.\d+)?)"/.exec(svg);
+  check(viewBox && svg.includes("#0b63ce"), "the SVG has no viewBox 0 0 800 H or no #0b63ce curve");
+  const width = 800, height = Math.round(Number(viewBox[1]));
+
+  const dir = await mkdtemp(join(tmpdir(), "inbetween-svg-"));
+  try {
+    const svgPath = join(dir, "curve.svg"), pngPath = join(dir, "curve.png");
+    await writeFile(svgPath, svg);
+    await promisify(execFile)(rsvgConvert, ["-w", "800", svgPath, "-o", pngPath]);
+    const png = await readFile(pngPath);
+    const page = await browser.newPage();
+    const rsvg = await curveMask(page, `data:image/png;base64,${png.toString("base64")}`, width, height);
+    const chrome = await curveMask(page, `data:image/svg+xml;base64,${Buffer.from(svg).toString("base64")}`, width, height);
+    await page.close();
+    const count = mask => mask.reduce((n, v) => n + v, 0);
+    const [nRsvg, nChrome] = [count(rsvg), count(chrome)];
+    const rsvgNear = nearCount(rsvg, chrome, width, height, 2) / nRsvg;
+    const chromeNear = nearCount(chrome, rsvg, width, height, 2) / nChrome;
+    const ratio = Math.max(nRsvg, nChrome) / Math.min(nRsvg, nChrome);
+    log(`svg ${width}x${height}: curve pixels rsvg-convert ${nRsvg}, chromium ${nChrome} (ratio ${ratio.toFixed(3)}); ` +
+      `within 2 px of the other: rsvg ${(100 * rsvgNear).toFixed(1)}%, chromium ${(100 * chromeNear).toFixed(1)}%`);
+    check(nRsvg > 1000 && nChrome > 1000, "too few curve pixels");
+    check(ratio <= 1.5, `curve pixel counts differ by ${ratio.toFixed(2)}x`);
+    check(rsvgNear >= 0.9 && chromeNear >= 0.9, "the curves do not overlap");
+  } finally {
+    await rm(dir, { recursive: true, force: true });
+  }
+}
+
 async function run() {
   const { server, address } = startServer();
   let browser;
+  const results = [];
   try {
     const addr = await address;
     browser = await chromium.launch({
@@ -47,51 +386,27 @@ async function run() {
         "--disable-background-networking", "--disable-component-update", "--disable-sync",
       ],
     });
-    const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
-    page.setDefaultTimeout(30000);
-    const failures = [];
-    page.on("pageerror", e => failures.push(`page error: ${e.message}`));
-    await page.goto(`http://${addr}/`);
-    await page.waitForFunction(() => document.querySelectorAll("#method option").length >= 10);
-    const box = await page.locator("#canvas").boundingBox();
-    const sampleCall = page.waitForResponse(
-      r => r.url().endsWith("/v1/sample") && r.request().method() === "POST" &&
-        JSON.parse(r.request().postData() ?? "{}").keyframes?.length === 3,
-    );
-    for (const [fx, fy] of [[0.15, 0.7], [0.5, 0.2], [0.85, 0.6]]) {
-      await page.mouse.click(box.x + fx * box.width, box.y + fy * box.height);
-    }
-    const response = await sampleCall;
-    if (response.status() !== 200) failures.push(`/v1/sample answered ${response.status()}`);
-    const body = await response.json();
-    if (body.count !== 200) failures.push(`expected 200 samples, got ${body.count}`);
-    await page.waitForFunction(() => document.querySelector("#canvas").dataset.samples === "200");
-    // The curve is drawn: count pixels in its colour (#0b63ce).
-    const curvePixels = await page.evaluate(() => {
-      const c = document.querySelector("#canvas");
-      const data = c.getContext("2d").getImageData(0, 0, c.width, c.height).data;
-      let n = 0;
-      for (let i = 0; i < data.length; i += 4) {
-        if (Math.abs(data[i] - 0x0b) < 24 && Math.abs(data[i + 1] - 0x63) < 24 && Math.abs(data[i + 2] - 0xce) < 24) n++;
+    for (const [name, test] of [["playground", testPlayground], ["svg", testSvg]]) {
+      try {
+        await test(browser, addr, line => console.log(`${name}: ${line}`));
+        results.push(true);
+      } catch (e) {
+        console.error(`${name}: FAILED: ${e.stack ?? e}`);
+        results.push(false);
       }
-      return n;
-    });
-    if (curvePixels < 500) failures.push(`only ${curvePixels} curve pixels drawn`);
-    const curl = await page.locator("#curl").textContent();
-    if (!curl.startsWith("curl -s http://") || !curl.includes('"keyframes"')) failures.push(`curl line: ${curl}`);
-    await page.screenshot({ path: screenshot });
-    if (failures.length) throw new Error(failures.join("; "));
-    console.log(`playground: curve drawn (${curvePixels} pixels), screenshot at ${screenshot}`);
+    }
   } finally {
     if (browser) await browser.close();
     server.kill("SIGTERM");
   }
+  return results;
 }
 
 try {
-  await Promise.race([run(), limit(120000, "browser test")]);
-  console.log("browser: 1 passed, 0 failed");
-  process.exit(0);
+  const results = await Promise.race([run(), limit(180000, "browser tests")]);
+  const passed = results.filter(Boolean).length;
+  console.log(`browser: ${passed} passed, ${results.length - passed} failed`);
+  process.exit(passed === results.length ? 0 : 1);
 } catch (e) {
   console.error(e.stack ?? String(e));
   console.log("browser: 0 passed, 1 failed");
