@@ -75,12 +75,20 @@ pub struct Config {
 
     /// Longest time from a request's first byte to its last header, in
     /// milliseconds; a slower client's connection is closed.
-    #[arg(long, env = "INBETWEEN_HEADER_READ_TIMEOUT_MS", default_value_t = 10_000)]
+    #[arg(
+        long,
+        env = "INBETWEEN_HEADER_READ_TIMEOUT_MS",
+        default_value_t = 10_000
+    )]
     pub header_read_timeout_ms: u64,
 
     /// How long a kept-alive connection may sit idle between requests, in
     /// milliseconds.
-    #[arg(long, env = "INBETWEEN_KEEP_ALIVE_TIMEOUT_MS", default_value_t = 75_000)]
+    #[arg(
+        long,
+        env = "INBETWEEN_KEEP_ALIVE_TIMEOUT_MS",
+        default_value_t = 75_000
+    )]
     pub keep_alive_timeout_ms: u64,
 
     /// Most connections open at once; more wait in the listen backlog. Kept

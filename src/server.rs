@@ -302,7 +302,10 @@ struct AcceptErrors {
 
 impl AcceptErrors {
     fn report(&mut self, e: &io::Error) {
-        if self.last.is_some_and(|t| t.elapsed() < Duration::from_secs(1)) {
+        if self
+            .last
+            .is_some_and(|t| t.elapsed() < Duration::from_secs(1))
+        {
             self.suppressed += 1;
             return;
         }
@@ -386,10 +389,8 @@ pub async fn serve(
     state.start_draining();
     drop(listener);
     let _ = drain_tx.send(true);
-    let drained = tokio::time::timeout(grace, async {
-        while tasks.join_next().await.is_some() {}
-    })
-    .await;
+    let drained =
+        tokio::time::timeout(grace, async { while tasks.join_next().await.is_some() {} }).await;
     match drained {
         Ok(()) => Ok(()),
         Err(_) => {

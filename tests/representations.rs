@@ -393,9 +393,13 @@ async fn playground_is_self_contained() {
     assert!(
         html.contains("<canvas") && html.contains("/v1/sample") && html.contains("/v1/methods")
     );
-    // No external scripts, styles, fonts or images.
-    for needle in ["src=\"http", "href=\"http", "@import", "url(http", "<link "] {
+    // No external scripts, styles, fonts or images; a <link> (the icon)
+    // carries its data inline.
+    for needle in ["src=\"http", "href=\"http", "@import", "url(http"] {
         assert!(!html.contains(needle), "external asset: {needle}");
+    }
+    for link in html.split("<link ").skip(1) {
+        assert!(link.contains("href=\"data:"), "external link: {}", &link[..link.len().min(80)]);
     }
 }
 

@@ -148,7 +148,7 @@ fn to_error(e: serde_path_to_error::Error<serde_json::Error>, prefix: &str) -> E
     let message = plain(inner.to_string());
     // serde names the field itself in these two messages: point at it
     // (the tracked path already ends with an unknown field's name).
-    for lead in ["unknown field `", "missing field `"] {
+    for lead in ["unknown field `", "missing field `", "duplicate field `"] {
         let name = message
             .strip_prefix(lead)
             .and_then(|rest| rest.split('`').next());

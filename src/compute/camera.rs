@@ -9,7 +9,7 @@ use crate::api::{
     CameraFrame, CameraKeyframe, CameraRequest, FovInterpolation, Keyframe, RawParams,
     SampleRequest, Samples, Vector,
 };
-use crate::curve::rotation::OrientationTrack;
+use crate::curve::rotation::{OrientationTrack, unit_quaternion};
 use crate::error::Error;
 use crate::method::{self, Entry, Kind};
 
@@ -48,6 +48,12 @@ fn vec3(v: &Vector, pointer: String) -> Result<DVec3, Error> {
 /// can be (three.js's `Matrix4.lookAt` for cameras).
 pub fn look_at(eye: DVec3, target: DVec3, up: DVec3, pointer: &str) -> Result<DQuat, Error> {
     let back = eye - target;
+    if !back.length().is_finite() {
+        return Err(Error::unprocessable(
+            pointer,
+            "look_at is too far from the position to compute a direction in f64 (their distance overflows); scale the scene down",
+        ));
+    }
     let scale = eye.length().max(target.length()).max(1.0);
     if back.length() <= 1e-12 * scale {
         return Err(Error::unprocessable(
@@ -90,15 +96,12 @@ fn orientation(key: &CameraKeyframe, i: usize, up: DVec3) -> Result<DQuat, Error
                     "a quaternion is [x, y, z, w]",
                 ));
             }
-            let q = DQuat::from_xyzw(q.data[0], q.data[1], q.data[2], q.data[3]);
-            let len = q.length();
-            if !(len > 1e-12 && len.is_finite()) {
-                return Err(Error::unprocessable(
+            unit_quaternion(q.data).ok_or_else(|| {
+                Error::unprocessable(
                     at("orientation"),
-                    "the quaternion has no length",
-                ));
-            }
-            q / len
+                    "the quaternion [0, 0, 0, 0] has no direction",
+                )
+            })?
         }
         (None, Some(target)) => {
             let eye = vec3(&key.position, at("position"))?;
@@ -206,9 +209,13 @@ impl CameraPlan {
             Some(u) => vec3(u, "/up".into())?,
             None => DVec3::Y,
         };
-        if up.length() <= 1e-300 {
-            return Err(Error::unprocessable("/up", "up has no length"));
+        // Only up's direction matters: scaled by its largest component, it
+        // neither underflows nor overflows.
+        let largest = up.abs().max_element();
+        if largest == 0.0 {
+            return Err(Error::unprocessable("/up", "up [0, 0, 0] has no direction"));
         }
+        let up = (up / largest).normalize();
         let mut times = Vec::with_capacity(n);
         let mut quats = Vec::with_capacity(n);
         for (i, key) in req.keyframes.iter().enumerate() {
@@ -221,7 +228,7 @@ impl CameraPlan {
             if let Some(&prev) = times.last().filter(|&&p| t <= p) {
                 return Err(Error::unprocessable(
                     format!("/keyframes/{i}/t"),
-                    format!("times must be strictly increasing: {t} follows {prev}"),
+                    format!("times must be strictly increasing: {t:?} follows {prev:?}"),
                 ));
             }
             times.push(t);
@@ -457,7 +464,11 @@ impl CameraPlan {
                     up: up.to_array(),
                     fov: fov[i],
                 };
-                let numbers = frame.orientation.iter().chain(&frame.forward).chain(&frame.up);
+                let numbers = frame
+                    .orientation
+                    .iter()
+                    .chain(&frame.forward)
+                    .chain(&frame.up);
                 if numbers.clone().all(|x| x.is_finite()) {
                     Ok(frame)
                 } else {

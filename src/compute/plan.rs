@@ -43,6 +43,31 @@ enum Offsets {
     Grid(Grid),
 }
 
+impl Offsets {
+    fn len(&self) -> usize {
+        match self {
+            Offsets::Explicit(t) => t.len(),
+            Offsets::Grid(g) => g.len(),
+        }
+    }
+}
+
+/// Work that grows with the samples and the cost of one evaluation (de
+/// Casteljau's is quadratic in the degree) is held to the budget up front.
+fn affordable(samples: usize, curve: &dyn Curve) -> Result<(), Error> {
+    let cost = curve.cost().max(1.0);
+    if samples as f64 * cost <= crate::curve::WORK_BUDGET {
+        return Ok(());
+    }
+    Err(Error::too_large(
+        "/samples",
+        format!(
+            "{samples} samples of this curve are too much work for one request (an evaluation costs about {cost:.0} operations): it takes at most {} samples",
+            (crate::curve::WORK_BUDGET / cost).floor()
+        ),
+    ))
+}
+
 /// Everything needed to produce the samples of one request.
 pub struct SamplePlan {
     pub method: &'static str,
@@ -138,7 +163,7 @@ impl SamplePlan {
         // distance except for a step (a distance, known with the length).
         if !(by_distance && spec.step.is_some()) {
             let [a, b] = curve.domain();
-            grid(&spec, b - a, None, limits)?;
+            affordable(grid(&spec, b - a, None, limits)?.0.len(), curve.as_ref())?;
         }
         let table = if by_distance || req.include_arc_length {
             let table = ArcLengthTable::new(curve.as_ref(), deadline.at)
@@ -157,6 +182,7 @@ impl SamplePlan {
             .map(|t| t.length())
             .filter(|&l| by_distance && l > 0.0);
         let (offsets, span, pointer) = grid(&spec, b - a, length, limits)?;
+        affordable(offsets.len(), curve.as_ref())?;
         let extrapolate = req.extrapolate;
         let plan = Self {
             method,
@@ -188,7 +214,7 @@ impl SamplePlan {
                 return Err(Error::unprocessable(
                     pointer,
                     format!(
-                        "sample {i} lies outside the domain [{a}, {b}] and extrapolate is \"error\""
+                        "sample {i} lies outside the domain [{a:?}, {b:?}] and extrapolate is \"error\""
                     ),
                 ));
             }
@@ -198,10 +224,7 @@ impl SamplePlan {
 
     /// Number of samples.
     pub fn len(&self) -> usize {
-        match &self.offsets {
-            Offsets::Explicit(t) => t.len(),
-            Offsets::Grid(g) => g.len(),
-        }
+        self.offsets.len()
     }
 
     /// Whether there are no samples.

@@ -36,6 +36,13 @@ pub fn parse_easing(spec: &Value, pointer: &str) -> Result<Easing, Error> {
                             ));
                         }
                     }
+                    // |y(s)| <= 3 (|y1| + |y2|) + 1 on [0, 1]: finite when that is.
+                    if !(3.0 * (p[1].abs() + p[3].abs()) + 1.0).is_finite() {
+                        return Err(Error::unprocessable(
+                            format!("{at}/1"),
+                            "y1 and y2 are so large that the easing overflows f64",
+                        ));
+                    }
                     Ok(Easing::CubicBezier(p))
                 }
                 "steps" => parse_steps(value, &at),

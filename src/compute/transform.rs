@@ -1,6 +1,8 @@
 //! The request's `transform` as an affine map of the curve's dimension.
 
-use glam::{DMat3, DQuat};
+use glam::DMat3;
+
+use crate::curve::rotation::unit_quaternion;
 
 use crate::api::Transform;
 use crate::curve::MAX_DIM;
@@ -45,15 +47,13 @@ fn rotation(r: &crate::api::Vector, dim: usize) -> Result<[[f64; MAX_DIM]; MAX_D
             m[1][1] = c;
         }
         (3, 4, false) => {
-            let q = DQuat::from_xyzw(r.data[0], r.data[1], r.data[2], r.data[3]);
-            let len = q.length();
-            if !(len > 1e-12 && len.is_finite()) {
-                return Err(Error::unprocessable(
+            let q = unit_quaternion(r.data).ok_or_else(|| {
+                Error::unprocessable(
                     pointer,
-                    "the rotation quaternion has no length",
-                ));
-            }
-            let r3 = DMat3::from_quat(q / len);
+                    "the rotation quaternion [0, 0, 0, 0] has no direction",
+                )
+            })?;
+            let r3 = DMat3::from_quat(q);
             for (i, row) in m.iter_mut().enumerate().take(3) {
                 for (j, mij) in row.iter_mut().enumerate().take(3) {
                     *mij = r3.col(j)[i];

@@ -231,7 +231,9 @@ impl ArcLengthTable {
         let mut leaves = Vec::with_capacity(8 * curve.segment_count());
         let mut s = 0.0;
         let mut parts = Vec::new();
-        let mut budget = Budget::new(deadline, MAX_LEAVES);
+        // A leaf costs two 8-point quadratures: costly curves get fewer.
+        let affordable = super::WORK_BUDGET / (16.0 * curve.cost().max(1.0));
+        let mut budget = Budget::new(deadline, MAX_LEAVES.min(affordable as usize));
         for segment in 0..curve.segment_count() {
             if segment % 256 == 255 && Instant::now() > deadline {
                 return Err(ArcLengthError::TimedOut);

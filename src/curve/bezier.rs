@@ -155,6 +155,13 @@ impl Curve for BezierSpline {
         self.degree
     }
 
+    /// de Casteljau on the points and both hodographs: about 3 n^2 / 2
+    /// multiply-adds per dimension for n = degree + 1 points.
+    fn cost(&self) -> f64 {
+        let n = (self.degree + 1) as f64;
+        1.5 * n * n * self.dim as f64
+    }
+
     fn evaluate(&self, segment: usize, t: f64, order: Order) -> Jet {
         let n = self.degree;
         let t0 = self.breaks[segment];

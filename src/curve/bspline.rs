@@ -223,6 +223,13 @@ impl Curve for BSplineCurve {
         self.degree
     }
 
+    /// de Boor with derivatives: about 3 (p + 1)^2 multiply-adds per
+    /// coordinate, the weight included.
+    fn cost(&self) -> f64 {
+        let n = (self.degree + 1) as f64;
+        3.0 * n * n * (self.dim + 1) as f64
+    }
+
     fn evaluate(&self, segment: usize, t: f64, order: Order) -> Jet {
         let k = self.spans[segment];
         let x = self.x0 + (t - self.t0) * self.scale;

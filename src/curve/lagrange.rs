@@ -7,6 +7,12 @@
 //! `w_j = 1 / prod_{m != j} (x_j - x_m)`, on nodes rescaled to [0, 1].
 //! Derivatives use `P^(k)(x) / k! = sum_j a_j P[x,..,x, x_j] / sum_j a_j`
 //! away from the nodes and the differentiation matrices at them.
+//!
+//! Outside the nodes' interval the second form cancels catastrophically
+//! (`sum_j a_j` tends to `1 / prod (x - x_j)`), so there the polynomial is
+//! evaluated in Newton's form `P(x) = sum_k c_k prod_{m<k} (x - x_m)` on the
+//! shifted times `x = t - t_0` (exact for integer times), with the divided
+//! differences `c_k` computed once.
 
 use super::{Curve, Jet, MAX_DIM, Order, Point, Variable, poly};
 
@@ -27,6 +33,10 @@ pub struct LagrangeCurve {
     weights: Vec<f64>,
     values: Vec<Point>,
     dim: usize,
+    /// Newton's form: shifted times `t_j - t_0` and, per dimension, the
+    /// divided differences `c_k = P[x_0, .., x_k]`.
+    shifted: Vec<f64>,
+    newton: Vec<Vec<f64>>,
 }
 
 impl LagrangeCurve {
@@ -54,6 +64,10 @@ impl LagrangeCurve {
         if scale > 0.0 && scale.is_finite() {
             weights.iter_mut().for_each(|w| *w /= scale);
         }
+        let shifted: Vec<f64> = times.iter().map(|&t| t - t0).collect();
+        let newton = (0..dim)
+            .map(|d| divided_differences(&shifted, values.iter().map(|v| v[d])))
+            .collect();
         Self {
             times: times.to_vec(),
             breaks: [t0, tn],
@@ -61,7 +75,34 @@ impl LagrangeCurve {
             weights,
             values: values.to_vec(),
             dim,
+            shifted,
+            newton,
         }
+    }
+
+    /// Value and t-derivatives by Newton's form (nested multiplication,
+    /// with the derivatives carried along).
+    fn newton(&self, t: f64, order: Order) -> Jet {
+        let x = t - self.breaks[0];
+        let n = self.shifted.len();
+        let mut jet = Jet::default();
+        for (d, c) in self.newton.iter().enumerate() {
+            let (mut p, mut p1, mut p2) = (c[n - 1], 0.0, 0.0);
+            for k in (0..n - 1).rev() {
+                let h = x - self.shifted[k];
+                p2 = p2 * h + 2.0 * p1;
+                p1 = p1 * h + p;
+                p = p * h + c[k];
+            }
+            jet.value[d] = p;
+            if order >= Order::First {
+                jet.d1[d] = p1;
+            }
+            if order == Order::Second {
+                jet.d2[d] = p2;
+            }
+        }
+        jet
     }
 
     /// Value and u-derivatives at the node `i` itself.
@@ -138,6 +179,9 @@ impl Curve for LagrangeCurve {
             };
         }
         let u = (t - self.breaks[0]) / span;
+        if !(0.0..=1.0).contains(&u) {
+            return self.newton(t, order);
+        }
         let mut diff = [0.0; MAX_KEYS];
         let mut a = [0.0; MAX_KEYS];
         let mut denom = 0.0;
@@ -191,6 +235,19 @@ impl Curve for LagrangeCurve {
     }
 }
 
+/// The divided differences `P[x_0], P[x_0, x_1], ..., P[x_0, .., x_{n-1}]`
+/// of the values `y` at the nodes `x` (Newton's coefficients), in place.
+fn divided_differences(x: &[f64], y: impl Iterator<Item = f64>) -> Vec<f64> {
+    let mut c: Vec<f64> = y.collect();
+    let n = c.len();
+    for k in 1..n {
+        for j in (k..n).rev() {
+            c[j] = (c[j] - c[j - 1]) / (x[j] - x[j - k]);
+        }
+    }
+    c
+}
+
 /// Turns derivatives in u into derivatives in t, `du/dt = inv_span`.
 fn scale_derivatives(mut jet: Jet, inv_span: f64) -> Jet {
     for d in 0..MAX_DIM {
@@ -210,6 +267,32 @@ mod tests {
 
     fn close(a: f64, b: f64) -> bool {
         (a - b).abs() <= 1e-12 * b.abs().max(1.0)
+    }
+
+    #[test]
+    fn extrapolation_far_outside_is_exact_for_exact_data() {
+        // t^2 on t = 0..7, at t = 1000 (true 1e6, P' = 2000, P'' = 2).
+        let times: Vec<f64> = (0..8).map(f64::from).collect();
+        let values: Vec<Point> = times.iter().map(|&t| p(t * t)).collect();
+        let c = LagrangeCurve::new(&times, &values, 1);
+        let j = c.evaluate(0, 1000.0, Order::Second);
+        assert_eq!((j.value[0], j.d1[0], j.d2[0]), (1e6, 2000.0, 2.0));
+        let j = c.evaluate(0, -250.0, Order::First);
+        assert_eq!((j.value[0], j.d1[0]), (62500.0, -500.0));
+        // (0, 0), (1, 1), (2, 4) at t = 1e8: 1e16.
+        let c = LagrangeCurve::new(&[0.0, 1.0, 2.0], &[p(0.0), p(1.0), p(4.0)], 1);
+        assert_eq!(c.evaluate(0, 1e8, Order::Value).value[0], 1e16);
+        // A cubic with fractional coefficients, t^3/3 - t/7 on t = 1..6, at
+        // t = 60: 72000 - 60/7 = 71991.428571... The data carry rounding of
+        // 1e-16; Newton's nested form keeps the error near it (the
+        // extrapolation's conditioning, about 1e4 here, bounds it).
+        let times: Vec<f64> = (1..7).map(f64::from).collect();
+        let f = |t: f64| t * t * t / 3.0 - t / 7.0;
+        let values: Vec<Point> = times.iter().map(|&t| p(f(t))).collect();
+        let c = LagrangeCurve::new(&times, &values, 1);
+        let want = 72000.0 - 60.0 / 7.0;
+        let got = c.evaluate(0, 60.0, Order::Value).value[0];
+        assert!((got - want).abs() <= 1e-10 * want, "{got} vs {want}");
     }
 
     #[test]

@@ -128,4 +128,18 @@ pub trait Curve: Send + Sync {
     fn segment_count(&self) -> usize {
         self.breaks().len() - 1
     }
+
+    /// The rough work of one evaluation with both derivatives, in
+    /// multiply-adds: what sampling and quadrature budgets count. Horner on
+    /// each dimension by default; de Casteljau and de Boor, quadratic in
+    /// their degree, say more.
+    fn cost(&self) -> f64 {
+        (3 * (self.degree() + 1) * self.dimension()) as f64
+    }
 }
+
+/// The work one request may ask for, in the units of [`Curve::cost`]
+/// (about a few seconds of one core): samples times the cost of an
+/// evaluation, and the quadrature of arc length, are held to it before
+/// they start.
+pub const WORK_BUDGET: f64 = 4e9;

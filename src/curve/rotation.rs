@@ -36,6 +36,19 @@ pub enum RotationMethod {
     Squad,
 }
 
+/// The unit quaternion in the direction of `[x, y, z, w]`, whatever its
+/// scale (tiny or near overflow: it is divided by its largest component
+/// first); `None` for zero or a non-finite component.
+pub fn unit_quaternion(xyzw: [f64; 4]) -> Option<DQuat> {
+    let largest = xyzw.iter().fold(0.0_f64, |m, c| m.max(c.abs()));
+    if !(largest > 0.0 && largest.is_finite()) {
+        return None;
+    }
+    let [x, y, z, w] = xyzw.map(|c| c / largest);
+    let q = DQuat::from_xyzw(x, y, z, w);
+    Some(q / q.length())
+}
+
 /// `log q` of a unit quaternion: the vector part `theta * axis`, theta the half angle.
 pub fn log(q: DQuat) -> DVec3 {
     let v = DVec3::new(q.x, q.y, q.z);

@@ -130,6 +130,11 @@ impl Curve for Transformed {
             .coefficients(self.inner.local_polynomial(segment), false)
     }
 
+    fn cost(&self) -> f64 {
+        let dim = self.inner.dimension() as f64;
+        self.inner.cost() + 3.0 * dim * dim
+    }
+
     fn polynomial(&self, segment: usize, variable: Variable) -> Vec<Vec<f64>> {
         self.map
             .coefficients(self.inner.polynomial(segment, variable), false)

@@ -77,13 +77,20 @@ pub fn sample_json(s: &Sampled) -> Result<Vec<u8>, Error> {
 /// What a request's parsing and curve may take besides its answer, per
 /// byte of body (the parsed keys, their arrays, the curve's pieces).
 const MEMORY_PER_BODY_BYTE: usize = 8;
-/// What a streamed answer holds at once: the first pieces, the pieces in
-/// flight, one being written.
-const STREAM_BUFFER: usize = 8 * 1024 * 1024;
+/// What a streamed answer of `whole` bytes in rows of `row` bytes holds at
+/// once: the first pieces, the pieces in flight, one being written, one
+/// being sent.
+fn stream_buffer(whole: usize, row: usize) -> usize {
+    whole.min(stream::FIRST_PIECES + (stream::PIECES_IN_FLIGHT + 2) * pieces::CHUNK * row)
+}
 
 /// Takes a compute slot for a request whose body has been read, and charges
 /// its parsing to the memory budget.
-async fn admit(state: &AppState, body: &[u8], deadline: crate::compute::Deadline) -> Result<Hold, Error> {
+async fn admit(
+    state: &AppState,
+    body: &[u8],
+    deadline: crate::compute::Deadline,
+) -> Result<Hold, Error> {
     let slot = state.admission.slot(deadline.at).await?;
     let charge = state
         .admission
@@ -111,7 +118,10 @@ async fn respond<P: Pieces>(
         deadline.at,
         state.config.request_timeout(),
         move || {
-            let budget = MemoryBudgetRef { memory, charges: kept };
+            let budget = MemoryBudgetRef {
+                memory,
+                charges: kept,
+            };
             build(&budget)
         },
     )
@@ -179,12 +189,12 @@ fn sample_pieces(
     let order = plan.order;
     let arc = plan.has_arc_length();
     let numbers = 1 + dim * (1 + order as usize) + usize::from(arc);
-    let whole = n.saturating_mul(row_bytes(representation, numbers));
+    let row = row_bytes(representation, numbers);
+    let whole = n.saturating_mul(row);
     match representation {
         Representation::Json => {
             memory.charge(
-                n.saturating_mul(pieces::SampleJson::BYTES_PER_SAMPLE)
-                    + whole.min(STREAM_BUFFER),
+                n.saturating_mul(pieces::SampleJson::BYTES_PER_SAMPLE) + stream_buffer(whole, row),
             )?;
             Ok((
                 Head {
@@ -213,13 +223,9 @@ fn sample_pieces(
             ))
         }
         streamed => {
-            memory.charge(whole.min(STREAM_BUFFER))?;
-            let columns = represent::sample_columns(
-                dim,
-                order >= Order::First,
-                order == Order::Second,
-                arc,
-            );
+            memory.charge(stream_buffer(whole, row))?;
+            let columns =
+                represent::sample_columns(dim, order >= Order::First, order == Order::Second, arc);
             let mut extra_headers: Vec<_> = [extra("x-count", n), extra("x-dimension", dim)]
                 .into_iter()
                 .flatten()
@@ -364,10 +370,8 @@ pub async fn camera_path(
         let plan = CameraPlan::new(req, &limits, deadline)?;
         let n = plan.len();
         let numbers = 15;
-        memory.charge(
-            n.saturating_mul(row_bytes(representation, numbers))
-                .min(STREAM_BUFFER),
-        )?;
+        let row = row_bytes(representation, numbers);
+        memory.charge(stream_buffer(n.saturating_mul(row), row))?;
         let (prefix, suffix, extra_headers) = match representation {
             Json => {
                 let mut prefix = b"{\"fps\":".to_vec();

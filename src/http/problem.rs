@@ -41,9 +41,10 @@ impl IntoResponse for Error {
         if status == StatusCode::SERVICE_UNAVAILABLE {
             headers.insert(header::RETRY_AFTER, HeaderValue::from_static("1"));
         }
-        // A body refused for its size is being thrown away: the connection
-        // closes after this answer.
-        if matches!(self, Error::TooLarge { pointer: None, .. } | Error::BodyTimeout { .. }) {
+        // A body that stalled is given up: the connection closes after this
+        // answer. (One refused for its size is read and thrown away
+        // instead, see `extract`, so the connection can be kept.)
+        if matches!(self, Error::BodyTimeout { .. }) {
             headers.insert(header::CONNECTION, HeaderValue::from_static("close"));
         }
         response

@@ -40,9 +40,9 @@ pub struct Head {
 
 /// Bytes written before the status is sent: an answer that fits goes out
 /// whole, with a length.
-const FIRST_PIECES: usize = 256 * 1024;
+pub const FIRST_PIECES: usize = 256 * 1024;
 /// Pieces buffered between the computation and the connection.
-const PIECES_IN_FLIGHT: usize = 4;
+pub const PIECES_IN_FLIGHT: usize = 4;
 
 /// What the blocking task needs to keep alive while it writes.
 pub struct Hold {
@@ -70,6 +70,7 @@ pub async fn answer<P: Pieces>(
         let (head, mut pieces) = match build() {
             Ok(built) => built,
             Err(e) => {
+                drop(_hold);
                 let _ = head_tx.send(Err(e));
                 return;
             }
@@ -80,12 +81,19 @@ pub async fn answer<P: Pieces>(
             match pieces.next(deadline, &mut first) {
                 Ok(m) => more = m,
                 Err(e) => {
+                    drop(_hold);
                     let _ = head_tx.send(Err(e));
                     return;
                 }
             }
         }
-        if head_tx.send(Ok((head, first, more))).is_err() || !more {
+        if !more {
+            // Complete: the slot is free before the client can ask again.
+            drop(_hold);
+            let _ = head_tx.send(Ok((head, first, false)));
+            return;
+        }
+        if head_tx.send(Ok((head, first, true))).is_err() {
             return;
         }
         // Computing time so far; waiting for the reader does not count.

@@ -56,7 +56,7 @@ impl Method for Bezier {
             Some(u) if u > 0.0 && u < 1.0 => Ok(Built::plain(curve.split_segment(0, u))),
             Some(u) => Err(Error::unprocessable(
                 "/params/split_at",
-                format!("split_at is a local parameter strictly between 0 and 1, got {u}"),
+                format!("split_at is a local parameter strictly between 0 and 1, got {u:?}"),
             )),
         }
     }

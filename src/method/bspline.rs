@@ -148,7 +148,7 @@ impl Method for Bspline {
                 return Err(Error::unprocessable(
                     format!("/params/weights/{}", n - 1),
                     format!(
-                        "closed: the last key repeats the first, and so must its weight ({} is not {})",
+                        "closed: the last key repeats the first, and so must its weight ({:?} is not {:?})",
                         w[n - 1],
                         w[0]
                     ),
@@ -227,7 +227,7 @@ fn explicit_knots(u: &[f64], n: usize, p: usize) -> Result<KnotVector, Error> {
     if a >= b || !(b - a).is_finite() {
         return Err(Error::unprocessable(
             "/params/knots",
-            format!("the curve's domain [knots[{p}], knots[{n}]] = [{a}, {b}] is empty"),
+            format!("the curve's domain [knots[{p}], knots[{n}]] = [{a:?}, {b:?}] is empty"),
         ));
     }
     Ok(knots)

@@ -65,7 +65,7 @@ impl Method for CatmullRom {
         if let Some(a) = p.alpha.filter(|a| !(0.0..=1.0).contains(a)) {
             return Err(Error::unprocessable(
                 "/params/alpha",
-                format!("alpha must be in [0, 1], got {a}"),
+                format!("alpha must be in [0, 1], got {a:?}"),
             ));
         }
         unit_interval(p.tension, "/params/tension")?;

@@ -81,7 +81,7 @@ pub fn validate(
                 if let Some(&prev) = times.last().filter(|&&prev| t <= prev) {
                     return Err(Error::unprocessable(
                         format!("/keyframes/{i}/t"),
-                        format!("times must be strictly increasing: {t} follows {prev}"),
+                        format!("times must be strictly increasing: {t:?} follows {prev:?}"),
                     ));
                 }
                 times.push(t);

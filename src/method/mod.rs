@@ -179,7 +179,7 @@ impl Input<'_> {
             Some([a, b]) if a < b && (b - a).is_finite() => Ok([a, b]),
             Some([a, b]) => Err(Error::unprocessable(
                 "/params/domain",
-                format!("domain must be [a, b] with a < b, got [{a}, {b}]"),
+                format!("domain must be [a, b] with a < b, got [{a:?}, {b:?}]"),
             )),
         }
     }
@@ -341,7 +341,7 @@ pub(crate) fn unit_interval(x: f64, pointer: &str) -> Result<(), Error> {
     } else {
         Err(Error::unprocessable(
             pointer,
-            format!("must be in [0, 1], got {x}"),
+            format!("must be in [0, 1], got {x:?}"),
         ))
     }
 }
@@ -353,7 +353,7 @@ pub(crate) fn signed_unit(x: f64, pointer: &str) -> Result<(), Error> {
     } else {
         Err(Error::unprocessable(
             pointer,
-            format!("must be in [-1, 1], got {x}"),
+            format!("must be in [-1, 1], got {x:?}"),
         ))
     }
 }
