@@ -425,20 +425,29 @@ async fn a_stalled_reader_gets_a_cut_stream_not_a_complete_looking_one() {
         .await
         .unwrap();
     assert_eq!(r.status(), 200);
-    let mut total = r.chunk().await.unwrap().map_or(0, |c| c.len());
+    let mut tail: Vec<u8> = r.chunk().await.unwrap().map_or(Vec::new(), |c| c.to_vec());
     // Stop reading for much longer than the time limit: the server gives up on us.
     tokio::time::sleep(std::time::Duration::from_secs(3)).await;
     let outcome = loop {
         match r.chunk().await {
-            Ok(Some(c)) => total += c.len(),
-            Ok(None) => break Ok(total),
+            Ok(Some(c)) => {
+                tail.extend_from_slice(&c);
+                let keep = tail.len().saturating_sub(4096);
+                tail.drain(..keep);
+            }
+            Ok(None) => break Ok(()),
             Err(e) => break Err(e),
         }
     };
-    assert!(
-        outcome.is_err(),
-        "the body ended cleanly after {total} bytes"
-    );
+    // Either the connection is cut, or (when the computing time limit fires
+    // first, as on a loaded machine) the stream's last line is an error:
+    // never a clean end after sample lines.
+    if outcome.is_ok() {
+        let text = String::from_utf8_lossy(&tail);
+        let last = text.trim_end().rsplit('\n').next().unwrap_or("");
+        let line: serde_json::Value = serde_json::from_str(last).unwrap();
+        assert!(line["error"].is_object(), "the body ended cleanly: {last}");
+    }
     // The server is fine afterwards.
     assert_eq!(s.get("/healthz").await.status, 200);
 }
