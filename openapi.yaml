@@ -90,7 +90,9 @@ paths:
           content:
             application/yaml:
               schema:
-                type: string
+                description: This document.
+                type: object
+                required: [openapi, info, paths, components]
   /metrics:
     get:
       summary: Prometheus metrics (text exposition format 0.0.4)
@@ -627,14 +629,26 @@ components:
           type: number
           description: Vertical field of view, degrees.
         look_at:
-          $ref: "#/components/schemas/Vector"
+          type: array
           description: A point to look at (right-handed, forward -Z).
+          items:
+            type: number
+          maxItems: 3
+          minItems: 3
         orientation:
-          $ref: "#/components/schemas/Vector"
+          type: array
           description: "Unit quaternion `[x, y, z, w]` (normalised on input)."
+          items:
+            type: number
+          maxItems: 4
+          minItems: 4
         position:
-          $ref: "#/components/schemas/Vector"
+          type: array
           description: "`[x, y, z]`."
+          items:
+            type: number
+          maxItems: 3
+          minItems: 3
         roll:
           type: number
           description: "Radians about the camera's local z (view) axis."
@@ -676,8 +690,12 @@ components:
         position_method:
           const: bezier
         up:
-          $ref: "#/components/schemas/Vector"
+          type: array
           description: "The world's up, `[x, y, z]` (default +Y)."
+          items:
+            type: number
+          maxItems: 3
+          minItems: 3
       additionalProperties: false
     BezierCoefficientsRequest:
       title: CoefficientsRequest with method bezier
@@ -804,14 +822,26 @@ components:
           type: number
           description: Vertical field of view, degrees.
         look_at:
-          $ref: "#/components/schemas/Vector"
+          type: array
           description: A point to look at (right-handed, forward -Z).
+          items:
+            type: number
+          maxItems: 3
+          minItems: 3
         orientation:
-          $ref: "#/components/schemas/Vector"
+          type: array
           description: "Unit quaternion `[x, y, z, w]` (normalised on input)."
+          items:
+            type: number
+          maxItems: 4
+          minItems: 4
         position:
-          $ref: "#/components/schemas/Vector"
+          type: array
           description: "`[x, y, z]`."
+          items:
+            type: number
+          maxItems: 3
+          minItems: 3
         roll:
           type: number
           description: "Radians about the camera's local z (view) axis."
@@ -853,8 +883,12 @@ components:
         position_method:
           const: bspline
         up:
-          $ref: "#/components/schemas/Vector"
+          type: array
           description: "The world's up, `[x, y, z]` (default +Y)."
+          items:
+            type: number
+          maxItems: 3
+          minItems: 3
       additionalProperties: false
     BsplineCoefficientsRequest:
       title: CoefficientsRequest with method bspline
@@ -985,14 +1019,26 @@ components:
           type: number
           description: Vertical field of view, degrees.
         look_at:
-          $ref: "#/components/schemas/Vector"
+          type: array
           description: A point to look at (right-handed, forward -Z).
+          items:
+            type: number
+          maxItems: 3
+          minItems: 3
         orientation:
-          $ref: "#/components/schemas/Vector"
+          type: array
           description: "Unit quaternion `[x, y, z, w]` (normalised on input)."
+          items:
+            type: number
+          maxItems: 4
+          minItems: 4
         position:
-          $ref: "#/components/schemas/Vector"
+          type: array
           description: "`[x, y, z]`."
+          items:
+            type: number
+          maxItems: 3
+          minItems: 3
         roll:
           type: number
           description: "Radians about the camera's local z (view) axis."
@@ -1034,8 +1080,12 @@ components:
         position_method:
           const: catmull_rom
         up:
-          $ref: "#/components/schemas/Vector"
+          type: array
           description: "The world's up, `[x, y, z]` (default +Y)."
+          items:
+            type: number
+          maxItems: 3
+          minItems: 3
       additionalProperties: false
     CatmullRomCoefficientsRequest:
       title: CoefficientsRequest with method catmull_rom
@@ -1191,11 +1241,19 @@ components:
           $ref: "#/components/schemas/Vector"
           description: dP/dt arriving at the key, where the tangent breaks.
         look_at:
-          $ref: "#/components/schemas/Vector"
+          type: array
           description: A point to look at (right-handed, forward -Z).
+          items:
+            type: number
+          maxItems: 3
+          minItems: 3
         orientation:
-          $ref: "#/components/schemas/Vector"
+          type: array
           description: "Unit quaternion `[x, y, z, w]` (normalised on input)."
+          items:
+            type: number
+          maxItems: 4
+          minItems: 4
         out_handle:
           $ref: "#/components/schemas/Vector"
           description: The absolute position of the handle after the key.
@@ -1203,8 +1261,12 @@ components:
           $ref: "#/components/schemas/Vector"
           description: dP/dt leaving the key, where the tangent breaks.
         position:
-          $ref: "#/components/schemas/Vector"
+          type: array
           description: "`[x, y, z]`."
+          items:
+            type: number
+          maxItems: 3
+          minItems: 3
         roll:
           type: number
           description: "Radians about the camera's local z (view) axis."
@@ -1249,8 +1311,12 @@ components:
         position_method:
           const: composite_bezier
         up:
-          $ref: "#/components/schemas/Vector"
+          type: array
           description: "The world's up, `[x, y, z]` (default +Y)."
+          items:
+            type: number
+          maxItems: 3
+          minItems: 3
       additionalProperties: false
     CompositeBezierCoefficientsRequest:
       title: CoefficientsRequest with method composite_bezier
@@ -1361,14 +1427,26 @@ components:
           type: number
           description: Vertical field of view, degrees.
         look_at:
-          $ref: "#/components/schemas/Vector"
+          type: array
           description: A point to look at (right-handed, forward -Z).
+          items:
+            type: number
+          maxItems: 3
+          minItems: 3
         orientation:
-          $ref: "#/components/schemas/Vector"
+          type: array
           description: "Unit quaternion `[x, y, z, w]` (normalised on input)."
+          items:
+            type: number
+          maxItems: 4
+          minItems: 4
         position:
-          $ref: "#/components/schemas/Vector"
+          type: array
           description: "`[x, y, z]`."
+          items:
+            type: number
+          maxItems: 3
+          minItems: 3
         roll:
           type: number
           description: "Radians about the camera's local z (view) axis."
@@ -1410,8 +1488,12 @@ components:
         position_method:
           const: cubic_spline
         up:
-          $ref: "#/components/schemas/Vector"
+          type: array
           description: "The world's up, `[x, y, z]` (default +Y)."
+          items:
+            type: number
+          maxItems: 3
+          minItems: 3
       additionalProperties: false
     CubicSplineCoefficientsRequest:
       title: CoefficientsRequest with method cubic_spline
@@ -1587,17 +1669,29 @@ components:
           $ref: "#/components/schemas/Vector"
           description: dP/dt arriving at the key, where the tangent breaks.
         look_at:
-          $ref: "#/components/schemas/Vector"
+          type: array
           description: A point to look at (right-handed, forward -Z).
+          items:
+            type: number
+          maxItems: 3
+          minItems: 3
         orientation:
-          $ref: "#/components/schemas/Vector"
+          type: array
           description: "Unit quaternion `[x, y, z, w]` (normalised on input)."
+          items:
+            type: number
+          maxItems: 4
+          minItems: 4
         out_tangent:
           $ref: "#/components/schemas/Vector"
           description: dP/dt leaving the key, where the tangent breaks.
         position:
-          $ref: "#/components/schemas/Vector"
+          type: array
           description: "`[x, y, z]`."
+          items:
+            type: number
+          maxItems: 3
+          minItems: 3
         roll:
           type: number
           description: "Radians about the camera's local z (view) axis."
@@ -1642,8 +1736,12 @@ components:
         position_method:
           const: hermite
         up:
-          $ref: "#/components/schemas/Vector"
+          type: array
           description: "The world's up, `[x, y, z]` (default +Y)."
+          items:
+            type: number
+          maxItems: 3
+          minItems: 3
       additionalProperties: false
     HermiteCoefficientsRequest:
       title: CoefficientsRequest with method hermite
@@ -1756,14 +1854,26 @@ components:
           type: number
           description: Vertical field of view, degrees.
         look_at:
-          $ref: "#/components/schemas/Vector"
+          type: array
           description: A point to look at (right-handed, forward -Z).
+          items:
+            type: number
+          maxItems: 3
+          minItems: 3
         orientation:
-          $ref: "#/components/schemas/Vector"
+          type: array
           description: "Unit quaternion `[x, y, z, w]` (normalised on input)."
+          items:
+            type: number
+          maxItems: 4
+          minItems: 4
         position:
-          $ref: "#/components/schemas/Vector"
+          type: array
           description: "`[x, y, z]`."
+          items:
+            type: number
+          maxItems: 3
+          minItems: 3
         roll:
           type: number
           description: "Radians about the camera's local z (view) axis."
@@ -1812,8 +1922,12 @@ components:
         position_method:
           const: kochanek_bartels
         up:
-          $ref: "#/components/schemas/Vector"
+          type: array
           description: "The world's up, `[x, y, z]` (default +Y)."
+          items:
+            type: number
+          maxItems: 3
+          minItems: 3
       additionalProperties: false
     KochanekBartelsCoefficientsRequest:
       title: CoefficientsRequest with method kochanek_bartels
@@ -1930,14 +2044,26 @@ components:
           type: number
           description: Vertical field of view, degrees.
         look_at:
-          $ref: "#/components/schemas/Vector"
+          type: array
           description: A point to look at (right-handed, forward -Z).
+          items:
+            type: number
+          maxItems: 3
+          minItems: 3
         orientation:
-          $ref: "#/components/schemas/Vector"
+          type: array
           description: "Unit quaternion `[x, y, z, w]` (normalised on input)."
+          items:
+            type: number
+          maxItems: 4
+          minItems: 4
         position:
-          $ref: "#/components/schemas/Vector"
+          type: array
           description: "`[x, y, z]`."
+          items:
+            type: number
+          maxItems: 3
+          minItems: 3
         roll:
           type: number
           description: "Radians about the camera's local z (view) axis."
@@ -1979,8 +2105,12 @@ components:
         position_method:
           const: lagrange
         up:
-          $ref: "#/components/schemas/Vector"
+          type: array
           description: "The world's up, `[x, y, z]` (default +Y)."
+          items:
+            type: number
+          maxItems: 3
+          minItems: 3
       additionalProperties: false
     LagrangeCoefficientsRequest:
       title: CoefficientsRequest with method lagrange
@@ -2069,14 +2199,26 @@ components:
           type: number
           description: Vertical field of view, degrees.
         look_at:
-          $ref: "#/components/schemas/Vector"
+          type: array
           description: A point to look at (right-handed, forward -Z).
+          items:
+            type: number
+          maxItems: 3
+          minItems: 3
         orientation:
-          $ref: "#/components/schemas/Vector"
+          type: array
           description: "Unit quaternion `[x, y, z, w]` (normalised on input)."
+          items:
+            type: number
+          maxItems: 4
+          minItems: 4
         position:
-          $ref: "#/components/schemas/Vector"
+          type: array
           description: "`[x, y, z]`."
+          items:
+            type: number
+          maxItems: 3
+          minItems: 3
         roll:
           type: number
           description: "Radians about the camera's local z (view) axis."
@@ -2118,8 +2260,12 @@ components:
         position_method:
           const: linear
         up:
-          $ref: "#/components/schemas/Vector"
+          type: array
           description: "The world's up, `[x, y, z]` (default +Y)."
+          items:
+            type: number
+          maxItems: 3
+          minItems: 3
       additionalProperties: false
     LinearCoefficientsRequest:
       title: CoefficientsRequest with method linear
@@ -2210,14 +2356,26 @@ components:
           type: number
           description: Vertical field of view, degrees.
         look_at:
-          $ref: "#/components/schemas/Vector"
+          type: array
           description: A point to look at (right-handed, forward -Z).
+          items:
+            type: number
+          maxItems: 3
+          minItems: 3
         orientation:
-          $ref: "#/components/schemas/Vector"
+          type: array
           description: "Unit quaternion `[x, y, z, w]` (normalised on input)."
+          items:
+            type: number
+          maxItems: 4
+          minItems: 4
         position:
-          $ref: "#/components/schemas/Vector"
+          type: array
           description: "`[x, y, z]`."
+          items:
+            type: number
+          maxItems: 3
+          minItems: 3
         roll:
           type: number
           description: "Radians about the camera's local z (view) axis."
@@ -2259,8 +2417,12 @@ components:
         position_method:
           const: monotone_cubic
         up:
-          $ref: "#/components/schemas/Vector"
+          type: array
           description: "The world's up, `[x, y, z]` (default +Y)."
+          items:
+            type: number
+          maxItems: 3
+          minItems: 3
       additionalProperties: false
     MonotoneCubicCoefficientsRequest:
       title: CoefficientsRequest with method monotone_cubic
@@ -2387,14 +2549,26 @@ components:
           type: number
           description: Vertical field of view, degrees.
         look_at:
-          $ref: "#/components/schemas/Vector"
+          type: array
           description: A point to look at (right-handed, forward -Z).
+          items:
+            type: number
+          maxItems: 3
+          minItems: 3
         orientation:
-          $ref: "#/components/schemas/Vector"
+          type: array
           description: "Unit quaternion `[x, y, z, w]` (normalised on input)."
+          items:
+            type: number
+          maxItems: 4
+          minItems: 4
         position:
-          $ref: "#/components/schemas/Vector"
+          type: array
           description: "`[x, y, z]`."
+          items:
+            type: number
+          maxItems: 3
+          minItems: 3
         roll:
           type: number
           description: "Radians about the camera's local z (view) axis."
@@ -2436,8 +2610,12 @@ components:
         position_method:
           const: quadratic_spline
         up:
-          $ref: "#/components/schemas/Vector"
+          type: array
           description: "The world's up, `[x, y, z]` (default +Y)."
+          items:
+            type: number
+          maxItems: 3
+          minItems: 3
       additionalProperties: false
     QuadraticSplineCoefficientsRequest:
       title: CoefficientsRequest with method quadratic_spline
@@ -2603,6 +2781,17 @@ components:
             type: number
           minItems: 1
       additionalProperties: false
+      not:
+        anyOf:
+          - required: [count, fps]
+          - required: [count, duration]
+          - required: [count, step]
+          - required: [count, t]
+          - required: [fps, step]
+          - required: [fps, t]
+          - required: [duration, step]
+          - required: [duration, t]
+          - required: [step, t]
     StepCameraKeyframe:
       type: object
       description: "One camera keyframe: a position, an orientation (quaternion or\ntarget), and the position's tangents and handles for the methods that\nread them."
@@ -2612,14 +2801,26 @@ components:
           type: number
           description: Vertical field of view, degrees.
         look_at:
-          $ref: "#/components/schemas/Vector"
+          type: array
           description: A point to look at (right-handed, forward -Z).
+          items:
+            type: number
+          maxItems: 3
+          minItems: 3
         orientation:
-          $ref: "#/components/schemas/Vector"
+          type: array
           description: "Unit quaternion `[x, y, z, w]` (normalised on input)."
+          items:
+            type: number
+          maxItems: 4
+          minItems: 4
         position:
-          $ref: "#/components/schemas/Vector"
+          type: array
           description: "`[x, y, z]`."
+          items:
+            type: number
+          maxItems: 3
+          minItems: 3
         roll:
           type: number
           description: "Radians about the camera's local z (view) axis."
@@ -2661,8 +2862,12 @@ components:
         position_method:
           const: step
         up:
-          $ref: "#/components/schemas/Vector"
+          type: array
           description: "The world's up, `[x, y, z]` (default +Y)."
+          items:
+            type: number
+          maxItems: 3
+          minItems: 3
       additionalProperties: false
     StepCoefficientsRequest:
       title: CoefficientsRequest with method step

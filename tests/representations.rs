@@ -399,7 +399,11 @@ async fn playground_is_self_contained() {
         assert!(!html.contains(needle), "external asset: {needle}");
     }
     for link in html.split("<link ").skip(1) {
-        assert!(link.contains("href=\"data:"), "external link: {}", &link[..link.len().min(80)]);
+        assert!(
+            link.contains("href=\"data:"),
+            "external link: {}",
+            &link[..link.len().min(80)]
+        );
     }
 }
 

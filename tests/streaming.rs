@@ -76,7 +76,12 @@ async fn an_error_mid_way_cuts_the_json_body() {
         .no_gzip()
         .build()
         .unwrap();
-    let r = raw.post(s.url("/v1/sample")).json(&body).send().await.unwrap();
+    let r = raw
+        .post(s.url("/v1/sample"))
+        .json(&body)
+        .send()
+        .await
+        .unwrap();
     assert_eq!(r.status(), 200, "the error must come after the status");
     let outcome = r.bytes().await;
     assert!(outcome.is_err(), "the body ended cleanly");

@@ -79,6 +79,61 @@ where
     T::deserialize(deserializer).map(Some)
 }
 
+/// A non-negative integer field. As in JSON Schema, a number with no
+/// fractional part is an integer (`3.0` is 3); a fraction or a negative is
+/// refused. An integer past u64 counts as u64::MAX (a count that large is
+/// refused by its limit, with the limit's status); past a narrower type's
+/// range it is refused.
+pub fn integer<'de, D, T>(deserializer: D) -> Result<T, D::Error>
+where
+    D: Deserializer<'de>,
+    T: TryFrom<u64>,
+{
+    struct Integer<T>(PhantomData<T>);
+    impl<T: TryFrom<u64>> Visitor<'_> for Integer<T> {
+        type Value = T;
+
+        fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+            f.write_str("a non-negative integer")
+        }
+
+        fn visit_u64<E: de::Error>(self, n: u64) -> Result<T, E> {
+            T::try_from(n).map_err(|_| {
+                E::invalid_value(
+                    de::Unexpected::Unsigned(n),
+                    &"a smaller non-negative integer",
+                )
+            })
+        }
+
+        fn visit_i64<E: de::Error>(self, n: i64) -> Result<T, E> {
+            match u64::try_from(n) {
+                Ok(n) => self.visit_u64(n),
+                Err(_) => Err(E::invalid_value(de::Unexpected::Signed(n), &self)),
+            }
+        }
+
+        fn visit_f64<E: de::Error>(self, x: f64) -> Result<T, E> {
+            if x >= 0.0 && x.fract() == 0.0 {
+                // `as` saturates at u64::MAX.
+                self.visit_u64(x as u64)
+            } else {
+                Err(E::invalid_value(de::Unexpected::Float(x), &self))
+            }
+        }
+    }
+    deserializer.deserialize_any(Integer(PhantomData))
+}
+
+/// [`integer`] for an optional field (with `#[serde(default)]`).
+pub fn present_integer<'de, D, T>(deserializer: D) -> Result<Option<T>, D::Error>
+where
+    D: Deserializer<'de>,
+    T: TryFrom<u64>,
+{
+    integer(deserializer).map(Some)
+}
+
 /// Declares a keyframe type: its own fields, then the fields every curve key
 /// may carry (tangents, handles, tcb), defined here once. serde's `flatten`
 /// cannot be combined with `deny_unknown_fields`, so the shared fields are
@@ -164,12 +219,15 @@ keyframe_type! {
         #[serde(default, deserialize_with = "present")]
         pub t: Option<f64>,
         /// `[x, y, z]`.
+        #[schemars(with = "[f64; 3]")]
         pub position: Vector,
         /// Unit quaternion `[x, y, z, w]` (normalised on input).
         #[serde(default, deserialize_with = "present")]
+        #[schemars(with = "Option<[f64; 4]>")]
         pub orientation: Option<Vector>,
         /// A point to look at (right-handed, forward -Z).
         #[serde(default, deserialize_with = "present")]
+        #[schemars(with = "Option<[f64; 3]>")]
         pub look_at: Option<Vector>,
         /// Vertical field of view, degrees.
         #[serde(default, deserialize_with = "present")]
@@ -271,9 +329,16 @@ pub struct CurveSpec<'a> {
 ///   domain follows `extrapolate`.
 #[derive(Debug, Clone, Default, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields, expecting = "a samples object")]
+#[schemars(extend("not" = {"anyOf": [
+    {"required": ["count", "fps"]}, {"required": ["count", "duration"]},
+    {"required": ["count", "step"]}, {"required": ["count", "t"]},
+    {"required": ["fps", "step"]}, {"required": ["fps", "t"]},
+    {"required": ["duration", "step"]}, {"required": ["duration", "t"]},
+    {"required": ["step", "t"]}
+]}))]
 pub struct Samples {
     /// N points evenly spaced over the domain, both ends included.
-    #[serde(default, deserialize_with = "present")]
+    #[serde(default, deserialize_with = "present_integer")]
     #[schemars(range(min = 2))]
     pub count: Option<u64>,
     /// Frames per second (default 24 when only duration is given).
@@ -357,7 +422,7 @@ curve_request! {
         #[serde(default, deserialize_with = "present_object")]
         pub samples: Option<Samples>,
         /// 0, 1 (first) or 2 (first and second), with respect to t.
-        #[serde(default)]
+        #[serde(default, deserialize_with = "integer")]
         #[schemars(range(max = 2))]
         pub derivatives: u8,
         /// For t outside the domain: clamp holds the end value with zero
@@ -409,7 +474,7 @@ curve_request! {
 pub struct EasingRequest {
     pub easing: EasingSpec,
     /// Points evenly spaced on [0, 1] (default 100).
-    #[serde(default, deserialize_with = "present")]
+    #[serde(default, deserialize_with = "present_integer")]
     #[schemars(range(min = 2))]
     pub count: Option<u64>,
 }
@@ -443,6 +508,7 @@ pub struct CameraRequest {
     pub easing: Option<EasingSpec>,
     /// The world's up, `[x, y, z]` (default +Y).
     #[serde(default, deserialize_with = "present")]
+    #[schemars(with = "Option<[f64; 3]>")]
     pub up: Option<Vector>,
     #[serde(default)]
     pub fov_interpolation: FovInterpolation,

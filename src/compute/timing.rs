@@ -61,8 +61,9 @@ fn parse_steps(value: &Value, at: &str) -> Result<Easing, Error> {
     #[derive(serde::Deserialize)]
     #[serde(deny_unknown_fields)]
     struct Steps {
+        #[serde(deserialize_with = "crate::api::integer")]
         count: u32,
-        #[serde(default)]
+        #[serde(default, deserialize_with = "crate::api::present")]
         position: Option<String>,
     }
     let steps: Steps = crate::api::parse::from_value(value.clone(), at)?;

@@ -334,8 +334,10 @@ pub async fn easing(
     respond(&state, hold, deadline, move |memory| {
         let req: crate::api::EasingRequest =
             parse::from_slice_limited(&body, limits.max_keyframes)?;
+        // The request's shape is checked before its size is charged.
+        compute::timing::parse_easing(&req.easing.0, "/easing")?;
         let count = req.count.unwrap_or(compute::timing::DEFAULT_EASING_COUNT) as usize;
-        memory.charge(count.saturating_mul(64))?;
+        memory.charge(count.min(limits.max_samples).saturating_mul(64))?;
         let (x, y) = compute::timing::easing_samples(&req, &limits)?;
         let response = crate::api::EasingResponse {
             easing: &req.easing.0,

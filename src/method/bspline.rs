@@ -7,7 +7,7 @@ use serde::{Deserialize, Serialize};
 
 use super::keys::check_closed;
 use super::{About, Built, Degree, Input, KeyRule, Kind, Method};
-use crate::api::present;
+use crate::api::{integer, present};
 use crate::curve::bspline::{BSplineCurve, KnotRule, KnotVector};
 use crate::error::Error;
 
@@ -37,7 +37,7 @@ pub enum Knots {
 #[serde(deny_unknown_fields)]
 pub struct BsplineParams {
     /// Polynomial degree; needs degree + 1 control points.
-    #[serde(default = "default_degree")]
+    #[serde(default = "default_degree", deserialize_with = "integer")]
     #[schemars(range(min = 1, max = 10))]
     pub degree: u64,
     /// The knot vector (default "clamped"; not with closed).
