@@ -66,8 +66,18 @@ where
 const BOM: &[u8] = "\u{feff}".as_bytes();
 
 /// Parses a request body; failures are 400 with the pointer of the field.
+///
+/// A body is parsed once, plainly; only when that fails is it parsed again
+/// with the path tracked, for the pointer (tracking the path of every
+/// value measured as much as the parse itself).
 pub fn from_slice<T: DeserializeOwned>(body: &[u8]) -> Result<T, Error> {
     let body = body.strip_prefix(BOM).unwrap_or(body);
+    let mut de = serde_json::Deserializer::from_slice(body);
+    if let Ok(parsed) = T::deserialize(ObjectsOnly(&mut de))
+        && de.end().is_ok()
+    {
+        return Ok(parsed);
+    }
     let mut de = serde_json::Deserializer::from_slice(body);
     let parsed: T =
         serde_path_to_error::deserialize(ObjectsOnly(&mut de)).map_err(|e| to_error(e, ""))?;
@@ -89,6 +99,9 @@ pub fn from_slice_limited<T: DeserializeOwned>(
 
 /// Parses a JSON text found at `prefix` of the body (e.g. `/params`).
 pub fn from_raw<T: DeserializeOwned>(text: &str, prefix: &str) -> Result<T, Error> {
+    if let Ok(parsed) = T::deserialize(ObjectsOnly(&mut serde_json::Deserializer::from_str(text))) {
+        return Ok(parsed);
+    }
     let mut de = serde_json::Deserializer::from_str(text);
     serde_path_to_error::deserialize(ObjectsOnly(&mut de)).map_err(|e| to_error(e, prefix))
 }

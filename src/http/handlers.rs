@@ -16,7 +16,9 @@ use super::extract::JsonBytes;
 use super::pieces;
 use super::represent::{self, Representation, negotiate};
 use super::stream::{self, Head, Hold, Pieces};
-use crate::api::{CoefficientsResponse, Rows, SampleResponse, parse};
+use crate::api::{
+    CoefficientsResponse, Parameterization, Rows, SampleRequest, SampleResponse, parse,
+};
 use crate::compute::camera::{CameraCursors, CameraPlan};
 use crate::compute::plan::Cursors;
 use crate::compute::{self, Coefficients, SamplePlan, Sampled};
@@ -136,6 +138,22 @@ pub struct MemoryBudgetRef {
 }
 
 impl MemoryBudgetRef {
+    fn new(memory: Arc<admission::MemoryBudget>) -> Self {
+        Self {
+            memory,
+            charges: Arc::new(std::sync::Mutex::new(Vec::new())),
+        }
+    }
+
+    /// Takes over the charges `other` made.
+    fn adopt(&self, other: MemoryBudgetRef) {
+        let mut theirs = other.charges.lock().unwrap_or_else(|e| e.into_inner());
+        self.charges
+            .lock()
+            .unwrap_or_else(|e| e.into_inner())
+            .append(&mut theirs);
+    }
+
     /// Charges `bytes` for the rest of the answer (503 over the budget).
     fn charge(&self, bytes: usize) -> Result<(), Error> {
         let charge = self.memory.charge(bytes)?;
@@ -174,15 +192,30 @@ fn row_bytes(representation: Representation, numbers: usize) -> usize {
     }
 }
 
+/// The work and size of an answer, known once it is planned.
+struct Estimate {
+    work: f64,
+    bytes: usize,
+}
+
+/// Bodies up to this size are parsed on the async worker, without a trip to
+/// the blocking pool (the trip costs more than parsing them).
+const INLINE_BODY: usize = 16 * 1024;
+/// Answers up to this much work are written on the async worker too: about
+/// a hundred microseconds, short enough not to delay other connections.
+const INLINE_WORK: f64 = 3e5;
+
 /// The answer of `/v1/sample` in `representation`, planned and charged.
+///
+/// Also says how much work writing it takes (in the units of
+/// `Curve::cost`) and how many bytes it has.
 fn sample_pieces(
-    body: &[u8],
+    req: SampleRequest,
     representation: Representation,
     limits: &crate::compute::Limits,
     deadline: crate::compute::Deadline,
     memory: &MemoryBudgetRef,
-) -> Result<(Head, Box<dyn Pieces>), Error> {
-    let req = parse::from_slice_limited(body, limits.max_keyframes)?;
+) -> Result<(Head, Box<dyn Pieces>, Estimate), Error> {
     let plan = SamplePlan::new(req, limits, deadline)?;
     let n = plan.len();
     let dim = plan.curve.dimension();
@@ -191,6 +224,13 @@ fn sample_pieces(
     let numbers = 1 + dim * (1 + order as usize) + usize::from(arc);
     let row = row_bytes(representation, numbers);
     let whole = n.saturating_mul(row);
+    let estimate = Estimate {
+        // The JSON document evaluates once per column; formatting a number
+        // costs about as much as a few dozen multiply-adds.
+        work: n as f64
+            * (plan.curve.cost() * (1.0 + order as usize as f64) + 40.0 * numbers as f64),
+        bytes: whole,
+    };
     match representation {
         Representation::Json => {
             memory.charge(
@@ -202,6 +242,7 @@ fn sample_pieces(
                     extra: Vec::new(),
                 },
                 Box::new(pieces::SampleJson::new(plan)),
+                estimate,
             ))
         }
         Representation::Svg => {
@@ -220,6 +261,7 @@ fn sample_pieces(
                     extra: Vec::new(),
                 },
                 Box::new(Whole(Some(svg))),
+                estimate,
             ))
         }
         streamed => {
@@ -249,6 +291,7 @@ fn sample_pieces(
                     extra: extra_headers,
                 },
                 Box::new(pieces::RowPieces::new(rows, streamed, prefix, b"")),
+                estimate,
             ))
         }
     }
@@ -275,10 +318,36 @@ pub async fn sample(
     let deadline = state.deadline();
     let hold = admit(&state, &body, deadline).await?;
     let limits = state.config.limits();
-    respond(&state, hold, deadline, move |memory| {
-        sample_pieces(&body, representation, &limits, deadline, memory)
-    })
-    .await
+    if body.len() > INLINE_BODY || representation == Svg {
+        return respond(&state, hold, deadline, move |memory| {
+            let req = parse::from_slice_limited(&body, limits.max_keyframes)?;
+            sample_pieces(req, representation, &limits, deadline, memory).map(|(h, p, _)| (h, p))
+        })
+        .await;
+    }
+    // A small request is parsed here; if it is cheap as well (no arc-length
+    // table, little to evaluate and write), it is answered here too.
+    let req: SampleRequest = parse::from_slice_limited(&body, limits.max_keyframes)?;
+    if req.parameterization == Parameterization::ArcLength || req.include_arc_length {
+        return respond(&state, hold, deadline, move |memory| {
+            sample_pieces(req, representation, &limits, deadline, memory).map(|(h, p, _)| (h, p))
+        })
+        .await;
+    }
+    let memory = MemoryBudgetRef::new(state.admission.memory().clone());
+    let (head, mut pieces, estimate) =
+        sample_pieces(req, representation, &limits, deadline, &memory)?;
+    if estimate.work > INLINE_WORK {
+        return respond(&state, hold, deadline, move |kept| {
+            kept.adopt(memory);
+            Ok((head, pieces))
+        })
+        .await;
+    }
+    let mut out = Vec::with_capacity(estimate.bytes + 256);
+    while pieces.next(deadline.at, &mut out)? {}
+    drop(hold);
+    Ok(stream::whole(head, out))
 }
 
 /// `POST /v1/coefficients`.

@@ -109,12 +109,46 @@ pub fn negotiate(headers: &HeaderMap, offered: &[Representation]) -> Result<Repr
     })
 }
 
-/// Writes a finite number as serde_json does (ryu's shortest round trip,
-/// exponent form for large and small ones), so that every writer of an
-/// answer prints the same bytes. Callers check finiteness first.
+/// Writes a finite number as serde_json does: with zmij, the formatter
+/// serde_json itself uses (shortest round trip, exponent form for large and
+/// small ones), so that every writer of an answer prints the same bytes.
+/// Callers check finiteness first.
 pub fn number(out: &mut Vec<u8>, x: f64) {
     debug_assert!(x.is_finite());
-    out.extend_from_slice(ryu::Buffer::new().format_finite(x).as_bytes());
+    push_short(out, zmij::Buffer::new().format_finite(x).as_bytes());
+}
+
+/// Appends `bytes` (at most 32: a formatted number) with two overlapping
+/// fixed-size copies instead of a call to `memcpy`, which measured a
+/// quarter of the time of writing rows.
+fn push_short(out: &mut Vec<u8>, bytes: &[u8]) {
+    let n = bytes.len();
+    if !(4..=32).contains(&n) {
+        out.extend_from_slice(bytes);
+        return;
+    }
+    out.reserve(32);
+    let at = out.len();
+    let dst = out.spare_capacity_mut().as_mut_ptr().cast::<u8>();
+    // SAFETY: `reserve` made room for 32 bytes past the initialised part; the
+    // two copies below write bytes[..k] and bytes[n-k..] (k <= n <= 32), so
+    // every byte of dst[..n] is written and nothing past dst[32].
+    unsafe {
+        macro_rules! two_copies {
+            ($ty:ty, $k:expr) => {{
+                let head = <$ty>::from_ne_bytes(bytes[..$k].try_into().unwrap_or_default());
+                let tail = <$ty>::from_ne_bytes(bytes[n - $k..].try_into().unwrap_or_default());
+                dst.cast::<$ty>().write_unaligned(head);
+                dst.add(n - $k).cast::<$ty>().write_unaligned(tail);
+            }};
+        }
+        match n {
+            4..=7 => two_copies!(u32, 4),
+            8..=15 => two_copies!(u64, 8),
+            _ => two_copies!(u128, 16),
+        }
+        out.set_len(at + n);
+    }
 }
 
 /// `[x0,x1,...]` as JSON.

@@ -75,7 +75,7 @@ pub async fn answer<P: Pieces>(
                 return;
             }
         };
-        let mut first = Vec::new();
+        let mut first = Vec::with_capacity(64 * 1024);
         let mut more = true;
         while more && first.len() < FIRST_PIECES {
             match pieces.next(deadline, &mut first) {
@@ -160,6 +160,15 @@ pub async fn answer<P: Pieces>(
     } else {
         Body::from(first)
     };
+    Ok(with_head(head, body))
+}
+
+/// An answer written whole.
+pub fn whole(head: Head, bytes: Vec<u8>) -> Response {
+    with_head(head, Body::from(bytes))
+}
+
+fn with_head(head: Head, body: Body) -> Response {
     let mut response = Response::new(body);
     let h = response.headers_mut();
     h.insert(
@@ -169,5 +178,5 @@ pub async fn answer<P: Pieces>(
     for (name, value) in head.extra {
         h.insert(name, value);
     }
-    Ok(response)
+    response
 }
