@@ -272,7 +272,17 @@ async fn draining_under_load_loses_no_request() {
 
 #[tokio::test]
 async fn readyz_turns_503_when_draining_while_healthz_stays_200() {
-    let s = start().await;
+    // Kept-alive connections stay open through the drain for this test's
+    // requests, and the long request cannot time out, however loaded.
+    let s = start_with(config(&[
+        "--drain-idle-ms",
+        "600000",
+        "--request-timeout-ms",
+        "600000",
+        "--shutdown-grace-ms",
+        "600000",
+    ]))
+    .await;
     let mut a = TcpStream::connect(addr(&s)).await.unwrap();
     let mut b = TcpStream::connect(addr(&s)).await.unwrap();
     for c in [&mut a, &mut b] {
@@ -289,15 +299,25 @@ async fn readyz_turns_503_when_draining_while_healthz_stays_200() {
         .collect();
     let long = tokio::spawn(async move {
         let body = json!({"method": "linear", "keyframes": keys, "samples": {"count": 1_000_000}, "derivatives": 2});
-        client.post(url).json(&body).send().await.unwrap().status()
+        let r = client.post(url).json(&body).send().await.unwrap();
+        let status = r.status();
+        // Read the body: dropping the response would close the connection.
+        r.bytes().await.unwrap();
+        status
     });
-    tokio::time::sleep(Duration::from_millis(100)).await;
+    s.wait_for_busy_slots(1.0).await;
     let stopped = tokio::spawn(s.stop());
-    tokio::time::sleep(Duration::from_millis(50)).await;
-    a.write_all(b"GET /readyz HTTP/1.1\r\nhost: x\r\n\r\n")
-        .await
-        .unwrap();
-    let ready = read_response(&mut a).await.unwrap();
+    // /readyz turns 503 once the drain has begun (asked until it does).
+    let ready = loop {
+        a.write_all(b"GET /readyz HTTP/1.1\r\nhost: x\r\n\r\n")
+            .await
+            .unwrap();
+        let r = read_response(&mut a).await.unwrap();
+        if !r.starts_with("HTTP/1.1 200") {
+            break r;
+        }
+        tokio::time::sleep(Duration::from_millis(20)).await;
+    };
     assert!(ready.starts_with("HTTP/1.1 503"), "{ready}");
     assert!(ready.to_ascii_lowercase().contains("connection: close"));
     b.write_all(b"GET /healthz HTTP/1.1\r\nhost: x\r\n\r\n")
@@ -347,7 +367,7 @@ async fn a_grace_period_that_runs_out_is_an_error() {
             let _ = r.bytes().await;
         }
     });
-    tokio::time::sleep(Duration::from_millis(300)).await;
+    s.wait_for_busy_slots(1.0).await;
     assert!(s.stop().await.is_err());
     let _ = long.await;
 }

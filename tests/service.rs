@@ -316,7 +316,11 @@ async fn request_time_limit_is_a_503() {
 
 #[tokio::test]
 async fn shutdown_drains_in_flight_requests() {
-    let s = start().await;
+    // Limits that a loaded machine cannot trip by accident.
+    let mut config = Config::defaults();
+    config.request_timeout_ms = 600_000;
+    config.shutdown_grace_ms = 600_000;
+    let s = start_with(config).await;
     let client = s.client.clone();
     let url = s.url("/v1/sample");
     let in_flight = tokio::spawn(async move {
@@ -324,9 +328,9 @@ async fn shutdown_drains_in_flight_requests() {
         let status = r.status();
         r.bytes().await.map(|body| (status, body))
     });
-    // Let the request reach the server before the signal.
-    tokio::time::sleep(Duration::from_millis(300)).await;
-    let stopped = tokio::time::timeout(Duration::from_secs(120), s.stop()).await;
+    // The request is being computed when the signal comes.
+    s.wait_for_busy_slots(1.0).await;
+    let stopped = tokio::time::timeout(Duration::from_secs(600), s.stop()).await;
     assert!(matches!(stopped, Ok(Ok(()))), "server did not stop cleanly");
     let (status, body) = in_flight
         .await
@@ -343,6 +347,7 @@ async fn over_the_concurrency_limit_is_a_503() {
     config.concurrency_limit = 1;
     // No queue: a request that finds every slot busy is refused at once.
     config.queue_length = 0;
+    config.request_timeout_ms = 600_000;
     let s = start_with(config).await;
     let client = s.client.clone();
     let url = s.url("/v1/sample");
@@ -351,8 +356,8 @@ async fn over_the_concurrency_limit_is_a_503() {
         let status = r.status();
         r.bytes().await.map(|_| status)
     });
-    // While the slow request holds the only permit, another API request is shed.
-    tokio::time::sleep(Duration::from_millis(300)).await;
+    // While the slow request holds the only slot, another API request is shed.
+    s.wait_for_busy_slots(1.0).await;
     let body =
         json!({"method": "linear", "keyframes": [{"t": 0, "value": 0}, {"t": 1, "value": 1}]});
     let r = s.post("/v1/sample", &body).await;

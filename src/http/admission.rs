@@ -15,6 +15,7 @@ use crate::error::Error;
 #[derive(Debug)]
 pub struct Admission {
     slots: Arc<Semaphore>,
+    total: usize,
     waiting: AtomicUsize,
     queue_length: usize,
     queue_wait: Duration,
@@ -32,6 +33,7 @@ impl Admission {
     pub fn new(slots: usize, queue_length: usize, queue_wait: Duration, memory: usize) -> Self {
         Self {
             slots: Arc::new(Semaphore::new(slots.max(1))),
+            total: slots.max(1),
             waiting: AtomicUsize::new(0),
             queue_length,
             queue_wait,
@@ -72,6 +74,28 @@ impl Admission {
     /// The memory budget.
     pub fn memory(&self) -> &Arc<MemoryBudget> {
         &self.memory
+    }
+
+    /// Gauges for `/metrics`: (name, help, value).
+    pub fn gauges(&self) -> [(&'static str, &'static str, usize); 4] {
+        [
+            ("inbetween_compute_slots", "Compute slots.", self.total),
+            (
+                "inbetween_compute_slots_busy",
+                "Compute slots taken by requests now.",
+                self.total - self.slots.available_permits(),
+            ),
+            (
+                "inbetween_compute_queue_waiting",
+                "Requests waiting for a compute slot.",
+                self.waiting.load(Ordering::Acquire),
+            ),
+            (
+                "inbetween_memory_budget_used_bytes",
+                "Bytes of the memory budget charged to answers in progress.",
+                self.memory.used(),
+            ),
+        ]
     }
 }
 

@@ -522,10 +522,15 @@ pub async fn openapi() -> Response {
 
 /// `GET /metrics`.
 pub async fn metrics(State(state): State<AppState>) -> Response {
-    with_type(
-        state.metrics.render(),
-        "text/plain; version=0.0.4; charset=utf-8",
-    )
+    use std::fmt::Write;
+    let mut text = state.metrics.render();
+    for (name, help, value) in state.admission.gauges() {
+        let _ = write!(
+            text,
+            "# HELP {name} {help}\n# TYPE {name} gauge\n{name} {value}\n"
+        );
+    }
+    with_type(text, "text/plain; version=0.0.4; charset=utf-8")
 }
 
 /// Any path that is not a route.

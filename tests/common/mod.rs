@@ -128,6 +128,23 @@ impl Server {
         r.json()
     }
 
+    /// A gauge of `/metrics`.
+    pub async fn gauge(&self, name: &str) -> f64 {
+        let text = self.get("/metrics").await.text;
+        text.lines()
+            .find_map(|l| l.strip_prefix(name).and_then(|v| v.strip_prefix(' ')))
+            .and_then(|v| v.trim().parse().ok())
+            .unwrap_or_else(|| panic!("no gauge {name} in {text}"))
+    }
+
+    /// Waits (polling /metrics) until `slots` compute slots are taken: a
+    /// condition, not a sleep, so that a loaded machine cannot outrun it.
+    pub async fn wait_for_busy_slots(&self, slots: f64) {
+        while self.gauge("inbetween_compute_slots_busy").await < slots {
+            tokio::time::sleep(Duration::from_millis(20)).await;
+        }
+    }
+
     /// Triggers the shutdown and waits for the server to return.
     pub async fn stop(mut self) -> std::io::Result<()> {
         if let Some(tx) = self.shutdown.take() {
