@@ -16,6 +16,21 @@ pub enum LogFormat {
     Json,
 }
 
+/// What the binary can do besides serving.
+#[derive(Debug, Clone, clap::Subcommand)]
+pub enum Command {
+    /// Exit 0 when the server at --addr answers GET /readyz with 200, 1
+    /// otherwise (for a container's HEALTHCHECK, where there is no curl).
+    Healthcheck {
+        /// The server's address, `host:port` (0.0.0.0 means this host).
+        #[arg(long, env = "INBETWEEN_ADDR", default_value = "127.0.0.1:8080")]
+        addr: String,
+        /// How long to wait for the answer, in milliseconds.
+        #[arg(long, default_value_t = 2_000)]
+        timeout_ms: u64,
+    },
+}
+
 /// The service's settings. Every limit has a default and can be changed by a
 /// flag or an environment variable.
 #[derive(Debug, Clone, Parser)]
@@ -25,6 +40,10 @@ pub enum LogFormat {
     about = "Keyframe interpolation service: in-between frames and polynomial pieces over HTTP"
 )]
 pub struct Config {
+    /// Run a command instead of serving.
+    #[command(subcommand)]
+    pub command: Option<Command>,
+
     /// Address to listen on, `host:port`; a host name is resolved (the
     /// first address that binds is used).
     #[arg(long, env = "INBETWEEN_ADDR", default_value = "127.0.0.1:8080")]

@@ -1,9 +1,18 @@
-use inbetween::config::{Config, LogFormat};
+use inbetween::config::{Command, Config, LogFormat};
 use tracing_subscriber::EnvFilter;
 
 #[tokio::main]
 async fn main() -> std::process::ExitCode {
     let config = Config::from_process();
+    if let Some(Command::Healthcheck { addr, timeout_ms }) = &config.command {
+        return match inbetween::server::healthcheck(addr, std::time::Duration::from_millis(*timeout_ms)) {
+            Ok(()) => std::process::ExitCode::SUCCESS,
+            Err(e) => {
+                eprintln!("unhealthy: {e}");
+                std::process::ExitCode::FAILURE
+            }
+        };
+    }
     let filter = match EnvFilter::try_new(&config.log) {
         Ok(f) => f,
         Err(e) => {

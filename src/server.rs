@@ -408,6 +408,40 @@ pub async fn serve(
     }
 }
 
+/// Asks the server at `addr` for `GET /readyz` over HTTP/1.1: `Ok` on a
+/// 200, else why not. An address of 0.0.0.0 (or [::]) means this host.
+pub fn healthcheck(addr: &str, timeout: Duration) -> io::Result<()> {
+    use std::io::{Read, Write};
+    use std::net::ToSocketAddrs;
+    let target = addr
+        .replace("0.0.0.0:", "127.0.0.1:")
+        .replace("[::]:", "[::1]:");
+    let mut last = io::Error::new(io::ErrorKind::NotFound, format!("{addr} resolves to no address"));
+    for socket in target.to_socket_addrs()? {
+        let mut stream = match std::net::TcpStream::connect_timeout(&socket, timeout) {
+            Ok(s) => s,
+            Err(e) => {
+                last = e;
+                continue;
+            }
+        };
+        stream.set_read_timeout(Some(timeout))?;
+        stream.set_write_timeout(Some(timeout))?;
+        stream.write_all(b"GET /readyz HTTP/1.1\r\nhost: localhost\r\nconnection: close\r\n\r\n")?;
+        let mut head = [0u8; 12];
+        stream.read_exact(&mut head)?;
+        return if head.starts_with(b"HTTP/1.1 200") {
+            Ok(())
+        } else {
+            Err(io::Error::other(format!(
+                "/readyz answered {}",
+                String::from_utf8_lossy(&head[9..])
+            )))
+        };
+    }
+    Err(last)
+}
+
 /// Completes on Ctrl-C or SIGTERM.
 pub async fn shutdown_signal() {
     let ctrl_c = async {
