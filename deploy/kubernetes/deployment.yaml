@@ -68,6 +68,7 @@ spec:
               containerPort: 8080
               protocol: TCP
           env:
+            # IPv4; on an IPv6-only cluster, "[::]:8080".
             - name: INBETWEEN_ADDR
               value: "0.0.0.0:8080"
             - name: INBETWEEN_LOG_FORMAT
