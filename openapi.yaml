@@ -7,6 +7,11 @@ info:
     Send keyframes and a method; get back the in-between frames (a sampled
     trajectory) or the polynomial pieces of the curve. All numbers are f64.
 
+    Serving: HTTP/1.1 and HTTP/2 (prior knowledge, h2c) on the same port.
+    Every answer carries `x-request-id`: the request's own when it is 1 to
+    128 URI-unreserved characters, else one the server makes; the log line
+    and a problem's `instance` carry it too.
+
     Choices where the contract is silent:
     - A sample outside the domain with `extrapolate: "clamp"` or
       `"periodic"` reports the requested `t` (the client's clock), evaluated
@@ -396,6 +401,10 @@ components:
           type: string
           description: JSON Pointer (RFC 6901) to the offending field, when there is one.
           examples: ["/keyframes/3/t"]
+        instance:
+          type: string
+          description: urn:x-request-id:<id>, the request's id (its x-request-id header and log line).
+          examples: ["urn:x-request-id:trace-42"]
     EasingResponse:
       type: object
       required: [easing, x, y]

@@ -5,7 +5,10 @@ use tracing_subscriber::EnvFilter;
 async fn main() -> std::process::ExitCode {
     let config = Config::from_process();
     if let Some(Command::Healthcheck { addr, timeout_ms }) = &config.command {
-        return match inbetween::server::healthcheck(addr, std::time::Duration::from_millis(*timeout_ms)) {
+        return match inbetween::server::healthcheck(
+            addr,
+            std::time::Duration::from_millis(*timeout_ms),
+        ) {
             Ok(()) => std::process::ExitCode::SUCCESS,
             Err(e) => {
                 eprintln!("unhealthy: {e}");

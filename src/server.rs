@@ -416,7 +416,10 @@ pub fn healthcheck(addr: &str, timeout: Duration) -> io::Result<()> {
     let target = addr
         .replace("0.0.0.0:", "127.0.0.1:")
         .replace("[::]:", "[::1]:");
-    let mut last = io::Error::new(io::ErrorKind::NotFound, format!("{addr} resolves to no address"));
+    let mut last = io::Error::new(
+        io::ErrorKind::NotFound,
+        format!("{addr} resolves to no address"),
+    );
     for socket in target.to_socket_addrs()? {
         let mut stream = match std::net::TcpStream::connect_timeout(&socket, timeout) {
             Ok(s) => s,
@@ -427,7 +430,8 @@ pub fn healthcheck(addr: &str, timeout: Duration) -> io::Result<()> {
         };
         stream.set_read_timeout(Some(timeout))?;
         stream.set_write_timeout(Some(timeout))?;
-        stream.write_all(b"GET /readyz HTTP/1.1\r\nhost: localhost\r\nconnection: close\r\n\r\n")?;
+        stream
+            .write_all(b"GET /readyz HTTP/1.1\r\nhost: localhost\r\nconnection: close\r\n\r\n")?;
         let mut head = [0u8; 12];
         stream.read_exact(&mut head)?;
         return if head.starts_with(b"HTTP/1.1 200") {

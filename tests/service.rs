@@ -408,6 +408,7 @@ fn the_binary_exits_cleanly_on_sigterm() {
             break entry;
         }
     };
+    assert!(access["fields"]["request_id"].is_string(), "{access}");
     let latency = access["fields"]["latency_ms"].to_string();
     assert!(
         latency.split('.').nth(1).map_or(0, str::len) <= 3 && !latency.contains('e'),

@@ -17,11 +17,17 @@ use axum::http::{HeaderMap, header};
 use futures_util::StreamExt;
 
 use super::AppState;
+use super::admission::Charge;
 use crate::error::Error;
 
-/// The raw bytes of a body declared as JSON, within the body limit. Parsing
-/// happens later, off the async threads.
-pub struct JsonBytes(pub Bytes);
+/// The raw bytes of a body declared as JSON, within the body limit, and
+/// their share of the memory budget (a body is charged while it arrives,
+/// so that bodies waiting for a compute slot are counted too). Parsing
+/// happens later.
+pub struct JsonBytes(pub Bytes, pub Vec<Charge>);
+
+/// How much of the memory budget an arriving body takes at a time.
+const CHARGE_STEP: usize = 64 * 1024;
 
 /// How long the rest of a refused body is read and thrown away.
 const LINGER_TIME: Duration = Duration::from_secs(5);
@@ -112,7 +118,10 @@ impl FromRequest<AppState> for JsonBytes {
             return Err(too_large(limit, format!("the body ({length} bytes)")));
         }
         let timeout = Duration::from_millis(state.config.body_read_timeout_ms);
+        let memory = state.admission.memory();
         let mut stream = body.into_data_stream();
+        let mut charges = Vec::new();
+        let mut charged = 0usize;
         let read = tokio::time::timeout(timeout, async {
             // A declared length is believed only so far: a client may declare
             // 16 MiB and send one byte.
@@ -126,14 +135,18 @@ impl FromRequest<AppState> for JsonBytes {
                     return Err(too_large(limit, "the body".into()));
                 }
                 buf.extend_from_slice(&chunk);
+                while charged < buf.len() {
+                    charges.push(memory.charge(CHARGE_STEP)?);
+                    charged += CHARGE_STEP;
+                }
             }
             Ok(Bytes::from(buf))
         })
         .await;
         match read {
-            Ok(Ok(bytes)) => Ok(JsonBytes(bytes)),
+            Ok(Ok(bytes)) => Ok(JsonBytes(bytes, charges)),
             Ok(Err(e)) => {
-                if matches!(e, Error::TooLarge { .. }) {
+                if matches!(e, Error::TooLarge { .. } | Error::Overloaded { .. }) {
                     linger(Body::from_stream(stream), limit.saturating_mul(4));
                 }
                 Err(e)

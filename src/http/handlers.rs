@@ -91,17 +91,17 @@ fn stream_buffer(whole: usize, row: usize) -> usize {
 async fn admit(
     state: &AppState,
     body: &[u8],
+    mut charges: Vec<admission::Charge>,
     deadline: crate::compute::Deadline,
 ) -> Result<Hold, Error> {
     let slot = state.admission.slot(deadline.at).await?;
-    let charge = state
-        .admission
-        .memory()
-        .charge(body.len().saturating_mul(MEMORY_PER_BODY_BYTE))?;
-    Ok(Hold {
-        slot,
-        charges: vec![charge],
-    })
+    charges.push(
+        state
+            .admission
+            .memory()
+            .charge(body.len().saturating_mul(MEMORY_PER_BODY_BYTE))?,
+    );
+    Ok(Hold { slot, charges })
 }
 
 /// Answers `build`'s pieces (see [`stream::answer`]); `build` runs on the
@@ -311,12 +311,12 @@ impl Pieces for Box<dyn Pieces> {
 pub async fn sample(
     State(state): State<AppState>,
     headers: HeaderMap,
-    JsonBytes(body): JsonBytes,
+    JsonBytes(body, body_charges): JsonBytes,
 ) -> Result<Response, Error> {
     use Representation::*;
     let representation = negotiate(&headers, &[Json, Csv, Ndjson, Binary, Svg])?;
     let deadline = state.deadline();
-    let hold = admit(&state, &body, deadline).await?;
+    let hold = admit(&state, &body, body_charges, deadline).await?;
     let limits = state.config.limits();
     if body.len() > INLINE_BODY || representation == Svg {
         return respond(&state, hold, deadline, move |memory| {
@@ -353,10 +353,10 @@ pub async fn sample(
 /// `POST /v1/coefficients`.
 pub async fn coefficients(
     State(state): State<AppState>,
-    JsonBytes(body): JsonBytes,
+    JsonBytes(body, body_charges): JsonBytes,
 ) -> Result<Response, Error> {
     let deadline = state.deadline();
-    let hold = admit(&state, &body, deadline).await?;
+    let hold = admit(&state, &body, body_charges, deadline).await?;
     let limits = state.config.limits();
     respond(&state, hold, deadline, move |_| {
         let req = parse::from_slice_limited(&body, limits.max_keyframes)?;
@@ -395,10 +395,10 @@ pub async fn coefficients(
 /// `POST /v1/easing`.
 pub async fn easing(
     State(state): State<AppState>,
-    JsonBytes(body): JsonBytes,
+    JsonBytes(body, body_charges): JsonBytes,
 ) -> Result<Response, Error> {
     let deadline = state.deadline();
-    let hold = admit(&state, &body, deadline).await?;
+    let hold = admit(&state, &body, body_charges, deadline).await?;
     let limits = state.config.limits();
     respond(&state, hold, deadline, move |memory| {
         let req: crate::api::EasingRequest =
@@ -429,12 +429,12 @@ pub async fn easing(
 pub async fn camera_path(
     State(state): State<AppState>,
     headers: HeaderMap,
-    JsonBytes(body): JsonBytes,
+    JsonBytes(body, body_charges): JsonBytes,
 ) -> Result<Response, Error> {
     use Representation::*;
     let representation = negotiate(&headers, &[Json, Csv, Ndjson, Binary])?;
     let deadline = state.deadline();
-    let hold = admit(&state, &body, deadline).await?;
+    let hold = admit(&state, &body, body_charges, deadline).await?;
     let limits = state.config.limits();
     respond(&state, hold, deadline, move |memory| {
         let req = parse::from_slice_limited(&body, limits.max_keyframes)?;

@@ -3,8 +3,9 @@
 
 use std::collections::BTreeMap;
 use std::fmt::Write;
+use std::sync::Arc;
 use std::sync::Mutex;
-use std::sync::atomic::{AtomicI64, Ordering};
+use std::sync::atomic::{AtomicI64, AtomicU64, Ordering};
 use std::time::Instant;
 
 use axum::extract::{MatchedPath, Request, State};
@@ -144,8 +145,46 @@ impl Drop for InFlight<'_> {
     }
 }
 
-/// Middleware: refuses new work while draining, counts and times every
-/// request, and writes one log line for it.
+tokio::task_local! {
+    /// The id of the request being answered: the client's `x-request-id`
+    /// when it is one we can repeat, else one made here. Every answer
+    /// carries it, and so does its log line and its problem (`instance`).
+    pub static REQUEST_ID: Arc<str>;
+}
+
+/// The longest `x-request-id` taken from a client.
+const REQUEST_ID_LIMIT: usize = 128;
+
+/// The client's `x-request-id` if it is 1 to 128 URI-unreserved characters
+/// (so that it can be repeated in a header, a log line and a URI), else a
+/// new one: the process's start time and a counter, in hex.
+fn request_id(headers: &axum::http::HeaderMap) -> Arc<str> {
+    static NEXT: AtomicU64 = AtomicU64::new(0);
+    static SEED: std::sync::OnceLock<u64> = std::sync::OnceLock::new();
+    let given = headers
+        .get("x-request-id")
+        .and_then(|v| v.to_str().ok())
+        .filter(|v| {
+            (1..=REQUEST_ID_LIMIT).contains(&v.len())
+                && v.bytes()
+                    .all(|b| b.is_ascii_alphanumeric() || b"-._~".contains(&b))
+        });
+    match given {
+        Some(id) => Arc::from(id),
+        None => {
+            let seed = *SEED.get_or_init(|| {
+                std::time::SystemTime::now()
+                    .duration_since(std::time::UNIX_EPOCH)
+                    .map_or(0, |d| d.as_nanos() as u64)
+            });
+            let n = NEXT.fetch_add(1, Ordering::Relaxed);
+            Arc::from(format!("{:012x}-{n:x}", seed & 0xffff_ffff_ffff))
+        }
+    }
+}
+
+/// Middleware: gives every request its id, counts and times it, and
+/// writes one log line for it.
 pub async fn track(State(state): State<AppState>, req: Request, next: Next) -> Response {
     let start = Instant::now();
     let verb = verb(req.method());
@@ -157,7 +196,11 @@ pub async fn track(State(state): State<AppState>, req: Request, next: Next) -> R
     let path = shortened(req.uri().path(), ECHO_LIMIT);
     let metrics = &state.metrics;
     let guard = InFlight::enter(&metrics.in_flight);
-    let response = next.run(req).await;
+    let id = request_id(req.headers());
+    let mut response = REQUEST_ID.scope(id.clone(), next.run(req)).await;
+    if let Ok(value) = axum::http::HeaderValue::from_str(&id) {
+        response.headers_mut().insert("x-request-id", value);
+    }
     drop(guard);
     let seconds = start.elapsed().as_secs_f64();
     let status = response.status().as_u16();
@@ -169,6 +212,7 @@ pub async fn track(State(state): State<AppState>, req: Request, next: Next) -> R
         route = %route,
         status,
         latency_ms = round_to(seconds * 1e3, 1e3),
+        request_id = %id,
         "request"
     );
     response

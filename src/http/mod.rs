@@ -98,12 +98,17 @@ fn cors(config: &Config) -> CorsLayer {
     CorsLayer::new()
         .allow_origin(origins)
         .allow_methods([Method::GET, Method::POST, Method::OPTIONS])
-        .allow_headers([header::CONTENT_TYPE, header::ACCEPT])
+        .allow_headers([
+            header::CONTENT_TYPE,
+            header::ACCEPT,
+            HeaderName::from_static("x-request-id"),
+        ])
         .expose_headers([
             HeaderName::from_static("x-dimension"),
             HeaderName::from_static("x-count"),
             HeaderName::from_static("x-columns"),
             HeaderName::from_static("retry-after"),
+            HeaderName::from_static("x-request-id"),
         ])
 }
 

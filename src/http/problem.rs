@@ -18,6 +18,9 @@ struct Problem<'a> {
     detail: String,
     #[serde(skip_serializing_if = "Option::is_none")]
     pointer: Option<&'a str>,
+    /// `urn:x-request-id:<id>`: the request this occurrence belongs to.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    instance: Option<String>,
 }
 
 impl IntoResponse for Error {
@@ -33,6 +36,9 @@ impl IntoResponse for Error {
             status: self.status(),
             detail: shortened(&self.detail(), 4 * ECHO_LIMIT),
             pointer: pointer.as_deref(),
+            instance: super::metrics::REQUEST_ID
+                .try_with(|id| format!("urn:x-request-id:{id}"))
+                .ok(),
         };
         let body = serde_json::to_vec(&problem).unwrap_or_default();
         let mut response = (status, body).into_response();

@@ -213,6 +213,11 @@ export interface components {
              * @example /keyframes/3/t
              */
             pointer?: string;
+            /**
+             * @description urn:x-request-id:<id>, the request's id (its x-request-id header and log line).
+             * @example urn:x-request-id:trace-42
+             */
+            instance?: string;
         };
         EasingResponse: {
             easing: components["schemas"]["Easing"];
