@@ -84,6 +84,8 @@ pub struct SamplePlan {
     table: Option<ArcLengthTable>,
     /// The grid is in distance along the curve.
     by_distance: bool,
+    /// The curve's domain, kept at hand for every sample.
+    domain: [f64; 2],
     pointer: OutsidePointer,
     deadline: Deadline,
 }
@@ -196,6 +198,7 @@ impl SamplePlan {
             easing,
             table,
             by_distance: length.is_some(),
+            domain: [a, b],
             pointer,
             deadline,
         };
@@ -278,7 +281,7 @@ impl SamplePlan {
         if self.explicit() {
             return o;
         }
-        let [a, b] = self.curve.domain();
+        let [a, b] = self.domain;
         // The end of the span is the end of the domain exactly.
         if o == self.span && self.span == b - a {
             b

@@ -190,13 +190,17 @@ pub fn evaluate_with(
         };
         let segment = cursor.locate(at);
         let jet = curve.evaluate(segment, at, order);
-        out.values.extend_from_slice(&jet.value[..dim]);
+        push_row(&mut out.values, &jet.value[..dim]);
         if order >= Order::First {
-            out.d1
-                .extend_from_slice(if flat { &zero[..dim] } else { &jet.d1[..dim] });
+            push_row(
+                &mut out.d1,
+                if flat { &zero[..dim] } else { &jet.d1[..dim] },
+            );
             if order == Order::Second {
-                out.d2
-                    .extend_from_slice(if flat { &zero[..dim] } else { &jet.d2[..dim] });
+                push_row(
+                    &mut out.d2,
+                    if flat { &zero[..dim] } else { &jet.d2[..dim] },
+                );
             }
         }
     }
@@ -226,6 +230,16 @@ pub fn snap_to_ends(t: f64, a: f64, b: f64) -> f64 {
         b
     } else {
         t
+    }
+}
+
+/// Appends a row of 1 to 4 numbers one by one: `extend_from_slice` of a
+/// slice this short is a call to `memcpy`, which measured a fifth of
+/// sampling's time.
+#[inline]
+fn push_row(column: &mut Vec<f64>, row: &[f64]) {
+    for &x in row {
+        column.push(x);
     }
 }
 

@@ -79,11 +79,11 @@ pub fn sample_json(s: &Sampled) -> Result<Vec<u8>, Error> {
 /// What a request's parsing and curve may take besides its answer, per
 /// byte of body (the parsed keys, their arrays, the curve's pieces).
 const MEMORY_PER_BODY_BYTE: usize = 8;
-/// What a streamed answer of `whole` bytes in rows of `row` bytes holds at
-/// once: the first pieces, the pieces in flight, one being written, one
-/// being sent.
-fn stream_buffer(whole: usize, row: usize) -> usize {
-    whole.min(stream::FIRST_PIECES + (stream::PIECES_IN_FLIGHT + 2) * pieces::CHUNK * row)
+/// What a streamed answer of `whole` bytes in pieces of `piece` bytes
+/// holds at once: the first pieces, the pieces in flight, one being
+/// written, one being sent.
+fn stream_buffer(whole: usize, piece: usize) -> usize {
+    whole.min(stream::FIRST_PIECES + (stream::PIECES_IN_FLIGHT + 2) * piece)
 }
 
 /// Takes a compute slot for a request whose body has been read, and charges
@@ -234,7 +234,8 @@ fn sample_pieces(
     match representation {
         Representation::Json => {
             memory.charge(
-                n.saturating_mul(pieces::SampleJson::BYTES_PER_SAMPLE) + stream_buffer(whole, row),
+                n.saturating_mul(pieces::SampleJson::BYTES_PER_SAMPLE)
+                    + stream_buffer(whole, pieces::SampleJson::CHUNK * 24 * dim),
             )?;
             Ok((
                 Head {
@@ -265,7 +266,7 @@ fn sample_pieces(
             ))
         }
         streamed => {
-            memory.charge(stream_buffer(whole, row))?;
+            memory.charge(stream_buffer(whole, pieces::CHUNK * row))?;
             let columns =
                 represent::sample_columns(dim, order >= Order::First, order == Order::Second, arc);
             let mut extra_headers: Vec<_> = [extra("x-count", n), extra("x-dimension", dim)]
@@ -442,7 +443,7 @@ pub async fn camera_path(
         let n = plan.len();
         let numbers = 15;
         let row = row_bytes(representation, numbers);
-        memory.charge(stream_buffer(n.saturating_mul(row), row))?;
+        memory.charge(stream_buffer(n.saturating_mul(row), pieces::CHUNK * row))?;
         let (prefix, suffix, extra_headers) = match representation {
             Json => {
                 let mut prefix = b"{\"fps\":".to_vec();

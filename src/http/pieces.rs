@@ -186,6 +186,10 @@ pub struct SampleJson {
 impl SampleJson {
     /// The bytes kept per sample (its parameter and distance).
     pub const BYTES_PER_SAMPLE: usize = 16;
+    /// Samples per piece: larger than rows' pieces, since a column's piece
+    /// is a fraction of a row's bytes (and fewer pieces cost fewer trips
+    /// through the channel).
+    pub const CHUNK: usize = 4 * CHUNK;
 
     pub fn new(plan: SamplePlan) -> Self {
         let mut columns = vec![Column::T, Column::Values];
@@ -291,7 +295,7 @@ impl Pieces for SampleJson {
             // Each evaluating pass sweeps the segments from the start.
             self.cursors.rewind_segment();
         }
-        let end = (self.next + CHUNK).min(count);
+        let end = (self.next + Self::CHUNK).min(count);
         self.write(column, self.next..end, deadline, out)?;
         self.next = end;
         if end < count {

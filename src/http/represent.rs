@@ -264,6 +264,9 @@ fn outside_f32(x: f64, row: usize) -> Error {
 /// for, the distance from the start.
 pub fn binary_rows(set: &SampleSet, first: usize, out: &mut Vec<u8>) -> Result<(), Error> {
     let dim = set.dim;
+    let columns =
+        set.t.len() + set.values.len() + set.d1.len() + set.d2.len() + set.arc_length.len();
+    out.reserve(4 * columns);
     for i in 0..set.len() {
         let row = i * dim..(i + 1) * dim;
         let written = f32s(out, &[set.t[i]]).and_then(|()| {
