@@ -57,3 +57,8 @@ async fn main() -> std::process::ExitCode {
         }
     }
 }
+
+/// mimalloc: measured faster than glibc's malloc on the small request
+/// (docs/performance.md).
+#[global_allocator]
+static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;
