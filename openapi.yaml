@@ -500,7 +500,7 @@ components:
                 maxItems: 2
               degree:
                 type: integer
-                description: The method's nominal degree (step 0, linear 1, quadratic_spline 2, hermite and the cubic methods 3, lagrange and bezier keys - 1, bspline its degree; one bspline segment per non-empty knot span).
+                description: The segment's degree (step 0, linear 1, quadratic_spline 2, hermite and the cubic methods 3, lagrange and bezier keys - 1, bspline its degree, one bspline segment per non-empty knot span; animation_curve 0 for constant, 1 for linear and 3 for bezier segments).
               coefficients:
                 type: array
                 description: Per dimension; highest power first, or control points P0..Pn.
@@ -508,6 +508,15 @@ components:
                   type: array
                   items:
                     type: number
+              times:
+                type: array
+                description: "animation_curve bezier segments (basis bernstein only): the control points' times, per dimension; control point j of dimension d is (times[d][j], coefficients[d][j])."
+                items:
+                  type: array
+                  items:
+                    type: number
+                  minItems: 4
+                  maxItems: 4
     Continuity:
       description: composite_bezier only; how the pieces meet at each interior key.
       type: array
@@ -611,6 +620,223 @@ components:
           type: object
           description: The options of /v1/camera-path (position methods, their default, orientation and fov interpolation schemas, default fps and fov).
     # Generated from the types by `cargo run --example openapi`; do not edit below.
+    AnimationCurveCameraKeyframe:
+      type: object
+      description: "One camera keyframe: a position, an orientation (quaternion or\ntarget), and the position's tangents and handles for the methods that\nread them."
+      required: [t, position]
+      properties:
+        amplitude:
+          type: number
+          description: "`animation_curve`, `elastic`: the amplitude, >= 0 (default\n0.8; below the change, or 0, the oscillation is scaled down)."
+          minimum: 0
+        back:
+          type: number
+          description: "`animation_curve`, `back`: the overshoot (default 1.70158)."
+        easing:
+          $ref: "#/components/schemas/KeyEasing"
+          description: "`animation_curve`, Penner interpolations: which end eases."
+        fov:
+          type: number
+          description: Vertical field of view, degrees.
+        handle_type:
+          $ref: "#/components/schemas/KeyHandleType"
+          description: "`animation_curve`: the type of both handles (default auto_clamped)."
+        interpolation:
+          $ref: "#/components/schemas/KeyInterpolation"
+          description: "`animation_curve`: how the segment leaving this key moves."
+        left_handle:
+          $ref: "#/components/schemas/KeyHandle"
+          description: "`animation_curve`: the handle before the key, `{t, value}`\n(needed when free or aligned; recomputed otherwise)."
+        left_handle_type:
+          $ref: "#/components/schemas/KeyHandleType"
+          description: "`animation_curve`: the left handle's type (over handle_type)."
+        look_at:
+          type: array
+          description: A point to look at (right-handed, forward -Z).
+          items:
+            type: number
+          maxItems: 3
+          minItems: 3
+        orientation:
+          type: array
+          description: "Unit quaternion `[x, y, z, w]` (normalised on input)."
+          items:
+            type: number
+          maxItems: 4
+          minItems: 4
+        period:
+          type: number
+          description: "`animation_curve`, `elastic`: the period in time units, >= 0\n(default 4.1; 0 is 0.3 of the segment, 0.45 in-out)."
+          minimum: 0
+        position:
+          type: array
+          description: "`[x, y, z]`."
+          items:
+            type: number
+          maxItems: 3
+          minItems: 3
+        right_handle:
+          $ref: "#/components/schemas/KeyHandle"
+          description: "`animation_curve`: the handle after the key, `{t, value}`."
+        right_handle_type:
+          $ref: "#/components/schemas/KeyHandleType"
+          description: "`animation_curve`: the right handle's type (over handle_type)."
+        roll:
+          type: number
+          description: "Radians about the camera's local z (view) axis."
+        t:
+          type: number
+          description: "Time of the key, strictly increasing (missing: 422 with its pointer)."
+      additionalProperties: false
+    AnimationCurveCameraRequest:
+      title: CameraRequest with position_method animation_curve
+      type: object
+      required: [position_method, keyframes]
+      properties:
+        duration:
+          type: number
+          description: "Seconds of frames (default the keys' time span)."
+          minimum: 0
+        easing:
+          $ref: "#/components/schemas/Easing"
+        fov_interpolation:
+          $ref: "#/components/schemas/FovInterpolation"
+          default: linear
+        fps:
+          type: number
+          description: Frames per second (default 24).
+          exclusiveMinimum: 0
+        keyframes:
+          type: array
+          items:
+            $ref: "#/components/schemas/AnimationCurveCameraKeyframe"
+          minItems: 1
+        orientation:
+          $ref: "#/components/schemas/RotationMethod"
+          default: squad
+        parameterization:
+          $ref: "#/components/schemas/Parameterization"
+          default: time
+        params:
+          $ref: "#/components/schemas/NoParams"
+        position_method:
+          const: animation_curve
+        up:
+          type: array
+          description: "The world's up, `[x, y, z]` (default +Y)."
+          items:
+            type: number
+          maxItems: 3
+          minItems: 3
+      additionalProperties: false
+    AnimationCurveCoefficientsRequest:
+      title: CoefficientsRequest with method animation_curve
+      type: object
+      required: [method, keyframes]
+      properties:
+        basis:
+          $ref: "#/components/schemas/Basis"
+          default: monomial
+        keyframes:
+          type: array
+          items:
+            $ref: "#/components/schemas/AnimationCurveKeyframe"
+          minItems: 1
+        method:
+          const: animation_curve
+        params:
+          $ref: "#/components/schemas/NoParams"
+        transform:
+          $ref: "#/components/schemas/Transform"
+          description: An affine map of the resulting curve.
+        variable:
+          $ref: "#/components/schemas/Variable"
+          default: local
+      additionalProperties: false
+    AnimationCurveKeyframe:
+      type: object
+      description: One keyframe (or control point) of a curve.
+      required: [t, value]
+      properties:
+        amplitude:
+          type: number
+          description: "`animation_curve`, `elastic`: the amplitude, >= 0 (default\n0.8; below the change, or 0, the oscillation is scaled down)."
+          minimum: 0
+        back:
+          type: number
+          description: "`animation_curve`, `back`: the overshoot (default 1.70158)."
+        easing:
+          $ref: "#/components/schemas/KeyEasing"
+          description: "`animation_curve`, Penner interpolations: which end eases."
+        handle_type:
+          $ref: "#/components/schemas/KeyHandleType"
+          description: "`animation_curve`: the type of both handles (default auto_clamped)."
+        interpolation:
+          $ref: "#/components/schemas/KeyInterpolation"
+          description: "`animation_curve`: how the segment leaving this key moves."
+        left_handle:
+          $ref: "#/components/schemas/KeyHandle"
+          description: "`animation_curve`: the handle before the key, `{t, value}`\n(needed when free or aligned; recomputed otherwise)."
+        left_handle_type:
+          $ref: "#/components/schemas/KeyHandleType"
+          description: "`animation_curve`: the left handle's type (over handle_type)."
+        period:
+          type: number
+          description: "`animation_curve`, `elastic`: the period in time units, >= 0\n(default 4.1; 0 is 0.3 of the segment, 0.45 in-out)."
+          minimum: 0
+        right_handle:
+          $ref: "#/components/schemas/KeyHandle"
+          description: "`animation_curve`: the handle after the key, `{t, value}`."
+        right_handle_type:
+          $ref: "#/components/schemas/KeyHandleType"
+          description: "`animation_curve`: the right handle's type (over handle_type)."
+        t:
+          type: number
+          description: "Time of the key: required and strictly increasing for the\ninterpolating methods, refused on control points."
+        value:
+          $ref: "#/components/schemas/Vector"
+      additionalProperties: false
+    AnimationCurveSampleRequest:
+      title: SampleRequest with method animation_curve
+      type: object
+      required: [method, keyframes]
+      properties:
+        derivatives:
+          type: integer
+          description: "0, 1 (first) or 2 (first and second), with respect to t."
+          default: 0
+          maximum: 2
+          minimum: 0
+        easing:
+          $ref: "#/components/schemas/Easing"
+          description: "A timing curve applied to the normalised position p of each grid\npoint (its offset over the grid's span: the domain for count and\nstep, the duration for fps, the length with arc_length) before it\nis mapped: offset = span * ease(p). Not with samples.t (422). With\narc_length it is the distance-over-time curve. Eased distances\noutside [0, L] (back, elastic) are clamped to the path's ends;\neased times outside the domain follow extrapolate."
+        extrapolate:
+          $ref: "#/components/schemas/Extrapolate"
+          description: "For t outside the domain: clamp holds the end value with zero\nderivatives; extend continues the end polynomial pieces (step\nholds); periodic wraps t into the domain (a loop); error is a 422\npointing at the sample (samples.t), or at the field whose grid\nreached past the domain (duration, or easing when an overshooting\neasing did). Under clamp and periodic the answer's t is the time\nthat was asked for. A t within 4 ulp of a domain end counts as\nthat end."
+          default: clamp
+        include_arc_length:
+          type: boolean
+          description: "Adds `arc_length` and `length` to a time-parameterised result."
+          default: false
+        keyframes:
+          type: array
+          items:
+            $ref: "#/components/schemas/AnimationCurveKeyframe"
+          minItems: 1
+        method:
+          const: animation_curve
+        parameterization:
+          $ref: "#/components/schemas/Parameterization"
+          description: "arc_length spreads the samples evenly in distance along the curve\n(after any transform): count N points evenly in distance, step h a\ndistance, fps frames covering the whole path in duration seconds\n(default the domain's length). Each sample's t is the curve\nparameter it maps to; arc_length and length are returned. Not with\nsamples.t (422). A path of length 0 is sampled in time."
+          default: time
+        params:
+          $ref: "#/components/schemas/NoParams"
+        samples:
+          $ref: "#/components/schemas/Samples"
+        transform:
+          $ref: "#/components/schemas/Transform"
+          description: An affine map of the resulting curve.
+      additionalProperties: false
     AutoHandles:
       description: How missing handles are chosen.
       oneOf:
@@ -1019,6 +1245,7 @@ components:
         - $ref: "#/components/schemas/BezierCameraRequest"
         - $ref: "#/components/schemas/CompositeBezierCameraRequest"
         - $ref: "#/components/schemas/BsplineCameraRequest"
+        - $ref: "#/components/schemas/AnimationCurveCameraRequest"
     CatmullRomCameraKeyframe:
       type: object
       description: "One camera keyframe: a position, an orientation (quaternion or\ntarget), and the position's tangents and handles for the methods that\nread them."
@@ -1209,6 +1436,7 @@ components:
       description: "Body of `POST /v1/coefficients`."
       discriminator:
         mapping:
+          animation_curve: "#/components/schemas/AnimationCurveCoefficientsRequest"
           bezier: "#/components/schemas/BezierCoefficientsRequest"
           bspline: "#/components/schemas/BsplineCoefficientsRequest"
           catmull_rom: "#/components/schemas/CatmullRomCoefficientsRequest"
@@ -1235,6 +1463,7 @@ components:
         - $ref: "#/components/schemas/BezierCoefficientsRequest"
         - $ref: "#/components/schemas/CompositeBezierCoefficientsRequest"
         - $ref: "#/components/schemas/BsplineCoefficientsRequest"
+        - $ref: "#/components/schemas/AnimationCurveCoefficientsRequest"
     CompositeBezierCameraKeyframe:
       type: object
       description: "One camera keyframe: a position, an orientation (quaternion or\ntarget), and the position's tangents and handles for the methods that\nread them."
@@ -1837,6 +2066,91 @@ components:
           $ref: "#/components/schemas/Transform"
           description: An affine map of the resulting curve.
       additionalProperties: false
+    KeyEasing:
+      type: string
+      enum: [auto, in, out, in_out]
+      description: "Which end a Penner easing eases: `auto` is Blender's choice (out for\nback, bounce and elastic, in for the others)."
+    KeyHandle:
+      type: object
+      description: "A handle in (time, value) space: absolute time, one value per dimension."
+      required: [t, value]
+      properties:
+        t:
+          type: number
+        value:
+          $ref: "#/components/schemas/Vector"
+      additionalProperties: false
+    KeyHandleType:
+      description: "How a handle is made (Blender's handle types)."
+      oneOf:
+        - type: string
+          const: free
+          description: As given.
+        - type: string
+          const: aligned
+          description: As given in length, turned opposite the other handle.
+        - type: string
+          const: vector
+          description: A third of the way to the neighbouring key.
+        - type: string
+          const: auto
+          description: "Blender's automatic handle."
+        - type: string
+          const: auto_clamped
+          description: "Automatic, flat at extremes, never past a neighbouring key's value."
+    KeyInterpolation:
+      description: "How the segment that leaves the key moves (after the last key: how the\ncurve extends under `extrapolate: \"extend\"`). Default `bezier`."
+      oneOf:
+        - type: string
+          enum: [sine, quad, cubic, quart, quint, expo, circ, back, bounce, elastic]
+        - type: string
+          const: constant
+          description: "Hold the key's value until the next key."
+        - type: string
+          const: linear
+          description: Straight to the next key.
+        - type: string
+          const: bezier
+          description: "A cubic Bezier in (time, value) through the key's right handle and\nthe next key's left handle."
+        - type: object
+          description: "CSS `cubic-bezier(x1, y1, x2, y2)` on the segment's progress; x1 and\nx2 in [0, 1]."
+          required: [cubic_bezier]
+          properties:
+            cubic_bezier:
+              type: array
+              items: false
+              maxItems: 4
+              minItems: 4
+              prefixItems:
+                - type: number
+                  maximum: 1
+                  minimum: 0
+                - type: number
+                - type: number
+                  maximum: 1
+                  minimum: 0
+                - type: number
+          additionalProperties: false
+        - type: object
+          description: "CSS `steps(count, position)` on the segment's progress."
+          required: [steps]
+          properties:
+            steps:
+              $ref: "#/components/schemas/KeySteps"
+          additionalProperties: false
+    KeySteps:
+      type: object
+      description: "CSS `steps()`: `count` levels, jumping at `position`."
+      required: [count]
+      properties:
+        count:
+          type: integer
+          description: At least 1 (2 with position none).
+          maximum: 4294967295
+          minimum: 1
+        position:
+          $ref: "#/components/schemas/StepPosition"
+      additionalProperties: false
     KnotRule:
       description: "A named knot vector: clamped or uniform."
       oneOf:
@@ -2354,7 +2668,7 @@ components:
       additionalProperties: false
     Method:
       type: string
-      enum: [step, linear, lagrange, hermite, quadratic_spline, cubic_spline, monotone_cubic, catmull_rom, kochanek_bartels, bezier, composite_bezier, bspline]
+      enum: [step, linear, lagrange, hermite, quadratic_spline, cubic_spline, monotone_cubic, catmull_rom, kochanek_bartels, bezier, composite_bezier, bspline, animation_curve]
       description: "An interpolation method; GET /v1/methods describes each."
     MonotoneCubicCameraKeyframe:
       type: object
@@ -2737,6 +3051,7 @@ components:
       description: "Body of `POST /v1/sample`."
       discriminator:
         mapping:
+          animation_curve: "#/components/schemas/AnimationCurveSampleRequest"
           bezier: "#/components/schemas/BezierSampleRequest"
           bspline: "#/components/schemas/BsplineSampleRequest"
           catmull_rom: "#/components/schemas/CatmullRomSampleRequest"
@@ -2763,6 +3078,7 @@ components:
         - $ref: "#/components/schemas/BezierSampleRequest"
         - $ref: "#/components/schemas/CompositeBezierSampleRequest"
         - $ref: "#/components/schemas/BsplineSampleRequest"
+        - $ref: "#/components/schemas/AnimationCurveSampleRequest"
     Samples:
       type: object
       description: "Exactly one mode (more: 400). Default `{\"count\": 100}`. At most the\nsample limit (default 1000000) points; more is a 413.\n- count: N >= 2 points evenly spaced over the domain, both ends included.\n- fps (default 24) with optional duration (default the domain's length):\n  frames at t0 + k/fps while k/fps <= duration (1e-9 relative tolerance);\n  without duration the last key's time is appended when the grid misses it.\n- step: t0, t0 + h, ... while <= end (1e-9 relative tolerance); the end is\n  appended when the grid misses it.\n- t: exactly these parameters, in this order, duplicates kept; outside the\n  domain follows `extrapolate`."
@@ -2931,6 +3247,10 @@ components:
           description: "Which key's value the curve holds between two keys."
           default: previous
       additionalProperties: false
+    StepPosition:
+      type: string
+      enum: [end, start, none, both]
+      description: "CSS `steps()` jump positions (`jump-end` is `end`, ...)."
     StepSampleRequest:
       title: SampleRequest with method step
       type: object

@@ -136,7 +136,8 @@ async fn methods_lists_every_method_with_its_params() {
             "kochanek_bartels",
             "bezier",
             "composite_bezier",
-            "bspline"
+            "bspline",
+            "animation_curve",
         ]
     );
     let step = &m["methods"][0];

@@ -1,5 +1,6 @@
 //! Wire types: what requests and responses look like in JSON. Serde only.
 
+pub mod animation;
 pub mod parse;
 pub mod request;
 pub mod response;

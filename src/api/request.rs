@@ -15,6 +15,7 @@ use serde::de::{self, Deserializer, SeqAccess, Visitor};
 use serde::{Deserialize, Serialize};
 use serde_json::value::RawValue;
 
+use super::animation::{KeyEasing, KeyHandle, KeyHandleType, KeyInterpolation};
 use super::parse::{ObjectSeed, present_object};
 use super::vector::Vector;
 use crate::curve::Variable;
@@ -167,11 +168,46 @@ macro_rules! keyframe_type {
             /// This key's `[tension, continuity, bias]`, each in [-1, 1].
             #[serde(default, deserialize_with = "present")]
             pub tcb: Option<[f64; 3]>,
+            /// `animation_curve`: how the segment leaving this key moves.
+            #[serde(default, deserialize_with = "present")]
+            pub interpolation: Option<KeyInterpolation>,
+            /// `animation_curve`, Penner interpolations: which end eases.
+            #[serde(default, deserialize_with = "present")]
+            pub easing: Option<KeyEasing>,
+            /// `animation_curve`, `back`: the overshoot (default 1.70158).
+            #[serde(default, deserialize_with = "present")]
+            pub back: Option<f64>,
+            /// `animation_curve`, `elastic`: the amplitude, >= 0 (default
+            /// 0.8; below the change, or 0, the oscillation is scaled down).
+            #[serde(default, deserialize_with = "present")]
+            #[schemars(range(min = 0))]
+            pub amplitude: Option<f64>,
+            /// `animation_curve`, `elastic`: the period in time units, >= 0
+            /// (default 4.1; 0 is 0.3 of the segment, 0.45 in-out).
+            #[serde(default, deserialize_with = "present")]
+            #[schemars(range(min = 0))]
+            pub period: Option<f64>,
+            /// `animation_curve`: the type of both handles (default auto_clamped).
+            #[serde(default, deserialize_with = "present")]
+            pub handle_type: Option<KeyHandleType>,
+            /// `animation_curve`: the left handle's type (over handle_type).
+            #[serde(default, deserialize_with = "present")]
+            pub left_handle_type: Option<KeyHandleType>,
+            /// `animation_curve`: the right handle's type (over handle_type).
+            #[serde(default, deserialize_with = "present")]
+            pub right_handle_type: Option<KeyHandleType>,
+            /// `animation_curve`: the handle before the key, `{t, value}`
+            /// (needed when free or aligned; recomputed otherwise).
+            #[serde(default, deserialize_with = "present")]
+            pub left_handle: Option<KeyHandle>,
+            /// `animation_curve`: the handle after the key, `{t, value}`.
+            #[serde(default, deserialize_with = "present")]
+            pub right_handle: Option<KeyHandle>,
         }
 
         impl $name {
             /// The shared optional fields, by name, and whether each is present.
-            pub fn optional_fields(&self) -> [(&'static str, bool); 6] {
+            pub fn optional_fields(&self) -> [(&'static str, bool); 16] {
                 [
                     ("tangent", self.tangent.is_some()),
                     ("in_tangent", self.in_tangent.is_some()),
@@ -179,6 +215,16 @@ macro_rules! keyframe_type {
                     ("in_handle", self.in_handle.is_some()),
                     ("out_handle", self.out_handle.is_some()),
                     ("tcb", self.tcb.is_some()),
+                    ("interpolation", self.interpolation.is_some()),
+                    ("easing", self.easing.is_some()),
+                    ("back", self.back.is_some()),
+                    ("amplitude", self.amplitude.is_some()),
+                    ("period", self.period.is_some()),
+                    ("handle_type", self.handle_type.is_some()),
+                    ("left_handle_type", self.left_handle_type.is_some()),
+                    ("right_handle_type", self.right_handle_type.is_some()),
+                    ("left_handle", self.left_handle.is_some()),
+                    ("right_handle", self.right_handle.is_some()),
                 ]
             }
 
@@ -193,6 +239,16 @@ macro_rules! keyframe_type {
                     in_handle: self.in_handle,
                     out_handle: self.out_handle,
                     tcb: self.tcb,
+                    interpolation: self.interpolation,
+                    easing: self.easing,
+                    back: self.back,
+                    amplitude: self.amplitude,
+                    period: self.period,
+                    handle_type: self.handle_type,
+                    left_handle_type: self.left_handle_type,
+                    right_handle_type: self.right_handle_type,
+                    left_handle: self.left_handle,
+                    right_handle: self.right_handle,
                 }
             }
         }

@@ -59,6 +59,12 @@ pub struct SegmentOut {
     pub interval: [f64; 2],
     pub degree: usize,
     pub coefficients: Vec<Vec<f64>>,
+    /// A Bezier in (time, value) (`animation_curve`'s bezier segments, with
+    /// basis bernstein): the control points' times, one vector per
+    /// dimension; control point j of dimension d is
+    /// `(times[d][j], coefficients[d][j])`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub times: Option<Vec<Vec<f64>>>,
 }
 
 /// Body of a `/v1/coefficients` answer.

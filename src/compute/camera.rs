@@ -333,9 +333,17 @@ impl CameraPlan {
                         data: [f.unwrap_or(DEFAULT_FOV), 0.0, 0.0, 0.0],
                         scalar: true,
                     };
-                    // Only tcb (kochanek_bartels) is shared with the position keys.
+                    // Shared with the position keys: tcb (kochanek_bartels)
+                    // and how each segment moves (animation_curve; the fov
+                    // has its own automatic handles, the handles given
+                    // being the position's).
                     Keyframe {
                         tcb: key.tcb,
+                        interpolation: key.interpolation,
+                        easing: key.easing,
+                        back: key.back,
+                        amplitude: key.amplitude,
+                        period: key.period,
                         value: fov,
                         ..Keyframe::default()
                     }
@@ -359,18 +367,23 @@ impl CameraPlan {
                 },
             };
             let fov_req = channel.request(values, Samples::default());
-            let (_, built, _) =
-                super::build(fov_req.curve(), limits, channel.domain()).map_err(|e| match e {
-                    // The fov channel's keyframe values are the keys' fov.
-                    Error::Unprocessable {
-                        detail,
-                        pointer: Some(p),
-                    } if p.ends_with("/value") => Error::Unprocessable {
-                        detail,
-                        pointer: Some(format!("{}/fov", &p[..p.len() - "/value".len()])),
-                    },
-                    other => repoint(other),
-                })?;
+            let (_, built, _) = super::build(
+                fov_req.curve(),
+                limits,
+                channel.domain(),
+                fov_req.extrapolate,
+            )
+            .map_err(|e| match e {
+                // The fov channel's keyframe values are the keys' fov.
+                Error::Unprocessable {
+                    detail,
+                    pointer: Some(p),
+                } if p.ends_with("/value") => Error::Unprocessable {
+                    detail,
+                    pointer: Some(format!("{}/fov", &p[..p.len() - "/value".len()])),
+                },
+                other => repoint(other),
+            })?;
             Some(built.curve)
         };
         let track = OrientationTrack::new(&times, &quats, req.orientation);

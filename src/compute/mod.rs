@@ -9,9 +9,9 @@ pub mod transform;
 use std::time::Instant;
 
 use crate::api::{Basis, CoefficientsRequest, CurveSpec, SampleRequest, SegmentOut};
-use crate::curve::Variable;
-use crate::curve::sampling::SampleSet;
+use crate::curve::sampling::{Extrapolate, SampleSet};
 use crate::curve::transform::{Affine, Transformed};
+use crate::curve::{SegmentForm, Variable};
 use crate::error::Error;
 use crate::method::{self, Built, Context};
 pub use plan::SamplePlan;
@@ -58,16 +58,19 @@ pub struct Sampled {
 
 /// Builds the curve `spec` describes and applies its transform (returned
 /// too). `default_domain` is the parameter range of control points whose
-/// params give none (default [0, 1]).
+/// params give none (default [0, 1]); `extrapolate` is how the curve will be
+/// sampled beyond its keys (a method may shape its ends by it).
 fn build(
     spec: CurveSpec,
     limits: &Limits,
     default_domain: Option<[f64; 2]>,
+    extrapolate: Extrapolate,
 ) -> Result<(&'static str, Built, Option<Affine>), Error> {
     let method = method::find(spec.method, "/method")?;
     let context = Context {
         limits,
         default_domain,
+        extrapolate,
     };
     let mut built = method.build(spec.params, spec.keyframes, context)?;
     let map = match spec.transform {
@@ -106,7 +109,8 @@ pub fn coefficients(req: CoefficientsRequest, limits: &Limits) -> Result<Coeffic
             "the bernstein basis is defined in the local variable only",
         ));
     }
-    let (method, built, _) = build(req.curve(), limits, None)?;
+    // Coefficients describe the curve as `/v1/sample` draws it by default.
+    let (method, built, _) = build(req.curve(), limits, None, Extrapolate::default())?;
     let Built {
         curve,
         continuity,
@@ -122,12 +126,34 @@ pub fn coefficients(req: CoefficientsRequest, limits: &Limits) -> Result<Coeffic
     let breaks = curve.breaks();
     let mut segments = Vec::with_capacity(curve.segment_count());
     for i in 0..curve.segment_count() {
+        let mut times = None;
+        match curve.form(i) {
+            SegmentForm::Polynomial => {}
+            SegmentForm::TimeValueBezier(_) if !bernstein => {
+                return Err(Error::unprocessable(
+                    "/basis",
+                    format!(
+                        "segment {i} is a cubic Bezier in (time, value), not a polynomial in t: ask basis \"bernstein\" for its control points (times and values)"
+                    ),
+                ));
+            }
+            SegmentForm::TimeValueBezier(x) => {
+                times = Some(x.iter().map(|x| x.to_vec()).collect::<Vec<_>>());
+            }
+            SegmentForm::Other(why) => {
+                return Err(Error::unprocessable(
+                    format!("/keyframes/{i}"),
+                    format!("segment {i} {why}"),
+                ));
+            }
+        }
         let mut coefficients = if bernstein {
             curve.bernstein(i)
         } else {
             curve.polynomial(i, variable)
         };
-        if coefficients.iter().flatten().any(|c| !c.is_finite()) {
+        let finite = |c: &[Vec<f64>]| c.iter().flatten().all(|c| c.is_finite());
+        if !finite(&coefficients) || !times.as_deref().is_none_or(finite) {
             return Err(Error::unprocessable(
                 "/keyframes",
                 format!(
@@ -140,8 +166,9 @@ pub fn coefficients(req: CoefficientsRequest, limits: &Limits) -> Result<Coeffic
         }
         segments.push(SegmentOut {
             interval: [breaks[i], breaks[i + 1]],
-            degree: curve.degree(),
+            degree: curve.segment_degree(i),
             coefficients,
+            times,
         });
     }
     Ok(Coefficients {

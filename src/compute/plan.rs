@@ -120,7 +120,7 @@ impl SamplePlan {
         deadline: Deadline,
         default_domain: Option<[f64; 2]>,
     ) -> Result<Self, Error> {
-        let (method, built, map) = build(req.curve(), limits, default_domain)?;
+        let (method, built, map) = build(req.curve(), limits, default_domain, req.extrapolate)?;
         let keys = req
             .keyframes
             .iter()
@@ -395,7 +395,7 @@ impl SamplePlan {
             return Err(Error::unprocessable(
                 "/keyframes",
                 format!(
-                    "the curve is not finite in f64 at t = {:?} (sample {}): the inputs are too large or too close together",
+                    "the curve is not finite in f64 at t = {:?} (sample {}): the inputs are too large or too close together, or a derivative asked for is unbounded there (a vertical tangent, as circ easings and zero-length handles have)",
                     set.t[i],
                     start + i
                 ),

@@ -5,12 +5,14 @@
 //! `t_0 <= t_1 <= ... <= t_m`, each of which can be evaluated (value, first and
 //! second derivative with respect to `t`) and reported as a polynomial.
 
+pub mod animation;
 pub mod arc_length;
 pub mod bezier;
 pub mod bspline;
 pub mod catmull_rom;
 pub mod composite_bezier;
 pub mod cubic_spline;
+pub mod dual;
 pub mod easing;
 pub mod hermite;
 pub mod kochanek_bartels;
@@ -73,6 +75,19 @@ pub enum Variable {
     Global,
 }
 
+/// What a segment is, for `/v1/coefficients`.
+#[derive(Debug, Clone, PartialEq)]
+pub enum SegmentForm {
+    /// A polynomial in t ([`Curve::polynomial`], [`Curve::bernstein`]).
+    Polynomial,
+    /// A cubic Bezier in (time, value): per dimension its four control
+    /// times; the control values are [`Curve::bernstein`].
+    TimeValueBezier(Vec<[f64; 4]>),
+    /// Not a polynomial; why, as the end of a sentence that starts with the
+    /// segment.
+    Other(String),
+}
+
 /// A curve made of segments over increasing breakpoints.
 ///
 /// Segment `i` spans `[breaks[i], breaks[i + 1]]`. A curve with a single key
@@ -87,6 +102,20 @@ pub trait Curve: Send + Sync {
     /// The method's nominal polynomial degree on each segment.
     fn degree(&self) -> usize;
 
+    /// The polynomial degree of segment `segment` (the nominal one unless
+    /// the method's segments differ).
+    fn segment_degree(&self, segment: usize) -> usize {
+        let _ = segment;
+        self.degree()
+    }
+
+    /// What segment `segment` is, for `/v1/coefficients`: a polynomial in
+    /// `t` unless the method says otherwise.
+    fn form(&self, segment: usize) -> SegmentForm {
+        let _ = segment;
+        SegmentForm::Polynomial
+    }
+
     /// Evaluates segment `segment` at `t` (which may lie outside the segment:
     /// that continues its polynomial piece, as `extrapolate: "extend"` needs).
     /// Derivatives are with respect to `t` and computed up to `order`; the
@@ -94,7 +123,8 @@ pub trait Curve: Send + Sync {
     fn evaluate(&self, segment: usize, t: f64, order: Order) -> Jet;
 
     /// The polynomial of segment `segment` in the local variable `u`, one
-    /// vector per dimension, lowest power first, of length `degree() + 1`.
+    /// vector per dimension, lowest power first, of length
+    /// `segment_degree(segment) + 1` (for a [`SegmentForm::Polynomial`]).
     fn local_polynomial(&self, segment: usize) -> Vec<Vec<f64>>;
 
     /// The polynomial of a segment in `variable`, lowest power first.

@@ -2,7 +2,7 @@
 //! output (values, derivatives, coefficients), so the samples always equal
 //! the transformed samples of the untransformed curve, whatever the method.
 
-use super::{Curve, Jet, MAX_DIM, Order, Point, Variable};
+use super::{Curve, Jet, MAX_DIM, Order, Point, SegmentForm, Variable};
 
 /// `x -> linear * x + offset` in `dim` dimensions.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -114,6 +114,31 @@ impl Curve for Transformed {
 
     fn degree(&self) -> usize {
         self.inner.degree()
+    }
+
+    fn segment_degree(&self, segment: usize) -> usize {
+        self.inner.segment_degree(segment)
+    }
+
+    /// A time-value Bezier stays one when the map keeps each dimension to
+    /// itself, or when every dimension's handles share their times;
+    /// otherwise a control point would need one time per dimension.
+    fn form(&self, segment: usize) -> SegmentForm {
+        match self.inner.form(segment) {
+            SegmentForm::TimeValueBezier(times) => {
+                let diagonal = (0..self.map.dim)
+                    .all(|i| (0..self.map.dim).all(|j| i == j || self.map.linear[i][j] == 0.0));
+                if diagonal || times.iter().all(|x| *x == times[0]) {
+                    SegmentForm::TimeValueBezier(times)
+                } else {
+                    SegmentForm::Other(
+                        "is a Bezier in (time, value) whose handles differ in time between dimensions, which the transform mixes: no control point has one time; sample it instead"
+                            .into(),
+                    )
+                }
+            }
+            form => form,
+        }
     }
 
     fn evaluate(&self, segment: usize, t: f64, order: Order) -> Jet {

@@ -16,6 +16,7 @@ pub mod catalogue;
 pub mod keys;
 pub mod registry;
 
+mod animation_curve;
 mod bezier;
 mod bspline;
 mod catmull_rom;
@@ -35,6 +36,7 @@ use serde::de::DeserializeOwned;
 
 use crate::api::{Keyframe, RawParams, parse};
 use crate::compute::Limits;
+use crate::curve::sampling::Extrapolate;
 use crate::curve::{Curve, Point};
 use crate::error::Error;
 
@@ -154,6 +156,9 @@ pub struct Input<'a> {
     /// The parameter range of a control-point curve when its params give
     /// none (a camera path spans its keys' times); else [0, 1].
     pub default_domain: Option<[f64; 2]>,
+    /// How the curve will be sampled beyond its keys (`animation_curve`
+    /// flattens its end handles unless it extends, as Blender does).
+    pub extrapolate: Extrapolate,
 }
 
 impl Input<'_> {
@@ -233,6 +238,8 @@ pub struct Context<'a> {
     pub limits: &'a Limits,
     /// See [`Input::default_domain`].
     pub default_domain: Option<[f64; 2]>,
+    /// See [`Input::extrapolate`].
+    pub extrapolate: Extrapolate,
 }
 
 /// A [`Method`] as the registry holds it (object-safe).
@@ -303,6 +310,7 @@ impl<M: Method> Entry for M {
             keyframes,
             keys,
             default_domain: context.default_domain,
+            extrapolate: context.extrapolate,
         };
         M::build(params, &input)
     }

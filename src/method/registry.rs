@@ -4,10 +4,10 @@
 
 use super::Entry;
 use super::{
-    bezier::Bezier, bspline::Bspline, catmull_rom::CatmullRom, composite_bezier::CompositeBezier,
-    cubic_spline::CubicSpline, hermite::Hermite, kochanek_bartels::KochanekBartels,
-    lagrange::Lagrange, linear::Linear, monotone_cubic::MonotoneCubic,
-    quadratic_spline::QuadraticSpline, step::Step,
+    animation_curve::AnimationCurveMethod, bezier::Bezier, bspline::Bspline,
+    catmull_rom::CatmullRom, composite_bezier::CompositeBezier, cubic_spline::CubicSpline,
+    hermite::Hermite, kochanek_bartels::KochanekBartels, lagrange::Lagrange, linear::Linear,
+    monotone_cubic::MonotoneCubic, quadratic_spline::QuadraticSpline, step::Step,
 };
 
 /// Every method.
@@ -24,4 +24,5 @@ pub static METHODS: &[&dyn Entry] = &[
     &Bezier,
     &CompositeBezier,
     &Bspline,
+    &AnimationCurveMethod,
 ];

@@ -252,10 +252,12 @@ export interface components {
             continuity?: components["schemas"]["Continuity"];
             segments: {
                 interval: number[];
-                /** @description The method's nominal degree (step 0, linear 1, quadratic_spline 2, hermite and the cubic methods 3, lagrange and bezier keys - 1, bspline its degree; one bspline segment per non-empty knot span). */
+                /** @description The segment's degree (step 0, linear 1, quadratic_spline 2, hermite and the cubic methods 3, lagrange and bezier keys - 1, bspline its degree, one bspline segment per non-empty knot span; animation_curve 0 for constant, 1 for linear and 3 for bezier segments). */
                 degree: number;
                 /** @description Per dimension; highest power first, or control points P0..Pn. */
                 coefficients: number[][];
+                /** @description animation_curve bezier segments (basis bernstein only): the control points' times, per dimension; control point j of dimension d is (times[d][j], coefficients[d][j]). */
+                times?: number[][];
             }[];
         };
         /** @description composite_bezier only; how the pieces meet at each interior key. */
@@ -303,6 +305,183 @@ export interface components {
             sample_options: Record<string, never>;
             /** @description The options of /v1/camera-path (position methods, their default, orientation and fov interpolation schemas, default fps and fov). */
             camera_path_options: Record<string, never>;
+        };
+        /**
+         * @description One camera keyframe: a position, an orientation (quaternion or
+         *     target), and the position's tangents and handles for the methods that
+         *     read them.
+         */
+        AnimationCurveCameraKeyframe: {
+            /**
+             * @description `animation_curve`, `elastic`: the amplitude, >= 0 (default
+             *     0.8; below the change, or 0, the oscillation is scaled down).
+             */
+            amplitude?: number;
+            /** @description `animation_curve`, `back`: the overshoot (default 1.70158). */
+            back?: number;
+            /** @description `animation_curve`, Penner interpolations: which end eases. */
+            easing?: components["schemas"]["KeyEasing"];
+            /** @description Vertical field of view, degrees. */
+            fov?: number;
+            /** @description `animation_curve`: the type of both handles (default auto_clamped). */
+            handle_type?: components["schemas"]["KeyHandleType"];
+            /** @description `animation_curve`: how the segment leaving this key moves. */
+            interpolation?: components["schemas"]["KeyInterpolation"];
+            /**
+             * @description `animation_curve`: the handle before the key, `{t, value}`
+             *     (needed when free or aligned; recomputed otherwise).
+             */
+            left_handle?: components["schemas"]["KeyHandle"];
+            /** @description `animation_curve`: the left handle's type (over handle_type). */
+            left_handle_type?: components["schemas"]["KeyHandleType"];
+            /** @description A point to look at (right-handed, forward -Z). */
+            look_at?: number[];
+            /** @description Unit quaternion `[x, y, z, w]` (normalised on input). */
+            orientation?: number[];
+            /**
+             * @description `animation_curve`, `elastic`: the period in time units, >= 0
+             *     (default 4.1; 0 is 0.3 of the segment, 0.45 in-out).
+             */
+            period?: number;
+            /** @description `[x, y, z]`. */
+            position: number[];
+            /** @description `animation_curve`: the handle after the key, `{t, value}`. */
+            right_handle?: components["schemas"]["KeyHandle"];
+            /** @description `animation_curve`: the right handle's type (over handle_type). */
+            right_handle_type?: components["schemas"]["KeyHandleType"];
+            /** @description Radians about the camera's local z (view) axis. */
+            roll?: number;
+            /** @description Time of the key, strictly increasing (missing: 422 with its pointer). */
+            t: number;
+        };
+        /** CameraRequest with position_method animation_curve */
+        AnimationCurveCameraRequest: {
+            /** @description Seconds of frames (default the keys' time span). */
+            duration?: number;
+            easing?: components["schemas"]["Easing"];
+            /** @default linear */
+            fov_interpolation?: components["schemas"]["FovInterpolation"];
+            /** @description Frames per second (default 24). */
+            fps?: number;
+            keyframes: components["schemas"]["AnimationCurveCameraKeyframe"][];
+            /** @default squad */
+            orientation?: components["schemas"]["RotationMethod"];
+            /** @default time */
+            parameterization?: components["schemas"]["Parameterization"];
+            params?: components["schemas"]["NoParams"];
+            /** @constant */
+            position_method: "animation_curve";
+            /** @description The world's up, `[x, y, z]` (default +Y). */
+            up?: number[];
+        };
+        /** CoefficientsRequest with method animation_curve */
+        AnimationCurveCoefficientsRequest: {
+            /** @default monomial */
+            basis?: components["schemas"]["Basis"];
+            keyframes: components["schemas"]["AnimationCurveKeyframe"][];
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            method: "animation_curve";
+            params?: components["schemas"]["NoParams"];
+            /** @description An affine map of the resulting curve. */
+            transform?: components["schemas"]["Transform"];
+            /** @default local */
+            variable?: components["schemas"]["Variable"];
+        };
+        /** @description One keyframe (or control point) of a curve. */
+        AnimationCurveKeyframe: {
+            /**
+             * @description `animation_curve`, `elastic`: the amplitude, >= 0 (default
+             *     0.8; below the change, or 0, the oscillation is scaled down).
+             */
+            amplitude?: number;
+            /** @description `animation_curve`, `back`: the overshoot (default 1.70158). */
+            back?: number;
+            /** @description `animation_curve`, Penner interpolations: which end eases. */
+            easing?: components["schemas"]["KeyEasing"];
+            /** @description `animation_curve`: the type of both handles (default auto_clamped). */
+            handle_type?: components["schemas"]["KeyHandleType"];
+            /** @description `animation_curve`: how the segment leaving this key moves. */
+            interpolation?: components["schemas"]["KeyInterpolation"];
+            /**
+             * @description `animation_curve`: the handle before the key, `{t, value}`
+             *     (needed when free or aligned; recomputed otherwise).
+             */
+            left_handle?: components["schemas"]["KeyHandle"];
+            /** @description `animation_curve`: the left handle's type (over handle_type). */
+            left_handle_type?: components["schemas"]["KeyHandleType"];
+            /**
+             * @description `animation_curve`, `elastic`: the period in time units, >= 0
+             *     (default 4.1; 0 is 0.3 of the segment, 0.45 in-out).
+             */
+            period?: number;
+            /** @description `animation_curve`: the handle after the key, `{t, value}`. */
+            right_handle?: components["schemas"]["KeyHandle"];
+            /** @description `animation_curve`: the right handle's type (over handle_type). */
+            right_handle_type?: components["schemas"]["KeyHandleType"];
+            /**
+             * @description Time of the key: required and strictly increasing for the
+             *     interpolating methods, refused on control points.
+             */
+            t: number;
+            value: components["schemas"]["Vector"];
+        };
+        /** SampleRequest with method animation_curve */
+        AnimationCurveSampleRequest: {
+            /**
+             * @description 0, 1 (first) or 2 (first and second), with respect to t.
+             * @default 0
+             */
+            derivatives?: number;
+            /**
+             * @description A timing curve applied to the normalised position p of each grid
+             *     point (its offset over the grid's span: the domain for count and
+             *     step, the duration for fps, the length with arc_length) before it
+             *     is mapped: offset = span * ease(p). Not with samples.t (422). With
+             *     arc_length it is the distance-over-time curve. Eased distances
+             *     outside [0, L] (back, elastic) are clamped to the path's ends;
+             *     eased times outside the domain follow extrapolate.
+             */
+            easing?: components["schemas"]["Easing"];
+            /**
+             * @description For t outside the domain: clamp holds the end value with zero
+             *     derivatives; extend continues the end polynomial pieces (step
+             *     holds); periodic wraps t into the domain (a loop); error is a 422
+             *     pointing at the sample (samples.t), or at the field whose grid
+             *     reached past the domain (duration, or easing when an overshooting
+             *     easing did). Under clamp and periodic the answer's t is the time
+             *     that was asked for. A t within 4 ulp of a domain end counts as
+             *     that end.
+             * @default clamp
+             */
+            extrapolate?: components["schemas"]["Extrapolate"];
+            /**
+             * @description Adds `arc_length` and `length` to a time-parameterised result.
+             * @default false
+             */
+            include_arc_length?: boolean;
+            keyframes: components["schemas"]["AnimationCurveKeyframe"][];
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            method: "animation_curve";
+            /**
+             * @description arc_length spreads the samples evenly in distance along the curve
+             *     (after any transform): count N points evenly in distance, step h a
+             *     distance, fps frames covering the whole path in duration seconds
+             *     (default the domain's length). Each sample's t is the curve
+             *     parameter it maps to; arc_length and length are returned. Not with
+             *     samples.t (422). A path of length 0 is sampled in time.
+             * @default time
+             */
+            parameterization?: components["schemas"]["Parameterization"];
+            params?: components["schemas"]["NoParams"];
+            samples?: components["schemas"]["Samples"];
+            /** @description An affine map of the resulting curve. */
+            transform?: components["schemas"]["Transform"];
         };
         /** @description How missing handles are chosen. */
         AutoHandles: "smooth" | "clamped";
@@ -584,7 +763,7 @@ export interface components {
             transform?: components["schemas"]["Transform"];
         };
         /** @description Body of `POST /v1/camera-path`. */
-        CameraRequest: components["schemas"]["StepCameraRequest"] | components["schemas"]["LinearCameraRequest"] | components["schemas"]["LagrangeCameraRequest"] | components["schemas"]["HermiteCameraRequest"] | components["schemas"]["QuadraticSplineCameraRequest"] | components["schemas"]["CubicSplineCameraRequest"] | components["schemas"]["MonotoneCubicCameraRequest"] | components["schemas"]["CatmullRomCameraRequest"] | components["schemas"]["KochanekBartelsCameraRequest"] | components["schemas"]["BezierCameraRequest"] | components["schemas"]["CompositeBezierCameraRequest"] | components["schemas"]["BsplineCameraRequest"];
+        CameraRequest: components["schemas"]["StepCameraRequest"] | components["schemas"]["LinearCameraRequest"] | components["schemas"]["LagrangeCameraRequest"] | components["schemas"]["HermiteCameraRequest"] | components["schemas"]["QuadraticSplineCameraRequest"] | components["schemas"]["CubicSplineCameraRequest"] | components["schemas"]["MonotoneCubicCameraRequest"] | components["schemas"]["CatmullRomCameraRequest"] | components["schemas"]["KochanekBartelsCameraRequest"] | components["schemas"]["BezierCameraRequest"] | components["schemas"]["CompositeBezierCameraRequest"] | components["schemas"]["BsplineCameraRequest"] | components["schemas"]["AnimationCurveCameraRequest"];
         /**
          * @description One camera keyframe: a position, an orientation (quaternion or
          *     target), and the position's tangents and handles for the methods that
@@ -731,7 +910,7 @@ export interface components {
             transform?: components["schemas"]["Transform"];
         };
         /** @description Body of `POST /v1/coefficients`. */
-        CoefficientsRequest: components["schemas"]["StepCoefficientsRequest"] | components["schemas"]["LinearCoefficientsRequest"] | components["schemas"]["LagrangeCoefficientsRequest"] | components["schemas"]["HermiteCoefficientsRequest"] | components["schemas"]["QuadraticSplineCoefficientsRequest"] | components["schemas"]["CubicSplineCoefficientsRequest"] | components["schemas"]["MonotoneCubicCoefficientsRequest"] | components["schemas"]["CatmullRomCoefficientsRequest"] | components["schemas"]["KochanekBartelsCoefficientsRequest"] | components["schemas"]["BezierCoefficientsRequest"] | components["schemas"]["CompositeBezierCoefficientsRequest"] | components["schemas"]["BsplineCoefficientsRequest"];
+        CoefficientsRequest: components["schemas"]["StepCoefficientsRequest"] | components["schemas"]["LinearCoefficientsRequest"] | components["schemas"]["LagrangeCoefficientsRequest"] | components["schemas"]["HermiteCoefficientsRequest"] | components["schemas"]["QuadraticSplineCoefficientsRequest"] | components["schemas"]["CubicSplineCoefficientsRequest"] | components["schemas"]["MonotoneCubicCoefficientsRequest"] | components["schemas"]["CatmullRomCoefficientsRequest"] | components["schemas"]["KochanekBartelsCoefficientsRequest"] | components["schemas"]["BezierCoefficientsRequest"] | components["schemas"]["CompositeBezierCoefficientsRequest"] | components["schemas"]["BsplineCoefficientsRequest"] | components["schemas"]["AnimationCurveCoefficientsRequest"];
         /**
          * @description One camera keyframe: a position, an orientation (quaternion or
          *     target), and the position's tangents and handles for the methods that
@@ -1167,6 +1346,39 @@ export interface components {
             /** @description An affine map of the resulting curve. */
             transform?: components["schemas"]["Transform"];
         };
+        /**
+         * @description Which end a Penner easing eases: `auto` is Blender's choice (out for
+         *     back, bounce and elastic, in for the others).
+         * @enum {string}
+         */
+        KeyEasing: "auto" | "in" | "out" | "in_out";
+        /** @description A handle in (time, value) space: absolute time, one value per dimension. */
+        KeyHandle: {
+            t: number;
+            value: components["schemas"]["Vector"];
+        };
+        /** @description How a handle is made (Blender's handle types). */
+        KeyHandleType: "free" | "aligned" | "vector" | "auto" | "auto_clamped";
+        /**
+         * @description How the segment that leaves the key moves (after the last key: how the
+         *     curve extends under `extrapolate: "extend"`). Default `bezier`.
+         */
+        KeyInterpolation: ("sine" | "quad" | "cubic" | "quart" | "quint" | "expo" | "circ" | "back" | "bounce" | "elastic") | "constant" | "linear" | "bezier" | {
+            cubic_bezier: [
+                number,
+                number,
+                number,
+                number
+            ];
+        } | {
+            steps: components["schemas"]["KeySteps"];
+        };
+        /** @description CSS `steps()`: `count` levels, jumping at `position`. */
+        KeySteps: {
+            /** @description At least 1 (2 with position none). */
+            count: number;
+            position?: components["schemas"]["StepPosition"];
+        };
         /** @description A named knot vector: clamped or uniform. */
         KnotRule: "clamped" | "uniform";
         /** @description `params.knots`: a named rule or the full knot vector. */
@@ -1554,7 +1766,7 @@ export interface components {
          * @description An interpolation method; GET /v1/methods describes each.
          * @enum {string}
          */
-        Method: "step" | "linear" | "lagrange" | "hermite" | "quadratic_spline" | "cubic_spline" | "monotone_cubic" | "catmull_rom" | "kochanek_bartels" | "bezier" | "composite_bezier" | "bspline";
+        Method: "step" | "linear" | "lagrange" | "hermite" | "quadratic_spline" | "cubic_spline" | "monotone_cubic" | "catmull_rom" | "kochanek_bartels" | "bezier" | "composite_bezier" | "bspline" | "animation_curve";
         /**
          * @description One camera keyframe: a position, an orientation (quaternion or
          *     target), and the position's tangents and handles for the methods that
@@ -1826,7 +2038,7 @@ export interface components {
         /** @description How orientations are interpolated. */
         RotationMethod: "slerp" | "squad";
         /** @description Body of `POST /v1/sample`. */
-        SampleRequest: components["schemas"]["StepSampleRequest"] | components["schemas"]["LinearSampleRequest"] | components["schemas"]["LagrangeSampleRequest"] | components["schemas"]["HermiteSampleRequest"] | components["schemas"]["QuadraticSplineSampleRequest"] | components["schemas"]["CubicSplineSampleRequest"] | components["schemas"]["MonotoneCubicSampleRequest"] | components["schemas"]["CatmullRomSampleRequest"] | components["schemas"]["KochanekBartelsSampleRequest"] | components["schemas"]["BezierSampleRequest"] | components["schemas"]["CompositeBezierSampleRequest"] | components["schemas"]["BsplineSampleRequest"];
+        SampleRequest: components["schemas"]["StepSampleRequest"] | components["schemas"]["LinearSampleRequest"] | components["schemas"]["LagrangeSampleRequest"] | components["schemas"]["HermiteSampleRequest"] | components["schemas"]["QuadraticSplineSampleRequest"] | components["schemas"]["CubicSplineSampleRequest"] | components["schemas"]["MonotoneCubicSampleRequest"] | components["schemas"]["CatmullRomSampleRequest"] | components["schemas"]["KochanekBartelsSampleRequest"] | components["schemas"]["BezierSampleRequest"] | components["schemas"]["CompositeBezierSampleRequest"] | components["schemas"]["BsplineSampleRequest"] | components["schemas"]["AnimationCurveSampleRequest"];
         /**
          * @description Exactly one mode (more: 400). Default `{"count": 100}`. At most the
          *     sample limit (default 1000000) points; more is a 413.
@@ -1925,6 +2137,11 @@ export interface components {
              */
             hold?: components["schemas"]["StepHold"];
         };
+        /**
+         * @description CSS `steps()` jump positions (`jump-end` is `end`, ...).
+         * @enum {string}
+         */
+        StepPosition: "end" | "start" | "none" | "both";
         /** SampleRequest with method step */
         StepSampleRequest: {
             /**

@@ -1,0 +1,180 @@
+// animation_curve against Chromium's Web Animations: the same keyframes, with
+// a CSS easing per keyframe, animated by `element.animate(keyframes,
+// {duration, fill: "both"})` on `left` and on a registered custom number
+// property, paused at 50 times, read back with getComputedStyle; and sampled
+// by the service at those times. Run by .ci/run.
+//
+//   node tests/browser/waapi.mjs [path/to/inbetween]
+//
+// Computed style prints 6 significant digits, so the values stay below 10
+// (5 decimals, 5e-6); Chromium solves cubic-bezier to 1e-7 of progress. The
+// two agree to 1e-4 at every time, the issue's bound.
+//
+// Environment: CHROMIUM  browser binary (default /usr/bin/chromium)
+
+import { spawn } from "node:child_process";
+import { createInterface } from "node:readline";
+import { chromium } from "playwright-core";
+
+const binary = process.argv[2] ?? "target/debug/inbetween";
+const browserPath = process.env.CHROMIUM ?? "/usr/bin/chromium";
+const TOLERANCE = 1e-4;
+const DURATION = 1000;
+
+const limit = (ms, what) =>
+  new Promise((_, reject) => setTimeout(() => reject(new Error(`timed out: ${what}`)), ms).unref());
+
+function startServer() {
+  const server = spawn(binary, ["--addr", "127.0.0.1:0", "--log-format", "json", "--log", "warn,inbetween=info"], {
+    stdio: ["ignore", "pipe", "inherit"],
+  });
+  const address = new Promise((resolve, reject) => {
+    server.on("error", reject);
+    server.on("exit", code => reject(new Error(`server exited with ${code}`)));
+    createInterface({ input: server.stdout }).on("line", line => {
+      try {
+        const entry = JSON.parse(line);
+        if (entry.fields?.message === "inbetween listening") resolve(entry.fields.addr);
+      } catch {
+        // not a log line of ours
+      }
+    });
+  });
+  return { server, address: Promise.race([address, limit(30000, "server start")]) };
+}
+
+// CSS easing keywords as the cubic-bezier() they are (CSS Easing Level 1).
+const KEYWORDS = {
+  ease: [0.25, 0.1, 0.25, 1],
+  "ease-in": [0.42, 0, 1, 1],
+  "ease-out": [0, 0, 0.58, 1],
+  "ease-in-out": [0.42, 0, 0.58, 1],
+};
+
+// A CSS easing string as an animation_curve interpolation.
+function interpolation(easing) {
+  if (easing === "linear") return "linear";
+  if (KEYWORDS[easing]) return { cubic_bezier: KEYWORDS[easing] };
+  if (easing === "step-start") return { steps: { count: 1, position: "start" } };
+  if (easing === "step-end") return { steps: { count: 1, position: "end" } };
+  let m = /^cubic-bezier\(([^)]*)\)$/.exec(easing);
+  if (m) return { cubic_bezier: m[1].split(",").map(Number) };
+  m = /^steps\((\d+)(?:,\s*(jump-start|jump-end|jump-none|jump-both|start|end))?\)$/.exec(easing);
+  if (m) {
+    const position = { start: "start", end: "end" }[m[2]] ?? (m[2] ?? "jump-end").slice(5);
+    return { steps: { count: Number(m[1]), position } };
+  }
+  throw new Error(`no mapping for ${easing}`);
+}
+
+// Each case: keyframes as [offset, left px, --x, easing of the segment after].
+const CASES = {
+  "every keyword": [
+    [0, 0.5, -3, "linear"], [0.15, 4, 2.5, "ease"], [0.35, 1.25, 9, "ease-in"],
+    [0.5, 8, 0, "ease-out"], [0.7, 2, -6, "ease-in-out"], [1, 9.5, 4, "linear"],
+  ],
+  "cubic-bezier, overshooting": [
+    [0, 1, 1, "cubic-bezier(0.1, -0.6, 0.7, 1.6)"], [0.4, 7, -2, "cubic-bezier(0.3, 2.2, 0.6, -1.4)"],
+    [0.75, 3, 5, "cubic-bezier(0, 0, 1, 1)"], [1, 6, 0, "linear"],
+  ],
+  "steps, every position": [
+    [0, 0, 0, "steps(3, jump-start)"], [0.2, 6, 3, "steps(4, jump-end)"], [0.45, 1, 9, "steps(2, jump-none)"],
+    [0.7, 9, -4, "steps(3, jump-both)"], [0.85, 2, 5, "step-start"], [0.92, 5, 1, "step-end"], [1, 8, 2, "linear"],
+  ],
+};
+
+// The times: 50 across the duration and a little past both ends (fill both
+// holds the ends, as extrapolate clamp does), off every step boundary.
+const TIMES = Array.from({ length: 50 }, (_, i) => DURATION * (-0.05 + (1.1 * (i + 0.31)) / 50));
+
+async function chromiumValues(page, frames) {
+  return page.evaluate(
+    ({ frames, times, duration }) => {
+      const el = document.getElementById("box");
+      const keyframes = frames.map(([offset, left, x, easing]) => ({ offset, left: `${left}px`, "--x": x, easing }));
+      const anim = el.animate(keyframes, { duration, fill: "both" });
+      anim.pause();
+      return times.map(t => {
+        anim.currentTime = t;
+        const style = getComputedStyle(el);
+        return [style.left, style.getPropertyValue("--x")];
+      });
+    },
+    { frames, times: TIMES, duration: DURATION },
+  );
+}
+
+async function serviceValues(base, frames) {
+  const body = {
+    method: "animation_curve",
+    extrapolate: "clamp",
+    keyframes: frames.map(([offset, left, x, easing]) => ({
+      t: offset * DURATION,
+      value: [left, x],
+      interpolation: interpolation(easing),
+    })),
+    samples: { t: TIMES },
+  };
+  const r = await fetch(`${base}/v1/sample`, {
+    method: "POST",
+    headers: { "content-type": "application/json" },
+    body: JSON.stringify(body),
+  });
+  const text = await r.text();
+  if (r.status !== 200) throw new Error(`service ${r.status}: ${text}`);
+  return JSON.parse(text).values;
+}
+
+async function run() {
+  const { server, address } = startServer();
+  let browser;
+  let failed = 0;
+  try {
+    const base = `http://${await address}`;
+    browser = await chromium.launch({
+      executablePath: browserPath,
+      args: ["--headless", "--no-sandbox", "--disable-gpu", "--no-first-run", "--disable-background-networking"],
+    });
+    const page = await browser.newPage();
+    await page.setContent(`<!doctype html><div id="box" style="position:absolute"></div>`);
+    await page.evaluate(() => CSS.registerProperty({ name: "--x", syntax: "<number>", inherits: false, initialValue: "0" }));
+    for (const [name, frames] of Object.entries(CASES)) {
+      const browserRows = await chromiumValues(page, frames);
+      const serviceRows = await serviceValues(base, frames);
+      let worst = 0;
+      const bad = [];
+      browserRows.forEach(([left, x], i) => {
+        if (!left.endsWith("px")) throw new Error(`${name}: left is ${left}`);
+        const want = [parseFloat(left), parseFloat(x)];
+        want.forEach((w, d) => {
+          const err = Math.abs(serviceRows[i][d] - w);
+          worst = Math.max(worst, err);
+          if (!(err <= TOLERANCE)) bad.push(`t = ${TIMES[i]}: ${["left", "--x"][d]} ${serviceRows[i][d]} vs Chromium ${w}`);
+        });
+      });
+      if (bad.length) {
+        failed += 1;
+        console.error(`waapi (${name}): FAILED at ${bad.length} of ${2 * TIMES.length}: ${bad.slice(0, 5).join("; ")}`);
+      } else {
+        console.log(`waapi (${name}): ${2 * TIMES.length} values agree, worst ${worst.toExponential(2)}`);
+      }
+    }
+  } finally {
+    if (browser) await browser.close();
+    const exited = new Promise(resolve => server.once("exit", resolve));
+    server.kill("SIGTERM");
+    await Promise.race([exited, new Promise(resolve => setTimeout(resolve, 5000).unref())]);
+  }
+  return failed;
+}
+
+try {
+  const failed = await Promise.race([run(), limit(120000, "waapi comparison")]);
+  const total = Object.keys(CASES).length;
+  console.log(`waapi: ${total - failed} passed, ${failed} failed`);
+  process.exit(failed ? 1 : 0);
+} catch (e) {
+  console.error(e.stack ?? String(e));
+  console.log("waapi: 0 passed, 1 failed");
+  process.exit(1);
+}
