@@ -180,6 +180,17 @@ paths:
               schema:
                 type: string
                 description: 2-D curves only (else 406); the curve as one path, keys as circles, control polygon dashed.
+            model/gltf+json:
+              schema:
+                type: object
+                description: >-
+                  3-D curves only (else 406). A glTF 2.0 document, its buffer a base64 data URI, animating one node's translation; exact CUBICSPLINE, LINEAR or STEP keys at the curve's own keys where the curve is such a spline and is sampled in time, else LINEAR keys baked at every sample's clock time (and always with gltf.bake). animations[0].extras.inbetween says which (exact, channels, fps when baked). Times start at 0 and must be distinct in f32 (else 422).
+            model/gltf-binary:
+              schema:
+                type: string
+                format: binary
+                description: >-
+                  The same glTF 2.0 document as a GLB file (JSON chunk, then the buffer as the BIN chunk).
         "400":
           $ref: "#/components/responses/BadRequest"
         "406":
@@ -311,6 +322,17 @@ paths:
                 type: string
                 format: binary
                 description: Little-endian f32 rows t, x, y, z, qx, qy, qz, qw, fov (x-dimension 8, x-count).
+            model/gltf+json:
+              schema:
+                type: object
+                description: >-
+                  A glTF 2.0 document, its buffer a base64 data URI: one node with a perspective camera (yfov of the first frame, gltf.znear default 0.1, gltf.zfar, gltf.aspect_ratio), translation and rotation channels, and the fov keys (radians) on /cameras/0/perspective/yfov through KHR_animation_pointer. Exact keys where they exist (a cubic or linear position method in time; slerp orientations as LINEAR rotation keys), else LINEAR keys baked at every frame, consecutive quaternions in one hemisphere; always baked with gltf.bake. animations[0].extras.inbetween says which.
+            model/gltf-binary:
+              schema:
+                type: string
+                format: binary
+                description: >-
+                  The same glTF 2.0 document as a GLB file (JSON chunk, then the buffer as the BIN chunk).
         "400":
           $ref: "#/components/responses/BadRequest"
         "406":
@@ -706,6 +728,9 @@ components:
           type: number
           description: Frames per second (default 24).
           exclusiveMinimum: 0
+        gltf:
+          $ref: "#/components/schemas/GltfOptions"
+          description: "The glTF answer's names, camera and baking (`Accept:\nmodel/gltf+json` or `model/gltf-binary`)."
         keyframes:
           type: array
           items:
@@ -814,6 +839,9 @@ components:
           $ref: "#/components/schemas/Extrapolate"
           description: "For t outside the domain: clamp holds the end value with zero\nderivatives; extend continues the end polynomial pieces (step\nholds); periodic wraps t into the domain (a loop); error is a 422\npointing at the sample (samples.t), or at the field whose grid\nreached past the domain (duration, or easing when an overshooting\neasing did). Under clamp and periodic the answer's t is the time\nthat was asked for. A t within 4 ulp of a domain end counts as\nthat end."
           default: clamp
+        gltf:
+          $ref: "#/components/schemas/GltfOptions"
+          description: "The glTF answer's names and baking (`Accept: model/gltf+json` or\n`model/gltf-binary`, 3-D curves)."
         include_arc_length:
           type: boolean
           description: "Adds `arc_length` and `length` to a time-parameterised result."
@@ -909,6 +937,9 @@ components:
           type: number
           description: Frames per second (default 24).
           exclusiveMinimum: 0
+        gltf:
+          $ref: "#/components/schemas/GltfOptions"
+          description: "The glTF answer's names, camera and baking (`Accept:\nmodel/gltf+json` or `model/gltf-binary`)."
         keyframes:
           type: array
           items:
@@ -1000,6 +1031,9 @@ components:
           $ref: "#/components/schemas/Extrapolate"
           description: "For t outside the domain: clamp holds the end value with zero\nderivatives; extend continues the end polynomial pieces (step\nholds); periodic wraps t into the domain (a loop); error is a 422\npointing at the sample (samples.t), or at the field whose grid\nreached past the domain (duration, or easing when an overshooting\neasing did). Under clamp and periodic the answer's t is the time\nthat was asked for. A t within 4 ulp of a domain end counts as\nthat end."
           default: clamp
+        gltf:
+          $ref: "#/components/schemas/GltfOptions"
+          description: "The glTF answer's names and baking (`Accept: model/gltf+json` or\n`model/gltf-binary`, 3-D curves)."
         include_arc_length:
           type: boolean
           description: "Adds `arc_length` and `length` to a time-parameterised result."
@@ -1102,6 +1136,9 @@ components:
           type: number
           description: Frames per second (default 24).
           exclusiveMinimum: 0
+        gltf:
+          $ref: "#/components/schemas/GltfOptions"
+          description: "The glTF answer's names, camera and baking (`Accept:\nmodel/gltf+json` or `model/gltf-binary`)."
         keyframes:
           type: array
           items:
@@ -1207,6 +1244,9 @@ components:
           $ref: "#/components/schemas/Extrapolate"
           description: "For t outside the domain: clamp holds the end value with zero\nderivatives; extend continues the end polynomial pieces (step\nholds); periodic wraps t into the domain (a loop); error is a 422\npointing at the sample (samples.t), or at the field whose grid\nreached past the domain (duration, or easing when an overshooting\neasing did). Under clamp and periodic the answer's t is the time\nthat was asked for. A t within 4 ulp of a domain end counts as\nthat end."
           default: clamp
+        gltf:
+          $ref: "#/components/schemas/GltfOptions"
+          description: "The glTF answer's names and baking (`Accept: model/gltf+json` or\n`model/gltf-binary`, 3-D curves)."
         include_arc_length:
           type: boolean
           description: "Adds `arc_length` and `length` to a time-parameterised result."
@@ -1300,6 +1340,9 @@ components:
           type: number
           description: Frames per second (default 24).
           exclusiveMinimum: 0
+        gltf:
+          $ref: "#/components/schemas/GltfOptions"
+          description: "The glTF answer's names, camera and baking (`Accept:\nmodel/gltf+json` or `model/gltf-binary`)."
         keyframes:
           type: array
           items:
@@ -1409,6 +1452,9 @@ components:
           $ref: "#/components/schemas/Extrapolate"
           description: "For t outside the domain: clamp holds the end value with zero\nderivatives; extend continues the end polynomial pieces (step\nholds); periodic wraps t into the domain (a loop); error is a 422\npointing at the sample (samples.t), or at the field whose grid\nreached past the domain (duration, or easing when an overshooting\neasing did). Under clamp and periodic the answer's t is the time\nthat was asked for. A t within 4 ulp of a domain end counts as\nthat end."
           default: clamp
+        gltf:
+          $ref: "#/components/schemas/GltfOptions"
+          description: "The glTF answer's names and baking (`Accept: model/gltf+json` or\n`model/gltf-binary`, 3-D curves)."
         include_arc_length:
           type: boolean
           description: "Adds `arc_length` and `length` to a time-parameterised result."
@@ -1533,6 +1579,9 @@ components:
           type: number
           description: Frames per second (default 24).
           exclusiveMinimum: 0
+        gltf:
+          $ref: "#/components/schemas/GltfOptions"
+          description: "The glTF answer's names, camera and baking (`Accept:\nmodel/gltf+json` or `model/gltf-binary`)."
         keyframes:
           type: array
           items:
@@ -1633,6 +1682,9 @@ components:
           $ref: "#/components/schemas/Extrapolate"
           description: "For t outside the domain: clamp holds the end value with zero\nderivatives; extend continues the end polynomial pieces (step\nholds); periodic wraps t into the domain (a loop); error is a 422\npointing at the sample (samples.t), or at the field whose grid\nreached past the domain (duration, or easing when an overshooting\neasing did). Under clamp and periodic the answer's t is the time\nthat was asked for. A t within 4 ulp of a domain end counts as\nthat end."
           default: clamp
+        gltf:
+          $ref: "#/components/schemas/GltfOptions"
+          description: "The glTF answer's names and baking (`Accept: model/gltf+json` or\n`model/gltf-binary`, 3-D curves)."
         include_arc_length:
           type: boolean
           description: "Adds `arc_length` and `length` to a time-parameterised result."
@@ -1710,6 +1762,9 @@ components:
           type: number
           description: Frames per second (default 24).
           exclusiveMinimum: 0
+        gltf:
+          $ref: "#/components/schemas/GltfOptions"
+          description: "The glTF answer's names, camera and baking (`Accept:\nmodel/gltf+json` or `model/gltf-binary`)."
         keyframes:
           type: array
           items:
@@ -1795,6 +1850,9 @@ components:
           $ref: "#/components/schemas/Extrapolate"
           description: "For t outside the domain: clamp holds the end value with zero\nderivatives; extend continues the end polynomial pieces (step\nholds); periodic wraps t into the domain (a loop); error is a 422\npointing at the sample (samples.t), or at the field whose grid\nreached past the domain (duration, or easing when an overshooting\neasing did). Under clamp and periodic the answer's t is the time\nthat was asked for. A t within 4 ulp of a domain end counts as\nthat end."
           default: clamp
+        gltf:
+          $ref: "#/components/schemas/GltfOptions"
+          description: "The glTF answer's names and baking (`Accept: model/gltf+json` or\n`model/gltf-binary`, 3-D curves)."
         include_arc_length:
           type: boolean
           description: "Adds `arc_length` and `length` to a time-parameterised result."
@@ -1895,6 +1953,35 @@ components:
         - type: string
           const: position
           description: "By the position's method."
+    GltfOptions:
+      type: object
+      description: "How a glTF answer (`Accept: model/gltf+json` or `model/gltf-binary`) is\nmade. The curve animates one node: a `translation` channel (and on\n`/v1/camera-path` a `rotation` channel, a perspective camera and its\n`yfov` through `KHR_animation_pointer`)."
+      properties:
+        animation:
+          type: string
+          description: "The animation's name (default `inbetween`)."
+          maxLength: 256
+        aspect_ratio:
+          type: number
+          description: "Camera paths: the perspective camera's aspect ratio (width / height;\nabsent: the viewport's)."
+          exclusiveMinimum: 0
+        bake:
+          type: boolean
+          description: "Bake every channel at the samples (`LINEAR`), even where an exact\nsampler exists: for importers that ignore `CUBICSPLINE` tangents\n(Blender 3.4's)."
+          default: false
+        node:
+          type: string
+          description: "The node's name (default `curve`, or `camera` for a camera path)."
+          maxLength: 256
+        zfar:
+          type: number
+          description: "Camera paths: the far plane distance, > znear (absent: infinite)."
+          exclusiveMinimum: 0
+        znear:
+          type: number
+          description: "Camera paths: the near plane distance (default 0.1)."
+          exclusiveMinimum: 0
+      additionalProperties: false
     HermiteCameraKeyframe:
       type: object
       description: "One camera keyframe: a position, an orientation (quaternion or\ntarget), and the position's tangents and handles for the methods that\nread them."
@@ -1958,6 +2045,9 @@ components:
           type: number
           description: Frames per second (default 24).
           exclusiveMinimum: 0
+        gltf:
+          $ref: "#/components/schemas/GltfOptions"
+          description: "The glTF answer's names, camera and baking (`Accept:\nmodel/gltf+json` or `model/gltf-binary`)."
         keyframes:
           type: array
           items:
@@ -2043,6 +2133,9 @@ components:
           $ref: "#/components/schemas/Extrapolate"
           description: "For t outside the domain: clamp holds the end value with zero\nderivatives; extend continues the end polynomial pieces (step\nholds); periodic wraps t into the domain (a loop); error is a 422\npointing at the sample (samples.t), or at the field whose grid\nreached past the domain (duration, or easing when an overshooting\neasing did). Under clamp and periodic the answer's t is the time\nthat was asked for. A t within 4 ulp of a domain end counts as\nthat end."
           default: clamp
+        gltf:
+          $ref: "#/components/schemas/GltfOptions"
+          description: "The glTF answer's names and baking (`Accept: model/gltf+json` or\n`model/gltf-binary`, 3-D curves)."
         include_arc_length:
           type: boolean
           description: "Adds `arc_length` and `length` to a time-parameterised result."
@@ -2229,6 +2322,9 @@ components:
           type: number
           description: Frames per second (default 24).
           exclusiveMinimum: 0
+        gltf:
+          $ref: "#/components/schemas/GltfOptions"
+          description: "The glTF answer's names, camera and baking (`Accept:\nmodel/gltf+json` or `model/gltf-binary`)."
         keyframes:
           type: array
           items:
@@ -2335,6 +2431,9 @@ components:
           $ref: "#/components/schemas/Extrapolate"
           description: "For t outside the domain: clamp holds the end value with zero\nderivatives; extend continues the end polynomial pieces (step\nholds); periodic wraps t into the domain (a loop); error is a 422\npointing at the sample (samples.t), or at the field whose grid\nreached past the domain (duration, or easing when an overshooting\neasing did). Under clamp and periodic the answer's t is the time\nthat was asked for. A t within 4 ulp of a domain end counts as\nthat end."
           default: clamp
+        gltf:
+          $ref: "#/components/schemas/GltfOptions"
+          description: "The glTF answer's names and baking (`Accept: model/gltf+json` or\n`model/gltf-binary`, 3-D curves)."
         include_arc_length:
           type: boolean
           description: "Adds `arc_length` and `length` to a time-parameterised result."
@@ -2412,6 +2511,9 @@ components:
           type: number
           description: Frames per second (default 24).
           exclusiveMinimum: 0
+        gltf:
+          $ref: "#/components/schemas/GltfOptions"
+          description: "The glTF answer's names, camera and baking (`Accept:\nmodel/gltf+json` or `model/gltf-binary`)."
         keyframes:
           type: array
           items:
@@ -2489,6 +2591,9 @@ components:
           $ref: "#/components/schemas/Extrapolate"
           description: "For t outside the domain: clamp holds the end value with zero\nderivatives; extend continues the end polynomial pieces (step\nholds); periodic wraps t into the domain (a loop); error is a 422\npointing at the sample (samples.t), or at the field whose grid\nreached past the domain (duration, or easing when an overshooting\neasing did). Under clamp and periodic the answer's t is the time\nthat was asked for. A t within 4 ulp of a domain end counts as\nthat end."
           default: clamp
+        gltf:
+          $ref: "#/components/schemas/GltfOptions"
+          description: "The glTF answer's names and baking (`Accept: model/gltf+json` or\n`model/gltf-binary`, 3-D curves)."
         include_arc_length:
           type: boolean
           description: "Adds `arc_length` and `length` to a time-parameterised result."
@@ -2567,6 +2672,9 @@ components:
           type: number
           description: Frames per second (default 24).
           exclusiveMinimum: 0
+        gltf:
+          $ref: "#/components/schemas/GltfOptions"
+          description: "The glTF answer's names, camera and baking (`Accept:\nmodel/gltf+json` or `model/gltf-binary`)."
         keyframes:
           type: array
           items:
@@ -2643,6 +2751,9 @@ components:
           $ref: "#/components/schemas/Extrapolate"
           description: "For t outside the domain: clamp holds the end value with zero\nderivatives; extend continues the end polynomial pieces (step\nholds); periodic wraps t into the domain (a loop); error is a 422\npointing at the sample (samples.t), or at the field whose grid\nreached past the domain (duration, or easing when an overshooting\neasing did). Under clamp and periodic the answer's t is the time\nthat was asked for. A t within 4 ulp of a domain end counts as\nthat end."
           default: clamp
+        gltf:
+          $ref: "#/components/schemas/GltfOptions"
+          description: "The glTF answer's names and baking (`Accept: model/gltf+json` or\n`model/gltf-binary`, 3-D curves)."
         include_arc_length:
           type: boolean
           description: "Adds `arc_length` and `length` to a time-parameterised result."
@@ -2724,6 +2835,9 @@ components:
           type: number
           description: Frames per second (default 24).
           exclusiveMinimum: 0
+        gltf:
+          $ref: "#/components/schemas/GltfOptions"
+          description: "The glTF answer's names, camera and baking (`Accept:\nmodel/gltf+json` or `model/gltf-binary`)."
         keyframes:
           type: array
           items:
@@ -2809,6 +2923,9 @@ components:
           $ref: "#/components/schemas/Extrapolate"
           description: "For t outside the domain: clamp holds the end value with zero\nderivatives; extend continues the end polynomial pieces (step\nholds); periodic wraps t into the domain (a loop); error is a 422\npointing at the sample (samples.t), or at the field whose grid\nreached past the domain (duration, or easing when an overshooting\neasing did). Under clamp and periodic the answer's t is the time\nthat was asked for. A t within 4 ulp of a domain end counts as\nthat end."
           default: clamp
+        gltf:
+          $ref: "#/components/schemas/GltfOptions"
+          description: "The glTF answer's names and baking (`Accept: model/gltf+json` or\n`model/gltf-binary`, 3-D curves)."
         include_arc_length:
           type: boolean
           description: "Adds `arc_length` and `length` to a time-parameterised result."
@@ -2917,6 +3034,9 @@ components:
           type: number
           description: Frames per second (default 24).
           exclusiveMinimum: 0
+        gltf:
+          $ref: "#/components/schemas/GltfOptions"
+          description: "The glTF answer's names, camera and baking (`Accept:\nmodel/gltf+json` or `model/gltf-binary`)."
         keyframes:
           type: array
           items:
@@ -3002,6 +3122,9 @@ components:
           $ref: "#/components/schemas/Extrapolate"
           description: "For t outside the domain: clamp holds the end value with zero\nderivatives; extend continues the end polynomial pieces (step\nholds); periodic wraps t into the domain (a loop); error is a 422\npointing at the sample (samples.t), or at the field whose grid\nreached past the domain (duration, or easing when an overshooting\neasing did). Under clamp and periodic the answer's t is the time\nthat was asked for. A t within 4 ulp of a domain end counts as\nthat end."
           default: clamp
+        gltf:
+          $ref: "#/components/schemas/GltfOptions"
+          description: "The glTF answer's names and baking (`Accept: model/gltf+json` or\n`model/gltf-binary`, 3-D curves)."
         include_arc_length:
           type: boolean
           description: "Adds `arc_length` and `length` to a time-parameterised result."
@@ -3171,6 +3294,9 @@ components:
           type: number
           description: Frames per second (default 24).
           exclusiveMinimum: 0
+        gltf:
+          $ref: "#/components/schemas/GltfOptions"
+          description: "The glTF answer's names, camera and baking (`Accept:\nmodel/gltf+json` or `model/gltf-binary`)."
         keyframes:
           type: array
           items:
@@ -3269,6 +3395,9 @@ components:
           $ref: "#/components/schemas/Extrapolate"
           description: "For t outside the domain: clamp holds the end value with zero\nderivatives; extend continues the end polynomial pieces (step\nholds); periodic wraps t into the domain (a loop); error is a 422\npointing at the sample (samples.t), or at the field whose grid\nreached past the domain (duration, or easing when an overshooting\neasing did). Under clamp and periodic the answer's t is the time\nthat was asked for. A t within 4 ulp of a domain end counts as\nthat end."
           default: clamp
+        gltf:
+          $ref: "#/components/schemas/GltfOptions"
+          description: "The glTF answer's names and baking (`Accept: model/gltf+json` or\n`model/gltf-binary`, 3-D curves)."
         include_arc_length:
           type: boolean
           description: "Adds `arc_length` and `length` to a time-parameterised result."

@@ -511,7 +511,46 @@ curve_request! {
         /// Adds `arc_length` and `length` to a time-parameterised result.
         #[serde(default)]
         pub include_arc_length: bool,
+        /// The glTF answer's names and baking (`Accept: model/gltf+json` or
+        /// `model/gltf-binary`, 3-D curves).
+        #[serde(default, deserialize_with = "present_object")]
+        pub gltf: Option<GltfOptions>,
     }
+}
+
+/// How a glTF answer (`Accept: model/gltf+json` or `model/gltf-binary`) is
+/// made. The curve animates one node: a `translation` channel (and on
+/// `/v1/camera-path` a `rotation` channel, a perspective camera and its
+/// `yfov` through `KHR_animation_pointer`).
+#[derive(Debug, Clone, Default, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields, expecting = "a gltf object")]
+pub struct GltfOptions {
+    /// The node's name (default `curve`, or `camera` for a camera path).
+    #[serde(default, deserialize_with = "present")]
+    #[schemars(length(max = 256))]
+    pub node: Option<String>,
+    /// The animation's name (default `inbetween`).
+    #[serde(default, deserialize_with = "present")]
+    #[schemars(length(max = 256))]
+    pub animation: Option<String>,
+    /// Bake every channel at the samples (`LINEAR`), even where an exact
+    /// sampler exists: for importers that ignore `CUBICSPLINE` tangents
+    /// (Blender 3.4's).
+    #[serde(default)]
+    pub bake: bool,
+    /// Camera paths: the perspective camera's aspect ratio (width / height;
+    /// absent: the viewport's).
+    #[serde(default, deserialize_with = "present")]
+    #[schemars(extend("exclusiveMinimum" = 0))]
+    pub aspect_ratio: Option<f64>,
+    /// Camera paths: the near plane distance (default 0.1).
+    #[serde(default, deserialize_with = "present")]
+    #[schemars(extend("exclusiveMinimum" = 0))]
+    pub znear: Option<f64>,
+    /// Camera paths: the far plane distance, > znear (absent: infinite).
+    #[serde(default, deserialize_with = "present")]
+    #[schemars(extend("exclusiveMinimum" = 0))]
+    pub zfar: Option<f64>,
 }
 
 curve_request! {
@@ -568,6 +607,10 @@ pub struct CameraRequest {
     pub up: Option<Vector>,
     #[serde(default)]
     pub fov_interpolation: FovInterpolation,
+    /// The glTF answer's names, camera and baking (`Accept:
+    /// model/gltf+json` or `model/gltf-binary`).
+    #[serde(default, deserialize_with = "present_object")]
+    pub gltf: Option<GltfOptions>,
 }
 
 /// `fov_interpolation` of `/v1/camera-path`.

@@ -185,6 +185,7 @@ impl Channel<'_> {
             parameterization: Default::default(),
             easing: None,
             include_arc_length: false,
+            gltf: None,
         }
     }
 }
@@ -412,6 +413,21 @@ pub struct CameraCursors {
 }
 
 impl CameraPlan {
+    /// The positions' plan (its curve, and when each frame is shown).
+    pub fn position(&self) -> &SamplePlan {
+        &self.position
+    }
+
+    /// The fov curve (degrees), when the keys carry fov.
+    pub fn fov_curve(&self) -> Option<&dyn Curve> {
+        self.fov.as_deref()
+    }
+
+    /// The orientation keys and how they are blended.
+    pub fn track(&self) -> &OrientationTrack {
+        &self.track
+    }
+
     /// Number of frames.
     pub fn len(&self) -> usize {
         self.position.len()

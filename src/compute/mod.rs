@@ -2,6 +2,7 @@
 //! report its pieces. Every failure is an [`Error`] with a pointer.
 
 pub mod camera;
+pub mod gltf;
 pub mod plan;
 pub mod timing;
 pub mod transform;

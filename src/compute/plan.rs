@@ -88,6 +88,10 @@ pub struct SamplePlan {
     domain: [f64; 2],
     pointer: OutsidePointer,
     deadline: Deadline,
+    /// Seconds per grid offset (1 on a time grid).
+    clock_scale: f64,
+    /// The frame rate of an fps grid.
+    fps: Option<f64>,
 }
 
 /// Where a sweep is, carried from one chunk to the next.
@@ -185,6 +189,13 @@ impl SamplePlan {
             .filter(|&l| by_distance && l > 0.0);
         let (offsets, span, pointer) = grid(&spec, b - a, length, limits)?;
         affordable(offsets.len(), curve.as_ref())?;
+        let fps_mode = spec.fps.is_some() || spec.duration.is_some();
+        // A grid in distance is shown over the duration (fps) or the domain.
+        let clock_scale = match length {
+            Some(l) if fps_mode => spec.duration.unwrap_or(b - a) / l,
+            Some(l) => (b - a) / l,
+            None => 1.0,
+        };
         let extrapolate = req.extrapolate;
         let plan = Self {
             method,
@@ -201,6 +212,8 @@ impl SamplePlan {
             domain: [a, b],
             pointer,
             deadline,
+            clock_scale,
+            fps: fps_mode.then(|| spec.fps.unwrap_or(DEFAULT_FPS)),
         };
         // Refuse out-of-domain samples before anything is produced.
         if plan.extrapolate == Extrapolate::Error && !plan.by_distance {
@@ -301,6 +314,33 @@ impl SamplePlan {
             }
             _ => (self.time_of(o), None),
         }
+    }
+
+    /// When sample k is shown: its time on a time grid (before any
+    /// easing) or as asked (`samples.t`); on a grid in distance, its frame
+    /// time (fps) or its share of the domain's duration at constant speed.
+    pub fn clock(&self, k: usize) -> f64 {
+        let o = self.grid_offset(k);
+        if self.by_distance {
+            self.domain[0] + o * self.clock_scale
+        } else {
+            self.time_of(o)
+        }
+    }
+
+    /// Whether each sample's t is its clock time (no arc length, no easing).
+    pub fn in_time(&self) -> bool {
+        !self.by_distance && self.easing.is_none()
+    }
+
+    /// The frame rate, when the samples are an fps grid.
+    pub fn fps(&self) -> Option<f64> {
+        self.fps
+    }
+
+    /// How samples outside the domain are taken.
+    pub fn extrapolate(&self) -> Extrapolate {
+        self.extrapolate
     }
 
     /// The deadline the plan was made with.

@@ -15,6 +15,7 @@ pub mod cubic_spline;
 pub mod dual;
 pub mod easing;
 pub mod hermite;
+pub mod keyed;
 pub mod kochanek_bartels;
 pub mod lagrange;
 pub mod linear;

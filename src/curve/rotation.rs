@@ -126,6 +126,16 @@ impl OrientationTrack {
         }
     }
 
+    /// The key times and the keys, made hemisphere-consistent.
+    pub fn keys(&self) -> (&[f64], &[DQuat]) {
+        (&self.times, &self.keys)
+    }
+
+    /// How the keys are blended.
+    pub fn method(&self) -> RotationMethod {
+        self.method
+    }
+
     /// The orientation at time t (held at the ends outside the keys), unit length.
     pub fn at(&self, t: f64) -> DQuat {
         let n = self.keys.len();

@@ -17,9 +17,11 @@ use super::pieces;
 use super::represent::{self, Representation, negotiate};
 use super::stream::{self, Head, Hold, Pieces};
 use crate::api::{
-    CoefficientsResponse, Parameterization, Rows, SampleRequest, SampleResponse, parse,
+    CameraRequest, CoefficientsResponse, Parameterization, Rows, SampleRequest, SampleResponse,
+    parse,
 };
 use crate::compute::camera::{CameraCursors, CameraPlan};
+use crate::compute::gltf;
 use crate::compute::plan::Cursors;
 use crate::compute::{self, Coefficients, SamplePlan, Sampled};
 use crate::curve::Order;
@@ -216,6 +218,7 @@ fn sample_pieces(
     deadline: crate::compute::Deadline,
     memory: &MemoryBudgetRef,
 ) -> Result<(Head, Box<dyn Pieces>, Estimate), Error> {
+    let mut plan_gltf = req.gltf.clone();
     let plan = SamplePlan::new(req, limits, deadline)?;
     let n = plan.len();
     let dim = plan.curve.dimension();
@@ -243,6 +246,33 @@ fn sample_pieces(
                     extra: Vec::new(),
                 },
                 Box::new(pieces::SampleJson::new(plan)),
+                estimate,
+            ))
+        }
+        Representation::Gltf | Representation::Glb => {
+            if dim != 3 {
+                return Err(Error::NotAcceptable {
+                    detail: format!(
+                        "{} animates a node's translation: 3-D curves; this one has dimension {dim}",
+                        representation.media_type()
+                    ),
+                });
+            }
+            // Built whole: the samples (or keys), their f32 copy, base64.
+            memory.charge(n.saturating_mul(8 * numbers + 64))?;
+            let options = plan_gltf.take();
+            let asset = gltf::sample_asset(&plan, options.as_ref())?;
+            let bytes = if representation == Representation::Glb {
+                asset.to_glb()
+            } else {
+                asset.to_gltf()
+            };
+            Ok((
+                Head {
+                    content_type: representation.content_type(),
+                    extra: Vec::new(),
+                },
+                Box::new(Whole(Some(bytes))),
                 estimate,
             ))
         }
@@ -315,11 +345,11 @@ pub async fn sample(
     JsonBytes(body, body_charges): JsonBytes,
 ) -> Result<Response, Error> {
     use Representation::*;
-    let representation = negotiate(&headers, &[Json, Csv, Ndjson, Binary, Svg])?;
+    let representation = negotiate(&headers, &[Json, Csv, Ndjson, Binary, Svg, Gltf, Glb])?;
     let deadline = state.deadline();
     let hold = admit(&state, &body, body_charges, deadline).await?;
     let limits = state.config.limits();
-    if body.len() > INLINE_BODY || representation == Svg {
+    if body.len() > INLINE_BODY || matches!(representation, Svg | Gltf | Glb) {
         return respond(&state, hold, deadline, move |memory| {
             let req = parse::from_slice_limited(&body, limits.max_keyframes)?;
             sample_pieces(req, representation, &limits, deadline, memory).map(|(h, p, _)| (h, p))
@@ -433,14 +463,31 @@ pub async fn camera_path(
     JsonBytes(body, body_charges): JsonBytes,
 ) -> Result<Response, Error> {
     use Representation::*;
-    let representation = negotiate(&headers, &[Json, Csv, Ndjson, Binary])?;
+    let representation = negotiate(&headers, &[Json, Csv, Ndjson, Binary, Gltf, Glb])?;
     let deadline = state.deadline();
     let hold = admit(&state, &body, body_charges, deadline).await?;
     let limits = state.config.limits();
     respond(&state, hold, deadline, move |memory| {
-        let req = parse::from_slice_limited(&body, limits.max_keyframes)?;
+        let req: CameraRequest = parse::from_slice_limited(&body, limits.max_keyframes)?;
+        let options = req.gltf.clone();
         let plan = CameraPlan::new(req, &limits, deadline)?;
         let n = plan.len();
+        if matches!(representation, Gltf | Glb) {
+            // Built whole: the frames, their f32 copy, base64.
+            memory.charge(n.saturating_mul(512))?;
+            let asset = gltf::camera_asset(&plan, options.as_ref(), deadline.at)?;
+            let bytes = if representation == Glb {
+                asset.to_glb()
+            } else {
+                asset.to_gltf()
+            };
+            let head = Head {
+                content_type: representation.content_type(),
+                extra: Vec::new(),
+            };
+            let body: Box<dyn Pieces> = Box::new(Whole(Some(bytes)));
+            return Ok((head, body));
+        }
         let numbers = 15;
         let row = row_bytes(representation, numbers);
         memory.charge(stream_buffer(n.saturating_mul(row), pieces::CHUNK * row))?;
@@ -482,7 +529,8 @@ pub async fn camera_path(
                 content_type: representation.content_type(),
                 extra: extra_headers,
             },
-            pieces::RowPieces::new(rows, representation, prefix, suffix),
+            Box::new(pieces::RowPieces::new(rows, representation, prefix, suffix))
+                as Box<dyn Pieces>,
         ))
     })
     .await

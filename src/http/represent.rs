@@ -19,6 +19,10 @@ pub enum Representation {
     Ndjson,
     Binary,
     Svg,
+    /// glTF 2.0, self-contained (`.gltf`).
+    Gltf,
+    /// glTF 2.0 binary (`.glb`).
+    Glb,
 }
 
 impl Representation {
@@ -30,6 +34,8 @@ impl Representation {
             Representation::Ndjson => "application/x-ndjson",
             Representation::Binary => "application/octet-stream",
             Representation::Svg => "image/svg+xml",
+            Representation::Gltf => "model/gltf+json",
+            Representation::Glb => "model/gltf-binary",
         }
     }
 
@@ -330,7 +336,7 @@ pub fn camera_row(
                 .collect();
             f32s(out, &row_values).map_err(|x| outside_f32(x, row))?;
         }
-        Representation::Svg => {}
+        Representation::Svg | Representation::Gltf | Representation::Glb => {}
     }
     Ok(())
 }

@@ -363,6 +363,11 @@ export interface components {
             fov_interpolation?: components["schemas"]["FovInterpolation"];
             /** @description Frames per second (default 24). */
             fps?: number;
+            /**
+             * @description The glTF answer's names, camera and baking (`Accept:
+             *     model/gltf+json` or `model/gltf-binary`).
+             */
+            gltf?: components["schemas"]["GltfOptions"];
             keyframes: components["schemas"]["AnimationCurveCameraKeyframe"][];
             /** @default squad */
             orientation?: components["schemas"]["RotationMethod"];
@@ -458,6 +463,11 @@ export interface components {
              */
             extrapolate?: components["schemas"]["Extrapolate"];
             /**
+             * @description The glTF answer's names and baking (`Accept: model/gltf+json` or
+             *     `model/gltf-binary`, 3-D curves).
+             */
+            gltf?: components["schemas"]["GltfOptions"];
+            /**
              * @description Adds `arc_length` and `length` to a time-parameterised result.
              * @default false
              */
@@ -515,6 +525,11 @@ export interface components {
             fov_interpolation?: components["schemas"]["FovInterpolation"];
             /** @description Frames per second (default 24). */
             fps?: number;
+            /**
+             * @description The glTF answer's names, camera and baking (`Accept:
+             *     model/gltf+json` or `model/gltf-binary`).
+             */
+            gltf?: components["schemas"]["GltfOptions"];
             keyframes: components["schemas"]["BezierCameraKeyframe"][];
             /** @default squad */
             orientation?: components["schemas"]["RotationMethod"];
@@ -586,6 +601,11 @@ export interface components {
              */
             extrapolate?: components["schemas"]["Extrapolate"];
             /**
+             * @description The glTF answer's names and baking (`Accept: model/gltf+json` or
+             *     `model/gltf-binary`, 3-D curves).
+             */
+            gltf?: components["schemas"]["GltfOptions"];
+            /**
              * @description Adds `arc_length` and `length` to a time-parameterised result.
              * @default false
              */
@@ -649,6 +669,11 @@ export interface components {
             fov_interpolation?: components["schemas"]["FovInterpolation"];
             /** @description Frames per second (default 24). */
             fps?: number;
+            /**
+             * @description The glTF answer's names, camera and baking (`Accept:
+             *     model/gltf+json` or `model/gltf-binary`).
+             */
+            gltf?: components["schemas"]["GltfOptions"];
             keyframes: components["schemas"]["BsplineCameraKeyframe"][];
             /** @default squad */
             orientation?: components["schemas"]["RotationMethod"];
@@ -737,6 +762,11 @@ export interface components {
              */
             extrapolate?: components["schemas"]["Extrapolate"];
             /**
+             * @description The glTF answer's names and baking (`Accept: model/gltf+json` or
+             *     `model/gltf-binary`, 3-D curves).
+             */
+            gltf?: components["schemas"]["GltfOptions"];
+            /**
              * @description Adds `arc_length` and `length` to a time-parameterised result.
              * @default false
              */
@@ -792,6 +822,11 @@ export interface components {
             fov_interpolation?: components["schemas"]["FovInterpolation"];
             /** @description Frames per second (default 24). */
             fps?: number;
+            /**
+             * @description The glTF answer's names, camera and baking (`Accept:
+             *     model/gltf+json` or `model/gltf-binary`).
+             */
+            gltf?: components["schemas"]["GltfOptions"];
             keyframes: components["schemas"]["CatmullRomCameraKeyframe"][];
             /** @default squad */
             orientation?: components["schemas"]["RotationMethod"];
@@ -884,6 +919,11 @@ export interface components {
              */
             extrapolate?: components["schemas"]["Extrapolate"];
             /**
+             * @description The glTF answer's names and baking (`Accept: model/gltf+json` or
+             *     `model/gltf-binary`, 3-D curves).
+             */
+            gltf?: components["schemas"]["GltfOptions"];
+            /**
              * @description Adds `arc_length` and `length` to a time-parameterised result.
              * @default false
              */
@@ -949,6 +989,11 @@ export interface components {
             fov_interpolation?: components["schemas"]["FovInterpolation"];
             /** @description Frames per second (default 24). */
             fps?: number;
+            /**
+             * @description The glTF answer's names, camera and baking (`Accept:
+             *     model/gltf+json` or `model/gltf-binary`).
+             */
+            gltf?: components["schemas"]["GltfOptions"];
             keyframes: components["schemas"]["CompositeBezierCameraKeyframe"][];
             /** @default squad */
             orientation?: components["schemas"]["RotationMethod"];
@@ -1033,6 +1078,11 @@ export interface components {
              */
             extrapolate?: components["schemas"]["Extrapolate"];
             /**
+             * @description The glTF answer's names and baking (`Accept: model/gltf+json` or
+             *     `model/gltf-binary`, 3-D curves).
+             */
+            gltf?: components["schemas"]["GltfOptions"];
+            /**
              * @description Adds `arc_length` and `length` to a time-parameterised result.
              * @default false
              */
@@ -1086,6 +1136,11 @@ export interface components {
             fov_interpolation?: components["schemas"]["FovInterpolation"];
             /** @description Frames per second (default 24). */
             fps?: number;
+            /**
+             * @description The glTF answer's names, camera and baking (`Accept:
+             *     model/gltf+json` or `model/gltf-binary`).
+             */
+            gltf?: components["schemas"]["GltfOptions"];
             keyframes: components["schemas"]["CubicSplineCameraKeyframe"][];
             /** @default squad */
             orientation?: components["schemas"]["RotationMethod"];
@@ -1161,6 +1216,11 @@ export interface components {
              */
             extrapolate?: components["schemas"]["Extrapolate"];
             /**
+             * @description The glTF answer's names and baking (`Accept: model/gltf+json` or
+             *     `model/gltf-binary`, 3-D curves).
+             */
+            gltf?: components["schemas"]["GltfOptions"];
+            /**
              * @description Adds `arc_length` and `length` to a time-parameterised result.
              * @default false
              */
@@ -1216,6 +1276,34 @@ export interface components {
         /** @description `fov_interpolation` of `/v1/camera-path`. */
         FovInterpolation: "linear" | "position";
         /**
+         * @description How a glTF answer (`Accept: model/gltf+json` or `model/gltf-binary`) is
+         *     made. The curve animates one node: a `translation` channel (and on
+         *     `/v1/camera-path` a `rotation` channel, a perspective camera and its
+         *     `yfov` through `KHR_animation_pointer`).
+         */
+        GltfOptions: {
+            /** @description The animation's name (default `inbetween`). */
+            animation?: string;
+            /**
+             * @description Camera paths: the perspective camera's aspect ratio (width / height;
+             *     absent: the viewport's).
+             */
+            aspect_ratio?: number;
+            /**
+             * @description Bake every channel at the samples (`LINEAR`), even where an exact
+             *     sampler exists: for importers that ignore `CUBICSPLINE` tangents
+             *     (Blender 3.4's).
+             * @default false
+             */
+            bake?: boolean;
+            /** @description The node's name (default `curve`, or `camera` for a camera path). */
+            node?: string;
+            /** @description Camera paths: the far plane distance, > znear (absent: infinite). */
+            zfar?: number;
+            /** @description Camera paths: the near plane distance (default 0.1). */
+            znear?: number;
+        };
+        /**
          * @description One camera keyframe: a position, an orientation (quaternion or
          *     target), and the position's tangents and handles for the methods that
          *     read them.
@@ -1249,6 +1337,11 @@ export interface components {
             fov_interpolation?: components["schemas"]["FovInterpolation"];
             /** @description Frames per second (default 24). */
             fps?: number;
+            /**
+             * @description The glTF answer's names, camera and baking (`Accept:
+             *     model/gltf+json` or `model/gltf-binary`).
+             */
+            gltf?: components["schemas"]["GltfOptions"];
             keyframes: components["schemas"]["HermiteCameraKeyframe"][];
             /** @default squad */
             orientation?: components["schemas"]["RotationMethod"];
@@ -1320,6 +1413,11 @@ export interface components {
              * @default clamp
              */
             extrapolate?: components["schemas"]["Extrapolate"];
+            /**
+             * @description The glTF answer's names and baking (`Accept: model/gltf+json` or
+             *     `model/gltf-binary`, 3-D curves).
+             */
+            gltf?: components["schemas"]["GltfOptions"];
             /**
              * @description Adds `arc_length` and `length` to a time-parameterised result.
              * @default false
@@ -1413,6 +1511,11 @@ export interface components {
             fov_interpolation?: components["schemas"]["FovInterpolation"];
             /** @description Frames per second (default 24). */
             fps?: number;
+            /**
+             * @description The glTF answer's names, camera and baking (`Accept:
+             *     model/gltf+json` or `model/gltf-binary`).
+             */
+            gltf?: components["schemas"]["GltfOptions"];
             keyframes: components["schemas"]["KochanekBartelsCameraKeyframe"][];
             /** @default squad */
             orientation?: components["schemas"]["RotationMethod"];
@@ -1499,6 +1602,11 @@ export interface components {
              */
             extrapolate?: components["schemas"]["Extrapolate"];
             /**
+             * @description The glTF answer's names and baking (`Accept: model/gltf+json` or
+             *     `model/gltf-binary`, 3-D curves).
+             */
+            gltf?: components["schemas"]["GltfOptions"];
+            /**
              * @description Adds `arc_length` and `length` to a time-parameterised result.
              * @default false
              */
@@ -1552,6 +1660,11 @@ export interface components {
             fov_interpolation?: components["schemas"]["FovInterpolation"];
             /** @description Frames per second (default 24). */
             fps?: number;
+            /**
+             * @description The glTF answer's names, camera and baking (`Accept:
+             *     model/gltf+json` or `model/gltf-binary`).
+             */
+            gltf?: components["schemas"]["GltfOptions"];
             keyframes: components["schemas"]["LagrangeCameraKeyframe"][];
             /** @default squad */
             orientation?: components["schemas"]["RotationMethod"];
@@ -1618,6 +1731,11 @@ export interface components {
              */
             extrapolate?: components["schemas"]["Extrapolate"];
             /**
+             * @description The glTF answer's names and baking (`Accept: model/gltf+json` or
+             *     `model/gltf-binary`, 3-D curves).
+             */
+            gltf?: components["schemas"]["GltfOptions"];
+            /**
              * @description Adds `arc_length` and `length` to a time-parameterised result.
              * @default false
              */
@@ -1671,6 +1789,11 @@ export interface components {
             fov_interpolation?: components["schemas"]["FovInterpolation"];
             /** @description Frames per second (default 24). */
             fps?: number;
+            /**
+             * @description The glTF answer's names, camera and baking (`Accept:
+             *     model/gltf+json` or `model/gltf-binary`).
+             */
+            gltf?: components["schemas"]["GltfOptions"];
             keyframes: components["schemas"]["LinearCameraKeyframe"][];
             /** @default squad */
             orientation?: components["schemas"]["RotationMethod"];
@@ -1737,6 +1860,11 @@ export interface components {
              */
             extrapolate?: components["schemas"]["Extrapolate"];
             /**
+             * @description The glTF answer's names and baking (`Accept: model/gltf+json` or
+             *     `model/gltf-binary`, 3-D curves).
+             */
+            gltf?: components["schemas"]["GltfOptions"];
+            /**
              * @description Adds `arc_length` and `length` to a time-parameterised result.
              * @default false
              */
@@ -1795,6 +1923,11 @@ export interface components {
             fov_interpolation?: components["schemas"]["FovInterpolation"];
             /** @description Frames per second (default 24). */
             fps?: number;
+            /**
+             * @description The glTF answer's names, camera and baking (`Accept:
+             *     model/gltf+json` or `model/gltf-binary`).
+             */
+            gltf?: components["schemas"]["GltfOptions"];
             keyframes: components["schemas"]["MonotoneCubicCameraKeyframe"][];
             /** @default squad */
             orientation?: components["schemas"]["RotationMethod"];
@@ -1869,6 +2002,11 @@ export interface components {
              */
             extrapolate?: components["schemas"]["Extrapolate"];
             /**
+             * @description The glTF answer's names and baking (`Accept: model/gltf+json` or
+             *     `model/gltf-binary`, 3-D curves).
+             */
+            gltf?: components["schemas"]["GltfOptions"];
+            /**
              * @description Adds `arc_length` and `length` to a time-parameterised result.
              * @default false
              */
@@ -1928,6 +2066,11 @@ export interface components {
             fov_interpolation?: components["schemas"]["FovInterpolation"];
             /** @description Frames per second (default 24). */
             fps?: number;
+            /**
+             * @description The glTF answer's names, camera and baking (`Accept:
+             *     model/gltf+json` or `model/gltf-binary`).
+             */
+            gltf?: components["schemas"]["GltfOptions"];
             keyframes: components["schemas"]["QuadraticSplineCameraKeyframe"][];
             /** @default squad */
             orientation?: components["schemas"]["RotationMethod"];
@@ -2002,6 +2145,11 @@ export interface components {
              * @default clamp
              */
             extrapolate?: components["schemas"]["Extrapolate"];
+            /**
+             * @description The glTF answer's names and baking (`Accept: model/gltf+json` or
+             *     `model/gltf-binary`, 3-D curves).
+             */
+            gltf?: components["schemas"]["GltfOptions"];
             /**
              * @description Adds `arc_length` and `length` to a time-parameterised result.
              * @default false
@@ -2091,6 +2239,11 @@ export interface components {
             fov_interpolation?: components["schemas"]["FovInterpolation"];
             /** @description Frames per second (default 24). */
             fps?: number;
+            /**
+             * @description The glTF answer's names, camera and baking (`Accept:
+             *     model/gltf+json` or `model/gltf-binary`).
+             */
+            gltf?: components["schemas"]["GltfOptions"];
             keyframes: components["schemas"]["StepCameraKeyframe"][];
             /** @default squad */
             orientation?: components["schemas"]["RotationMethod"];
@@ -2171,6 +2324,11 @@ export interface components {
              * @default clamp
              */
             extrapolate?: components["schemas"]["Extrapolate"];
+            /**
+             * @description The glTF answer's names and baking (`Accept: model/gltf+json` or
+             *     `model/gltf-binary`, 3-D curves).
+             */
+            gltf?: components["schemas"]["GltfOptions"];
             /**
              * @description Adds `arc_length` and `length` to a time-parameterised result.
              * @default false
@@ -2488,6 +2646,8 @@ export interface operations {
                     "application/x-ndjson": string;
                     "application/octet-stream": string;
                     "image/svg+xml": string;
+                    "model/gltf+json": Record<string, never>;
+                    "model/gltf-binary": string;
                 };
             };
             400: components["responses"]["BadRequest"];
@@ -2647,6 +2807,8 @@ export interface operations {
                     "text/csv": string;
                     "application/x-ndjson": string;
                     "application/octet-stream": string;
+                    "model/gltf+json": Record<string, never>;
+                    "model/gltf-binary": string;
                 };
             };
             400: components["responses"]["BadRequest"];

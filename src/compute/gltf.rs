@@ -1,0 +1,531 @@
+//! glTF 2.0 answers: a curve, or a camera path, as one animated node.
+//!
+//! A sampler is exact where the curve allows it (see
+//! [`crate::curve::keyed`]): `CUBICSPLINE` at the curve's own keys with
+//! `dP/dt` tangents (glTF 2.0 spec, Appendix C: the tangents are scaled by
+//! the key interval, as ours are defined per unit t), `LINEAR` and `STEP`,
+//! and slerp orientations as `LINEAR` rotation keys (glTF's LINEAR rotation
+//! is slerp). Everything else is baked: `LINEAR` keys at every sample, shown
+//! at its clock time. The animation's `extras.inbetween` says which.
+//!
+//! Data is f32 (glTF's FLOAT); a number outside f32's range is a 422.
+//! `.gltf` embeds the buffer as a base64 `data:` URI; `.glb` carries it as
+//! its BIN chunk.
+
+use glam::DQuat;
+use serde_json::{Value, json};
+
+use crate::api::GltfOptions;
+use crate::curve::Curve;
+use crate::curve::keyed::{KeyedTrack, TrackInterpolation, keyed};
+use crate::curve::rotation::RotationMethod;
+use crate::curve::sampling::Extrapolate;
+use crate::error::Error;
+
+use super::camera::{CameraCursors, CameraPlan};
+use super::plan::SamplePlan;
+
+/// A glTF document and its one binary buffer (the buffer's URI, or the GLB
+/// chunk, is added when it is written).
+#[derive(Debug, Clone)]
+pub struct GltfAsset {
+    pub json: Value,
+    pub bin: Vec<u8>,
+}
+
+const FLOAT: u32 = 5126;
+
+/// The buffer and the accessors as they are written.
+#[derive(Default)]
+struct Builder {
+    bin: Vec<u8>,
+    views: Vec<Value>,
+    accessors: Vec<Value>,
+}
+
+impl Builder {
+    /// Appends `data` (f32, `components` per element) and returns its
+    /// accessor's index; `bounds` adds min/max (animation inputs need them).
+    fn accessor(&mut self, data: &[f32], components: usize, bounds: bool) -> usize {
+        let offset = self.bin.len();
+        for x in data {
+            self.bin.extend_from_slice(&x.to_le_bytes());
+        }
+        self.views
+            .push(json!({"buffer": 0, "byteOffset": offset, "byteLength": 4 * data.len()}));
+        let kind = match components {
+            1 => "SCALAR",
+            3 => "VEC3",
+            _ => "VEC4",
+        };
+        let mut accessor = json!({
+            "bufferView": self.views.len() - 1,
+            "componentType": FLOAT,
+            "count": data.len() / components,
+            "type": kind,
+        });
+        if bounds {
+            let (min, max) = data
+                .iter()
+                .fold((f32::INFINITY, f32::NEG_INFINITY), |(lo, hi), &x| {
+                    (lo.min(x), hi.max(x))
+                });
+            accessor["min"] = json!([min]);
+            accessor["max"] = json!([max]);
+        }
+        self.accessors.push(accessor);
+        self.accessors.len() - 1
+    }
+}
+
+/// One animation channel, before it is written.
+struct Channel {
+    /// `translation`, `rotation`, or a `KHR_animation_pointer` pointer.
+    target: Target,
+    interpolation: TrackInterpolation,
+    times: Vec<f32>,
+    /// Per key: the value, or (CUBICSPLINE) in-tangent, value, out-tangent.
+    output: Vec<f32>,
+    components: usize,
+    exact: bool,
+}
+
+enum Target {
+    Node(&'static str),
+    Pointer(&'static str),
+}
+
+impl Target {
+    fn name(&self) -> &'static str {
+        match self {
+            Target::Node(path) => path,
+            Target::Pointer(pointer) => pointer,
+        }
+    }
+}
+
+/// `x` as f32, refused when it does not fit (glTF stores FLOAT).
+fn f32_of(x: f64, what: &str) -> Result<f32, Error> {
+    let y = x as f32;
+    if y.is_finite() {
+        Ok(y)
+    } else {
+        Err(Error::unprocessable(
+            "/keyframes",
+            format!("{what} {x:e} is outside f32's range, which glTF stores; scale the scene down"),
+        ))
+    }
+}
+
+/// Key times as f32, strictly increasing as glTF requires.
+fn times_of(times: &[f64], pointer: &str) -> Result<Vec<f32>, Error> {
+    let mut out = Vec::with_capacity(times.len());
+    for (i, &t) in times.iter().enumerate() {
+        let t32 = f32_of(t, "the time")?;
+        if t32 < 0.0 {
+            return Err(Error::unprocessable(
+                pointer.to_string(),
+                format!(
+                    "glTF animations start at time 0: time {i} is {t:?}; shift the keys to start at 0 or later"
+                ),
+            ));
+        }
+        if let Some(&prev) = out.last().filter(|&&p: &&f32| t32 <= p) {
+            return Err(Error::unprocessable(
+                pointer.to_string(),
+                format!(
+                    "glTF needs strictly increasing times in f32: time {i} ({t:?}) is not after the one before ({prev:?} in f32)"
+                ),
+            ));
+        }
+        out.push(t32);
+    }
+    Ok(out)
+}
+
+/// The exact channel of `track` (its first `components` dimensions, scaled
+/// by `scale`).
+fn keyed_channel(
+    target: Target,
+    track: &KeyedTrack,
+    components: usize,
+    scale: f64,
+) -> Result<Channel, Error> {
+    let times = times_of(&track.times, "/keyframes")?;
+    let mut output = Vec::new();
+    let mut push = |p: &crate::curve::Point, what: &str| -> Result<(), Error> {
+        for &x in &p[..components] {
+            output.push(f32_of(scale * x, what)?);
+        }
+        Ok(())
+    };
+    for k in 0..track.times.len() {
+        if track.interpolation == TrackInterpolation::CubicSpline {
+            push(&track.in_tangents[k], "a tangent")?;
+            push(&track.values[k], "a value")?;
+            push(&track.out_tangents[k], "a tangent")?;
+        } else {
+            push(&track.values[k], "a value")?;
+        }
+    }
+    Ok(Channel {
+        target,
+        interpolation: track.interpolation,
+        times,
+        output,
+        components,
+        exact: true,
+    })
+}
+
+/// The exact track of `curve`, when it has one and the plan samples it in
+/// time within what glTF's held ends show.
+fn exact_track(curve: &dyn Curve, plan: &SamplePlan, bake: bool) -> Option<KeyedTrack> {
+    if bake || !plan.in_time() {
+        return None;
+    }
+    // glTF holds the end values outside the keys: clamp, or no sample outside.
+    if plan.extrapolate() != Extrapolate::Clamp {
+        let [a, b] = curve.domain();
+        if (0..plan.len()).any(|k| !(a..=b).contains(&plan.clock(k))) {
+            return None;
+        }
+    }
+    keyed(curve)
+}
+
+fn interpolation_name(i: TrackInterpolation) -> &'static str {
+    match i {
+        TrackInterpolation::Step => "STEP",
+        TrackInterpolation::Linear => "LINEAR",
+        TrackInterpolation::CubicSpline => "CUBICSPLINE",
+    }
+}
+
+/// The clock times of every sample, strictly increasing in f32.
+fn sample_clock(plan: &SamplePlan) -> Result<Vec<f32>, Error> {
+    let clock: Vec<f64> = (0..plan.len()).map(|k| plan.clock(k)).collect();
+    times_of(&clock, "/samples")
+}
+
+/// Writes the document around `channels`.
+fn document(
+    channels: Vec<Channel>,
+    node: Value,
+    camera: Option<Value>,
+    animation: &str,
+    fps: Option<f64>,
+) -> GltfAsset {
+    let mut b = Builder::default();
+    let mut samplers = Vec::new();
+    let mut out_channels = Vec::new();
+    let mut report = serde_json::Map::new();
+    let mut uses_pointer = false;
+    for c in &channels {
+        let input = b.accessor(&c.times, 1, true);
+        let output = b.accessor(&c.output, c.components, false);
+        samplers.push(json!({"input": input, "output": output, "interpolation": interpolation_name(c.interpolation)}));
+        let target = match c.target {
+            Target::Node(path) => json!({"node": 0, "path": path}),
+            Target::Pointer(pointer) => {
+                uses_pointer = true;
+                json!({"path": "pointer", "extensions": {"KHR_animation_pointer": {"pointer": pointer}}})
+            }
+        };
+        out_channels.push(json!({"sampler": samplers.len() - 1, "target": target}));
+        report.insert(
+            c.target.name().to_string(),
+            json!({"interpolation": interpolation_name(c.interpolation), "exact": c.exact, "keys": c.times.len()}),
+        );
+    }
+    let exact = channels.iter().all(|c| c.exact);
+    let mut extras = json!({"exact": exact, "channels": report});
+    if let Some(fps) = fps.filter(|_| !exact) {
+        extras["fps"] = json!(fps);
+    }
+    let mut doc = json!({
+        "asset": {"version": "2.0", "generator": concat!("inbetween ", env!("CARGO_PKG_VERSION"))},
+        "scene": 0,
+        "scenes": [{"nodes": [0]}],
+        "nodes": [node],
+        "animations": [{"name": animation, "channels": out_channels, "samplers": samplers, "extras": {"inbetween": extras}}],
+        "accessors": b.accessors,
+        "bufferViews": b.views,
+        "buffers": [{"byteLength": b.bin.len()}],
+    });
+    if let Some(camera) = camera {
+        doc["cameras"] = json!([camera]);
+    }
+    if uses_pointer {
+        doc["extensionsUsed"] = json!(["KHR_animation_pointer"]);
+    }
+    GltfAsset {
+        json: doc,
+        bin: b.bin,
+    }
+}
+
+/// Names are echoed into the document: bounded.
+fn name(given: Option<&String>, default: &str, pointer: &str) -> Result<String, Error> {
+    match given {
+        Some(n) if n.chars().count() > 256 => Err(Error::unprocessable(
+            pointer,
+            "a glTF name here is at most 256 characters",
+        )),
+        Some(n) => Ok(n.clone()),
+        None => Ok(default.to_string()),
+    }
+}
+
+/// A 3-D curve as a node with a `translation` channel.
+pub fn sample_asset(plan: &SamplePlan, options: Option<&GltfOptions>) -> Result<GltfAsset, Error> {
+    let default = GltfOptions::default();
+    let options = options.unwrap_or(&default);
+    let curve = plan.curve.as_ref();
+    let channel = match exact_track(curve, plan, options.bake) {
+        Some(track) => keyed_channel(Target::Node("translation"), &track, 3, 1.0)?,
+        None => {
+            let times = sample_clock(plan)?;
+            let set = {
+                let mut cursors = plan.cursors();
+                plan.chunk(0..plan.len(), &mut cursors, plan.deadline().at)?
+            };
+            let output = set
+                .values
+                .iter()
+                .map(|&x| f32_of(x, "a value"))
+                .collect::<Result<Vec<_>, _>>()?;
+            Channel {
+                target: Target::Node("translation"),
+                interpolation: TrackInterpolation::Linear,
+                times,
+                output,
+                components: 3,
+                exact: false,
+            }
+        }
+    };
+    let node = json!({"name": name(options.node.as_ref(), "curve", "/gltf/node")?});
+    let animation = name(options.animation.as_ref(), "inbetween", "/gltf/animation")?;
+    Ok(document(vec![channel], node, None, &animation, plan.fps()))
+}
+
+/// A camera path as a node with a perspective camera, `translation` and
+/// `rotation` channels, and the fov on `/cameras/0/perspective/yfov`.
+pub fn camera_asset(
+    plan: &CameraPlan,
+    options: Option<&GltfOptions>,
+    deadline: std::time::Instant,
+) -> Result<GltfAsset, Error> {
+    let default = GltfOptions::default();
+    let options = options.unwrap_or(&default);
+    for (value, pointer) in [
+        (options.znear, "/gltf/znear"),
+        (options.zfar, "/gltf/zfar"),
+        (options.aspect_ratio, "/gltf/aspect_ratio"),
+    ] {
+        if let Some(v) = value.filter(|&v| v <= 0.0) {
+            return Err(Error::unprocessable(
+                pointer,
+                format!("must be greater than 0, got {v:?}"),
+            ));
+        }
+    }
+    let znear = options.znear.unwrap_or(0.1);
+    if let Some(zfar) = options.zfar.filter(|&f| f <= znear) {
+        return Err(Error::unprocessable(
+            "/gltf/zfar",
+            format!("zfar must be greater than znear ({znear:?}), got {zfar:?}"),
+        ));
+    }
+    let position = plan.position();
+    let in_time = !options.bake && position.in_time();
+    let frames = plan.chunk(0..plan.len(), &mut CameraCursors::default(), deadline)?;
+    let clock = sample_clock(position)?;
+    let radians = std::f64::consts::PI / 180.0;
+
+    let translation = match exact_track(position.curve.as_ref(), position, options.bake) {
+        Some(track) => keyed_channel(Target::Node("translation"), &track, 3, 1.0)?,
+        None => Channel {
+            target: Target::Node("translation"),
+            interpolation: TrackInterpolation::Linear,
+            times: clock.clone(),
+            output: frames
+                .iter()
+                .flat_map(|f| f.position)
+                .map(|x| f32_of(x, "a position"))
+                .collect::<Result<_, _>>()?,
+            components: 3,
+            exact: false,
+        },
+    };
+
+    let track = plan.track();
+    let rotation = if in_time && track.method() == RotationMethod::Slerp {
+        let (times, keys) = track.keys();
+        Channel {
+            target: Target::Node("rotation"),
+            interpolation: TrackInterpolation::Linear,
+            times: times_of(times, "/keyframes")?,
+            output: keys.iter().flat_map(|q| quat(*q)).collect(),
+            components: 4,
+            exact: true,
+        }
+    } else {
+        // Consecutive frames in one hemisphere, so that slerp between them
+        // takes the short way whatever the player.
+        let mut prev: Option<DQuat> = None;
+        let mut output = Vec::with_capacity(4 * frames.len());
+        for f in &frames {
+            let mut q = DQuat::from_array(f.orientation);
+            if prev.is_some_and(|p| p.dot(q) < 0.0) {
+                q = -q;
+            }
+            prev = Some(q);
+            output.extend(quat(q));
+        }
+        Channel {
+            target: Target::Node("rotation"),
+            interpolation: TrackInterpolation::Linear,
+            times: clock.clone(),
+            output,
+            components: 4,
+            exact: false,
+        }
+    };
+
+    let yfov = Target::Pointer("/cameras/0/perspective/yfov");
+    let exact_fov = plan.fov_curve().filter(|_| in_time).and_then(keyed);
+    let fov = match (plan.fov_curve(), exact_fov) {
+        (Some(_), Some(track)) => keyed_channel(yfov, &track, 1, radians)?,
+        (Some(_), None) => Channel {
+            target: yfov,
+            interpolation: TrackInterpolation::Linear,
+            times: clock,
+            output: frames.iter().map(|f| (f.fov * radians) as f32).collect(),
+            components: 1,
+            exact: false,
+        },
+        // No fov keys: the camera's fov does not move, no channel.
+        (None, _) => Channel {
+            target: yfov,
+            interpolation: TrackInterpolation::Step,
+            times: Vec::new(),
+            output: Vec::new(),
+            components: 1,
+            exact: true,
+        },
+    };
+    let mut channels = vec![translation, rotation];
+    if !fov.times.is_empty() {
+        channels.push(fov);
+    }
+    let first = frames.first();
+    let mut perspective = json!({
+        "yfov": first.map_or(super::camera::DEFAULT_FOV, |f| f.fov) * radians,
+        "znear": znear,
+    });
+    if let Some(zfar) = options.zfar {
+        perspective["zfar"] = json!(zfar);
+    }
+    if let Some(aspect) = options.aspect_ratio {
+        perspective["aspectRatio"] = json!(aspect);
+    }
+    let mut node =
+        json!({"name": name(options.node.as_ref(), "camera", "/gltf/node")?, "camera": 0});
+    if let Some(f) = first {
+        node["translation"] = json!(f.position);
+        node["rotation"] = json!(f.orientation);
+    }
+    let animation = name(options.animation.as_ref(), "inbetween", "/gltf/animation")?;
+    Ok(document(
+        channels,
+        node,
+        Some(json!({"type": "perspective", "perspective": perspective})),
+        &animation,
+        Some(plan.fps),
+    ))
+}
+
+fn quat(q: DQuat) -> [f32; 4] {
+    let q = q.normalize();
+    [q.x as f32, q.y as f32, q.z as f32, q.w as f32]
+}
+
+/// The standard base64 alphabet (RFC 4648, with padding).
+fn base64(bytes: &[u8]) -> String {
+    const ALPHABET: &[u8; 64] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    let mut out = String::with_capacity(bytes.len().div_ceil(3) * 4);
+    for chunk in bytes.chunks(3) {
+        let n = (u32::from(chunk[0]) << 16)
+            | (u32::from(*chunk.get(1).unwrap_or(&0)) << 8)
+            | u32::from(*chunk.get(2).unwrap_or(&0));
+        for i in 0..4 {
+            if i <= chunk.len() {
+                out.push(ALPHABET[(n >> (18 - 6 * i) & 63) as usize] as char);
+            } else {
+                out.push('=');
+            }
+        }
+    }
+    out
+}
+
+impl GltfAsset {
+    /// A self-contained `.gltf`: the buffer as a base64 `data:` URI.
+    pub fn to_gltf(&self) -> Vec<u8> {
+        let mut doc = self.json.clone();
+        doc["buffers"][0]["uri"] = json!(format!(
+            "data:application/octet-stream;base64,{}",
+            base64(&self.bin)
+        ));
+        // Every number in the document is finite (checked as it was made).
+        serde_json::to_vec(&doc).unwrap_or_default()
+    }
+
+    /// A `.glb`: header, JSON chunk (space-padded), BIN chunk (zero-padded).
+    pub fn to_glb(&self) -> Vec<u8> {
+        let mut json = serde_json::to_vec(&self.json).unwrap_or_default();
+        while !json.len().is_multiple_of(4) {
+            json.push(b' ');
+        }
+        let mut bin = self.bin.clone();
+        while !bin.len().is_multiple_of(4) {
+            bin.push(0);
+        }
+        let total = 12 + 8 + json.len() + if bin.is_empty() { 0 } else { 8 + bin.len() };
+        let mut out = Vec::with_capacity(total);
+        out.extend_from_slice(b"glTF");
+        out.extend_from_slice(&2u32.to_le_bytes());
+        out.extend_from_slice(&(total as u32).to_le_bytes());
+        out.extend_from_slice(&(json.len() as u32).to_le_bytes());
+        out.extend_from_slice(b"JSON");
+        out.extend_from_slice(&json);
+        if !bin.is_empty() {
+            out.extend_from_slice(&(bin.len() as u32).to_le_bytes());
+            out.extend_from_slice(b"BIN\0");
+            out.extend_from_slice(&bin);
+        }
+        out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn base64_of_rfc_4648_vectors() {
+        for (plain, coded) in [
+            ("", ""),
+            ("f", "Zg=="),
+            ("fo", "Zm8="),
+            ("foo", "Zm9v"),
+            ("foob", "Zm9vYg=="),
+            ("fooba", "Zm9vYmE="),
+            ("foobar", "Zm9vYmFy"),
+        ] {
+            assert_eq!(base64(plain.as_bytes()), coded);
+        }
+    }
+}
