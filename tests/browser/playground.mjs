@@ -5,8 +5,11 @@
 //
 // 1. The playground page (GET /): the worked example, its timing plots, play,
 //    compare, the 3-D camera view, adding / dragging / removing keys, the curl
-//    line; any console error fails. Saves a screenshot of the example paused
-//    mid-path (docs/playground.png is made with PLAYGROUND_ADDR=127.0.0.1:8080).
+//    line; editing an animation_curve (the key panel's menus, dragging bezier
+//    handles, the curve drawn equal to /v1/sample of the request the page
+//    shows); any console error fails. Saves a screenshot of the example paused
+//    mid-path (docs/playground.png is made with PLAYGROUND_ADDR=127.0.0.1:8080),
+//    and one of the edited animation_curve beside it (*-animation_curve.png).
 // 2. The server's SVG of a 2-D curve draws the same curve in rsvg-convert and
 //    in Chromium.
 //
@@ -27,11 +30,15 @@ import { chromium } from "playwright-core";
 
 const binary = process.argv[2] ?? "target/debug/inbetween";
 const screenshot = process.argv[3] ?? "target/playground.png";
+const animationShot = screenshot.replace(/(\.png)?$/, "-animation_curve.png");
 const listenAddr = process.env.PLAYGROUND_ADDR ?? "127.0.0.1:0";
 const pageOverride = process.env.PLAYGROUND_HTML;
 const rsvgConvert = process.env.RSVG_CONVERT ?? "rsvg-convert";
 const browserPath = process.env.CHROMIUM ?? "/usr/bin/chromium";
-const COLORS = { curve: [0x0b, 0x63, 0xce], compare: [0x2f, 0x9e, 0x44], marker: [0xfc, 0xc4, 0x19], ink: [0x1d, 0x24, 0x33] };
+const COLORS = {
+  curve: [0x0b, 0x63, 0xce], compare: [0x2f, 0x9e, 0x44], marker: [0xfc, 0xc4, 0x19], ink: [0x1d, 0x24, 0x33],
+  handle: [0x70, 0x48, 0xe8],
+};
 
 // A rejection after `ms`; unref'd, so a pending limit never keeps node alive.
 const limit = (ms, what) =>
@@ -224,6 +231,7 @@ async function exercise(page, origin, log) {
   log(`narrow window (400 px): fits, curve redrawn (${narrow} pixels)`);
 
   await testEditing(page, log);
+  await testAnimationCurve(page, origin, log);
 }
 
 async function pause(page) {
@@ -289,6 +297,218 @@ async function testEditing(page, log) {
   const curl = await page.locator("#curl").textContent();
   check(curl.startsWith(`curl -s http://`) && curl.includes('"keyframes"'), `curl line: ${curl}`);
   log(`keys: 3 clicked (49 frames), middle dragged to [${moved}], one shift-clicked away`);
+}
+
+// The body of the request the page's first curl line shows, once the page draws the answer to exactly that
+// request (the answer to an older one may still be in flight after a drag).
+async function settled(page) {
+  await page.waitForFunction(() => {
+    const m = /-d '(.*)'$/.exec(document.querySelector("#curl").textContent.split("\n")[0]);
+    return m && state.primary && JSON.stringify(state.primary.body) === m[1].replaceAll("'\\''", "'");
+  });
+  return JSON.parse(parseCurl((await page.locator("#curl").textContent()).split("\n")[0]).body);
+}
+
+// In the page: what it draws on the path view, in viewport pixels: the keys, the handles the service placed
+// ({t, value, at} per side, or null) and the sampled values; `toPixel` maps a world point as the page does.
+function drawnState(page) {
+  return page.evaluate(() => {
+    const ch = pathChart(), r = ui.canvas.getBoundingClientRect();
+    const at = p => { const [x, y] = ch.point(p); return [r.left + ui.canvas.clientLeft + x, r.top + ui.canvas.clientTop + y]; };
+    const side = h => h && { t: h.t, value: h.value, at: at(h.value) };
+    return {
+      keys: state.keys.map(at),
+      handles: state.handles.map(h => ({ left: side(h.left), right: side(h.right) })),
+      values: state.primary ? state.primary.values : [],
+    };
+  });
+}
+
+async function drag(page, [x0, y0], [x1, y1], shift = false) {
+  await page.mouse.move(x0, y0);
+  if (shift) await page.keyboard.down("Shift");
+  await page.mouse.down();
+  if (shift) await page.keyboard.up("Shift");
+  await page.mouse.move(x1, y1, { steps: 6 });
+  await page.mouse.up();
+}
+
+// The page's drawn samples against a direct /v1/sample of the body it shows: the largest difference.
+async function drawnAgainstService(page, origin, body) {
+  const direct = await postJson(`${origin}/v1/sample`, JSON.stringify(body));
+  check(direct.status === 200, `/v1/sample of the page's request: ${direct.status} ${JSON.stringify(direct.data)}`);
+  const { values } = await drawnState(page);
+  check(values.length === direct.data.values.length, `drawn ${values.length} samples, the service ${direct.data.values.length}`);
+  return Math.max(...values.map((v, k) => Math.max(...v.map((x, d) => Math.abs(x - direct.data.values[k][d])))));
+}
+
+const near = (a, b, tolerance) => a.length === b.length && a.every((x, i) => Math.abs(x - b[i]) <= tolerance);
+const interpolationName = x => x === undefined ? "bezier" : typeof x === "string" ? x : Object.keys(x)[0];
+
+// animation_curve: the key panel's menus and dragged handles change the request the page shows, and the page
+// draws what the service answers to it.
+async function testAnimationCurve(page, origin, log) {
+  await page.click("#example");
+  const switched = waitForSample(page, b => b.method === "animation_curve");
+  await page.selectOption("#method", "animation_curve");
+  check((await switched).status() === 200, "the animation_curve request failed");
+  let body = await settled(page);
+  check(await page.locator("#keypanel").isVisible(), "no key panel for animation_curve");
+  check(body.keyframes.length === 5 && body.keyframes.every(k => Object.keys(k).join() === "t,value"),
+    `animation_curve keys carry fields before any edit: ${JSON.stringify(body.keyframes)}`);
+  // Five keys, four bezier segments: every inner key has two handles, the ends one.
+  let drawn = await drawnState(page);
+  const sides = drawn.handles.map(h => `${h.left ? "L" : "-"}${h.right ? "R" : "-"}`).join(" ");
+  check(sides === "-R LR LR LR L-", `handles drawn: ${sides}`);
+  const handlePixels = (await pixelsNear(page, "#canvas", COLORS.handle, 30)).count;
+  check(handlePixels > 100, `only ${handlePixels} pixels in the handles' colour`);
+  const plain = drawn.values;
+
+  // Drag key 2's right handle: it turns free, keeps its time, and is drawn where it was dropped.
+  const before = drawn.handles[2].right;
+  const drop = [before.at[0] + 50, before.at[1] - 40];
+  await drag(page, before.at, drop);
+  body = await settled(page);
+  const k2 = body.keyframes[2];
+  check(k2.right_handle_type === "free" && k2.right_handle && k2.left_handle_type === undefined,
+    `key 2 after dragging its right handle: ${JSON.stringify(k2)}`);
+  check(Math.abs(k2.right_handle.t - before.t) < 1e-6, `the dragged handle's time moved: ${before.t} -> ${k2.right_handle.t}`);
+  drawn = await drawnState(page);
+  const placed = drawn.handles[2].right;
+  check(near(placed.at, drop, 1.5), `the dragged handle is drawn at ${placed.at}, dropped at ${drop}`);
+  check(near(placed.value, k2.right_handle.value, 1e-9), `drawn handle ${placed.value}, sent ${k2.right_handle.value}`);
+  check(await page.locator("#canvas").getAttribute("data-selected") === "2", "dragging a handle did not select its key");
+  // Every drawn handle is a control point of /v1/coefficients for the body shown (all segments bezier here).
+  const coefficients = await postJson(`${origin}/v1/coefficients`,
+    JSON.stringify({ method: body.method, keyframes: body.keyframes, basis: "bernstein" }));
+  check(coefficients.status === 200, `coefficients: ${coefficients.status} ${JSON.stringify(coefficients.data)}`);
+  coefficients.data.segments.forEach((segment, i) => {
+    const control = j => segment.coefficients.map(c => c[j]);
+    check(near(drawn.handles[i].right.value, control(1), 1e-9) && near(drawn.handles[i + 1].left.value, control(2), 1e-9),
+      `segment ${i}: drawn handles ${JSON.stringify([drawn.handles[i].right, drawn.handles[i + 1].left])}, coefficients ${JSON.stringify(segment)}`);
+  });
+  let worst = await drawnAgainstService(page, origin, body);
+  check(worst <= 1e-9, `after the drag the drawn curve is off /v1/sample of its request by ${worst}`);
+  const changed = Math.max(...drawn.values.map((v, k) => Math.hypot(v[0] - plain[k][0], v[1] - plain[k][1])));
+  check(changed > 0.05, `dragging a handle moved the curve by only ${changed}`);
+  log(`animation_curve: key 2's right handle dragged to [${k2.right_handle.value}] (free), drawn there; ` +
+    `curve moved up to ${changed.toFixed(3)}, equal to /v1/sample within ${worst.toExponential(1)}`);
+
+  // Shift-drag key 3's left handle: both sides aligned, the right one opposite it (smooth through the key).
+  const left3 = drawn.handles[3].left, right3 = drawn.handles[3].right;
+  await drag(page, left3.at, [left3.at[0] - 30, left3.at[1] + 45], true);
+  body = await settled(page);
+  const k3 = body.keyframes[3];
+  check(k3.left_handle_type === "aligned" && k3.right_handle_type === "aligned" && k3.left_handle && k3.right_handle,
+    `key 3 after a shift-drag of its left handle: ${JSON.stringify(k3)}`);
+  const out = (h, key) => [h.t - key.t, ...h.value.map((v, d) => v - key.value[d])];
+  const [l, r] = [out(k3.left_handle, k3), out(k3.right_handle, k3)];
+  const ratio = r[0] / l[0];
+  check(ratio < 0 && near(r, l.map(x => x * ratio), 1e-5), `key 3's handles are not opposite: ${l} and ${r}`);
+  check(Math.abs(k3.right_handle.t - right3.t) < 1e-5, `the other aligned handle's time moved: ${right3.t} -> ${k3.right_handle.t}`);
+  drawn = await drawnState(page);
+  check(near(drawn.handles[3].right.value, k3.right_handle.value, 1e-9), "the aligned right handle is not drawn as sent");
+  log(`animation_curve: shift-drag made key 3's handles aligned, the right one ${(-ratio).toFixed(3)} x the left`);
+
+  // The menu: pick key 1, then every interpolation the menu offers is a request the service takes.
+  await page.mouse.click(...drawn.keys[1]);
+  await page.waitForFunction(() => document.querySelector("#canvas").dataset.selected === "1");
+  check((await page.locator("#key-title").textContent()).startsWith("Key 1"), "the key panel does not show key 1");
+  const offered = await page.locator("#key-interpolation option").evaluateAll(options => options.map(o => o.value));
+  check(offered.length >= 15 && ["constant", "back", "cubic_bezier", "steps"].every(n => offered.includes(n)), `offered: ${offered}`);
+  for (const name of offered) {
+    const answered = waitForSample(page, b => interpolationName(b.keyframes?.[1]?.interpolation) === name);
+    await page.selectOption("#key-interpolation", name);
+    const res = await answered;
+    check(res.status() === 200, `interpolation ${name} from the menu: ${res.status()} ${await res.text()}`);
+  }
+
+  // Key 1 as back, eased in and out, with a larger overshoot.
+  await page.selectOption("#key-interpolation", "back");
+  await page.selectOption("#key-easing", "in_out");
+  await page.locator("#key-back").fill("3");
+  body = await settled(page);
+  const k1 = body.keyframes[1];
+  check(k1.interpolation === "back" && k1.easing === "in_out" && k1.back === 3,
+    `key 1 after the menu: ${JSON.stringify(k1)}`);
+  check(body.keyframes.every((k, i) => i === 1 || k.interpolation === undefined), "the menu changed another key");
+  check(body.keyframes[2].right_handle_type === "free" && body.keyframes[3].left_handle_type === "aligned",
+    "the menu lost the dragged handles");
+  // Segment 1 is no longer bezier: its handles are gone; the others stay where they were (handles do not
+  // depend on interpolations), drawn through the page's coefficients request that asks non-bezier as linear.
+  const after = await drawnState(page);
+  check(after.handles.length === 5, `no handles drawn once key 1 is back: ${await page.locator("#status").textContent()}`);
+  check(!after.handles[1].right && !after.handles[2].left, "segment 1 (back) still draws bezier handles");
+  for (const [i, side] of [[0, "right"], [1, "left"], [2, "right"], [3, "left"], [3, "right"], [4, "left"]]) {
+    check(after.handles[i][side] && near(after.handles[i][side].value, drawn.handles[i][side].value, 1e-9),
+      `key ${i}'s ${side} handle moved when key 1 became back`);
+  }
+  worst = await drawnAgainstService(page, origin, body);
+  check(worst <= 1e-9, `after the menu the drawn curve is off /v1/sample of its request by ${worst}`);
+  const eased = Math.max(...after.values.map((v, k) => Math.hypot(v[0] - drawn.values[k][0], v[1] - drawn.values[k][1])));
+  check(eased > 0.05, `key 1 as back moved the curve by only ${eased}`);
+  // Back eased in and out overshoots: on segment 1 (frames 24..48) the path leaves the box of its two keys.
+  const [a, b] = [body.keyframes[1].value, body.keyframes[2].value];
+  const overshoot = Math.max(...after.values.slice(24, 49).map(([x]) => Math.max(Math.min(a[0], b[0]) - x, x - Math.max(a[0], b[0]))));
+  check(overshoot > 0.1, `back eased in and out does not overshoot in x (${overshoot})`);
+  log(`animation_curve: key 1 set to back in_out (back 3) from the menu, overshoot ${overshoot.toFixed(2)}; ` +
+    `${offered.length} interpolations answered; curve equal to /v1/sample within ${worst.toExponential(1)}`);
+
+  // The handle type menu: key 1's left handle as vector points a third of the way back to key 0.
+  await page.selectOption("#key-left", "vector");
+  body = await settled(page);
+  check(body.keyframes[1].left_handle_type === "vector" && body.keyframes[1].right_handle_type === undefined,
+    `key 1 after the left handle menu: ${JSON.stringify(body.keyframes[1])}`);
+  const [key0, key1] = [body.keyframes[0].value, body.keyframes[1].value];
+  const third = key1.map((v, d) => v + (key0[d] - v) / 3);
+  const vector = (await drawnState(page)).handles[1].left;
+  check(near(vector.value, third, 1e-9) && Math.abs(vector.t - 2 / 3) < 1e-9,
+    `key 1's vector handle is drawn at t ${vector.t}, [${vector.value}], not a third of the way to key 0 [${third}]`);
+
+  // Key 0 (an end key: its handles are flat, under the key) stays draggable when selected; its right handle
+  // turned free from the menu starts off the key and moves with it.
+  const keys = (await drawnState(page)).keys;
+  await page.mouse.click(...keys[0]);
+  await page.waitForFunction(() => document.querySelector("#canvas").dataset.selected === "0");
+  await page.selectOption("#key-right", "free");
+  body = await settled(page);
+  const free0 = body.keyframes[0];
+  const offset = free0.right_handle && free0.right_handle.value.map((v, d) => v - free0.value[d]);
+  check(free0.right_handle_type === "free" && offset && Math.hypot(...offset) > 0.1,
+    `key 0's right handle turned free: ${JSON.stringify(free0)}`);
+  await drag(page, keys[0], [keys[0][0] + 40, keys[0][1] - 30]);
+  body = await settled(page);
+  const moved0 = body.keyframes[0];
+  check(moved0.value[0] > free0.value[0] + 0.3 && moved0.value[1] > free0.value[1] + 0.3,
+    `dragging selected key 0 moved it from [${free0.value}] to [${moved0.value}]`);
+  check(near(moved0.right_handle.value.map((v, d) => v - moved0.value[d]), offset, 1e-6),
+    `key 0's free handle did not move with it: ${JSON.stringify(moved0)}`);
+  worst = Math.max(worst, await drawnAgainstService(page, origin, body));
+  check(worst <= 1e-9, `after the handle menus the drawn curve is off /v1/sample of its request by ${worst}`);
+  log(`animation_curve: key 1's left handle vector (drawn a third of the way to key 0), key 0's right free ` +
+    `and dragged with its key`);
+  await page.mouse.click(...(await drawnState(page)).keys[1]);
+
+  // The last curl line asks for the handles; it answers as pasted.
+  const curl = (await page.locator("#curl").textContent()).split("\n");
+  const handlesLine = curl[curl.findIndex(line => line.startsWith("# handles")) + 1];
+  const asked = parseCurl(handlesLine);
+  check(asked.url === `${origin}/v1/coefficients`, `handles curl url ${asked.url}`);
+  check((await postJson(asked.url, asked.body)).status === 200, "the handles curl line does not answer 200");
+  // The 3-D camera path flies the same keys: their fields, and the handles at (x, height, -y).
+  const flown = page.waitForResponse(r => r.url().endsWith("/v1/camera-path"));
+  await page.check("#camera3d");
+  const cameraResponse = await flown;
+  check(cameraResponse.status() === 200, `camera-path of the edited keys: ${cameraResponse.status()}`);
+  const cameraKeys = JSON.parse(cameraResponse.request().postData()).keyframes;
+  const height = Number(await page.locator("#height").inputValue());
+  const [hx, hy] = body.keyframes[2].right_handle.value;
+  check(cameraKeys[1].interpolation === "back" && cameraKeys[2].right_handle_type === "free" &&
+    near(cameraKeys[2].right_handle.value, [hx, height, -hy], 0), `camera keys: ${JSON.stringify(cameraKeys)}`);
+  await page.waitForFunction(() => Number(document.querySelector("#camera").dataset.frames) > 0);
+  log("animation_curve: the 3-D camera path carries the key fields, handles at (x, height, -y)");
+  await page.screenshot({ path: animationShot });
+  log(`screenshot of the edited animation_curve: ${animationShot}`);
 }
 
 // The curve of an SVG image: its pixels near #0b63ce, as drawn in this page at the SVG's size.
