@@ -281,9 +281,17 @@ paths:
         centripetal: alpha 0.5) sampled at fps exactly as /v1/sample samples
         (parameterization and easing apply; bezier and bspline take the key
         positions as control points over [t0, tn]); orientations by slerp or
-        squad along the shorter arc, evaluated at each frame's t (held past
-        the last key); fov linearly or by the position's method. Output is
-        ready for three.js camera.position / camera.quaternion.
+        squad of the keys' along the shorter arc, evaluated at each frame's t
+        (held past the last key); or by a rig: `follow` looks along the path
+        with a rotation-minimizing frame (double reflection, Wang et al. 2008)
+        seeded by `up`, optionally `look_ahead` in t, banked into turns by
+        `bank` (share of atan(lateral acceleration / gravity), the
+        acceleration in the curve's own t, at most `max_bank`), reporting
+        `twist_at_seam` on a closed path and spreading it with `close_twist`;
+        `target` aims at the keys' `look_at` interpolated by `target_method`
+        (default the position method). Key roll applies on top of a rig,
+        linear between keys. fov linearly or by the position's method. Output
+        is ready for three.js camera.position / camera.quaternion.
       operationId: cameraPath
       requestBody:
         required: true
@@ -305,6 +313,10 @@ paths:
               description: The columns of an f32 row (application/octet-stream), t,x,y,z,qx,qy,qz,qw,fov.
               schema:
                 type: string
+            x-twist-at-seam:
+              description: orientation follow on a closed path, the frame's twist at the seam (radians; see CameraResponse).
+              schema:
+                type: number
           content:
             application/json:
               schema:
@@ -553,6 +565,14 @@ components:
           type: number
         count:
           type: integer
+        twist_at_seam:
+          type: number
+          description: >-
+            orientation follow on a closed path (the last key's position and
+            direction of travel those of the first): the rotation-minimizing
+            frame's twist at the seam, radians about the direction of travel,
+            from the end frame to the start frame (before close_twist). Also
+            the x-twist-at-seam header, in every representation.
         frames:
           type: array
           items:
@@ -715,6 +735,15 @@ components:
       type: object
       required: [position_method, keyframes]
       properties:
+        bank:
+          type: number
+          description: "`follow`: roll into turns by this share (0 to 1, default 0) of a\ncoordinated turn's bank, `atan(lateral acceleration / gravity)`."
+          maximum: 1
+          minimum: 0
+        close_twist:
+          type: boolean
+          description: "`follow` on a closed path: spread the frame's twist at the seam\n(`twist_at_seam` in the answer) evenly along the loop."
+          default: false
         duration:
           type: number
           description: "Seconds of frames (default the keys' time span)."
@@ -731,13 +760,26 @@ components:
         gltf:
           $ref: "#/components/schemas/GltfOptions"
           description: "The glTF answer's names, camera and baking (`Accept:\nmodel/gltf+json` or `model/gltf-binary`)."
+        gravity:
+          type: number
+          description: "`follow`: the gravity a coordinated turn banks against, scene units\nper second squared (default 9.81)."
+          exclusiveMinimum: 0
         keyframes:
           type: array
           items:
             $ref: "#/components/schemas/AnimationCurveCameraKeyframe"
           minItems: 1
+        look_ahead:
+          type: number
+          description: "`follow`: aim at the path's point this far ahead in t (clamped at the\nend) instead of along the tangent (default 0)."
+          minimum: 0
+        max_bank:
+          type: number
+          description: "`follow`: the largest bank angle, radians, in (0, pi/2] (default pi/4)."
+          exclusiveMinimum: 0
+          maximum: 1.5707963267948966
         orientation:
-          $ref: "#/components/schemas/RotationMethod"
+          $ref: "#/components/schemas/CameraOrientation"
           default: squad
         parameterization:
           $ref: "#/components/schemas/Parameterization"
@@ -746,6 +788,13 @@ components:
           $ref: "#/components/schemas/NoParams"
         position_method:
           const: animation_curve
+        target_method:
+          type: string
+          description: "`target`: the method of the look-at curve through the keys' `look_at`\n(default the position method, with its params)."
+        target_params:
+          type: object
+          description: "`target`: the look-at method's params (as that method's `params`\nin `/v1/methods`)."
+          additionalProperties: true
         up:
           type: array
           description: "The world's up, `[x, y, z]` (default +Y)."
@@ -924,6 +973,15 @@ components:
       type: object
       required: [position_method, keyframes]
       properties:
+        bank:
+          type: number
+          description: "`follow`: roll into turns by this share (0 to 1, default 0) of a\ncoordinated turn's bank, `atan(lateral acceleration / gravity)`."
+          maximum: 1
+          minimum: 0
+        close_twist:
+          type: boolean
+          description: "`follow` on a closed path: spread the frame's twist at the seam\n(`twist_at_seam` in the answer) evenly along the loop."
+          default: false
         duration:
           type: number
           description: "Seconds of frames (default the keys' time span)."
@@ -940,13 +998,26 @@ components:
         gltf:
           $ref: "#/components/schemas/GltfOptions"
           description: "The glTF answer's names, camera and baking (`Accept:\nmodel/gltf+json` or `model/gltf-binary`)."
+        gravity:
+          type: number
+          description: "`follow`: the gravity a coordinated turn banks against, scene units\nper second squared (default 9.81)."
+          exclusiveMinimum: 0
         keyframes:
           type: array
           items:
             $ref: "#/components/schemas/BezierCameraKeyframe"
           minItems: 1
+        look_ahead:
+          type: number
+          description: "`follow`: aim at the path's point this far ahead in t (clamped at the\nend) instead of along the tangent (default 0)."
+          minimum: 0
+        max_bank:
+          type: number
+          description: "`follow`: the largest bank angle, radians, in (0, pi/2] (default pi/4)."
+          exclusiveMinimum: 0
+          maximum: 1.5707963267948966
         orientation:
-          $ref: "#/components/schemas/RotationMethod"
+          $ref: "#/components/schemas/CameraOrientation"
           default: squad
         parameterization:
           $ref: "#/components/schemas/Parameterization"
@@ -955,6 +1026,13 @@ components:
           $ref: "#/components/schemas/BezierParams"
         position_method:
           const: bezier
+        target_method:
+          type: string
+          description: "`target`: the method of the look-at curve through the keys' `look_at`\n(default the position method, with its params)."
+        target_params:
+          type: object
+          description: "`target`: the look-at method's params (as that method's `params`\nin `/v1/methods`)."
+          additionalProperties: true
         up:
           type: array
           description: "The world's up, `[x, y, z]` (default +Y)."
@@ -1123,6 +1201,15 @@ components:
       type: object
       required: [position_method, keyframes]
       properties:
+        bank:
+          type: number
+          description: "`follow`: roll into turns by this share (0 to 1, default 0) of a\ncoordinated turn's bank, `atan(lateral acceleration / gravity)`."
+          maximum: 1
+          minimum: 0
+        close_twist:
+          type: boolean
+          description: "`follow` on a closed path: spread the frame's twist at the seam\n(`twist_at_seam` in the answer) evenly along the loop."
+          default: false
         duration:
           type: number
           description: "Seconds of frames (default the keys' time span)."
@@ -1139,13 +1226,26 @@ components:
         gltf:
           $ref: "#/components/schemas/GltfOptions"
           description: "The glTF answer's names, camera and baking (`Accept:\nmodel/gltf+json` or `model/gltf-binary`)."
+        gravity:
+          type: number
+          description: "`follow`: the gravity a coordinated turn banks against, scene units\nper second squared (default 9.81)."
+          exclusiveMinimum: 0
         keyframes:
           type: array
           items:
             $ref: "#/components/schemas/BsplineCameraKeyframe"
           minItems: 1
+        look_ahead:
+          type: number
+          description: "`follow`: aim at the path's point this far ahead in t (clamped at the\nend) instead of along the tangent (default 0)."
+          minimum: 0
+        max_bank:
+          type: number
+          description: "`follow`: the largest bank angle, radians, in (0, pi/2] (default pi/4)."
+          exclusiveMinimum: 0
+          maximum: 1.5707963267948966
         orientation:
-          $ref: "#/components/schemas/RotationMethod"
+          $ref: "#/components/schemas/CameraOrientation"
           default: squad
         parameterization:
           $ref: "#/components/schemas/Parameterization"
@@ -1154,6 +1254,13 @@ components:
           $ref: "#/components/schemas/BsplineParams"
         position_method:
           const: bspline
+        target_method:
+          type: string
+          description: "`target`: the method of the look-at curve through the keys' `look_at`\n(default the position method, with its params)."
+        target_params:
+          type: object
+          description: "`target`: the look-at method's params (as that method's `params`\nin `/v1/methods`)."
+          additionalProperties: true
         up:
           type: array
           description: "The world's up, `[x, y, z]` (default +Y)."
@@ -1270,6 +1377,21 @@ components:
           $ref: "#/components/schemas/Transform"
           description: An affine map of the resulting curve.
       additionalProperties: false
+    CameraOrientation:
+      description: "`orientation` of `/v1/camera-path`: how the camera is aimed."
+      oneOf:
+        - type: string
+          const: slerp
+          description: "Spherical linear interpolation of the keys' orientations (C0)."
+        - type: string
+          const: squad
+          description: "Shoemake's squad of the keys' orientations (C1 in t)."
+        - type: string
+          const: follow
+          description: "Along the direction of travel, up carried by a rotation-minimizing\nframe seeded by `up`; keys carry no orientation or look_at."
+        - type: string
+          const: target
+          description: "At the keys' `look_at` points, interpolated as a curve of their own."
     CameraRequest:
       description: "Body of `POST /v1/camera-path`."
       oneOf:
@@ -1327,6 +1449,15 @@ components:
       type: object
       required: [keyframes]
       properties:
+        bank:
+          type: number
+          description: "`follow`: roll into turns by this share (0 to 1, default 0) of a\ncoordinated turn's bank, `atan(lateral acceleration / gravity)`."
+          maximum: 1
+          minimum: 0
+        close_twist:
+          type: boolean
+          description: "`follow` on a closed path: spread the frame's twist at the seam\n(`twist_at_seam` in the answer) evenly along the loop."
+          default: false
         duration:
           type: number
           description: "Seconds of frames (default the keys' time span)."
@@ -1343,13 +1474,26 @@ components:
         gltf:
           $ref: "#/components/schemas/GltfOptions"
           description: "The glTF answer's names, camera and baking (`Accept:\nmodel/gltf+json` or `model/gltf-binary`)."
+        gravity:
+          type: number
+          description: "`follow`: the gravity a coordinated turn banks against, scene units\nper second squared (default 9.81)."
+          exclusiveMinimum: 0
         keyframes:
           type: array
           items:
             $ref: "#/components/schemas/CatmullRomCameraKeyframe"
           minItems: 1
+        look_ahead:
+          type: number
+          description: "`follow`: aim at the path's point this far ahead in t (clamped at the\nend) instead of along the tangent (default 0)."
+          minimum: 0
+        max_bank:
+          type: number
+          description: "`follow`: the largest bank angle, radians, in (0, pi/2] (default pi/4)."
+          exclusiveMinimum: 0
+          maximum: 1.5707963267948966
         orientation:
-          $ref: "#/components/schemas/RotationMethod"
+          $ref: "#/components/schemas/CameraOrientation"
           default: squad
         parameterization:
           $ref: "#/components/schemas/Parameterization"
@@ -1358,6 +1502,13 @@ components:
           $ref: "#/components/schemas/CatmullRomParams"
         position_method:
           const: catmull_rom
+        target_method:
+          type: string
+          description: "`target`: the method of the look-at curve through the keys' `look_at`\n(default the position method, with its params)."
+        target_params:
+          type: object
+          description: "`target`: the look-at method's params (as that method's `params`\nin `/v1/methods`)."
+          additionalProperties: true
         up:
           type: array
           description: "The world's up, `[x, y, z]` (default +Y)."
@@ -1566,6 +1717,15 @@ components:
       type: object
       required: [position_method, keyframes]
       properties:
+        bank:
+          type: number
+          description: "`follow`: roll into turns by this share (0 to 1, default 0) of a\ncoordinated turn's bank, `atan(lateral acceleration / gravity)`."
+          maximum: 1
+          minimum: 0
+        close_twist:
+          type: boolean
+          description: "`follow` on a closed path: spread the frame's twist at the seam\n(`twist_at_seam` in the answer) evenly along the loop."
+          default: false
         duration:
           type: number
           description: "Seconds of frames (default the keys' time span)."
@@ -1582,13 +1742,26 @@ components:
         gltf:
           $ref: "#/components/schemas/GltfOptions"
           description: "The glTF answer's names, camera and baking (`Accept:\nmodel/gltf+json` or `model/gltf-binary`)."
+        gravity:
+          type: number
+          description: "`follow`: the gravity a coordinated turn banks against, scene units\nper second squared (default 9.81)."
+          exclusiveMinimum: 0
         keyframes:
           type: array
           items:
             $ref: "#/components/schemas/CompositeBezierCameraKeyframe"
           minItems: 1
+        look_ahead:
+          type: number
+          description: "`follow`: aim at the path's point this far ahead in t (clamped at the\nend) instead of along the tangent (default 0)."
+          minimum: 0
+        max_bank:
+          type: number
+          description: "`follow`: the largest bank angle, radians, in (0, pi/2] (default pi/4)."
+          exclusiveMinimum: 0
+          maximum: 1.5707963267948966
         orientation:
-          $ref: "#/components/schemas/RotationMethod"
+          $ref: "#/components/schemas/CameraOrientation"
           default: squad
         parameterization:
           $ref: "#/components/schemas/Parameterization"
@@ -1597,6 +1770,13 @@ components:
           $ref: "#/components/schemas/CompositeBezierParams"
         position_method:
           const: composite_bezier
+        target_method:
+          type: string
+          description: "`target`: the method of the look-at curve through the keys' `look_at`\n(default the position method, with its params)."
+        target_params:
+          type: object
+          description: "`target`: the look-at method's params (as that method's `params`\nin `/v1/methods`)."
+          additionalProperties: true
         up:
           type: array
           description: "The world's up, `[x, y, z]` (default +Y)."
@@ -1749,6 +1929,15 @@ components:
       type: object
       required: [position_method, keyframes]
       properties:
+        bank:
+          type: number
+          description: "`follow`: roll into turns by this share (0 to 1, default 0) of a\ncoordinated turn's bank, `atan(lateral acceleration / gravity)`."
+          maximum: 1
+          minimum: 0
+        close_twist:
+          type: boolean
+          description: "`follow` on a closed path: spread the frame's twist at the seam\n(`twist_at_seam` in the answer) evenly along the loop."
+          default: false
         duration:
           type: number
           description: "Seconds of frames (default the keys' time span)."
@@ -1765,13 +1954,26 @@ components:
         gltf:
           $ref: "#/components/schemas/GltfOptions"
           description: "The glTF answer's names, camera and baking (`Accept:\nmodel/gltf+json` or `model/gltf-binary`)."
+        gravity:
+          type: number
+          description: "`follow`: the gravity a coordinated turn banks against, scene units\nper second squared (default 9.81)."
+          exclusiveMinimum: 0
         keyframes:
           type: array
           items:
             $ref: "#/components/schemas/CubicSplineCameraKeyframe"
           minItems: 1
+        look_ahead:
+          type: number
+          description: "`follow`: aim at the path's point this far ahead in t (clamped at the\nend) instead of along the tangent (default 0)."
+          minimum: 0
+        max_bank:
+          type: number
+          description: "`follow`: the largest bank angle, radians, in (0, pi/2] (default pi/4)."
+          exclusiveMinimum: 0
+          maximum: 1.5707963267948966
         orientation:
-          $ref: "#/components/schemas/RotationMethod"
+          $ref: "#/components/schemas/CameraOrientation"
           default: squad
         parameterization:
           $ref: "#/components/schemas/Parameterization"
@@ -1780,6 +1982,13 @@ components:
           $ref: "#/components/schemas/CubicSplineParams"
         position_method:
           const: cubic_spline
+        target_method:
+          type: string
+          description: "`target`: the method of the look-at curve through the keys' `look_at`\n(default the position method, with its params)."
+        target_params:
+          type: object
+          description: "`target`: the look-at method's params (as that method's `params`\nin `/v1/methods`)."
+          additionalProperties: true
         up:
           type: array
           description: "The world's up, `[x, y, z]` (default +Y)."
@@ -2032,6 +2241,15 @@ components:
       type: object
       required: [position_method, keyframes]
       properties:
+        bank:
+          type: number
+          description: "`follow`: roll into turns by this share (0 to 1, default 0) of a\ncoordinated turn's bank, `atan(lateral acceleration / gravity)`."
+          maximum: 1
+          minimum: 0
+        close_twist:
+          type: boolean
+          description: "`follow` on a closed path: spread the frame's twist at the seam\n(`twist_at_seam` in the answer) evenly along the loop."
+          default: false
         duration:
           type: number
           description: "Seconds of frames (default the keys' time span)."
@@ -2048,13 +2266,26 @@ components:
         gltf:
           $ref: "#/components/schemas/GltfOptions"
           description: "The glTF answer's names, camera and baking (`Accept:\nmodel/gltf+json` or `model/gltf-binary`)."
+        gravity:
+          type: number
+          description: "`follow`: the gravity a coordinated turn banks against, scene units\nper second squared (default 9.81)."
+          exclusiveMinimum: 0
         keyframes:
           type: array
           items:
             $ref: "#/components/schemas/HermiteCameraKeyframe"
           minItems: 1
+        look_ahead:
+          type: number
+          description: "`follow`: aim at the path's point this far ahead in t (clamped at the\nend) instead of along the tangent (default 0)."
+          minimum: 0
+        max_bank:
+          type: number
+          description: "`follow`: the largest bank angle, radians, in (0, pi/2] (default pi/4)."
+          exclusiveMinimum: 0
+          maximum: 1.5707963267948966
         orientation:
-          $ref: "#/components/schemas/RotationMethod"
+          $ref: "#/components/schemas/CameraOrientation"
           default: squad
         parameterization:
           $ref: "#/components/schemas/Parameterization"
@@ -2063,6 +2294,13 @@ components:
           $ref: "#/components/schemas/NoParams"
         position_method:
           const: hermite
+        target_method:
+          type: string
+          description: "`target`: the method of the look-at curve through the keys' `look_at`\n(default the position method, with its params)."
+        target_params:
+          type: object
+          description: "`target`: the look-at method's params (as that method's `params`\nin `/v1/methods`)."
+          additionalProperties: true
         up:
           type: array
           description: "The world's up, `[x, y, z]` (default +Y)."
@@ -2309,6 +2547,15 @@ components:
       type: object
       required: [position_method, keyframes]
       properties:
+        bank:
+          type: number
+          description: "`follow`: roll into turns by this share (0 to 1, default 0) of a\ncoordinated turn's bank, `atan(lateral acceleration / gravity)`."
+          maximum: 1
+          minimum: 0
+        close_twist:
+          type: boolean
+          description: "`follow` on a closed path: spread the frame's twist at the seam\n(`twist_at_seam` in the answer) evenly along the loop."
+          default: false
         duration:
           type: number
           description: "Seconds of frames (default the keys' time span)."
@@ -2325,13 +2572,26 @@ components:
         gltf:
           $ref: "#/components/schemas/GltfOptions"
           description: "The glTF answer's names, camera and baking (`Accept:\nmodel/gltf+json` or `model/gltf-binary`)."
+        gravity:
+          type: number
+          description: "`follow`: the gravity a coordinated turn banks against, scene units\nper second squared (default 9.81)."
+          exclusiveMinimum: 0
         keyframes:
           type: array
           items:
             $ref: "#/components/schemas/KochanekBartelsCameraKeyframe"
           minItems: 1
+        look_ahead:
+          type: number
+          description: "`follow`: aim at the path's point this far ahead in t (clamped at the\nend) instead of along the tangent (default 0)."
+          minimum: 0
+        max_bank:
+          type: number
+          description: "`follow`: the largest bank angle, radians, in (0, pi/2] (default pi/4)."
+          exclusiveMinimum: 0
+          maximum: 1.5707963267948966
         orientation:
-          $ref: "#/components/schemas/RotationMethod"
+          $ref: "#/components/schemas/CameraOrientation"
           default: squad
         parameterization:
           $ref: "#/components/schemas/Parameterization"
@@ -2340,6 +2600,13 @@ components:
           $ref: "#/components/schemas/KochanekBartelsParams"
         position_method:
           const: kochanek_bartels
+        target_method:
+          type: string
+          description: "`target`: the method of the look-at curve through the keys' `look_at`\n(default the position method, with its params)."
+        target_params:
+          type: object
+          description: "`target`: the look-at method's params (as that method's `params`\nin `/v1/methods`)."
+          additionalProperties: true
         up:
           type: array
           description: "The world's up, `[x, y, z]` (default +Y)."
@@ -2498,6 +2765,15 @@ components:
       type: object
       required: [position_method, keyframes]
       properties:
+        bank:
+          type: number
+          description: "`follow`: roll into turns by this share (0 to 1, default 0) of a\ncoordinated turn's bank, `atan(lateral acceleration / gravity)`."
+          maximum: 1
+          minimum: 0
+        close_twist:
+          type: boolean
+          description: "`follow` on a closed path: spread the frame's twist at the seam\n(`twist_at_seam` in the answer) evenly along the loop."
+          default: false
         duration:
           type: number
           description: "Seconds of frames (default the keys' time span)."
@@ -2514,13 +2790,26 @@ components:
         gltf:
           $ref: "#/components/schemas/GltfOptions"
           description: "The glTF answer's names, camera and baking (`Accept:\nmodel/gltf+json` or `model/gltf-binary`)."
+        gravity:
+          type: number
+          description: "`follow`: the gravity a coordinated turn banks against, scene units\nper second squared (default 9.81)."
+          exclusiveMinimum: 0
         keyframes:
           type: array
           items:
             $ref: "#/components/schemas/LagrangeCameraKeyframe"
           minItems: 1
+        look_ahead:
+          type: number
+          description: "`follow`: aim at the path's point this far ahead in t (clamped at the\nend) instead of along the tangent (default 0)."
+          minimum: 0
+        max_bank:
+          type: number
+          description: "`follow`: the largest bank angle, radians, in (0, pi/2] (default pi/4)."
+          exclusiveMinimum: 0
+          maximum: 1.5707963267948966
         orientation:
-          $ref: "#/components/schemas/RotationMethod"
+          $ref: "#/components/schemas/CameraOrientation"
           default: squad
         parameterization:
           $ref: "#/components/schemas/Parameterization"
@@ -2529,6 +2818,13 @@ components:
           $ref: "#/components/schemas/NoParams"
         position_method:
           const: lagrange
+        target_method:
+          type: string
+          description: "`target`: the method of the look-at curve through the keys' `look_at`\n(default the position method, with its params)."
+        target_params:
+          type: object
+          description: "`target`: the look-at method's params (as that method's `params`\nin `/v1/methods`)."
+          additionalProperties: true
         up:
           type: array
           description: "The world's up, `[x, y, z]` (default +Y)."
@@ -2659,6 +2955,15 @@ components:
       type: object
       required: [position_method, keyframes]
       properties:
+        bank:
+          type: number
+          description: "`follow`: roll into turns by this share (0 to 1, default 0) of a\ncoordinated turn's bank, `atan(lateral acceleration / gravity)`."
+          maximum: 1
+          minimum: 0
+        close_twist:
+          type: boolean
+          description: "`follow` on a closed path: spread the frame's twist at the seam\n(`twist_at_seam` in the answer) evenly along the loop."
+          default: false
         duration:
           type: number
           description: "Seconds of frames (default the keys' time span)."
@@ -2675,13 +2980,26 @@ components:
         gltf:
           $ref: "#/components/schemas/GltfOptions"
           description: "The glTF answer's names, camera and baking (`Accept:\nmodel/gltf+json` or `model/gltf-binary`)."
+        gravity:
+          type: number
+          description: "`follow`: the gravity a coordinated turn banks against, scene units\nper second squared (default 9.81)."
+          exclusiveMinimum: 0
         keyframes:
           type: array
           items:
             $ref: "#/components/schemas/LinearCameraKeyframe"
           minItems: 1
+        look_ahead:
+          type: number
+          description: "`follow`: aim at the path's point this far ahead in t (clamped at the\nend) instead of along the tangent (default 0)."
+          minimum: 0
+        max_bank:
+          type: number
+          description: "`follow`: the largest bank angle, radians, in (0, pi/2] (default pi/4)."
+          exclusiveMinimum: 0
+          maximum: 1.5707963267948966
         orientation:
-          $ref: "#/components/schemas/RotationMethod"
+          $ref: "#/components/schemas/CameraOrientation"
           default: squad
         parameterization:
           $ref: "#/components/schemas/Parameterization"
@@ -2690,6 +3008,13 @@ components:
           $ref: "#/components/schemas/NoParams"
         position_method:
           const: linear
+        target_method:
+          type: string
+          description: "`target`: the method of the look-at curve through the keys' `look_at`\n(default the position method, with its params)."
+        target_params:
+          type: object
+          description: "`target`: the look-at method's params (as that method's `params`\nin `/v1/methods`)."
+          additionalProperties: true
         up:
           type: array
           description: "The world's up, `[x, y, z]` (default +Y)."
@@ -2822,6 +3147,15 @@ components:
       type: object
       required: [position_method, keyframes]
       properties:
+        bank:
+          type: number
+          description: "`follow`: roll into turns by this share (0 to 1, default 0) of a\ncoordinated turn's bank, `atan(lateral acceleration / gravity)`."
+          maximum: 1
+          minimum: 0
+        close_twist:
+          type: boolean
+          description: "`follow` on a closed path: spread the frame's twist at the seam\n(`twist_at_seam` in the answer) evenly along the loop."
+          default: false
         duration:
           type: number
           description: "Seconds of frames (default the keys' time span)."
@@ -2838,13 +3172,26 @@ components:
         gltf:
           $ref: "#/components/schemas/GltfOptions"
           description: "The glTF answer's names, camera and baking (`Accept:\nmodel/gltf+json` or `model/gltf-binary`)."
+        gravity:
+          type: number
+          description: "`follow`: the gravity a coordinated turn banks against, scene units\nper second squared (default 9.81)."
+          exclusiveMinimum: 0
         keyframes:
           type: array
           items:
             $ref: "#/components/schemas/MonotoneCubicCameraKeyframe"
           minItems: 1
+        look_ahead:
+          type: number
+          description: "`follow`: aim at the path's point this far ahead in t (clamped at the\nend) instead of along the tangent (default 0)."
+          minimum: 0
+        max_bank:
+          type: number
+          description: "`follow`: the largest bank angle, radians, in (0, pi/2] (default pi/4)."
+          exclusiveMinimum: 0
+          maximum: 1.5707963267948966
         orientation:
-          $ref: "#/components/schemas/RotationMethod"
+          $ref: "#/components/schemas/CameraOrientation"
           default: squad
         parameterization:
           $ref: "#/components/schemas/Parameterization"
@@ -2853,6 +3200,13 @@ components:
           $ref: "#/components/schemas/MonotoneCubicParams"
         position_method:
           const: monotone_cubic
+        target_method:
+          type: string
+          description: "`target`: the method of the look-at curve through the keys' `look_at`\n(default the position method, with its params)."
+        target_params:
+          type: object
+          description: "`target`: the look-at method's params (as that method's `params`\nin `/v1/methods`)."
+          additionalProperties: true
         up:
           type: array
           description: "The world's up, `[x, y, z]` (default +Y)."
@@ -3021,6 +3375,15 @@ components:
       type: object
       required: [position_method, keyframes]
       properties:
+        bank:
+          type: number
+          description: "`follow`: roll into turns by this share (0 to 1, default 0) of a\ncoordinated turn's bank, `atan(lateral acceleration / gravity)`."
+          maximum: 1
+          minimum: 0
+        close_twist:
+          type: boolean
+          description: "`follow` on a closed path: spread the frame's twist at the seam\n(`twist_at_seam` in the answer) evenly along the loop."
+          default: false
         duration:
           type: number
           description: "Seconds of frames (default the keys' time span)."
@@ -3037,13 +3400,26 @@ components:
         gltf:
           $ref: "#/components/schemas/GltfOptions"
           description: "The glTF answer's names, camera and baking (`Accept:\nmodel/gltf+json` or `model/gltf-binary`)."
+        gravity:
+          type: number
+          description: "`follow`: the gravity a coordinated turn banks against, scene units\nper second squared (default 9.81)."
+          exclusiveMinimum: 0
         keyframes:
           type: array
           items:
             $ref: "#/components/schemas/QuadraticSplineCameraKeyframe"
           minItems: 1
+        look_ahead:
+          type: number
+          description: "`follow`: aim at the path's point this far ahead in t (clamped at the\nend) instead of along the tangent (default 0)."
+          minimum: 0
+        max_bank:
+          type: number
+          description: "`follow`: the largest bank angle, radians, in (0, pi/2] (default pi/4)."
+          exclusiveMinimum: 0
+          maximum: 1.5707963267948966
         orientation:
-          $ref: "#/components/schemas/RotationMethod"
+          $ref: "#/components/schemas/CameraOrientation"
           default: squad
         parameterization:
           $ref: "#/components/schemas/Parameterization"
@@ -3052,6 +3428,13 @@ components:
           $ref: "#/components/schemas/QuadraticSplineParams"
         position_method:
           const: quadratic_spline
+        target_method:
+          type: string
+          description: "`target`: the method of the look-at curve through the keys' `look_at`\n(default the position method, with its params)."
+        target_params:
+          type: object
+          description: "`target`: the look-at method's params (as that method's `params`\nin `/v1/methods`)."
+          additionalProperties: true
         up:
           type: array
           description: "The world's up, `[x, y, z]` (default +Y)."
@@ -3161,15 +3544,6 @@ components:
             slope:
               $ref: "#/components/schemas/Vector"
           additionalProperties: false
-    RotationMethod:
-      description: How orientations are interpolated.
-      oneOf:
-        - type: string
-          const: slerp
-          description: Spherical linear interpolation between consecutive keys (C0).
-        - type: string
-          const: squad
-          description: "Shoemake's squad with tangents for uneven key spacing (C1 in t)."
     SampleRequest:
       description: "Body of `POST /v1/sample`."
       discriminator:
@@ -3281,6 +3655,15 @@ components:
       type: object
       required: [position_method, keyframes]
       properties:
+        bank:
+          type: number
+          description: "`follow`: roll into turns by this share (0 to 1, default 0) of a\ncoordinated turn's bank, `atan(lateral acceleration / gravity)`."
+          maximum: 1
+          minimum: 0
+        close_twist:
+          type: boolean
+          description: "`follow` on a closed path: spread the frame's twist at the seam\n(`twist_at_seam` in the answer) evenly along the loop."
+          default: false
         duration:
           type: number
           description: "Seconds of frames (default the keys' time span)."
@@ -3297,13 +3680,26 @@ components:
         gltf:
           $ref: "#/components/schemas/GltfOptions"
           description: "The glTF answer's names, camera and baking (`Accept:\nmodel/gltf+json` or `model/gltf-binary`)."
+        gravity:
+          type: number
+          description: "`follow`: the gravity a coordinated turn banks against, scene units\nper second squared (default 9.81)."
+          exclusiveMinimum: 0
         keyframes:
           type: array
           items:
             $ref: "#/components/schemas/StepCameraKeyframe"
           minItems: 1
+        look_ahead:
+          type: number
+          description: "`follow`: aim at the path's point this far ahead in t (clamped at the\nend) instead of along the tangent (default 0)."
+          minimum: 0
+        max_bank:
+          type: number
+          description: "`follow`: the largest bank angle, radians, in (0, pi/2] (default pi/4)."
+          exclusiveMinimum: 0
+          maximum: 1.5707963267948966
         orientation:
-          $ref: "#/components/schemas/RotationMethod"
+          $ref: "#/components/schemas/CameraOrientation"
           default: squad
         parameterization:
           $ref: "#/components/schemas/Parameterization"
@@ -3312,6 +3708,13 @@ components:
           $ref: "#/components/schemas/StepParams"
         position_method:
           const: step
+        target_method:
+          type: string
+          description: "`target`: the method of the look-at curve through the keys' `look_at`\n(default the position method, with its params)."
+        target_params:
+          type: object
+          description: "`target`: the look-at method's params (as that method's `params`\nin `/v1/methods`)."
+          additionalProperties: true
         up:
           type: array
           description: "The world's up, `[x, y, z]` (default +Y)."

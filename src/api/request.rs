@@ -588,7 +588,39 @@ pub struct CameraRequest {
     #[serde(default, deserialize_with = "present")]
     pub params: Option<RawParams>,
     #[serde(default)]
-    pub orientation: RotationMethod,
+    pub orientation: CameraOrientation,
+    /// `follow`: aim at the path's point this far ahead in t (clamped at the
+    /// end) instead of along the tangent (default 0).
+    #[serde(default, deserialize_with = "present")]
+    #[schemars(range(min = 0))]
+    pub look_ahead: Option<f64>,
+    /// `follow`: roll into turns by this share (0 to 1, default 0) of a
+    /// coordinated turn's bank, `atan(lateral acceleration / gravity)`.
+    #[serde(default, deserialize_with = "present")]
+    #[schemars(range(min = 0, max = 1))]
+    pub bank: Option<f64>,
+    /// `follow`: the largest bank angle, radians, in (0, pi/2] (default pi/4).
+    #[serde(default, deserialize_with = "present")]
+    #[schemars(extend("exclusiveMinimum" = 0), range(max = std::f64::consts::FRAC_PI_2))]
+    pub max_bank: Option<f64>,
+    /// `follow`: the gravity a coordinated turn banks against, scene units
+    /// per second squared (default 9.81).
+    #[serde(default, deserialize_with = "present")]
+    #[schemars(extend("exclusiveMinimum" = 0))]
+    pub gravity: Option<f64>,
+    /// `follow` on a closed path: spread the frame's twist at the seam
+    /// (`twist_at_seam` in the answer) evenly along the loop.
+    #[serde(default)]
+    pub close_twist: bool,
+    /// `target`: the method of the look-at curve through the keys' `look_at`
+    /// (default the position method, with its params).
+    #[serde(default, deserialize_with = "present")]
+    pub target_method: Option<String>,
+    /// `target`: the look-at method's params (as that method's `params`
+    /// in `/v1/methods`).
+    #[serde(default, deserialize_with = "present")]
+    #[schemars(with = "Option<serde_json::Map<String, serde_json::Value>>")]
+    pub target_params: Option<RawParams>,
     /// Frames per second (default 24).
     #[serde(default, deserialize_with = "present")]
     #[schemars(extend("exclusiveMinimum" = 0))]
@@ -611,6 +643,33 @@ pub struct CameraRequest {
     /// model/gltf+json` or `model/gltf-binary`).
     #[serde(default, deserialize_with = "present_object")]
     pub gltf: Option<GltfOptions>,
+}
+
+/// `orientation` of `/v1/camera-path`: how the camera is aimed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize, Serialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum CameraOrientation {
+    /// Spherical linear interpolation of the keys' orientations (C0).
+    Slerp,
+    /// Shoemake's squad of the keys' orientations (C1 in t).
+    #[default]
+    Squad,
+    /// Along the direction of travel, up carried by a rotation-minimizing
+    /// frame seeded by `up`; keys carry no orientation or look_at.
+    Follow,
+    /// At the keys' `look_at` points, interpolated as a curve of their own.
+    Target,
+}
+
+impl CameraOrientation {
+    /// The blend of key orientations, for `slerp` and `squad`.
+    pub fn rotation_method(self) -> Option<RotationMethod> {
+        match self {
+            CameraOrientation::Slerp => Some(RotationMethod::Slerp),
+            CameraOrientation::Squad => Some(RotationMethod::Squad),
+            CameraOrientation::Follow | CameraOrientation::Target => None,
+        }
+    }
 }
 
 /// `fov_interpolation` of `/v1/camera-path`.

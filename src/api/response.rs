@@ -100,5 +100,8 @@ pub struct CameraFrame {
 pub struct CameraResponse {
     pub fps: f64,
     pub count: usize,
+    /// `follow` on a closed path: the frame's twist at the seam, radians.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub twist_at_seam: Option<f64>,
     pub frames: Vec<CameraFrame>,
 }

@@ -1,14 +1,16 @@
 //! `/v1/camera-path`: positions by any curve method (through the same sampler
-//! as `/v1/sample`), orientations by slerp or squad, fov by lerp or the
-//! position's method.
+//! as `/v1/sample`), orientations by slerp or squad of the keys', along the
+//! path (`follow`, [`crate::curve::rig`]) or at an interpolated target
+//! (`target`), fov by lerp or the position's method.
 
 use glam::{DMat3, DQuat, DVec3};
 use serde_json::value::RawValue;
 
 use crate::api::{
-    CameraFrame, CameraKeyframe, CameraRequest, FovInterpolation, Keyframe, RawParams,
-    SampleRequest, Samples, Vector,
+    CameraFrame, CameraKeyframe, CameraOrientation, CameraRequest, FovInterpolation, Keyframe,
+    RawParams, SampleRequest, Samples, Vector,
 };
+use crate::curve::rig::{RigError, RotationMinimizingFrames, jet_at};
 use crate::curve::rotation::{OrientationTrack, unit_quaternion};
 use crate::error::Error;
 use crate::method::{self, Entry, Kind};
@@ -217,6 +219,7 @@ impl CameraPlan {
             return Err(Error::unprocessable("/up", "up [0, 0, 0] has no direction"));
         }
         let up = (up / largest).normalize();
+        rig_options_apply(&req)?;
         let mut times = Vec::with_capacity(n);
         let mut quats = Vec::with_capacity(n);
         for (i, key) in req.keyframes.iter().enumerate() {
@@ -234,7 +237,46 @@ impl CameraPlan {
             }
             times.push(t);
             vec3(&key.position, format!("/keyframes/{i}/position"))?;
-            quats.push(orientation(key, i, up)?);
+            match req.orientation {
+                CameraOrientation::Slerp | CameraOrientation::Squad => {
+                    quats.push(orientation(key, i, up)?)
+                }
+                CameraOrientation::Follow => {
+                    if let Some(field) = [
+                        ("orientation", key.orientation.is_some()),
+                        ("look_at", key.look_at.is_some()),
+                    ]
+                    .into_iter()
+                    .find_map(|(f, given)| given.then_some(f))
+                    {
+                        return Err(Error::unprocessable(
+                            format!("/keyframes/{i}/{field}"),
+                            format!(
+                                "orientation follow aims along the path: a key carries no {field} (roll still applies)"
+                            ),
+                        ));
+                    }
+                }
+                CameraOrientation::Target => {
+                    if key.orientation.is_some() {
+                        return Err(Error::unprocessable(
+                            format!("/keyframes/{i}/orientation"),
+                            "orientation target aims at the keys' look_at: a key carries no orientation",
+                        ));
+                    }
+                    match &key.look_at {
+                        Some(v) => {
+                            vec3(v, format!("/keyframes/{i}/look_at"))?;
+                        }
+                        None => {
+                            return Err(Error::unprocessable(
+                                format!("/keyframes/{i}/look_at"),
+                                "orientation target needs a look_at on every key",
+                            ));
+                        }
+                    }
+                }
+            }
         }
         let fov_keys: Vec<Option<f64>> = req.keyframes.iter().map(|k| k.fov).collect();
         if let Some(i) = fov_keys
@@ -387,13 +429,293 @@ impl CameraPlan {
             })?;
             Some(built.curve)
         };
-        let track = OrientationTrack::new(&times, &quats, req.orientation);
+        let roll = if matches!(
+            req.orientation,
+            CameraOrientation::Follow | CameraOrientation::Target
+        ) && req.keyframes.iter().any(|k| k.roll.is_some())
+        {
+            // Key roll on top of a rig: straight between keys (0 where a key has none).
+            let keys = req
+                .keyframes
+                .iter()
+                .map(|k| Keyframe {
+                    value: Vector {
+                        len: 1,
+                        data: [k.roll.unwrap_or(0.0), 0.0, 0.0, 0.0],
+                        scalar: true,
+                    },
+                    ..Keyframe::default()
+                })
+                .collect();
+            let channel = Channel {
+                method: method::find(if n == 1 { "step" } else { "linear" }, "/keyframes")?,
+                params: None,
+                times: &times,
+            };
+            let roll_req = channel.request(keys, Samples::default());
+            Some(
+                super::build(roll_req.curve(), limits, None, Extrapolate::Clamp)
+                    .map_err(repoint)?
+                    .1
+                    .curve,
+            )
+        } else {
+            None
+        };
+        let aim = match req.orientation.rotation_method() {
+            Some(m) => Aim::Keys(OrientationTrack::new(&times, &quats, m)),
+            None if req.orientation == CameraOrientation::Follow => {
+                let mut frames = RotationMinimizingFrames::new(position_plan.curve.as_ref(), up)
+                    .map_err(|e| rig_error(e, "/keyframes"))?;
+                if req.close_twist && !frames.close_twist() {
+                    return Err(Error::unprocessable(
+                        "/close_twist",
+                        "close_twist needs a closed path (the last key's position and direction of travel those of the first)",
+                    ));
+                }
+                Aim::Follow(FollowRig {
+                    frames,
+                    look_ahead: req.look_ahead.unwrap_or(0.0),
+                    bank: req.bank.unwrap_or(0.0),
+                    max_bank: req.max_bank.unwrap_or(std::f64::consts::FRAC_PI_4),
+                    gravity: req.gravity.unwrap_or(9.81),
+                })
+            }
+            None => {
+                let target_method = match &req.target_method {
+                    Some(name) => method::find(name, "/target_method")?,
+                    None => method,
+                };
+                let target_params = match &req.target_method {
+                    Some(_) => req.target_params.clone(),
+                    None => position.params.clone(),
+                };
+                if target_method
+                    .rule(target_params.as_ref())
+                    .map_err(target_error)?
+                    .needs_tangents
+                {
+                    return Err(Error::unprocessable(
+                        "/target_method",
+                        format!(
+                            "{} needs tangents, which look_at points do not carry; name another target_method",
+                            target_method.name()
+                        ),
+                    ));
+                }
+                let keys = req
+                    .keyframes
+                    .iter()
+                    .map(|k| Keyframe {
+                        tcb: k.tcb,
+                        interpolation: k.interpolation,
+                        easing: k.easing,
+                        back: k.back,
+                        amplitude: k.amplitude,
+                        period: k.period,
+                        value: k.look_at.unwrap_or_default(),
+                        ..Keyframe::default()
+                    })
+                    .collect();
+                let channel = Channel {
+                    method: target_method,
+                    params: target_params,
+                    times: &times,
+                };
+                let target_req = channel.request(keys, Samples::default());
+                let (_, built, _) = super::build(
+                    target_req.curve(),
+                    limits,
+                    channel.domain(),
+                    Extrapolate::Clamp,
+                )
+                .map_err(target_error)?;
+                Aim::Target {
+                    curve: built.curve,
+                    up,
+                }
+            }
+        };
         Ok(CameraPlan {
             fps,
             position: position_plan,
             fov,
-            track,
+            aim,
+            roll,
         })
+    }
+}
+
+/// The options of the rigs, given only with their rig.
+fn rig_options_apply(req: &CameraRequest) -> Result<(), Error> {
+    let follow = req.orientation == CameraOrientation::Follow;
+    let target = req.orientation == CameraOrientation::Target;
+    for (given, pointer, applies, rig) in [
+        (req.look_ahead.is_some(), "/look_ahead", follow, "follow"),
+        (req.bank.is_some(), "/bank", follow, "follow"),
+        (req.max_bank.is_some(), "/max_bank", follow, "follow"),
+        (req.gravity.is_some(), "/gravity", follow, "follow"),
+        (req.close_twist, "/close_twist", follow, "follow"),
+        (
+            req.target_method.is_some(),
+            "/target_method",
+            target,
+            "target",
+        ),
+        (
+            req.target_params.is_some(),
+            "/target_params",
+            target,
+            "target",
+        ),
+    ] {
+        if given && !applies {
+            return Err(Error::unprocessable(
+                pointer,
+                format!("{} applies to orientation {rig} only", &pointer[1..]),
+            ));
+        }
+    }
+    let check = |value: Option<f64>, pointer: &str, ok: fn(f64) -> bool, range: &str| match value {
+        Some(v) if !ok(v) => Err(Error::unprocessable(
+            pointer,
+            format!("{} must be {range}, got {v:?}", &pointer[1..]),
+        )),
+        _ => Ok(()),
+    };
+    check(
+        req.look_ahead,
+        "/look_ahead",
+        |v| v >= 0.0,
+        "at least 0 (in the keys' time)",
+    )?;
+    check(
+        req.bank,
+        "/bank",
+        |v| (0.0..=1.0).contains(&v),
+        "between 0 and 1",
+    )?;
+    check(
+        req.max_bank,
+        "/max_bank",
+        |v| v > 0.0 && v <= std::f64::consts::FRAC_PI_2,
+        "in (0, pi/2] radians",
+    )?;
+    check(req.gravity, "/gravity", |v| v > 0.0, "greater than 0")?;
+    Ok(())
+}
+
+/// A rig's degenerate path as a 422.
+fn rig_error(e: RigError, pointer: &str) -> Error {
+    match e {
+        RigError::ZeroSpeed { t } => Error::unprocessable(
+            pointer,
+            format!(
+                "the path stops at t = {t:?} (zero velocity): orientation follow has no direction of travel there; move the keys apart or use slerp or squad"
+            ),
+        ),
+        RigError::UpAlongPath { t } => Error::unprocessable(
+            "/up",
+            format!(
+                "the path runs straight along up at t = {t:?}, where orientation follow starts: the camera's roll is undefined; change up"
+            ),
+        ),
+    }
+}
+
+/// Errors of the look-at curve point at the keys' look_at and at target_*.
+fn target_error(e: Error) -> Error {
+    let fix = |p: String| -> String {
+        if let Some(rest) = p.strip_prefix("/params") {
+            return format!("/target_params{rest}");
+        }
+        if p.starts_with("/keyframes/") && p.ends_with("/value") {
+            return format!("{}/look_at", &p[..p.len() - "/value".len()]);
+        }
+        if p == "/method" {
+            return "/target_method".into();
+        }
+        p
+    };
+    match e {
+        Error::Unprocessable { detail, pointer } => Error::Unprocessable {
+            detail,
+            pointer: pointer.map(fix),
+        },
+        Error::Schema { detail, pointer } => Error::Schema {
+            detail,
+            pointer: pointer.map(fix),
+        },
+        other => other,
+    }
+}
+
+/// `follow`: the frames along the path and how they lean.
+struct FollowRig {
+    frames: RotationMinimizingFrames,
+    look_ahead: f64,
+    bank: f64,
+    max_bank: f64,
+    gravity: f64,
+}
+
+/// How each frame is aimed.
+enum Aim {
+    /// Blended key orientations (slerp, squad).
+    Keys(OrientationTrack),
+    /// Along the path.
+    Follow(FollowRig),
+    /// At the look-at curve, with the world's up.
+    Target { curve: Box<dyn Curve>, up: DVec3 },
+}
+
+/// The camera rotation whose local -Z is `forward` and local +Y `up`
+/// (orthonormal).
+fn basis(forward: DVec3, up: DVec3) -> DQuat {
+    DQuat::from_mat3(&DMat3::from_cols(forward.cross(up), up, -forward)).normalize()
+}
+
+impl FollowRig {
+    /// The orientation at `t` (before key roll) on `curve`.
+    fn at(&self, curve: &dyn Curve, t: f64) -> Result<DQuat, Error> {
+        let (x, tangent, normal) = self
+            .frames
+            .at(curve, t)
+            .map_err(|e| rig_error(e, "/keyframes"))?;
+        let forward = if self.look_ahead > 0.0 {
+            let [_, end] = curve.domain();
+            let ahead = jet_at(curve, (t + self.look_ahead).min(end), Order::Value).0 - x;
+            let scale = x.abs().max_element().max(1.0);
+            // At the very end the point ahead is the camera's own: along the tangent.
+            if ahead.length() > 1e-9 * scale {
+                ahead.normalize()
+            } else {
+                tangent
+            }
+        } else {
+            tangent
+        };
+        let up = normal - normal.dot(forward) * forward;
+        if up.length() <= 1e-9 {
+            return Err(Error::unprocessable(
+                "/look_ahead",
+                format!(
+                    "at t = {t:?} the point look_ahead ahead is straight along the frame's up: the camera's roll is undefined; shorten look_ahead"
+                ),
+            ));
+        }
+        let q = basis(forward, up.normalize());
+        if self.bank == 0.0 {
+            return Ok(q);
+        }
+        // Lateral acceleration (in the curve's t) towards the camera's right
+        // banks it right: up turns towards the centre of the turn.
+        let (_, _, d2) = jet_at(curve, t, Order::Second);
+        let lateral = d2 - d2.dot(tangent) * tangent;
+        let right = q * DVec3::X;
+        let lean = (self.bank * (lateral.dot(right) / self.gravity).atan())
+            .clamp(-self.max_bank, self.max_bank);
+        Ok((q * DQuat::from_rotation_z(-lean)).normalize())
     }
 }
 
@@ -402,7 +724,9 @@ pub struct CameraPlan {
     pub fps: f64,
     position: SamplePlan,
     fov: Option<Box<dyn Curve>>,
-    track: OrientationTrack,
+    aim: Aim,
+    /// Key roll over time, on top of a rig (`follow`, `target`).
+    roll: Option<Box<dyn Curve>>,
 }
 
 /// Where a sweep over frames is.
@@ -423,9 +747,47 @@ impl CameraPlan {
         self.fov.as_deref()
     }
 
-    /// The orientation keys and how they are blended.
-    pub fn track(&self) -> &OrientationTrack {
-        &self.track
+    /// The orientation keys and how they are blended (`slerp`, `squad`).
+    pub fn track(&self) -> Option<&OrientationTrack> {
+        match &self.aim {
+            Aim::Keys(track) => Some(track),
+            _ => None,
+        }
+    }
+
+    /// `follow` on a closed path: the frame's twist at the seam, radians
+    /// about the direction of travel, from the end frame to the start frame
+    /// (before `close_twist`).
+    pub fn twist_at_seam(&self) -> Option<f64> {
+        match &self.aim {
+            Aim::Follow(rig) => rig.frames.twist_at_seam(),
+            _ => None,
+        }
+    }
+
+    /// The orientation of the frame at `t` (the positions' t), at `position`.
+    fn orientation_at(&self, t: f64, position: DVec3) -> Result<DQuat, Error> {
+        let q = match &self.aim {
+            Aim::Keys(track) => return Ok(track.at(t)),
+            Aim::Follow(rig) => rig.at(self.position.curve.as_ref(), t)?,
+            Aim::Target { curve, up } => {
+                let target = jet_at(curve.as_ref(), t, Order::Value).0;
+                look_at(position, target, *up, "/keyframes").map_err(|e| match e {
+                    Error::Unprocessable { detail, pointer } => Error::Unprocessable {
+                        detail: format!("at t = {t:?} the interpolated target: {detail}"),
+                        pointer,
+                    },
+                    other => other,
+                })?
+            }
+        };
+        Ok(match &self.roll {
+            Some(roll) => {
+                let r = jet_at(roll.as_ref(), t, Order::Value).0.x;
+                (q * DQuat::from_rotation_z(r)).normalize()
+            }
+            None => q,
+        })
     }
 
     /// Number of frames.
@@ -482,7 +844,8 @@ impl CameraPlan {
             .iter()
             .enumerate()
             .map(|(i, &t)| {
-                let q = self.track.at(t);
+                let position = DVec3::new(values[3 * i], values[3 * i + 1], values[3 * i + 2]);
+                let q = self.orientation_at(t, position)?;
                 let forward = q * DVec3::NEG_Z;
                 let up = q * DVec3::Y;
                 let frame = CameraFrame {

@@ -361,38 +361,39 @@ pub fn camera_asset(
     };
 
     let track = plan.track();
-    let rotation = if in_time && track.method() == RotationMethod::Slerp {
-        let (times, keys) = track.keys();
-        Channel {
-            target: Target::Node("rotation"),
-            interpolation: TrackInterpolation::Linear,
-            times: times_of(times, "/keyframes")?,
-            output: keys.iter().flat_map(|q| quat(*q)).collect(),
-            components: 4,
-            exact: true,
-        }
-    } else {
-        // Consecutive frames in one hemisphere, so that slerp between them
-        // takes the short way whatever the player.
-        let mut prev: Option<DQuat> = None;
-        let mut output = Vec::with_capacity(4 * frames.len());
-        for f in &frames {
-            let mut q = DQuat::from_array(f.orientation);
-            if prev.is_some_and(|p| p.dot(q) < 0.0) {
-                q = -q;
+    let rotation =
+        if let Some(track) = track.filter(|t| in_time && t.method() == RotationMethod::Slerp) {
+            let (times, keys) = track.keys();
+            Channel {
+                target: Target::Node("rotation"),
+                interpolation: TrackInterpolation::Linear,
+                times: times_of(times, "/keyframes")?,
+                output: keys.iter().flat_map(|q| quat(*q)).collect(),
+                components: 4,
+                exact: true,
             }
-            prev = Some(q);
-            output.extend(quat(q));
-        }
-        Channel {
-            target: Target::Node("rotation"),
-            interpolation: TrackInterpolation::Linear,
-            times: clock.clone(),
-            output,
-            components: 4,
-            exact: false,
-        }
-    };
+        } else {
+            // Consecutive frames in one hemisphere, so that slerp between them
+            // takes the short way whatever the player.
+            let mut prev: Option<DQuat> = None;
+            let mut output = Vec::with_capacity(4 * frames.len());
+            for f in &frames {
+                let mut q = DQuat::from_array(f.orientation);
+                if prev.is_some_and(|p| p.dot(q) < 0.0) {
+                    q = -q;
+                }
+                prev = Some(q);
+                output.extend(quat(q));
+            }
+            Channel {
+                target: Target::Node("rotation"),
+                interpolation: TrackInterpolation::Linear,
+                times: clock.clone(),
+                output,
+                components: 4,
+                exact: false,
+            }
+        };
 
     let yfov = Target::Pointer("/cameras/0/perspective/yfov");
     let exact_fov = plan.fov_curve().filter(|_| in_time).and_then(keyed);

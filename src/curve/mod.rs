@@ -23,6 +23,7 @@ pub mod monotone;
 pub mod piecewise;
 pub mod poly;
 pub mod quadratic;
+pub mod rig;
 pub mod rotation;
 pub mod sampling;
 pub mod step;

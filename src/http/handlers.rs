@@ -495,7 +495,13 @@ pub async fn camera_path(
             Json => {
                 let mut prefix = b"{\"fps\":".to_vec();
                 represent::number(&mut prefix, plan.fps);
-                prefix.extend_from_slice(format!(",\"count\":{n},\"frames\":[").as_bytes());
+                prefix.extend_from_slice(format!(",\"count\":{n},").as_bytes());
+                if let Some(twist) = plan.twist_at_seam() {
+                    prefix.extend_from_slice(b"\"twist_at_seam\":");
+                    represent::number(&mut prefix, twist);
+                    prefix.push(b',');
+                }
+                prefix.extend_from_slice(b"\"frames\":[");
                 (prefix, &b"]}"[..], Vec::new())
             }
             Csv => {
@@ -519,6 +525,9 @@ pub async fn camera_path(
         let mut extra_headers: Vec<_> = extra_headers;
         if representation != Json {
             extra_headers.extend(extra("x-count", n));
+        }
+        if let Some(twist) = plan.twist_at_seam() {
+            extra_headers.extend(extra("x-twist-at-seam", twist));
         }
         let rows = pieces::CameraRows {
             plan,

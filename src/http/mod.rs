@@ -107,6 +107,7 @@ fn cors(config: &Config) -> CorsLayer {
             HeaderName::from_static("x-dimension"),
             HeaderName::from_static("x-count"),
             HeaderName::from_static("x-columns"),
+            HeaderName::from_static("x-twist-at-seam"),
             HeaderName::from_static("retry-after"),
             HeaderName::from_static("x-request-id"),
         ])

@@ -8,7 +8,6 @@ use super::{Entry, Kind, METHODS};
 use crate::api::{Parameterization, Samples};
 use crate::compute::camera::{DEFAULT_POSITION_METHOD, DEFAULT_POSITION_PARAMS};
 use crate::curve::easing::Easing;
-use crate::curve::rotation::RotationMethod;
 use crate::curve::sampling::Extrapolate;
 use crate::schema;
 
@@ -58,7 +57,7 @@ pub fn catalogue() -> Value {
             "default_position_method": DEFAULT_POSITION_METHOD,
             "default_position_params": serde_json::from_str::<Value>(DEFAULT_POSITION_PARAMS).unwrap_or(Value::Null),
             "approximating_methods_span_the_key_times": METHODS.iter().filter(|m| m.about().kind == Kind::Approximating).map(|m| m.name()).collect::<Vec<_>>(),
-            "orientation": schema::inline::<RotationMethod>(),
+            "orientation": schema::inline::<crate::api::CameraOrientation>(),
             "fov_interpolation": schema::inline::<crate::api::FovInterpolation>(),
             "default_fps": crate::compute::camera::DEFAULT_FPS,
             "default_fov": crate::compute::camera::DEFAULT_FOV,

@@ -183,9 +183,17 @@ export interface paths {
          *     centripetal: alpha 0.5) sampled at fps exactly as /v1/sample samples
          *     (parameterization and easing apply; bezier and bspline take the key
          *     positions as control points over [t0, tn]); orientations by slerp or
-         *     squad along the shorter arc, evaluated at each frame's t (held past
-         *     the last key); fov linearly or by the position's method. Output is
-         *     ready for three.js camera.position / camera.quaternion.
+         *     squad of the keys' along the shorter arc, evaluated at each frame's t
+         *     (held past the last key); or by a rig: `follow` looks along the path
+         *     with a rotation-minimizing frame (double reflection, Wang et al. 2008)
+         *     seeded by `up`, optionally `look_ahead` in t, banked into turns by
+         *     `bank` (share of atan(lateral acceleration / gravity), the
+         *     acceleration in the curve's own t, at most `max_bank`), reporting
+         *     `twist_at_seam` on a closed path and spreading it with `close_twist`;
+         *     `target` aims at the keys' `look_at` interpolated by `target_method`
+         *     (default the position method). Key roll applies on top of a rig,
+         *     linear between keys. fov linearly or by the position's method. Output
+         *     is ready for three.js camera.position / camera.quaternion.
          */
         post: operations["cameraPath"];
         delete?: never;
@@ -265,6 +273,8 @@ export interface components {
         CameraResponse: {
             fps: number;
             count: number;
+            /** @description orientation follow on a closed path (the last key's position and direction of travel those of the first): the rotation-minimizing frame's twist at the seam, radians about the direction of travel, from the end frame to the start frame (before close_twist). Also the x-twist-at-seam header, in every representation. */
+            twist_at_seam?: number;
             frames: {
                 t: number;
                 position: number[];
@@ -356,6 +366,17 @@ export interface components {
         };
         /** CameraRequest with position_method animation_curve */
         AnimationCurveCameraRequest: {
+            /**
+             * @description `follow`: roll into turns by this share (0 to 1, default 0) of a
+             *     coordinated turn's bank, `atan(lateral acceleration / gravity)`.
+             */
+            bank?: number;
+            /**
+             * @description `follow` on a closed path: spread the frame's twist at the seam
+             *     (`twist_at_seam` in the answer) evenly along the loop.
+             * @default false
+             */
+            close_twist?: boolean;
             /** @description Seconds of frames (default the keys' time span). */
             duration?: number;
             easing?: components["schemas"]["Easing"];
@@ -368,14 +389,38 @@ export interface components {
              *     model/gltf+json` or `model/gltf-binary`).
              */
             gltf?: components["schemas"]["GltfOptions"];
+            /**
+             * @description `follow`: the gravity a coordinated turn banks against, scene units
+             *     per second squared (default 9.81).
+             */
+            gravity?: number;
             keyframes: components["schemas"]["AnimationCurveCameraKeyframe"][];
+            /**
+             * @description `follow`: aim at the path's point this far ahead in t (clamped at the
+             *     end) instead of along the tangent (default 0).
+             */
+            look_ahead?: number;
+            /** @description `follow`: the largest bank angle, radians, in (0, pi/2] (default pi/4). */
+            max_bank?: number;
             /** @default squad */
-            orientation?: components["schemas"]["RotationMethod"];
+            orientation?: components["schemas"]["CameraOrientation"];
             /** @default time */
             parameterization?: components["schemas"]["Parameterization"];
             params?: components["schemas"]["NoParams"];
             /** @constant */
             position_method: "animation_curve";
+            /**
+             * @description `target`: the method of the look-at curve through the keys' `look_at`
+             *     (default the position method, with its params).
+             */
+            target_method?: string;
+            /**
+             * @description `target`: the look-at method's params (as that method's `params`
+             *     in `/v1/methods`).
+             */
+            target_params?: {
+                [key: string]: unknown;
+            };
             /** @description The world's up, `[x, y, z]` (default +Y). */
             up?: number[];
         };
@@ -518,6 +563,17 @@ export interface components {
         };
         /** CameraRequest with position_method bezier */
         BezierCameraRequest: {
+            /**
+             * @description `follow`: roll into turns by this share (0 to 1, default 0) of a
+             *     coordinated turn's bank, `atan(lateral acceleration / gravity)`.
+             */
+            bank?: number;
+            /**
+             * @description `follow` on a closed path: spread the frame's twist at the seam
+             *     (`twist_at_seam` in the answer) evenly along the loop.
+             * @default false
+             */
+            close_twist?: boolean;
             /** @description Seconds of frames (default the keys' time span). */
             duration?: number;
             easing?: components["schemas"]["Easing"];
@@ -530,14 +586,38 @@ export interface components {
              *     model/gltf+json` or `model/gltf-binary`).
              */
             gltf?: components["schemas"]["GltfOptions"];
+            /**
+             * @description `follow`: the gravity a coordinated turn banks against, scene units
+             *     per second squared (default 9.81).
+             */
+            gravity?: number;
             keyframes: components["schemas"]["BezierCameraKeyframe"][];
+            /**
+             * @description `follow`: aim at the path's point this far ahead in t (clamped at the
+             *     end) instead of along the tangent (default 0).
+             */
+            look_ahead?: number;
+            /** @description `follow`: the largest bank angle, radians, in (0, pi/2] (default pi/4). */
+            max_bank?: number;
             /** @default squad */
-            orientation?: components["schemas"]["RotationMethod"];
+            orientation?: components["schemas"]["CameraOrientation"];
             /** @default time */
             parameterization?: components["schemas"]["Parameterization"];
             params?: components["schemas"]["BezierParams"];
             /** @constant */
             position_method: "bezier";
+            /**
+             * @description `target`: the method of the look-at curve through the keys' `look_at`
+             *     (default the position method, with its params).
+             */
+            target_method?: string;
+            /**
+             * @description `target`: the look-at method's params (as that method's `params`
+             *     in `/v1/methods`).
+             */
+            target_params?: {
+                [key: string]: unknown;
+            };
             /** @description The world's up, `[x, y, z]` (default +Y). */
             up?: number[];
         };
@@ -662,6 +742,17 @@ export interface components {
         };
         /** CameraRequest with position_method bspline */
         BsplineCameraRequest: {
+            /**
+             * @description `follow`: roll into turns by this share (0 to 1, default 0) of a
+             *     coordinated turn's bank, `atan(lateral acceleration / gravity)`.
+             */
+            bank?: number;
+            /**
+             * @description `follow` on a closed path: spread the frame's twist at the seam
+             *     (`twist_at_seam` in the answer) evenly along the loop.
+             * @default false
+             */
+            close_twist?: boolean;
             /** @description Seconds of frames (default the keys' time span). */
             duration?: number;
             easing?: components["schemas"]["Easing"];
@@ -674,14 +765,38 @@ export interface components {
              *     model/gltf+json` or `model/gltf-binary`).
              */
             gltf?: components["schemas"]["GltfOptions"];
+            /**
+             * @description `follow`: the gravity a coordinated turn banks against, scene units
+             *     per second squared (default 9.81).
+             */
+            gravity?: number;
             keyframes: components["schemas"]["BsplineCameraKeyframe"][];
+            /**
+             * @description `follow`: aim at the path's point this far ahead in t (clamped at the
+             *     end) instead of along the tangent (default 0).
+             */
+            look_ahead?: number;
+            /** @description `follow`: the largest bank angle, radians, in (0, pi/2] (default pi/4). */
+            max_bank?: number;
             /** @default squad */
-            orientation?: components["schemas"]["RotationMethod"];
+            orientation?: components["schemas"]["CameraOrientation"];
             /** @default time */
             parameterization?: components["schemas"]["Parameterization"];
             params?: components["schemas"]["BsplineParams"];
             /** @constant */
             position_method: "bspline";
+            /**
+             * @description `target`: the method of the look-at curve through the keys' `look_at`
+             *     (default the position method, with its params).
+             */
+            target_method?: string;
+            /**
+             * @description `target`: the look-at method's params (as that method's `params`
+             *     in `/v1/methods`).
+             */
+            target_params?: {
+                [key: string]: unknown;
+            };
             /** @description The world's up, `[x, y, z]` (default +Y). */
             up?: number[];
         };
@@ -792,6 +907,8 @@ export interface components {
             /** @description An affine map of the resulting curve. */
             transform?: components["schemas"]["Transform"];
         };
+        /** @description `orientation` of `/v1/camera-path`: how the camera is aimed. */
+        CameraOrientation: "slerp" | "squad" | "follow" | "target";
         /** @description Body of `POST /v1/camera-path`. */
         CameraRequest: components["schemas"]["StepCameraRequest"] | components["schemas"]["LinearCameraRequest"] | components["schemas"]["LagrangeCameraRequest"] | components["schemas"]["HermiteCameraRequest"] | components["schemas"]["QuadraticSplineCameraRequest"] | components["schemas"]["CubicSplineCameraRequest"] | components["schemas"]["MonotoneCubicCameraRequest"] | components["schemas"]["CatmullRomCameraRequest"] | components["schemas"]["KochanekBartelsCameraRequest"] | components["schemas"]["BezierCameraRequest"] | components["schemas"]["CompositeBezierCameraRequest"] | components["schemas"]["BsplineCameraRequest"] | components["schemas"]["AnimationCurveCameraRequest"];
         /**
@@ -815,6 +932,17 @@ export interface components {
         };
         /** CameraRequest with position_method catmull_rom */
         CatmullRomCameraRequest: {
+            /**
+             * @description `follow`: roll into turns by this share (0 to 1, default 0) of a
+             *     coordinated turn's bank, `atan(lateral acceleration / gravity)`.
+             */
+            bank?: number;
+            /**
+             * @description `follow` on a closed path: spread the frame's twist at the seam
+             *     (`twist_at_seam` in the answer) evenly along the loop.
+             * @default false
+             */
+            close_twist?: boolean;
             /** @description Seconds of frames (default the keys' time span). */
             duration?: number;
             easing?: components["schemas"]["Easing"];
@@ -827,14 +955,38 @@ export interface components {
              *     model/gltf+json` or `model/gltf-binary`).
              */
             gltf?: components["schemas"]["GltfOptions"];
+            /**
+             * @description `follow`: the gravity a coordinated turn banks against, scene units
+             *     per second squared (default 9.81).
+             */
+            gravity?: number;
             keyframes: components["schemas"]["CatmullRomCameraKeyframe"][];
+            /**
+             * @description `follow`: aim at the path's point this far ahead in t (clamped at the
+             *     end) instead of along the tangent (default 0).
+             */
+            look_ahead?: number;
+            /** @description `follow`: the largest bank angle, radians, in (0, pi/2] (default pi/4). */
+            max_bank?: number;
             /** @default squad */
-            orientation?: components["schemas"]["RotationMethod"];
+            orientation?: components["schemas"]["CameraOrientation"];
             /** @default time */
             parameterization?: components["schemas"]["Parameterization"];
             params?: components["schemas"]["CatmullRomParams"];
             /** @constant */
             position_method?: "catmull_rom";
+            /**
+             * @description `target`: the method of the look-at curve through the keys' `look_at`
+             *     (default the position method, with its params).
+             */
+            target_method?: string;
+            /**
+             * @description `target`: the look-at method's params (as that method's `params`
+             *     in `/v1/methods`).
+             */
+            target_params?: {
+                [key: string]: unknown;
+            };
             /** @description The world's up, `[x, y, z]` (default +Y). */
             up?: number[];
         };
@@ -982,6 +1134,17 @@ export interface components {
         };
         /** CameraRequest with position_method composite_bezier */
         CompositeBezierCameraRequest: {
+            /**
+             * @description `follow`: roll into turns by this share (0 to 1, default 0) of a
+             *     coordinated turn's bank, `atan(lateral acceleration / gravity)`.
+             */
+            bank?: number;
+            /**
+             * @description `follow` on a closed path: spread the frame's twist at the seam
+             *     (`twist_at_seam` in the answer) evenly along the loop.
+             * @default false
+             */
+            close_twist?: boolean;
             /** @description Seconds of frames (default the keys' time span). */
             duration?: number;
             easing?: components["schemas"]["Easing"];
@@ -994,14 +1157,38 @@ export interface components {
              *     model/gltf+json` or `model/gltf-binary`).
              */
             gltf?: components["schemas"]["GltfOptions"];
+            /**
+             * @description `follow`: the gravity a coordinated turn banks against, scene units
+             *     per second squared (default 9.81).
+             */
+            gravity?: number;
             keyframes: components["schemas"]["CompositeBezierCameraKeyframe"][];
+            /**
+             * @description `follow`: aim at the path's point this far ahead in t (clamped at the
+             *     end) instead of along the tangent (default 0).
+             */
+            look_ahead?: number;
+            /** @description `follow`: the largest bank angle, radians, in (0, pi/2] (default pi/4). */
+            max_bank?: number;
             /** @default squad */
-            orientation?: components["schemas"]["RotationMethod"];
+            orientation?: components["schemas"]["CameraOrientation"];
             /** @default time */
             parameterization?: components["schemas"]["Parameterization"];
             params?: components["schemas"]["CompositeBezierParams"];
             /** @constant */
             position_method: "composite_bezier";
+            /**
+             * @description `target`: the method of the look-at curve through the keys' `look_at`
+             *     (default the position method, with its params).
+             */
+            target_method?: string;
+            /**
+             * @description `target`: the look-at method's params (as that method's `params`
+             *     in `/v1/methods`).
+             */
+            target_params?: {
+                [key: string]: unknown;
+            };
             /** @description The world's up, `[x, y, z]` (default +Y). */
             up?: number[];
         };
@@ -1129,6 +1316,17 @@ export interface components {
         };
         /** CameraRequest with position_method cubic_spline */
         CubicSplineCameraRequest: {
+            /**
+             * @description `follow`: roll into turns by this share (0 to 1, default 0) of a
+             *     coordinated turn's bank, `atan(lateral acceleration / gravity)`.
+             */
+            bank?: number;
+            /**
+             * @description `follow` on a closed path: spread the frame's twist at the seam
+             *     (`twist_at_seam` in the answer) evenly along the loop.
+             * @default false
+             */
+            close_twist?: boolean;
             /** @description Seconds of frames (default the keys' time span). */
             duration?: number;
             easing?: components["schemas"]["Easing"];
@@ -1141,14 +1339,38 @@ export interface components {
              *     model/gltf+json` or `model/gltf-binary`).
              */
             gltf?: components["schemas"]["GltfOptions"];
+            /**
+             * @description `follow`: the gravity a coordinated turn banks against, scene units
+             *     per second squared (default 9.81).
+             */
+            gravity?: number;
             keyframes: components["schemas"]["CubicSplineCameraKeyframe"][];
+            /**
+             * @description `follow`: aim at the path's point this far ahead in t (clamped at the
+             *     end) instead of along the tangent (default 0).
+             */
+            look_ahead?: number;
+            /** @description `follow`: the largest bank angle, radians, in (0, pi/2] (default pi/4). */
+            max_bank?: number;
             /** @default squad */
-            orientation?: components["schemas"]["RotationMethod"];
+            orientation?: components["schemas"]["CameraOrientation"];
             /** @default time */
             parameterization?: components["schemas"]["Parameterization"];
             params?: components["schemas"]["CubicSplineParams"];
             /** @constant */
             position_method: "cubic_spline";
+            /**
+             * @description `target`: the method of the look-at curve through the keys' `look_at`
+             *     (default the position method, with its params).
+             */
+            target_method?: string;
+            /**
+             * @description `target`: the look-at method's params (as that method's `params`
+             *     in `/v1/methods`).
+             */
+            target_params?: {
+                [key: string]: unknown;
+            };
             /** @description The world's up, `[x, y, z]` (default +Y). */
             up?: number[];
         };
@@ -1330,6 +1552,17 @@ export interface components {
         };
         /** CameraRequest with position_method hermite */
         HermiteCameraRequest: {
+            /**
+             * @description `follow`: roll into turns by this share (0 to 1, default 0) of a
+             *     coordinated turn's bank, `atan(lateral acceleration / gravity)`.
+             */
+            bank?: number;
+            /**
+             * @description `follow` on a closed path: spread the frame's twist at the seam
+             *     (`twist_at_seam` in the answer) evenly along the loop.
+             * @default false
+             */
+            close_twist?: boolean;
             /** @description Seconds of frames (default the keys' time span). */
             duration?: number;
             easing?: components["schemas"]["Easing"];
@@ -1342,14 +1575,38 @@ export interface components {
              *     model/gltf+json` or `model/gltf-binary`).
              */
             gltf?: components["schemas"]["GltfOptions"];
+            /**
+             * @description `follow`: the gravity a coordinated turn banks against, scene units
+             *     per second squared (default 9.81).
+             */
+            gravity?: number;
             keyframes: components["schemas"]["HermiteCameraKeyframe"][];
+            /**
+             * @description `follow`: aim at the path's point this far ahead in t (clamped at the
+             *     end) instead of along the tangent (default 0).
+             */
+            look_ahead?: number;
+            /** @description `follow`: the largest bank angle, radians, in (0, pi/2] (default pi/4). */
+            max_bank?: number;
             /** @default squad */
-            orientation?: components["schemas"]["RotationMethod"];
+            orientation?: components["schemas"]["CameraOrientation"];
             /** @default time */
             parameterization?: components["schemas"]["Parameterization"];
             params?: components["schemas"]["NoParams"];
             /** @constant */
             position_method: "hermite";
+            /**
+             * @description `target`: the method of the look-at curve through the keys' `look_at`
+             *     (default the position method, with its params).
+             */
+            target_method?: string;
+            /**
+             * @description `target`: the look-at method's params (as that method's `params`
+             *     in `/v1/methods`).
+             */
+            target_params?: {
+                [key: string]: unknown;
+            };
             /** @description The world's up, `[x, y, z]` (default +Y). */
             up?: number[];
         };
@@ -1504,6 +1761,17 @@ export interface components {
         };
         /** CameraRequest with position_method kochanek_bartels */
         KochanekBartelsCameraRequest: {
+            /**
+             * @description `follow`: roll into turns by this share (0 to 1, default 0) of a
+             *     coordinated turn's bank, `atan(lateral acceleration / gravity)`.
+             */
+            bank?: number;
+            /**
+             * @description `follow` on a closed path: spread the frame's twist at the seam
+             *     (`twist_at_seam` in the answer) evenly along the loop.
+             * @default false
+             */
+            close_twist?: boolean;
             /** @description Seconds of frames (default the keys' time span). */
             duration?: number;
             easing?: components["schemas"]["Easing"];
@@ -1516,14 +1784,38 @@ export interface components {
              *     model/gltf+json` or `model/gltf-binary`).
              */
             gltf?: components["schemas"]["GltfOptions"];
+            /**
+             * @description `follow`: the gravity a coordinated turn banks against, scene units
+             *     per second squared (default 9.81).
+             */
+            gravity?: number;
             keyframes: components["schemas"]["KochanekBartelsCameraKeyframe"][];
+            /**
+             * @description `follow`: aim at the path's point this far ahead in t (clamped at the
+             *     end) instead of along the tangent (default 0).
+             */
+            look_ahead?: number;
+            /** @description `follow`: the largest bank angle, radians, in (0, pi/2] (default pi/4). */
+            max_bank?: number;
             /** @default squad */
-            orientation?: components["schemas"]["RotationMethod"];
+            orientation?: components["schemas"]["CameraOrientation"];
             /** @default time */
             parameterization?: components["schemas"]["Parameterization"];
             params?: components["schemas"]["KochanekBartelsParams"];
             /** @constant */
             position_method: "kochanek_bartels";
+            /**
+             * @description `target`: the method of the look-at curve through the keys' `look_at`
+             *     (default the position method, with its params).
+             */
+            target_method?: string;
+            /**
+             * @description `target`: the look-at method's params (as that method's `params`
+             *     in `/v1/methods`).
+             */
+            target_params?: {
+                [key: string]: unknown;
+            };
             /** @description The world's up, `[x, y, z]` (default +Y). */
             up?: number[];
         };
@@ -1653,6 +1945,17 @@ export interface components {
         };
         /** CameraRequest with position_method lagrange */
         LagrangeCameraRequest: {
+            /**
+             * @description `follow`: roll into turns by this share (0 to 1, default 0) of a
+             *     coordinated turn's bank, `atan(lateral acceleration / gravity)`.
+             */
+            bank?: number;
+            /**
+             * @description `follow` on a closed path: spread the frame's twist at the seam
+             *     (`twist_at_seam` in the answer) evenly along the loop.
+             * @default false
+             */
+            close_twist?: boolean;
             /** @description Seconds of frames (default the keys' time span). */
             duration?: number;
             easing?: components["schemas"]["Easing"];
@@ -1665,14 +1968,38 @@ export interface components {
              *     model/gltf+json` or `model/gltf-binary`).
              */
             gltf?: components["schemas"]["GltfOptions"];
+            /**
+             * @description `follow`: the gravity a coordinated turn banks against, scene units
+             *     per second squared (default 9.81).
+             */
+            gravity?: number;
             keyframes: components["schemas"]["LagrangeCameraKeyframe"][];
+            /**
+             * @description `follow`: aim at the path's point this far ahead in t (clamped at the
+             *     end) instead of along the tangent (default 0).
+             */
+            look_ahead?: number;
+            /** @description `follow`: the largest bank angle, radians, in (0, pi/2] (default pi/4). */
+            max_bank?: number;
             /** @default squad */
-            orientation?: components["schemas"]["RotationMethod"];
+            orientation?: components["schemas"]["CameraOrientation"];
             /** @default time */
             parameterization?: components["schemas"]["Parameterization"];
             params?: components["schemas"]["NoParams"];
             /** @constant */
             position_method: "lagrange";
+            /**
+             * @description `target`: the method of the look-at curve through the keys' `look_at`
+             *     (default the position method, with its params).
+             */
+            target_method?: string;
+            /**
+             * @description `target`: the look-at method's params (as that method's `params`
+             *     in `/v1/methods`).
+             */
+            target_params?: {
+                [key: string]: unknown;
+            };
             /** @description The world's up, `[x, y, z]` (default +Y). */
             up?: number[];
         };
@@ -1782,6 +2109,17 @@ export interface components {
         };
         /** CameraRequest with position_method linear */
         LinearCameraRequest: {
+            /**
+             * @description `follow`: roll into turns by this share (0 to 1, default 0) of a
+             *     coordinated turn's bank, `atan(lateral acceleration / gravity)`.
+             */
+            bank?: number;
+            /**
+             * @description `follow` on a closed path: spread the frame's twist at the seam
+             *     (`twist_at_seam` in the answer) evenly along the loop.
+             * @default false
+             */
+            close_twist?: boolean;
             /** @description Seconds of frames (default the keys' time span). */
             duration?: number;
             easing?: components["schemas"]["Easing"];
@@ -1794,14 +2132,38 @@ export interface components {
              *     model/gltf+json` or `model/gltf-binary`).
              */
             gltf?: components["schemas"]["GltfOptions"];
+            /**
+             * @description `follow`: the gravity a coordinated turn banks against, scene units
+             *     per second squared (default 9.81).
+             */
+            gravity?: number;
             keyframes: components["schemas"]["LinearCameraKeyframe"][];
+            /**
+             * @description `follow`: aim at the path's point this far ahead in t (clamped at the
+             *     end) instead of along the tangent (default 0).
+             */
+            look_ahead?: number;
+            /** @description `follow`: the largest bank angle, radians, in (0, pi/2] (default pi/4). */
+            max_bank?: number;
             /** @default squad */
-            orientation?: components["schemas"]["RotationMethod"];
+            orientation?: components["schemas"]["CameraOrientation"];
             /** @default time */
             parameterization?: components["schemas"]["Parameterization"];
             params?: components["schemas"]["NoParams"];
             /** @constant */
             position_method: "linear";
+            /**
+             * @description `target`: the method of the look-at curve through the keys' `look_at`
+             *     (default the position method, with its params).
+             */
+            target_method?: string;
+            /**
+             * @description `target`: the look-at method's params (as that method's `params`
+             *     in `/v1/methods`).
+             */
+            target_params?: {
+                [key: string]: unknown;
+            };
             /** @description The world's up, `[x, y, z]` (default +Y). */
             up?: number[];
         };
@@ -1916,6 +2278,17 @@ export interface components {
         };
         /** CameraRequest with position_method monotone_cubic */
         MonotoneCubicCameraRequest: {
+            /**
+             * @description `follow`: roll into turns by this share (0 to 1, default 0) of a
+             *     coordinated turn's bank, `atan(lateral acceleration / gravity)`.
+             */
+            bank?: number;
+            /**
+             * @description `follow` on a closed path: spread the frame's twist at the seam
+             *     (`twist_at_seam` in the answer) evenly along the loop.
+             * @default false
+             */
+            close_twist?: boolean;
             /** @description Seconds of frames (default the keys' time span). */
             duration?: number;
             easing?: components["schemas"]["Easing"];
@@ -1928,14 +2301,38 @@ export interface components {
              *     model/gltf+json` or `model/gltf-binary`).
              */
             gltf?: components["schemas"]["GltfOptions"];
+            /**
+             * @description `follow`: the gravity a coordinated turn banks against, scene units
+             *     per second squared (default 9.81).
+             */
+            gravity?: number;
             keyframes: components["schemas"]["MonotoneCubicCameraKeyframe"][];
+            /**
+             * @description `follow`: aim at the path's point this far ahead in t (clamped at the
+             *     end) instead of along the tangent (default 0).
+             */
+            look_ahead?: number;
+            /** @description `follow`: the largest bank angle, radians, in (0, pi/2] (default pi/4). */
+            max_bank?: number;
             /** @default squad */
-            orientation?: components["schemas"]["RotationMethod"];
+            orientation?: components["schemas"]["CameraOrientation"];
             /** @default time */
             parameterization?: components["schemas"]["Parameterization"];
             params?: components["schemas"]["MonotoneCubicParams"];
             /** @constant */
             position_method: "monotone_cubic";
+            /**
+             * @description `target`: the method of the look-at curve through the keys' `look_at`
+             *     (default the position method, with its params).
+             */
+            target_method?: string;
+            /**
+             * @description `target`: the look-at method's params (as that method's `params`
+             *     in `/v1/methods`).
+             */
+            target_params?: {
+                [key: string]: unknown;
+            };
             /** @description The world's up, `[x, y, z]` (default +Y). */
             up?: number[];
         };
@@ -2059,6 +2456,17 @@ export interface components {
         };
         /** CameraRequest with position_method quadratic_spline */
         QuadraticSplineCameraRequest: {
+            /**
+             * @description `follow`: roll into turns by this share (0 to 1, default 0) of a
+             *     coordinated turn's bank, `atan(lateral acceleration / gravity)`.
+             */
+            bank?: number;
+            /**
+             * @description `follow` on a closed path: spread the frame's twist at the seam
+             *     (`twist_at_seam` in the answer) evenly along the loop.
+             * @default false
+             */
+            close_twist?: boolean;
             /** @description Seconds of frames (default the keys' time span). */
             duration?: number;
             easing?: components["schemas"]["Easing"];
@@ -2071,14 +2479,38 @@ export interface components {
              *     model/gltf+json` or `model/gltf-binary`).
              */
             gltf?: components["schemas"]["GltfOptions"];
+            /**
+             * @description `follow`: the gravity a coordinated turn banks against, scene units
+             *     per second squared (default 9.81).
+             */
+            gravity?: number;
             keyframes: components["schemas"]["QuadraticSplineCameraKeyframe"][];
+            /**
+             * @description `follow`: aim at the path's point this far ahead in t (clamped at the
+             *     end) instead of along the tangent (default 0).
+             */
+            look_ahead?: number;
+            /** @description `follow`: the largest bank angle, radians, in (0, pi/2] (default pi/4). */
+            max_bank?: number;
             /** @default squad */
-            orientation?: components["schemas"]["RotationMethod"];
+            orientation?: components["schemas"]["CameraOrientation"];
             /** @default time */
             parameterization?: components["schemas"]["Parameterization"];
             params?: components["schemas"]["QuadraticSplineParams"];
             /** @constant */
             position_method: "quadratic_spline";
+            /**
+             * @description `target`: the method of the look-at curve through the keys' `look_at`
+             *     (default the position method, with its params).
+             */
+            target_method?: string;
+            /**
+             * @description `target`: the look-at method's params (as that method's `params`
+             *     in `/v1/methods`).
+             */
+            target_params?: {
+                [key: string]: unknown;
+            };
             /** @description The world's up, `[x, y, z]` (default +Y). */
             up?: number[];
         };
@@ -2183,8 +2615,6 @@ export interface components {
         QuadraticStart: "linear" | {
             slope: components["schemas"]["Vector"];
         };
-        /** @description How orientations are interpolated. */
-        RotationMethod: "slerp" | "squad";
         /** @description Body of `POST /v1/sample`. */
         SampleRequest: components["schemas"]["StepSampleRequest"] | components["schemas"]["LinearSampleRequest"] | components["schemas"]["LagrangeSampleRequest"] | components["schemas"]["HermiteSampleRequest"] | components["schemas"]["QuadraticSplineSampleRequest"] | components["schemas"]["CubicSplineSampleRequest"] | components["schemas"]["MonotoneCubicSampleRequest"] | components["schemas"]["CatmullRomSampleRequest"] | components["schemas"]["KochanekBartelsSampleRequest"] | components["schemas"]["BezierSampleRequest"] | components["schemas"]["CompositeBezierSampleRequest"] | components["schemas"]["BsplineSampleRequest"] | components["schemas"]["AnimationCurveSampleRequest"];
         /**
@@ -2232,6 +2662,17 @@ export interface components {
         };
         /** CameraRequest with position_method step */
         StepCameraRequest: {
+            /**
+             * @description `follow`: roll into turns by this share (0 to 1, default 0) of a
+             *     coordinated turn's bank, `atan(lateral acceleration / gravity)`.
+             */
+            bank?: number;
+            /**
+             * @description `follow` on a closed path: spread the frame's twist at the seam
+             *     (`twist_at_seam` in the answer) evenly along the loop.
+             * @default false
+             */
+            close_twist?: boolean;
             /** @description Seconds of frames (default the keys' time span). */
             duration?: number;
             easing?: components["schemas"]["Easing"];
@@ -2244,14 +2685,38 @@ export interface components {
              *     model/gltf+json` or `model/gltf-binary`).
              */
             gltf?: components["schemas"]["GltfOptions"];
+            /**
+             * @description `follow`: the gravity a coordinated turn banks against, scene units
+             *     per second squared (default 9.81).
+             */
+            gravity?: number;
             keyframes: components["schemas"]["StepCameraKeyframe"][];
+            /**
+             * @description `follow`: aim at the path's point this far ahead in t (clamped at the
+             *     end) instead of along the tangent (default 0).
+             */
+            look_ahead?: number;
+            /** @description `follow`: the largest bank angle, radians, in (0, pi/2] (default pi/4). */
+            max_bank?: number;
             /** @default squad */
-            orientation?: components["schemas"]["RotationMethod"];
+            orientation?: components["schemas"]["CameraOrientation"];
             /** @default time */
             parameterization?: components["schemas"]["Parameterization"];
             params?: components["schemas"]["StepParams"];
             /** @constant */
             position_method: "step";
+            /**
+             * @description `target`: the method of the look-at curve through the keys' `look_at`
+             *     (default the position method, with its params).
+             */
+            target_method?: string;
+            /**
+             * @description `target`: the look-at method's params (as that method's `params`
+             *     in `/v1/methods`).
+             */
+            target_params?: {
+                [key: string]: unknown;
+            };
             /** @description The world's up, `[x, y, z]` (default +Y). */
             up?: number[];
         };
@@ -2800,6 +3265,8 @@ export interface operations {
                 headers: {
                     /** @description The columns of an f32 row (application/octet-stream), t,x,y,z,qx,qy,qz,qw,fov. */
                     "x-columns"?: string;
+                    /** @description orientation follow on a closed path, the frame's twist at the seam (radians; see CameraResponse). */
+                    "x-twist-at-seam"?: number;
                     [name: string]: unknown;
                 };
                 content: {
