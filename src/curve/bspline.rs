@@ -198,6 +198,21 @@ impl BSplineCurve {
         self.rational
     }
 
+    /// The homogeneous Bezier control points of segment `segment`'s span
+    /// `[u_k, u_{k+1}]`: the blossom values `f(u_k^(p-j), u_{k+1}^j)`.
+    fn span_bezier(&self, segment: usize) -> Vec<Homogeneous> {
+        let k = self.spans[segment];
+        let p = self.degree;
+        let (lo, hi) = (self.knots[k], self.knots[k + 1]);
+        (0..=p)
+            .map(|j| {
+                let mut args = [hi; 10];
+                args[..p - j].fill(lo);
+                de_boor(&self.control, &self.knots, p, k, &args[..p.max(1)])
+            })
+            .collect()
+    }
+
     fn homogeneous(&self, k: usize, x: f64, order: usize) -> Homogeneous {
         let p = self.degree;
         let args = [x; 10];
@@ -271,19 +286,20 @@ impl Curve for BSplineCurve {
     /// The span's Bezier control points (of the homogeneous numerator,
     /// projected: exact for non-rational curves, whose weights are all 1).
     fn bernstein(&self, segment: usize) -> Vec<Vec<f64>> {
-        let k = self.spans[segment];
-        let p = self.degree;
-        let (lo, hi) = (self.knots[k], self.knots[k + 1]);
-        let points: Vec<Homogeneous> = (0..=p)
-            .map(|j| {
-                let mut args = [hi; 10];
-                args[..p - j].fill(lo);
-                de_boor(&self.control, &self.knots, p, k, &args[..p.max(1)])
-            })
-            .collect();
+        let points = self.span_bezier(segment);
         (0..self.dim)
             .map(|d| points.iter().map(|h| h[d] / h[MAX_DIM]).collect())
             .collect()
+    }
+
+    /// The weights of the span's rational Bezier form.
+    fn bernstein_weights(&self, segment: usize) -> Option<Vec<f64>> {
+        self.rational.then(|| {
+            self.span_bezier(segment)
+                .iter()
+                .map(|h| h[MAX_DIM])
+                .collect()
+        })
     }
 }
 

@@ -134,6 +134,42 @@ impl LagrangeCurve {
         jet
     }
 
+    /// The Bernstein control values of the polynomial on `[a, b]` of the
+    /// rescaled variable: each basis polynomial `L_j` multiplied out in the
+    /// Bernstein basis of `[a, b]`, where the linear factor `u - x_m` is
+    /// `(a - x_m) (1 - v) + (b - x_m) v`, multiplied in by degree elevation.
+    /// Every term then has the magnitude of the factors on `[a, b]`; powers
+    /// of u and a conversion instead lose up to `2^n` times more to rounding
+    /// (the coefficients of `prod (u - x_m)` reach `C(n, k)`).
+    fn bernstein_between(&self, a: f64, b: f64) -> Vec<Vec<f64>> {
+        let n = self.nodes.len();
+        let mut out = vec![vec![0.0; n]; self.dim];
+        for j in 0..n {
+            let mut basis = vec![1.0];
+            let mut denom = 1.0;
+            for m in (0..n).filter(|&m| m != j) {
+                let x = self.nodes[m];
+                let d1 = basis.len() as f64;
+                basis = (0..=basis.len())
+                    .map(|k| {
+                        let s = k as f64 / d1;
+                        let before = if k > 0 { basis[k - 1] * (b - x) } else { 0.0 };
+                        let here = basis.get(k).map_or(0.0, |c| c * (a - x));
+                        s * before + (1.0 - s) * here
+                    })
+                    .collect();
+                denom *= self.nodes[j] - x;
+            }
+            for (d, coeffs) in out.iter_mut().enumerate() {
+                let y = self.values[j][d] / denom;
+                for (c, basis) in coeffs.iter_mut().zip(&basis) {
+                    *c += y * basis;
+                }
+            }
+        }
+        out
+    }
+
     /// Coefficients (lowest power first) of `sum_j y_j L_j` on the given nodes.
     fn expand(&self, nodes: &[f64]) -> Vec<Vec<f64>> {
         let n = nodes.len();
@@ -222,6 +258,10 @@ impl Curve for LagrangeCurve {
         self.expand(&self.nodes)
     }
 
+    fn bernstein(&self, _segment: usize) -> Vec<Vec<f64>> {
+        self.bernstein_between(0.0, 1.0)
+    }
+
     /// Expands the basis polynomials directly in the requested variable, so
     /// that global coefficients carry no error from a change of variable.
     fn polynomial(&self, _segment: usize, variable: Variable) -> Vec<Vec<f64>> {
@@ -293,6 +333,39 @@ mod tests {
         let want = 72000.0 - 60.0 / 7.0;
         let got = c.evaluate(0, 60.0, Order::Value).value[0];
         assert!((got - want).abs() <= 1e-10 * want, "{got} vs {want}");
+    }
+
+    #[test]
+    fn bernstein_form_matches_the_values() {
+        // Uneven nodes and smooth data: the control values evaluate (de
+        // Casteljau) to the barycentric values, to the interpolation
+        // problem's own conditioning (which grows with the keys: Runge).
+        for (keys, tolerance) in [(8, 1e-13), (16, 1e-10), (24, 1e-7)] {
+            let times: Vec<f64> = (0..keys)
+                .map(|i| i as f64 + 0.3 * ((i * 7) % 5) as f64 / 5.0)
+                .collect();
+            let span = times[keys - 1] - times[0];
+            let values: Vec<Point> = times.iter().map(|&t| p((t / 5.0).sin())).collect();
+            let c = LagrangeCurve::new(&times, &values, 1);
+            let ctrl = &c.bernstein(0)[0];
+            let mono = poly::monomial_to_bernstein(&c.local_polynomial(0)[0]);
+            let (mut worst, mut worst_mono) = (0.0f64, 0.0f64);
+            for k in 0..=100 {
+                let u = k as f64 / 100.0;
+                let want = c.evaluate(0, times[0] + u * span, Order::Value).value[0];
+                let got = crate::curve::bernstein::eval(ctrl, u).0;
+                worst = worst.max((got - want).abs());
+                worst_mono =
+                    worst_mono.max((crate::curve::bernstein::eval(&mono, u).0 - want).abs());
+            }
+            assert!(worst < tolerance, "{keys} keys: {worst:e}");
+            // Measured: 5e-15, 4e-12, 9e-9 here, against 5e-12, 6e-5, 5e2
+            // by expanding in powers of u and converting.
+            assert!(
+                worst * 100.0 < worst_mono,
+                "{keys} keys: {worst:e} vs {worst_mono:e}"
+            );
+        }
     }
 
     #[test]

@@ -7,6 +7,7 @@
 
 pub mod animation;
 pub mod arc_length;
+pub mod bernstein;
 pub mod bezier;
 pub mod bspline;
 pub mod catmull_rom;
@@ -14,6 +15,7 @@ pub mod composite_bezier;
 pub mod cubic_spline;
 pub mod dual;
 pub mod easing;
+pub mod extrema;
 pub mod hermite;
 pub mod keyed;
 pub mod kochanek_bartels;
@@ -24,6 +26,7 @@ pub mod piecewise;
 pub mod poly;
 pub mod quadratic;
 pub mod rig;
+pub mod roots;
 pub mod rotation;
 pub mod sampling;
 pub mod step;
@@ -148,6 +151,13 @@ pub trait Curve: Send + Sync {
             .iter()
             .map(|c| poly::monomial_to_bernstein(c))
             .collect()
+    }
+
+    /// The weights of the segment's control values when the curve is
+    /// rational (NURBS: the piece is `sum w_k P_k B_k / sum w_k B_k`, with
+    /// [`Curve::bernstein`] the `P_k`); `None` for a polynomial piece.
+    fn bernstein_weights(&self, _segment: usize) -> Option<Vec<f64>> {
+        None
     }
 
     /// The domain `[t_first, t_last]`.

@@ -168,6 +168,11 @@ impl Curve for Transformed {
     fn bernstein(&self, segment: usize) -> Vec<Vec<f64>> {
         self.map.coefficients(self.inner.bernstein(segment), true)
     }
+
+    /// An affine map moves a rational curve's points and keeps its weights.
+    fn bernstein_weights(&self, segment: usize) -> Option<Vec<f64>> {
+        self.inner.bernstein_weights(segment)
+    }
 }
 
 #[cfg(test)]
