@@ -173,11 +173,16 @@ fn to_error(e: serde_path_to_error::Error<serde_json::Error>, prefix: &str) -> E
             }
         }
     }
-    if message.starts_with(super::request::KEYFRAME_LIMIT_MARKER) {
-        return Error::TooLarge {
-            detail: message,
-            pointer: Some("/keyframes".into()),
-        };
+    for (marker, at) in [
+        (super::request::KEYFRAME_LIMIT_MARKER, "/keyframes"),
+        (super::request::QUERY_LIMIT_MARKER, "/queries"),
+    ] {
+        if message.starts_with(marker) {
+            return Error::TooLarge {
+                detail: message,
+                pointer: Some(at.into()),
+            };
+        }
     }
     let pointer = Some(pointer).filter(|p| !p.is_empty());
     let detail = message;

@@ -563,6 +563,158 @@ curve_request! {
     }
 }
 
+/// The most queries one `/v1/query` request may ask.
+pub const MAX_QUERIES: usize = 1000;
+
+/// Starts the message of the error a query list over the limit raises.
+pub const QUERY_LIMIT_MARKER: &str = "query limit exceeded";
+
+/// Reads a query list, failing as soon as it passes [`MAX_QUERIES`].
+fn bounded_queries<'de, D: Deserializer<'de>>(deserializer: D) -> Result<Vec<Query>, D::Error> {
+    struct Bounded;
+    impl<'de> Visitor<'de> for Bounded {
+        type Value = Vec<Query>;
+
+        fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+            f.write_str("an array of queries")
+        }
+
+        fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<Vec<Query>, A::Error> {
+            let mut out = Vec::with_capacity(seq.size_hint().unwrap_or(0).min(64));
+            while let Some(query) = seq.next_element()? {
+                if out.len() == MAX_QUERIES {
+                    return Err(de::Error::custom(format!(
+                        "{QUERY_LIMIT_MARKER}: more than {MAX_QUERIES} queries"
+                    )));
+                }
+                out.push(query);
+            }
+            Ok(out)
+        }
+    }
+    deserializer.deserialize_seq(Bounded)
+}
+
+/// One question about the curve: an object with exactly one of these keys.
+#[derive(Debug, Clone, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum Query {
+    /// The tight axis-aligned box of the curve, from the roots of each
+    /// piece's derivative.
+    Bounds(BoundsQuery),
+    /// Per dimension, the local minima and maxima, in t order.
+    Extrema(ExtremaQuery),
+    /// The point of the curve nearest to a point (the global minimum).
+    Nearest(NearestQuery),
+    /// The parameter and value at distances along the curve from its start.
+    AtLength(AtLengthQuery),
+    /// The arc length between two times.
+    Length(LengthQuery),
+    /// The convex hull of the control points (bezier, bspline,
+    /// composite_bezier), which the curve stays inside.
+    Hull(HullQuery),
+}
+
+/// A query as it arrives: serde's externally tagged enums would read a
+/// second key as a syntax error, so the keys are read as optional fields
+/// and exactly one must be present.
+#[derive(Debug, Deserialize)]
+#[serde(
+    deny_unknown_fields,
+    expecting = "a query object such as {\"bounds\": {}}"
+)]
+struct QueryObject {
+    #[serde(default, deserialize_with = "present_object")]
+    bounds: Option<BoundsQuery>,
+    #[serde(default, deserialize_with = "present_object")]
+    extrema: Option<ExtremaQuery>,
+    #[serde(default, deserialize_with = "present_object")]
+    nearest: Option<NearestQuery>,
+    #[serde(default, deserialize_with = "present_object")]
+    at_length: Option<AtLengthQuery>,
+    #[serde(default, deserialize_with = "present_object")]
+    length: Option<LengthQuery>,
+    #[serde(default, deserialize_with = "present_object")]
+    hull: Option<HullQuery>,
+}
+
+impl<'de> Deserialize<'de> for Query {
+    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        let q = QueryObject::deserialize(super::parse::ObjectsOnly(deserializer))?;
+        let mut found = Vec::with_capacity(1);
+        found.extend(q.bounds.map(Query::Bounds));
+        found.extend(q.extrema.map(Query::Extrema));
+        found.extend(q.nearest.map(Query::Nearest));
+        found.extend(q.at_length.map(Query::AtLength));
+        found.extend(q.length.map(Query::Length));
+        found.extend(q.hull.map(Query::Hull));
+        match <[Query; 1]>::try_from(found) {
+            Ok([one]) => Ok(one),
+            Err(found) => Err(de::Error::custom(format!(
+                "a query has exactly one key (bounds, extrema, nearest, at_length, length or hull), this one has {}",
+                found.len()
+            ))),
+        }
+    }
+}
+
+/// `bounds`: over the domain, or over `t`.
+#[derive(Debug, Clone, Default, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields, expecting = "a bounds object")]
+pub struct BoundsQuery {
+    /// `[t0, t1]` inside the domain, `t0 <= t1` (default: the whole domain).
+    #[serde(default, deserialize_with = "present")]
+    pub t: Option<[f64; 2]>,
+}
+
+/// `extrema`: no options.
+#[derive(Debug, Clone, Default, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields, expecting = "an extrema object")]
+pub struct ExtremaQuery {}
+
+/// `nearest`: to this point.
+#[derive(Debug, Clone, Default, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields, expecting = "a nearest object")]
+pub struct NearestQuery {
+    /// A point of the curve's dimension (a number in 1-D).
+    pub point: Vector,
+}
+
+/// `at_length`: at these distances from the start.
+#[derive(Debug, Clone, Default, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields, expecting = "an at_length object")]
+pub struct AtLengthQuery {
+    /// Distances along the curve (after any transform) from its start;
+    /// outside `[0, length]` they are clamped to the ends.
+    #[schemars(length(min = 1))]
+    pub s: Vec<f64>,
+}
+
+/// `length`: over the domain, or between two times.
+#[derive(Debug, Clone, Default, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields, expecting = "a length object")]
+pub struct LengthQuery {
+    /// `[t0, t1]` inside the domain, `t0 <= t1` (default: the whole domain).
+    #[serde(default, deserialize_with = "present")]
+    pub t: Option<[f64; 2]>,
+}
+
+/// `hull`: no options.
+#[derive(Debug, Clone, Default, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields, expecting = "a hull object")]
+pub struct HullQuery {}
+
+curve_request! {
+    /// Body of `POST /v1/query`: questions about one curve, answered in
+    /// order.
+    pub struct QueryRequest {
+        /// 1 to 1000 queries (more: 413).
+        #[serde(deserialize_with = "bounded_queries")]
+        #[schemars(length(min = 1, max = 1000))]
+        pub queries: Vec<Query>,
+    }
+}
+
 /// Body of `POST /v1/easing`.
 #[derive(Debug, Clone, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields, expecting = "a request object")]

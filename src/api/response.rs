@@ -105,3 +105,104 @@ pub struct CameraResponse {
     pub twist_at_seam: Option<f64>,
     pub frames: Vec<CameraFrame>,
 }
+
+/// Body of a `/v1/query` answer.
+#[derive(Debug, Serialize)]
+pub struct QueryResponse<'a> {
+    pub method: &'static str,
+    pub dimension: usize,
+    pub domain: [f64; 2],
+    /// One answer per query, in order, under the query's own key.
+    pub answers: &'a [Answer],
+}
+
+/// The answer to one query.
+#[derive(Debug, Clone, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Answer {
+    Bounds(BoundsAnswer),
+    Extrema(ExtremaAnswer),
+    Nearest(NearestAnswer),
+    AtLength(AtLengthAnswer),
+    Length(LengthAnswer),
+    Hull(HullAnswer),
+}
+
+/// The box of the curve over `t`, and where each side is reached.
+#[derive(Debug, Clone, Serialize)]
+pub struct BoundsAnswer {
+    pub t: [f64; 2],
+    pub min: Vec<f64>,
+    pub max: Vec<f64>,
+    pub t_min: Vec<f64>,
+    pub t_max: Vec<f64>,
+}
+
+/// Per dimension, the local extrema in t order.
+#[derive(Debug, Clone, Serialize)]
+pub struct ExtremaAnswer {
+    pub dimensions: Vec<Vec<crate::curve::extrema::Extremum>>,
+}
+
+/// The nearest point of the curve.
+#[derive(Debug, Clone, Serialize)]
+pub struct NearestAnswer {
+    pub t: f64,
+    pub value: Vec<f64>,
+    pub distance: f64,
+}
+
+/// Where the curve is at distances from its start.
+#[derive(Debug, Clone, Serialize)]
+pub struct AtLengthAnswer {
+    /// The length of the whole curve.
+    pub length: f64,
+    pub t: Vec<f64>,
+    pub values: Vec<Vec<f64>>,
+}
+
+/// The arc length over `t`.
+#[derive(Debug, Clone, Serialize)]
+pub struct LengthAnswer {
+    pub t: [f64; 2],
+    pub length: f64,
+}
+
+/// The convex hull of the control points.
+#[derive(Debug, Clone, Serialize)]
+pub struct HullAnswer {
+    /// The affine dimension of the points (0: one point, 1: a segment, 2:
+    /// a polygon, 3: a solid).
+    pub rank: usize,
+    pub vertices: Vec<Vec<f64>>,
+    /// 3-D: triangles of indices into `vertices`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub faces: Option<Vec<[usize; 3]>>,
+    /// Whether every checked sample of the curve lies inside (it must).
+    pub contains_curve: bool,
+    /// How many samples, evenly spaced in t, were checked.
+    pub checked_samples: usize,
+}
+
+impl Answer {
+    /// Whether every number in it is finite.
+    pub fn is_finite(&self) -> bool {
+        let all = |v: &[f64]| v.iter().all(|x| x.is_finite());
+        match self {
+            Answer::Bounds(b) => {
+                all(&b.t) && all(&b.min) && all(&b.max) && all(&b.t_min) && all(&b.t_max)
+            }
+            Answer::Extrema(e) => e
+                .dimensions
+                .iter()
+                .flatten()
+                .all(|x| x.t.is_finite() && x.value.is_finite()),
+            Answer::Nearest(n) => n.t.is_finite() && all(&n.value) && n.distance.is_finite(),
+            Answer::AtLength(a) => {
+                a.length.is_finite() && all(&a.t) && a.values.iter().all(|v| all(v))
+            }
+            Answer::Length(l) => all(&l.t) && l.length.is_finite(),
+            Answer::Hull(h) => h.vertices.iter().all(|v| all(v)),
+        }
+    }
+}

@@ -4,6 +4,7 @@
 pub mod camera;
 pub mod gltf;
 pub mod plan;
+pub mod query;
 pub mod timing;
 pub mod transform;
 

@@ -500,7 +500,7 @@ impl SamplePlan {
 }
 
 /// The error of a failed arc-length integration.
-fn arc_error(e: ArcLengthError, deadline: Deadline) -> Error {
+pub(crate) fn arc_error(e: ArcLengthError, deadline: Deadline) -> Error {
     match e {
         ArcLengthError::TimedOut => Error::Timeout {
             limit_ms: deadline.limit_ms,

@@ -172,11 +172,12 @@ impl Slopes {
             t_min: vec![t0; dim],
             t_max: vec![t0; dim],
         };
+        // Ties go to the smaller t.
         let mut offer = |d: usize, t: f64, v: f64| {
-            if v < out.min[d] {
+            if v < out.min[d] || (v == out.min[d] && t < out.t_min[d]) {
                 (out.min[d], out.t_min[d]) = (v, t);
             }
-            if v > out.max[d] {
+            if v > out.max[d] || (v == out.max[d] && t < out.t_max[d]) {
                 (out.max[d], out.t_max[d]) = (v, t);
             }
         };

@@ -17,8 +17,8 @@ use super::pieces;
 use super::represent::{self, Representation, negotiate};
 use super::stream::{self, Head, Hold, Pieces};
 use crate::api::{
-    CameraRequest, CoefficientsResponse, Parameterization, Rows, SampleRequest, SampleResponse,
-    parse,
+    CameraRequest, CoefficientsResponse, Parameterization, QueryRequest, QueryResponse, Rows,
+    SampleRequest, SampleResponse, parse,
 };
 use crate::compute::camera::{CameraCursors, CameraPlan};
 use crate::compute::gltf;
@@ -412,6 +412,37 @@ pub async fn coefficients(
             continuity,
         };
         let bytes = json_bytes(&response, 256 + response.segments.len() * 128)?;
+        Ok((
+            Head {
+                content_type: "application/json",
+                extra: Vec::new(),
+            },
+            Whole(Some(bytes)),
+        ))
+    })
+    .await
+}
+
+/// `POST /v1/query`: every answer computed, then written whole (and
+/// charged to the memory budget as it stands).
+pub async fn query(
+    State(state): State<AppState>,
+    JsonBytes(body, body_charges): JsonBytes,
+) -> Result<Response, Error> {
+    let deadline = state.deadline();
+    let hold = admit(&state, &body, body_charges, deadline).await?;
+    let limits = state.config.limits();
+    respond(&state, hold, deadline, move |memory| {
+        let req: QueryRequest = parse::from_slice_limited(&body, limits.max_keyframes)?;
+        let queried = compute::query::query(&req, &limits, deadline)?;
+        let response = QueryResponse {
+            method: queried.method,
+            dimension: queried.dimension,
+            domain: queried.domain,
+            answers: &queried.answers,
+        };
+        let bytes = json_bytes(&response, 256)?;
+        memory.charge(bytes.len())?;
         Ok((
             Head {
                 content_type: "application/json",

@@ -34,6 +34,7 @@ pub const ROUTES: &[(&str, &str)] = &[
     ("GET", "/v1/methods"),
     ("POST", "/v1/sample"),
     ("POST", "/v1/coefficients"),
+    ("POST", "/v1/query"),
     ("POST", "/v1/easing"),
     ("POST", "/v1/camera-path"),
 ];
@@ -121,6 +122,7 @@ pub fn router(state: AppState) -> Router {
     let api = Router::new()
         .route("/v1/sample", post(handlers::sample))
         .route("/v1/coefficients", post(handlers::coefficients))
+        .route("/v1/query", post(handlers::query))
         .route("/v1/easing", post(handlers::easing))
         .route("/v1/camera-path", post(handlers::camera_path))
         .route("/v1/methods", get(handlers::methods));
