@@ -241,6 +241,91 @@ paths:
           $ref: "#/components/responses/Unprocessable"
         "503":
           $ref: "#/components/responses/Unavailable"
+  /v1/query:
+    post:
+      summary: "Ask a curve questions: bounds, extrema, nearest point, distance and hull"
+      description: |
+        The same curve description as /v1/sample (method, params, keyframes,
+        transform) and 1 to 1000 `queries`, each answered in order in
+        `answers` under its own key. Every answer is exact to rounding, not
+        sampled: each segment's derivative is written in the Bernstein basis
+        and its roots isolated by subdivision (Descartes' rule of signs for
+        the Bernstein basis), then polished by bracketed Newton; weighted
+        (NURBS) curves by the numerator of their derivative.
+        - `bounds` (optionally `t: [t0, t1]` inside the domain): the tight
+          axis-aligned box, per dimension `min`/`max` and where each is
+          reached (`t_min`/`t_max`, the smaller t on a tie), from the values
+          at the range's ends, at every piece's ends and at every root of a
+          piece's derivative.
+        - `extrema`: per dimension, the interior local minima and maxima
+          `{t, value, kind}` in t order: where the derivative turns from one
+          sign to the other, at a root of a piece's derivative or at a join
+          (linear keys, a C0 corner). The domain's ends are not listed (the
+          box has them). A stretch constant to working precision between a
+          rise and a fall is one extremum, at its start; `step` has none.
+        - `nearest: {point}`: the global nearest point `{t, value,
+          distance}` (branch and bound on the control points' bounding
+          boxes, a piece settled when (C - p) . C' changes sign at most once
+          on it; ties go to the smaller t).
+        - `at_length: {s: [...]}`: `t` and `values` at each distance from
+          the start (distances outside [0, length] are clamped to the ends,
+          as `parameterization: arc_length` does), and `length`. Arc length
+          is measured after the transform, as /v1/sample measures it.
+        - `length` (optionally `t: [t0, t1]`): the arc length between two times.
+        - `hull`: the convex hull of the control points, for `bezier` and
+          `bspline` (the keys) and `composite_bezier` (every piece's four
+          Bezier points), in 1 to 3 dimensions (4-D, or another method: 422;
+          more than 200000 points in 3-D: 413). 1-D: the two ends; 2-D: the
+          polygon's vertices counter-clockwise from the lowest x (then y);
+          3-D: the vertices (in input order) and triangular `faces` of
+          indices into them, counter-clockwise seen from outside. `rank` is
+          the points' affine dimension: collinear points give the two ends of
+          their segment (rank 1, no faces), one repeated point rank 0, and
+          coplanar 3-D points their polygon in order with a fan of triangles
+          as faces (rank 2). `contains_curve` says whether every one of
+          `checked_samples` samples of the curve (evenly in t; 1025, fewer
+          for hulls of over 20000 faces) lies inside, within 1e-10 of the
+          points' largest coordinate (it must).
+        Errors point at the query (`/queries/2/nearest/point`); a request
+        whose answers need more work than a few seconds of one core is a 413
+        at the query that ran out, past the time limit a 503.
+      operationId: query
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              $ref: "#/components/schemas/QueryRequest"
+            example:
+              method: bezier
+              keyframes:
+                - { value: [0, 0] }
+                - { value: [1, 2] }
+                - { value: [3, 1] }
+                - { value: [2, -1] }
+              queries:
+                - { bounds: {} }
+                - { nearest: { point: [1.5, 0] } }
+                - { hull: {} }
+      responses:
+        "200":
+          description: One answer per query, in order.
+          content:
+            application/json:
+              schema:
+                $ref: "#/components/schemas/QueryResponse"
+        "400":
+          $ref: "#/components/responses/BadRequest"
+        "408":
+          $ref: "#/components/responses/BodyTimeout"
+        "413":
+          $ref: "#/components/responses/TooLarge"
+        "415":
+          $ref: "#/components/responses/UnsupportedMediaType"
+        "422":
+          $ref: "#/components/responses/Unprocessable"
+        "503":
+          $ref: "#/components/responses/Unavailable"
   /v1/easing:
     post:
       summary: Samples of one easing function on [0, 1]
@@ -661,6 +746,167 @@ components:
         camera_path_options:
           type: object
           description: The options of /v1/camera-path (position methods, their default, orientation and fov interpolation schemas, default fps and fov).
+    QueryResponse:
+      type: object
+      required: [method, dimension, domain, answers]
+      additionalProperties: false
+      properties:
+        method:
+          $ref: "#/components/schemas/Method"
+        dimension:
+          type: integer
+        domain:
+          type: array
+          items:
+            type: number
+          minItems: 2
+          maxItems: 2
+        answers:
+          type: array
+          description: One per query, in order, under the query's own key.
+          items:
+            $ref: "#/components/schemas/Answer"
+    Answer:
+      oneOf:
+        - type: object
+          required: [bounds]
+          additionalProperties: false
+          properties:
+            bounds:
+              type: object
+              required: [t, min, max, t_min, t_max]
+              additionalProperties: false
+              properties:
+                t:
+                  description: The range the box is of.
+                  type: array
+                  items:
+                    type: number
+                  minItems: 2
+                  maxItems: 2
+                min:
+                  $ref: "#/components/schemas/Numbers"
+                max:
+                  $ref: "#/components/schemas/Numbers"
+                t_min:
+                  description: Per dimension, where the minimum is reached (the smaller t on a tie).
+                  $ref: "#/components/schemas/Numbers"
+                t_max:
+                  description: Per dimension, where the maximum is reached.
+                  $ref: "#/components/schemas/Numbers"
+        - type: object
+          required: [extrema]
+          additionalProperties: false
+          properties:
+            extrema:
+              type: object
+              required: [dimensions]
+              additionalProperties: false
+              properties:
+                dimensions:
+                  type: array
+                  description: Per dimension, its interior local extrema in t order.
+                  items:
+                    type: array
+                    items:
+                      type: object
+                      required: [t, value, kind]
+                      additionalProperties: false
+                      properties:
+                        t:
+                          type: number
+                        value:
+                          type: number
+                          description: The coordinate's value there.
+                        kind:
+                          type: string
+                          enum: [min, max]
+        - type: object
+          required: [nearest]
+          additionalProperties: false
+          properties:
+            nearest:
+              type: object
+              required: [t, value, distance]
+              additionalProperties: false
+              properties:
+                t:
+                  type: number
+                value:
+                  $ref: "#/components/schemas/Numbers"
+                distance:
+                  type: number
+        - type: object
+          required: [at_length]
+          additionalProperties: false
+          properties:
+            at_length:
+              type: object
+              required: [length, t, values]
+              additionalProperties: false
+              properties:
+                length:
+                  type: number
+                  description: The length of the whole curve.
+                t:
+                  $ref: "#/components/schemas/Numbers"
+                values:
+                  type: array
+                  items:
+                    $ref: "#/components/schemas/Numbers"
+        - type: object
+          required: [length]
+          additionalProperties: false
+          properties:
+            length:
+              type: object
+              required: [t, length]
+              additionalProperties: false
+              properties:
+                t:
+                  type: array
+                  items:
+                    type: number
+                  minItems: 2
+                  maxItems: 2
+                length:
+                  type: number
+        - type: object
+          required: [hull]
+          additionalProperties: false
+          properties:
+            hull:
+              type: object
+              required: [rank, vertices, contains_curve, checked_samples]
+              additionalProperties: false
+              properties:
+                rank:
+                  type: integer
+                  minimum: 0
+                  maximum: 3
+                  description: "The points' affine dimension: 0 one point, 1 a segment, 2 a polygon, 3 a solid."
+                vertices:
+                  type: array
+                  items:
+                    $ref: "#/components/schemas/Numbers"
+                faces:
+                  type: array
+                  description: 3-D only; triangles of indices into vertices, counter-clockwise seen from outside.
+                  items:
+                    type: array
+                    items:
+                      type: integer
+                      minimum: 0
+                    minItems: 3
+                    maxItems: 3
+                contains_curve:
+                  type: boolean
+                checked_samples:
+                  type: integer
+    Numbers:
+      type: array
+      items:
+        type: number
     # Generated from the types by `cargo run --example openapi`; do not edit below.
     AnimationCurveCameraKeyframe:
       type: object
@@ -870,6 +1116,31 @@ components:
         value:
           $ref: "#/components/schemas/Vector"
       additionalProperties: false
+    AnimationCurveQueryRequest:
+      title: QueryRequest with method animation_curve
+      type: object
+      required: [method, keyframes, queries]
+      properties:
+        keyframes:
+          type: array
+          items:
+            $ref: "#/components/schemas/AnimationCurveKeyframe"
+          minItems: 1
+        method:
+          const: animation_curve
+        params:
+          $ref: "#/components/schemas/NoParams"
+        queries:
+          type: array
+          description: "1 to 1000 queries (more: 413)."
+          items:
+            $ref: "#/components/schemas/Query"
+          maxItems: 1000
+          minItems: 1
+        transform:
+          $ref: "#/components/schemas/Transform"
+          description: An affine map of the resulting curve.
+      additionalProperties: false
     AnimationCurveSampleRequest:
       title: SampleRequest with method animation_curve
       type: object
@@ -913,6 +1184,18 @@ components:
         transform:
           $ref: "#/components/schemas/Transform"
           description: An affine map of the resulting curve.
+      additionalProperties: false
+    AtLengthQuery:
+      type: object
+      description: "`at_length`: at these distances from the start."
+      required: [s]
+      properties:
+        s:
+          type: array
+          description: "Distances along the curve (after any transform) from its start;\noutside `[0, length]` they are clamped to the ends."
+          items:
+            type: number
+          minItems: 1
       additionalProperties: false
     AutoHandles:
       description: How missing handles are chosen.
@@ -1091,6 +1374,32 @@ components:
           exclusiveMaximum: 1
           exclusiveMinimum: 0
       additionalProperties: false
+    BezierQueryRequest:
+      title: QueryRequest with method bezier
+      type: object
+      required: [method, keyframes, queries]
+      properties:
+        keyframes:
+          type: array
+          items:
+            $ref: "#/components/schemas/BezierKeyframe"
+          maxItems: 1024
+          minItems: 2
+        method:
+          const: bezier
+        params:
+          $ref: "#/components/schemas/BezierParams"
+        queries:
+          type: array
+          description: "1 to 1000 queries (more: 413)."
+          items:
+            $ref: "#/components/schemas/Query"
+          maxItems: 1000
+          minItems: 1
+        transform:
+          $ref: "#/components/schemas/Transform"
+          description: An affine map of the resulting curve.
+      additionalProperties: false
     BezierSampleRequest:
       title: SampleRequest with method bezier
       type: object
@@ -1160,6 +1469,18 @@ components:
                 - $ref: "#/components/schemas/Vector"
                 - $ref: "#/components/schemas/Vector"
           additionalProperties: false
+    BoundsQuery:
+      type: object
+      description: "`bounds`: over the domain, or over `t`."
+      properties:
+        t:
+          type: array
+          description: "`[t0, t1]` inside the domain, `t0 <= t1` (default: the whole domain)."
+          items:
+            type: number
+          maxItems: 2
+          minItems: 2
+      additionalProperties: false
     BsplineCameraKeyframe:
       type: object
       description: "One camera keyframe: a position, an orientation (quaternion or\ntarget), and the position's tangents and handles for the methods that\nread them."
@@ -1332,6 +1653,31 @@ components:
           items:
             type: number
             exclusiveMinimum: 0
+      additionalProperties: false
+    BsplineQueryRequest:
+      title: QueryRequest with method bspline
+      type: object
+      required: [method, keyframes, queries]
+      properties:
+        keyframes:
+          type: array
+          items:
+            $ref: "#/components/schemas/BsplineKeyframe"
+          minItems: 4
+        method:
+          const: bspline
+        params:
+          $ref: "#/components/schemas/BsplineParams"
+        queries:
+          type: array
+          description: "1 to 1000 queries (more: 413)."
+          items:
+            $ref: "#/components/schemas/Query"
+          maxItems: 1000
+          minItems: 1
+        transform:
+          $ref: "#/components/schemas/Transform"
+          description: An affine map of the resulting curve.
       additionalProperties: false
     BsplineSampleRequest:
       title: SampleRequest with method bspline
@@ -1584,6 +1930,31 @@ components:
           default: 0.0
           maximum: 1
           minimum: 0
+      additionalProperties: false
+    CatmullRomQueryRequest:
+      title: QueryRequest with method catmull_rom
+      type: object
+      required: [method, keyframes, queries]
+      properties:
+        keyframes:
+          type: array
+          items:
+            $ref: "#/components/schemas/CatmullRomKeyframe"
+          minItems: 2
+        method:
+          const: catmull_rom
+        params:
+          $ref: "#/components/schemas/CatmullRomParams"
+        queries:
+          type: array
+          description: "1 to 1000 queries (more: 413)."
+          items:
+            $ref: "#/components/schemas/Query"
+          maxItems: 1000
+          minItems: 1
+        transform:
+          $ref: "#/components/schemas/Transform"
+          description: An affine map of the resulting curve.
       additionalProperties: false
     CatmullRomSampleRequest:
       title: SampleRequest with method catmull_rom
@@ -1844,6 +2215,31 @@ components:
           description: How the handles a key does not give are chosen.
           default: smooth
       additionalProperties: false
+    CompositeBezierQueryRequest:
+      title: QueryRequest with method composite_bezier
+      type: object
+      required: [method, keyframes, queries]
+      properties:
+        keyframes:
+          type: array
+          items:
+            $ref: "#/components/schemas/CompositeBezierKeyframe"
+          minItems: 2
+        method:
+          const: composite_bezier
+        params:
+          $ref: "#/components/schemas/CompositeBezierParams"
+        queries:
+          type: array
+          description: "1 to 1000 queries (more: 413)."
+          items:
+            $ref: "#/components/schemas/Query"
+          maxItems: 1000
+          minItems: 1
+        transform:
+          $ref: "#/components/schemas/Transform"
+          description: An affine map of the resulting curve.
+      additionalProperties: false
     CompositeBezierSampleRequest:
       title: SampleRequest with method composite_bezier
       type: object
@@ -2041,6 +2437,31 @@ components:
           description: "End conditions: `periodic` needs the last value to repeat the first;\n`{\"clamped\": [s0, s1]}` gives dP/dt at both ends."
           default: not_a_knot
       additionalProperties: false
+    CubicSplineQueryRequest:
+      title: QueryRequest with method cubic_spline
+      type: object
+      required: [method, keyframes, queries]
+      properties:
+        keyframes:
+          type: array
+          items:
+            $ref: "#/components/schemas/CubicSplineKeyframe"
+          minItems: 2
+        method:
+          const: cubic_spline
+        params:
+          $ref: "#/components/schemas/CubicSplineParams"
+        queries:
+          type: array
+          description: "1 to 1000 queries (more: 413)."
+          items:
+            $ref: "#/components/schemas/Query"
+          maxItems: 1000
+          minItems: 1
+        transform:
+          $ref: "#/components/schemas/Transform"
+          description: An affine map of the resulting curve.
+      additionalProperties: false
     CubicSplineSampleRequest:
       title: SampleRequest with method cubic_spline
       type: object
@@ -2153,6 +2574,10 @@ components:
         - type: string
           const: error
           description: Refuse the sample.
+    ExtremaQuery:
+      type: object
+      description: "`extrema`: no options."
+      additionalProperties: false
     FovInterpolation:
       description: "`fov_interpolation` of `/v1/camera-path`."
       oneOf:
@@ -2353,6 +2778,31 @@ components:
         value:
           $ref: "#/components/schemas/Vector"
       additionalProperties: false
+    HermiteQueryRequest:
+      title: QueryRequest with method hermite
+      type: object
+      required: [method, keyframes, queries]
+      properties:
+        keyframes:
+          type: array
+          items:
+            $ref: "#/components/schemas/HermiteKeyframe"
+          minItems: 2
+        method:
+          const: hermite
+        params:
+          $ref: "#/components/schemas/NoParams"
+        queries:
+          type: array
+          description: "1 to 1000 queries (more: 413)."
+          items:
+            $ref: "#/components/schemas/Query"
+          maxItems: 1000
+          minItems: 1
+        transform:
+          $ref: "#/components/schemas/Transform"
+          description: An affine map of the resulting curve.
+      additionalProperties: false
     HermiteSampleRequest:
       title: SampleRequest with method hermite
       type: object
@@ -2396,6 +2846,10 @@ components:
         transform:
           $ref: "#/components/schemas/Transform"
           description: An affine map of the resulting curve.
+      additionalProperties: false
+    HullQuery:
+      type: object
+      description: "`hull`: no options."
       additionalProperties: false
     KeyEasing:
       type: string
@@ -2680,6 +3134,31 @@ components:
           maximum: 1
           minimum: -1
       additionalProperties: false
+    KochanekBartelsQueryRequest:
+      title: QueryRequest with method kochanek_bartels
+      type: object
+      required: [method, keyframes, queries]
+      properties:
+        keyframes:
+          type: array
+          items:
+            $ref: "#/components/schemas/KochanekBartelsKeyframe"
+          minItems: 2
+        method:
+          const: kochanek_bartels
+        params:
+          $ref: "#/components/schemas/KochanekBartelsParams"
+        queries:
+          type: array
+          description: "1 to 1000 queries (more: 413)."
+          items:
+            $ref: "#/components/schemas/Query"
+          maxItems: 1000
+          minItems: 1
+        transform:
+          $ref: "#/components/schemas/Transform"
+          description: An affine map of the resulting curve.
+      additionalProperties: false
     KochanekBartelsSampleRequest:
       title: SampleRequest with method kochanek_bartels
       type: object
@@ -2869,6 +3348,32 @@ components:
         value:
           $ref: "#/components/schemas/Vector"
       additionalProperties: false
+    LagrangeQueryRequest:
+      title: QueryRequest with method lagrange
+      type: object
+      required: [method, keyframes, queries]
+      properties:
+        keyframes:
+          type: array
+          items:
+            $ref: "#/components/schemas/LagrangeKeyframe"
+          maxItems: 64
+          minItems: 1
+        method:
+          const: lagrange
+        params:
+          $ref: "#/components/schemas/NoParams"
+        queries:
+          type: array
+          description: "1 to 1000 queries (more: 413)."
+          items:
+            $ref: "#/components/schemas/Query"
+          maxItems: 1000
+          minItems: 1
+        transform:
+          $ref: "#/components/schemas/Transform"
+          description: An affine map of the resulting curve.
+      additionalProperties: false
     LagrangeSampleRequest:
       title: SampleRequest with method lagrange
       type: object
@@ -2913,6 +3418,18 @@ components:
         transform:
           $ref: "#/components/schemas/Transform"
           description: An affine map of the resulting curve.
+      additionalProperties: false
+    LengthQuery:
+      type: object
+      description: "`length`: over the domain, or between two times."
+      properties:
+        t:
+          type: array
+          description: "`[t0, t1]` inside the domain, `t0 <= t1` (default: the whole domain)."
+          items:
+            type: number
+          maxItems: 2
+          minItems: 2
       additionalProperties: false
     LinearCameraKeyframe:
       type: object
@@ -3057,6 +3574,31 @@ components:
           description: "Time of the key: required and strictly increasing for the\ninterpolating methods, refused on control points."
         value:
           $ref: "#/components/schemas/Vector"
+      additionalProperties: false
+    LinearQueryRequest:
+      title: QueryRequest with method linear
+      type: object
+      required: [method, keyframes, queries]
+      properties:
+        keyframes:
+          type: array
+          items:
+            $ref: "#/components/schemas/LinearKeyframe"
+          minItems: 2
+        method:
+          const: linear
+        params:
+          $ref: "#/components/schemas/NoParams"
+        queries:
+          type: array
+          description: "1 to 1000 queries (more: 413)."
+          items:
+            $ref: "#/components/schemas/Query"
+          maxItems: 1000
+          minItems: 1
+        transform:
+          $ref: "#/components/schemas/Transform"
+          description: An affine map of the resulting curve.
       additionalProperties: false
     LinearSampleRequest:
       title: SampleRequest with method linear
@@ -3259,6 +3801,31 @@ components:
           description: The rule that picks the slopes.
           default: pchip
       additionalProperties: false
+    MonotoneCubicQueryRequest:
+      title: QueryRequest with method monotone_cubic
+      type: object
+      required: [method, keyframes, queries]
+      properties:
+        keyframes:
+          type: array
+          items:
+            $ref: "#/components/schemas/MonotoneCubicKeyframe"
+          minItems: 2
+        method:
+          const: monotone_cubic
+        params:
+          $ref: "#/components/schemas/MonotoneCubicParams"
+        queries:
+          type: array
+          description: "1 to 1000 queries (more: 413)."
+          items:
+            $ref: "#/components/schemas/Query"
+          maxItems: 1000
+          minItems: 1
+        transform:
+          $ref: "#/components/schemas/Transform"
+          description: An affine map of the resulting curve.
+      additionalProperties: false
     MonotoneCubicSampleRequest:
       title: SampleRequest with method monotone_cubic
       type: object
@@ -3321,6 +3888,15 @@ components:
         - type: string
           const: makima
           description: "scipy's Akima1DInterpolator with method \"makima\" (may overshoot slightly)."
+    NearestQuery:
+      type: object
+      description: "`nearest`: to this point."
+      required: [point]
+      properties:
+        point:
+          $ref: "#/components/schemas/Vector"
+          description: "A point of the curve's dimension (a number in 1-D)."
+      additionalProperties: false
     NoParams:
       type: object
       description: "Params of a method that takes none: only `{}` is accepted."
@@ -3487,6 +4063,31 @@ components:
           description: "`\"linear\"`: the first piece's leading coefficient is 0;\n`{\"slope\": s}`: the first piece's dP/dt at t0 (a number or one per dimension)."
           default: linear
       additionalProperties: false
+    QuadraticSplineQueryRequest:
+      title: QueryRequest with method quadratic_spline
+      type: object
+      required: [method, keyframes, queries]
+      properties:
+        keyframes:
+          type: array
+          items:
+            $ref: "#/components/schemas/QuadraticSplineKeyframe"
+          minItems: 2
+        method:
+          const: quadratic_spline
+        params:
+          $ref: "#/components/schemas/QuadraticSplineParams"
+        queries:
+          type: array
+          description: "1 to 1000 queries (more: 413)."
+          items:
+            $ref: "#/components/schemas/Query"
+          maxItems: 1000
+          minItems: 1
+        transform:
+          $ref: "#/components/schemas/Transform"
+          description: An affine map of the resulting curve.
+      additionalProperties: false
     QuadraticSplineSampleRequest:
       title: SampleRequest with method quadratic_spline
       type: object
@@ -3544,6 +4145,92 @@ components:
             slope:
               $ref: "#/components/schemas/Vector"
           additionalProperties: false
+    Query:
+      description: "One question about the curve: an object with exactly one of these keys."
+      oneOf:
+        - type: object
+          description: "The tight axis-aligned box of the curve, from the roots of each\npiece's derivative."
+          required: [bounds]
+          properties:
+            bounds:
+              $ref: "#/components/schemas/BoundsQuery"
+          additionalProperties: false
+        - type: object
+          description: Per dimension, the local minima and maxima, in t order.
+          required: [extrema]
+          properties:
+            extrema:
+              $ref: "#/components/schemas/ExtremaQuery"
+          additionalProperties: false
+        - type: object
+          description: The point of the curve nearest to a point (the global minimum).
+          required: [nearest]
+          properties:
+            nearest:
+              $ref: "#/components/schemas/NearestQuery"
+          additionalProperties: false
+        - type: object
+          description: The parameter and value at distances along the curve from its start.
+          required: [at_length]
+          properties:
+            at_length:
+              $ref: "#/components/schemas/AtLengthQuery"
+          additionalProperties: false
+        - type: object
+          description: The arc length between two times.
+          required: [length]
+          properties:
+            length:
+              $ref: "#/components/schemas/LengthQuery"
+          additionalProperties: false
+        - type: object
+          description: "The convex hull of the control points (bezier, bspline,\ncomposite_bezier), which the curve stays inside."
+          required: [hull]
+          properties:
+            hull:
+              $ref: "#/components/schemas/HullQuery"
+          additionalProperties: false
+    QueryRequest:
+      description: "Body of `POST /v1/query`: questions about one curve, answered in\norder."
+      discriminator:
+        mapping:
+          animation_curve: "#/components/schemas/AnimationCurveQueryRequest"
+          bezier: "#/components/schemas/BezierQueryRequest"
+          bspline: "#/components/schemas/BsplineQueryRequest"
+          catmull_rom: "#/components/schemas/CatmullRomQueryRequest"
+          composite_bezier: "#/components/schemas/CompositeBezierQueryRequest"
+          cubic_spline: "#/components/schemas/CubicSplineQueryRequest"
+          hermite: "#/components/schemas/HermiteQueryRequest"
+          kochanek_bartels: "#/components/schemas/KochanekBartelsQueryRequest"
+          lagrange: "#/components/schemas/LagrangeQueryRequest"
+          linear: "#/components/schemas/LinearQueryRequest"
+          monotone_cubic: "#/components/schemas/MonotoneCubicQueryRequest"
+          quadratic_spline: "#/components/schemas/QuadraticSplineQueryRequest"
+          step: "#/components/schemas/StepQueryRequest"
+        propertyName: method
+      oneOf:
+        - $ref: "#/components/schemas/StepQueryRequest"
+        - $ref: "#/components/schemas/LinearQueryRequest"
+        - $ref: "#/components/schemas/LagrangeQueryRequest"
+        - $ref: "#/components/schemas/HermiteQueryRequest"
+        - $ref: "#/components/schemas/QuadraticSplineQueryRequest"
+        - $ref: "#/components/schemas/CubicSplineQueryRequest"
+        - $ref: "#/components/schemas/MonotoneCubicQueryRequest"
+        - $ref: "#/components/schemas/CatmullRomQueryRequest"
+        - $ref: "#/components/schemas/KochanekBartelsQueryRequest"
+        - $ref: "#/components/schemas/BezierQueryRequest"
+        - $ref: "#/components/schemas/CompositeBezierQueryRequest"
+        - $ref: "#/components/schemas/BsplineQueryRequest"
+        - $ref: "#/components/schemas/AnimationCurveQueryRequest"
+    RotationMethod:
+      description: How orientations are interpolated.
+      oneOf:
+        - type: string
+          const: slerp
+          description: Spherical linear interpolation between consecutive keys (C0).
+        - type: string
+          const: squad
+          description: "Shoemake's squad with tangents for uneven key spacing (C1 in t)."
     SampleRequest:
       description: "Body of `POST /v1/sample`."
       discriminator:
@@ -3780,6 +4467,31 @@ components:
       type: string
       enum: [end, start, none, both]
       description: "CSS `steps()` jump positions (`jump-end` is `end`, ...)."
+    StepQueryRequest:
+      title: QueryRequest with method step
+      type: object
+      required: [method, keyframes, queries]
+      properties:
+        keyframes:
+          type: array
+          items:
+            $ref: "#/components/schemas/StepKeyframe"
+          minItems: 1
+        method:
+          const: step
+        params:
+          $ref: "#/components/schemas/StepParams"
+        queries:
+          type: array
+          description: "1 to 1000 queries (more: 413)."
+          items:
+            $ref: "#/components/schemas/Query"
+          maxItems: 1000
+          minItems: 1
+        transform:
+          $ref: "#/components/schemas/Transform"
+          description: An affine map of the resulting curve.
+      additionalProperties: false
     StepSampleRequest:
       title: SampleRequest with method step
       type: object

@@ -1,6 +1,7 @@
 //! The part of `openapi.yaml` that is derived from the types: every request
 //! schema, and for every method of the registry its params, its keyframes
-//! and its request variants, selected by `method` (a discriminated `oneOf`).
+//! and its request variants (sample, coefficients, query), selected by
+//! `method` (a discriminated `oneOf`).
 //!
 //! The committed document is what the server serves (byte for byte); its
 //! tail after [`MARKER`] is written by `cargo run --example openapi`, and a
@@ -10,7 +11,8 @@ use schemars::SchemaGenerator;
 use serde_json::{Map, Value, json};
 
 use crate::api::{
-    CameraKeyframe, CameraRequest, CoefficientsRequest, EasingRequest, Keyframe, SampleRequest,
+    CameraKeyframe, CameraRequest, CoefficientsRequest, EasingRequest, Keyframe, QueryRequest,
+    SampleRequest,
 };
 use crate::method::{Entry, KeyRule, METHODS};
 use crate::schema;
@@ -118,6 +120,7 @@ pub fn components() -> Map<String, Value> {
     let mut generator: SchemaGenerator = schema::generator(false);
     generator.subschema_for::<SampleRequest>();
     generator.subschema_for::<CoefficientsRequest>();
+    generator.subschema_for::<QueryRequest>();
     generator.subschema_for::<EasingRequest>();
     generator.subschema_for::<CameraRequest>();
     generator.subschema_for::<Keyframe>();
@@ -129,6 +132,7 @@ pub fn components() -> Map<String, Value> {
     let mut defs = generator.take_definitions(true);
     let sample = take(&mut defs, "SampleRequest");
     let coefficients = take(&mut defs, "CoefficientsRequest");
+    let query = take(&mut defs, "QueryRequest");
     let camera = take(&mut defs, "CameraRequest");
     let keyframe = take(&mut defs, "Keyframe");
     let camera_keyframe = take(&mut defs, "CameraKeyframe");
@@ -146,6 +150,7 @@ pub fn components() -> Map<String, Value> {
     for (kind, base) in [
         ("SampleRequest", &sample),
         ("CoefficientsRequest", &coefficients),
+        ("QueryRequest", &query),
     ] {
         let mut one_of = Vec::new();
         let mut mapping = Map::new();

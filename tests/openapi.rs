@@ -1,6 +1,7 @@
 //! The OpenAPI document, the `/v1/methods` catalogue and the server agree:
 //! every method's params schema is the one derived from its type, in both
-//! documents, and a request built from that schema's defaults is served.
+//! documents (and in each request variant: sample, coefficients, query,
+//! camera path), and a request built from that schema's defaults is served.
 
 mod common;
 
@@ -110,6 +111,7 @@ async fn every_method_is_described_alike_and_served_with_its_defaults() {
         for (request, discriminated) in [
             ("SampleRequest", true),
             ("CoefficientsRequest", true),
+            ("QueryRequest", true),
             ("CameraRequest", false),
         ] {
             let variant = if discriminated {
@@ -155,5 +157,32 @@ async fn every_method_is_described_alike_and_served_with_its_defaults() {
         });
         let r = s.post("/v1/sample", &body).await;
         assert_eq!(r.status, 200, "{name} with its defaults {body}: {}", r.text);
+        // And every query of its QueryRequest variant (hull where it is offered).
+        let variant = resolve(
+            &doc,
+            schemas["QueryRequest"]["discriminator"]["mapping"][name]
+                .as_str()
+                .unwrap(),
+        );
+        assert_eq!(
+            variant["properties"]["queries"]["items"]["$ref"],
+            "#/components/schemas/Query"
+        );
+        let mut body = body.clone();
+        body.as_object_mut().unwrap().remove("samples");
+        body["queries"] = json!([{"bounds": {}}, {"extrema": {}}, {"nearest": {"point": [0.5, 0.5]}},
+                                 {"at_length": {"s": [0.5]}}, {"length": {}}]);
+        let r = s.post("/v1/query", &body).await;
+        assert_eq!(r.status, 200, "{name} queries {body}: {}", r.text);
+        assert_eq!(r.json()["answers"].as_array().unwrap().len(), 5);
+        body["queries"] = json!([{"hull": {}}]);
+        let r = s.post("/v1/query", &body).await;
+        let control_points = ["bezier", "bspline", "composite_bezier"].contains(&name);
+        assert_eq!(
+            r.status,
+            if control_points { 200 } else { 422 },
+            "{name} hull: {}",
+            r.text
+        );
     }
 }

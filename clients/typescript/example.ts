@@ -32,6 +32,18 @@ const { segments } = await api.coefficients({
 const cubic: number[] = segments[0]!.coefficients[0]!;
 console.log(cubic);
 
+// Questions about a curve: its box, the point nearest to the mouse, its hull.
+const { answers } = await api.query({
+  method: "bezier",
+  keyframes: [{ value: [0, 0] }, { value: [1, 2] }, { value: [3, 1] }, { value: [2, -1] }],
+  queries: [{ bounds: {} }, { nearest: { point: [1.5, 0] } }, { hull: {} }],
+});
+for (const answer of answers) {
+  if ("bounds" in answer) console.log(answer.bounds.min, answer.bounds.max);
+  if ("nearest" in answer) console.log(answer.nearest.t, answer.nearest.distance);
+  if ("hull" in answer) console.log(answer.hull.vertices, answer.hull.contains_curve);
+}
+
 // An easing curve on its own.
 const eased = await api.easing({ easing: { cubic_bezier: [0.25, 0.1, 0.25, 1] }, count: 5 });
 console.log(eased.x, eased.y);
@@ -88,6 +100,8 @@ await api.sample({ method: "smoothstep", keyframes: [{ t: 0, value: 0 }] });
 await api.sample({ method: "linear", params: { alpha: 0.5 }, keyframes: [{ t: 0, value: 0 }] });
 // @ts-expect-error: keyframes are required
 await api.coefficients({ method: "cubic_spline" });
+// @ts-expect-error: not a query
+await api.query({ method: "linear", keyframes: [{ t: 0, value: 0 }, { t: 1, value: 1 }], queries: [{ area: {} }] });
 // @ts-expect-error: a Penner name, cubic_bezier or steps
 await api.easing({ easing: "ease_in_out_wobble" });
 // @ts-expect-error: samples has no field `n`

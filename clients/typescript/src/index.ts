@@ -29,6 +29,9 @@ export type SampleResponse = JsonAnswer<"sample">;
 /** Body of `POST /v1/coefficients`: one variant per method. */
 export type CoefficientsRequest = JsonBody<"coefficients">;
 export type CoefficientsResponse = JsonAnswer<"coefficients">;
+/** Body of `POST /v1/query`: one curve (one variant per method) and its `queries`. */
+export type QueryRequest = JsonBody<"query">;
+export type QueryResponse = JsonAnswer<"query">;
 export type EasingRequest = JsonBody<"easing">;
 export type EasingResponse = JsonAnswer<"easing">;
 /** Body of `POST /v1/camera-path`: one variant per `position_method` (default catmull_rom). */
@@ -134,6 +137,11 @@ export class Inbetween {
   /** `POST /v1/coefficients`: the piecewise polynomial. */
   coefficients(request: CoefficientsRequest, options?: CallOptions): Promise<CoefficientsResponse> {
     return this.#json("/v1/coefficients", request, options);
+  }
+
+  /** `POST /v1/query`: bounds, extrema, nearest point, distances and hull, one answer per query. */
+  query(request: QueryRequest, options?: CallOptions): Promise<QueryResponse> {
+    return this.#json("/v1/query", request, options);
   }
 
   /** `POST /v1/easing`: one easing function sampled on [0, 1]. */

@@ -151,6 +151,69 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/v1/query": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Ask a curve questions: bounds, extrema, nearest point, distance and hull
+         * @description The same curve description as /v1/sample (method, params, keyframes,
+         *     transform) and 1 to 1000 `queries`, each answered in order in
+         *     `answers` under its own key. Every answer is exact to rounding, not
+         *     sampled: each segment's derivative is written in the Bernstein basis
+         *     and its roots isolated by subdivision (Descartes' rule of signs for
+         *     the Bernstein basis), then polished by bracketed Newton; weighted
+         *     (NURBS) curves by the numerator of their derivative.
+         *     - `bounds` (optionally `t: [t0, t1]` inside the domain): the tight
+         *       axis-aligned box, per dimension `min`/`max` and where each is
+         *       reached (`t_min`/`t_max`, the smaller t on a tie), from the values
+         *       at the range's ends, at every piece's ends and at every root of a
+         *       piece's derivative.
+         *     - `extrema`: per dimension, the interior local minima and maxima
+         *       `{t, value, kind}` in t order: where the derivative turns from one
+         *       sign to the other, at a root of a piece's derivative or at a join
+         *       (linear keys, a C0 corner). The domain's ends are not listed (the
+         *       box has them). A stretch constant to working precision between a
+         *       rise and a fall is one extremum, at its start; `step` has none.
+         *     - `nearest: {point}`: the global nearest point `{t, value,
+         *       distance}` (branch and bound on the control points' bounding
+         *       boxes, a piece settled when (C - p) . C' changes sign at most once
+         *       on it; ties go to the smaller t).
+         *     - `at_length: {s: [...]}`: `t` and `values` at each distance from
+         *       the start (distances outside [0, length] are clamped to the ends,
+         *       as `parameterization: arc_length` does), and `length`. Arc length
+         *       is measured after the transform, as /v1/sample measures it.
+         *     - `length` (optionally `t: [t0, t1]`): the arc length between two times.
+         *     - `hull`: the convex hull of the control points, for `bezier` and
+         *       `bspline` (the keys) and `composite_bezier` (every piece's four
+         *       Bezier points), in 1 to 3 dimensions (4-D, or another method: 422;
+         *       more than 200000 points in 3-D: 413). 1-D: the two ends; 2-D: the
+         *       polygon's vertices counter-clockwise from the lowest x (then y);
+         *       3-D: the vertices (in input order) and triangular `faces` of
+         *       indices into them, counter-clockwise seen from outside. `rank` is
+         *       the points' affine dimension: collinear points give the two ends of
+         *       their segment (rank 1, no faces), one repeated point rank 0, and
+         *       coplanar 3-D points their polygon in order with a fan of triangles
+         *       as faces (rank 2). `contains_curve` says whether every one of
+         *       `checked_samples` samples of the curve (evenly in t; 1025, fewer
+         *       for hulls of over 20000 faces) lies inside, within 1e-10 of the
+         *       points' largest coordinate (it must).
+         *     Errors point at the query (`/queries/2/nearest/point`); a request
+         *     whose answers need more work than a few seconds of one core is a 413
+         *     at the query that ran out, past the time limit a 503.
+         */
+        post: operations["query"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
     "/v1/easing": {
         parameters: {
             query?: never;
@@ -316,6 +379,65 @@ export interface components {
             /** @description The options of /v1/camera-path (position methods, their default, orientation and fov interpolation schemas, default fps and fov). */
             camera_path_options: Record<string, never>;
         };
+        QueryResponse: {
+            method: components["schemas"]["Method"];
+            dimension: number;
+            domain: number[];
+            /** @description One per query, in order, under the query's own key. */
+            answers: components["schemas"]["Answer"][];
+        };
+        Answer: {
+            bounds: {
+                /** @description The range the box is of. */
+                t: number[];
+                min: components["schemas"]["Numbers"];
+                max: components["schemas"]["Numbers"];
+                /** @description Per dimension, where the minimum is reached (the smaller t on a tie). */
+                t_min: components["schemas"]["Numbers"];
+                /** @description Per dimension, where the maximum is reached. */
+                t_max: components["schemas"]["Numbers"];
+            };
+        } | {
+            extrema: {
+                /** @description Per dimension, its interior local extrema in t order. */
+                dimensions: {
+                    t: number;
+                    /** @description The coordinate's value there. */
+                    value: number;
+                    /** @enum {string} */
+                    kind: "min" | "max";
+                }[][];
+            };
+        } | {
+            nearest: {
+                t: number;
+                value: components["schemas"]["Numbers"];
+                distance: number;
+            };
+        } | {
+            at_length: {
+                /** @description The length of the whole curve. */
+                length: number;
+                t: components["schemas"]["Numbers"];
+                values: components["schemas"]["Numbers"][];
+            };
+        } | {
+            length: {
+                t: number[];
+                length: number;
+            };
+        } | {
+            hull: {
+                /** @description The points' affine dimension: 0 one point, 1 a segment, 2 a polygon, 3 a solid. */
+                rank: number;
+                vertices: components["schemas"]["Numbers"][];
+                /** @description 3-D only; triangles of indices into vertices, counter-clockwise seen from outside. */
+                faces?: number[][];
+                contains_curve: boolean;
+                checked_samples: number;
+            };
+        };
+        Numbers: number[];
         /**
          * @description One camera keyframe: a position, an orientation (quaternion or
          *     target), and the position's tangents and handles for the methods that
@@ -478,6 +600,20 @@ export interface components {
             t: number;
             value: components["schemas"]["Vector"];
         };
+        /** QueryRequest with method animation_curve */
+        AnimationCurveQueryRequest: {
+            keyframes: components["schemas"]["AnimationCurveKeyframe"][];
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            method: "animation_curve";
+            params?: components["schemas"]["NoParams"];
+            /** @description 1 to 1000 queries (more: 413). */
+            queries: components["schemas"]["Query"][];
+            /** @description An affine map of the resulting curve. */
+            transform?: components["schemas"]["Transform"];
+        };
         /** SampleRequest with method animation_curve */
         AnimationCurveSampleRequest: {
             /**
@@ -537,6 +673,14 @@ export interface components {
             samples?: components["schemas"]["Samples"];
             /** @description An affine map of the resulting curve. */
             transform?: components["schemas"]["Transform"];
+        };
+        /** @description `at_length`: at these distances from the start. */
+        AtLengthQuery: {
+            /**
+             * @description Distances along the curve (after any transform) from its start;
+             *     outside `[0, length]` they are clamped to the ends.
+             */
+            s: number[];
         };
         /** @description How missing handles are chosen. */
         AutoHandles: "smooth" | "clamped";
@@ -651,6 +795,20 @@ export interface components {
              */
             split_at?: number;
         };
+        /** QueryRequest with method bezier */
+        BezierQueryRequest: {
+            keyframes: components["schemas"]["BezierKeyframe"][];
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            method: "bezier";
+            params?: components["schemas"]["BezierParams"];
+            /** @description 1 to 1000 queries (more: 413). */
+            queries: components["schemas"]["Query"][];
+            /** @description An affine map of the resulting curve. */
+            transform?: components["schemas"]["Transform"];
+        };
         /** SampleRequest with method bezier */
         BezierSampleRequest: {
             /**
@@ -720,6 +878,11 @@ export interface components {
                 components["schemas"]["Vector"],
                 components["schemas"]["Vector"]
             ];
+        };
+        /** @description `bounds`: over the domain, or over `t`. */
+        BoundsQuery: {
+            /** @description `[t0, t1]` inside the domain, `t0 <= t1` (default: the whole domain). */
+            t?: number[];
         };
         /**
          * @description One camera keyframe: a position, an orientation (quaternion or
@@ -846,6 +1009,20 @@ export interface components {
             knots?: components["schemas"]["Knots"];
             /** @description One positive weight per control point: a rational (NURBS) curve. */
             weights?: number[];
+        };
+        /** QueryRequest with method bspline */
+        BsplineQueryRequest: {
+            keyframes: components["schemas"]["BsplineKeyframe"][];
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            method: "bspline";
+            params?: components["schemas"]["BsplineParams"];
+            /** @description 1 to 1000 queries (more: 413). */
+            queries: components["schemas"]["Query"][];
+            /** @description An affine map of the resulting curve. */
+            transform?: components["schemas"]["Transform"];
         };
         /** SampleRequest with method bspline */
         BsplineSampleRequest: {
@@ -1041,6 +1218,20 @@ export interface components {
              */
             tension?: number;
         };
+        /** QueryRequest with method catmull_rom */
+        CatmullRomQueryRequest: {
+            keyframes: components["schemas"]["CatmullRomKeyframe"][];
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            method: "catmull_rom";
+            params?: components["schemas"]["CatmullRomParams"];
+            /** @description 1 to 1000 queries (more: 413). */
+            queries: components["schemas"]["Query"][];
+            /** @description An affine map of the resulting curve. */
+            transform?: components["schemas"]["Transform"];
+        };
         /** SampleRequest with method catmull_rom */
         CatmullRomSampleRequest: {
             /**
@@ -1235,6 +1426,20 @@ export interface components {
              */
             auto?: components["schemas"]["AutoHandles"];
         };
+        /** QueryRequest with method composite_bezier */
+        CompositeBezierQueryRequest: {
+            keyframes: components["schemas"]["CompositeBezierKeyframe"][];
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            method: "composite_bezier";
+            params?: components["schemas"]["CompositeBezierParams"];
+            /** @description 1 to 1000 queries (more: 413). */
+            queries: components["schemas"]["Query"][];
+            /** @description An affine map of the resulting curve. */
+            transform?: components["schemas"]["Transform"];
+        };
         /** SampleRequest with method composite_bezier */
         CompositeBezierSampleRequest: {
             /**
@@ -1408,6 +1613,20 @@ export interface components {
              */
             bc?: components["schemas"]["BoundaryCondition"];
         };
+        /** QueryRequest with method cubic_spline */
+        CubicSplineQueryRequest: {
+            keyframes: components["schemas"]["CubicSplineKeyframe"][];
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            method: "cubic_spline";
+            params?: components["schemas"]["CubicSplineParams"];
+            /** @description 1 to 1000 queries (more: 413). */
+            queries: components["schemas"]["Query"][];
+            /** @description An affine map of the resulting curve. */
+            transform?: components["schemas"]["Transform"];
+        };
         /** SampleRequest with method cubic_spline */
         CubicSplineSampleRequest: {
             /**
@@ -1495,6 +1714,8 @@ export interface components {
         };
         /** @description What to do with a parameter outside the curve's domain. */
         Extrapolate: "clamp" | "extend" | "periodic" | "error";
+        /** @description `extrema`: no options. */
+        ExtremaQuery: Record<string, never>;
         /** @description `fov_interpolation` of `/v1/camera-path`. */
         FovInterpolation: "linear" | "position";
         /**
@@ -1641,6 +1862,20 @@ export interface components {
             tangent?: components["schemas"]["Vector"];
             value: components["schemas"]["Vector"];
         };
+        /** QueryRequest with method hermite */
+        HermiteQueryRequest: {
+            keyframes: components["schemas"]["HermiteKeyframe"][];
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            method: "hermite";
+            params?: components["schemas"]["NoParams"];
+            /** @description 1 to 1000 queries (more: 413). */
+            queries: components["schemas"]["Query"][];
+            /** @description An affine map of the resulting curve. */
+            transform?: components["schemas"]["Transform"];
+        };
         /** SampleRequest with method hermite */
         HermiteSampleRequest: {
             /**
@@ -1701,6 +1936,8 @@ export interface components {
             /** @description An affine map of the resulting curve. */
             transform?: components["schemas"]["Transform"];
         };
+        /** @description `hull`: no options. */
+        HullQuery: Record<string, never>;
         /**
          * @description Which end a Penner easing eases: `auto` is Blender's choice (out for
          *     back, bounce and elastic, in for the others).
@@ -1863,6 +2100,20 @@ export interface components {
              * @default 0
              */
             tension?: number;
+        };
+        /** QueryRequest with method kochanek_bartels */
+        KochanekBartelsQueryRequest: {
+            keyframes: components["schemas"]["KochanekBartelsKeyframe"][];
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            method: "kochanek_bartels";
+            params?: components["schemas"]["KochanekBartelsParams"];
+            /** @description 1 to 1000 queries (more: 413). */
+            queries: components["schemas"]["Query"][];
+            /** @description An affine map of the resulting curve. */
+            transform?: components["schemas"]["Transform"];
         };
         /** SampleRequest with method kochanek_bartels */
         KochanekBartelsSampleRequest: {
@@ -2028,6 +2279,20 @@ export interface components {
             t: number;
             value: components["schemas"]["Vector"];
         };
+        /** QueryRequest with method lagrange */
+        LagrangeQueryRequest: {
+            keyframes: components["schemas"]["LagrangeKeyframe"][];
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            method: "lagrange";
+            params?: components["schemas"]["NoParams"];
+            /** @description 1 to 1000 queries (more: 413). */
+            queries: components["schemas"]["Query"][];
+            /** @description An affine map of the resulting curve. */
+            transform?: components["schemas"]["Transform"];
+        };
         /** SampleRequest with method lagrange */
         LagrangeSampleRequest: {
             /**
@@ -2087,6 +2352,11 @@ export interface components {
             samples?: components["schemas"]["Samples"];
             /** @description An affine map of the resulting curve. */
             transform?: components["schemas"]["Transform"];
+        };
+        /** @description `length`: over the domain, or between two times. */
+        LengthQuery: {
+            /** @description `[t0, t1]` inside the domain, `t0 <= t1` (default: the whole domain). */
+            t?: number[];
         };
         /**
          * @description One camera keyframe: a position, an orientation (quaternion or
@@ -2191,6 +2461,20 @@ export interface components {
              */
             t: number;
             value: components["schemas"]["Vector"];
+        };
+        /** QueryRequest with method linear */
+        LinearQueryRequest: {
+            keyframes: components["schemas"]["LinearKeyframe"][];
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            method: "linear";
+            params?: components["schemas"]["NoParams"];
+            /** @description 1 to 1000 queries (more: 413). */
+            queries: components["schemas"]["Query"][];
+            /** @description An affine map of the resulting curve. */
+            transform?: components["schemas"]["Transform"];
         };
         /** SampleRequest with method linear */
         LinearSampleRequest: {
@@ -2369,6 +2653,20 @@ export interface components {
              */
             variant?: components["schemas"]["MonotoneVariant"];
         };
+        /** QueryRequest with method monotone_cubic */
+        MonotoneCubicQueryRequest: {
+            keyframes: components["schemas"]["MonotoneCubicKeyframe"][];
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            method: "monotone_cubic";
+            params?: components["schemas"]["MonotoneCubicParams"];
+            /** @description 1 to 1000 queries (more: 413). */
+            queries: components["schemas"]["Query"][];
+            /** @description An affine map of the resulting curve. */
+            transform?: components["schemas"]["Transform"];
+        };
         /** SampleRequest with method monotone_cubic */
         MonotoneCubicSampleRequest: {
             /**
@@ -2431,6 +2729,11 @@ export interface components {
         };
         /** @description Which rule picks the slopes. */
         MonotoneVariant: "pchip" | "fritsch_carlson" | "steffen" | "akima" | "makima";
+        /** @description `nearest`: to this point. */
+        NearestQuery: {
+            /** @description A point of the curve's dimension (a number in 1-D). */
+            point: components["schemas"]["Vector"];
+        };
         /** @description Params of a method that takes none: only `{}` is accepted. */
         NoParams: Record<string, never>;
         /** @description `parameterization` of `/v1/sample` and `/v1/camera-path`. */
@@ -2548,6 +2851,20 @@ export interface components {
              */
             start?: components["schemas"]["QuadraticStart"];
         };
+        /** QueryRequest with method quadratic_spline */
+        QuadraticSplineQueryRequest: {
+            keyframes: components["schemas"]["QuadraticSplineKeyframe"][];
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            method: "quadratic_spline";
+            params?: components["schemas"]["QuadraticSplineParams"];
+            /** @description 1 to 1000 queries (more: 413). */
+            queries: components["schemas"]["Query"][];
+            /** @description An affine map of the resulting curve. */
+            transform?: components["schemas"]["Transform"];
+        };
         /** SampleRequest with method quadratic_spline */
         QuadraticSplineSampleRequest: {
             /**
@@ -2615,6 +2932,27 @@ export interface components {
         QuadraticStart: "linear" | {
             slope: components["schemas"]["Vector"];
         };
+        /** @description One question about the curve: an object with exactly one of these keys. */
+        Query: {
+            bounds: components["schemas"]["BoundsQuery"];
+        } | {
+            extrema: components["schemas"]["ExtremaQuery"];
+        } | {
+            nearest: components["schemas"]["NearestQuery"];
+        } | {
+            at_length: components["schemas"]["AtLengthQuery"];
+        } | {
+            length: components["schemas"]["LengthQuery"];
+        } | {
+            hull: components["schemas"]["HullQuery"];
+        };
+        /**
+         * @description Body of `POST /v1/query`: questions about one curve, answered in
+         *     order.
+         */
+        QueryRequest: components["schemas"]["StepQueryRequest"] | components["schemas"]["LinearQueryRequest"] | components["schemas"]["LagrangeQueryRequest"] | components["schemas"]["HermiteQueryRequest"] | components["schemas"]["QuadraticSplineQueryRequest"] | components["schemas"]["CubicSplineQueryRequest"] | components["schemas"]["MonotoneCubicQueryRequest"] | components["schemas"]["CatmullRomQueryRequest"] | components["schemas"]["KochanekBartelsQueryRequest"] | components["schemas"]["BezierQueryRequest"] | components["schemas"]["CompositeBezierQueryRequest"] | components["schemas"]["BsplineQueryRequest"] | components["schemas"]["AnimationCurveQueryRequest"];
+        /** @description How orientations are interpolated. */
+        RotationMethod: "slerp" | "squad";
         /** @description Body of `POST /v1/sample`. */
         SampleRequest: components["schemas"]["StepSampleRequest"] | components["schemas"]["LinearSampleRequest"] | components["schemas"]["LagrangeSampleRequest"] | components["schemas"]["HermiteSampleRequest"] | components["schemas"]["QuadraticSplineSampleRequest"] | components["schemas"]["CubicSplineSampleRequest"] | components["schemas"]["MonotoneCubicSampleRequest"] | components["schemas"]["CatmullRomSampleRequest"] | components["schemas"]["KochanekBartelsSampleRequest"] | components["schemas"]["BezierSampleRequest"] | components["schemas"]["CompositeBezierSampleRequest"] | components["schemas"]["BsplineSampleRequest"] | components["schemas"]["AnimationCurveSampleRequest"];
         /**
@@ -2760,6 +3098,20 @@ export interface components {
          * @enum {string}
          */
         StepPosition: "end" | "start" | "none" | "both";
+        /** QueryRequest with method step */
+        StepQueryRequest: {
+            keyframes: components["schemas"]["StepKeyframe"][];
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            method: "step";
+            params?: components["schemas"]["StepParams"];
+            /** @description 1 to 1000 queries (more: 413). */
+            queries: components["schemas"]["Query"][];
+            /** @description An affine map of the resulting curve. */
+            transform?: components["schemas"]["Transform"];
+        };
         /** SampleRequest with method step */
         StepSampleRequest: {
             /**
@@ -3164,6 +3516,83 @@ export interface operations {
                 };
                 content: {
                     "application/json": components["schemas"]["CoefficientsResponse"];
+                };
+            };
+            400: components["responses"]["BadRequest"];
+            408: components["responses"]["BodyTimeout"];
+            413: components["responses"]["TooLarge"];
+            415: components["responses"]["UnsupportedMediaType"];
+            422: components["responses"]["Unprocessable"];
+            503: components["responses"]["Unavailable"];
+        };
+    };
+    query: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                /**
+                 * @example {
+                 *       "method": "bezier",
+                 *       "keyframes": [
+                 *         {
+                 *           "value": [
+                 *             0,
+                 *             0
+                 *           ]
+                 *         },
+                 *         {
+                 *           "value": [
+                 *             1,
+                 *             2
+                 *           ]
+                 *         },
+                 *         {
+                 *           "value": [
+                 *             3,
+                 *             1
+                 *           ]
+                 *         },
+                 *         {
+                 *           "value": [
+                 *             2,
+                 *             -1
+                 *           ]
+                 *         }
+                 *       ],
+                 *       "queries": [
+                 *         {
+                 *           "bounds": {}
+                 *         },
+                 *         {
+                 *           "nearest": {
+                 *             "point": [
+                 *               1.5,
+                 *               0
+                 *             ]
+                 *           }
+                 *         },
+                 *         {
+                 *           "hull": {}
+                 *         }
+                 *       ]
+                 *     }
+                 */
+                "application/json": components["schemas"]["QueryRequest"];
+            };
+        };
+        responses: {
+            /** @description One answer per query, in order. */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["QueryResponse"];
                 };
             };
             400: components["responses"]["BadRequest"];
