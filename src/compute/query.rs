@@ -17,7 +17,7 @@ use crate::curve::hull::{self, Hull};
 use crate::curve::nearest::nearest;
 use crate::curve::roots::{Stop, Work};
 use crate::curve::sampling::{Extrapolate, count_grid, snap_to_ends};
-use crate::curve::{Curve, MAX_DIM, Order, Point, WORK_BUDGET};
+use crate::curve::{Curve, MAX_DIM, Order, Point, SegmentForm, WORK_BUDGET};
 use crate::error::Error;
 
 use super::{Deadline, Limits, build, plan};
@@ -49,6 +49,9 @@ struct Context<'a> {
     work: Work,
     slopes: Option<Slopes>,
     table: Option<ArcLengthTable>,
+    /// The first segment that is neither a polynomial in t nor a Bezier in
+    /// (time, value), and what it is.
+    other: Option<(usize, String)>,
 }
 
 impl Context<'_> {
@@ -61,6 +64,22 @@ impl Context<'_> {
                 pointer,
                 "answering this needs more work than one request may do (a few seconds of one core); ask fewer queries, or of a curve with fewer or lower-degree pieces",
             ),
+        }
+    }
+
+    /// Refuses `query` (bounds, extrema, nearest: they need every piece to
+    /// be a polynomial, in t or in a variable whose time rises with it) for
+    /// a curve with a segment of another form (an eased animation_curve
+    /// segment).
+    fn polynomial(&self, query: &str, at: &str) -> Result<(), Error> {
+        match &self.other {
+            None => Ok(()),
+            Some((segment, why)) => Err(Error::unprocessable(
+                format!("{at}/{query}"),
+                format!(
+                    "{query} is offered for curves whose segments are polynomials (in t, or Beziers in (time, value)); segment {segment} {why}"
+                ),
+            )),
         }
     }
 
@@ -148,6 +167,10 @@ pub fn query(req: &QueryRequest, limits: &Limits, deadline: Deadline) -> Result<
         work: Work::new(WORK_BUDGET, deadline.at),
         slopes: None,
         table: None,
+        other: (0..curve.segment_count()).find_map(|i| match curve.form(i) {
+            SegmentForm::Other(why) => Some((i, why)),
+            _ => None,
+        }),
     };
     let mut answers = Vec::with_capacity(req.queries.len());
     for (i, q) in req.queries.iter().enumerate() {
@@ -159,6 +182,7 @@ pub fn query(req: &QueryRequest, limits: &Limits, deadline: Deadline) -> Result<
         let at = format!("/queries/{i}");
         let answer = match q {
             Query::Bounds(b) => {
+                cx.polynomial("bounds", &at)?;
                 let range = cx.range(b.t, &format!("{at}/bounds/t"))?;
                 let b = cx.slopes(&at)?.bounds(curve, range);
                 Answer::Bounds(BoundsAnswer {
@@ -169,9 +193,12 @@ pub fn query(req: &QueryRequest, limits: &Limits, deadline: Deadline) -> Result<
                     t_max: b.t_max,
                 })
             }
-            Query::Extrema(_) => Answer::Extrema(ExtremaAnswer {
-                dimensions: cx.slopes(&at)?.extrema(curve),
-            }),
+            Query::Extrema(_) => {
+                cx.polynomial("extrema", &at)?;
+                Answer::Extrema(ExtremaAnswer {
+                    dimensions: cx.slopes(&at)?.extrema(curve),
+                })
+            }
             Query::Nearest(n) => {
                 let point = n.point.as_slice();
                 if point.len() != dim || (n.point.scalar && dim != 1) {
@@ -183,6 +210,7 @@ pub fn query(req: &QueryRequest, limits: &Limits, deadline: Deadline) -> Result<
                         ),
                     ));
                 }
+                cx.polynomial("nearest", &at)?;
                 let found =
                     nearest(curve, &n.point.data, &mut cx.work).map_err(|s| cx.stopped(s, &at))?;
                 Answer::Nearest(NearestAnswer {

@@ -4,7 +4,7 @@
 //! repeated linear interpolation evaluates and splits it stably at any degree,
 //! and the derivative is the degree-(n - 1) polynomial on `n (b_{k+1} - b_k)`.
 
-use super::Curve;
+use super::{Curve, SegmentForm};
 
 /// Value and first derivative of `b` at `u` by de Casteljau: the last two
 /// values of the triangle are the control values of the two halves' common
@@ -117,6 +117,94 @@ pub fn elevate(b: &[f64]) -> Vec<f64> {
 /// The largest absolute control value (0 for none).
 pub fn magnitude(b: &[f64]) -> f64 {
     b.iter().fold(0.0, |m, x| m.max(x.abs()))
+}
+
+/// Where the local variable `u` of a segment's Bernstein pieces lies in t,
+/// per dimension: `t0 + u (t1 - t0)` for a polynomial in t, or the
+/// segment's control times for a cubic Bezier in (time, value)
+/// (animation_curve), whose time rises with `u` (its handles are kept
+/// inside the segment), so that `dvalue/dt` has the sign of `dvalue/du`.
+#[derive(Debug, Clone)]
+pub struct Clock {
+    span: [f64; 2],
+    times: Option<Vec<[f64; 4]>>,
+}
+
+impl Clock {
+    /// The clock of segment `segment` of `curve` (a form other than these
+    /// two, which the caller refuses first, is read as a polynomial).
+    pub fn of(curve: &dyn Curve, segment: usize) -> Self {
+        let breaks = curve.breaks();
+        let span = [breaks[segment], breaks[segment + 1]];
+        let times = match curve.form(segment) {
+            SegmentForm::TimeValueBezier(x) => Some(x),
+            _ => None,
+        };
+        Self { span, times }
+    }
+
+    /// Whether every dimension keeps the same time at each `u` (then the
+    /// segment is one Bezier curve in `u`).
+    pub fn shared(&self) -> bool {
+        self.times
+            .as_ref()
+            .is_none_or(|x| x.iter().all(|c| *c == x[0]))
+    }
+
+    /// The time of dimension `d` at `u`, inside the segment.
+    pub fn t(&self, d: usize, u: f64) -> f64 {
+        let [a, b] = self.span;
+        let t = match &self.times {
+            None => a + u * (b - a),
+            Some(x) => eval(&x[d], u).0,
+        };
+        t.clamp(a, b)
+    }
+
+    /// The `u` of dimension `d` at time `t` (the inverse of [`Clock::t`]):
+    /// bisection with Newton's steps kept inside the bracket.
+    pub fn u(&self, d: usize, t: f64) -> f64 {
+        let [a, b] = self.span;
+        let Some(x) = &self.times else {
+            return if b > a {
+                ((t - a) / (b - a)).clamp(0.0, 1.0)
+            } else {
+                0.0
+            };
+        };
+        let x = &x[d];
+        if t <= x[0] {
+            return 0.0;
+        }
+        if t >= x[3] {
+            return 1.0;
+        }
+        let (mut lo, mut hi) = (0.0_f64, 1.0_f64);
+        let mut u = (t - x[0]) / (x[3] - x[0]);
+        let tolerance = 2.0 * f64::EPSILON * x[0].abs().max(x[3].abs());
+        for _ in 0..200 {
+            let (f, slope) = eval(x, u);
+            let f = f - t;
+            if f.abs() <= tolerance {
+                return u;
+            }
+            if f > 0.0 {
+                hi = u;
+            } else {
+                lo = u;
+            }
+            if hi - lo <= f64::EPSILON {
+                break;
+            }
+            let newton = u - f / slope;
+            u = if slope > 0.0 && newton > lo && newton < hi {
+                newton
+            } else {
+                0.5 * (lo + hi)
+            };
+        }
+        u
+    }
 }
 
 /// One segment of a curve as a (rational) Bezier curve in its local

@@ -13,10 +13,14 @@
 //! derivative, or a piece that is constant: then at the plateau's start).
 //! The box over `[t0, t1]` is the extreme of the values at the range's
 //! ends, at the ends of every piece inside it, and at every root inside it.
+//!
+//! A cubic Bezier in (time, value) (animation_curve) is a polynomial in its
+//! own variable `u`, whose time rises with `u`: its roots are found in `u`
+//! and put in t through the control times ([`Clock`]).
 
 use serde::Serialize;
 
-use super::bernstein::Piece;
+use super::bernstein::{Clock, Piece};
 use super::roots::{self, Leaf, Stop, Work};
 use super::{Curve, Order, Point};
 
@@ -117,8 +121,9 @@ impl Slopes {
                 continue;
             }
             let piece = Piece::of(curve, segment);
-            let at = |u: f64| (a + u * (b - a)).clamp(a, b);
+            let clock = Clock::of(curve, segment);
             for (d, stretches) in per_dim.iter_mut().enumerate() {
+                let at = |u: f64| clock.t(d, u);
                 let (q, tolerance) = piece.slope(d);
                 for leaf in roots::isolate(&q, tolerance, work)? {
                     stretches.push(match leaf {

@@ -14,11 +14,21 @@
 //! minimum on it is then at an end, or at the root where g turns from
 //! negative to positive, polished by bracketed Newton. Otherwise it is
 //! halved (de Casteljau).
+//!
+//! A cubic Bezier in (time, value) (animation_curve) is a Bezier curve in
+//! its own variable `u` when every dimension keeps the same control times,
+//! and is searched so, its `u` put in t through the times ([`Clock`]).
+//! When the dimensions' times differ there is no common variable but t:
+//! the segment is halved in t, each dimension's Bezier clipped to the `u`
+//! where its time falls in the half (whose box bounds the curve there, as
+//! before), the curve offered at every part's ends and middle, down to
+//! parts of 2^-16 of the segment, each then searched by golden section
+//! (the distance is taken to have one minimum on so short a part).
 
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 
-use super::bernstein::{self, Piece};
+use super::bernstein::{self, Clock, Piece};
 use super::roots::{self, Leaf, Stop, Work};
 use super::{Curve, Order, Point};
 
@@ -103,6 +113,63 @@ fn gradient(piece: &Piece, p: &Point) -> (Vec<f64>, f64) {
     (g, 8.0 * noise)
 }
 
+/// The width, as a fraction of its segment, below which a part of a
+/// segment without a common variable is no longer halved.
+const TIME_LEAF: f64 = 1.0 / (1u32 << 16) as f64;
+/// Golden-section steps on such a part: it shrinks to 2^-46 of the segment.
+const GOLDEN_STEPS: usize = 46;
+
+/// Golden-section search for the nearest point on `[t0, t1]` of a segment,
+/// each point tried offered to `best`.
+fn golden(curve: &dyn Curve, segment: usize, [mut lo, mut hi]: [f64; 2], best: &mut Best) {
+    let r = 0.5 * (5f64.sqrt() - 1.0);
+    let at = |t: f64, best: &mut Best| {
+        let v = curve.evaluate(segment, t, Order::Value).value;
+        best.offer_value(t, v)
+    };
+    let (mut a, mut b) = (hi - r * (hi - lo), lo + r * (hi - lo));
+    let (mut fa, mut fb) = (at(a, best), at(b, best));
+    for _ in 0..GOLDEN_STEPS {
+        if fa <= fb {
+            (hi, b, fb) = (b, a, fa);
+            a = hi - r * (hi - lo);
+            fa = at(a, best);
+        } else {
+            (lo, a, fa) = (a, b, fb);
+            b = lo + r * (hi - lo);
+            fb = at(b, best);
+        }
+        if hi <= lo || hi.is_nan() {
+            break;
+        }
+    }
+}
+
+/// Segment `segment` over the times `[t0, t1]` when its dimensions keep
+/// different clocks: each dimension's Bezier clipped to the `u` where its
+/// time lies in the range, so that the box of the controls holds the curve
+/// over those times.
+fn in_time(curve: &dyn Curve, clock: &Clock, segment: usize, [t0, t1]: [f64; 2]) -> Piece {
+    let whole = Piece::of(curve, segment);
+    let control = whole
+        .control
+        .iter()
+        .enumerate()
+        .map(|(d, row)| {
+            let (ua, ub) = (clock.u(d, t0), clock.u(d, t1));
+            if ub > ua {
+                bernstein::clip(row, ua, ub)
+            } else {
+                vec![bernstein::eval(row, ua).0]
+            }
+        })
+        .collect();
+    Piece {
+        control,
+        weights: None,
+    }
+}
+
 /// A piece waiting in the queue: segment, part of its variable, and the
 /// lower bound of its distance.
 #[derive(Debug, Clone, Copy)]
@@ -146,7 +213,11 @@ impl Best {
     }
 
     fn offer(&mut self, curve: &dyn Curve, segment: usize, t: f64) {
-        let value = curve.evaluate(segment, t, Order::Value).value;
+        self.offer_value(t, curve.evaluate(segment, t, Order::Value).value);
+    }
+
+    /// Offers the curve's `value` at `t`; its distance.
+    fn offer_value(&mut self, t: f64, value: Point) -> f64 {
         let distance = distance(&value, &self.p, self.dim);
         let better = match self.found {
             None => true,
@@ -155,6 +226,7 @@ impl Best {
         if better {
             self.found = Some(Nearest { t, value, distance });
         }
+        distance
     }
 }
 
@@ -176,6 +248,7 @@ pub fn nearest(curve: &dyn Curve, p: &Point, work: &mut Work) -> Result<Nearest,
     }
     let n = (curve.degree() + 1) as f64;
     let rows = (dim + usize::from(curve.bernstein_weights(0).is_some())) as f64;
+    let clocks: Vec<Clock> = (0..segments).map(|s| Clock::of(curve, s)).collect();
     let mut queue = BinaryHeap::new();
     if curve.degree() > 0 {
         for segment in (0..segments).filter(|&s| breaks[s + 1] > breaks[s]) {
@@ -204,7 +277,35 @@ pub fn nearest(curve: &dyn Curve, p: &Point, work: &mut Work) -> Result<Nearest,
             ..
         } = next;
         let (a, b) = (breaks[segment], breaks[segment + 1]);
-        let at = |u: f64| (a + (u0 + u * (u1 - u0)) * (b - a)).clamp(a, b);
+        let clock = &clocks[segment];
+        if !clock.shared() {
+            // Parts of the segment in t: offered at ends and middle, halved
+            // while a half's box may hold a nearer point.
+            work.charge(4.0 * dim as f64 * curve.cost())?;
+            let at = |f: f64| (a + f * (b - a)).clamp(a, b);
+            let mid = 0.5 * (u0 + u1);
+            for f in [u0, mid, u1] {
+                best.offer(curve, segment, at(f));
+            }
+            if u1 - u0 <= TIME_LEAF {
+                work.charge(GOLDEN_STEPS as f64 * curve.cost())?;
+                golden(curve, segment, [at(u0), at(u1)], &mut best);
+                continue;
+            }
+            for part in [[u0, mid], [mid, u1]] {
+                let half = in_time(curve, clock, segment, [at(part[0]), at(part[1])]);
+                let bound = box_distance(&half, p);
+                if bound < best.distance() {
+                    queue.push(Pending {
+                        bound,
+                        segment,
+                        part,
+                    });
+                }
+            }
+            continue;
+        }
+        let at = |u: f64| clock.t(0, u0 + u * (u1 - u0));
         let piece = Piece::on(curve, segment, [u0, u1]);
         let (g, tolerance) = gradient(&piece, p);
         let settled = roots::classify(&g, tolerance);
@@ -286,5 +387,107 @@ mod tests {
             got.distance < 1e-15 && (got.t - 0.3).abs() < 1e-12,
             "{got:?}"
         );
+    }
+
+    /// One cubic Bezier in (time, value) per dimension over [0, 1], with
+    /// different control times in each dimension (no common variable but t).
+    pub(crate) struct Skewed {
+        pub x: [[f64; 4]; 2],
+        pub y: [[f64; 4]; 2],
+    }
+
+    impl Curve for Skewed {
+        fn dimension(&self) -> usize {
+            2
+        }
+        fn breaks(&self) -> &[f64] {
+            &[0.0, 1.0]
+        }
+        fn degree(&self) -> usize {
+            3
+        }
+        fn form(&self, _: usize) -> crate::curve::SegmentForm {
+            crate::curve::SegmentForm::TimeValueBezier(self.x.to_vec())
+        }
+        fn evaluate(&self, _: usize, t: f64, _: Order) -> crate::curve::Jet {
+            let clock = Clock::of(self, 0);
+            let mut jet = crate::curve::Jet::default();
+            for d in 0..2 {
+                jet.value[d] = bernstein::eval(&self.y[d], clock.u(d, t)).0;
+            }
+            jet
+        }
+        fn local_polynomial(&self, _: usize) -> Vec<Vec<f64>> {
+            unreachable!()
+        }
+        fn bernstein(&self, _: usize) -> Vec<Vec<f64>> {
+            self.y.iter().map(|r| r.to_vec()).collect()
+        }
+    }
+
+    pub(crate) fn skewed() -> Skewed {
+        Skewed {
+            x: [[0.0, 0.05, 0.2, 1.0], [0.0, 0.7, 0.95, 1.0]],
+            y: [[0.0, 3.0, -2.0, 1.0], [1.0, -2.0, 2.5, 0.0]],
+        }
+    }
+
+    #[test]
+    fn dimensions_on_different_clocks() {
+        let c = skewed();
+        assert!(!Clock::of(&c, 0).shared());
+        let grid = |target: &Point| {
+            let mut brute = (f64::INFINITY, 0.0);
+            for k in 0..=400_000 {
+                let t = k as f64 / 400_000.0;
+                let d = distance(&c.evaluate(0, t, Order::Value).value, target, 2);
+                if d < brute.0 {
+                    brute = (d, t);
+                }
+            }
+            brute
+        };
+        for target in [
+            [0.4, 0.3, 0.0, 0.0],
+            [2.0, -1.0, 0.0, 0.0],
+            [-0.5, 1.5, 0.0, 0.0],
+        ] {
+            let got = nearest(&c, &target, &mut work()).unwrap();
+            let brute = grid(&target);
+            assert!(got.distance <= brute.0 + 1e-12, "{got:?} vs {brute:?}");
+            assert!(got.distance >= brute.0 - 1e-6, "{got:?} vs {brute:?}");
+        }
+        let on = c.evaluate(0, 0.37, Order::Value).value;
+        let got = nearest(&c, &on, &mut work()).unwrap();
+        assert!(got.distance < 1e-12, "{got:?}");
+        // Bounds and extrema, found in each dimension's own variable, against
+        // a grid in t.
+        let slopes = crate::curve::extrema::Slopes::new(&c, &mut work()).unwrap();
+        let b = slopes.bounds(&c, [0.0, 1.0]);
+        let extrema = slopes.extrema(&c);
+        let n = 200_000;
+        let values: Vec<Point> = (0..=n)
+            .map(|k| c.evaluate(0, k as f64 / n as f64, Order::Value).value)
+            .collect();
+        for d in 0..2 {
+            let lo = values.iter().map(|v| v[d]).fold(f64::INFINITY, f64::min);
+            let hi = values
+                .iter()
+                .map(|v| v[d])
+                .fold(f64::NEG_INFINITY, f64::max);
+            assert!(b.min[d] <= lo && lo - b.min[d] < 1e-9, "{d}: {b:?} vs {lo}");
+            assert!(b.max[d] >= hi && b.max[d] - hi < 1e-9, "{d}: {b:?} vs {hi}");
+            let turns: Vec<f64> = (1..n)
+                .filter(|&k| {
+                    let (a, m, z) = (values[k - 1][d], values[k][d], values[k + 1][d]);
+                    (m - a) * (z - m) < 0.0
+                })
+                .map(|k| k as f64 / n as f64)
+                .collect();
+            assert_eq!(turns.len(), extrema[d].len(), "{d}: {:?}", extrema[d]);
+            for (t, e) in turns.iter().zip(&extrema[d]) {
+                assert!((t - e.t).abs() < 1e-4, "{d}: {t} vs {e:?}");
+            }
+        }
     }
 }

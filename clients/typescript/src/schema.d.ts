@@ -168,7 +168,14 @@ export interface paths {
          *     sampled: each segment's derivative is written in the Bernstein basis
          *     and its roots isolated by subdivision (Descartes' rule of signs for
          *     the Bernstein basis), then polished by bracketed Newton; weighted
-         *     (NURBS) curves by the numerator of their derivative.
+         *     (NURBS) curves by the numerator of their derivative. The curve is the
+         *     one /v1/sample draws with the default `extrapolate` (clamp; only
+         *     animation_curve's end handles depend on it). animation_curve's
+         *     Bezier segments in (time, value) are answered in their own variable,
+         *     whose time rises with it; its eased segments (Blender's easings, CSS
+         *     cubic_bezier and steps) are no polynomials: `bounds`, `extrema` and
+         *     `nearest` of such a curve are a 422 that names the segment, `length`
+         *     and `at_length` are served.
          *     - `bounds` (optionally `t: [t0, t1]` inside the domain): the tight
          *       axis-aligned box, per dimension `min`/`max` and where each is
          *       reached (`t_min`/`t_max`, the smaller t on a tie), from the values

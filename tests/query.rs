@@ -1,0 +1,145 @@
+//! `/v1/query` through HTTP: animation_curve's Bezier segments in (time,
+//! value) answered in their own variable and checked against `/v1/sample`
+//! on a dense grid; eased segments refused for the queries that need
+//! polynomial pieces, served for the others.
+
+mod common;
+
+use common::start;
+use serde_json::{Value, json};
+
+fn numbers(v: &Value) -> Vec<f64> {
+    v.as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect()
+}
+
+#[tokio::test]
+async fn animation_curve_bezier_segments_against_a_dense_grid() {
+    let s = start().await;
+    // Auto handles (overshooting between keys), a free handle, a constant
+    // and a linear segment; in 2-D, times uneven.
+    let curve = json!({
+        "method": "animation_curve",
+        "keyframes": [
+            {"t": 0, "value": [0, 1], "handle_type": "auto"},
+            {"t": 1, "value": [3, 0], "handle_type": "auto"},
+            {"t": 1.7, "value": [1, 5], "handle_type": "free",
+             "left_handle": {"t": 1.5, "value": [2, 6]}, "right_handle": {"t": 2.2, "value": [-1, 6]}},
+            {"t": 4, "value": [2, -3], "interpolation": "constant"},
+            {"t": 4.5, "value": [0, 0], "interpolation": "linear"},
+            {"t": 5, "value": [1, 1]}
+        ]
+    });
+    let point = [1.2, 2.0];
+    let mut body = curve.clone();
+    body["queries"] = json!([{"bounds": {}}, {"extrema": {}}, {"nearest": {"point": point}},
+                             {"length": {}}, {"at_length": {"s": [3.0]}}]);
+    let r = s.post("/v1/query", &body).await;
+    assert_eq!(r.status, 200, "{}", r.text);
+    let answers = r.json()["answers"].clone();
+    let n = 100_001;
+    let mut body = curve.clone();
+    body["samples"] = json!({"count": n});
+    body["include_arc_length"] = json!(true);
+    let sampled = s.sample(&body).await;
+    let t = numbers(&sampled["t"]);
+    let values: Vec<Vec<f64>> = sampled["values"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(numbers)
+        .collect();
+    let bounds = &answers[0]["bounds"];
+    for d in 0..2 {
+        let lo = values.iter().map(|v| v[d]).fold(f64::INFINITY, f64::min);
+        let hi = values
+            .iter()
+            .map(|v| v[d])
+            .fold(f64::NEG_INFINITY, f64::max);
+        let (min, max) = (numbers(&bounds["min"])[d], numbers(&bounds["max"])[d]);
+        assert!(min <= lo && lo - min < 1e-6, "dimension {d}: {min} vs {lo}");
+        assert!(max >= hi && max - hi < 1e-6, "dimension {d}: {max} vs {hi}");
+        // Every turn of the grid is an extremum of the answer (and no more).
+        // (The held stretch and the jump at its end are left out: a jump
+        // is no root of the derivative.)
+        let turns: Vec<f64> = (1..n - 1)
+            .filter(|&k| {
+                (values[k][d] - values[k - 1][d]) * (values[k + 1][d] - values[k][d]) < 0.0
+            })
+            .map(|k| t[k])
+            .filter(|&x| !(4.0..=4.5).contains(&x))
+            .collect();
+        let extrema = answers[1]["extrema"]["dimensions"][d].as_array().unwrap();
+        let interior: Vec<f64> = extrema
+            .iter()
+            .map(|e| e["t"].as_f64().unwrap())
+            .filter(|&x| !(4.0..=4.5).contains(&x))
+            .collect();
+        assert_eq!(
+            turns.len(),
+            interior.len(),
+            "dimension {d}: {turns:?} vs {extrema:?}"
+        );
+        for (a, b) in turns.iter().zip(&interior) {
+            assert!((a - b).abs() < 1e-3, "dimension {d}: {a} vs {b}");
+        }
+    }
+    let nearest = &answers[2]["nearest"];
+    let brute = values
+        .iter()
+        .map(|v| ((v[0] - point[0]).powi(2) + (v[1] - point[1]).powi(2)).sqrt())
+        .fold(f64::INFINITY, f64::min);
+    let got = nearest["distance"].as_f64().unwrap();
+    assert!(
+        got <= brute + 1e-12 && got > brute - 1e-4,
+        "{nearest} vs {brute}"
+    );
+    let length = sampled["length"].as_f64().unwrap();
+    assert!((answers[3]["length"]["length"].as_f64().unwrap() - length).abs() < 1e-9 * length);
+    // at_length agrees with the grid's arc length where it passes 3.
+    let s_grid = numbers(&sampled["arc_length"]);
+    let k = s_grid.partition_point(|&s| s < 3.0);
+    let at = numbers(&answers[4]["at_length"]["t"])[0];
+    assert!(
+        t[k - 1] <= at && at <= t[k],
+        "{at} vs [{}, {}]",
+        t[k - 1],
+        t[k]
+    );
+}
+
+#[tokio::test]
+async fn eased_segments_refuse_what_needs_polynomials() {
+    let s = start().await;
+    let curve = json!({
+        "method": "animation_curve",
+        "keyframes": [
+            {"t": 0, "value": 0},
+            {"t": 1, "value": 1, "interpolation": "elastic"},
+            {"t": 2, "value": 0}
+        ]
+    });
+    for (i, query) in ["bounds", "extrema", "nearest"].iter().enumerate() {
+        let mut body = curve.clone();
+        let q = if *query == "nearest" {
+            json!({"nearest": {"point": 0.5}})
+        } else {
+            json!({*query: {}})
+        };
+        body["queries"] = json!([{"length": {}}, q]);
+        let r = s.post("/v1/query", &body).await;
+        let problem = r.assert_problem(422, Some(&format!("/queries/1/{query}")));
+        let detail = problem["detail"].as_str().unwrap();
+        assert!(
+            detail.contains("segment 1") && detail.contains("elastic"),
+            "{i}: {detail}"
+        );
+    }
+    let mut body = curve.clone();
+    body["queries"] = json!([{"length": {}}, {"at_length": {"s": [0.5]}}]);
+    let r = s.post("/v1/query", &body).await;
+    assert_eq!(r.status, 200, "{}", r.text);
+}
