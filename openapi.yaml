@@ -4229,15 +4229,6 @@ components:
         - $ref: "#/components/schemas/CompositeBezierQueryRequest"
         - $ref: "#/components/schemas/BsplineQueryRequest"
         - $ref: "#/components/schemas/AnimationCurveQueryRequest"
-    RotationMethod:
-      description: How orientations are interpolated.
-      oneOf:
-        - type: string
-          const: slerp
-          description: Spherical linear interpolation between consecutive keys (C0).
-        - type: string
-          const: squad
-          description: "Shoemake's squad with tangents for uneven key spacing (C1 in t)."
     SampleRequest:
       description: "Body of `POST /v1/sample`."
       discriminator:

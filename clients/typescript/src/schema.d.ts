@@ -2958,8 +2958,6 @@ export interface components {
          *     order.
          */
         QueryRequest: components["schemas"]["StepQueryRequest"] | components["schemas"]["LinearQueryRequest"] | components["schemas"]["LagrangeQueryRequest"] | components["schemas"]["HermiteQueryRequest"] | components["schemas"]["QuadraticSplineQueryRequest"] | components["schemas"]["CubicSplineQueryRequest"] | components["schemas"]["MonotoneCubicQueryRequest"] | components["schemas"]["CatmullRomQueryRequest"] | components["schemas"]["KochanekBartelsQueryRequest"] | components["schemas"]["BezierQueryRequest"] | components["schemas"]["CompositeBezierQueryRequest"] | components["schemas"]["BsplineQueryRequest"] | components["schemas"]["AnimationCurveQueryRequest"];
-        /** @description How orientations are interpolated. */
-        RotationMethod: "slerp" | "squad";
         /** @description Body of `POST /v1/sample`. */
         SampleRequest: components["schemas"]["StepSampleRequest"] | components["schemas"]["LinearSampleRequest"] | components["schemas"]["LagrangeSampleRequest"] | components["schemas"]["HermiteSampleRequest"] | components["schemas"]["QuadraticSplineSampleRequest"] | components["schemas"]["CubicSplineSampleRequest"] | components["schemas"]["MonotoneCubicSampleRequest"] | components["schemas"]["CatmullRomSampleRequest"] | components["schemas"]["KochanekBartelsSampleRequest"] | components["schemas"]["BezierSampleRequest"] | components["schemas"]["CompositeBezierSampleRequest"] | components["schemas"]["BsplineSampleRequest"] | components["schemas"]["AnimationCurveSampleRequest"];
         /**
