@@ -159,6 +159,30 @@ impl Error {
         }
     }
 
+    /// The same error with its pointer rewritten by `fix` (an inner
+    /// request's fields named as the outer request's).
+    pub fn map_pointer(self, fix: impl Fn(String) -> String) -> Self {
+        match self {
+            Error::InvalidJson { detail, pointer } => Error::InvalidJson {
+                detail,
+                pointer: pointer.map(fix),
+            },
+            Error::Schema { detail, pointer } => Error::Schema {
+                detail,
+                pointer: pointer.map(fix),
+            },
+            Error::TooLarge { detail, pointer } => Error::TooLarge {
+                detail,
+                pointer: pointer.map(fix),
+            },
+            Error::Unprocessable { detail, pointer } => Error::Unprocessable {
+                detail,
+                pointer: pointer.map(fix),
+            },
+            other => other,
+        }
+    }
+
     /// The JSON Pointer (RFC 6901) to the offending field, when there is one.
     pub fn pointer(&self) -> Option<&str> {
         match self {

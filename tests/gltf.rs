@@ -589,6 +589,16 @@ async fn what_gltf_cannot_hold_is_refused_clearly() {
     )
     .await;
     r.assert_problem(400, Some("/gltf/loop"));
+    // Out-of-range options are refused whatever the answer's representation.
+    let r = s
+        .post("/v1/camera-path", &camera(json!({"znear": 0})))
+        .await;
+    r.assert_problem(422, Some("/gltf/znear"));
+    let flat = json!({"method": "linear", "keyframes": [{"t": 0, "value": 0}, {"t": 1, "value": 1}],
+        "gltf": {"zfar": 1e-9}});
+    s.post("/v1/sample", &flat)
+        .await
+        .assert_problem(422, Some("/gltf/zfar"));
     // glTF animations start at 0.
     let early = json!({"method": "linear", "keyframes": [{"t": -1, "value": [0, 0, 0]}, {"t": 1, "value": [1, 1, 1]}]});
     let r = ask(&s, "/v1/sample", "model/gltf+json", &early).await;

@@ -127,21 +127,7 @@ fn repoint(e: Error) -> Error {
         }
         p
     };
-    match e {
-        Error::Unprocessable { detail, pointer } => Error::Unprocessable {
-            detail,
-            pointer: pointer.map(fix),
-        },
-        Error::Schema { detail, pointer } => Error::Schema {
-            detail,
-            pointer: pointer.map(fix),
-        },
-        Error::TooLarge { detail, pointer } => Error::TooLarge {
-            detail,
-            pointer: pointer.map(fix),
-        },
-        other => other,
-    }
+    e.map_pointer(fix)
 }
 
 /// The position method when the request names none: centripetal Catmull-Rom
@@ -220,6 +206,7 @@ impl CameraPlan {
         }
         let up = (up / largest).normalize();
         rig_options_apply(&req)?;
+        super::gltf::check_options(req.gltf.as_ref())?;
         let mut times = Vec::with_capacity(n);
         let mut quats = Vec::with_capacity(n);
         for (i, key) in req.keyframes.iter().enumerate() {
@@ -637,17 +624,7 @@ fn target_error(e: Error) -> Error {
         }
         p
     };
-    match e {
-        Error::Unprocessable { detail, pointer } => Error::Unprocessable {
-            detail,
-            pointer: pointer.map(fix),
-        },
-        Error::Schema { detail, pointer } => Error::Schema {
-            detail,
-            pointer: pointer.map(fix),
-        },
-        other => other,
-    }
+    e.map_pointer(fix)
 }
 
 /// `follow`: the frames along the path and how they lean.

@@ -265,20 +265,58 @@ fn document(
     }
 }
 
-/// Names are echoed into the document: bounded.
-fn name(given: Option<&String>, default: &str, pointer: &str) -> Result<String, Error> {
-    match given {
-        Some(n) if n.chars().count() > 256 => Err(Error::unprocessable(
-            pointer,
-            "a glTF name here is at most 256 characters",
-        )),
-        Some(n) => Ok(n.clone()),
-        None => Ok(default.to_string()),
+/// The camera's near plane when the request gives none.
+pub const DEFAULT_ZNEAR: f64 = 0.1;
+/// The longest name echoed into a document.
+const MAX_NAME: usize = 256;
+
+/// Refuses `gltf` options out of their range, whatever representation the
+/// request asks for (the schema says so for every answer).
+pub fn check_options(options: Option<&GltfOptions>) -> Result<(), Error> {
+    let Some(options) = options else {
+        return Ok(());
+    };
+    for (name, pointer) in [
+        (&options.node, "/gltf/node"),
+        (&options.animation, "/gltf/animation"),
+    ] {
+        if name.as_ref().is_some_and(|n| n.chars().count() > MAX_NAME) {
+            return Err(Error::unprocessable(
+                pointer,
+                format!("a glTF name here is at most {MAX_NAME} characters"),
+            ));
+        }
     }
+    for (value, pointer) in [
+        (options.znear, "/gltf/znear"),
+        (options.zfar, "/gltf/zfar"),
+        (options.aspect_ratio, "/gltf/aspect_ratio"),
+    ] {
+        if let Some(v) = value.filter(|&v| v <= 0.0) {
+            return Err(Error::unprocessable(
+                pointer,
+                format!("must be greater than 0, got {v:?}"),
+            ));
+        }
+    }
+    let znear = options.znear.unwrap_or(DEFAULT_ZNEAR);
+    if let Some(zfar) = options.zfar.filter(|&f| f <= znear) {
+        return Err(Error::unprocessable(
+            "/gltf/zfar",
+            format!("zfar must be greater than znear ({znear:?}), got {zfar:?}"),
+        ));
+    }
+    Ok(())
+}
+
+/// A name from the request (checked by [`check_options`]) or the default.
+fn name(given: Option<&String>, default: &str) -> String {
+    given.cloned().unwrap_or_else(|| default.to_string())
 }
 
 /// A 3-D curve as a node with a `translation` channel.
 pub fn sample_asset(plan: &SamplePlan, options: Option<&GltfOptions>) -> Result<GltfAsset, Error> {
+    check_options(options)?;
     let default = GltfOptions::default();
     let options = options.unwrap_or(&default);
     let curve = plan.curve.as_ref();
@@ -305,8 +343,8 @@ pub fn sample_asset(plan: &SamplePlan, options: Option<&GltfOptions>) -> Result<
             }
         }
     };
-    let node = json!({"name": name(options.node.as_ref(), "curve", "/gltf/node")?});
-    let animation = name(options.animation.as_ref(), "inbetween", "/gltf/animation")?;
+    let node = json!({"name": name(options.node.as_ref(), "curve")});
+    let animation = name(options.animation.as_ref(), "inbetween");
     Ok(document(vec![channel], node, None, &animation, plan.fps()))
 }
 
@@ -319,25 +357,8 @@ pub fn camera_asset(
 ) -> Result<GltfAsset, Error> {
     let default = GltfOptions::default();
     let options = options.unwrap_or(&default);
-    for (value, pointer) in [
-        (options.znear, "/gltf/znear"),
-        (options.zfar, "/gltf/zfar"),
-        (options.aspect_ratio, "/gltf/aspect_ratio"),
-    ] {
-        if let Some(v) = value.filter(|&v| v <= 0.0) {
-            return Err(Error::unprocessable(
-                pointer,
-                format!("must be greater than 0, got {v:?}"),
-            ));
-        }
-    }
-    let znear = options.znear.unwrap_or(0.1);
-    if let Some(zfar) = options.zfar.filter(|&f| f <= znear) {
-        return Err(Error::unprocessable(
-            "/gltf/zfar",
-            format!("zfar must be greater than znear ({znear:?}), got {zfar:?}"),
-        ));
-    }
+    check_options(Some(options))?;
+    let znear = options.znear.unwrap_or(DEFAULT_ZNEAR);
     let position = plan.position();
     let in_time = !options.bake && position.in_time();
     let frames = plan.chunk(0..plan.len(), &mut CameraCursors::default(), deadline)?;
@@ -432,13 +453,12 @@ pub fn camera_asset(
     if let Some(aspect) = options.aspect_ratio {
         perspective["aspectRatio"] = json!(aspect);
     }
-    let mut node =
-        json!({"name": name(options.node.as_ref(), "camera", "/gltf/node")?, "camera": 0});
+    let mut node = json!({"name": name(options.node.as_ref(), "camera"), "camera": 0});
     if let Some(f) = first {
         node["translation"] = json!(f.position);
         node["rotation"] = json!(f.orientation);
     }
-    let animation = name(options.animation.as_ref(), "inbetween", "/gltf/animation")?;
+    let animation = name(options.animation.as_ref(), "inbetween");
     Ok(document(
         channels,
         node,

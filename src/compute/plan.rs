@@ -124,6 +124,7 @@ impl SamplePlan {
         deadline: Deadline,
         default_domain: Option<[f64; 2]>,
     ) -> Result<Self, Error> {
+        super::gltf::check_options(req.gltf.as_ref())?;
         let (method, built, map) = build(req.curve(), limits, default_domain, req.extrapolate)?;
         let keys = req
             .keyframes

@@ -7,39 +7,16 @@
 //
 // Environment: CHROMIUM  browser binary (default /usr/bin/chromium)
 
-import { spawn } from "node:child_process";
 import { readFile } from "node:fs/promises";
 import { createServer } from "node:http";
 import { resolve } from "node:path";
-import { createInterface } from "node:readline";
 import { pathToFileURL } from "node:url";
 import { chromium } from "playwright-core";
+import { limit, startServer, stopServer } from "./server.mjs";
 
 const binary = process.argv[2] ?? "target/debug/inbetween";
 const modulePath = resolve(process.argv[3] ?? "clients/typescript/dist/index.js");
 const browserPath = process.env.CHROMIUM ?? "/usr/bin/chromium";
-
-const limit = (ms, what) =>
-  new Promise((_, reject) => setTimeout(() => reject(new Error(`timed out: ${what}`)), ms).unref());
-
-function startServer() {
-  const server = spawn(binary, ["--addr", "127.0.0.1:0", "--log-format", "json", "--log", "warn,inbetween=info"], {
-    stdio: ["ignore", "pipe", "inherit"],
-  });
-  const address = new Promise((resolve, reject) => {
-    server.on("error", reject);
-    server.on("exit", code => reject(new Error(`server exited with ${code}`)));
-    createInterface({ input: server.stdout }).on("line", line => {
-      try {
-        const entry = JSON.parse(line);
-        if (entry.fields?.message === "inbetween listening") resolve(entry.fields.addr);
-      } catch {
-        // not a log line of ours
-      }
-    });
-  });
-  return { server, address: Promise.race([address, limit(30000, "server start")]) };
-}
 
 // The checks, self-contained: they run in Node and, as source text, in the page.
 // `client` is the module's namespace, `base` the server's origin; the lines
@@ -221,7 +198,7 @@ async function inBrowser(browser, base) {
 }
 
 async function run() {
-  const { server, address } = startServer();
+  const { server, address } = startServer(binary);
   let browser;
   const results = [];
   try {
@@ -250,9 +227,7 @@ async function run() {
     }
   } finally {
     if (browser) await browser.close();
-    const exited = new Promise(resolve => server.once("exit", resolve));
-    server.kill("SIGTERM");
-    await Promise.race([exited, new Promise(resolve => setTimeout(resolve, 5000).unref())]);
+    await stopServer(server);
   }
   return results;
 }

@@ -18,13 +18,12 @@
 //
 // Environment: CHROMIUM  browser binary (default /usr/bin/chromium)
 
-import { spawn } from "node:child_process";
 import { readFile } from "node:fs/promises";
 import { createServer } from "node:http";
-import { createInterface } from "node:readline";
 import { fileURLToPath } from "node:url";
 import path from "node:path";
 import { chromium } from "playwright-core";
+import { limit, startServer, stopServer } from "./server.mjs";
 import validator from "gltf-validator";
 
 const binary = process.argv[2] ?? "target/debug/inbetween";
@@ -32,28 +31,6 @@ const browserPath = process.env.CHROMIUM ?? "/usr/bin/chromium";
 const here = path.dirname(fileURLToPath(import.meta.url));
 const TOLERANCE = 1e-5;
 const EPS = 1e-4;
-
-const limit = (ms, what) =>
-  new Promise((_, reject) => setTimeout(() => reject(new Error(`timed out: ${what}`)), ms).unref());
-
-function startServer() {
-  const server = spawn(binary, ["--addr", "127.0.0.1:0", "--log-format", "json", "--log", "warn,inbetween=info"], {
-    stdio: ["ignore", "pipe", "inherit"],
-  });
-  const address = new Promise((resolve, reject) => {
-    server.on("error", reject);
-    server.on("exit", code => reject(new Error(`server exited with ${code}`)));
-    createInterface({ input: server.stdout }).on("line", line => {
-      try {
-        const entry = JSON.parse(line);
-        if (entry.fields?.message === "inbetween listening") resolve(entry.fields.addr);
-      } catch {
-        // not a log line of ours
-      }
-    });
-  });
-  return { server, address: Promise.race([address, limit(30000, "server start")]) };
-}
 
 const KEYS = [
   { t: 0, value: [0, 0, 0] },
@@ -218,7 +195,7 @@ function compare(name, want, got) {
 }
 
 async function run() {
-  const { server, address } = startServer();
+  const { server, address } = startServer(binary);
   let browser;
   let pageServer;
   let failed = 0;
@@ -262,9 +239,7 @@ async function run() {
   } finally {
     if (browser) await browser.close();
     if (pageServer) pageServer.server.close();
-    const exited = new Promise(resolve => server.once("exit", resolve));
-    server.kill("SIGTERM");
-    await Promise.race([exited, new Promise(resolve => setTimeout(resolve, 5000).unref())]);
+    await stopServer(server);
   }
   return failed;
 }

@@ -12,36 +12,13 @@
 //
 // Environment: CHROMIUM  browser binary (default /usr/bin/chromium)
 
-import { spawn } from "node:child_process";
-import { createInterface } from "node:readline";
 import { chromium } from "playwright-core";
+import { limit, startServer, stopServer } from "./server.mjs";
 
 const binary = process.argv[2] ?? "target/debug/inbetween";
 const browserPath = process.env.CHROMIUM ?? "/usr/bin/chromium";
 const TOLERANCE = 1e-4;
 const DURATION = 1000;
-
-const limit = (ms, what) =>
-  new Promise((_, reject) => setTimeout(() => reject(new Error(`timed out: ${what}`)), ms).unref());
-
-function startServer() {
-  const server = spawn(binary, ["--addr", "127.0.0.1:0", "--log-format", "json", "--log", "warn,inbetween=info"], {
-    stdio: ["ignore", "pipe", "inherit"],
-  });
-  const address = new Promise((resolve, reject) => {
-    server.on("error", reject);
-    server.on("exit", code => reject(new Error(`server exited with ${code}`)));
-    createInterface({ input: server.stdout }).on("line", line => {
-      try {
-        const entry = JSON.parse(line);
-        if (entry.fields?.message === "inbetween listening") resolve(entry.fields.addr);
-      } catch {
-        // not a log line of ours
-      }
-    });
-  });
-  return { server, address: Promise.race([address, limit(30000, "server start")]) };
-}
 
 // CSS easing keywords as the cubic-bezier() they are (CSS Easing Level 1).
 const KEYWORDS = {
@@ -126,7 +103,7 @@ async function serviceValues(base, frames) {
 }
 
 async function run() {
-  const { server, address } = startServer();
+  const { server, address } = startServer(binary);
   let browser;
   let failed = 0;
   try {
@@ -161,9 +138,7 @@ async function run() {
     }
   } finally {
     if (browser) await browser.close();
-    const exited = new Promise(resolve => server.once("exit", resolve));
-    server.kill("SIGTERM");
-    await Promise.race([exited, new Promise(resolve => setTimeout(resolve, 5000).unref())]);
+    await stopServer(server);
   }
   return failed;
 }
