@@ -1,12 +1,17 @@
 //! Arc length `s(t) = integral |C'(t)| dt` (course notes, "parametrización
 //! por longitud de arco") and its inverse, for any curve.
 //!
-//! Each segment is integrated by adaptive 8-point Gauss–Legendre: an
-//! interval is accepted when its value agrees with the sum over its halves to
-//! 1e-13 of the segment's length, and its halves become leaves of the table.
-//! The inverse `t(s)` finds the leaf, then solves `s(t) = s` by Newton
-//! (the derivative is the speed) inside the leaf's bracket, bisecting
-//! whenever Newton would leave it or the speed vanishes (flat spots, cusps).
+//! Each segment's speed is interpolated at 17 Chebyshev–Lobatto points (a
+//! degree-16 Chebyshev series, Trefethen, "Approximation Theory and
+//! Approximation Practice", ch. 3) and integrated term by term; a segment
+//! whose last two coefficients are not below 1e-13 of its largest is halved,
+//! and the pieces that converge are the table's leaves. Distances and their
+//! inverse then cost no evaluation of the curve: `s(t)` is the leaf's
+//! integral series at t (Clenshaw), and `t(s)` solves `s(t) = s` by Newton
+//! on the series (the derivative is the speed series) inside the leaf,
+//! bisecting whenever Newton would leave it or the speed vanishes (flat
+//! spots, cusps). An extended piece beyond the domain is integrated by
+//! adaptive 8-point Gauss–Legendre ([`piece_length`]).
 
 use std::time::Instant;
 
@@ -40,20 +45,34 @@ const TOLERANCE: f64 = 1e-13;
 /// by a polynomial piece; the bound keeps a pathological input finite).
 const MAX_DEPTH: u32 = 24;
 
-/// One accepted interval of a segment and the distance before it.
+/// Chebyshev degree of a leaf's speed (17 evaluations per leaf).
+const DEGREE: usize = 16;
+/// Coefficients kept per leaf: the speed's (DEGREE + 1), its integral's
+/// (DEGREE + 2), then the inverse's (DEGREE + 1).
+const PER_LEAF: usize = 3 * DEGREE + 4;
+
+/// One accepted interval of a segment, the distance before it, and where
+/// its Chebyshev series are.
 #[derive(Debug, Clone, Copy)]
 struct Leaf {
     t0: f64,
     t1: f64,
-    segment: usize,
     s0: f64,
     length: f64,
+    /// How many terms of the inverse series count (those beyond are below
+    /// 1e-16 of its largest); 0 when it did not converge (`parameter_at`
+    /// then solves by Newton on the integral series).
+    inverse: usize,
 }
 
-/// The arc-length table of a curve over its domain.
+/// The arc-length table of a curve over its domain: per leaf, the speed as
+/// a Chebyshev series in `x = (2t - t0 - t1) / (t1 - t0)` and the distance
+/// from the leaf's start as that series' integral.
 #[derive(Debug, Clone)]
 pub struct ArcLengthTable {
     leaves: Vec<Leaf>,
+    /// `PER_LEAF` numbers per leaf.
+    series: Vec<f64>,
     length: f64,
     domain: [f64; 2],
 }
@@ -224,16 +243,180 @@ fn locate(leaves: &[Leaf], key: impl Fn(&Leaf) -> f64, x: f64, cursor: &mut usiz
     i
 }
 
+/// `sum c_k T_k(x)` by Clenshaw's recurrence.
+fn clenshaw(c: &[f64], x: f64) -> f64 {
+    let (mut b1, mut b2) = (0.0, 0.0);
+    for &ck in c[1..].iter().rev() {
+        let b0 = ck + 2.0 * x * b1 - b2;
+        b2 = b1;
+        b1 = b0;
+    }
+    c[0] + x * b1 - b2
+}
+
+/// `cos(pi j k / DEGREE)` for the Chebyshev–Lobatto transform.
+fn cosines() -> [[f64; DEGREE + 1]; DEGREE + 1] {
+    let mut c = [[0.0; DEGREE + 1]; DEGREE + 1];
+    for (j, row) in c.iter_mut().enumerate() {
+        for (k, x) in row.iter_mut().enumerate() {
+            *x = (std::f64::consts::PI * ((j * k) % (2 * DEGREE)) as f64 / DEGREE as f64).cos();
+        }
+    }
+    c
+}
+
+/// The Chebyshev coefficients of the interpolant through `f[j]` at the
+/// Chebyshev–Lobatto points `cos(pi j / DEGREE)`.
+fn coefficients(f: &[f64; DEGREE + 1], cos: &[[f64; DEGREE + 1]; DEGREE + 1], out: &mut [f64]) {
+    let n = DEGREE as f64;
+    for (k, ck) in out.iter_mut().enumerate() {
+        let mut sum = 0.5 * (f[0] + f[DEGREE] * cos[DEGREE][k]);
+        for j in 1..DEGREE {
+            sum += f[j] * cos[j][k];
+        }
+        *ck = 2.0 / n * sum;
+    }
+    out[0] *= 0.5;
+    out[DEGREE] *= 0.5;
+}
+
+/// `sum a_k T_k(x)` and `sum b_k T_k(x)` together (two independent
+/// Clenshaw recurrences in one loop); `b` is one longer than `a`.
+fn clenshaw2(a: &[f64], b: &[f64], x: f64) -> (f64, f64) {
+    let n = b.len() - 1;
+    let (mut a1, mut a2, mut b1, mut b2) = (0.0, 0.0, b[n], 0.0);
+    for k in (1..n).rev() {
+        let a0 = a[k] + 2.0 * x * a1 - a2;
+        let b0 = b[k] + 2.0 * x * b1 - b2;
+        a2 = a1;
+        a1 = a0;
+        b2 = b1;
+        b1 = b0;
+    }
+    (a[0] + x * a1 - a2, b[0] + x * b1 - b2)
+}
+
+/// Solves `integral(x) = r` for x in [lo, hi] from `x`, by Newton on the
+/// series (the derivative `half * speed`), bisecting whenever Newton would
+/// leave the bracket; stops at `tolerance` in distance.
+fn solve(
+    speed_c: &[f64],
+    integral: &[f64],
+    half: f64,
+    r: f64,
+    (mut lo, mut hi): (f64, f64),
+    mut x: f64,
+    tolerance: f64,
+) -> f64 {
+    for _ in 0..100 {
+        let (v, s) = clenshaw2(speed_c, integral, x);
+        let f = s - r;
+        if f.abs() <= tolerance {
+            break;
+        }
+        if f > 0.0 {
+            hi = x;
+        } else {
+            lo = x;
+        }
+        let newton = x - f / (half * v);
+        x = if v > 0.0 && newton > lo && newton < hi {
+            newton
+        } else {
+            0.5 * (lo + hi)
+        };
+        if hi - lo <= 4.0 * f64::EPSILON {
+            break;
+        }
+    }
+    x
+}
+
+/// The speed on `[a, b]` of one segment as a Chebyshev series (interpolated
+/// at the `DEGREE + 1` Chebyshev–Lobatto points), its integral from `a`
+/// scaled to t, and the inverse `x(y)` of the distance (y in [-1, 1] over
+/// the leaf's length) as a series through its values at the same points.
+/// Returns the length and the inverse's terms that count (0: it did not
+/// converge).
+fn leaf_series(
+    curve: &dyn Curve,
+    segment: usize,
+    (a, b): (f64, f64),
+    cos: &[[f64; DEGREE + 1]; DEGREE + 1],
+    out: &mut [f64; PER_LEAF],
+) -> (f64, usize) {
+    let (mid, half) = (0.5 * (a + b), 0.5 * (b - a));
+    let mut f = [0.0; DEGREE + 1];
+    for (j, fj) in f.iter_mut().enumerate() {
+        *fj = speed(curve, segment, mid + half * cos[j][1]);
+    }
+    let (speed_c, rest) = out.split_at_mut(DEGREE + 1);
+    let (integral, inverse) = rest.split_at_mut(DEGREE + 2);
+    coefficients(&f, cos, speed_c);
+    // Integral of sum a_k T_k: A_k = (c a_{k-1} - a_{k+1}) / (2k), c = 2 for
+    // k = 1; A_0 makes it 0 at x = -1; times dt/dx = half.
+    let a_at = |k: usize| if k <= DEGREE { speed_c[k] } else { 0.0 };
+    let mut at_start = 0.0;
+    for k in 1..=DEGREE + 1 {
+        let c = if k == 1 { 2.0 } else { 1.0 };
+        integral[k] = half * (c * a_at(k - 1) - a_at(k + 1)) / (2.0 * k as f64);
+        at_start += if k % 2 == 1 {
+            -integral[k]
+        } else {
+            integral[k]
+        };
+    }
+    integral[0] = -at_start;
+    let length: f64 = integral.iter().sum();
+    if !(length > 0.0 && length.is_finite() && converged(speed_c)) {
+        return (length, 0);
+    }
+    // The inverse at y_j = cos(pi j / n), from y = -1 (j = n) up, each
+    // solve started from the one before.
+    let mut g = [0.0; DEGREE + 1];
+    g[DEGREE] = -1.0;
+    g[0] = 1.0;
+    let mut x = -1.0;
+    let tolerance = 1e-15 * length;
+    for j in (1..DEGREE).rev() {
+        let r = 0.5 * (cos[j][1] + 1.0) * length;
+        x = solve(speed_c, integral, half, r, (x, 1.0), x, tolerance);
+        g[j] = x;
+    }
+    coefficients(&g, cos, inverse);
+    if !converged(inverse) {
+        return (length, 0);
+    }
+    let largest = inverse.iter().fold(0.0_f64, |m, c| m.max(c.abs()));
+    let terms = inverse
+        .iter()
+        .rposition(|c| c.abs() > 1e-16 * largest)
+        .map_or(1, |k| k + 1);
+    (length, terms)
+}
+
+/// Whether a leaf's speed series has converged: its last two coefficients
+/// are below `TOLERANCE` of its largest (the interpolant then matches the
+/// speed, and its integral the length, to about that).
+fn converged(speed_c: &[f64]) -> bool {
+    let largest = speed_c.iter().fold(0.0_f64, |m, c| m.max(c.abs()));
+    speed_c[DEGREE - 1].abs() + speed_c[DEGREE].abs() <= TOLERANCE * largest
+}
+
 impl ArcLengthTable {
-    /// Integrates every segment of `curve`.
+    /// Integrates every segment of `curve`: a segment whose speed series
+    /// has not converged is halved, down to `MAX_DEPTH`.
     pub fn new(curve: &dyn Curve, deadline: Instant) -> Result<Self, ArcLengthError> {
         let breaks = curve.breaks();
-        let mut leaves = Vec::with_capacity(8 * curve.segment_count());
+        let mut leaves = Vec::with_capacity(curve.segment_count());
+        let mut series = Vec::with_capacity(PER_LEAF * curve.segment_count());
         let mut s = 0.0;
-        let mut parts = Vec::new();
-        // A leaf costs two 8-point quadratures: costly curves get fewer.
-        let affordable = super::WORK_BUDGET / (16.0 * curve.cost().max(1.0));
+        let cos = cosines();
+        // A leaf costs DEGREE + 1 evaluations: costly curves get fewer.
+        let affordable = super::WORK_BUDGET / ((DEGREE + 1) as f64 * curve.cost().max(1.0));
         let mut budget = Budget::new(deadline, MAX_LEAVES.min(affordable as usize));
+        let mut stack: Vec<(f64, f64, u32)> = Vec::new();
+        let mut buffer = [0.0; PER_LEAF];
         for segment in 0..curve.segment_count() {
             if segment % 256 == 255 && Instant::now() > deadline {
                 return Err(ArcLengthError::TimedOut);
@@ -242,34 +425,39 @@ impl ArcLengthTable {
             if b <= a {
                 continue;
             }
-            let whole = gauss(curve, segment, a, b);
-            if !whole.is_finite() {
-                return Err(ArcLengthError::NotFinite);
-            }
-            parts.clear();
-            adaptive(
-                curve,
-                segment,
-                (a, b),
-                whole,
-                TOLERANCE * whole,
-                0,
-                &mut budget,
-                &mut parts,
-            )?;
-            for &(t0, t1, length) in &parts {
+            // Depth first, left before right, so leaves stay in order.
+            stack.push((a, b, 0));
+            while let Some((lo, hi, depth)) = stack.pop() {
+                let (length, inverse) = leaf_series(curve, segment, (lo, hi), &cos, &mut buffer);
+                if !length.is_finite() {
+                    return Err(ArcLengthError::NotFinite);
+                }
+                let m = 0.5 * (lo + hi);
+                let split = !converged(&buffer[..=DEGREE])
+                    && depth < MAX_DEPTH
+                    && m > lo
+                    && m < hi
+                    && budget.may_split()?;
+                if split {
+                    stack.push((m, hi, depth + 1));
+                    stack.push((lo, m, depth + 1));
+                    continue;
+                }
+                budget.leaves = budget.leaves.saturating_sub(1);
                 leaves.push(Leaf {
-                    t0,
-                    t1,
-                    segment,
+                    t0: lo,
+                    t1: hi,
                     s0: s,
                     length,
+                    inverse,
                 });
+                series.extend_from_slice(&buffer);
                 s += length;
             }
         }
         Ok(Self {
             leaves,
+            series,
             length: s,
             domain: curve.domain(),
         })
@@ -280,8 +468,16 @@ impl ArcLengthTable {
         self.length
     }
 
+    /// Leaf i's speed, integral and inverse series.
+    fn series(&self, i: usize) -> (&[f64], &[f64], &[f64]) {
+        let all = &self.series[PER_LEAF * i..PER_LEAF * (i + 1)];
+        let (speed_c, rest) = all.split_at(DEGREE + 1);
+        let (integral, inverse) = rest.split_at(DEGREE + 2);
+        (speed_c, integral, inverse)
+    }
+
     /// The distance from the start to parameter `t` in the domain.
-    pub fn distance_at(&self, curve: &dyn Curve, t: f64, cursor: &mut usize) -> f64 {
+    pub fn distance_at(&self, _curve: &dyn Curve, t: f64, cursor: &mut usize) -> f64 {
         if self.leaves.is_empty() || t <= self.domain[0] {
             return 0.0;
         }
@@ -290,11 +486,14 @@ impl ArcLengthTable {
         }
         let i = locate(&self.leaves, |l| l.t0, t, cursor);
         let leaf = &self.leaves[i];
-        leaf.s0 + gauss(curve, leaf.segment, leaf.t0, t)
+        let x = ((2.0 * t - leaf.t0 - leaf.t1) / (leaf.t1 - leaf.t0)).clamp(-1.0, 1.0);
+        leaf.s0 + clenshaw(self.series(i).1, x)
     }
 
-    /// The parameter at distance `s` from the start (`s` clamped to [0, L]).
-    pub fn parameter_at(&self, curve: &dyn Curve, s: f64, cursor: &mut usize) -> f64 {
+    /// The parameter at distance `s` from the start (`s` clamped to [0, L]):
+    /// Newton on the leaf's integral series (its derivative the speed
+    /// series), bisecting whenever Newton would leave the bracket.
+    pub fn parameter_at(&self, _curve: &dyn Curve, s: f64, cursor: &mut usize) -> f64 {
         let [a, b] = self.domain;
         if self.leaves.is_empty() || s <= 0.0 {
             return a;
@@ -308,31 +507,16 @@ impl ArcLengthTable {
         if leaf.length <= 0.0 {
             return leaf.t0;
         }
-        let (mut lo, mut hi) = (leaf.t0, leaf.t1);
-        let mut t = leaf.t0 + (target / leaf.length).clamp(0.0, 1.0) * (leaf.t1 - leaf.t0);
-        let tolerance = 1e-14 * self.length.max(f64::MIN_POSITIVE);
-        for _ in 0..100 {
-            let f = gauss(curve, leaf.segment, leaf.t0, t) - target;
-            if f.abs() <= tolerance {
-                break;
-            }
-            if f > 0.0 {
-                hi = t;
-            } else {
-                lo = t;
-            }
-            let v = speed(curve, leaf.segment, t);
-            let newton = t - f / v;
-            t = if v > 0.0 && newton > lo && newton < hi {
-                newton
-            } else {
-                0.5 * (lo + hi)
-            };
-            if hi - lo <= 4.0 * f64::EPSILON * hi.abs().max(lo.abs()) {
-                break;
-            }
-        }
-        t
+        let (speed_c, integral, inverse) = self.series(i);
+        let half = 0.5 * (leaf.t1 - leaf.t0);
+        let y = (2.0 * target / leaf.length - 1.0).clamp(-1.0, 1.0);
+        let x = if leaf.inverse > 0 {
+            clenshaw(&inverse[..leaf.inverse], y).clamp(-1.0, 1.0)
+        } else {
+            let tolerance = 1e-14 * self.length.max(f64::MIN_POSITIVE);
+            solve(speed_c, integral, half, target, (-1.0, 1.0), y, tolerance)
+        };
+        (leaf.t0 + half * (x + 1.0)).clamp(leaf.t0, leaf.t1)
     }
 }
 
@@ -340,6 +524,62 @@ impl ArcLengthTable {
 mod tests {
     use super::*;
     use crate::curve::bezier::BezierSpline;
+    use crate::curve::hermite::from_slopes;
+
+    #[test]
+    fn distances_and_inverse_agree_with_gauss_legendre() {
+        // Uneven speeds, a segment that nearly stops (a slope of 1e-6 at a
+        // key: its speed has a near-zero), and one that backtracks.
+        let p = |x: f64, y: f64, z: f64| [x, y, z, 0.0];
+        let ts = [0.0, 0.5, 2.0, 2.2, 4.0, 7.0];
+        let values = [
+            p(0.0, 0.0, 0.0),
+            p(1.0, 2.0, 0.5),
+            p(3.0, 1.0, -1.0),
+            p(3.1, 1.0, -1.0),
+            p(1.0, 4.0, 2.0),
+            p(6.0, 0.0, 0.0),
+        ];
+        let slopes = [
+            p(1.0, 0.0, 0.0),
+            p(2.0, 1.0, 0.0),
+            p(1e-6, 0.0, 0.0),
+            p(0.5, -3.0, 1.0),
+            p(-2.0, 1.0, 0.0),
+            p(0.0, 0.0, 1.0),
+        ];
+        let c = from_slopes(&ts, &values, &slopes, 3);
+        let far = Instant::now() + std::time::Duration::from_secs(60);
+        let table = ArcLengthTable::new(&c, far).unwrap();
+        // The independent reference: adaptive 8-point Gauss-Legendre per segment.
+        let before: Vec<f64> = (0..ts.len())
+            .scan(0.0, |acc, i| {
+                let here = *acc;
+                if i + 1 < ts.len() {
+                    *acc += piece_length(&c, i, ts[i], ts[i + 1], far).unwrap();
+                }
+                Some(here)
+            })
+            .collect();
+        let reference = |t: f64| {
+            let i = ts.partition_point(|&k| k <= t).clamp(1, ts.len() - 1) - 1;
+            before[i] + piece_length(&c, i, ts[i], t, far).unwrap()
+        };
+        let total = before[ts.len() - 1];
+        assert!((table.length() - total).abs() <= 1e-13 * total);
+        let (mut c1, mut c2) = (0, 0);
+        for k in 0..=2000 {
+            let s = total * k as f64 / 2000.0;
+            let t = table.parameter_at(&c, s, &mut c1);
+            assert!(
+                (reference(t) - s).abs() <= 1e-12 * total,
+                "s {s}: t {t} is at {}",
+                reference(t)
+            );
+            let tk = 7.0 * k as f64 / 2000.0;
+            assert!((table.distance_at(&c, tk, &mut c2) - reference(tk)).abs() <= 1e-12 * total);
+        }
+    }
 
     #[test]
     fn parabola_length_and_inverse() {
