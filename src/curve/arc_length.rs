@@ -108,6 +108,23 @@ fn gauss(curve: &dyn Curve, segment: usize, a: f64, b: f64) -> f64 {
         .sum::<f64>()
 }
 
+/// Whether the velocity reverses between an end of `[a, b]` and the
+/// nearest node of its halves' quadratures (a 1-D turn, a cusp): there the
+/// speed has a corner that no node of the whole or of the halves sees, so
+/// the two agree on the wrong value (a turn in the last 1% of a 1-D
+/// segment was integrated as if the curve went on).
+fn turns_near_ends(curve: &dyn Curve, segment: usize, a: f64, b: f64) -> bool {
+    let dim = curve.dimension();
+    let velocity = |t: f64| curve.evaluate(segment, t, Order::First).d1;
+    let reverses = |end: f64, node: f64| {
+        let (u, v) = (velocity(end), velocity(node));
+        (0..dim).map(|d| u[d] * v[d]).sum::<f64>() < 0.0
+    };
+    // The outermost node of a half: 0.5 * (1 - 0.9603) of the half from the end.
+    let inset = 0.25 * (b - a) * (1.0 + NODES[0]);
+    reverses(a, a + inset) || reverses(b, b - inset)
+}
+
 /// What one integration may spend: a deadline, and a number of leaves
 /// (which bounds both memory and time whatever the integrand).
 struct Budget {
@@ -158,7 +175,8 @@ fn adaptive(
     if !(left + right).is_finite() {
         return Err(ArcLengthError::NotFinite);
     }
-    let converged = (left + right - whole).abs() <= tolerance;
+    let converged =
+        (left + right - whole).abs() <= tolerance && !turns_near_ends(curve, segment, a, b);
     if converged || depth >= MAX_DEPTH || m <= a || m >= b || !budget.may_split()? {
         out.push((a, m, left));
         out.push((m, b, right));
@@ -579,6 +597,32 @@ mod tests {
             let tk = 7.0 * k as f64 / 2000.0;
             assert!((table.distance_at(&c, tk, &mut c2) - reference(tk)).abs() <= 1e-12 * total);
         }
+    }
+
+    #[test]
+    fn a_turn_close_to_an_end_is_not_missed() {
+        // y(u) = u^2 / 2 - 0.995 u turns at u = 0.995, past every
+        // Gauss node of [0, 1] and of its halves: L = 0.995^2/2 + 0.005^2/2,
+        // not |y(1) - y(0)| = 0.495.
+        let c = BezierSpline::single(
+            vec![
+                [0.0, 0.0, 0.0, 0.0],
+                [-0.4975, 0.0, 0.0, 0.0],
+                [-0.495, 0.0, 0.0, 0.0],
+            ],
+            1,
+            [0.0, 1.0],
+        );
+        let far = Instant::now() + std::time::Duration::from_secs(60);
+        let table = ArcLengthTable::new(&c, far).unwrap();
+        let exact = 0.5 * (0.995f64.powi(2) + 0.005f64.powi(2));
+        assert!(
+            (table.length() - exact).abs() <= 1e-13 * exact,
+            "{} vs {exact}",
+            table.length()
+        );
+        let far = Instant::now() + std::time::Duration::from_secs(60);
+        assert!((piece_length(&c, 0, 0.0, 1.0, far).unwrap() - exact).abs() <= 1e-13 * exact);
     }
 
     #[test]
