@@ -466,8 +466,41 @@ impl Hull {
                 }
             }
             (3, 2) => {
-                let normal = cross(&sub(&at(1), &at(0)), &sub(&at(2), &at(0)));
-                out.plane = Plane::through(&at(0), normal);
+                // The plane from the widest triangle of vertices: the
+                // vertex farthest from the first, then the one farthest from
+                // their line. Points in line to rounding (a straight
+                // composite_bezier piece: two keys and their handles) are
+                // flat for the exact predicates, but no plane through them
+                // is known: a segment then.
+                let (a, far) = (at(0), |p: &Point, q: &Point| dot(&sub(p, q), &sub(p, q)));
+                let b = (1..m).map(at).fold(a, |best, p| {
+                    if far(&p, &a) > far(&best, &a) {
+                        p
+                    } else {
+                        best
+                    }
+                });
+                let ab = sub(&b, &a);
+                let (c, normal) = (1..m).map(at).fold((a, [0.0; MAX_DIM]), |best, p| {
+                    let n = cross(&ab, &sub(&p, &a));
+                    if dot(&n, &n) > dot(&best.1, &best.1) {
+                        (p, n)
+                    } else {
+                        best
+                    }
+                });
+                if dot(&normal, &normal).sqrt() <= 1e-6 * (far(&b, &a) * far(&c, &a)).sqrt() {
+                    let a = (0..m).map(at).fold(b, |best, p| {
+                        if far(&p, &b) > far(&best, &b) {
+                            p
+                        } else {
+                            best
+                        }
+                    });
+                    out.segment = Some((a, b));
+                    return out;
+                }
+                out.plane = Plane::through(&a, normal);
                 // Either way round, an edge's outward normal in the plane is
                 // (b - a) x N or its opposite: the one the centroid is behind.
                 let centroid = (0..m).fold([0.0; MAX_DIM], |s, k| {
@@ -492,9 +525,29 @@ impl Hull {
             }
             (3, 3) => {
                 for f in &self.faces {
-                    let (a, b, c) = (at(f[0]), at(f[1]), at(f[2]));
-                    out.walls
-                        .extend(Plane::through(&a, cross(&sub(&b, &a), &sub(&c, &a))));
+                    // From the corner opposite the longest edge (its angle is
+                    // the widest, so the cross product is the most accurate).
+                    let [p, q, r] = [at(f[0]), at(f[1]), at(f[2])];
+                    let len2 = |u: &Point, v: &Point| {
+                        let d = sub(u, v);
+                        dot(&d, &d)
+                    };
+                    let (a, b, c) = match [len2(&q, &r), len2(&r, &p), len2(&p, &q)] {
+                        [x, y, z] if x >= y && x >= z => (p, q, r),
+                        [_, y, z] if y >= z => (q, r, p),
+                        _ => (r, p, q),
+                    };
+                    let (u, v) = (sub(&b, &a), sub(&c, &a));
+                    let n = cross(&u, &v);
+                    // A sliver (three points in line to rounding: a smooth
+                    // key between its handles) is no facet of the hull: its
+                    // normal is rounding noise that would put curve samples
+                    // outside it, while its neighbours bound the hull there.
+                    // Kept when its angle's sine is over 1e-6, the normal is
+                    // good to 1e-10, the containment tolerance.
+                    if dot(&n, &n).sqrt() > 1e-6 * (dot(&u, &u) * dot(&v, &v)).sqrt() {
+                        out.walls.extend(Plane::through(&a, n));
+                    }
                 }
             }
             _ => {}
