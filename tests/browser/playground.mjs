@@ -7,7 +7,9 @@
 //    compare, the 3-D camera view, adding / dragging / removing keys, the curl
 //    line; editing an animation_curve (the key panel's menus, dragging bezier
 //    handles, the curve drawn equal to /v1/sample of the request the page
-//    shows); any console error fails. Saves a screenshot of the example paused
+//    shows); the bounds box and the point nearest the pointer equal to /v1/query
+//    answers the test asks itself for the page's curve, and their toggle; any
+//    console error fails. Saves a screenshot of the example paused
 //    mid-path (docs/playground.png is made with PLAYGROUND_ADDR=127.0.0.1:8080),
 //    and one of the edited animation_curve beside it (*-animation_curve.png).
 // 2. The server's SVG of a 2-D curve draws the same curve in rsvg-convert and
@@ -37,7 +39,7 @@ const rsvgConvert = process.env.RSVG_CONVERT ?? "rsvg-convert";
 const browserPath = process.env.CHROMIUM ?? "/usr/bin/chromium";
 const COLORS = {
   curve: [0x0b, 0x63, 0xce], compare: [0x2f, 0x9e, 0x44], marker: [0xfc, 0xc4, 0x19], ink: [0x1d, 0x24, 0x33],
-  handle: [0x70, 0x48, 0xe8],
+  handle: [0x70, 0x48, 0xe8], bounds: [0xe6, 0x49, 0x80], nearest: [0x10, 0x98, 0xad],
 };
 
 // A rejection after `ms`; unref'd, so a pending limit never keeps node alive.
@@ -170,6 +172,8 @@ async function exercise(page, origin, log) {
     `example request: ${first.body}`);
   log(`curl: the first line answers 200 (${pasted.data.count} samples)`);
 
+  await testQuery(page, origin, log);
+
   // Play: the marker moves along the path, one frame per 1/24 s (not faster).
   const before = await pixelsNear(page, "#canvas", COLORS.marker);
   const started = Date.now();
@@ -232,6 +236,94 @@ async function exercise(page, origin, log) {
 
   await testEditing(page, log);
   await testAnimationCurve(page, origin, log);
+}
+
+// In the page: the extent of the pixels near an RGB colour (CSS pixels of the canvas), or null.
+function extentNear(page, selector, rgb, tolerance = 40) {
+  return page.evaluate(([selector, rgb, tolerance]) => {
+    const c = document.querySelector(selector);
+    const data = c.getContext("2d").getImageData(0, 0, c.width, c.height).data;
+    const ratio = c.width / c.clientWidth;
+    let left = Infinity, right = -Infinity, top = Infinity, bottom = -Infinity;
+    for (let i = 0; i < data.length; i += 4) {
+      if (data[i + 3] < 128 || Math.hypot(data[i] - rgb[0], data[i + 1] - rgb[1], data[i + 2] - rgb[2]) > tolerance) continue;
+      const x = (i / 4) % c.width, y = Math.floor(i / 4 / c.width);
+      left = Math.min(left, x); right = Math.max(right, x + 1); top = Math.min(top, y); bottom = Math.max(bottom, y + 1);
+    }
+    return left > right ? null : { left: left / ratio, right: right / ratio, top: top / ratio, bottom: bottom / ratio };
+  }, [selector, rgb, tolerance]);
+}
+
+// /v1/query in the path view: the bounds box of the page's curve, the point nearest the pointer, the toggle.
+// The answers are the test's own, asked for the curve of the page's sample request (its first curl line).
+async function testQuery(page, origin, log) {
+  const body = await settled(page);
+  const curve = { method: body.method, keyframes: body.keyframes };
+  if (body.params) curve.params = body.params;
+  const asked = await postJson(`${origin}/v1/query`, JSON.stringify({ ...curve, queries: [{ bounds: {} }] }));
+  check(asked.status === 200, `bounds: ${asked.status} ${JSON.stringify(asked.data)}`);
+  const want = asked.data.answers[0].bounds;
+  await page.waitForFunction(k => state.bounds && state.bounds.drawn && JSON.stringify(state.bounds.curve.keyframes) === k,
+    JSON.stringify(body.keyframes));
+  const shown = await page.evaluate(([min, max]) => {
+    const ch = pathChart();
+    const [left, bottom] = ch.point(min), [right, top] = ch.point(max);
+    return { min: state.bounds.min, max: state.bounds.max, drawn: state.bounds.drawn, want: { left, right, top, bottom } };
+  }, [want.min, want.max]);
+  // In data units: the box the page holds is the answer (1e-9: JSON both ways, nothing else in between).
+  const dataError = Math.max(...[0, 1].flatMap(d => [Math.abs(shown.min[d] - want.min[d]), Math.abs(shown.max[d] - want.max[d])]));
+  check(dataError <= 1e-9, `bounds box ${JSON.stringify(shown)} vs /v1/query ${JSON.stringify(want)}`);
+  // In pixels: the sides it stroked, and the pixels of the box's colour, lie where the answer's corners map.
+  const sides = ["left", "right", "top", "bottom"];
+  const strokeError = Math.max(...sides.map(k => Math.abs(shown.drawn[k] - shown.want[k])));
+  check(strokeError <= 0.5, `box drawn at ${JSON.stringify(shown.drawn)}, the answer maps to ${JSON.stringify(shown.want)}`);
+  // A 1.5 px line covers 0.75 px either side of its side, and anti-aliasing one more pixel.
+  const ink = await extentNear(page, "#canvas", COLORS.bounds);
+  check(ink, "no pixels of the bounds box's colour");
+  const inkError = Math.max(Math.abs(ink.left - shown.want.left + 0.75), Math.abs(ink.right - shown.want.right - 0.75),
+    Math.abs(ink.top - shown.want.top + 0.75), Math.abs(ink.bottom - shown.want.bottom - 0.75));
+  check(inkError <= 1.5, `box pixels span ${JSON.stringify(ink)}, the answer maps to ${JSON.stringify(shown.want)}`);
+  log(`bounds box: data within ${dataError.toExponential(1)}, stroke within ${strokeError.toFixed(3)} px, pixels within ${inkError.toFixed(2)} px`);
+
+  // The pointer over the path view: the nearest point is the test's own /v1/query answer for the pointer's world point.
+  const box = await page.locator("#canvas").boundingBox();
+  // Whole pixels: the pointer event reports them as they are.
+  const mouse = [Math.round(box.x + box.width * 0.5), Math.round(box.y + box.height * 0.3)];
+  const answered = page.waitForResponse(r => r.url().endsWith("/v1/query") && JSON.parse(r.request().postData() ?? "{}").queries?.[0]?.nearest);
+  await page.mouse.move(mouse[0], mouse[1]);
+  check((await answered).status() === 200, "nearest request failed");
+  await page.waitForFunction(() => state.nearest && state.nearest.drawn);
+  const point = await page.evaluate(([x, y]) => {
+    const r = ui.canvas.getBoundingClientRect();
+    return pathChart().data([x - r.left - ui.canvas.clientLeft, y - r.top - ui.canvas.clientTop]);
+  }, mouse);
+  const near = await postJson(`${origin}/v1/query`, JSON.stringify({ ...curve, queries: [{ nearest: { point } }] }));
+  const wantNear = near.data.answers[0].nearest;
+  const got = await page.evaluate(p => ({ point: state.nearest.point, value: state.nearest.value, drawn: state.nearest.drawn,
+    want: pathChart().point(p) }), wantNear.value);
+  const pointError = Math.max(...[0, 1].map(d => Math.abs(got.point[d] - point[d])));
+  const valueError = Math.max(...[0, 1].map(d => Math.abs(got.value[d] - wantNear.value[d])));
+  const discError = Math.hypot(got.drawn[0] - got.want[0], got.drawn[1] - got.want[1]);
+  check(pointError <= 1e-9 && valueError <= 1e-9 && discError <= 0.5,
+    `nearest to ${JSON.stringify(point)}: page ${JSON.stringify(got)} vs /v1/query ${JSON.stringify(wantNear)}`);
+  const disc = await pixelsNear(page, "#canvas", COLORS.nearest);
+  // The centroid of pixel corners (+0.5 for their centres); the disc's anti-aliased rim blends into the curve
+  // under it on one side, which pulls the centroid off by up to a pixel or so: 2.5 px of a 5 px radius.
+  const discInk = Math.hypot(disc.x + 0.5 - got.want[0], disc.y + 0.5 - got.want[1]);
+  check(disc.count > 30 && discInk <= 2.5, `nearest disc: ${disc.count} pixels around (${disc.x}, ${disc.y}), answer at ${got.want}`);
+  log(`nearest to the pointer: t ${wantNear.t.toFixed(4)}, distance ${wantNear.distance.toFixed(3)}; value within ${valueError.toExponential(1)}, disc within ${discInk.toFixed(2)} px`);
+
+  // Leaving the view takes the nearest point away; the toggle takes the box away and brings it back.
+  await page.mouse.move(box.x - 20, box.y - 20);
+  await page.waitForFunction(() => !state.nearest);
+  check((await pixelsNear(page, "#canvas", COLORS.nearest)).count === 0, "the nearest point stays after the pointer left");
+  await page.uncheck("#query");
+  await page.waitForFunction(() => !state.bounds);
+  check(!(await extentNear(page, "#canvas", COLORS.bounds)), "the bounds box stays with the toggle off");
+  await page.check("#query");
+  await page.waitForFunction(() => state.bounds && state.bounds.drawn);
+  check(await extentNear(page, "#canvas", COLORS.bounds), "the bounds box does not come back");
+  log("query toggle: box and nearest point off and on");
 }
 
 async function pause(page) {
