@@ -436,3 +436,32 @@ async fn a_vertical_tangent_is_reported_not_invented() {
     let p = r.assert_problem(422, Some("/keyframes"));
     assert!(p["detail"].as_str().unwrap().contains("sample 1"), "{p}");
 }
+
+#[tokio::test]
+async fn arc_length_through_a_vertical_tangent() {
+    // circ ends with an infinite speed (a vertical tangent in value over
+    // time): the table's Chebyshev series cannot hold it, and that piece is
+    // integrated by adaptive Gauss-Legendre instead of failing as not
+    // finite. A 1-D curve's length is its total variation: here 3 - 1 = 2,
+    // and the sample at distance s has the value 1 + s. The speed's
+    // 1/sqrt singularity at the end limits the quadrature (depth 24) to
+    // about 2.5e-5 of the length (as before the series): 1e-4 here.
+    let s = common::start().await;
+    for easing in ["in", "out", "in_out"] {
+        let body = json!({"method": "animation_curve", "keyframes": [
+            {"t": 0, "value": 1, "interpolation": "circ", "easing": easing},
+            {"t": 2, "value": 3}
+        ], "samples": {"count": 9}, "parameterization": "arc_length"});
+        let answer = s.sample(&body).await;
+        let length = answer["length"].as_f64().unwrap();
+        assert!((length - 2.0).abs() < 1e-4, "{easing}: {length}");
+        for (k, row) in answer["values"].as_array().unwrap().iter().enumerate() {
+            let want = 1.0 + 2.0 * k as f64 / 8.0;
+            let got = row[0].as_f64().unwrap();
+            assert!(
+                (got - want).abs() < 1e-4,
+                "{easing}: sample {k} {got} vs {want}"
+            );
+        }
+    }
+}

@@ -47,6 +47,9 @@ const MAX_DEPTH: u32 = 24;
 
 /// Chebyshev degree of a leaf's speed (17 evaluations per leaf).
 const DEGREE: usize = 16;
+/// Halvings of a segment before a speed that will not converge (a kink, an
+/// infinite end) is left to Gauss–Legendre.
+const SERIES_DEPTH: u32 = 6;
 /// Coefficients kept per leaf: the speed's (DEGREE + 1), its integral's
 /// (DEGREE + 2), then the inverse's (DEGREE + 1).
 const PER_LEAF: usize = 3 * DEGREE + 4;
@@ -63,6 +66,9 @@ struct Leaf {
     /// 1e-16 of its largest); 0 when it did not converge (`parameter_at`
     /// then solves by Newton on the integral series).
     inverse: usize,
+    /// A leaf integrated by Gauss–Legendre (on this segment) instead of a
+    /// series: where the speed is infinite at an end or has a kink.
+    gauss: Option<usize>,
 }
 
 /// The arc-length table of a curve over its domain: per leaf, the speed as
@@ -434,6 +440,7 @@ impl ArcLengthTable {
         let affordable = super::WORK_BUDGET / ((DEGREE + 1) as f64 * curve.cost().max(1.0));
         let mut budget = Budget::new(deadline, MAX_LEAVES.min(affordable as usize));
         let mut stack: Vec<(f64, f64, u32)> = Vec::new();
+        let mut parts = Vec::new();
         let mut buffer = [0.0; PER_LEAF];
         for segment in 0..curve.segment_count() {
             if segment % 256 == 255 && Instant::now() > deadline {
@@ -447,15 +454,42 @@ impl ArcLengthTable {
             stack.push((a, b, 0));
             while let Some((lo, hi, depth)) = stack.pop() {
                 let (length, inverse) = leaf_series(curve, segment, (lo, hi), &cos, &mut buffer);
-                if !length.is_finite() {
-                    return Err(ArcLengthError::NotFinite);
+                let smooth = converged(&buffer[..=DEGREE]);
+                if !length.is_finite() || (!smooth && depth >= SERIES_DEPTH) {
+                    // An infinite speed at an end (a vertical tangent) or a
+                    // kink (a 1-D turn): Gauss–Legendre, whose nodes are
+                    // inside, adaptively.
+                    let whole = gauss(curve, segment, lo, hi);
+                    if !whole.is_finite() {
+                        return Err(ArcLengthError::NotFinite);
+                    }
+                    parts.clear();
+                    adaptive(
+                        curve,
+                        segment,
+                        (lo, hi),
+                        whole,
+                        TOLERANCE * whole,
+                        depth,
+                        &mut budget,
+                        &mut parts,
+                    )?;
+                    for &(t0, t1, length) in &parts {
+                        leaves.push(Leaf {
+                            t0,
+                            t1,
+                            s0: s,
+                            length,
+                            inverse: 0,
+                            gauss: Some(segment),
+                        });
+                        series.extend_from_slice(&[0.0; PER_LEAF]);
+                        s += length;
+                    }
+                    continue;
                 }
                 let m = 0.5 * (lo + hi);
-                let split = !converged(&buffer[..=DEGREE])
-                    && depth < MAX_DEPTH
-                    && m > lo
-                    && m < hi
-                    && budget.may_split()?;
+                let split = !smooth && m > lo && m < hi && budget.may_split()?;
                 if split {
                     stack.push((m, hi, depth + 1));
                     stack.push((lo, m, depth + 1));
@@ -468,6 +502,7 @@ impl ArcLengthTable {
                     s0: s,
                     length,
                     inverse,
+                    gauss: None,
                 });
                 series.extend_from_slice(&buffer);
                 s += length;
@@ -479,6 +514,37 @@ impl ArcLengthTable {
             length: s,
             domain: curve.domain(),
         })
+    }
+
+    /// `t` at distance `target` into a Gauss–Legendre leaf: Newton (the
+    /// derivative is the speed) inside the leaf's bracket, bisecting
+    /// whenever Newton would leave it or the speed vanishes.
+    fn gauss_parameter(&self, curve: &dyn Curve, segment: usize, leaf: &Leaf, target: f64) -> f64 {
+        let (mut lo, mut hi) = (leaf.t0, leaf.t1);
+        let mut t = leaf.t0 + (target / leaf.length).clamp(0.0, 1.0) * (leaf.t1 - leaf.t0);
+        let tolerance = 1e-14 * self.length.max(f64::MIN_POSITIVE);
+        for _ in 0..100 {
+            let f = gauss(curve, segment, leaf.t0, t) - target;
+            if f.abs() <= tolerance {
+                break;
+            }
+            if f > 0.0 {
+                hi = t;
+            } else {
+                lo = t;
+            }
+            let v = speed(curve, segment, t);
+            let newton = t - f / v;
+            t = if v > 0.0 && newton > lo && newton < hi {
+                newton
+            } else {
+                0.5 * (lo + hi)
+            };
+            if hi - lo <= 4.0 * f64::EPSILON * hi.abs().max(lo.abs()) {
+                break;
+            }
+        }
+        t
     }
 
     /// The length of the whole curve.
@@ -495,7 +561,7 @@ impl ArcLengthTable {
     }
 
     /// The distance from the start to parameter `t` in the domain.
-    pub fn distance_at(&self, _curve: &dyn Curve, t: f64, cursor: &mut usize) -> f64 {
+    pub fn distance_at(&self, curve: &dyn Curve, t: f64, cursor: &mut usize) -> f64 {
         if self.leaves.is_empty() || t <= self.domain[0] {
             return 0.0;
         }
@@ -504,6 +570,9 @@ impl ArcLengthTable {
         }
         let i = locate(&self.leaves, |l| l.t0, t, cursor);
         let leaf = &self.leaves[i];
+        if let Some(segment) = leaf.gauss {
+            return leaf.s0 + gauss(curve, segment, leaf.t0, t);
+        }
         let x = ((2.0 * t - leaf.t0 - leaf.t1) / (leaf.t1 - leaf.t0)).clamp(-1.0, 1.0);
         leaf.s0 + clenshaw(self.series(i).1, x)
     }
@@ -511,7 +580,7 @@ impl ArcLengthTable {
     /// The parameter at distance `s` from the start (`s` clamped to [0, L]):
     /// Newton on the leaf's integral series (its derivative the speed
     /// series), bisecting whenever Newton would leave the bracket.
-    pub fn parameter_at(&self, _curve: &dyn Curve, s: f64, cursor: &mut usize) -> f64 {
+    pub fn parameter_at(&self, curve: &dyn Curve, s: f64, cursor: &mut usize) -> f64 {
         let [a, b] = self.domain;
         if self.leaves.is_empty() || s <= 0.0 {
             return a;
@@ -524,6 +593,9 @@ impl ArcLengthTable {
         let target = s - leaf.s0;
         if leaf.length <= 0.0 {
             return leaf.t0;
+        }
+        if let Some(segment) = leaf.gauss {
+            return self.gauss_parameter(curve, segment, &leaf, target);
         }
         let (speed_c, integral, inverse) = self.series(i);
         let half = 0.5 * (leaf.t1 - leaf.t0);
