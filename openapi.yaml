@@ -1139,10 +1139,9 @@ components:
           $ref: "#/components/schemas/NoParams"
         queries:
           type: array
-          description: "1 to 1000 queries (more: 413)."
+          description: "At least 1 query, at most 1000: more is a 413, a limit like the\nbody's size and the keyframes' (so not a schema bound)."
           items:
             $ref: "#/components/schemas/Query"
-          maxItems: 1000
           minItems: 1
         transform:
           $ref: "#/components/schemas/Transform"
@@ -1398,10 +1397,9 @@ components:
           $ref: "#/components/schemas/BezierParams"
         queries:
           type: array
-          description: "1 to 1000 queries (more: 413)."
+          description: "At least 1 query, at most 1000: more is a 413, a limit like the\nbody's size and the keyframes' (so not a schema bound)."
           items:
             $ref: "#/components/schemas/Query"
-          maxItems: 1000
           minItems: 1
         transform:
           $ref: "#/components/schemas/Transform"
@@ -1677,10 +1675,9 @@ components:
           $ref: "#/components/schemas/BsplineParams"
         queries:
           type: array
-          description: "1 to 1000 queries (more: 413)."
+          description: "At least 1 query, at most 1000: more is a 413, a limit like the\nbody's size and the keyframes' (so not a schema bound)."
           items:
             $ref: "#/components/schemas/Query"
-          maxItems: 1000
           minItems: 1
         transform:
           $ref: "#/components/schemas/Transform"
@@ -1954,10 +1951,9 @@ components:
           $ref: "#/components/schemas/CatmullRomParams"
         queries:
           type: array
-          description: "1 to 1000 queries (more: 413)."
+          description: "At least 1 query, at most 1000: more is a 413, a limit like the\nbody's size and the keyframes' (so not a schema bound)."
           items:
             $ref: "#/components/schemas/Query"
-          maxItems: 1000
           minItems: 1
         transform:
           $ref: "#/components/schemas/Transform"
@@ -2238,10 +2234,9 @@ components:
           $ref: "#/components/schemas/CompositeBezierParams"
         queries:
           type: array
-          description: "1 to 1000 queries (more: 413)."
+          description: "At least 1 query, at most 1000: more is a 413, a limit like the\nbody's size and the keyframes' (so not a schema bound)."
           items:
             $ref: "#/components/schemas/Query"
-          maxItems: 1000
           minItems: 1
         transform:
           $ref: "#/components/schemas/Transform"
@@ -2460,10 +2455,9 @@ components:
           $ref: "#/components/schemas/CubicSplineParams"
         queries:
           type: array
-          description: "1 to 1000 queries (more: 413)."
+          description: "At least 1 query, at most 1000: more is a 413, a limit like the\nbody's size and the keyframes' (so not a schema bound)."
           items:
             $ref: "#/components/schemas/Query"
-          maxItems: 1000
           minItems: 1
         transform:
           $ref: "#/components/schemas/Transform"
@@ -2801,10 +2795,9 @@ components:
           $ref: "#/components/schemas/NoParams"
         queries:
           type: array
-          description: "1 to 1000 queries (more: 413)."
+          description: "At least 1 query, at most 1000: more is a 413, a limit like the\nbody's size and the keyframes' (so not a schema bound)."
           items:
             $ref: "#/components/schemas/Query"
-          maxItems: 1000
           minItems: 1
         transform:
           $ref: "#/components/schemas/Transform"
@@ -3157,10 +3150,9 @@ components:
           $ref: "#/components/schemas/KochanekBartelsParams"
         queries:
           type: array
-          description: "1 to 1000 queries (more: 413)."
+          description: "At least 1 query, at most 1000: more is a 413, a limit like the\nbody's size and the keyframes' (so not a schema bound)."
           items:
             $ref: "#/components/schemas/Query"
-          maxItems: 1000
           minItems: 1
         transform:
           $ref: "#/components/schemas/Transform"
@@ -3372,10 +3364,9 @@ components:
           $ref: "#/components/schemas/NoParams"
         queries:
           type: array
-          description: "1 to 1000 queries (more: 413)."
+          description: "At least 1 query, at most 1000: more is a 413, a limit like the\nbody's size and the keyframes' (so not a schema bound)."
           items:
             $ref: "#/components/schemas/Query"
-          maxItems: 1000
           minItems: 1
         transform:
           $ref: "#/components/schemas/Transform"
@@ -3598,10 +3589,9 @@ components:
           $ref: "#/components/schemas/NoParams"
         queries:
           type: array
-          description: "1 to 1000 queries (more: 413)."
+          description: "At least 1 query, at most 1000: more is a 413, a limit like the\nbody's size and the keyframes' (so not a schema bound)."
           items:
             $ref: "#/components/schemas/Query"
-          maxItems: 1000
           minItems: 1
         transform:
           $ref: "#/components/schemas/Transform"
@@ -3824,10 +3814,9 @@ components:
           $ref: "#/components/schemas/MonotoneCubicParams"
         queries:
           type: array
-          description: "1 to 1000 queries (more: 413)."
+          description: "At least 1 query, at most 1000: more is a 413, a limit like the\nbody's size and the keyframes' (so not a schema bound)."
           items:
             $ref: "#/components/schemas/Query"
-          maxItems: 1000
           minItems: 1
         transform:
           $ref: "#/components/schemas/Transform"
@@ -4086,10 +4075,9 @@ components:
           $ref: "#/components/schemas/QuadraticSplineParams"
         queries:
           type: array
-          description: "1 to 1000 queries (more: 413)."
+          description: "At least 1 query, at most 1000: more is a 413, a limit like the\nbody's size and the keyframes' (so not a schema bound)."
           items:
             $ref: "#/components/schemas/Query"
-          maxItems: 1000
           minItems: 1
         transform:
           $ref: "#/components/schemas/Transform"
@@ -4481,10 +4469,9 @@ components:
           $ref: "#/components/schemas/StepParams"
         queries:
           type: array
-          description: "1 to 1000 queries (more: 413)."
+          description: "At least 1 query, at most 1000: more is a 413, a limit like the\nbody's size and the keyframes' (so not a schema bound)."
           items:
             $ref: "#/components/schemas/Query"
-          maxItems: 1000
           minItems: 1
         transform:
           $ref: "#/components/schemas/Transform"

@@ -708,9 +708,10 @@ curve_request! {
     /// Body of `POST /v1/query`: questions about one curve, answered in
     /// order.
     pub struct QueryRequest {
-        /// 1 to 1000 queries (more: 413).
+        /// At least 1 query, at most 1000: more is a 413, a limit like the
+        /// body's size and the keyframes' (so not a schema bound).
         #[serde(deserialize_with = "bounded_queries")]
-        #[schemars(length(min = 1, max = 1000))]
+        #[schemars(length(min = 1))]
         pub queries: Vec<Query>,
     }
 }

@@ -320,21 +320,18 @@ fn clenshaw2(a: &[f64], b: &[f64], x: f64) -> (f64, f64) {
     (a[0] + x * a1 - a2, b[0] + x * b1 - b2)
 }
 
-/// Solves `integral(x) = r` for x in [lo, hi] from `x`, by Newton on the
-/// series (the derivative `half * speed`), bisecting whenever Newton would
-/// leave the bracket; stops at `tolerance` in distance.
-fn solve(
-    speed_c: &[f64],
-    integral: &[f64],
-    half: f64,
-    r: f64,
+/// Solves `g(x) = 0` for an increasing `g` on `[lo, hi]` from `x`: `g`
+/// gives its value and derivative; Newton while it stays in the bracket,
+/// bisection otherwise (a flat spot, a cusp), until `|g| <= tolerance` or
+/// the bracket is a few ulps wide.
+fn safeguarded_newton(
+    g: impl Fn(f64) -> (f64, f64),
     (mut lo, mut hi): (f64, f64),
     mut x: f64,
     tolerance: f64,
 ) -> f64 {
     for _ in 0..100 {
-        let (v, s) = clenshaw2(speed_c, integral, x);
-        let f = s - r;
+        let (f, slope) = g(x);
         if f.abs() <= tolerance {
             break;
         }
@@ -343,17 +340,35 @@ fn solve(
         } else {
             lo = x;
         }
-        let newton = x - f / (half * v);
-        x = if v > 0.0 && newton > lo && newton < hi {
+        let newton = x - f / slope;
+        x = if slope > 0.0 && newton > lo && newton < hi {
             newton
         } else {
             0.5 * (lo + hi)
         };
-        if hi - lo <= 4.0 * f64::EPSILON {
+        if hi - lo <= 4.0 * f64::EPSILON * hi.abs().max(lo.abs()).max(1.0) {
             break;
         }
     }
     x
+}
+
+/// Solves `integral(x) = r` for x in [lo, hi] from `x`, on the series (the
+/// derivative `half * speed`); stops at `tolerance` in distance.
+fn solve(
+    speed_c: &[f64],
+    integral: &[f64],
+    half: f64,
+    r: f64,
+    bracket: (f64, f64),
+    x: f64,
+    tolerance: f64,
+) -> f64 {
+    let g = |x: f64| {
+        let (v, s) = clenshaw2(speed_c, integral, x);
+        (s - r, half * v)
+    };
+    safeguarded_newton(g, bracket, x, tolerance)
 }
 
 /// The speed on `[a, b]` of one segment as a Chebyshev series (interpolated
@@ -520,31 +535,15 @@ impl ArcLengthTable {
     /// derivative is the speed) inside the leaf's bracket, bisecting
     /// whenever Newton would leave it or the speed vanishes.
     fn gauss_parameter(&self, curve: &dyn Curve, segment: usize, leaf: &Leaf, target: f64) -> f64 {
-        let (mut lo, mut hi) = (leaf.t0, leaf.t1);
-        let mut t = leaf.t0 + (target / leaf.length).clamp(0.0, 1.0) * (leaf.t1 - leaf.t0);
+        let t = leaf.t0 + (target / leaf.length).clamp(0.0, 1.0) * (leaf.t1 - leaf.t0);
         let tolerance = 1e-14 * self.length.max(f64::MIN_POSITIVE);
-        for _ in 0..100 {
-            let f = gauss(curve, segment, leaf.t0, t) - target;
-            if f.abs() <= tolerance {
-                break;
-            }
-            if f > 0.0 {
-                hi = t;
-            } else {
-                lo = t;
-            }
-            let v = speed(curve, segment, t);
-            let newton = t - f / v;
-            t = if v > 0.0 && newton > lo && newton < hi {
-                newton
-            } else {
-                0.5 * (lo + hi)
-            };
-            if hi - lo <= 4.0 * f64::EPSILON * hi.abs().max(lo.abs()) {
-                break;
-            }
-        }
-        t
+        let g = |t: f64| {
+            (
+                gauss(curve, segment, leaf.t0, t) - target,
+                speed(curve, segment, t),
+            )
+        };
+        safeguarded_newton(g, (leaf.t0, leaf.t1), t, tolerance)
     }
 
     /// The length of the whole curve.

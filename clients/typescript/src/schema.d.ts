@@ -616,7 +616,10 @@ export interface components {
              */
             method: "animation_curve";
             params?: components["schemas"]["NoParams"];
-            /** @description 1 to 1000 queries (more: 413). */
+            /**
+             * @description At least 1 query, at most 1000: more is a 413, a limit like the
+             *     body's size and the keyframes' (so not a schema bound).
+             */
             queries: components["schemas"]["Query"][];
             /** @description An affine map of the resulting curve. */
             transform?: components["schemas"]["Transform"];
@@ -811,7 +814,10 @@ export interface components {
              */
             method: "bezier";
             params?: components["schemas"]["BezierParams"];
-            /** @description 1 to 1000 queries (more: 413). */
+            /**
+             * @description At least 1 query, at most 1000: more is a 413, a limit like the
+             *     body's size and the keyframes' (so not a schema bound).
+             */
             queries: components["schemas"]["Query"][];
             /** @description An affine map of the resulting curve. */
             transform?: components["schemas"]["Transform"];
@@ -1026,7 +1032,10 @@ export interface components {
              */
             method: "bspline";
             params?: components["schemas"]["BsplineParams"];
-            /** @description 1 to 1000 queries (more: 413). */
+            /**
+             * @description At least 1 query, at most 1000: more is a 413, a limit like the
+             *     body's size and the keyframes' (so not a schema bound).
+             */
             queries: components["schemas"]["Query"][];
             /** @description An affine map of the resulting curve. */
             transform?: components["schemas"]["Transform"];
@@ -1234,7 +1243,10 @@ export interface components {
              */
             method: "catmull_rom";
             params?: components["schemas"]["CatmullRomParams"];
-            /** @description 1 to 1000 queries (more: 413). */
+            /**
+             * @description At least 1 query, at most 1000: more is a 413, a limit like the
+             *     body's size and the keyframes' (so not a schema bound).
+             */
             queries: components["schemas"]["Query"][];
             /** @description An affine map of the resulting curve. */
             transform?: components["schemas"]["Transform"];
@@ -1442,7 +1454,10 @@ export interface components {
              */
             method: "composite_bezier";
             params?: components["schemas"]["CompositeBezierParams"];
-            /** @description 1 to 1000 queries (more: 413). */
+            /**
+             * @description At least 1 query, at most 1000: more is a 413, a limit like the
+             *     body's size and the keyframes' (so not a schema bound).
+             */
             queries: components["schemas"]["Query"][];
             /** @description An affine map of the resulting curve. */
             transform?: components["schemas"]["Transform"];
@@ -1629,7 +1644,10 @@ export interface components {
              */
             method: "cubic_spline";
             params?: components["schemas"]["CubicSplineParams"];
-            /** @description 1 to 1000 queries (more: 413). */
+            /**
+             * @description At least 1 query, at most 1000: more is a 413, a limit like the
+             *     body's size and the keyframes' (so not a schema bound).
+             */
             queries: components["schemas"]["Query"][];
             /** @description An affine map of the resulting curve. */
             transform?: components["schemas"]["Transform"];
@@ -1878,7 +1896,10 @@ export interface components {
              */
             method: "hermite";
             params?: components["schemas"]["NoParams"];
-            /** @description 1 to 1000 queries (more: 413). */
+            /**
+             * @description At least 1 query, at most 1000: more is a 413, a limit like the
+             *     body's size and the keyframes' (so not a schema bound).
+             */
             queries: components["schemas"]["Query"][];
             /** @description An affine map of the resulting curve. */
             transform?: components["schemas"]["Transform"];
@@ -2117,7 +2138,10 @@ export interface components {
              */
             method: "kochanek_bartels";
             params?: components["schemas"]["KochanekBartelsParams"];
-            /** @description 1 to 1000 queries (more: 413). */
+            /**
+             * @description At least 1 query, at most 1000: more is a 413, a limit like the
+             *     body's size and the keyframes' (so not a schema bound).
+             */
             queries: components["schemas"]["Query"][];
             /** @description An affine map of the resulting curve. */
             transform?: components["schemas"]["Transform"];
@@ -2295,7 +2319,10 @@ export interface components {
              */
             method: "lagrange";
             params?: components["schemas"]["NoParams"];
-            /** @description 1 to 1000 queries (more: 413). */
+            /**
+             * @description At least 1 query, at most 1000: more is a 413, a limit like the
+             *     body's size and the keyframes' (so not a schema bound).
+             */
             queries: components["schemas"]["Query"][];
             /** @description An affine map of the resulting curve. */
             transform?: components["schemas"]["Transform"];
@@ -2478,7 +2505,10 @@ export interface components {
              */
             method: "linear";
             params?: components["schemas"]["NoParams"];
-            /** @description 1 to 1000 queries (more: 413). */
+            /**
+             * @description At least 1 query, at most 1000: more is a 413, a limit like the
+             *     body's size and the keyframes' (so not a schema bound).
+             */
             queries: components["schemas"]["Query"][];
             /** @description An affine map of the resulting curve. */
             transform?: components["schemas"]["Transform"];
@@ -2669,7 +2699,10 @@ export interface components {
              */
             method: "monotone_cubic";
             params?: components["schemas"]["MonotoneCubicParams"];
-            /** @description 1 to 1000 queries (more: 413). */
+            /**
+             * @description At least 1 query, at most 1000: more is a 413, a limit like the
+             *     body's size and the keyframes' (so not a schema bound).
+             */
             queries: components["schemas"]["Query"][];
             /** @description An affine map of the resulting curve. */
             transform?: components["schemas"]["Transform"];
@@ -2867,7 +2900,10 @@ export interface components {
              */
             method: "quadratic_spline";
             params?: components["schemas"]["QuadraticSplineParams"];
-            /** @description 1 to 1000 queries (more: 413). */
+            /**
+             * @description At least 1 query, at most 1000: more is a 413, a limit like the
+             *     body's size and the keyframes' (so not a schema bound).
+             */
             queries: components["schemas"]["Query"][];
             /** @description An affine map of the resulting curve. */
             transform?: components["schemas"]["Transform"];
@@ -3112,7 +3148,10 @@ export interface components {
              */
             method: "step";
             params?: components["schemas"]["StepParams"];
-            /** @description 1 to 1000 queries (more: 413). */
+            /**
+             * @description At least 1 query, at most 1000: more is a 413, a limit like the
+             *     body's size and the keyframes' (so not a schema bound).
+             */
             queries: components["schemas"]["Query"][];
             /** @description An affine map of the resulting curve. */
             transform?: components["schemas"]["Transform"];
