@@ -170,6 +170,28 @@ impl MemoryBudgetRef {
 /// An answer already written whole.
 struct Whole(Option<Vec<u8>>);
 
+/// The head and body of an answer written whole.
+fn written_whole(content_type: &'static str, bytes: Vec<u8>) -> (Head, Whole) {
+    (
+        Head {
+            content_type,
+            extra: Vec::new(),
+        },
+        Whole(Some(bytes)),
+    )
+}
+
+/// A glTF asset as the answer `representation` asks for (`.glb` or
+/// `.gltf`).
+fn gltf_answer(asset: gltf::GltfAsset, representation: Representation) -> (Head, Whole) {
+    let bytes = if representation == Representation::Glb {
+        asset.to_glb()
+    } else {
+        asset.to_gltf()
+    };
+    written_whole(representation.content_type(), bytes)
+}
+
 impl Pieces for Whole {
     fn next(&mut self, _: Instant, out: &mut Vec<u8>) -> Result<bool, Error> {
         if let Some(mut bytes) = self.0.take() {
@@ -261,20 +283,9 @@ fn sample_pieces(
             // Built whole: the samples (or keys), their f32 copy, base64.
             memory.charge(n.saturating_mul(8 * numbers + 64))?;
             let options = plan_gltf.take();
-            let asset = gltf::sample_asset(&plan, options.as_ref())?;
-            let bytes = if representation == Representation::Glb {
-                asset.to_glb()
-            } else {
-                asset.to_gltf()
-            };
-            Ok((
-                Head {
-                    content_type: representation.content_type(),
-                    extra: Vec::new(),
-                },
-                Box::new(Whole(Some(bytes))),
-                estimate,
-            ))
+            let (head, body) =
+                gltf_answer(gltf::sample_asset(&plan, options.as_ref())?, representation);
+            Ok((head, Box::new(body), estimate))
         }
         Representation::Svg => {
             if dim != 2 {
@@ -286,14 +297,8 @@ fn sample_pieces(
             memory.charge(n.saturating_mul(8 * numbers + 24 * 2))?;
             let keys = plan.keys.clone();
             let svg = represent::svg(&plan.run()?.samples.values, &keys)?;
-            Ok((
-                Head {
-                    content_type: Representation::Svg.content_type(),
-                    extra: Vec::new(),
-                },
-                Box::new(Whole(Some(svg))),
-                estimate,
-            ))
+            let (head, body) = written_whole(Representation::Svg.content_type(), svg);
+            Ok((head, Box::new(body), estimate))
         }
         streamed => {
             memory.charge(stream_buffer(whole, pieces::CHUNK * row))?;
@@ -412,13 +417,7 @@ pub async fn coefficients(
             continuity,
         };
         let bytes = json_bytes(&response, 256 + response.segments.len() * 128)?;
-        Ok((
-            Head {
-                content_type: "application/json",
-                extra: Vec::new(),
-            },
-            Whole(Some(bytes)),
-        ))
+        Ok(written_whole("application/json", bytes))
     })
     .await
 }
@@ -443,13 +442,7 @@ pub async fn query(
         };
         let bytes = json_bytes(&response, 256)?;
         memory.charge(bytes.len())?;
-        Ok((
-            Head {
-                content_type: "application/json",
-                extra: Vec::new(),
-            },
-            Whole(Some(bytes)),
-        ))
+        Ok(written_whole("application/json", bytes))
     })
     .await
 }
@@ -476,13 +469,7 @@ pub async fn easing(
             y: &y,
         };
         let bytes = json_bytes(&response, 64 + x.len() * 40)?;
-        Ok((
-            Head {
-                content_type: "application/json",
-                extra: Vec::new(),
-            },
-            Whole(Some(bytes)),
-        ))
+        Ok(written_whole("application/json", bytes))
     })
     .await
 }
@@ -507,17 +494,8 @@ pub async fn camera_path(
             // Built whole: the frames, their f32 copy, base64.
             memory.charge(n.saturating_mul(512))?;
             let asset = gltf::camera_asset(&plan, options.as_ref(), deadline.at)?;
-            let bytes = if representation == Glb {
-                asset.to_glb()
-            } else {
-                asset.to_gltf()
-            };
-            let head = Head {
-                content_type: representation.content_type(),
-                extra: Vec::new(),
-            };
-            let body: Box<dyn Pieces> = Box::new(Whole(Some(bytes)));
-            return Ok((head, body));
+            let (head, body) = gltf_answer(asset, representation);
+            return Ok((head, Box::new(body) as Box<dyn Pieces>));
         }
         let numbers = 15;
         let row = row_bytes(representation, numbers);

@@ -22,13 +22,13 @@
 //   RSVG_CONVERT     rsvg-convert binary (default rsvg-convert)
 //   CHROMIUM         browser binary (default /usr/bin/chromium)
 
-import { execFile, spawn } from "node:child_process";
+import { execFile } from "node:child_process";
 import { mkdtemp, readFile, rm, writeFile } from "node:fs/promises";
 import { tmpdir } from "node:os";
 import { join } from "node:path";
-import { createInterface } from "node:readline";
 import { promisify } from "node:util";
 import { chromium } from "playwright-core";
+import { limit, startServer } from "./server.mjs";
 
 const binary = process.argv[2] ?? "target/debug/inbetween";
 const screenshot = process.argv[3] ?? "target/playground.png";
@@ -42,32 +42,10 @@ const COLORS = {
   handle: [0x70, 0x48, 0xe8], bounds: [0xe6, 0x49, 0x80], nearest: [0x10, 0x98, 0xad],
 };
 
-// A rejection after `ms`; unref'd, so a pending limit never keeps node alive.
-const limit = (ms, what) =>
-  new Promise((_, reject) => setTimeout(() => reject(new Error(`timed out: ${what}`)), ms).unref());
 const sleep = ms => new Promise(resolve => setTimeout(resolve, ms));
 
 function check(condition, message) {
   if (!condition) throw new Error(message);
-}
-
-function startServer() {
-  const server = spawn(binary, ["--addr", listenAddr, "--log-format", "json"], {
-    stdio: ["ignore", "pipe", "inherit"],
-  });
-  const address = new Promise((resolve, reject) => {
-    server.on("error", reject);
-    server.on("exit", code => reject(new Error(`server exited with ${code}`)));
-    createInterface({ input: server.stdout }).on("line", line => {
-      try {
-        const entry = JSON.parse(line);
-        if (entry.fields?.message === "inbetween listening") resolve(entry.fields.addr);
-      } catch {
-        // not a log line of ours
-      }
-    });
-  });
-  return { server, address: Promise.race([address, limit(30000, "server start")]) };
 }
 
 // In the page: pixels of a canvas near an RGB colour, their count and centroid (CSS pixels).
@@ -686,7 +664,7 @@ async function testSvg(browser, addr, log) {
 }
 
 async function run() {
-  const { server, address } = startServer();
+  const { server, address } = startServer(binary, listenAddr);
   let browser;
   const results = [];
   try {

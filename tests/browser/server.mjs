@@ -9,9 +9,10 @@ import { createInterface } from "node:readline";
 export const limit = (ms, what) =>
   new Promise((_, reject) => setTimeout(() => reject(new Error(`timed out: ${what}`)), ms).unref());
 
-// `{ server, address }`: the child process and a promise of its host:port.
-export function startServer(binary) {
-  const server = spawn(binary, ["--addr", "127.0.0.1:0", "--log-format", "json", "--log", "warn,inbetween=info"], {
+// `{ server, address }`: the child process and a promise of its host:port
+// (`addr` to listen on: any free port by default).
+export function startServer(binary, addr = "127.0.0.1:0") {
+  const server = spawn(binary, ["--addr", addr, "--log-format", "json", "--log", "warn,inbetween=info"], {
     stdio: ["ignore", "pipe", "inherit"],
   });
   const address = new Promise((resolve, reject) => {
