@@ -13,6 +13,12 @@ use inbetween::curve::quadratic::{QuadraticStart, quadratic_spline};
 use inbetween::curve::sampling::{Extrapolate, count_grid, evaluate};
 use inbetween::curve::{Curve, Order, Point};
 
+/// The service's allocator (`src/main.rs`), so that the figures are the
+/// service's: large answers reuse freed memory instead of faulting in new
+/// pages each time.
+#[global_allocator]
+static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;
+
 const KEYS: usize = 100_000;
 const SAMPLES: usize = 1_000_000;
 

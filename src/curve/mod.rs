@@ -36,6 +36,7 @@ pub mod transform;
 pub mod tridiagonal;
 
 pub use piecewise::PiecewisePolynomial;
+pub use sampling::SampleSet;
 
 /// The largest dimension a curve value may have.
 pub const MAX_DIM: usize = 4;
@@ -128,6 +129,15 @@ pub trait Curve: Send + Sync {
     /// Derivatives are with respect to `t` and computed up to `order`; the
     /// others are left at 0.
     fn evaluate(&self, segment: usize, t: f64, order: Order) -> Jet;
+
+    /// Evaluates segment `segment` at every parameter of `ts` (each inside
+    /// the segment), appending the rows to `out`'s columns up to `order`:
+    /// the same numbers as [`Curve::evaluate`] at each, bit for bit. The
+    /// default calls it per parameter; a method with a tighter loop (the
+    /// piecewise polynomial's Horner sums) overrides it.
+    fn evaluate_run(&self, segment: usize, ts: &[f64], order: Order, out: &mut SampleSet) {
+        sampling::evaluate_run_by_points(self, segment, ts, order, out);
+    }
 
     /// The polynomial of segment `segment` in the local variable `u`, one
     /// vector per dimension, lowest power first, of length

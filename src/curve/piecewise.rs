@@ -1,7 +1,7 @@
 //! A piecewise polynomial in each segment's local variable: the common form of
 //! every spline-like method, built once per request and evaluated many times.
 
-use super::{Curve, Jet, MAX_DIM, Order, Point, poly};
+use super::{Curve, Jet, MAX_DIM, Order, Point, SampleSet, poly};
 
 /// Segments over `breaks`, each a polynomial of `degree` in the local
 /// variable `u = (t - t_i) / (t_{i+1} - t_i)` for each dimension.
@@ -54,6 +54,42 @@ impl PiecewisePolynomial {
         Self {
             end: Some(end),
             ..self
+        }
+    }
+
+    /// [`Curve::evaluate_run`] for pieces of a degree other than 3.
+    fn evaluate_run_any_degree(
+        &self,
+        segment: usize,
+        ts: &[f64],
+        order: Order,
+        out: &mut SampleSet,
+    ) {
+        let dim = self.dim;
+        let n = self.degree + 1;
+        let t0 = self.breaks[segment];
+        let h = self.breaks[segment + 1] - t0;
+        let inv_h = if h > 0.0 { 1.0 / h } else { 0.0 };
+        let coef = &self.coef[segment * dim * n..(segment + 1) * dim * n];
+        let end = self.end.filter(|_| segment + 2 == self.breaks.len());
+        for &t in ts {
+            let u = if h > 0.0 { (t - t0) / h } else { 0.0 };
+            let row = out.values.len();
+            for c in coef.chunks_exact(n) {
+                if order == Order::Value {
+                    out.values.push(poly::eval(c, u));
+                } else {
+                    let (p, dp, ddp) = poly::eval_with_derivatives(c, u);
+                    out.values.push(p);
+                    out.d1.push(dp * inv_h);
+                    if order == Order::Second {
+                        out.d2.push(ddp * inv_h * inv_h);
+                    }
+                }
+            }
+            if let Some(end) = end.filter(|_| u == 1.0) {
+                out.values[row..].copy_from_slice(&end[..dim]);
+            }
         }
     }
 
@@ -118,6 +154,39 @@ impl Curve for PiecewisePolynomial {
             jet.value = end;
         }
         jet
+    }
+
+    /// Cubic pieces (most methods) run Horner's sums of
+    /// [`Curve::evaluate`] over the run in one loop, without a [`Jet`] per
+    /// parameter; the numbers are the same operations in the same order.
+    fn evaluate_run(&self, segment: usize, ts: &[f64], order: Order, out: &mut SampleSet) {
+        if self.degree != 3 {
+            self.evaluate_run_any_degree(segment, ts, order, out);
+            return;
+        }
+        let dim = self.dim;
+        let t0 = self.breaks[segment];
+        let h = self.breaks[segment + 1] - t0;
+        let inv_h = if h > 0.0 { 1.0 / h } else { 0.0 };
+        let coef = &self.coef[segment * dim * 4..(segment + 1) * dim * 4];
+        let end = self.end.filter(|_| segment + 2 == self.breaks.len());
+        for &t in ts {
+            let u = if h > 0.0 { (t - t0) / h } else { 0.0 };
+            let row = out.values.len();
+            for c in coef.chunks_exact(4) {
+                let (c0, c1, c2, c3) = (c[0], c[1], c[2], c[3]);
+                out.values.push(((c3 * u + c2) * u + c1) * u + c0);
+                if order >= Order::First {
+                    out.d1.push(((3.0 * c3 * u + 2.0 * c2) * u + c1) * inv_h);
+                    if order == Order::Second {
+                        out.d2.push((6.0 * c3 * u + 2.0 * c2) * inv_h * inv_h);
+                    }
+                }
+            }
+            if let Some(end) = end.filter(|_| u == 1.0) {
+                out.values[row..].copy_from_slice(&end[..dim]);
+            }
+        }
     }
 
     fn local_polynomial(&self, segment: usize) -> Vec<Vec<f64>> {

@@ -175,14 +175,42 @@ pub fn evaluate_with(
         arc_length: Vec::new(),
     };
     let zero = [0.0; super::MAX_DIM];
-    for (i, &t) in ts.iter().enumerate() {
-        if i % DEADLINE_STRIDE == DEADLINE_STRIDE - 1 && Instant::now() > deadline {
-            return Err(EvaluateError::TimedOut);
-        }
-        let t = snap_to_ends(t, a, b);
+    let breaks = curve.breaks();
+    let last = breaks.len() - 2;
+    let mut i = 0;
+    while i < n {
+        let t = snap_to_ends(ts[i], a, b);
         let inside = (a..=b).contains(&t);
+        if inside {
+            // A run of parameters inside one segment (exactly those the
+            // cursor would give that segment) is evaluated in one call; it
+            // ends at the next look at the clock.
+            let segment = cursor.locate(t);
+            let lo = breaks[segment].max(a);
+            let hi = if segment == last {
+                b
+            } else {
+                breaks[segment + 1]
+            };
+            let stop = n.min((i / DEADLINE_STRIDE + 1) * DEADLINE_STRIDE);
+            let mut j = i + 1;
+            while j < stop && ts[j] >= lo && (ts[j] < hi || (segment == last && ts[j] <= b)) {
+                j += 1;
+            }
+            if ts[i] == t {
+                curve.evaluate_run(segment, &ts[i..j], order, &mut out);
+            } else {
+                // A parameter snapped to an end is evaluated at the end.
+                curve.evaluate_run(segment, &[t], order, &mut out);
+                curve.evaluate_run(segment, &ts[i + 1..j], order, &mut out);
+            }
+            if j % DEADLINE_STRIDE == 0 && j < n && Instant::now() > deadline {
+                return Err(EvaluateError::TimedOut);
+            }
+            i = j;
+            continue;
+        }
         let (at, flat) = match extrapolate {
-            _ if inside => (t, false),
             Extrapolate::Clamp => (t.clamp(a, b), true),
             Extrapolate::Extend => (t, false),
             Extrapolate::Periodic => (wrap(t, a, b), false),
@@ -190,18 +218,10 @@ pub fn evaluate_with(
         };
         let segment = cursor.locate(at);
         let jet = curve.evaluate(segment, at, order);
-        push_row(&mut out.values, &jet.value[..dim]);
-        if order >= Order::First {
-            push_row(
-                &mut out.d1,
-                if flat { &zero[..dim] } else { &jet.d1[..dim] },
-            );
-            if order == Order::Second {
-                push_row(
-                    &mut out.d2,
-                    if flat { &zero[..dim] } else { &jet.d2[..dim] },
-                );
-            }
+        push_jet(&mut out, &jet, order, flat.then_some(&zero));
+        i += 1;
+        if i % DEADLINE_STRIDE == 0 && i < n && Instant::now() > deadline {
+            return Err(EvaluateError::TimedOut);
         }
     }
     out.t = ts;
@@ -230,6 +250,34 @@ pub fn snap_to_ends(t: f64, a: f64, b: f64) -> f64 {
         b
     } else {
         t
+    }
+}
+
+/// [`Curve::evaluate_run`] by [`Curve::evaluate`] at each parameter.
+pub fn evaluate_run_by_points<C: Curve + ?Sized>(
+    curve: &C,
+    segment: usize,
+    ts: &[f64],
+    order: Order,
+    out: &mut SampleSet,
+) {
+    for &t in ts {
+        let jet = curve.evaluate(segment, t, order);
+        push_jet(out, &jet, order, None);
+    }
+}
+
+/// Appends a jet's rows up to `order` (the derivatives replaced by `zero`
+/// when given: a clamped sample holds still).
+#[inline]
+fn push_jet(out: &mut SampleSet, jet: &super::Jet, order: Order, zero: Option<&super::Point>) {
+    let dim = out.dim;
+    push_row(&mut out.values, &jet.value[..dim]);
+    if order >= Order::First {
+        push_row(&mut out.d1, &zero.unwrap_or(&jet.d1)[..dim]);
+        if order == Order::Second {
+            push_row(&mut out.d2, &zero.unwrap_or(&jet.d2)[..dim]);
+        }
     }
 }
 
@@ -391,6 +439,58 @@ mod tests {
         }
         let single = [2.0, 2.0];
         assert_eq!(SegmentCursor::new(&single).locate(5.0), 0);
+    }
+
+    /// The sweep in runs gives, bit for bit, what evaluating each sample on
+    /// its own segment gives (the reference below repeats the per-sample
+    /// rules: snap to the ends, clamp with zero derivatives, the last key).
+    #[test]
+    fn runs_match_evaluation_sample_by_sample() {
+        use crate::curve::cubic_spline::{BoundaryCondition, cubic_spline};
+        use crate::curve::quadratic::{QuadraticStart, quadratic_spline};
+        let t = [0.0, 0.7, 1.0, 1.0 + 1e-9, 2.5, 4.0];
+        let v: Vec<super::super::Point> = t
+            .iter()
+            .map(|&x: &f64| [x.sin(), x * x - 1.0, (3.0 * x).cos(), 0.5])
+            .collect();
+        let curves: Vec<Box<dyn Curve>> = vec![
+            Box::new(cubic_spline(&t, &v, 3, BoundaryCondition::NotAKnot)),
+            Box::new(quadratic_spline(&t, &v, 4, QuadraticStart::Linear)),
+        ];
+        let below = f64::from_bits(0.0f64.to_bits() | (1 << 63) | 2); // -2 ulps of 0
+        let above = f64::from_bits(4.0f64.to_bits() + 3);
+        let mut ts = vec![-1.0, below, 0.0];
+        ts.extend((0..=400).map(|k| k as f64 * 0.01));
+        ts.extend([1.0 + 5e-10, 3.999999, 4.0, above, 4.5, 0.3, 2.0]);
+        let far = Instant::now() + std::time::Duration::from_secs(3600);
+        for curve in &curves {
+            let [a, b] = curve.domain();
+            for order in [Order::Value, Order::First, Order::Second] {
+                let got = evaluate(curve.as_ref(), ts.clone(), order, Extrapolate::Clamp, far)
+                    .expect("inside the deadline");
+                let dim = curve.dimension();
+                let mut cursor = SegmentCursor::new(curve.breaks());
+                for (i, &t) in ts.iter().enumerate() {
+                    let t = snap_to_ends(t, a, b);
+                    let at = t.clamp(a, b);
+                    let jet = curve.evaluate(cursor.locate(at), at, order);
+                    let flat = at != t;
+                    let row = i * dim..(i + 1) * dim;
+                    assert_eq!(got.values[row.clone()], jet.value[..dim], "t = {t}");
+                    if order >= Order::First {
+                        let want = if flat { [0.0; 4] } else { jet.d1 };
+                        assert_eq!(got.d1[row.clone()], want[..dim], "t = {t}");
+                    }
+                    if order == Order::Second {
+                        let want = if flat { [0.0; 4] } else { jet.d2 };
+                        assert_eq!(got.d2[row], want[..dim], "t = {t}");
+                    }
+                }
+                // The last key comes out exactly.
+                let at_end = ts.iter().position(|&x| x == 4.0).unwrap_or(0);
+                assert_eq!(got.values[at_end * dim..(at_end + 1) * dim], v[5][..dim]);
+            }
+        }
     }
 
     #[test]
