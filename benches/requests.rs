@@ -16,6 +16,11 @@ use inbetween::http::represent::Representation;
 use inbetween::http::stream::Pieces;
 use serde_json::json;
 
+/// The service's allocator (`src/main.rs`): large answers reuse freed
+/// memory, as in the service, instead of faulting in new pages each time.
+#[global_allocator]
+static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;
+
 fn body(samples: u64) -> Vec<u8> {
     let keys: Vec<_> = (0..20)
         .map(|i| {

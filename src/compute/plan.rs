@@ -16,6 +16,8 @@ use super::{DEFAULT_COUNT, DEFAULT_FPS, Deadline, Limits, Sampled, build, timing
 
 /// How many parameters are computed between two looks at the clock.
 const CLOCK_STRIDE: usize = 64;
+/// How many samples of a time grid are placed between two looks at the clock.
+const DEADLINE_STRIDE: usize = 4096;
 
 /// Where an out-of-domain sample's error points.
 #[derive(Debug, Clone, Copy)]
@@ -381,6 +383,17 @@ impl SamplePlan {
         deadline: Instant,
     ) -> Result<(Vec<f64>, Vec<f64>), Error> {
         let mut ts = Vec::with_capacity(range.len());
+        if self.table.is_none() {
+            // A time grid: a few operations per sample, so the clock is
+            // looked at seldom.
+            for k in range {
+                if k % DEADLINE_STRIDE == 0 && Instant::now() > deadline {
+                    return Err(self.timed_out());
+                }
+                ts.push(self.time_of(self.offset(k)));
+            }
+            return Ok((ts, Vec::new()));
+        }
         let mut distances = Vec::new();
         for k in range {
             // Inverting arc length can cost much per sample: look at the clock often.

@@ -56,6 +56,15 @@ impl SampleSet {
 
     /// Index of the first sample with a non-finite number, if any.
     pub fn first_non_finite(&self) -> Option<usize> {
+        // All finite (the usual answer) in one pass without early exit,
+        // which vectorises; the search below only when not.
+        let finite = |c: &[f64]| c.iter().fold(true, |ok, x| ok & x.is_finite());
+        if [&self.t, &self.values, &self.d1, &self.d2]
+            .iter()
+            .all(|c| finite(c))
+        {
+            return None;
+        }
         let dim = self.dim;
         (0..self.len()).find(|&i| {
             !self.t[i].is_finite()

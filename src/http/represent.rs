@@ -270,18 +270,46 @@ fn outside_f32(x: f64, row: usize) -> Error {
 /// for, the distance from the start.
 pub fn binary_rows(set: &SampleSet, first: usize, out: &mut Vec<u8>) -> Result<(), Error> {
     let dim = set.dim;
-    let columns =
-        set.t.len() + set.values.len() + set.d1.len() + set.d2.len() + set.arc_length.len();
-    out.reserve(4 * columns);
-    for i in 0..set.len() {
-        let row = i * dim..(i + 1) * dim;
-        let written = f32s(out, &[set.t[i]]).and_then(|()| {
-            for col in [&set.values, &set.d1, &set.d2] {
-                f32s(out, col.get(row.clone()).unwrap_or(&[]))?;
+    let n = set.len();
+    // Each column present holds a row per sample (a SampleSet's invariant;
+    // a column without one is left out rather than read past its end).
+    let columns = [&set.values, &set.d1, &set.d2].map(|c| {
+        if !c.is_empty() && c.len() >= n * dim {
+            dim
+        } else {
+            0
+        }
+    });
+    let arc = set.arc_length.len() >= n && !set.arc_length.is_empty();
+    let width = 1 + columns.iter().sum::<usize>() + usize::from(arc);
+    // The rows are written in place into a buffer sized once: a store per
+    // number instead of a growth check and a copy.
+    let start = out.len();
+    out.resize(start + 4 * width * n, 0);
+    let rows = &mut out[start..];
+    let mut at = 0;
+    let mut put = |x: f64| -> Result<(), f64> {
+        let y = x as f32;
+        if !y.is_finite() {
+            return Err(x);
+        }
+        rows[at..at + 4].copy_from_slice(&y.to_le_bytes());
+        at += 4;
+        Ok(())
+    };
+    for i in 0..n {
+        let written = put(set.t[i]).and_then(|()| {
+            for (col, &w) in [&set.values, &set.d1, &set.d2].iter().zip(&columns) {
+                for &x in &col[i * w..(i + 1) * w] {
+                    put(x)?;
+                }
             }
-            f32s(out, set.arc_length.get(i..i + 1).unwrap_or(&[]))
+            if arc { put(set.arc_length[i]) } else { Ok(()) }
         });
-        written.map_err(|x| outside_f32(x, first + i))?;
+        if let Err(x) = written {
+            out.truncate(start + 4 * width * i);
+            return Err(outside_f32(x, first + i));
+        }
     }
     Ok(())
 }
@@ -557,6 +585,38 @@ fn text(out: &mut Vec<u8>, x: f64, y: f64, anchor: &str, label: &str) {
 mod tests {
     use super::*;
     use axum::http::HeaderValue;
+
+    /// f32 rows: t, values, derivatives, distance per row, little-endian;
+    /// a number beyond f32's range stops them at its row, which the error
+    /// names (counting from `first`), leaving the rows before it.
+    #[test]
+    fn binary_rows_and_a_number_beyond_f32() {
+        let set = SampleSet {
+            dim: 2,
+            t: vec![0.0, 0.5, 1.0],
+            values: vec![1.0, 2.0, 3.0, 4.0, 5.0, 6.0],
+            d1: vec![0.25, -0.5, 0.75, -1.0, 1.25, -1.5],
+            arc_length: vec![0.0, 1.5, 3.0],
+            ..SampleSet::default()
+        };
+        let mut out = b"head".to_vec();
+        binary_rows(&set, 10, &mut out).expect("finite in f32");
+        let f: Vec<f32> = out[4..]
+            .chunks_exact(4)
+            .map(|b| f32::from_le_bytes([b[0], b[1], b[2], b[3]]))
+            .collect();
+        #[rustfmt::skip]
+        let want = [0.0, 1.0, 2.0, 0.25, -0.5, 0.0,
+                    0.5, 3.0, 4.0, 0.75, -1.0, 1.5,
+                    1.0, 5.0, 6.0, 1.25, -1.5, 3.0];
+        assert_eq!(f, want);
+        let mut big = set.clone();
+        big.d1[3] = -1e39;
+        let mut out = b"head".to_vec();
+        let e = binary_rows(&big, 10, &mut out).expect_err("-1e39 is beyond f32");
+        assert!(format!("{e:?}").contains("row 11 holds -1e39"), "{e:?}");
+        assert_eq!(out.len(), 4 + 6 * 4);
+    }
 
     fn pick(accept: &str) -> Result<Representation, Error> {
         let mut h = HeaderMap::new();
