@@ -1,0 +1,54 @@
+#!/usr/bin/env bash
+# Per-method load, side by side with the peer (../shared/bench/peer, FastAPI +
+# SciPy) in one run: the small request of compare.sh is a natural cubic
+# spline; these are the other methods both serve, on 40 keys (3-D, 240
+# samples), without and with both derivatives. wrk -t2, c connections, each
+# body for S seconds on each server; prints req/s, p99 and the ratio.
+#
+#   benches/methods.sh target/release/inbetween [seconds] [connections]
+#
+# Needs wrk, curl, python3 and `pip install -r ../shared/bench/peer/requirements.txt`.
+# Ports 18280 (project) and 18281 (peer).
+set -u
+here=$(cd "$(dirname "$0")" && pwd)
+bench=${BENCH:-$here/../../shared/bench}
+bin=${1:?usage: methods.sh BINARY [seconds] [connections]}
+secs=${2:-5}; conns=${3:-32}
+work=$(mktemp -d)
+pids=()
+trap 'kill "${pids[@]}" 2>/dev/null; rm -rf "$work"' EXIT
+python3 - "$work" <<'PY'
+import json, math, sys
+out = sys.argv[1]
+keys = [{"t": i * 0.25, "value": [5 * math.sin(0.7 * i), 3 * math.cos(0.45 * i), 0.3 * i]} for i in range(40)]
+points = [{"value": k["value"]} for k in keys]
+methods = {
+    "catmull_rom": {"method": "catmull_rom", "keyframes": keys},
+    "bspline": {"method": "bspline", "params": {"degree": 3}, "keyframes": points},
+    "monotone_pchip": {"method": "monotone_cubic", "params": {"variant": "pchip"}, "keyframes": keys},
+    "monotone_makima": {"method": "monotone_cubic", "params": {"variant": "makima"}, "keyframes": keys},
+    "cubic_spline_not_a_knot": {"method": "cubic_spline", "keyframes": keys},
+}
+for name, body in methods.items():
+    for d in (0, 2):
+        b = dict(body, samples={"count": 240}, derivatives=d)
+        json.dump(b, open(f"{out}/{name}_d{d}.json", "w"))
+PY
+INBETWEEN_LOG=warn "$bin" --addr 127.0.0.1:18280 >>"$work/servers.log" 2>&1 & pids+=($!)
+PORT=18281 bash "$bench/peer/run.sh" >>"$work/servers.log" 2>&1 & pids+=($!)
+for port in 18280 18281; do
+  for _ in $(seq 1 100); do curl -fs -o /dev/null "http://127.0.0.1:$port/healthz" && break; sleep 0.1; done
+done
+for body in "$work"/*.json; do
+  name=$(basename "$body" .json)
+  declare -A rps=()
+  for who in project:18280 peer:18281; do
+    n=${who%%:*} port=${who##*:}
+    code=$(curl -s -o /dev/null -w '%{http_code}' -H 'content-type: application/json' --data-binary @"$body" "http://127.0.0.1:$port/v1/sample")
+    [ "$code" = 200 ] || { echo "$name $n: HTTP $code, skipped"; rps[$n]=0; continue; }
+    out=$(BODY="$body" wrk -t2 -c"$conns" -d"${secs}s" --latency -s "$bench/post.lua" "http://127.0.0.1:$port/v1/sample" 2>&1)
+    rps[$n]=$(echo "$out" | awk '/Requests\/sec/ {print $2}')
+    echo "$name $n: ${rps[$n]} req/s, p99 $(echo "$out" | awk '/ 99%/ {print $2}')"
+  done
+  python3 -c "p, s = float('${rps[project]:-0}' or 0), float('${rps[peer]:-0}' or 0); print(f'$name ratio project/peer = {p/s if s else 0:.2f}x')"
+done
