@@ -405,6 +405,12 @@ async fn bad_animation_keys_are_pointed_at() {
     post(json!([{"t": 0, "value": 0, "interpolation": "elastic", "amplitude": -1}, {"t": 1, "value": 1}]))
         .await
         .assert_problem(422, Some("/keyframes/0/amplitude"));
+    // The schema's minimum holds on a key whose interpolation does not read
+    // the field, too (schemathesis ST201: a negative period on a bezier key
+    // was answered 200).
+    post(json!([{"t": 0, "value": 0, "period": -0.5}, {"t": 1, "value": 1}]))
+        .await
+        .assert_problem(422, Some("/keyframes/0/period"));
     post(json!([{"t": 0, "value": [0, 1]}, {"t": 1, "value": [1, 1], "handle_type": "free",
                  "left_handle": {"t": 0.5, "value": [1, 2, 3]}, "right_handle": {"t": 2, "value": 1}}]))
         .await

@@ -64,25 +64,27 @@ impl Method for AnimationCurveMethod {
                 let at = |field: &str| format!("/keyframes/{i}/{field}");
                 let interpolation =
                     interpolation(key.interpolation.unwrap_or(KeyInterpolation::Bezier), &at("interpolation"))?;
+                // Checked on every key that gives them (the schema's minimum),
+                // whether or not its interpolation reads them.
+                let nonnegative = |x: Option<f64>, default: f64, field: &str| match x {
+                    Some(x) if x < 0.0 => Err(Error::unprocessable(
+                        at(field),
+                        format!("{field} must be >= 0, got {x:?}"),
+                    )),
+                    x => Ok(x.unwrap_or(default)),
+                };
+                let amplitude = nonnegative(key.amplitude, DEFAULT_AMPLITUDE, "amplitude")?;
+                let period = nonnegative(key.period, DEFAULT_PERIOD, "period")?;
                 let interpolation = match interpolation {
-                    Interpolation::Penner(family, _, _) => {
-                        let nonnegative = |x: Option<f64>, default: f64, field: &str| match x {
-                            Some(x) if x < 0.0 => Err(Error::unprocessable(
-                                at(field),
-                                format!("{field} must be >= 0, got {x:?}"),
-                            )),
-                            x => Ok(x.unwrap_or(default)),
-                        };
-                        Interpolation::Penner(
-                            family,
-                            ease_mode(key.easing.unwrap_or_default()),
-                            EaseShape {
-                                back: key.back.unwrap_or(DEFAULT_BACK),
-                                amplitude: nonnegative(key.amplitude, DEFAULT_AMPLITUDE, "amplitude")?,
-                                period: nonnegative(key.period, DEFAULT_PERIOD, "period")?,
-                            },
-                        )
-                    }
+                    Interpolation::Penner(family, _, _) => Interpolation::Penner(
+                        family,
+                        ease_mode(key.easing.unwrap_or_default()),
+                        EaseShape {
+                            back: key.back.unwrap_or(DEFAULT_BACK),
+                            amplitude,
+                            period,
+                        },
+                    ),
                     other => other,
                 };
                 let both = key.handle_type.unwrap_or_default();
