@@ -394,6 +394,21 @@ impl SamplePlan {
             }
             return Ok((ts, Vec::new()));
         }
+        if let Some(table) = self.table.as_ref().filter(|_| self.by_distance) {
+            // Distance mode: the targets, then their parameters a block at a
+            // time (inverting arc length can cost much per sample: look at
+            // the clock often).
+            let distances: Vec<f64> = range
+                .map(|k| self.offset(k).clamp(0.0, table.length()))
+                .collect();
+            for block in distances.chunks(CLOCK_STRIDE) {
+                if Instant::now() > deadline {
+                    return Err(self.timed_out());
+                }
+                table.parameters_at(self.curve.as_ref(), block, &mut cursors.inverse, &mut ts);
+            }
+            return self.finite_distances(ts, distances);
+        }
         let mut distances = Vec::new();
         for k in range {
             // Inverting arc length can cost much per sample: look at the clock often.
@@ -407,6 +422,15 @@ impl SamplePlan {
         if let Some(table) = self.table.as_ref().filter(|_| !self.by_distance) {
             distances = self.distances(table, &ts, &mut cursors.distance, deadline)?;
         }
+        self.finite_distances(ts, distances)
+    }
+
+    /// `(ts, distances)`, unless a distance is not finite.
+    fn finite_distances(
+        &self,
+        ts: Vec<f64>,
+        distances: Vec<f64>,
+    ) -> Result<(Vec<f64>, Vec<f64>), Error> {
         if let Some(i) = distances.iter().position(|s| !s.is_finite()) {
             return Err(Error::unprocessable(
                 "/include_arc_length",

@@ -278,6 +278,21 @@ fn clenshaw(c: &[f64], x: f64) -> f64 {
     c[0] + x * b1 - b2
 }
 
+/// [`clenshaw`] at four points at once: four independent recurrences, each
+/// the same operations as one call, so that the core works on the others
+/// while one waits on its previous step.
+fn clenshaw4(c: &[f64], x: [f64; 4]) -> [f64; 4] {
+    let (mut b1, mut b2) = ([0.0; 4], [0.0; 4]);
+    for &ck in c[1..].iter().rev() {
+        for l in 0..4 {
+            let b0 = ck + 2.0 * x[l] * b1[l] - b2[l];
+            b2[l] = b1[l];
+            b1[l] = b0;
+        }
+    }
+    std::array::from_fn(|l| c[0] + x[l] * b1[l] - b2[l])
+}
+
 /// `cos(pi j k / DEGREE)` for the Chebyshev–Lobatto transform.
 fn cosines() -> [[f64; DEGREE + 1]; DEGREE + 1] {
     let mut c = [[0.0; DEGREE + 1]; DEGREE + 1];
@@ -576,6 +591,64 @@ impl ArcLengthTable {
         leaf.s0 + clenshaw(self.series(i).1, x)
     }
 
+    /// [`ArcLengthTable::parameter_at`] at each of `targets` (distances in
+    /// [0, L]), appended to `out`: the same numbers, with the inverse series
+    /// of up to four targets in one leaf summed together ([`clenshaw4`]).
+    pub fn parameters_at(
+        &self,
+        curve: &dyn Curve,
+        targets: &[f64],
+        cursor: &mut usize,
+        out: &mut Vec<f64>,
+    ) {
+        let mut k = 0;
+        while k < targets.len() {
+            let s = targets[k];
+            let by_series = !self.leaves.is_empty() && s > 0.0 && s < self.length;
+            let i = if by_series {
+                locate(&self.leaves, |l| l.s0, s, cursor)
+            } else {
+                0
+            };
+            let leaf = self.leaves.get(i).copied();
+            let Some(leaf) =
+                leaf.filter(|l| by_series && l.gauss.is_none() && l.length > 0.0 && l.inverse > 0)
+            else {
+                out.push(self.parameter_at(curve, s, cursor));
+                k += 1;
+                continue;
+            };
+            // The targets from k on that the cursor would put in leaf i.
+            let end = self
+                .leaves
+                .get(i + 1)
+                .map_or(self.length, |l| l.s0.min(self.length));
+            let mut y = [0.0; 4];
+            let mut m = 0;
+            while m < 4 && k + m < targets.len() {
+                let s = targets[k + m];
+                if !(s >= leaf.s0 && s < end && s > 0.0) {
+                    break;
+                }
+                y[m] = (2.0 * (s - leaf.s0) / leaf.length - 1.0).clamp(-1.0, 1.0);
+                m += 1;
+            }
+            if m == 0 {
+                out.push(self.parameter_at(curve, s, cursor));
+                k += 1;
+                continue;
+            }
+            let inverse = &self.series(i).2[..leaf.inverse];
+            let x = clenshaw4(inverse, y);
+            let half = 0.5 * (leaf.t1 - leaf.t0);
+            for &x in &x[..m] {
+                let x = x.clamp(-1.0, 1.0);
+                out.push((leaf.t0 + half * (x + 1.0)).clamp(leaf.t0, leaf.t1));
+            }
+            k += m;
+        }
+    }
+
     /// The parameter at distance `s` from the start (`s` clamped to [0, L]):
     /// Newton on the leaf's integral series (its derivative the speed
     /// series), bisecting whenever Newton would leave the bracket.
@@ -614,6 +687,43 @@ mod tests {
     use super::*;
     use crate::curve::bezier::BezierSpline;
     use crate::curve::hermite::from_slopes;
+
+    /// The batched inverse gives, bit for bit, what one target at a time
+    /// gives (targets sorted, unsorted, at and past the ends).
+    #[test]
+    fn parameters_in_batches_match_one_at_a_time() {
+        let t = [0.0, 1.0, 2.5, 3.0, 5.0];
+        let v: Vec<crate::curve::Point> = t
+            .iter()
+            .map(|&x: &f64| [x.sin() * 3.0, x * x * 0.2, (2.0 * x).cos(), 0.0])
+            .collect();
+        let curve = crate::curve::cubic_spline::cubic_spline(
+            &t,
+            &v,
+            3,
+            crate::curve::cubic_spline::BoundaryCondition::Natural,
+        );
+        let far = Instant::now() + std::time::Duration::from_secs(60);
+        let table = ArcLengthTable::new(&curve, far).expect("a smooth curve");
+        let length = table.length();
+        let mut targets: Vec<f64> = (0..=997).map(|k| length * k as f64 / 997.0).collect();
+        targets.extend([
+            0.3 * length,
+            0.0,
+            length,
+            0.7 * length,
+            0.71 * length,
+            1e-300,
+        ]);
+        let mut batched = Vec::new();
+        table.parameters_at(&curve, &targets, &mut 0, &mut batched);
+        let mut cursor = 0;
+        let single: Vec<f64> = targets
+            .iter()
+            .map(|&s| table.parameter_at(&curve, s, &mut cursor))
+            .collect();
+        assert_eq!(batched, single);
+    }
 
     #[test]
     fn distances_and_inverse_agree_with_gauss_legendre() {
