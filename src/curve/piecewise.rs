@@ -57,33 +57,23 @@ impl PiecewisePolynomial {
         }
     }
 
-    /// [`Curve::evaluate_run`] for pieces of a degree other than 3.
-    fn evaluate_run_any_degree(
-        &self,
-        segment: usize,
-        ts: &[f64],
-        order: Order,
-        out: &mut SampleSet,
-    ) {
+    /// [`Curve::evaluate_run`] on pieces of `n = degree + 1` coefficients.
+    #[inline(always)]
+    fn run(&self, segment: usize, n: usize, ts: &[f64], order: Order, out: &mut SampleSet) {
         let dim = self.dim;
-        let n = self.degree + 1;
-        let t0 = self.breaks[segment];
-        let h = self.breaks[segment + 1] - t0;
-        let inv_h = if h > 0.0 { 1.0 / h } else { 0.0 };
+        let (t0, h, inv_h) = self.frame(segment);
         let coef = &self.coef[segment * dim * n..(segment + 1) * dim * n];
         let end = self.end.filter(|_| segment + 2 == self.breaks.len());
         for &t in ts {
             let u = if h > 0.0 { (t - t0) / h } else { 0.0 };
             let row = out.values.len();
             for c in coef.chunks_exact(n) {
-                if order == Order::Value {
-                    out.values.push(poly::eval(c, u));
-                } else {
-                    let (p, dp, ddp) = poly::eval_with_derivatives(c, u);
-                    out.values.push(p);
-                    out.d1.push(dp * inv_h);
+                let (p, dp, ddp) = piece_jet(c, u, inv_h, order);
+                out.values.push(p);
+                if order >= Order::First {
+                    out.d1.push(dp);
                     if order == Order::Second {
-                        out.d2.push(ddp * inv_h * inv_h);
+                        out.d2.push(ddp);
                     }
                 }
             }
@@ -93,11 +83,48 @@ impl PiecewisePolynomial {
         }
     }
 
+    /// Segment `segment`'s start `t0`, its length `h` and `1 / h` (0 for a
+    /// zero-length segment, which only a single key makes: a constant).
+    fn frame(&self, segment: usize) -> (f64, f64, f64) {
+        let t0 = self.breaks[segment];
+        let h = self.breaks[segment + 1] - t0;
+        (t0, h, if h > 0.0 { 1.0 / h } else { 0.0 })
+    }
+
     fn coefficients(&self, segment: usize, d: usize) -> &[f64] {
         let n = self.degree + 1;
         let start = (segment * self.dim + d) * n;
         &self.coef[start..start + n]
     }
+}
+
+/// One dimension's piece (coefficients `c` in u, lowest power first) at
+/// `u`: its value and, up to `order` (0 otherwise), its derivatives with
+/// respect to t (`inv_h = du/dt`). Cubics (most methods) by Horner
+/// unrolled.
+#[inline(always)]
+fn piece_jet(c: &[f64], u: f64, inv_h: f64, order: Order) -> (f64, f64, f64) {
+    if let &[c0, c1, c2, c3] = c {
+        let p = ((c3 * u + c2) * u + c1) * u + c0;
+        if order == Order::Value {
+            return (p, 0.0, 0.0);
+        }
+        let dp = ((3.0 * c3 * u + 2.0 * c2) * u + c1) * inv_h;
+        if order == Order::First {
+            return (p, dp, 0.0);
+        }
+        return (p, dp, (6.0 * c3 * u + 2.0 * c2) * inv_h * inv_h);
+    }
+    if order == Order::Value {
+        return (poly::eval(c, u), 0.0, 0.0);
+    }
+    let (p, dp, ddp) = poly::eval_with_derivatives(c, u);
+    let ddp = if order == Order::Second {
+        ddp * inv_h * inv_h
+    } else {
+        0.0
+    };
+    (p, dp * inv_h, ddp)
 }
 
 impl Curve for PiecewisePolynomial {
@@ -114,38 +141,14 @@ impl Curve for PiecewisePolynomial {
     }
 
     fn evaluate(&self, segment: usize, t: f64, order: Order) -> Jet {
-        let t0 = self.breaks[segment];
-        let h = self.breaks[segment + 1] - t0;
-        // A zero-length segment only occurs for a single key: a constant.
-        let (u, inv_h) = if h > 0.0 {
-            ((t - t0) / h, 1.0 / h)
-        } else {
-            (0.0, 0.0)
-        };
+        let (t0, h, inv_h) = self.frame(segment);
+        let u = if h > 0.0 { (t - t0) / h } else { 0.0 };
         let mut jet = Jet::default();
         for d in 0..self.dim {
-            let c = self.coefficients(segment, d);
-            if let &[c0, c1, c2, c3] = c {
-                // Cubics (most methods): Horner unrolled.
-                jet.value[d] = ((c3 * u + c2) * u + c1) * u + c0;
-                if order >= Order::First {
-                    jet.d1[d] = ((3.0 * c3 * u + 2.0 * c2) * u + c1) * inv_h;
-                    if order == Order::Second {
-                        jet.d2[d] = (6.0 * c3 * u + 2.0 * c2) * inv_h * inv_h;
-                    }
-                }
-                continue;
-            }
-            if order == Order::Value {
-                jet.value[d] = poly::eval(c, u);
-            } else {
-                let (p, dp, ddp) = poly::eval_with_derivatives(c, u);
-                jet.value[d] = p;
-                jet.d1[d] = dp * inv_h;
-                if order == Order::Second {
-                    jet.d2[d] = ddp * inv_h * inv_h;
-                }
-            }
+            let (p, dp, ddp) = piece_jet(self.coefficients(segment, d), u, inv_h, order);
+            jet.value[d] = p;
+            jet.d1[d] = dp;
+            jet.d2[d] = ddp;
         }
         if let Some(end) = self
             .end
@@ -156,36 +159,14 @@ impl Curve for PiecewisePolynomial {
         jet
     }
 
-    /// Cubic pieces (most methods) run Horner's sums of
-    /// [`Curve::evaluate`] over the run in one loop, without a [`Jet`] per
-    /// parameter; the numbers are the same operations in the same order.
+    /// The run in one loop of [`piece_jet`], without a [`Jet`] per
+    /// parameter: the numbers are [`Curve::evaluate`]'s.
     fn evaluate_run(&self, segment: usize, ts: &[f64], order: Order, out: &mut SampleSet) {
-        if self.degree != 3 {
-            self.evaluate_run_any_degree(segment, ts, order, out);
-            return;
-        }
-        let dim = self.dim;
-        let t0 = self.breaks[segment];
-        let h = self.breaks[segment + 1] - t0;
-        let inv_h = if h > 0.0 { 1.0 / h } else { 0.0 };
-        let coef = &self.coef[segment * dim * 4..(segment + 1) * dim * 4];
-        let end = self.end.filter(|_| segment + 2 == self.breaks.len());
-        for &t in ts {
-            let u = if h > 0.0 { (t - t0) / h } else { 0.0 };
-            let row = out.values.len();
-            for c in coef.chunks_exact(4) {
-                let (c0, c1, c2, c3) = (c[0], c[1], c[2], c[3]);
-                out.values.push(((c3 * u + c2) * u + c1) * u + c0);
-                if order >= Order::First {
-                    out.d1.push(((3.0 * c3 * u + 2.0 * c2) * u + c1) * inv_h);
-                    if order == Order::Second {
-                        out.d2.push((6.0 * c3 * u + 2.0 * c2) * inv_h * inv_h);
-                    }
-                }
-            }
-            if let Some(end) = end.filter(|_| u == 1.0) {
-                out.values[row..].copy_from_slice(&end[..dim]);
-            }
+        // With the length 4 of cubic pieces (most methods) known to the
+        // compiler, their loop is the unrolled Horner alone.
+        match self.degree + 1 {
+            4 => self.run(segment, 4, ts, order, out),
+            n => self.run(segment, n, ts, order, out),
         }
     }
 
