@@ -220,9 +220,8 @@ impl SamplePlan {
         };
         // Refuse out-of-domain samples before anything is produced.
         if plan.extrapolate == Extrapolate::Error && !plan.by_distance {
-            let mut cursor = 0;
             let outside = |t: f64| !(a..=b).contains(&sampling::snap_to_ends(t, a, b));
-            if let Some(i) = (0..plan.len()).find(|&i| outside(plan.parameter(i, &mut cursor).0)) {
+            if let Some(i) = (0..plan.len()).find(|&i| outside(plan.time_of(plan.offset(i)))) {
                 // Blame the easing when the grid point itself was inside.
                 let uneased = plan.time_of(plan.grid_offset(i));
                 let pointer = if plan.easing.is_some() && !outside(uneased) {
@@ -306,19 +305,6 @@ impl SamplePlan {
         }
     }
 
-    /// The parameter of sample k, and in distance mode its distance from
-    /// the start (the target the parameter was solved for).
-    fn parameter(&self, k: usize, inverse: &mut usize) -> (f64, Option<f64>) {
-        let o = self.offset(k);
-        match (&self.table, self.by_distance) {
-            (Some(table), true) => {
-                let s = o.clamp(0.0, table.length());
-                (table.parameter_at(self.curve.as_ref(), s, inverse), Some(s))
-            }
-            _ => (self.time_of(o), None),
-        }
-    }
-
     /// When sample k is shown: its time on a time grid (before any
     /// easing) or as asked (`samples.t`); on a grid in distance, its frame
     /// time (fps) or its share of the domain's duration at constant speed.
@@ -383,17 +369,6 @@ impl SamplePlan {
         deadline: Instant,
     ) -> Result<(Vec<f64>, Vec<f64>), Error> {
         let mut ts = Vec::with_capacity(range.len());
-        if self.table.is_none() {
-            // A time grid: a few operations per sample, so the clock is
-            // looked at seldom.
-            for k in range {
-                if k % DEADLINE_STRIDE == 0 && Instant::now() > deadline {
-                    return Err(self.timed_out());
-                }
-                ts.push(self.time_of(self.offset(k)));
-            }
-            return Ok((ts, Vec::new()));
-        }
         if let Some(table) = self.table.as_ref().filter(|_| self.by_distance) {
             // Distance mode: the targets, then their parameters a block at a
             // time (inverting arc length can cost much per sample: look at
@@ -409,19 +384,19 @@ impl SamplePlan {
             }
             return self.finite_distances(ts, distances);
         }
-        let mut distances = Vec::new();
+        // A time grid: a few operations per sample, so the clock is looked
+        // at seldom; then each sample's distance when asked for (which
+        // looks at the clock itself).
         for k in range {
-            // Inverting arc length can cost much per sample: look at the clock often.
-            if k % CLOCK_STRIDE == 0 && Instant::now() > deadline {
+            if k % DEADLINE_STRIDE == 0 && Instant::now() > deadline {
                 return Err(self.timed_out());
             }
-            let (t, s) = self.parameter(k, &mut cursors.inverse);
-            ts.push(t);
-            distances.extend(s);
+            ts.push(self.time_of(self.offset(k)));
         }
-        if let Some(table) = self.table.as_ref().filter(|_| !self.by_distance) {
-            distances = self.distances(table, &ts, &mut cursors.distance, deadline)?;
-        }
+        let distances = match &self.table {
+            Some(table) => self.distances(table, &ts, &mut cursors.distance, deadline)?,
+            None => Vec::new(),
+        };
         self.finite_distances(ts, distances)
     }
 

@@ -188,6 +188,11 @@ pub fn evaluate_with(
     let last = breaks.len() - 2;
     let mut i = 0;
     while i < n {
+        // Runs stop at each multiple of the stride, so the clock is looked
+        // at there.
+        if i > 0 && i % DEADLINE_STRIDE == 0 && Instant::now() > deadline {
+            return Err(EvaluateError::TimedOut);
+        }
         let t = snap_to_ends(ts[i], a, b);
         let inside = (a..=b).contains(&t);
         if inside {
@@ -213,9 +218,6 @@ pub fn evaluate_with(
                 curve.evaluate_run(segment, &[t], order, &mut out);
                 curve.evaluate_run(segment, &ts[i + 1..j], order, &mut out);
             }
-            if j % DEADLINE_STRIDE == 0 && j < n && Instant::now() > deadline {
-                return Err(EvaluateError::TimedOut);
-            }
             i = j;
             continue;
         }
@@ -229,9 +231,6 @@ pub fn evaluate_with(
         let jet = curve.evaluate(segment, at, order);
         push_jet(&mut out, &jet, order, flat.then_some(&zero));
         i += 1;
-        if i % DEADLINE_STRIDE == 0 && i < n && Instant::now() > deadline {
-            return Err(EvaluateError::TimedOut);
-        }
     }
     out.t = ts;
     Ok(out)
