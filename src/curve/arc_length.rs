@@ -457,6 +457,20 @@ fn converged(speed_c: &[f64]) -> bool {
     speed_c[DEGREE - 1].abs() + speed_c[DEGREE].abs() <= TOLERANCE * largest
 }
 
+impl Leaf {
+    /// The inverse series' variable `y` in [-1, 1] for a distance `target`
+    /// into the leaf.
+    fn y_of(&self, target: f64) -> f64 {
+        (2.0 * target / self.length - 1.0).clamp(-1.0, 1.0)
+    }
+
+    /// The parameter `t` of the leaf's variable `x` in [-1, 1].
+    fn t_of(&self, x: f64) -> f64 {
+        let half = 0.5 * (self.t1 - self.t0);
+        (self.t0 + half * (x.clamp(-1.0, 1.0) + 1.0)).clamp(self.t0, self.t1)
+    }
+}
+
 impl ArcLengthTable {
     /// Integrates every segment of `curve`: a segment whose speed series
     /// has not converged is halved, down to `MAX_DEPTH`.
@@ -630,7 +644,7 @@ impl ArcLengthTable {
                 if !(s >= leaf.s0 && s < end && s > 0.0) {
                     break;
                 }
-                y[m] = (2.0 * (s - leaf.s0) / leaf.length - 1.0).clamp(-1.0, 1.0);
+                y[m] = leaf.y_of(s - leaf.s0);
                 m += 1;
             }
             if m == 0 {
@@ -640,10 +654,8 @@ impl ArcLengthTable {
             }
             let inverse = &self.series(i).2[..leaf.inverse];
             let x = clenshaw4(inverse, y);
-            let half = 0.5 * (leaf.t1 - leaf.t0);
             for &x in &x[..m] {
-                let x = x.clamp(-1.0, 1.0);
-                out.push((leaf.t0 + half * (x + 1.0)).clamp(leaf.t0, leaf.t1));
+                out.push(leaf.t_of(x));
             }
             k += m;
         }
@@ -670,15 +682,16 @@ impl ArcLengthTable {
             return self.gauss_parameter(curve, segment, &leaf, target);
         }
         let (speed_c, integral, inverse) = self.series(i);
-        let half = 0.5 * (leaf.t1 - leaf.t0);
-        let y = (2.0 * target / leaf.length - 1.0).clamp(-1.0, 1.0);
+        let y = leaf.y_of(target);
+        // The solve's x stays in its bracket [-1, 1].
         let x = if leaf.inverse > 0 {
-            clenshaw(&inverse[..leaf.inverse], y).clamp(-1.0, 1.0)
+            clenshaw(&inverse[..leaf.inverse], y)
         } else {
             let tolerance = 1e-14 * self.length.max(f64::MIN_POSITIVE);
+            let half = 0.5 * (leaf.t1 - leaf.t0);
             solve(speed_c, integral, half, target, (-1.0, 1.0), y, tolerance)
         };
-        (leaf.t0 + half * (x + 1.0)).clamp(leaf.t0, leaf.t1)
+        leaf.t_of(x)
     }
 }
 
