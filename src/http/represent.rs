@@ -246,13 +246,20 @@ pub fn ndjson_rows(set: &SampleSet, out: &mut Vec<u8>) {
 /// would become an infinity) is refused.
 fn f32s(out: &mut Vec<u8>, xs: &[f64]) -> Result<(), f64> {
     for &x in xs {
-        let y = x as f32;
-        if !y.is_finite() {
-            return Err(x);
-        }
-        out.extend_from_slice(&y.to_le_bytes());
+        out.extend_from_slice(&f32_bytes(x)?);
     }
     Ok(())
+}
+
+/// `x` as little-endian f32, or `x` back when f32 cannot carry it.
+#[inline]
+fn f32_bytes(x: f64) -> Result<[u8; 4], f64> {
+    let y = x as f32;
+    if y.is_finite() {
+        Ok(y.to_le_bytes())
+    } else {
+        Err(x)
+    }
 }
 
 /// The error of a number that f32 rows cannot carry.
@@ -289,11 +296,7 @@ pub fn binary_rows(set: &SampleSet, first: usize, out: &mut Vec<u8>) -> Result<(
     let rows = &mut out[start..];
     let mut at = 0;
     let mut put = |x: f64| -> Result<(), f64> {
-        let y = x as f32;
-        if !y.is_finite() {
-            return Err(x);
-        }
-        rows[at..at + 4].copy_from_slice(&y.to_le_bytes());
+        rows[at..at + 4].copy_from_slice(&f32_bytes(x)?);
         at += 4;
         Ok(())
     };
