@@ -12,9 +12,18 @@
 //! bisecting whenever Newton would leave it or the speed vanishes (flat
 //! spots, cusps). An extended piece beyond the domain is integrated by
 //! adaptive 8-point Gauss–Legendre ([`piece_length`]).
+//!
+//! Each leaf also keeps its inverse `t(s)` as a Chebyshev series through
+//! its values at the Lobatto points in `s`, so that a sample by distance
+//! is one Clenshaw sum. Those values are found by Newton on the integral
+//! series, the 15 interior points in lockstep, each from the cubic Hermite
+//! interpolant of `t(s)` between the Lobatto points in `t` (whose
+//! distances and speeds the series give): one step and one check, as a
+//! rule.
 
 use std::time::Instant;
 
+use super::sampling::SampleSet;
 use super::{Curve, Order};
 
 /// Gauss–Legendre nodes on [-1, 1] (8 points, exact to degree 15).
@@ -102,6 +111,19 @@ fn speed(curve: &dyn Curve, segment: usize, t: f64) -> f64 {
         .map(|x| x * x)
         .sum::<f64>()
         .sqrt()
+}
+
+/// [`speed`] at each of `ts` (inside one segment), into `out`: one run of
+/// the curve's evaluation ([`Curve::evaluate_run`], the same numbers as
+/// [`Curve::evaluate`] at each), `set` its scratch.
+fn speeds(curve: &dyn Curve, segment: usize, ts: &[f64], set: &mut SampleSet, out: &mut [f64]) {
+    set.dim = curve.dimension();
+    set.values.clear();
+    set.d1.clear();
+    curve.evaluate_run(segment, ts, Order::First, set);
+    for (o, d) in out.iter_mut().zip(set.d1.chunks_exact(set.dim.max(1))) {
+        *o = d.iter().map(|x| x * x).sum::<f64>().sqrt();
+    }
 }
 
 /// 8-point Gauss–Legendre of the speed over [a, b] on one segment's piece.
@@ -278,13 +300,13 @@ fn clenshaw(c: &[f64], x: f64) -> f64 {
     c[0] + x * b1 - b2
 }
 
-/// [`clenshaw`] at four points at once: four independent recurrences, each
+/// [`clenshaw`] at `N` points at once: `N` independent recurrences, each
 /// the same operations as one call, so that the core works on the others
 /// while one waits on its previous step.
-fn clenshaw4(c: &[f64], x: [f64; 4]) -> [f64; 4] {
-    let (mut b1, mut b2) = ([0.0; 4], [0.0; 4]);
+fn clenshaw_lanes<const N: usize>(c: &[f64], x: [f64; N]) -> [f64; N] {
+    let (mut b1, mut b2) = ([0.0; N], [0.0; N]);
     for &ck in c[1..].iter().rev() {
-        for l in 0..4 {
+        for l in 0..N {
             let b0 = ck + 2.0 * x[l] * b1[l] - b2[l];
             b2[l] = b1[l];
             b1[l] = b0;
@@ -292,6 +314,9 @@ fn clenshaw4(c: &[f64], x: [f64; 4]) -> [f64; 4] {
     }
     std::array::from_fn(|l| c[0] + x[l] * b1[l] - b2[l])
 }
+
+/// Targets of one leaf whose inverse series are summed together.
+const BATCH: usize = 8;
 
 /// `cos(pi j k / DEGREE)` for the Chebyshev–Lobatto transform.
 fn cosines() -> [[f64; DEGREE + 1]; DEGREE + 1] {
@@ -308,12 +333,17 @@ fn cosines() -> [[f64; DEGREE + 1]; DEGREE + 1] {
 /// Chebyshev–Lobatto points `cos(pi j / DEGREE)`.
 fn coefficients(f: &[f64; DEGREE + 1], cos: &[[f64; DEGREE + 1]; DEGREE + 1], out: &mut [f64]) {
     let n = DEGREE as f64;
-    for (k, ck) in out.iter_mut().enumerate() {
-        let mut sum = 0.5 * (f[0] + f[DEGREE] * cos[DEGREE][k]);
-        for j in 1..DEGREE {
-            sum += f[j] * cos[j][k];
+    // Row by row (the same additions, in the same order, per coefficient),
+    // so that the coefficients are summed side by side.
+    let mut sum: [f64; DEGREE + 1] =
+        std::array::from_fn(|k| 0.5 * (f[0] + f[DEGREE] * cos[DEGREE][k]));
+    for j in 1..DEGREE {
+        for (acc, c) in sum.iter_mut().zip(&cos[j]) {
+            *acc += f[j] * c;
         }
-        *ck = 2.0 / n * sum;
+    }
+    for (ck, acc) in out.iter_mut().zip(sum) {
+        *ck = 2.0 / n * acc;
     }
     out[0] *= 0.5;
     out[DEGREE] *= 0.5;
@@ -335,33 +365,65 @@ fn clenshaw2(a: &[f64], b: &[f64], x: f64) -> (f64, f64) {
     (a[0] + x * a1 - a2, b[0] + x * b1 - b2)
 }
 
-/// Solves `g(x) = 0` for an increasing `g` on `[lo, hi]` from `x`: `g`
-/// gives its value and derivative; Newton while it stays in the bracket,
-/// bisection otherwise (a flat spot, a cusp), until `|g| <= tolerance` or
-/// the bracket is a few ulps wide.
+/// One safeguarded Newton solve of `g(x) = 0` for an increasing `g`: its
+/// bracket, and whether it has finished.
+#[derive(Debug, Clone, Copy)]
+struct Bracket {
+    lo: f64,
+    hi: f64,
+    done: bool,
+}
+
+impl Bracket {
+    fn new((lo, hi): (f64, f64)) -> Self {
+        Self {
+            lo,
+            hi,
+            done: false,
+        }
+    }
+
+    /// The next x from `x`, where `g` is `f` with derivative `slope`: x
+    /// itself, finished, once `|f| <= tolerance`; else Newton while it stays
+    /// in the bracket and bisection otherwise (a flat spot, a cusp),
+    /// finished once the bracket is a few ulps wide.
+    fn step(&mut self, x: f64, f: f64, slope: f64, tolerance: f64) -> f64 {
+        if f.abs() <= tolerance {
+            self.done = true;
+            return x;
+        }
+        if f > 0.0 {
+            self.hi = x;
+        } else {
+            self.lo = x;
+        }
+        let newton = x - f / slope;
+        let next = if slope > 0.0 && newton > self.lo && newton < self.hi {
+            newton
+        } else {
+            0.5 * (self.lo + self.hi)
+        };
+        let (lo, hi) = (self.lo, self.hi);
+        if hi - lo <= 4.0 * f64::EPSILON * hi.abs().max(lo.abs()).max(1.0) {
+            self.done = true;
+        }
+        next
+    }
+}
+
+/// Solves `g(x) = 0` for an increasing `g` on `bracket` from `x`: `g`
+/// gives its value and derivative; [`Bracket::step`] at most 100 times.
 fn safeguarded_newton(
     g: impl Fn(f64) -> (f64, f64),
-    (mut lo, mut hi): (f64, f64),
+    bracket: (f64, f64),
     mut x: f64,
     tolerance: f64,
 ) -> f64 {
+    let mut state = Bracket::new(bracket);
     for _ in 0..100 {
         let (f, slope) = g(x);
-        if f.abs() <= tolerance {
-            break;
-        }
-        if f > 0.0 {
-            hi = x;
-        } else {
-            lo = x;
-        }
-        let newton = x - f / slope;
-        x = if slope > 0.0 && newton > lo && newton < hi {
-            newton
-        } else {
-            0.5 * (lo + hi)
-        };
-        if hi - lo <= 4.0 * f64::EPSILON * hi.abs().max(lo.abs()).max(1.0) {
+        x = state.step(x, f, slope, tolerance);
+        if state.done {
             break;
         }
     }
@@ -386,6 +448,103 @@ fn solve(
     safeguarded_newton(g, bracket, x, tolerance)
 }
 
+/// The interior Chebyshev–Lobatto points of a leaf, where its inverse is
+/// solved for.
+const LANES: usize = DEGREE - 1;
+
+/// [`solve`] for each of `targets` (each from its `x`, on the bracket
+/// [-1, 1]), in lockstep: every lane takes [`Bracket::step`]'s steps, and
+/// the lanes' Clenshaw recurrences run side by side ([`clenshaw_lanes`])
+/// until every lane has finished.
+fn solve_lanes(
+    speed_c: &[f64; DEGREE + 1],
+    integral: &[f64; DEGREE + 2],
+    half: f64,
+    targets: &[f64; LANES],
+    x: &mut [f64; LANES],
+    tolerance: f64,
+) {
+    let mut state = [Bracket::new((-1.0, 1.0)); LANES];
+    for _ in 0..100 {
+        // The distances first: once every lane is within the tolerance
+        // (after one step from the guesses, as a rule) the speeds are not
+        // needed.
+        let s = clenshaw_lanes(integral, *x);
+        let f: [f64; LANES] = std::array::from_fn(|l| s[l] - targets[l]);
+        let finished = |l: usize| state[l].done || f[l].abs() <= tolerance;
+        if (0..LANES).all(finished) {
+            break;
+        }
+        let v = clenshaw_lanes(speed_c, *x);
+        let mut running = false;
+        for l in 0..LANES {
+            if state[l].done {
+                continue;
+            }
+            x[l] = state[l].step(x[l], f[l], half * v[l], tolerance);
+            running |= !state[l].done;
+        }
+        if !running {
+            break;
+        }
+    }
+}
+
+/// First guesses of the leaf's inverse at `targets` (increasing distances
+/// in [0, length]): the integral series at the Lobatto points (a cosine
+/// sum, like [`coefficients`] backwards), then per target the cubic
+/// Hermite interpolant of x(s) on the interval of points around it (ends
+/// and slopes `1 / (half * speed)` known there), kept inside it.
+fn inverse_guesses(
+    f: &[f64; DEGREE + 1],
+    integral: &[f64],
+    half: f64,
+    cos: &[[f64; DEGREE + 1]; DEGREE + 1],
+    targets: &[f64; LANES],
+) -> [f64; LANES] {
+    // Point i (ascending x) is Lobatto point DEGREE - i; T_{DEGREE+1} at
+    // cos(pi k / DEGREE) is (-1)^k cos(pi k / DEGREE).
+    let x: [f64; DEGREE + 1] = std::array::from_fn(|i| cos[DEGREE - i][1]);
+    // By Lobatto point k (cos is symmetric: row m holds T_m at every point),
+    // the points side by side.
+    let mut by_point = [0.0; DEGREE + 1];
+    for (m, &am) in integral[..=DEGREE].iter().enumerate() {
+        for (sk, c) in by_point.iter_mut().zip(&cos[m]) {
+            *sk += am * c;
+        }
+    }
+    let s: [f64; DEGREE + 1] = std::array::from_fn(|i| {
+        let k = DEGREE - i;
+        let last = integral[DEGREE + 1] * x[i];
+        by_point[k] + if k % 2 == 1 { -last } else { last }
+    });
+    // dx/ds at point i.
+    let slope: [f64; DEGREE + 1] = std::array::from_fn(|i| 1.0 / (half * f[DEGREE - i]));
+    let mut q = 0;
+    std::array::from_fn(|l| {
+        let r = targets[l];
+        while q + 2 < DEGREE + 1 && s[q + 1] <= r {
+            q += 1;
+        }
+        let (x0, x1, ds) = (x[q], x[q + 1], s[q + 1] - s[q]);
+        if ds.is_nan() || ds <= 0.0 {
+            return x0;
+        }
+        let u = ((r - s[q]) / ds).clamp(0.0, 1.0);
+        let (m0, m1) = (ds * slope[q], ds * slope[q + 1]);
+        let guess = if m0.is_finite() && m1.is_finite() {
+            let (u2, u3) = (u * u, u * u * u);
+            (2.0 * u3 - 3.0 * u2 + 1.0) * x0
+                + (u3 - 2.0 * u2 + u) * m0
+                + (3.0 * u2 - 2.0 * u3) * x1
+                + (u3 - u2) * m1
+        } else {
+            x0 + u * (x1 - x0)
+        };
+        guess.clamp(x0, x1)
+    })
+}
+
 /// The speed on `[a, b]` of one segment as a Chebyshev series (interpolated
 /// at the `DEGREE + 1` Chebyshev–Lobatto points), its integral from `a`
 /// scaled to t, and the inverse `x(y)` of the distance (y in [-1, 1] over
@@ -397,13 +556,13 @@ fn leaf_series(
     segment: usize,
     (a, b): (f64, f64),
     cos: &[[f64; DEGREE + 1]; DEGREE + 1],
+    set: &mut SampleSet,
     out: &mut [f64; PER_LEAF],
 ) -> (f64, usize) {
     let (mid, half) = (0.5 * (a + b), 0.5 * (b - a));
+    let ts: [f64; DEGREE + 1] = std::array::from_fn(|j| mid + half * cos[j][1]);
     let mut f = [0.0; DEGREE + 1];
-    for (j, fj) in f.iter_mut().enumerate() {
-        *fj = speed(curve, segment, mid + half * cos[j][1]);
-    }
+    speeds(curve, segment, &ts, set, &mut f);
     let (speed_c, rest) = out.split_at_mut(DEGREE + 1);
     let (integral, inverse) = rest.split_at_mut(DEGREE + 2);
     coefficients(&f, cos, speed_c);
@@ -425,17 +584,23 @@ fn leaf_series(
     if !(length > 0.0 && length.is_finite() && converged(speed_c)) {
         return (length, 0);
     }
-    // The inverse at y_j = cos(pi j / n), from y = -1 (j = n) up, each
-    // solve started from the one before.
+    // The inverse at y_j = cos(pi j / n), lane l at j = n - 1 - l (from
+    // y = -1 up), every lane from its Hermite guess.
+    let targets: [f64; LANES] =
+        std::array::from_fn(|l| 0.5 * (cos[DEGREE - 1 - l][1] + 1.0) * length);
+    let mut x = inverse_guesses(&f, integral, half, cos, &targets);
+    let (Ok(speed_c), Ok(integral)) = (
+        <&[f64; DEGREE + 1]>::try_from(&*speed_c),
+        <&[f64; DEGREE + 2]>::try_from(&*integral),
+    ) else {
+        return (length, 0);
+    };
+    solve_lanes(speed_c, integral, half, &targets, &mut x, 1e-15 * length);
     let mut g = [0.0; DEGREE + 1];
     g[DEGREE] = -1.0;
     g[0] = 1.0;
-    let mut x = -1.0;
-    let tolerance = 1e-15 * length;
-    for j in (1..DEGREE).rev() {
-        let r = 0.5 * (cos[j][1] + 1.0) * length;
-        x = solve(speed_c, integral, half, r, (x, 1.0), x, tolerance);
-        g[j] = x;
+    for (l, &xl) in x.iter().enumerate() {
+        g[DEGREE - 1 - l] = xl;
     }
     coefficients(&g, cos, inverse);
     if !converged(inverse) {
@@ -486,6 +651,7 @@ impl ArcLengthTable {
         let mut stack: Vec<(f64, f64, u32)> = Vec::new();
         let mut parts = Vec::new();
         let mut buffer = [0.0; PER_LEAF];
+        let mut set = SampleSet::default();
         for segment in 0..curve.segment_count() {
             if segment % 256 == 255 && Instant::now() > deadline {
                 return Err(ArcLengthError::TimedOut);
@@ -497,7 +663,8 @@ impl ArcLengthTable {
             // Depth first, left before right, so leaves stay in order.
             stack.push((a, b, 0));
             while let Some((lo, hi, depth)) = stack.pop() {
-                let (length, inverse) = leaf_series(curve, segment, (lo, hi), &cos, &mut buffer);
+                let (length, inverse) =
+                    leaf_series(curve, segment, (lo, hi), &cos, &mut set, &mut buffer);
                 let smooth = converged(&buffer[..=DEGREE]);
                 if !length.is_finite() || (!smooth && depth >= SERIES_DEPTH) {
                     // An infinite speed at an end (a vertical tangent) or a
@@ -607,7 +774,7 @@ impl ArcLengthTable {
 
     /// [`ArcLengthTable::parameter_at`] at each of `targets` (distances in
     /// [0, L]), appended to `out`: the same numbers, with the inverse series
-    /// of up to four targets in one leaf summed together ([`clenshaw4`]).
+    /// of up to [`BATCH`] targets in one leaf summed together ([`clenshaw_lanes`]).
     pub fn parameters_at(
         &self,
         curve: &dyn Curve,
@@ -637,9 +804,9 @@ impl ArcLengthTable {
                 .leaves
                 .get(i + 1)
                 .map_or(self.length, |l| l.s0.min(self.length));
-            let mut y = [0.0; 4];
+            let mut y = [0.0; BATCH];
             let mut m = 0;
-            while m < 4 && k + m < targets.len() {
+            while m < BATCH && k + m < targets.len() {
                 let s = targets[k + m];
                 if !(s >= leaf.s0 && s < end && s > 0.0) {
                     break;
@@ -653,7 +820,7 @@ impl ArcLengthTable {
                 continue;
             }
             let inverse = &self.series(i).2[..leaf.inverse];
-            let x = clenshaw4(inverse, y);
+            let x = clenshaw_lanes(inverse, y);
             for &x in &x[..m] {
                 out.push(leaf.t_of(x));
             }
@@ -817,6 +984,51 @@ mod tests {
         );
         let far = Instant::now() + std::time::Duration::from_secs(60);
         assert!((piece_length(&c, 0, 0.0, 1.0, far).unwrap() - exact).abs() <= 1e-13 * exact);
+    }
+
+    #[test]
+    fn leaf_inverse_from_hermite_guesses() {
+        // x = u, y = u^2 on [0, 1] (one leaf): s(u) in closed form.
+        let c = BezierSpline::single(
+            vec![
+                [0.0, 0.0, 0.0, 0.0],
+                [0.5, 0.0, 0.0, 0.0],
+                [1.0, 1.0, 0.0, 0.0],
+            ],
+            2,
+            [0.0, 1.0],
+        );
+        let s_of = |u: f64| (u * (1.0 + 4.0 * u * u).sqrt() + (2.0 * u).asinh() / 2.0) / 2.0;
+        let cos = cosines();
+        let mut set = SampleSet::default();
+        let mut out = [0.0; PER_LEAF];
+        // A quarter of it, which one leaf of 17 points integrates to 1e-13.
+        let (half, mid) = (0.125, 0.125);
+        let (length, terms) = leaf_series(&c, 0, (0.0, 0.25), &cos, &mut set, &mut out);
+        assert!(terms > 0, "{length} {terms}");
+        assert!((length - s_of(0.25)).abs() <= 1e-13 * length);
+        let ts: [f64; DEGREE + 1] = std::array::from_fn(|j| mid + half * cos[j][1]);
+        let mut f = [0.0; DEGREE + 1];
+        speeds(&c, 0, &ts, &mut set, &mut f);
+        let speed_c: [f64; DEGREE + 1] = out[..=DEGREE].try_into().unwrap();
+        let integral: [f64; DEGREE + 2] = out[DEGREE + 1..2 * DEGREE + 3].try_into().unwrap();
+        let targets: [f64; LANES] =
+            std::array::from_fn(|l| 0.5 * (cos[DEGREE - 1 - l][1] + 1.0) * length);
+        let guesses = inverse_guesses(&f, &integral, half, &cos, &targets);
+        let mut x = guesses;
+        solve_lanes(&speed_c, &integral, half, &targets, &mut x, 1e-15 * length);
+        for l in 0..LANES {
+            // The guess is a cubic through points 0.2 apart or less (in x):
+            // within 1e-5 of the root, one Newton step from it.
+            assert!(
+                (guesses[l] - x[l]).abs() < 1e-5,
+                "{} vs {}",
+                guesses[l],
+                x[l]
+            );
+            let u = mid + half * x[l];
+            assert!((s_of(u) - targets[l]).abs() <= 1e-14 * length, "lane {l}");
+        }
     }
 
     #[test]
