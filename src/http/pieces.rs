@@ -233,6 +233,12 @@ impl SampleJson {
         deadline: Instant,
         out: &mut Vec<u8>,
     ) -> Result<(), Error> {
+        // Room for the whole range (its numbers, commas and brackets).
+        let per_sample = match column {
+            Column::T | Column::ArcLength => 1,
+            _ => self.plan.curve.dimension(),
+        };
+        represent::reserve_numbers(out, range.len() * per_sample, 2 * range.len());
         let sep = |out: &mut Vec<u8>, i: usize| {
             if i > 0 {
                 out.push(b',');

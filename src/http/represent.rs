@@ -115,6 +115,21 @@ pub fn negotiate(headers: &HeaderMap, offered: &[Representation]) -> Result<Repr
     })
 }
 
+/// The most bytes [`number`] writes: a sign, 17 digits, a point and an
+/// exponent such as `e-308`.
+pub const NUMBER_BYTES: usize = 24;
+
+/// Room in `out` for `numbers` numbers, each with one separator, and
+/// `other` bytes besides: a chunk's rows then never move while written.
+pub fn reserve_numbers(out: &mut Vec<u8>, numbers: usize, other: usize) {
+    out.reserve(numbers * (NUMBER_BYTES + 1) + other);
+}
+
+/// The numbers of a chunk of samples (every column).
+fn numbers_in(set: &SampleSet) -> usize {
+    set.t.len() + set.values.len() + set.d1.len() + set.d2.len() + set.arc_length.len()
+}
+
 /// Writes a finite number as serde_json does: with zmij, the formatter
 /// serde_json itself uses (shortest round trip, exponent form for large and
 /// small ones), so that every writer of an answer prints the same bytes.
@@ -200,6 +215,7 @@ pub fn sample_columns(set_dim: usize, d1: bool, d2: bool, s: bool) -> String {
 /// CSV rows of a chunk of samples.
 pub fn csv_rows(set: &SampleSet, out: &mut Vec<u8>) {
     let dim = set.dim;
+    reserve_numbers(out, numbers_in(set), 2 * set.len());
     for i in 0..set.len() {
         number(out, set.t[i]);
         for col in [&set.values, &set.d1, &set.d2] {
@@ -220,6 +236,8 @@ pub fn csv_rows(set: &SampleSet, out: &mut Vec<u8>) {
 /// `{"t":..,"value":[..],"derivative":[..],"second_derivative":[..],"arc_length":..}`.
 pub fn ndjson_rows(set: &SampleSet, out: &mut Vec<u8>) {
     let dim = set.dim;
+    // The keys, brackets and braces of a line: at most 96 bytes.
+    reserve_numbers(out, numbers_in(set), 96 * set.len());
     for i in 0..set.len() {
         let range = i * dim..(i + 1) * dim;
         out.extend_from_slice(b"{\"t\":");
