@@ -289,12 +289,24 @@ async fn request_time_limit_is_a_503() {
     let mut config = Config::defaults();
     config.request_timeout_ms = 1;
     let s = start_with(config).await;
-    let r = s.post("/v1/sample", &big_request()).await;
+    // 100000 keys: reading them (3 MB of JSON) cannot fit in 1 ms on any
+    // machine, so the limit is spent before the first byte of the answer.
+    // (With 1000 keys a fast writer can send the first 256 KiB within 1 ms;
+    // the limit then cuts the streamed body, which is that case's honest
+    // end, not the 503 asserted here.)
+    let slow_request = || {
+        let mut req = big_request();
+        req["keyframes"] = (0..100_000)
+            .map(|i| json!({"t": i, "value": [i, i * 2, 3]}))
+            .collect();
+        req
+    };
+    let r = s.post("/v1/sample", &slow_request()).await;
     let p = r.assert_problem(503, None);
     assert!(p["detail"].as_str().unwrap().contains("1 ms"));
     assert_eq!(r.headers["retry-after"], "1");
     // Arc length counts too: the table and the inversions watch the clock.
-    let mut by_distance = big_request();
+    let mut by_distance = slow_request();
     by_distance["parameterization"] = json!("arc_length");
     by_distance["method"] = json!("catmull_rom");
     s.post("/v1/sample", &by_distance)

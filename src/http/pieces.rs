@@ -249,18 +249,12 @@ impl SampleJson {
                 let (ts, distances) =
                     self.plan
                         .parameters(range.clone(), &mut self.cursors, deadline)?;
-                for (k, &t) in ts.iter().enumerate() {
-                    sep(out, range.start + k);
-                    number(out, t);
-                }
+                represent::separated(out, &ts, b',', range.start == 0);
                 self.ts.extend_from_slice(&ts);
                 self.distances.extend_from_slice(&distances);
             }
             Column::ArcLength => {
-                for i in range {
-                    sep(out, i);
-                    number(out, self.distances[i]);
-                }
+                represent::separated(out, &self.distances[range.clone()], b',', range.start == 0);
             }
             Column::Values | Column::D1 | Column::D2 => {
                 let order = match column {

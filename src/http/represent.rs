@@ -172,15 +172,38 @@ fn push_short(out: &mut Vec<u8>, bytes: &[u8]) {
     }
 }
 
+/// Numbers formatted together before any is copied out.
+const FORMAT_AHEAD: usize = 4;
+
+/// Finite numbers `xs`, each after `sep` but the first (when `first`), as
+/// [`number`] writes them. Up to [`FORMAT_AHEAD`] are formatted before the
+/// first of them is copied: a number read back at once waits on the
+/// stores zmij has just made (one wide load over several narrower stores
+/// is not forwarded), which a profile of the large answer put at two
+/// thirds of `number`'s time; by the time the later ones are formatted
+/// the earlier ones' stores are done.
+pub fn separated(out: &mut Vec<u8>, xs: &[f64], sep: u8, first: bool) {
+    for (g, group) in xs.chunks(FORMAT_AHEAD).enumerate() {
+        let mut buffers: [zmij::Buffer; FORMAT_AHEAD] =
+            std::array::from_fn(|_| zmij::Buffer::new());
+        let mut texts: [&[u8]; FORMAT_AHEAD] = [&[]; FORMAT_AHEAD];
+        for ((text, buffer), &x) in texts.iter_mut().zip(&mut buffers).zip(group) {
+            debug_assert!(x.is_finite());
+            *text = buffer.format_finite(x).as_bytes();
+        }
+        for (i, text) in texts[..group.len()].iter().enumerate() {
+            if !(first && g == 0 && i == 0) {
+                out.push(sep);
+            }
+            push_short(out, text);
+        }
+    }
+}
+
 /// `[x0,x1,...]` as JSON.
 pub fn number_array(out: &mut Vec<u8>, xs: &[f64]) {
     out.push(b'[');
-    for (i, &x) in xs.iter().enumerate() {
-        if i > 0 {
-            out.push(b',');
-        }
-        number(out, x);
-    }
+    separated(out, xs, b',', true);
     out.push(b']');
 }
 
@@ -216,18 +239,26 @@ pub fn sample_columns(set_dim: usize, d1: bool, d2: bool, s: bool) -> String {
 pub fn csv_rows(set: &SampleSet, out: &mut Vec<u8>) {
     let dim = set.dim;
     reserve_numbers(out, numbers_in(set), 2 * set.len());
+    // t, the values and both derivatives, and s at most.
+    let mut row = [0.0; 2 + 3 * crate::curve::MAX_DIM];
     for i in 0..set.len() {
-        number(out, set.t[i]);
+        let mut n = 0;
+        let mut put = |x: f64| {
+            if let Some(slot) = row.get_mut(n) {
+                *slot = x;
+                n += 1;
+            }
+        };
+        put(set.t[i]);
         for col in [&set.values, &set.d1, &set.d2] {
             for &x in col.get(i * dim..(i + 1) * dim).unwrap_or(&[]) {
-                out.push(b',');
-                number(out, x);
+                put(x);
             }
         }
         if let Some(&s) = set.arc_length.get(i) {
-            out.push(b',');
-            number(out, s);
+            put(s);
         }
+        separated(out, &row[..n], b',', true);
         out.extend_from_slice(b"\r\n");
     }
 }
