@@ -289,8 +289,10 @@ async fn request_time_limit_is_a_503() {
     let mut config = Config::defaults();
     config.request_timeout_ms = 1;
     let s = start_with(config).await;
-    // 100000 keys: reading them (3 MB of JSON) cannot fit in 1 ms on any
-    // machine, so the limit is spent before the first byte of the answer.
+    // 100000 keys (the keyframe limit): parsing them (3 MB of JSON, after
+    // the body is read, when the clock has started) cannot fit in 1 ms on
+    // any machine, so the limit is spent before the first byte of the
+    // answer.
     // (With 1000 keys a fast writer can send the first 256 KiB within 1 ms;
     // the limit then cuts the streamed body, which is that case's honest
     // end, not the 503 asserted here.)

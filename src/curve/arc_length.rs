@@ -59,9 +59,12 @@ const DEGREE: usize = 16;
 /// Halvings of a segment before a speed that will not converge (a kink, an
 /// infinite end) is left to Gauss–Legendre.
 const SERIES_DEPTH: u32 = 6;
-/// Coefficients kept per leaf: the speed's (DEGREE + 1), its integral's
-/// (DEGREE + 2), then the inverse's (DEGREE + 1).
+/// Coefficients of one leaf while it is built: the speed's (DEGREE + 1),
+/// its integral's (DEGREE + 2), then the inverse's (DEGREE + 1).
 const PER_LEAF: usize = 3 * DEGREE + 4;
+/// The most a leaf keeps: its integral's coefficients, then the inverse's
+/// terms that count or (when the inverse did not converge) the speed's.
+const KEPT_PER_LEAF: usize = 2 * DEGREE + 3;
 
 /// One accepted interval of a segment, the distance before it, and where
 /// its Chebyshev series are.
@@ -78,6 +81,9 @@ struct Leaf {
     /// A leaf integrated by Gauss–Legendre (on this segment) instead of a
     /// series: where the speed is infinite at an end or has a kink.
     gauss: Option<usize>,
+    /// Where its series start in the table's `series` (see
+    /// [`ArcLengthTable::series`]; nothing for a Gauss–Legendre leaf).
+    at: usize,
 }
 
 /// The arc-length table of a curve over its domain: per leaf, the speed as
@@ -86,7 +92,9 @@ struct Leaf {
 #[derive(Debug, Clone)]
 pub struct ArcLengthTable {
     leaves: Vec<Leaf>,
-    /// `PER_LEAF` numbers per leaf.
+    /// Each series leaf's coefficients, from its `at`: at most
+    /// `KEPT_PER_LEAF` (the fewer, the fewer fresh pages a large table
+    /// costs).
     series: Vec<f64>,
     length: f64,
     domain: [f64; 2],
@@ -316,7 +324,7 @@ fn clenshaw_lanes<const N: usize>(c: &[f64], x: [f64; N]) -> [f64; N] {
 }
 
 /// Targets of one leaf whose inverse series are summed together.
-const BATCH: usize = 8;
+const BATCH: usize = 16;
 
 /// `cos(pi j k / DEGREE)` for the Chebyshev–Lobatto transform.
 fn cosines() -> [[f64; DEGREE + 1]; DEGREE + 1] {
@@ -560,7 +568,8 @@ fn leaf_series(
     out: &mut [f64; PER_LEAF],
 ) -> (f64, usize) {
     let (mid, half) = (0.5 * (a + b), 0.5 * (b - a));
-    let ts: [f64; DEGREE + 1] = std::array::from_fn(|j| mid + half * cos[j][1]);
+    // (Clamped: the ends can round one ulp outside the leaf.)
+    let ts: [f64; DEGREE + 1] = std::array::from_fn(|j| (mid + half * cos[j][1]).clamp(a, b));
     let mut f = [0.0; DEGREE + 1];
     speeds(curve, segment, &ts, set, &mut f);
     let (speed_c, rest) = out.split_at_mut(DEGREE + 1);
@@ -589,6 +598,7 @@ fn leaf_series(
     let targets: [f64; LANES] =
         std::array::from_fn(|l| 0.5 * (cos[DEGREE - 1 - l][1] + 1.0) * length);
     let mut x = inverse_guesses(&f, integral, half, cos, &targets);
+    // (The slices are DEGREE + 1 and DEGREE + 2 long by construction.)
     let (Ok(speed_c), Ok(integral)) = (
         <&[f64; DEGREE + 1]>::try_from(&*speed_c),
         <&[f64; DEGREE + 2]>::try_from(&*integral),
@@ -642,7 +652,7 @@ impl ArcLengthTable {
     pub fn new(curve: &dyn Curve, deadline: Instant) -> Result<Self, ArcLengthError> {
         let breaks = curve.breaks();
         let mut leaves = Vec::with_capacity(curve.segment_count());
-        let mut series = Vec::with_capacity(PER_LEAF * curve.segment_count());
+        let mut series = Vec::with_capacity(KEPT_PER_LEAF * curve.segment_count());
         let mut s = 0.0;
         let cos = cosines();
         // A leaf costs DEGREE + 1 evaluations: costly curves get fewer.
@@ -693,8 +703,8 @@ impl ArcLengthTable {
                             length,
                             inverse: 0,
                             gauss: Some(segment),
+                            at: series.len(),
                         });
-                        series.extend_from_slice(&[0.0; PER_LEAF]);
                         s += length;
                     }
                     continue;
@@ -714,8 +724,16 @@ impl ArcLengthTable {
                     length,
                     inverse,
                     gauss: None,
+                    at: series.len(),
                 });
-                series.extend_from_slice(&buffer);
+                let (speed_c, rest) = buffer.split_at(DEGREE + 1);
+                let (integral, inverse_c) = rest.split_at(DEGREE + 2);
+                series.extend_from_slice(integral);
+                if inverse > 0 {
+                    series.extend_from_slice(&inverse_c[..inverse]);
+                } else {
+                    series.extend_from_slice(speed_c);
+                }
                 s += length;
             }
         }
@@ -747,12 +765,17 @@ impl ArcLengthTable {
         self.length
     }
 
-    /// Leaf i's speed, integral and inverse series.
-    fn series(&self, i: usize) -> (&[f64], &[f64], &[f64]) {
-        let all = &self.series[PER_LEAF * i..PER_LEAF * (i + 1)];
-        let (speed_c, rest) = all.split_at(DEGREE + 1);
-        let (integral, inverse) = rest.split_at(DEGREE + 2);
-        (speed_c, integral, inverse)
+    /// A series leaf's integral series, and after it the inverse's terms
+    /// that count (`leaf.inverse` of them) or, when the inverse did not
+    /// converge, the speed series.
+    fn series(&self, leaf: &Leaf) -> (&[f64], &[f64]) {
+        let rest = if leaf.inverse > 0 {
+            leaf.inverse
+        } else {
+            DEGREE + 1
+        };
+        let kept = &self.series[leaf.at..leaf.at + DEGREE + 2 + rest];
+        kept.split_at(DEGREE + 2)
     }
 
     /// The distance from the start to parameter `t` in the domain.
@@ -769,7 +792,7 @@ impl ArcLengthTable {
             return leaf.s0 + gauss(curve, segment, leaf.t0, t);
         }
         let x = ((2.0 * t - leaf.t0 - leaf.t1) / (leaf.t1 - leaf.t0)).clamp(-1.0, 1.0);
-        leaf.s0 + clenshaw(self.series(i).1, x)
+        leaf.s0 + clenshaw(self.series(leaf).0, x)
     }
 
     /// [`ArcLengthTable::parameter_at`] at each of `targets` (distances in
@@ -819,7 +842,7 @@ impl ArcLengthTable {
                 k += 1;
                 continue;
             }
-            let inverse = &self.series(i).2[..leaf.inverse];
+            let inverse = self.series(&leaf).1;
             let x = clenshaw_lanes(inverse, y);
             for &x in &x[..m] {
                 out.push(leaf.t_of(x));
@@ -848,12 +871,13 @@ impl ArcLengthTable {
         if let Some(segment) = leaf.gauss {
             return self.gauss_parameter(curve, segment, &leaf, target);
         }
-        let (speed_c, integral, inverse) = self.series(i);
+        let (integral, rest) = self.series(&leaf);
         let y = leaf.y_of(target);
         // The solve's x stays in its bracket [-1, 1].
         let x = if leaf.inverse > 0 {
-            clenshaw(&inverse[..leaf.inverse], y)
+            clenshaw(rest, y)
         } else {
+            let speed_c = rest;
             let tolerance = 1e-14 * self.length.max(f64::MIN_POSITIVE);
             let half = 0.5 * (leaf.t1 - leaf.t0);
             solve(speed_c, integral, half, target, (-1.0, 1.0), y, tolerance)

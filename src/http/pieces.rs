@@ -233,12 +233,13 @@ impl SampleJson {
         deadline: Instant,
         out: &mut Vec<u8>,
     ) -> Result<(), Error> {
-        // Room for the whole range (its numbers, commas and brackets).
-        let per_sample = match column {
-            Column::T | Column::ArcLength => 1,
-            _ => self.plan.curve.dimension(),
+        // Room for the whole range (its numbers with their commas, and a
+        // row's brackets).
+        let (per_sample, brackets) = match column {
+            Column::T | Column::ArcLength => (1, 0),
+            _ => (self.plan.curve.dimension(), 2),
         };
-        represent::reserve_numbers(out, range.len() * per_sample, 2 * range.len());
+        represent::reserve_numbers(out, range.len() * per_sample, brackets * range.len());
         let sep = |out: &mut Vec<u8>, i: usize| {
             if i > 0 {
                 out.push(b',');

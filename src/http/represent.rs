@@ -119,10 +119,14 @@ pub fn negotiate(headers: &HeaderMap, offered: &[Representation]) -> Result<Repr
 /// exponent such as `e-308`.
 pub const NUMBER_BYTES: usize = 24;
 
-/// Room in `out` for `numbers` numbers, each with one separator, and
-/// `other` bytes besides: a chunk's rows then never move while written.
+/// Room in `out` for `numbers` numbers with their separators and `other`
+/// bytes besides, so that a chunk's rows do not move while written: 24
+/// bytes a number, as the memory charge counts them (`row_bytes` in
+/// `handlers.rs`). Only a number of all 24 characters (a sign, 17 digits
+/// and a three-digit negative exponent) then takes more, and the buffer
+/// grows for it.
 pub fn reserve_numbers(out: &mut Vec<u8>, numbers: usize, other: usize) {
-    out.reserve(numbers * (NUMBER_BYTES + 1) + other);
+    out.reserve(numbers * NUMBER_BYTES + other);
 }
 
 /// The numbers of a chunk of samples (every column).
@@ -244,6 +248,7 @@ pub fn csv_rows(set: &SampleSet, out: &mut Vec<u8>) {
     for i in 0..set.len() {
         let mut n = 0;
         let mut put = |x: f64| {
+            debug_assert!(n < row.len(), "a CSV row has at most {} numbers", row.len());
             if let Some(slot) = row.get_mut(n) {
                 *slot = x;
                 n += 1;
@@ -267,8 +272,12 @@ pub fn csv_rows(set: &SampleSet, out: &mut Vec<u8>) {
 /// `{"t":..,"value":[..],"derivative":[..],"second_derivative":[..],"arc_length":..}`.
 pub fn ndjson_rows(set: &SampleSet, out: &mut Vec<u8>) {
     let dim = set.dim;
-    // The keys, brackets and braces of a line: at most 96 bytes.
-    reserve_numbers(out, numbers_in(set), 96 * set.len());
+    // The keys, brackets and braces of a line, by the columns present.
+    let keys = 16
+        + if set.d1.is_empty() { 0 } else { 16 }
+        + if set.d2.is_empty() { 0 } else { 23 }
+        + if set.arc_length.is_empty() { 0 } else { 14 };
+    reserve_numbers(out, numbers_in(set), keys * set.len());
     for i in 0..set.len() {
         let range = i * dim..(i + 1) * dim;
         out.extend_from_slice(b"{\"t\":");
