@@ -1010,10 +1010,9 @@ mod tests {
         assert!((piece_length(&c, 0, 0.0, 1.0, far).unwrap() - exact).abs() <= 1e-13 * exact);
     }
 
-    #[test]
-    fn leaf_inverse_from_hermite_guesses() {
-        // x = u, y = u^2 on [0, 1] (one leaf): s(u) in closed form.
-        let c = BezierSpline::single(
+    /// x = u, y = u^2 on [0, 1].
+    fn parabola() -> BezierSpline {
+        BezierSpline::single(
             vec![
                 [0.0, 0.0, 0.0, 0.0],
                 [0.5, 0.0, 0.0, 0.0],
@@ -1021,8 +1020,17 @@ mod tests {
             ],
             2,
             [0.0, 1.0],
-        );
-        let s_of = |u: f64| (u * (1.0 + 4.0 * u * u).sqrt() + (2.0 * u).asinh() / 2.0) / 2.0;
+        )
+    }
+
+    /// The parabola's length from u = 0 to u, in closed form.
+    fn parabola_distance(u: f64) -> f64 {
+        (u * (1.0 + 4.0 * u * u).sqrt() + (2.0 * u).asinh() / 2.0) / 2.0
+    }
+
+    #[test]
+    fn leaf_inverse_from_hermite_guesses() {
+        let (c, s_of) = (parabola(), parabola_distance);
         let cos = cosines();
         let mut set = SampleSet::default();
         let mut out = [0.0; PER_LEAF];
@@ -1057,21 +1065,13 @@ mod tests {
 
     #[test]
     fn parabola_length_and_inverse() {
-        // x = u, y = u^2 on [0, 1]: L = (2 sqrt 5 + asinh 2) / 4.
-        let c = BezierSpline::single(
-            vec![
-                [0.0, 0.0, 0.0, 0.0],
-                [0.5, 0.0, 0.0, 0.0],
-                [1.0, 1.0, 0.0, 0.0],
-            ],
-            2,
-            [0.0, 1.0],
-        );
+        // L = (2 sqrt 5 + asinh 2) / 4.
+        let c = parabola();
         let far = Instant::now() + std::time::Duration::from_secs(60);
         let table = ArcLengthTable::new(&c, far).unwrap();
         let exact = (2.0 * 5f64.sqrt() + 2f64.asinh()) / 4.0;
         assert!((table.length() - exact).abs() <= 1e-13 * exact);
-        let s_of = |x: f64| (x * (1.0 + 4.0 * x * x).sqrt() + (2.0 * x).asinh() / 2.0) / 2.0;
+        let s_of = parabola_distance;
         let mut cursor = 0;
         for k in 0..=10 {
             let x = k as f64 / 10.0;
