@@ -17,6 +17,7 @@ use crate::compute::SamplePlan;
 use crate::compute::camera::{CameraCursors, CameraPlan};
 use crate::compute::plan::Cursors;
 use crate::curve::Order;
+use crate::curve::sampling::SampleSet;
 use crate::error::Error;
 
 /// Rows per piece.
@@ -179,6 +180,9 @@ pub struct SampleJson {
     /// Parameters and distances of every sample, from the first pass.
     ts: Vec<f64>,
     distances: Vec<f64>,
+    /// An answer of one piece per column is evaluated once, at the plan's
+    /// order, for all its columns (as rows are): kept here between them.
+    evaluated: Option<SampleSet>,
     cursors: Cursors,
     head: Vec<u8>,
 }
@@ -220,6 +224,7 @@ impl SampleJson {
             next: 0,
             ts: Vec::with_capacity(n),
             distances: Vec::new(),
+            evaluated: None,
             cursors: Cursors::default(),
             head,
         }
@@ -258,19 +263,28 @@ impl SampleJson {
                 represent::separated(out, &self.distances[range.clone()], b',', range.start == 0);
             }
             Column::Values | Column::D1 | Column::D2 => {
+                // One piece per column: one evaluation (the derivatives'
+                // columns would repeat the values' pass, and the second
+                // derivatives' both). Else each column's pass evaluates
+                // only what it writes, and nothing is kept.
+                let whole = self.plan.len() <= Self::CHUNK;
                 let order = match column {
+                    _ if whole => self.plan.order,
                     Column::Values => Order::Value,
                     Column::D1 => Order::First,
                     _ => Order::Second,
                 };
-                let set = self.plan.evaluate(
-                    range.start,
-                    self.ts[range.clone()].to_vec(),
-                    Vec::new(),
-                    order,
-                    &mut self.cursors,
-                    deadline,
-                )?;
+                let set = match self.evaluated.take() {
+                    Some(set) if whole => set,
+                    _ => self.plan.evaluate(
+                        range.start,
+                        self.ts[range.clone()].to_vec(),
+                        Vec::new(),
+                        order,
+                        &mut self.cursors,
+                        deadline,
+                    )?,
+                };
                 let rows = match column {
                     Column::Values => &set.values,
                     Column::D1 => &set.d1,
@@ -279,6 +293,9 @@ impl SampleJson {
                 for (k, row) in rows.chunks_exact(set.dim.max(1)).enumerate() {
                     sep(out, range.start + k);
                     number_array(out, row);
+                }
+                if whole {
+                    self.evaluated = Some(set);
                 }
             }
         }
