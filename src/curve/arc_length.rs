@@ -113,12 +113,13 @@ pub enum ArcLengthError {
 /// version measured twice as slow. A speed whose square overflows makes the
 /// integral infinite, which the callers refuse as `NotFinite`.)
 fn speed(curve: &dyn Curve, segment: usize, t: f64) -> f64 {
-    let d = curve.evaluate(segment, t, Order::First).d1;
-    d[..curve.dimension()]
-        .iter()
-        .map(|x| x * x)
-        .sum::<f64>()
-        .sqrt()
+    norm(&curve.evaluate(segment, t, Order::First).d1[..curve.dimension()])
+}
+
+/// The Euclidean length of a velocity (for [`speed`] and [`speeds`] alike,
+/// so that both sum the same way).
+fn norm(d: &[f64]) -> f64 {
+    d.iter().map(|x| x * x).sum::<f64>().sqrt()
 }
 
 /// [`speed`] at each of `ts` (inside one segment), into `out`: one run of
@@ -130,7 +131,7 @@ fn speeds(curve: &dyn Curve, segment: usize, ts: &[f64], set: &mut SampleSet, ou
     set.d1.clear();
     curve.evaluate_run(segment, ts, Order::First, set);
     for (o, d) in out.iter_mut().zip(set.d1.chunks_exact(set.dim.max(1))) {
-        *o = d.iter().map(|x| x * x).sum::<f64>().sqrt();
+        *o = norm(d);
     }
 }
 
@@ -465,8 +466,8 @@ const LANES: usize = DEGREE - 1;
 /// the lanes' Clenshaw recurrences run side by side ([`clenshaw_lanes`])
 /// until every lane has finished.
 fn solve_lanes(
-    speed_c: &[f64; DEGREE + 1],
-    integral: &[f64; DEGREE + 2],
+    speed_c: &[f64],
+    integral: &[f64],
     half: f64,
     targets: &[f64; LANES],
     x: &mut [f64; LANES],
@@ -598,13 +599,6 @@ fn leaf_series(
     let targets: [f64; LANES] =
         std::array::from_fn(|l| 0.5 * (cos[DEGREE - 1 - l][1] + 1.0) * length);
     let mut x = inverse_guesses(&f, integral, half, cos, &targets);
-    // (The slices are DEGREE + 1 and DEGREE + 2 long by construction.)
-    let (Ok(speed_c), Ok(integral)) = (
-        <&[f64; DEGREE + 1]>::try_from(&*speed_c),
-        <&[f64; DEGREE + 2]>::try_from(&*integral),
-    ) else {
-        return (length, 0);
-    };
     solve_lanes(speed_c, integral, half, &targets, &mut x, 1e-15 * length);
     let mut g = [0.0; DEGREE + 1];
     g[DEGREE] = -1.0;
@@ -1042,13 +1036,12 @@ mod tests {
         let ts: [f64; DEGREE + 1] = std::array::from_fn(|j| mid + half * cos[j][1]);
         let mut f = [0.0; DEGREE + 1];
         speeds(&c, 0, &ts, &mut set, &mut f);
-        let speed_c: [f64; DEGREE + 1] = out[..=DEGREE].try_into().unwrap();
-        let integral: [f64; DEGREE + 2] = out[DEGREE + 1..2 * DEGREE + 3].try_into().unwrap();
+        let (speed_c, integral) = (&out[..=DEGREE], &out[DEGREE + 1..2 * DEGREE + 3]);
         let targets: [f64; LANES] =
             std::array::from_fn(|l| 0.5 * (cos[DEGREE - 1 - l][1] + 1.0) * length);
-        let guesses = inverse_guesses(&f, &integral, half, &cos, &targets);
+        let guesses = inverse_guesses(&f, integral, half, &cos, &targets);
         let mut x = guesses;
-        solve_lanes(&speed_c, &integral, half, &targets, &mut x, 1e-15 * length);
+        solve_lanes(speed_c, integral, half, &targets, &mut x, 1e-15 * length);
         for l in 0..LANES {
             // The guess is a cubic through points 0.2 apart or less (in x):
             // within 1e-5 of the root, one Newton step from it.

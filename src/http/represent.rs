@@ -181,11 +181,11 @@ const FORMAT_AHEAD: usize = 4;
 
 /// Finite numbers `xs`, each after `sep` but the first (when `first`), as
 /// [`number`] writes them. Up to [`FORMAT_AHEAD`] are formatted before the
-/// first of them is copied: a number read back at once waits on the
-/// stores zmij has just made (one wide load over several narrower stores
-/// is not forwarded), which a profile of the large answer put at two
-/// thirds of `number`'s time; by the time the later ones are formatted
-/// the earlier ones' stores are done.
+/// first of them is copied. Copying a number out the moment zmij had
+/// written it made that copy's load two thirds of `number`'s time in a
+/// profile of the large answer (presumably waiting on zmij's stores);
+/// formatting ahead measured 12% faster on that answer, though the load
+/// is still the hottest instruction here (docs/performance.md).
 pub fn separated(out: &mut Vec<u8>, xs: &[f64], sep: u8, first: bool) {
     for (g, group) in xs.chunks(FORMAT_AHEAD).enumerate() {
         let mut buffers: [zmij::Buffer; FORMAT_AHEAD] =
