@@ -50,6 +50,10 @@ const WEIGHTS: [f64; 8] = [
 
 /// Relative tolerance of the adaptive quadrature, per segment.
 const TOLERANCE: f64 = 1e-13;
+/// The most a leaf's convergence test allows for rounding its nodes to t's
+/// grid ([`node_noise`]), relative to its largest coefficient: a leaf that
+/// would need more is halved as before.
+const NOISE_CAP: f64 = 1e-10;
 /// Deepest bisection of one segment (2^24 leaves at most is never reached
 /// by a polynomial piece; the bound keeps a pathological input finite).
 const MAX_DEPTH: u32 = 24;
@@ -591,7 +595,8 @@ fn leaf_series(
     }
     integral[0] = -at_start;
     let length: f64 = integral.iter().sum();
-    if !(length > 0.0 && length.is_finite() && converged(speed_c)) {
+    let noise = rounding(speed_c, node_noise(a, b));
+    if !(length > 0.0 && length.is_finite() && converged(speed_c, noise)) {
         return (length, 0);
     }
     // The inverse at y_j = cos(pi j / n), lane l at j = n - 1 - l (from
@@ -607,7 +612,9 @@ fn leaf_series(
         g[DEGREE - 1 - l] = xl;
     }
     coefficients(&g, cos, inverse);
-    if !converged(inverse) {
+    // The inverse's nodes are in the leaf's own variable, which nothing
+    // rounds; but it inverts the speed series, rounding's noise and all.
+    if !converged(inverse, noise) {
         return (length, 0);
     }
     let largest = inverse.iter().fold(0.0_f64, |m, c| m.max(c.abs()));
@@ -618,12 +625,40 @@ fn leaf_series(
     (length, terms)
 }
 
-/// Whether a leaf's speed series has converged: its last two coefficients
-/// are below `TOLERANCE` of its largest (the interpolant then matches the
-/// speed, and its integral the length, to about that).
-fn converged(speed_c: &[f64]) -> bool {
+/// Whether a leaf's series has converged: its last two coefficients are
+/// below `TOLERANCE` of its largest (the interpolant then matches the
+/// speed, and its integral the length, to about that), plus `rounding`
+/// (relative, from [`rounding`]).
+fn converged(c: &[f64], rounding: f64) -> bool {
+    let largest = c.iter().fold(0.0_f64, |m, c| m.max(c.abs()));
+    c[DEGREE - 1].abs() + c[DEGREE].abs() <= (TOLERANCE + rounding) * largest
+}
+
+/// What rounding the nodes to t's grid can put into the last two
+/// coefficients of a speed series, relative to its largest, at most
+/// `NOISE_CAP`. Each speed was taken up to `node_noise` (in x) off its
+/// node, so it is off by at most |f'| node_noise <= node_noise sum k^2
+/// |c_k| (Markov's inequality, |T_k'| <= k^2 on [-1, 1]), and each
+/// coefficient of the transform by at most twice that.
+fn rounding(speed_c: &[f64], node_noise: f64) -> f64 {
     let largest = speed_c.iter().fold(0.0_f64, |m, c| m.max(c.abs()));
-    speed_c[DEGREE - 1].abs() + speed_c[DEGREE].abs() <= TOLERANCE * largest
+    let slope: f64 = (1..=DEGREE)
+        .map(|k| (k * k) as f64 * speed_c[k].abs())
+        .sum();
+    if largest > 0.0 {
+        (4.0 * node_noise * slope / largest).min(NOISE_CAP)
+    } else {
+        0.0
+    }
+}
+
+/// How far (in the leaf's x in [-1, 1]) rounding can move the speed's nodes
+/// `mid + half cos(pi j / DEGREE)` of `[a, b]`: half an ulp of the larger
+/// end, doubled for the curve's own `t - break`, over `half`. Far from 0 (a
+/// leaf 0.1 long at t = 10000: about 1e-11) it exceeds `TOLERANCE`, and no
+/// halving brings the series below it: halving only makes it larger.
+fn node_noise(a: f64, b: f64) -> f64 {
+    f64::EPSILON * a.abs().max(b.abs()) / (0.5 * (b - a))
 }
 
 impl Leaf {
@@ -669,7 +704,8 @@ impl ArcLengthTable {
             while let Some((lo, hi, depth)) = stack.pop() {
                 let (length, inverse) =
                     leaf_series(curve, segment, (lo, hi), &cos, &mut set, &mut buffer);
-                let smooth = converged(&buffer[..=DEGREE]);
+                let speed_c = &buffer[..=DEGREE];
+                let smooth = converged(speed_c, rounding(speed_c, node_noise(lo, hi)));
                 if !length.is_finite() || (!smooth && depth >= SERIES_DEPTH) {
                     // An infinite speed at an end (a vertical tangent) or a
                     // kink (a 1-D turn): Gauss–Legendre, whose nodes are
@@ -979,6 +1015,42 @@ mod tests {
     }
 
     #[test]
+    fn far_from_zero_rounding_does_not_halve_leaves() {
+        // The parabola over t in [10000, 10000.25]: its nodes round to t's
+        // grid (ulp 1.8e-12, 1.5e-11 of a leaf's half), which puts about
+        // 1e-12 of noise into each leaf's speed series, above TOLERANCE;
+        // halving cannot remove it. It must cost no more than [0, 0.25].
+        let far = Instant::now() + std::time::Duration::from_secs(60);
+        let near = ArcLengthTable::new(&parabola_over([0.0, 0.25]), far).unwrap();
+        let c = parabola_over([10000.0, 10000.25]);
+        let table = ArcLengthTable::new(&c, far).unwrap();
+        // (No more leaves: the rounding allowance may accept one sooner.)
+        assert!(table.leaves.len() <= near.leaves.len());
+        assert!(
+            table
+                .leaves
+                .iter()
+                .all(|l| l.gauss.is_none() && l.inverse > 0)
+        );
+        // Each node is off by at most 2.3e-16 * 10000 / (0.25 / 2) = 1.8e-11
+        // of the domain in u: the length by at most that times the speed's
+        // relative slope (below 2 on the parabola), so 1e-10 bounds it.
+        let exact = parabola_distance(1.0);
+        let length = table.length();
+        assert!(
+            (length - exact).abs() <= 1e-10 * exact,
+            "{length} vs {exact}"
+        );
+        let mut cursor = 0;
+        for k in 0..=10 {
+            let u = k as f64 / 10.0;
+            let t = table.parameter_at(&c, parabola_distance(u), &mut cursor);
+            // t to within a few of its ulps (1.8e-12) plus the length's 1e-10.
+            assert!((t - (10000.0 + 0.25 * u)).abs() <= 1e-10, "{t} at u = {u}");
+        }
+    }
+
+    #[test]
     fn a_turn_close_to_an_end_is_not_missed() {
         // y(u) = u^2 / 2 - 0.995 u turns at u = 0.995, past every
         // Gauss node of [0, 1] and of its halves: L = 0.995^2/2 + 0.005^2/2,
@@ -1006,6 +1078,11 @@ mod tests {
 
     /// x = u, y = u^2 on [0, 1].
     fn parabola() -> BezierSpline {
+        parabola_over([0.0, 1.0])
+    }
+
+    /// The same parabola with its parameter u mapped onto `domain`.
+    fn parabola_over(domain: [f64; 2]) -> BezierSpline {
         BezierSpline::single(
             vec![
                 [0.0, 0.0, 0.0, 0.0],
@@ -1013,7 +1090,7 @@ mod tests {
                 [1.0, 1.0, 0.0, 0.0],
             ],
             2,
-            [0.0, 1.0],
+            domain,
         )
     }
 
