@@ -1,8 +1,13 @@
 //! B-splines and NURBS (course notes, "B-splines"): `C(x) = sum_i N_{i,p}(x) P_i`
-//! over a knot vector, evaluated by de Boor's algorithm; rational curves
-//! (weights) in homogeneous coordinates `(w P, w)` and projected. Each knot
-//! span is a polynomial piece (for NURBS a rational one) whose Bezier control
-//! points are the blossom values `f(u_k^(p-j), u_{k+1}^j)`.
+//! over a knot vector; rational curves (weights) in homogeneous coordinates
+//! `(w P, w)` and projected. A point is evaluated from the span's nonzero
+//! basis functions (Cox–de Boor's triangle, The NURBS Book A2.2), whose
+//! lower rows are the basis of degrees p - 1 and p - 2 that the derivative
+//! curves' control points `Q_i = p (P_{i+1} - P_i) / (u_{i+p+1} - u_{i+1})`
+//! need (A3.2's derivative curves): one triangle per sample whatever the
+//! order. Each knot span is a polynomial piece (for NURBS a rational one)
+//! whose Bezier control points are the blossom values
+//! `f(u_k^(p-j), u_{k+1}^j)`, by de Boor's algorithm.
 
 use super::{Curve, Jet, MAX_DIM, Order, Point, poly};
 
@@ -231,16 +236,78 @@ impl BSplineCurve {
             .collect()
     }
 
-    fn homogeneous(&self, k: usize, x: f64, order: usize) -> Homogeneous {
-        let p = self.degree;
-        let args = [x; 10];
-        match order {
-            0 => de_boor(&self.control, &self.knots, p, k, &args),
-            1 if p >= 1 => de_boor(&self.first, &self.knots[1..], p - 1, k - 1, &args),
-            2 if p >= 2 => de_boor(&self.second, &self.knots[2..], p - 2, k - 2, &args),
-            _ => [0.0; MAX_DIM + 1],
+    /// `sum_r N[r] points[k - p + r]` over the `degree + 1` basis functions
+    /// `N` on span k (a row of [`basis_triangle`]), in the coordinates that
+    /// count: the curve's, and the weight if it is rational.
+    #[inline(always)]
+    fn combine(&self, points: &[Homogeneous], basis: &[f64], k: usize) -> Homogeneous {
+        let first = k - self.degree;
+        let mut h = [0.0; MAX_DIM + 1];
+        for (n, point) in basis.iter().zip(&points[first..]) {
+            for d in 0..self.dim {
+                h[d] += n * point[d];
+            }
+            if self.rational {
+                h[MAX_DIM] += n * point[MAX_DIM];
+            }
         }
+        h
     }
+
+    /// The numerator `A = sum N_i w_i P_i`, the weight `w = sum N_i w_i`
+    /// (1 for a non-rational curve) and their x-derivatives up to `order`,
+    /// from one basis triangle with `N > degree` rows.
+    #[inline(always)]
+    fn homogeneous<const N: usize>(
+        &self,
+        p: usize,
+        k: usize,
+        x: f64,
+        order: Order,
+    ) -> [Homogeneous; 3] {
+        debug_assert_eq!(p, self.degree);
+        let triangle = basis_triangle::<N>(&self.knots, p, k, x);
+        let row = |degree: usize| -> [f64; N] { std::array::from_fn(|r| triangle[r][degree]) };
+        let mut a = [
+            self.combine(&self.control, &row(p)[..=p], k),
+            [0.0; MAX_DIM + 1],
+            [0.0; MAX_DIM + 1],
+        ];
+        if !self.rational {
+            a[0][MAX_DIM] = 1.0;
+        }
+        if order >= Order::First && p >= 1 {
+            a[1] = self.combine(&self.first, &row(p - 1)[..p], k);
+        }
+        if order == Order::Second && p >= 2 {
+            a[2] = self.combine(&self.second, &row(p - 2)[..p - 1], k);
+        }
+        a
+    }
+}
+
+/// The nonzero B-spline basis functions on span k (`u_k <= x < u_{k+1}`,
+/// or its polynomial continuation outside) of every degree up to p, by
+/// Cox–de Boor's recurrence (The NURBS Book, A2.2, its whole triangle kept
+/// as A2.3 does): `[r][j]` is `N_{k-j+r, j}(x)` for `r <= j`. Each divisor
+/// `u_{k+r+1} - u_{k+1-j+r}` contains the span, so it is positive.
+#[inline(always)]
+fn basis_triangle<const N: usize>(knots: &[f64], p: usize, k: usize, x: f64) -> [[f64; N]; N] {
+    let mut n = [[0.0; N]; N];
+    let (mut left, mut right) = ([0.0; N], [0.0; N]);
+    n[0][0] = 1.0;
+    for j in 1..=p {
+        left[j] = x - knots[k + 1 - j];
+        right[j] = knots[k + j] - x;
+        let mut saved = 0.0;
+        for r in 0..j {
+            let temp = n[r][j - 1] / (knots[k + r + 1] - knots[k + 1 - j + r]);
+            n[r][j] = saved + right[r + 1] * temp;
+            saved = left[j - r] * temp;
+        }
+        n[j][j] = saved;
+    }
+    n
 }
 
 impl Curve for BSplineCurve {
@@ -256,8 +323,11 @@ impl Curve for BSplineCurve {
         self.degree
     }
 
-    /// de Boor with derivatives: about 3 (p + 1)^2 multiply-adds per
-    /// coordinate, the weight included.
+    /// An upper bound of what a sample with derivatives costs: the basis
+    /// triangle's p (p + 1) / 2 divisions and (p + 1)^2 products, then
+    /// (p + 1) multiply-adds per coordinate and order (counted as they were
+    /// for three de Boor passes, 3 (p + 1)^2 per coordinate, which the
+    /// work limits were set by).
     fn cost(&self) -> f64 {
         let n = (self.degree + 1) as f64;
         3.0 * n * n * (self.dim + 1) as f64
@@ -266,7 +336,13 @@ impl Curve for BSplineCurve {
     fn evaluate(&self, segment: usize, t: f64, order: Order) -> Jet {
         let k = self.spans[segment];
         let x = self.x0 + (t - self.t0) * self.scale;
-        let a = self.homogeneous(k, x, 0);
+        // Cubics (most curves) with their degree known to the compiler, so
+        // that the triangle's loops unroll; the others in as few rows.
+        let [a, a1, a2] = match self.degree {
+            3 => self.homogeneous::<4>(3, k, x, order),
+            p @ 0..=2 => self.homogeneous::<4>(p, k, x, order),
+            p => self.homogeneous::<11>(p, k, x, order),
+        };
         let w = a[MAX_DIM];
         let mut jet = Jet::default();
         for d in 0..self.dim {
@@ -275,12 +351,6 @@ impl Curve for BSplineCurve {
         if order >= Order::First {
             // Quotient rule on C = A / w: C' = (A' - w' C) / w,
             // C'' = (A'' - 2 w' C' - w'' C) / w; then d/dt = scale d/dx.
-            let a1 = self.homogeneous(k, x, 1);
-            let a2 = if order == Order::Second {
-                self.homogeneous(k, x, 2)
-            } else {
-                [0.0; MAX_DIM + 1]
-            };
             let (w1, w2) = (a1[MAX_DIM], a2[MAX_DIM]);
             for d in 0..self.dim {
                 let c1 = (a1[d] - w1 * jet.value[d]) / w;
@@ -335,6 +405,100 @@ mod tests {
         assert_eq!(u.knots.len(), 9);
         assert_eq!(u.domain(), [0.0, 1.0]);
         assert_eq!(u.spans(), vec![3, 4]);
+    }
+
+    /// The basis triangle against de Boor's algorithm (which the blossoms
+    /// still use) on the curve and on its derivative curves: degrees 0 to
+    /// 6, clamped, uniform and uneven knots, with and without weights, at
+    /// points inside each span and past its ends (the extended piece).
+    /// Both are a few roundings of sums of positive terms, so they agree to
+    /// 1e-13 of the control points' scale (here 10).
+    #[test]
+    fn basis_triangle_agrees_with_de_boor() {
+        let mut seed = 0x2545_F491_4F6C_DD1Du64;
+        let mut unit = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let n = 9;
+        for p in 0..=6 {
+            let uneven = {
+                let mut k = KnotVector::clamped(n, p);
+                for x in &mut k.knots[p + 1..n] {
+                    *x = (*x + 0.05 * unit()).min(1.0);
+                }
+                k.knots.sort_by(f64::total_cmp);
+                k
+            };
+            for knots in [KnotVector::clamped(n, p), KnotVector::uniform(n, p), uneven] {
+                let pts: Vec<Point> = (0..n)
+                    .map(|_| {
+                        [
+                            10.0 * unit() - 5.0,
+                            10.0 * unit() - 5.0,
+                            10.0 * unit() - 5.0,
+                            0.0,
+                        ]
+                    })
+                    .collect();
+                let w: Vec<f64> = (0..n).map(|_| 0.5 + unit()).collect();
+                for weights in [None, Some(&w[..])] {
+                    let c = BSplineCurve::new(&pts, weights, 3, knots.clone(), [0.0, 2.0]);
+                    for (segment, &k) in c.spans.iter().enumerate() {
+                        let (lo, hi) = (c.knots[k], c.knots[k + 1]);
+                        for j in -2..=12 {
+                            let x = lo + (hi - lo) * j as f64 / 10.0;
+                            let t = c.t0 + (x - c.x0) / c.scale;
+                            let args = [x; 10];
+                            let boor = |points: &[Homogeneous], q: usize, shift: usize| {
+                                de_boor(points, &c.knots[shift..], q, k - shift, &args)
+                            };
+                            let want = [
+                                boor(&c.control, p, 0),
+                                if p >= 1 {
+                                    boor(&c.first, p - 1, 1)
+                                } else {
+                                    [0.0; 5]
+                                },
+                                if p >= 2 {
+                                    boor(&c.second, p - 2, 2)
+                                } else {
+                                    [0.0; 5]
+                                },
+                            ];
+                            let got = if p <= 3 {
+                                c.homogeneous::<4>(p, k, x, Order::Second)
+                            } else {
+                                c.homogeneous::<11>(p, k, x, Order::Second)
+                            };
+                            for order in 0..3 {
+                                // Derivatives grow by about p / span per order.
+                                let scale = 10.0 * ((p + 1) as f64 / (hi - lo)).powi(order as i32);
+                                for d in (0..3).chain(weights.map(|_| MAX_DIM)) {
+                                    let (g, e) = (got[order][d], want[order][d]);
+                                    assert!(
+                                        (g - e).abs() <= 1e-13 * scale,
+                                        "p {p} span {k} x {x} order {order} coordinate {d}: {g} vs {e}"
+                                    );
+                                }
+                            }
+                            // And the projected jet is the same as well.
+                            let jet = c.evaluate(segment, t, Order::Value);
+                            let w0 = if weights.is_some() {
+                                want[0][MAX_DIM]
+                            } else {
+                                1.0
+                            };
+                            for d in 0..3 {
+                                assert!((jet.value[d] - want[0][d] / w0).abs() <= 1e-12, "p {p}");
+                            }
+                        }
+                    }
+                }
+            }
+        }
     }
 
     #[test]
