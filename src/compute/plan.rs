@@ -294,15 +294,18 @@ impl SamplePlan {
     /// The time of an offset on a time grid.
     fn time_of(&self, o: f64) -> f64 {
         if self.explicit() {
-            return o;
-        }
-        let [a, b] = self.domain;
-        // The end of the span is the end of the domain exactly.
-        if o == self.span && self.span == b - a {
-            b
+            o
         } else {
-            a + o
+            self.grid_time()(o)
         }
+    }
+
+    /// The time of a grid offset: the domain's start plus it, and the
+    /// end of the span the end of the domain exactly.
+    fn grid_time(&self) -> impl Fn(f64) -> f64 + use<> {
+        let [a, b] = self.domain;
+        let (span, exact_end) = (self.span, self.span == b - a);
+        move |o| if exact_end && o == span { b } else { a + o }
     }
 
     /// When sample k is shown: its time on a time grid (before any
@@ -373,9 +376,15 @@ impl SamplePlan {
             // Distance mode: the targets, then their parameters a block at a
             // time (inverting arc length can cost much per sample: look at
             // the clock often).
-            let distances: Vec<f64> = range
-                .map(|k| self.offset(k).clamp(0.0, table.length()))
-                .collect();
+            let length = table.length();
+            let distances: Vec<f64> = match (&self.offsets, self.easing) {
+                (Offsets::Grid(grid), None) => {
+                    let mut d = Vec::with_capacity(range.len());
+                    grid.extend(range, &mut d, |o| o.clamp(0.0, length));
+                    d
+                }
+                _ => range.map(|k| self.offset(k).clamp(0.0, length)).collect(),
+            };
             for block in distances.chunks(CLOCK_STRIDE) {
                 if Instant::now() > deadline {
                     return Err(self.timed_out());
@@ -387,11 +396,28 @@ impl SamplePlan {
         // A time grid: a few operations per sample, so the clock is looked
         // at seldom; then each sample's distance when asked for (which
         // looks at the clock itself).
-        for k in range {
-            if k % DEADLINE_STRIDE == 0 && Instant::now() > deadline {
-                return Err(self.timed_out());
+        match (&self.offsets, self.easing) {
+            // A grid without easing: its points in blocks, each one loop.
+            (Offsets::Grid(grid), None) => {
+                let time = self.grid_time();
+                let mut k = range.start;
+                while k < range.end {
+                    if Instant::now() > deadline {
+                        return Err(self.timed_out());
+                    }
+                    let end = (k + DEADLINE_STRIDE).min(range.end);
+                    grid.extend(k..end, &mut ts, &time);
+                    k = end;
+                }
             }
-            ts.push(self.time_of(self.offset(k)));
+            _ => {
+                for k in range {
+                    if k % DEADLINE_STRIDE == 0 && Instant::now() > deadline {
+                        return Err(self.timed_out());
+                    }
+                    ts.push(self.time_of(self.offset(k)));
+                }
+            }
         }
         let distances = match &self.table {
             Some(table) => self.distances(table, &ts, &mut cursors.distance, deadline)?,

@@ -1,6 +1,7 @@
 //! Sampling a curve: parameter grids, and evaluation of many parameters with
 //! a forward sweep over the segments (sorted input costs O(1) per sample).
 
+use std::ops::Range;
 use std::time::Instant;
 
 use super::{Curve, Order};
@@ -417,6 +418,29 @@ impl Grid {
         self.len() == 0
     }
 
+    /// Points `range` (each what [`Grid::get`] gives), each through `f`,
+    /// appended to `out`: the regular points in one loop without `get`'s
+    /// matches per point, then the snapped or appended end.
+    pub fn extend(&self, range: Range<usize>, out: &mut Vec<f64>, f: impl Fn(f64) -> f64) {
+        let regular = self.len - usize::from(self.snap.is_some() && self.len > 0);
+        let inner = range.start.min(regular)..range.end.min(regular);
+        match self.spacing {
+            Spacing::Count { n, span } => {
+                let (last, d) = (n.saturating_sub(1), n.saturating_sub(1).max(1) as f64);
+                out.extend(inner.map(|k| {
+                    f(if k == last {
+                        span
+                    } else {
+                        span * (k as f64 / d)
+                    })
+                }));
+            }
+            Spacing::Step(h) => out.extend(inner.map(|k| f(k as f64 * h))),
+            Spacing::Rate { rate, scale } => out.extend(inner.map(|k| f(k as f64 / rate * scale))),
+        }
+        out.extend((range.start.max(regular)..range.end).map(|k| f(self.get(k))));
+    }
+
     /// Point k.
     pub fn get(&self, k: usize) -> f64 {
         if let Some(end) = self.append.filter(|_| k == self.len) {
@@ -497,6 +521,45 @@ mod tests {
                 // The last key comes out exactly.
                 let at_end = ts.iter().position(|&x| x == 4.0).unwrap_or(0);
                 assert_eq!(got.values[at_end * dim..(at_end + 1) * dim], v[5][..dim]);
+            }
+        }
+    }
+
+    /// [`Grid::extend`] gives [`Grid::get`]'s points, bit for bit, for
+    /// every spacing, a snapped and an appended end, over any range.
+    #[test]
+    fn grid_extend_matches_get() {
+        let grids = [
+            Grid::count(0, 1.0),
+            Grid::count(1, 0.0),
+            Grid::count(7, 1.3),
+            Grid::step(regular_grid_len(1.0, 0.1) as usize, 0.1, Some(1.0)),
+            Grid::step(regular_grid_len(1.0, 0.3) as usize, 0.3, Some(1.0)),
+            Grid::step(5, 0.25, None),
+            // 7 * 0.1 is 0.7000000000000001: the last point snaps to 0.7.
+            Grid::step(regular_grid_len(0.7, 0.1) as usize, 0.1, Some(0.7)),
+            Grid::rate(
+                regular_grid_len(2.0, 1.0 / 24.0) as usize,
+                24.0,
+                1.0,
+                Some(2.0),
+            ),
+            Grid::rate(
+                regular_grid_len(1.01, 1.0 / 30.0) as usize,
+                30.0,
+                0.5,
+                Some(0.505),
+            ),
+        ];
+        for g in grids {
+            let n = g.len();
+            for start in 0..=n {
+                for end in start..=n {
+                    let mut got = Vec::new();
+                    g.extend(start..end, &mut got, |o| 2.0 * o + 1.0);
+                    let want: Vec<f64> = (start..end).map(|k| 2.0 * g.get(k) + 1.0).collect();
+                    assert_eq!(got, want, "{g:?} {start}..{end}");
+                }
             }
         }
     }
