@@ -562,8 +562,8 @@ fn inverse_guesses(
 /// at the `DEGREE + 1` Chebyshev–Lobatto points), its integral from `a`
 /// scaled to t, and the inverse `x(y)` of the distance (y in [-1, 1] over
 /// the leaf's length) as a series through its values at the same points.
-/// Returns the length and the inverse's terms that count (0: it did not
-/// converge).
+/// Returns the length, the inverse's terms that count (0: it did not
+/// converge) and whether the speed series converged.
 fn leaf_series(
     curve: &dyn Curve,
     segment: usize,
@@ -571,7 +571,7 @@ fn leaf_series(
     cos: &[[f64; DEGREE + 1]; DEGREE + 1],
     set: &mut SampleSet,
     out: &mut [f64; PER_LEAF],
-) -> (f64, usize) {
+) -> (f64, usize, bool) {
     let (mid, half) = (0.5 * (a + b), 0.5 * (b - a));
     // (Clamped: the ends can round one ulp outside the leaf.)
     let ts: [f64; DEGREE + 1] = std::array::from_fn(|j| (mid + half * cos[j][1]).clamp(a, b));
@@ -596,8 +596,9 @@ fn leaf_series(
     integral[0] = -at_start;
     let length: f64 = integral.iter().sum();
     let noise = rounding(speed_c, node_noise(a, b));
-    if !(length > 0.0 && length.is_finite() && converged(speed_c, noise)) {
-        return (length, 0);
+    let smooth = converged(speed_c, noise);
+    if !(length > 0.0 && length.is_finite() && smooth) {
+        return (length, 0, smooth);
     }
     // The inverse at y_j = cos(pi j / n), lane l at j = n - 1 - l (from
     // y = -1 up), every lane from its Hermite guess.
@@ -615,14 +616,14 @@ fn leaf_series(
     // The inverse's nodes are in the leaf's own variable, which nothing
     // rounds; but it inverts the speed series, rounding's noise and all.
     if !converged(inverse, noise) {
-        return (length, 0);
+        return (length, 0, true);
     }
     let largest = inverse.iter().fold(0.0_f64, |m, c| m.max(c.abs()));
     let terms = inverse
         .iter()
         .rposition(|c| c.abs() > 1e-16 * largest)
         .map_or(1, |k| k + 1);
-    (length, terms)
+    (length, terms, true)
 }
 
 /// Whether a leaf's series has converged: its last two coefficients are
@@ -702,10 +703,8 @@ impl ArcLengthTable {
             // Depth first, left before right, so leaves stay in order.
             stack.push((a, b, 0));
             while let Some((lo, hi, depth)) = stack.pop() {
-                let (length, inverse) =
+                let (length, inverse, smooth) =
                     leaf_series(curve, segment, (lo, hi), &cos, &mut set, &mut buffer);
-                let speed_c = &buffer[..=DEGREE];
-                let smooth = converged(speed_c, rounding(speed_c, node_noise(lo, hi)));
                 if !length.is_finite() || (!smooth && depth >= SERIES_DEPTH) {
                     // An infinite speed at an end (a vertical tangent) or a
                     // kink (a 1-D turn): Gauss–Legendre, whose nodes are
@@ -1107,7 +1106,7 @@ mod tests {
         let mut out = [0.0; PER_LEAF];
         // A quarter of it, which one leaf of 17 points integrates to 1e-13.
         let (half, mid) = (0.125, 0.125);
-        let (length, terms) = leaf_series(&c, 0, (0.0, 0.25), &cos, &mut set, &mut out);
+        let (length, terms, _) = leaf_series(&c, 0, (0.0, 0.25), &cos, &mut set, &mut out);
         assert!(terms > 0, "{length} {terms}");
         assert!((length - s_of(0.25)).abs() <= 1e-13 * length);
         let ts: [f64; DEGREE + 1] = std::array::from_fn(|j| mid + half * cos[j][1]);
