@@ -1,0 +1,121 @@
+//! The answer without HTTP, for profiling and for timing one change against
+//! another (`docs/performance.md` calls it "the harness"):
+//!
+//! ```text
+//! cargo build --release --example harness
+//! target/release/examples/harness json|csv|ndjson|f32 SAMPLES REPS
+//! target/release/examples/harness arc|time SAMPLES REPS KEYS
+//! ```
+//!
+//! `json`, `csv`, `ndjson` and `f32` parse and plan the yardstick's body (20
+//! keys, 3-D natural cubic spline; `BODY_FILE=path` for another) and write
+//! its pieces, each into a fresh 64 KiB buffer as the server's stream does.
+//! `arc` and `time` sample a KEYS-key 3-D centripetal Catmull-Rom by
+//! distance or by time, as `benches/arc_length.rs` does. Each prints the
+//! time per repetition; `benches/alternate.sh` runs two builds in turn.
+
+use std::time::{Duration, Instant};
+
+use inbetween::api::{SampleRequest, parse};
+use inbetween::compute::{Deadline, Limits, SamplePlan};
+use inbetween::http::pieces::{RowPieces, SampleJson, SampleRows};
+use inbetween::http::represent::Representation;
+use inbetween::http::stream::Pieces;
+use serde_json::json;
+
+#[global_allocator]
+static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;
+
+fn body(samples: u64) -> Vec<u8> {
+    if let Ok(f) = std::env::var("BODY_FILE") {
+        return std::fs::read(f).expect("BODY_FILE is readable");
+    }
+    let keys: Vec<_> = (0..20)
+        .map(|i| {
+            let i = i as f64;
+            json!({"t": i * 0.5, "value": [i.sin() * 5.0, (i * 0.7).cos() * 3.0, i * 0.4]})
+        })
+        .collect();
+    json!({"method": "cubic_spline", "params": {"bc": "natural"}, "keyframes": keys,
+           "samples": {"count": samples}})
+    .to_string()
+    .into_bytes()
+}
+
+fn deadline() -> Deadline {
+    Deadline {
+        at: Instant::now() + Duration::from_secs(3600),
+        limit_ms: 3_600_000,
+    }
+}
+
+fn plan(body: &[u8]) -> SamplePlan {
+    let req: SampleRequest = parse::from_slice(body).expect("a valid body");
+    SamplePlan::new(req, &Limits::default(), deadline()).expect("a servable body")
+}
+
+/// As the server's stream: each piece in a fresh 64 KiB buffer, handed on.
+fn write(mut pieces: impl Pieces) -> usize {
+    let at = deadline().at;
+    let mut total = 0;
+    loop {
+        let mut out = Vec::with_capacity(64 * 1024);
+        let more = pieces.next(at, &mut out).expect("the answer is written");
+        total += out.len();
+        std::hint::black_box(&out);
+        if !more {
+            return total;
+        }
+    }
+}
+
+fn main() {
+    let args: Vec<String> = std::env::args().collect();
+    let usage = "harness json|csv|ndjson|f32 SAMPLES REPS | harness arc|time SAMPLES REPS KEYS";
+    let number = |i: usize| -> usize { args.get(i).and_then(|a| a.parse().ok()).expect(usage) };
+    let mode = args.get(1).expect(usage).as_str();
+    let (samples, reps) = (number(2), number(3).max(1));
+    if mode == "arc" || mode == "time" {
+        let keys: Vec<_> = (0..number(4))
+            .map(|i| {
+                let t = i as f64 * 0.1;
+                json!({"t": t, "value": [t.sin() * 5.0, (t * 0.7).cos() * 3.0, t]})
+            })
+            .collect();
+        let parameterization = if mode == "arc" { "arc_length" } else { "time" };
+        let req: SampleRequest = serde_json::from_value(json!({
+            "method": "catmull_rom", "params": {"alpha": 0.5}, "keyframes": keys,
+            "samples": {"count": samples}, "parameterization": parameterization}))
+        .expect("a valid request");
+        let started = Instant::now();
+        let mut n = 0;
+        for _ in 0..reps {
+            let set = inbetween::compute::sample(req.clone(), &Limits::default(), deadline());
+            n += set.expect("a servable request").samples.len();
+        }
+        eprintln!("{n} samples, {:?}/rep", started.elapsed() / reps as u32);
+        return;
+    }
+    let b = body(samples as u64);
+    let mut total = 0;
+    let started = Instant::now();
+    for _ in 0..reps {
+        total += match mode {
+            "json" => write(SampleJson::new(plan(&b))),
+            "csv" | "ndjson" | "f32" => {
+                let r = match mode {
+                    "csv" => Representation::Csv,
+                    "ndjson" => Representation::Ndjson,
+                    _ => Representation::Binary,
+                };
+                let rows = SampleRows {
+                    plan: plan(&b),
+                    cursors: Default::default(),
+                };
+                write(RowPieces::new(rows, r, Vec::new(), b""))
+            }
+            _ => panic!("{usage}"),
+        };
+    }
+    eprintln!("{total} bytes, {:?}/rep", started.elapsed() / reps as u32);
+}
