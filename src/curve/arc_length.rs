@@ -4,8 +4,10 @@
 //! Each segment's speed is interpolated at 17 Chebyshev–Lobatto points (a
 //! degree-16 Chebyshev series, Trefethen, "Approximation Theory and
 //! Approximation Practice", ch. 3) and integrated term by term; a segment
-//! whose last two coefficients are not below 1e-13 of its largest is halved,
-//! and the pieces that converge are the table's leaves. Distances and their
+//! whose last two coefficients are not below 1e-13 of its largest (plus
+//! what rounding the nodes to t's grid can put there, at most 1e-10: far
+//! from t = 0 the nodes move) is halved, and the pieces that converge are
+//! the table's leaves. Distances and their
 //! inverse then cost no evaluation of the curve: `s(t)` is the leaf's
 //! integral series at t (Clenshaw), and `t(s)` solves `s(t) = s` by Newton
 //! on the series (the derivative is the speed series) inside the leaf,
@@ -141,12 +143,34 @@ fn speeds(curve: &dyn Curve, segment: usize, ts: &[f64], set: &mut SampleSet, ou
 
 /// 8-point Gauss–Legendre of the speed over [a, b] on one segment's piece.
 fn gauss(curve: &dyn Curve, segment: usize, a: f64, b: f64) -> f64 {
+    gauss_and_slope(curve, segment, a, b).0
+}
+
+/// [`gauss`], and the steepest slope of the speed between neighbouring
+/// nodes (an estimate of |f'| on the piece, for [`node_rounding`]).
+fn gauss_and_slope(curve: &dyn Curve, segment: usize, a: f64, b: f64) -> (f64, f64) {
     let (mid, half) = (0.5 * (a + b), 0.5 * (b - a));
-    half * NODES
-        .iter()
-        .zip(&WEIGHTS)
-        .map(|(x, w)| w * speed(curve, segment, mid + half * x))
-        .sum::<f64>()
+    let ts = NODES.map(|x| mid + half * x);
+    let f = ts.map(|t| speed(curve, segment, t));
+    let integral = half * f.iter().zip(&WEIGHTS).map(|(f, w)| w * f).sum::<f64>();
+    let slope = (1..NODES.len())
+        .map(|i| ((f[i] - f[i - 1]) / (ts[i] - ts[i - 1])).abs())
+        .filter(|s| s.is_finite())
+        .fold(0.0, f64::max);
+    (integral, slope)
+}
+
+/// How far rounding Gauss–Legendre's nodes to t's grid can move the
+/// difference of [a, b]'s halves and whole: each node moves by up to
+/// eps max(|a|, |b|) / 2 (and the curve's own `t - break` as much), so each
+/// speed by `slope` times that, and each of the sums (weights adding to
+/// b - a) by b - a times it. Far from 0 (at t = 1e6 a node moves by up to
+/// 1.2e-10) it exceeds the tolerance, and halving does not bring the sums
+/// closer: without it, every piece was halved until the table's leaves ran
+/// out, and turns left for last went unresolved (a 1-D spline's length off
+/// by 5.5e-5).
+fn node_rounding(a: f64, b: f64, slope: f64) -> f64 {
+    2.0 * f64::EPSILON * a.abs().max(b.abs()) * slope * (b - a)
 }
 
 /// Whether the velocity reverses between an end of `[a, b]` and the
@@ -212,12 +236,14 @@ fn adaptive(
     out: &mut Vec<(f64, f64, f64)>,
 ) -> Result<(), ArcLengthError> {
     let m = 0.5 * (a + b);
-    let (left, right) = (gauss(curve, segment, a, m), gauss(curve, segment, m, b));
+    let (left, slope_left) = gauss_and_slope(curve, segment, a, m);
+    let (right, slope_right) = gauss_and_slope(curve, segment, m, b);
     if !(left + right).is_finite() {
         return Err(ArcLengthError::NotFinite);
     }
-    let converged =
-        (left + right - whole).abs() <= tolerance && !turns_near_ends(curve, segment, a, b);
+    let rounding = node_rounding(a, b, slope_left.max(slope_right));
+    let converged = (left + right - whole).abs() <= tolerance + rounding
+        && !turns_near_ends(curve, segment, a, b);
     if converged || depth >= MAX_DEPTH || m <= a || m >= b || !budget.may_split()? {
         out.push((a, m, left));
         out.push((m, b, right));
@@ -638,12 +664,15 @@ fn converged(c: &[f64], rounding: f64) -> bool {
 /// What rounding the nodes to t's grid can put into the last two
 /// coefficients of a speed series, relative to its largest, at most
 /// `NOISE_CAP`. Each speed was taken up to `node_noise` (in x) off its
-/// node, so it is off by at most |f'| node_noise <= node_noise sum k^2
-/// |c_k| (Markov's inequality, |T_k'| <= k^2 on [-1, 1]), and each
-/// coefficient of the transform by at most twice that.
+/// node, so it is off by at most |f'| node_noise, and each coefficient of
+/// the transform by at most twice that. |f'| <= sum k^2 |c_k| (Markov's
+/// inequality, |T_k'| <= k^2 on [-1, 1]), summed over the lower half of the
+/// series only: on a smooth leaf the upper half adds nothing that counts,
+/// and on one that is not (a cusp still unresolved) its slowly falling
+/// tail must not buy itself an allowance.
 fn rounding(speed_c: &[f64], node_noise: f64) -> f64 {
     let largest = speed_c.iter().fold(0.0_f64, |m, c| m.max(c.abs()));
-    let slope: f64 = (1..=DEGREE)
+    let slope: f64 = (1..=DEGREE / 2)
         .map(|k| (k * k) as f64 * speed_c[k].abs())
         .sum();
     if largest > 0.0 {
@@ -656,7 +685,7 @@ fn rounding(speed_c: &[f64], node_noise: f64) -> f64 {
 /// How far (in the leaf's x in [-1, 1]) rounding can move the speed's nodes
 /// `mid + half cos(pi j / DEGREE)` of `[a, b]`: half an ulp of the larger
 /// end, doubled for the curve's own `t - break`, over `half`. Far from 0 (a
-/// leaf 0.1 long at t = 10000: about 1e-11) it exceeds `TOLERANCE`, and no
+/// leaf 0.1 long at t = 10000: 4.4e-11) it exceeds `TOLERANCE`, and no
 /// halving brings the series below it: halving only makes it larger.
 fn node_noise(a: f64, b: f64) -> f64 {
     f64::EPSILON * a.abs().max(b.abs()) / (0.5 * (b - a))
@@ -1047,6 +1076,38 @@ mod tests {
             // t to within a few of its ulps (1.8e-12) plus the length's 1e-10.
             assert!((t - (10000.0 + 0.25 * u)).abs() <= 1e-10, "{t} at u = {u}");
         }
+    }
+
+    #[test]
+    fn far_from_zero_turns_are_resolved() {
+        // A 1-D spline that turns between every pair of keys (its speed
+        // |x'| has a corner at each turn, which Gauss-Legendre resolves
+        // by halving), keyed 0.1 apart from t0. At t0 = 1e6 the nodes
+        // round by up to 1.2e-10, and without the rounding allowance every
+        // piece was halved until the leaves ran out: turns left for last
+        // went unresolved and the length was off by 5.5e-5.
+        use crate::curve::cubic_spline::{BoundaryCondition, cubic_spline};
+        let table = |t0: f64| {
+            let t: Vec<f64> = (0..60).map(|i| t0 + 0.1 * i as f64).collect();
+            let v: Vec<super::super::Point> = (0..60)
+                .map(|i| [(-1f64).powi(i) * (1.0 + 0.1 * i as f64), 0.0, 0.0, 0.0])
+                .collect();
+            let c = cubic_spline(&t, &v, 1, BoundaryCondition::Natural);
+            let far = Instant::now() + std::time::Duration::from_secs(60);
+            ArcLengthTable::new(&c, far).unwrap()
+        };
+        let (near, far) = (table(0.0), table(1e6));
+        // Keys 1e6 + 0.1 i round by up to 5.8e-11: the two curves differ
+        // by about 1e-9 of a segment, and so may their lengths.
+        let (a, b) = (near.length(), far.length());
+        assert!((a - b).abs() <= 1e-8 * a, "{a} vs {b}");
+        // And the far table needs no more leaves than a few times the near's.
+        assert!(
+            far.leaves.len() <= 4 * near.leaves.len(),
+            "{} vs {}",
+            far.leaves.len(),
+            near.leaves.len()
+        );
     }
 
     #[test]

@@ -2,12 +2,12 @@
 //! over a knot vector; rational curves (weights) in homogeneous coordinates
 //! `(w P, w)` and projected. A point is evaluated from the span's nonzero
 //! basis functions (Cox–de Boor's triangle, The NURBS Book A2.2), whose
-//! lower rows are the basis of degrees p - 1 and p - 2 that the derivative
+//! columns of degree p - 1 and p - 2 are the bases that the derivative
 //! curves' control points `Q_i = p (P_{i+1} - P_i) / (u_{i+p+1} - u_{i+1})`
-//! need (A3.2's derivative curves): one triangle per sample whatever the
-//! order. Each knot span is a polynomial piece (for NURBS a rational one)
-//! whose Bezier control points are the blossom values
-//! `f(u_k^(p-j), u_{k+1}^j)`, by de Boor's algorithm.
+//! need (A3.3's derivative control points, evaluated as in A3.4): one
+//! triangle per sample whatever the order. Each knot span is a polynomial
+//! piece (for NURBS a rational one) whose Bezier control points are the
+//! blossom values `f(u_k^(p-j), u_{k+1}^j)`, by de Boor's algorithm.
 
 use super::{Curve, Jet, MAX_DIM, Order, Point, poly};
 

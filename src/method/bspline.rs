@@ -1,4 +1,4 @@
-//! `bspline`: B-splines and NURBS by de Boor, with clamped, uniform or
+//! `bspline`: B-splines and NURBS (Cox–de Boor), with clamped, uniform or
 //! explicit knots, weights, and closed (periodic) control polygons (maths:
 //! [`crate::curve::bspline`]).
 
@@ -89,7 +89,7 @@ impl Method for Bspline {
         kind: Kind::Approximating,
         continuity: "C(degree - 1) at simple knots",
         degree: Degree::Param("degree"),
-        description: "B-spline (de Boor) or NURBS with weights; clamped ones pass through the first and last control point.",
+        description: "B-spline (Cox-de Boor basis) or NURBS with weights; clamped ones pass through the first and last control point.",
         min_keys_rule: "degree + 1 (closed: degree + 2, the first point repeated at the end)",
     };
     type Params = BsplineParams;
