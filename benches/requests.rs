@@ -5,46 +5,21 @@
 //!
 //! Run: `cargo bench --bench requests`
 
-use std::hint::black_box;
-use std::time::{Duration, Instant};
+mod common;
 
+use std::hint::black_box;
+
+use common::{body, deadline, plan};
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use inbetween::api::{SampleRequest, parse};
-use inbetween::compute::{Deadline, Limits, SamplePlan};
 use inbetween::http::pieces::{RowPieces, SampleJson, SampleRows};
 use inbetween::http::represent::Representation;
 use inbetween::http::stream::Pieces;
-use serde_json::json;
 
 /// The service's allocator (`src/main.rs`): large answers reuse freed
 /// memory, as in the service, instead of faulting in new pages each time.
 #[global_allocator]
 static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;
-
-fn body(samples: u64) -> Vec<u8> {
-    let keys: Vec<_> = (0..20)
-        .map(|i| {
-            let i = i as f64;
-            json!({"t": i * 0.5, "value": [i.sin() * 5.0, (i * 0.7).cos() * 3.0, i * 0.4]})
-        })
-        .collect();
-    json!({"method": "cubic_spline", "params": {"bc": "natural"}, "keyframes": keys,
-           "samples": {"count": samples}})
-    .to_string()
-    .into_bytes()
-}
-
-fn deadline() -> Deadline {
-    Deadline {
-        at: Instant::now() + Duration::from_secs(3600),
-        limit_ms: 3_600_000,
-    }
-}
-
-fn plan(body: &[u8]) -> SamplePlan {
-    let req: SampleRequest = parse::from_slice(body).unwrap();
-    SamplePlan::new(req, &Limits::default(), deadline()).unwrap()
-}
 
 /// All the pieces of an answer, as one body.
 fn write(mut pieces: impl Pieces, capacity: usize) -> Vec<u8> {

@@ -14,10 +14,14 @@
 //! distance or by time, as `benches/arc_length.rs` does. Each prints the
 //! time per repetition; `benches/alternate.sh` runs two builds in turn.
 
-use std::time::{Duration, Instant};
+#[path = "../benches/common/mod.rs"]
+mod common;
 
-use inbetween::api::{SampleRequest, parse};
-use inbetween::compute::{Deadline, Limits, SamplePlan};
+use std::time::Instant;
+
+use common::{deadline, plan};
+use inbetween::api::SampleRequest;
+use inbetween::compute::Limits;
 use inbetween::http::pieces::{RowPieces, SampleJson, SampleRows};
 use inbetween::http::represent::Representation;
 use inbetween::http::stream::Pieces;
@@ -27,31 +31,10 @@ use serde_json::json;
 static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;
 
 fn body(samples: u64) -> Vec<u8> {
-    if let Ok(f) = std::env::var("BODY_FILE") {
-        return std::fs::read(f).expect("BODY_FILE is readable");
+    match std::env::var("BODY_FILE") {
+        Ok(f) => std::fs::read(f).expect("BODY_FILE is readable"),
+        Err(_) => common::body(samples),
     }
-    let keys: Vec<_> = (0..20)
-        .map(|i| {
-            let i = i as f64;
-            json!({"t": i * 0.5, "value": [i.sin() * 5.0, (i * 0.7).cos() * 3.0, i * 0.4]})
-        })
-        .collect();
-    json!({"method": "cubic_spline", "params": {"bc": "natural"}, "keyframes": keys,
-           "samples": {"count": samples}})
-    .to_string()
-    .into_bytes()
-}
-
-fn deadline() -> Deadline {
-    Deadline {
-        at: Instant::now() + Duration::from_secs(3600),
-        limit_ms: 3_600_000,
-    }
-}
-
-fn plan(body: &[u8]) -> SamplePlan {
-    let req: SampleRequest = parse::from_slice(body).expect("a valid body");
-    SamplePlan::new(req, &Limits::default(), deadline()).expect("a servable body")
 }
 
 /// As the server's stream: each piece in a fresh 64 KiB buffer, handed on.
