@@ -488,6 +488,34 @@ async fn no_number_that_is_not_a_number_leaves() {
     r.assert_problem(422, Some("/keyframes"));
 }
 
+/// A curve scaled beyond f64 (1e300 by 6e16: schemathesis's find) has
+/// pieces whose control values are not finite. Extrema split them forever
+/// (NaN settles no sign) until the 10 s limit, holding a compute slot, and
+/// nearest answered a point the curve does not have. Both are a 422 now,
+/// as bounds and length already were.
+#[tokio::test]
+async fn queries_on_a_curve_beyond_f64_are_a_422() {
+    let s = start().await;
+    let keys = json!([{"t": 0, "value": [-1e300, 2]}, {"t": 1, "value": [3, 0]}, {"t": 2, "value": [0, 1]}]);
+    for (query, pointer) in [
+        (json!({"extrema": {}}), "/queries/0"),
+        (json!({"nearest": {"point": [1, 1]}}), "/queries/0"),
+        (json!({"bounds": {}}), "/queries/0"),
+        (json!({"length": {}}), "/keyframes"),
+    ] {
+        let body = json!({"method": "cubic_spline", "keyframes": keys, "queries": [query],
+                          "transform": {"scale": 6e16}});
+        let p = s
+            .post("/v1/query", &body)
+            .await
+            .assert_problem(422, Some(pointer));
+        assert!(
+            p["detail"].as_str().is_some_and(|d| d.contains("f64")),
+            "{query}: {p}"
+        );
+    }
+}
+
 #[tokio::test]
 async fn lagrange_extends_exactly_far_outside() {
     let s = start().await;

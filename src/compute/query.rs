@@ -60,6 +60,10 @@ impl Context<'_> {
             Stop::Deadline => Error::Timeout {
                 limit_ms: self.deadline.limit_ms,
             },
+            Stop::NotFinite => Error::unprocessable(
+                pointer,
+                "the curve is not finite in f64 (its values or slopes overflow): the curve is too large; scale it down",
+            ),
             Stop::Budget => Error::too_large(
                 pointer,
                 "answering this needs more work than one request may do (a few seconds of one core); ask fewer queries, or of a curve with fewer or lower-degree pieces",

@@ -226,6 +226,14 @@ impl Piece {
         }
     }
 
+    /// Whether every control value and weight is finite (a curve scaled
+    /// beyond f64 has pieces that are not, whose signs and distances mean
+    /// nothing).
+    pub fn is_finite(&self) -> bool {
+        let finite = |xs: &[f64]| xs.iter().all(|x| x.is_finite());
+        self.control.iter().all(|c| finite(c)) && self.weights.as_deref().is_none_or(finite)
+    }
+
     /// Segment `segment` of `curve` on the part `[a, b]` of its local
     /// variable, rescaled to [0, 1].
     pub fn on(curve: &dyn Curve, segment: usize, [a, b]: [f64; 2]) -> Self {

@@ -125,6 +125,9 @@ impl Slopes {
             for (d, stretches) in per_dim.iter_mut().enumerate() {
                 let at = |u: f64| clock.t(d, u);
                 let (q, tolerance) = piece.slope(d);
+                if !tolerance.is_finite() || q.iter().any(|x| !x.is_finite()) {
+                    return Err(Stop::NotFinite);
+                }
                 for leaf in roots::isolate(&q, tolerance, work)? {
                     stretches.push(match leaf {
                         Leaf::Flat => Stretch::Unknown {

@@ -253,7 +253,11 @@ pub fn nearest(curve: &dyn Curve, p: &Point, work: &mut Work) -> Result<Nearest,
     if curve.degree() > 0 {
         for segment in (0..segments).filter(|&s| breaks[s + 1] > breaks[s]) {
             work.charge(rows * n * n)?;
-            let bound = box_distance(&Piece::of(curve, segment), p);
+            let piece = Piece::of(curve, segment);
+            if !piece.is_finite() {
+                return Err(Stop::NotFinite);
+            }
+            let bound = box_distance(&piece, p);
             if bound < best.distance() {
                 queue.push(Pending {
                     bound,

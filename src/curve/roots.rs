@@ -43,6 +43,9 @@ pub enum Stop {
     Budget,
     /// The deadline passed.
     Deadline,
+    /// The curve's numbers are beyond f64 (a piece's control values are
+    /// not finite), so nothing about its signs can be said.
+    NotFinite,
 }
 
 /// What a request may still spend, in the units of
@@ -88,9 +91,18 @@ enum Pattern {
     Constant(i8),
     OneRoot(i8),
     Split,
+    /// A control value or the tolerance is not finite (a curve beyond
+    /// f64, e.g. scaled past it): no sign can be read, and no split would
+    /// ever settle one (NaN compares false with everything), so the piece
+    /// is left unresolved at once instead of split down to `MIN_WIDTH`
+    /// everywhere, 2^46 pieces.
+    NotFinite,
 }
 
 fn pattern(b: &[f64], tolerance: f64) -> Pattern {
+    if !tolerance.is_finite() || b.iter().any(|x| !x.is_finite()) {
+        return Pattern::NotFinite;
+    }
     if b.iter().all(|x| x.abs() <= tolerance) {
         return Pattern::Zero;
     }
@@ -124,8 +136,10 @@ fn pattern(b: &[f64], tolerance: f64) -> Pattern {
 
 /// The leaves of [0, 1], in order, that subdividing `b` gives.
 pub fn isolate(b: &[f64], tolerance: f64, work: &mut Work) -> Result<Vec<Leaf>, Stop> {
-    if matches!(pattern(b, tolerance), Pattern::Zero) {
-        return Ok(vec![Leaf::Flat]);
+    match pattern(b, tolerance) {
+        Pattern::Zero => return Ok(vec![Leaf::Flat]),
+        Pattern::NotFinite => return Ok(vec![Leaf::Unresolved { lo: 0.0, hi: 1.0 }]),
+        _ => {}
     }
     let n = b.len() as f64;
     let mut out = Vec::new();
@@ -133,7 +147,7 @@ pub fn isolate(b: &[f64], tolerance: f64, work: &mut Work) -> Result<Vec<Leaf>, 
     let mut stack = vec![(0.0, 1.0, b.to_vec())];
     while let Some((lo, hi, c)) = stack.pop() {
         match pattern(&c, tolerance) {
-            Pattern::Zero => out.push(Leaf::Unresolved { lo, hi }),
+            Pattern::Zero | Pattern::NotFinite => out.push(Leaf::Unresolved { lo, hi }),
             Pattern::Constant(sign) => out.push(Leaf::Sign { lo, hi, sign }),
             Pattern::OneRoot(before) => out.push(Leaf::Root { lo, hi, before }),
             Pattern::Split if hi - lo <= MIN_WIDTH => out.push(Leaf::Unresolved { lo, hi }),
@@ -154,7 +168,7 @@ pub fn isolate(b: &[f64], tolerance: f64, work: &mut Work) -> Result<Vec<Leaf>, 
 pub fn classify(b: &[f64], tolerance: f64) -> Option<Leaf> {
     let (lo, hi) = (0.0, 1.0);
     match pattern(b, tolerance) {
-        Pattern::Zero => Some(Leaf::Unresolved { lo, hi }),
+        Pattern::Zero | Pattern::NotFinite => Some(Leaf::Unresolved { lo, hi }),
         Pattern::Constant(sign) => Some(Leaf::Sign { lo, hi, sign }),
         Pattern::OneRoot(before) => Some(Leaf::Root { lo, hi, before }),
         Pattern::Split => None,
@@ -271,5 +285,26 @@ mod tests {
             isolate(&[0.0; 4], 0.0, &mut work).unwrap(),
             vec![Leaf::Flat]
         );
+    }
+
+    /// Control values beyond f64 (a curve scaled past it) give no sign to
+    /// read: one unresolved leaf, without splitting. (Before, NaN never
+    /// settled and every piece was split down to MIN_WIDTH until the
+    /// request's time ran out.)
+    #[test]
+    fn values_that_are_not_finite_are_unresolved_at_once() {
+        let whole = vec![Leaf::Unresolved { lo: 0.0, hi: 1.0 }];
+        for b in [
+            [f64::NAN, 1.0, -1.0],
+            [f64::INFINITY, -1.0, 1.0],
+            [1.0, f64::NEG_INFINITY, 2.0],
+        ] {
+            // A budget of no split at all: isolate must not spend it.
+            let mut work = Work::new(0.0, Instant::now() + std::time::Duration::from_secs(60));
+            assert_eq!(isolate(&b, 1e-15, &mut work), Ok(whole.clone()), "{b:?}");
+            assert_eq!(classify(&b, 1e-15), Some(whole[0]));
+        }
+        let mut work = far();
+        assert_eq!(isolate(&[1.0, -1.0, 1.0], f64::NAN, &mut work), Ok(whole));
     }
 }
