@@ -291,6 +291,16 @@ impl SamplePlan {
         matches!(self.offsets, Offsets::Explicit(_))
     }
 
+    /// Offsets `range` (each [`SamplePlan::offset`]), each through `f`,
+    /// appended to `out`: a grid without easing in one loop
+    /// ([`Grid::extend`]), anything else offset by offset.
+    fn offsets_into(&self, range: Range<usize>, out: &mut Vec<f64>, f: impl Fn(f64) -> f64) {
+        match (&self.offsets, self.easing) {
+            (Offsets::Grid(grid), None) => grid.extend(range, out, f),
+            _ => out.extend(range.map(|k| f(self.offset(k)))),
+        }
+    }
+
     /// The time of an offset on a time grid.
     fn time_of(&self, o: f64) -> f64 {
         if self.explicit() {
@@ -377,14 +387,8 @@ impl SamplePlan {
             // time (inverting arc length can cost much per sample: look at
             // the clock often).
             let length = table.length();
-            let distances: Vec<f64> = match (&self.offsets, self.easing) {
-                (Offsets::Grid(grid), None) => {
-                    let mut d = Vec::with_capacity(range.len());
-                    grid.extend(range, &mut d, |o| o.clamp(0.0, length));
-                    d
-                }
-                _ => range.map(|k| self.offset(k).clamp(0.0, length)).collect(),
-            };
+            let mut distances = Vec::with_capacity(range.len());
+            self.offsets_into(range, &mut distances, |o| o.clamp(0.0, length));
             for block in distances.chunks(CLOCK_STRIDE) {
                 if Instant::now() > deadline {
                     return Err(self.timed_out());
@@ -396,28 +400,16 @@ impl SamplePlan {
         // A time grid: a few operations per sample, so the clock is looked
         // at seldom; then each sample's distance when asked for (which
         // looks at the clock itself).
-        match (&self.offsets, self.easing) {
-            // A grid without easing: its points in blocks, each one loop.
-            (Offsets::Grid(grid), None) => {
-                let time = self.grid_time();
-                let mut k = range.start;
-                while k < range.end {
-                    if Instant::now() > deadline {
-                        return Err(self.timed_out());
-                    }
-                    let end = (k + DEADLINE_STRIDE).min(range.end);
-                    grid.extend(k..end, &mut ts, &time);
-                    k = end;
-                }
+        let (explicit, grid_time) = (self.explicit(), self.grid_time());
+        let time = |o: f64| if explicit { o } else { grid_time(o) };
+        let mut k = range.start;
+        while k < range.end {
+            if Instant::now() > deadline {
+                return Err(self.timed_out());
             }
-            _ => {
-                for k in range {
-                    if k % DEADLINE_STRIDE == 0 && Instant::now() > deadline {
-                        return Err(self.timed_out());
-                    }
-                    ts.push(self.time_of(self.offset(k)));
-                }
-            }
+            let end = (k + DEADLINE_STRIDE).min(range.end);
+            self.offsets_into(k..end, &mut ts, time);
+            k = end;
         }
         let distances = match &self.table {
             Some(table) => self.distances(table, &ts, &mut cursors.distance, deadline)?,

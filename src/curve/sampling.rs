@@ -332,6 +332,17 @@ pub fn regular_grid_len(length: f64, spacing: f64) -> f64 {
     (length / spacing * (1.0 + GRID_TOLERANCE)).floor() + 1.0
 }
 
+/// Point k of `n` evenly over `[0, span]`: `span * k / (n - 1)`, the last
+/// exactly `span`.
+#[inline]
+fn count_point(n: usize, span: f64, k: usize) -> f64 {
+    if k + 1 == n {
+        span
+    } else {
+        span * (k as f64 / n.saturating_sub(1).max(1) as f64)
+    }
+}
+
 /// How a [`Grid`] spaces its points.
 #[derive(Debug, Clone, Copy, PartialEq)]
 enum Spacing {
@@ -396,13 +407,7 @@ impl Grid {
 
     fn regular_point(&self, k: usize) -> f64 {
         match self.spacing {
-            Spacing::Count { n, span } => {
-                if k + 1 == n {
-                    span
-                } else {
-                    span * (k as f64 / (n - 1).max(1) as f64)
-                }
-            }
+            Spacing::Count { n, span } => count_point(n, span, k),
             Spacing::Step(h) => k as f64 * h,
             Spacing::Rate { rate, scale } => k as f64 / rate * scale,
         }
@@ -425,16 +430,7 @@ impl Grid {
         let regular = self.len - usize::from(self.snap.is_some() && self.len > 0);
         let inner = range.start.min(regular)..range.end.min(regular);
         match self.spacing {
-            Spacing::Count { n, span } => {
-                let (last, d) = (n.saturating_sub(1), n.saturating_sub(1).max(1) as f64);
-                out.extend(inner.map(|k| {
-                    f(if k == last {
-                        span
-                    } else {
-                        span * (k as f64 / d)
-                    })
-                }));
-            }
+            Spacing::Count { n, span } => out.extend(inner.map(|k| f(count_point(n, span, k)))),
             Spacing::Step(h) => out.extend(inner.map(|k| f(k as f64 * h))),
             Spacing::Rate { rate, scale } => out.extend(inner.map(|k| f(k as f64 / rate * scale))),
         }
