@@ -22,20 +22,18 @@ use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering};
 use std::task::{Context, Poll};
 use std::time::{Duration, Instant};
 
-use axum::Router;
 use axum::body::Body;
 use axum::http::{HeaderValue, Request, Version, header};
 use hyper::body::{Frame, Incoming, SizeHint};
 use hyper_util::rt::{TokioExecutor, TokioIo};
 use hyper_util::server::conn::auto;
-use hyper_util::service::TowerToHyperService;
 use tokio::io::{AsyncRead, AsyncWrite, ReadBuf};
 use tokio::net::{TcpListener, TcpSocket, TcpStream};
 use tokio::sync::{Semaphore, watch};
 use tower::ServiceExt;
 
 use crate::config::Config;
-use crate::http::{AppState, router};
+use crate::http::{App, AppState, router};
 
 /// How often a connection looks at its clocks.
 const TICK: Duration = Duration::from_millis(100);
@@ -217,7 +215,7 @@ struct ConnectionLimits {
 /// head too slowly, or the drain closes it.
 async fn connection(
     stream: TcpStream,
-    app: Router,
+    app: App,
     state: AppState,
     builder: Arc<auto::Builder<TokioExecutor>>,
     limits: ConnectionLimits,
@@ -231,7 +229,7 @@ async fn connection(
         state: shared.clone(),
     });
     let per_request = shared.clone();
-    let service = tower::service_fn(move |req: Request<Incoming>| {
+    let service = hyper::service::service_fn(move |req: Request<Incoming>| {
         let app = app.clone();
         let conn = per_request.clone();
         let state = state.clone();
@@ -253,7 +251,7 @@ async fn connection(
             }))
         }
     });
-    let conn = builder.serve_connection(io, TowerToHyperService::new(service));
+    let conn = builder.serve_connection(io, service);
     tokio::pin!(conn);
     let mut tick = tokio::time::interval(TICK);
     let mut drain_started: Option<u64> = None;

@@ -455,3 +455,39 @@ async fn a_stalled_reader_gets_a_cut_stream_not_a_complete_looking_one() {
     // The server is fine afterwards.
     assert_eq!(s.get("/healthz").await.status, 200);
 }
+
+#[tokio::test]
+async fn head_carries_the_headers_of_get() {
+    // HEAD answers as GET would, without the body (RFC 9110, 9.3.2): the
+    // same content type and encoding, CORS and request id headers.
+    let s = start().await;
+    let raw = reqwest::Client::builder()
+        .no_proxy()
+        .no_gzip()
+        .build()
+        .unwrap();
+    let ask = |method: reqwest::Method| {
+        raw.request(method, s.url("/openapi.yaml"))
+            .header("accept-encoding", "gzip")
+            .header("origin", "https://example.com")
+            .send()
+    };
+    let get = ask(reqwest::Method::GET).await.unwrap();
+    let head = ask(reqwest::Method::HEAD).await.unwrap();
+    assert_eq!((get.status().as_u16(), head.status().as_u16()), (200, 200));
+    for name in [
+        "content-type",
+        "content-encoding",
+        "vary",
+        "access-control-allow-origin",
+    ] {
+        assert_eq!(
+            get.headers().get_all(name).iter().collect::<Vec<_>>(),
+            head.headers().get_all(name).iter().collect::<Vec<_>>(),
+            "{name}"
+        );
+    }
+    assert_eq!(get.headers()["content-encoding"], "gzip");
+    assert!(head.headers().contains_key("x-request-id"));
+    assert!(head.bytes().await.unwrap().is_empty());
+}

@@ -2,18 +2,19 @@
 //! exposition format (version 0.0.4); and the one log line per request.
 
 use std::collections::BTreeMap;
+use std::convert::Infallible;
 use std::fmt::Write;
+use std::future::Future;
+use std::pin::Pin;
 use std::sync::Arc;
 use std::sync::Mutex;
 use std::sync::atomic::{AtomicI64, AtomicU64, Ordering};
+use std::task::{Context, Poll};
 use std::time::Instant;
 
-use axum::extract::{MatchedPath, Request, State};
-use axum::http::Method;
-use axum::middleware::Next;
-use axum::response::Response;
+use axum::http::{HeaderValue, Method, Request, Response};
+use tower::{Layer, Service};
 
-use super::AppState;
 use crate::error::{ECHO_LIMIT, shortened};
 
 /// Upper bounds of the latency histogram buckets, in seconds.
@@ -32,9 +33,9 @@ struct Histogram {
 #[derive(Debug, Default)]
 struct Counters {
     /// (verb, route, status) -> requests.
-    requests: BTreeMap<(&'static str, String, u16), u64>,
+    requests: BTreeMap<(&'static str, &'static str, u16), u64>,
     /// route -> latency histogram.
-    latency: BTreeMap<String, Histogram>,
+    latency: BTreeMap<&'static str, Histogram>,
 }
 
 /// The server's metrics registry.
@@ -59,12 +60,10 @@ fn verb(method: &Method) -> &'static str {
 }
 
 impl Metrics {
-    fn record(&self, verb: &'static str, route: &str, status: u16, seconds: f64) {
+    fn record(&self, verb: &'static str, route: &'static str, status: u16, seconds: f64) {
         let mut c = self.counters.lock().unwrap_or_else(|e| e.into_inner());
-        *c.requests
-            .entry((verb, route.to_string(), status))
-            .or_default() += 1;
-        let h = c.latency.entry(route.to_string()).or_default();
+        *c.requests.entry((verb, route, status)).or_default() += 1;
+        let h = c.latency.entry(route).or_default();
         for (bucket, &bound) in h.buckets.iter_mut().zip(&BUCKETS) {
             if seconds <= bound {
                 *bucket += 1;
@@ -130,18 +129,18 @@ fn round_to(x: f64, per_unit: f64) -> f64 {
 
 /// Counts a request as in flight until dropped (also when the client goes
 /// away and the request's future is dropped unfinished).
-struct InFlight<'a>(&'a AtomicI64);
+struct InFlight(Arc<Metrics>);
 
-impl<'a> InFlight<'a> {
-    fn enter(gauge: &'a AtomicI64) -> Self {
-        gauge.fetch_add(1, Ordering::Relaxed);
-        Self(gauge)
+impl InFlight {
+    fn enter(metrics: Arc<Metrics>) -> Self {
+        metrics.in_flight.fetch_add(1, Ordering::Relaxed);
+        Self(metrics)
     }
 }
 
-impl Drop for InFlight<'_> {
+impl Drop for InFlight {
     fn drop(&mut self) {
-        self.0.fetch_sub(1, Ordering::Relaxed);
+        self.0.in_flight.fetch_sub(1, Ordering::Relaxed);
     }
 }
 
@@ -183,37 +182,86 @@ fn request_id(headers: &axum::http::HeaderMap) -> Arc<str> {
     }
 }
 
-/// Middleware: gives every request its id, counts and times it, and
-/// writes one log line for it.
-pub async fn track(State(state): State<AppState>, req: Request, next: Next) -> Response {
-    let start = Instant::now();
-    let verb = verb(req.method());
-    let route = req
-        .extensions()
-        .get::<MatchedPath>()
-        .map(|p| p.as_str().to_string())
-        .unwrap_or_else(|| "unmatched".to_string());
-    let path = shortened(req.uri().path(), ECHO_LIMIT);
-    let metrics = &state.metrics;
-    let guard = InFlight::enter(&metrics.in_flight);
-    let id = request_id(req.headers());
-    let mut response = REQUEST_ID.scope(id.clone(), next.run(req)).await;
-    if let Ok(value) = axum::http::HeaderValue::from_str(&id) {
-        response.headers_mut().insert("x-request-id", value);
+/// The route label of a request for `path`: the path of one of
+/// [`super::ROUTES`] (whatever the verb, as axum's `MatchedPath` would
+/// give it), else "unmatched", so that the labels cannot grow with what
+/// clients send.
+fn route_of(path: &str) -> &'static str {
+    super::ROUTES
+        .iter()
+        .map(|&(_, route)| route)
+        .find(|&route| route == path)
+        .unwrap_or("unmatched")
+}
+
+/// The layer of [`Tracked`].
+#[derive(Clone)]
+pub struct Track {
+    pub metrics: Arc<Metrics>,
+}
+
+impl<S> Layer<S> for Track {
+    type Service = Tracked<S>;
+
+    fn layer(&self, inner: S) -> Tracked<S> {
+        Tracked {
+            inner,
+            metrics: self.metrics.clone(),
+        }
     }
-    drop(guard);
-    let seconds = start.elapsed().as_secs_f64();
-    let status = response.status().as_u16();
-    metrics.record(verb, &route, status, seconds);
-    tracing::info!(
-        target: "inbetween::access",
-        method = verb,
-        path = %path,
-        route = %route,
-        status,
-        latency_ms = round_to(seconds * 1e3, 1e3),
-        request_id = %id,
-        "request"
-    );
-    response
+}
+
+/// Middleware around the whole application (outside routing, so that a
+/// request costs one layer and no per-route clone of it): gives every
+/// request its id, counts and times it, and writes one log line for it.
+#[derive(Clone)]
+pub struct Tracked<S> {
+    inner: S,
+    metrics: Arc<Metrics>,
+}
+
+impl<S, B, R> Service<Request<B>> for Tracked<S>
+where
+    S: Service<Request<B>, Response = Response<R>, Error = Infallible>,
+    S::Future: Send + 'static,
+{
+    type Response = Response<R>;
+    type Error = Infallible;
+    type Future = Pin<Box<dyn Future<Output = Result<Response<R>, Infallible>> + Send>>;
+
+    fn poll_ready(&mut self, cx: &mut Context<'_>) -> Poll<Result<(), Infallible>> {
+        self.inner.poll_ready(cx)
+    }
+
+    fn call(&mut self, req: Request<B>) -> Self::Future {
+        let start = Instant::now();
+        let verb = verb(req.method());
+        let route = route_of(req.uri().path());
+        let uri = req.uri().clone();
+        let id = request_id(req.headers());
+        let guard = InFlight::enter(self.metrics.clone());
+        // (In scope for what the inner layers do before their futures run.)
+        let answer = REQUEST_ID.sync_scope(id.clone(), || self.inner.call(req));
+        Box::pin(async move {
+            let Ok(mut response) = REQUEST_ID.scope(id.clone(), answer).await;
+            if let Ok(value) = HeaderValue::from_str(&id) {
+                response.headers_mut().insert("x-request-id", value);
+            }
+            let seconds = start.elapsed().as_secs_f64();
+            let status = response.status().as_u16();
+            guard.0.record(verb, route, status, seconds);
+            drop(guard);
+            tracing::info!(
+                target: "inbetween::access",
+                method = verb,
+                path = %shortened(uri.path(), ECHO_LIMIT),
+                route,
+                status,
+                latency_ms = round_to(seconds * 1e3, 1e3),
+                request_id = %id,
+                "request"
+            );
+            Ok(response)
+        })
+    }
 }
