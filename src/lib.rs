@@ -6,6 +6,7 @@
 //! - [`compute`]: a request served without HTTP (validation, sampling).
 //! - [`http`]: routes, middleware and error responses.
 //! - [`server`]: binding, serving and draining.
+//! - [`log_writer`]: the log's lines, written off the request's thread.
 
 // The numeric kernels index several parallel arrays (coordinates, control
 // points, knots) by one index; range loops say that more plainly than zips.
@@ -17,6 +18,7 @@ pub mod config;
 pub mod curve;
 pub mod error;
 pub mod http;
+pub mod log_writer;
 pub mod method;
 pub mod openapi;
 pub mod schema;

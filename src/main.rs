@@ -1,4 +1,5 @@
 use inbetween::config::{Command, Config, LogFormat};
+use inbetween::log_writer::LogWriter;
 use tracing_subscriber::EnvFilter;
 
 #[tokio::main]
@@ -27,8 +28,19 @@ async fn main() -> std::process::ExitCode {
         }
     };
     let ansi = std::io::IsTerminal::is_terminal(&std::io::stdout());
+    // Lines are written by a thread of their own; `_flush` writes what is
+    // queued when main returns.
+    let (writer, _flush) =
+        match LogWriter::spawn(std::io::stdout(), inbetween::log_writer::QUEUE_LINES) {
+            Ok(w) => w,
+            Err(e) => {
+                eprintln!("error: cannot start the log's writer: {e}");
+                return std::process::ExitCode::FAILURE;
+            }
+        };
     let builder = tracing_subscriber::fmt()
         .with_env_filter(filter)
+        .with_writer(writer)
         .with_ansi(ansi);
     match config.log_format {
         LogFormat::Json => builder.json().init(),
