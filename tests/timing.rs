@@ -551,3 +551,60 @@ async fn css_timing_functions() {
         }
     }
 }
+
+#[tokio::test]
+async fn keys_in_unix_seconds_measure_as_the_same_keys_from_zero() {
+    // A track keyed in Unix seconds (t0 = 1.7e9, where an ulp of t is
+    // 2.4e-7) has the length of the same keys from t = 0: the arc-length
+    // table evaluates each segment at offsets from its start, never at t
+    // itself. (At t, 2000 such keys were 1.9e-11 off with catmull_rom and
+    // 8.7e-11 with animation_curve, and took 5 to 20 times as long.) The
+    // samples' own times are t0 plus their offsets, rounded to t's grid, so
+    // their distances agree only to what that rounding moves (the speed,
+    // about 1, times 2.4e-7).
+    let s = start().await;
+    for method in [
+        "catmull_rom",
+        "cubic_spline",
+        "composite_bezier",
+        "animation_curve",
+    ] {
+        let answer = |t0: f64| {
+            let keys: Vec<Value> = (0..200)
+                .map(|i| {
+                    let x = 0.1 * i as f64;
+                    json!({"t": t0 + i as f64, "value": [5.0 * x.sin(), 3.0 * (0.7 * x).cos()]})
+                })
+                .collect();
+            json!({"method": method, "keyframes": keys, "samples": {"count": 101},
+                   "parameterization": "arc_length", "include_arc_length": true})
+        };
+        let near = s.sample(&answer(0.0)).await;
+        let far = s.sample(&answer(1.7e9)).await;
+        let (a, b) = (
+            near["length"].as_f64().unwrap(),
+            far["length"].as_f64().unwrap(),
+        );
+        assert!((a - b).abs() <= 1e-12 * a, "{method}: {a} vs {b}");
+        let (ta, tb) = (floats(&near["t"]), floats(&far["t"]));
+        for (x, y) in ta.iter().zip(&tb) {
+            assert!((y - 1.7e9 - x).abs() <= 4.8e-7, "{method}: t {x} vs {y}");
+        }
+    }
+    // A B-spline over a domain in Unix seconds likewise (its knots' own
+    // parameter is computed from the offset; 9e-13 apart, and 15 times as
+    // slow, at t).
+    let bspline = |t0: f64| {
+        let keys: Vec<Value> = (0..200)
+            .map(|i| {
+                let x = 0.1 * i as f64;
+                json!({"value": [5.0 * x.sin(), 3.0 * (0.7 * x).cos()]})
+            })
+            .collect();
+        json!({"method": "bspline", "params": {"domain": [t0, t0 + 200.0]}, "keyframes": keys,
+               "samples": {"count": 11}, "parameterization": "arc_length"})
+    };
+    let a = s.sample(&bspline(0.0)).await["length"].as_f64().unwrap();
+    let b = s.sample(&bspline(1.7e9)).await["length"].as_f64().unwrap();
+    assert!((a - b).abs() <= 1e-13 * a, "bspline: {a} vs {b}");
+}

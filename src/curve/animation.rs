@@ -158,6 +158,20 @@ enum Segment {
     Steps(u32, Jump),
 }
 
+/// Where in a segment a curve is evaluated: `offset` from its start, and
+/// the time itself when that is how the caller has it (a Bezier segment
+/// then solves `x(u) = t` in its absolute control times, as it always has;
+/// without it, `x(u) - t0 = offset`, which keeps the digits a time far
+/// from 0 rounds away). `start` and `end`: at a key, whose value is
+/// returned exactly.
+#[derive(Debug, Clone, Copy)]
+struct At {
+    offset: f64,
+    t: Option<f64>,
+    start: bool,
+    end: bool,
+}
+
 /// A curve of per-key interpolations (see the module doc).
 #[derive(Debug, Clone)]
 pub struct AnimationCurve {
@@ -257,6 +271,81 @@ impl AnimationCurve {
         }
         jet
     }
+
+    /// Segment `s` at `at` (inside it).
+    fn in_segment(&self, s: usize, at: At, order: Order) -> Jet {
+        let b = &self.breaks;
+        let (t0, t1) = (b[s], b[s + 1]);
+        let offset = at.offset;
+        let y0 = &self.values[s];
+        let y1 = &self.values[(s + 1).min(self.values.len() - 1)];
+        let duration = t1 - t0;
+        let mut jet = Jet::default();
+        for d in 0..self.dim {
+            let (v, d1, d2) = match &self.segments[s] {
+                _ if duration == 0.0 => (y0[d], 0.0, 0.0),
+                Segment::Constant => (y0[d], 0.0, 0.0),
+                Segment::Linear => {
+                    let change = y1[d] - y0[d];
+                    (change * offset / duration + y0[d], change / duration, 0.0)
+                }
+                Segment::Bezier(c) => match at.t {
+                    Some(t) => time_value_bezier(&c.x[d], &c.y[d], t, order),
+                    None => time_value_bezier(&c.x[d].map(|x| x - t0), &c.y[d], offset, order),
+                },
+                &Segment::Penner(family, mode, shape) => {
+                    let (begin, change) = (y0[d], y1[d] - y0[d]);
+                    if order == Order::Value {
+                        let v = blender_ease(family, mode, offset, begin, change, duration, &shape);
+                        (v, 0.0, 0.0)
+                    } else {
+                        let time = Dual2::variable(offset);
+                        let v = blender_ease(family, mode, time, begin, change, duration, &shape);
+                        (v.v, v.d, v.dd)
+                    }
+                }
+                &Segment::CubicBezier(p) => {
+                    let change = y1[d] - y0[d];
+                    let progress = (offset / duration).clamp(0.0, 1.0);
+                    let (e, e1, e2) = time_value_bezier(
+                        &[0.0, p[0], p[2], 1.0],
+                        &[0.0, p[1], p[3], 1.0],
+                        progress,
+                        order,
+                    );
+                    (
+                        y0[d] + change * e,
+                        change * e1 / duration,
+                        change * e2 / (duration * duration),
+                    )
+                }
+                &Segment::Steps(count, jump) => {
+                    let progress = (offset / duration).clamp(0.0, 1.0);
+                    (
+                        y0[d] + (y1[d] - y0[d]) * easing::steps(count, jump, progress),
+                        0.0,
+                        0.0,
+                    )
+                }
+            };
+            // The keys themselves, exactly (Blender returns the key's value
+            // there too).
+            jet.value[d] = if at.start {
+                y0[d]
+            } else if at.end {
+                y1[d]
+            } else {
+                v
+            };
+            if order >= Order::First {
+                jet.d1[d] = d1;
+                if order == Order::Second {
+                    jet.d2[d] = d2;
+                }
+            }
+        }
+        jet
+    }
 }
 
 impl Curve for AnimationCurve {
@@ -291,71 +380,51 @@ impl Curve for AnimationCurve {
         let s = segment.min(self.segments.len() - 1);
         let (t0, t1) = (b[s], b[s + 1]);
         let t = t.clamp(t0, t1);
-        let y0 = &self.values[s];
-        let y1 = &self.values[(s + 1).min(self.values.len() - 1)];
-        let duration = t1 - t0;
-        let mut jet = Jet::default();
-        for d in 0..self.dim {
-            let (v, d1, d2) = match &self.segments[s] {
-                _ if duration == 0.0 => (y0[d], 0.0, 0.0),
-                Segment::Constant => (y0[d], 0.0, 0.0),
-                Segment::Linear => {
-                    let change = y1[d] - y0[d];
-                    (change * (t - t0) / duration + y0[d], change / duration, 0.0)
-                }
-                Segment::Bezier(c) => time_value_bezier(&c.x[d], &c.y[d], t, order),
-                &Segment::Penner(family, mode, shape) => {
-                    let (begin, change) = (y0[d], y1[d] - y0[d]);
-                    if order == Order::Value {
-                        let v = blender_ease(family, mode, t - t0, begin, change, duration, &shape);
-                        (v, 0.0, 0.0)
-                    } else {
-                        let time = Dual2::variable(t - t0);
-                        let v = blender_ease(family, mode, time, begin, change, duration, &shape);
-                        (v.v, v.d, v.dd)
-                    }
-                }
-                &Segment::CubicBezier(p) => {
-                    let change = y1[d] - y0[d];
-                    let progress = ((t - t0) / duration).clamp(0.0, 1.0);
-                    let (e, e1, e2) = time_value_bezier(
-                        &[0.0, p[0], p[2], 1.0],
-                        &[0.0, p[1], p[3], 1.0],
-                        progress,
-                        order,
-                    );
-                    (
-                        y0[d] + change * e,
-                        change * e1 / duration,
-                        change * e2 / (duration * duration),
-                    )
-                }
-                &Segment::Steps(count, jump) => {
-                    let progress = ((t - t0) / duration).clamp(0.0, 1.0);
-                    (
-                        y0[d] + (y1[d] - y0[d]) * easing::steps(count, jump, progress),
-                        0.0,
-                        0.0,
-                    )
-                }
-            };
-            // The keys themselves, exactly (Blender returns the key's value
-            // there too).
-            jet.value[d] = if t == t0 {
-                y0[d]
-            } else if t == t1 {
-                y1[d]
+        let at = At {
+            offset: t - t0,
+            t: Some(t),
+            start: t == t0,
+            end: t == t1,
+        };
+        self.in_segment(s, at, order)
+    }
+
+    /// Inside the segment, t is not formed: a Bezier segment solves
+    /// `x(u) - t0 = offset` (see [`At`]), the others take the offset as
+    /// they take `t - t0`.
+    fn evaluate_run_at_offsets(
+        &self,
+        segment: usize,
+        offsets: &[f64],
+        order: Order,
+        out: &mut super::SampleSet,
+    ) -> f64 {
+        let s = segment.min(self.segments.len() - 1);
+        let b = &self.breaks;
+        let duration = b[s + 1] - b[s];
+        let mut scale = 0.0_f64;
+        for &offset in offsets {
+            let inside = (0.0..=duration).contains(&offset);
+            scale = scale.max(if inside {
+                offset.abs()
             } else {
-                v
+                (b[s] + offset).abs()
+            });
+            let jet = if inside {
+                let at = At {
+                    offset,
+                    t: None,
+                    start: offset == 0.0,
+                    end: offset == duration,
+                };
+                self.in_segment(s, at, order)
+            } else {
+                // Beyond the segment (the extension past an end key): at t.
+                self.evaluate(segment, b[s] + offset, order)
             };
-            if order >= Order::First {
-                jet.d1[d] = d1;
-                if order == Order::Second {
-                    jet.d2[d] = d2;
-                }
-            }
+            super::sampling::push_jet(out, &jet, order, None);
         }
-        jet
+        scale
     }
 
     fn local_polynomial(&self, segment: usize) -> Vec<Vec<f64>> {

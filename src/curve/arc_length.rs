@@ -5,9 +5,12 @@
 //! degree-16 Chebyshev series, Trefethen, "Approximation Theory and
 //! Approximation Practice", ch. 3) and integrated term by term; a segment
 //! whose last two coefficients are not below 1e-13 of its largest (plus
-//! what rounding the nodes to t's grid can put there, at most 1e-10: far
-//! from t = 0 the nodes move) is halved, and the pieces that converge are
-//! the table's leaves. Distances and their
+//! what rounding the nodes can put there, at most 1e-10) is halved, and the
+//! pieces that converge are the table's leaves. The nodes are offsets from
+//! the segment's start, which the curve evaluates without forming t where
+//! it can ([`Curve::evaluate_run_at_offsets`]): far from t = 0 (times in
+//! Unix seconds) t's grid is coarse, and nodes rounded to it put noise
+//! into the series that no halving removes. Distances and their
 //! inverse then cost no evaluation of the curve: `s(t)` is the leaf's
 //! integral series at t (Clenshaw), and `t(s)` solves `s(t) = s` by Newton
 //! on the series (the derivative is the speed series) inside the leaf,
@@ -122,23 +125,31 @@ fn speed(curve: &dyn Curve, segment: usize, t: f64) -> f64 {
     norm(&curve.evaluate(segment, t, Order::First).d1[..curve.dimension()])
 }
 
-/// The Euclidean length of a velocity (for [`speed`] and [`speeds`] alike,
+/// The Euclidean length of a velocity (for [`speed`] and [`speeds_at_offsets`] alike,
 /// so that both sum the same way).
 fn norm(d: &[f64]) -> f64 {
     d.iter().map(|x| x * x).sum::<f64>().sqrt()
 }
 
-/// [`speed`] at each of `ts` (inside one segment), into `out`: one run of
-/// the curve's evaluation ([`Curve::evaluate_run`], the same numbers as
-/// [`Curve::evaluate`] at each), `set` its scratch.
-fn speeds(curve: &dyn Curve, segment: usize, ts: &[f64], set: &mut SampleSet, out: &mut [f64]) {
+/// [`speed`] at each of `offsets` from the segment's start (inside the
+/// segment), into `out`: one run of the curve's evaluation
+/// ([`Curve::evaluate_run_at_offsets`]), `set` its scratch. Returns the
+/// magnitude the curve rounded its parameters at (in t's units).
+fn speeds_at_offsets(
+    curve: &dyn Curve,
+    segment: usize,
+    offsets: &[f64],
+    set: &mut SampleSet,
+    out: &mut [f64],
+) -> f64 {
     set.dim = curve.dimension();
     set.values.clear();
     set.d1.clear();
-    curve.evaluate_run(segment, ts, Order::First, set);
+    let scale = curve.evaluate_run_at_offsets(segment, offsets, Order::First, set);
     for (o, d) in out.iter_mut().zip(set.d1.chunks_exact(set.dim.max(1))) {
         *o = norm(d);
     }
+    scale
 }
 
 /// 8-point Gauss–Legendre of the speed over [a, b] on one segment's piece.
@@ -146,31 +157,44 @@ fn gauss(curve: &dyn Curve, segment: usize, a: f64, b: f64) -> f64 {
     gauss_and_slope(curve, segment, a, b).0
 }
 
-/// [`gauss`], and the steepest slope of the speed between neighbouring
-/// nodes (an estimate of |f'| on the piece, for [`node_rounding`]).
-fn gauss_and_slope(curve: &dyn Curve, segment: usize, a: f64, b: f64) -> (f64, f64) {
-    let (mid, half) = (0.5 * (a + b), 0.5 * (b - a));
-    let ts = NODES.map(|x| mid + half * x);
-    let f = ts.map(|t| speed(curve, segment, t));
-    let integral = half * f.iter().zip(&WEIGHTS).map(|(f, w)| w * f).sum::<f64>();
-    let slope = (1..NODES.len())
-        .map(|i| ((f[i] - f[i - 1]) / (ts[i] - ts[i - 1])).abs())
-        .filter(|s| s.is_finite())
-        .fold(0.0, f64::max);
-    (integral, slope)
+/// `[a, b]` as offsets from segment `segment`'s start, where the curve
+/// evaluates them (see [`leaf_series`]). `a - start` is exact when both are
+/// within a factor of 2 (Sterbenz), and else rounds at the offset's scale.
+fn offsets_of(curve: &dyn Curve, segment: usize, a: f64, b: f64) -> (f64, f64) {
+    let start = curve.breaks()[segment];
+    (a - start, b - start)
 }
 
-/// How far rounding Gauss–Legendre's nodes to t's grid can move the
-/// difference of [a, b]'s halves and whole: each node moves by up to
-/// eps max(|a|, |b|) / 2 (and the curve's own `t - break` as much), so each
-/// speed by `slope` times that, and each of the sums (weights adding to
-/// b - a) by b - a times it. Far from 0 (at t = 1e6 a node moves by up to
+/// [`gauss`]; the steepest slope of the speed between neighbouring nodes
+/// (an estimate of |f'| on the piece, for [`node_rounding`]); and the
+/// magnitude the curve rounded its nodes at
+/// ([`Curve::evaluate_run_at_offsets`]: the offsets themselves, or t).
+fn gauss_and_slope(curve: &dyn Curve, segment: usize, a: f64, b: f64) -> (f64, f64, f64) {
+    let (oa, ob) = offsets_of(curve, segment, a, b);
+    let (mid, half) = (0.5 * (oa + ob), 0.5 * (b - a));
+    let offsets = NODES.map(|x| mid + half * x);
+    let mut f = [0.0; NODES.len()];
+    let scale = speeds_at_offsets(curve, segment, &offsets, &mut SampleSet::default(), &mut f);
+    let integral = half * f.iter().zip(&WEIGHTS).map(|(f, w)| w * f).sum::<f64>();
+    let slope = (1..NODES.len())
+        .map(|i| ((f[i] - f[i - 1]) / (offsets[i] - offsets[i - 1])).abs())
+        .filter(|s| s.is_finite())
+        .fold(0.0, f64::max);
+    (integral, slope, scale)
+}
+
+/// How far rounding Gauss–Legendre's nodes can move the difference of
+/// [a, b]'s halves and whole, where `scale` is the magnitude the curve
+/// rounds them at (from [`gauss_and_slope`]): each node moves by up to
+/// eps scale / 2 (and the curve's own `t - break` as much), so each speed
+/// by `slope` times that, and each of the sums (weights adding to b - a) by
+/// b - a times it. Far from 0 in t (at t = 1e6 a node moves by up to
 /// 1.2e-10) it exceeds the tolerance, and halving does not bring the sums
 /// closer: without it, every piece was halved until the table's leaves ran
 /// out, and turns left for last went unresolved (a 1-D spline's length off
 /// by 5.5e-5).
-fn node_rounding(a: f64, b: f64, slope: f64) -> f64 {
-    2.0 * f64::EPSILON * a.abs().max(b.abs()) * slope * (b - a)
+fn node_rounding(scale: f64, width: f64, slope: f64) -> f64 {
+    2.0 * f64::EPSILON * scale * slope * width
 }
 
 /// Whether the velocity reverses between an end of `[a, b]` and the
@@ -180,14 +204,27 @@ fn node_rounding(a: f64, b: f64, slope: f64) -> f64 {
 /// segment was integrated as if the curve went on).
 fn turns_near_ends(curve: &dyn Curve, segment: usize, a: f64, b: f64) -> bool {
     let dim = curve.dimension();
-    let velocity = |t: f64| curve.evaluate(segment, t, Order::First).d1;
-    let reverses = |end: f64, node: f64| {
-        let (u, v) = (velocity(end), velocity(node));
-        (0..dim).map(|d| u[d] * v[d]).sum::<f64>() < 0.0
-    };
+    let (oa, ob) = offsets_of(curve, segment, a, b);
     // The outermost node of a half: 0.5 * (1 - 0.9603) of the half from the end.
     let inset = 0.25 * (b - a) * (1.0 + NODES[0]);
-    reverses(a, a + inset) || reverses(b, b - inset)
+    let mut set = SampleSet {
+        dim,
+        ..SampleSet::default()
+    };
+    curve.evaluate_run_at_offsets(
+        segment,
+        &[oa, oa + inset, ob, ob - inset],
+        Order::First,
+        &mut set,
+    );
+    let v = &set.d1;
+    let reverses = |i: usize, j: usize| {
+        (0..dim)
+            .map(|d| v[i * dim + d] * v[j * dim + d])
+            .sum::<f64>()
+            < 0.0
+    };
+    v.len() == 4 * dim && (reverses(0, 1) || reverses(2, 3))
 }
 
 /// What one integration may spend: a deadline, and a number of leaves
@@ -236,12 +273,16 @@ fn adaptive(
     out: &mut Vec<(f64, f64, f64)>,
 ) -> Result<(), ArcLengthError> {
     let m = 0.5 * (a + b);
-    let (left, slope_left) = gauss_and_slope(curve, segment, a, m);
-    let (right, slope_right) = gauss_and_slope(curve, segment, m, b);
+    let (left, slope_left, scale_left) = gauss_and_slope(curve, segment, a, m);
+    let (right, slope_right, scale_right) = gauss_and_slope(curve, segment, m, b);
     if !(left + right).is_finite() {
         return Err(ArcLengthError::NotFinite);
     }
-    let rounding = node_rounding(a, b, slope_left.max(slope_right));
+    let rounding = node_rounding(
+        scale_left.max(scale_right),
+        b - a,
+        slope_left.max(slope_right),
+    );
     let converged = (left + right - whole).abs() <= tolerance + rounding
         && !turns_near_ends(curve, segment, a, b);
     if converged || depth >= MAX_DEPTH || m <= a || m >= b || !budget.may_split()? {
@@ -598,11 +639,14 @@ fn leaf_series(
     set: &mut SampleSet,
     out: &mut [f64; PER_LEAF],
 ) -> (f64, usize, bool) {
-    let (mid, half) = (0.5 * (a + b), 0.5 * (b - a));
+    // The nodes as offsets from the segment's start (see the module doc).
+    let (oa, ob) = offsets_of(curve, segment, a, b);
+    let (mid, half) = (0.5 * (oa + ob), 0.5 * (b - a));
     // (Clamped: the ends can round one ulp outside the leaf.)
-    let ts: [f64; DEGREE + 1] = std::array::from_fn(|j| (mid + half * cos[j][1]).clamp(a, b));
+    let offsets: [f64; DEGREE + 1] =
+        std::array::from_fn(|j| (mid + half * cos[j][1]).clamp(oa, ob));
     let mut f = [0.0; DEGREE + 1];
-    speeds(curve, segment, &ts, set, &mut f);
+    let scale = speeds_at_offsets(curve, segment, &offsets, set, &mut f);
     let (speed_c, rest) = out.split_at_mut(DEGREE + 1);
     let (integral, inverse) = rest.split_at_mut(DEGREE + 2);
     coefficients(&f, cos, speed_c);
@@ -621,7 +665,7 @@ fn leaf_series(
     }
     integral[0] = -at_start;
     let length: f64 = integral.iter().sum();
-    let noise = rounding(speed_c, node_noise(a, b));
+    let noise = rounding(speed_c, node_noise(scale, half));
     let smooth = converged(speed_c, noise);
     if !(length > 0.0 && length.is_finite() && smooth) {
         return (length, 0, smooth);
@@ -661,7 +705,7 @@ fn converged(c: &[f64], rounding: f64) -> bool {
     c[DEGREE - 1].abs() + c[DEGREE].abs() <= (TOLERANCE + rounding) * largest
 }
 
-/// What rounding the nodes to t's grid can put into the last two
+/// What rounding the nodes (see [`node_noise`]) can put into the last two
 /// coefficients of a speed series, relative to its largest, at most
 /// `NOISE_CAP`. Each speed was taken up to `node_noise` (in x) off its
 /// node, so it is off by at most |f'| node_noise, and each coefficient of
@@ -683,12 +727,15 @@ fn rounding(speed_c: &[f64], node_noise: f64) -> f64 {
 }
 
 /// How far (in the leaf's x in [-1, 1]) rounding can move the speed's nodes
-/// `mid + half cos(pi j / DEGREE)` of `[a, b]`: half an ulp of the larger
-/// end, doubled for the curve's own `t - break`, over `half`. Far from 0 (a
-/// leaf 0.1 long at t = 10000: 4.4e-11) it exceeds `TOLERANCE`, and no
-/// halving brings the series below it: halving only makes it larger.
-fn node_noise(a: f64, b: f64) -> f64 {
-    f64::EPSILON * a.abs().max(b.abs()) / (0.5 * (b - a))
+/// `mid + half cos(pi j / DEGREE)`, where `scale` is the magnitude the curve
+/// computed them at ([`Curve::evaluate_run_at_offsets`]: the offsets from
+/// the segment's start, or t): half an ulp of it, doubled for the curve's
+/// own arithmetic on it (`t - break`, `offset / h`), over `half`. Far from
+/// 0 in t (a leaf 0.1 long at t = 10000: 4.4e-11) it exceeds `TOLERANCE`,
+/// and no halving brings the series below it: halving only makes it
+/// larger.
+fn node_noise(scale: f64, half: f64) -> f64 {
+    f64::EPSILON * scale / half
 }
 
 impl Leaf {
@@ -949,6 +996,29 @@ mod tests {
     use super::*;
     use crate::curve::bezier::BezierSpline;
     use crate::curve::hermite::from_slopes;
+    use crate::curve::{Jet, Order};
+
+    /// A curve that takes every parameter as t (the trait's defaults, as
+    /// Lagrange's polynomial does): what the rounding allowances are for.
+    struct InT<C>(C);
+
+    impl<C: Curve> Curve for InT<C> {
+        fn dimension(&self) -> usize {
+            self.0.dimension()
+        }
+        fn breaks(&self) -> &[f64] {
+            self.0.breaks()
+        }
+        fn degree(&self) -> usize {
+            self.0.degree()
+        }
+        fn evaluate(&self, segment: usize, t: f64, order: Order) -> Jet {
+            self.0.evaluate(segment, t, order)
+        }
+        fn local_polynomial(&self, segment: usize) -> Vec<Vec<f64>> {
+            self.0.local_polynomial(segment)
+        }
+    }
 
     /// The batched inverse gives, bit for bit, what one target at a time
     /// gives (targets sorted, unsorted, at and past the ends).
@@ -1044,13 +1114,14 @@ mod tests {
 
     #[test]
     fn far_from_zero_rounding_does_not_halve_leaves() {
-        // The parabola over t in [10000, 10000.25]: its nodes round to t's
-        // grid (ulp 1.8e-12, 1.5e-11 of a leaf's half), which puts about
-        // 1e-12 of noise into each leaf's speed series, above TOLERANCE;
-        // halving cannot remove it. It must cost no more than [0, 0.25].
+        // The parabola over t in [10000, 10000.25], evaluated at t: its
+        // nodes round to t's grid (ulp 1.8e-12, 1.5e-11 of a leaf's half),
+        // which puts about 1e-12 of noise into each leaf's speed series,
+        // above TOLERANCE; halving cannot remove it. It must cost no more
+        // than [0, 0.25].
         let far = Instant::now() + std::time::Duration::from_secs(60);
         let near = ArcLengthTable::new(&parabola_over([0.0, 0.25]), far).unwrap();
-        let c = parabola_over([10000.0, 10000.25]);
+        let c = InT(parabola_over([10000.0, 10000.25]));
         let table = ArcLengthTable::new(&c, far).unwrap();
         // (No more leaves: the rounding allowance may accept one sooner.)
         assert!(table.leaves.len() <= near.leaves.len());
@@ -1079,6 +1150,58 @@ mod tests {
     }
 
     #[test]
+    fn times_in_unix_seconds_cost_and_measure_as_times_near_zero() {
+        // Keys one second apart from t0 = 1.7e9 (an ulp of t there is
+        // 2.4e-7, 4.8e-7 of a segment's half), and the same keys from 0:
+        // the segments are the same polynomials in their own variable, and
+        // the table evaluates them at offsets from their starts, so it is
+        // the same table, to the bit. (Evaluated at t itself, the far
+        // table's length was 1.9e-11 off, and it took 5 times as long.)
+        use crate::curve::cubic_spline::{BoundaryCondition, cubic_spline};
+        let far = Instant::now() + std::time::Duration::from_secs(60);
+        let spline = |t0: f64| {
+            let t: Vec<f64> = (0..200).map(|i| t0 + i as f64).collect();
+            let v: Vec<super::super::Point> = (0..200)
+                .map(|i| {
+                    let x = 0.1 * i as f64;
+                    [5.0 * x.sin(), 3.0 * (0.7 * x).cos(), 0.01 * i as f64, 0.0]
+                })
+                .collect();
+            cubic_spline(&t, &v, 3, BoundaryCondition::Natural)
+        };
+        let (near, epoch) = (spline(0.0), spline(1.7e9));
+        let (a, b) = (
+            ArcLengthTable::new(&near, far).unwrap(),
+            ArcLengthTable::new(&epoch, far).unwrap(),
+        );
+        assert_eq!(a.length().to_bits(), b.length().to_bits());
+        assert_eq!(a.leaves.len(), b.leaves.len());
+        assert!(b.leaves.iter().all(|l| l.gauss.is_none()));
+        // A Bezier piece likewise (the parabola over [t0, t0 + 0.25]).
+        let (a, b) = (
+            ArcLengthTable::new(&parabola_over([0.0, 0.25]), far).unwrap(),
+            ArcLengthTable::new(&parabola_over([1.7e9, 1.7e9 + 0.25]), far).unwrap(),
+        );
+        assert_eq!(a.length().to_bits(), b.length().to_bits());
+        let exact = parabola_distance(1.0);
+        assert!((b.length() - exact).abs() <= 1e-13 * exact);
+        // A 1-D spline turning between every pair of keys, whose corners
+        // adaptive Gauss-Legendre resolves: its nodes are offsets too. (Its
+        // halvings' midpoints still round to t's grid, so the two tables
+        // differ a little; in t the lengths were 4.7e-9 apart.)
+        let turning = |t0: f64| {
+            let t: Vec<f64> = (0..400).map(|i| t0 + i as f64).collect();
+            let v: Vec<super::super::Point> = (0..400)
+                .map(|i| [(-1f64).powi(i) * (1.0 + 0.01 * i as f64), 0.0, 0.0, 0.0])
+                .collect();
+            let c = cubic_spline(&t, &v, 1, BoundaryCondition::Natural);
+            ArcLengthTable::new(&c, far).unwrap().length()
+        };
+        let (a, b) = (turning(0.0), turning(1.7e9));
+        assert!((a - b).abs() <= 1e-12 * a, "{a} vs {b}");
+    }
+
+    #[test]
     fn far_from_zero_turns_are_resolved() {
         // A 1-D spline that turns between every pair of keys (its speed
         // |x'| has a corner at each turn, which Gauss-Legendre resolves
@@ -1092,7 +1215,9 @@ mod tests {
             let v: Vec<super::super::Point> = (0..60)
                 .map(|i| [(-1f64).powi(i) * (1.0 + 0.1 * i as f64), 0.0, 0.0, 0.0])
                 .collect();
-            let c = cubic_spline(&t, &v, 1, BoundaryCondition::Natural);
+            // Evaluated at t (the allowance's case; a spline itself now
+            // takes offsets, `times_in_unix_seconds_...` below).
+            let c = InT(cubic_spline(&t, &v, 1, BoundaryCondition::Natural));
             let far = Instant::now() + std::time::Duration::from_secs(60);
             ArcLengthTable::new(&c, far).unwrap()
         };
@@ -1170,9 +1295,9 @@ mod tests {
         let (length, terms, _) = leaf_series(&c, 0, (0.0, 0.25), &cos, &mut set, &mut out);
         assert!(terms > 0, "{length} {terms}");
         assert!((length - s_of(0.25)).abs() <= 1e-13 * length);
-        let ts: [f64; DEGREE + 1] = std::array::from_fn(|j| mid + half * cos[j][1]);
+        let offsets: [f64; DEGREE + 1] = std::array::from_fn(|j| mid + half * cos[j][1]);
         let mut f = [0.0; DEGREE + 1];
-        speeds(&c, 0, &ts, &mut set, &mut f);
+        speeds_at_offsets(&c, 0, &offsets, &mut set, &mut f);
         let (speed_c, integral) = (&out[..=DEGREE], &out[DEGREE + 1..2 * DEGREE + 3]);
         let targets: [f64; LANES] =
             std::array::from_fn(|l| 0.5 * (cos[DEGREE - 1 - l][1] + 1.0) * length);

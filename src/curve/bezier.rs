@@ -8,7 +8,7 @@
 //! breakpoints in t: a single curve (one segment), a curve split at a
 //! parameter, composite cubic Bezier paths, and B-spline spans all use it.
 
-use super::{Curve, Jet, MAX_DIM, Order, Point, poly};
+use super::{Curve, Jet, MAX_DIM, Order, Point, SampleSet, poly};
 
 /// The most control points one segment may have (degree 1023): de Casteljau
 /// costs O(n^2) per evaluation, and its scratch space lives on the stack.
@@ -140,6 +140,30 @@ impl BezierSpline {
         control.extend_from_slice(&self.control[(segment + 1) * per..]);
         Self::new(breaks, self.dim, self.degree, control)
     }
+
+    /// Segment `segment` at its local `u` (of length `h`): de Casteljau on
+    /// the points and both hodographs.
+    fn evaluate_local(&self, segment: usize, u: f64, h: f64, order: Order) -> Jet {
+        let n = self.degree;
+        let mut jet = Jet::default();
+        let c = &self.control[segment * (n + 1)..(segment + 1) * (n + 1)];
+        for d in 0..self.dim {
+            jet.value[d] = de_casteljau(c, d, u);
+        }
+        if order >= Order::First && n >= 1 {
+            let c1 = &self.first[segment * n..(segment + 1) * n];
+            for d in 0..self.dim {
+                jet.d1[d] = de_casteljau(c1, d, u) / h;
+            }
+            if order == Order::Second && n >= 2 {
+                let c2 = &self.second[segment * (n - 1)..(segment + 1) * (n - 1)];
+                for d in 0..self.dim {
+                    jet.d2[d] = de_casteljau(c2, d, u) / (h * h);
+                }
+            }
+        }
+        jet
+    }
 }
 
 impl Curve for BezierSpline {
@@ -163,28 +187,25 @@ impl Curve for BezierSpline {
     }
 
     fn evaluate(&self, segment: usize, t: f64, order: Order) -> Jet {
-        let n = self.degree;
         let t0 = self.breaks[segment];
         let h = self.breaks[segment + 1] - t0;
-        let u = (t - t0) / h;
-        let mut jet = Jet::default();
-        let c = &self.control[segment * (n + 1)..(segment + 1) * (n + 1)];
-        for d in 0..self.dim {
-            jet.value[d] = de_casteljau(c, d, u);
+        self.evaluate_local(segment, (t - t0) / h, h, order)
+    }
+
+    /// `u = offset / h`: t is never formed.
+    fn evaluate_run_at_offsets(
+        &self,
+        segment: usize,
+        offsets: &[f64],
+        order: Order,
+        out: &mut SampleSet,
+    ) -> f64 {
+        let h = self.breaks[segment + 1] - self.breaks[segment];
+        for &offset in offsets {
+            let jet = self.evaluate_local(segment, offset / h, h, order);
+            super::sampling::push_jet(out, &jet, order, None);
         }
-        if order >= Order::First && n >= 1 {
-            let c1 = &self.first[segment * n..(segment + 1) * n];
-            for d in 0..self.dim {
-                jet.d1[d] = de_casteljau(c1, d, u) / h;
-            }
-            if order == Order::Second && n >= 2 {
-                let c2 = &self.second[segment * (n - 1)..(segment + 1) * (n - 1)];
-                for d in 0..self.dim {
-                    jet.d2[d] = de_casteljau(c2, d, u) / (h * h);
-                }
-            }
-        }
-        jet
+        offsets.iter().fold(0.0, |m: f64, o| m.max(o.abs()))
     }
 
     fn local_polynomial(&self, segment: usize) -> Vec<Vec<f64>> {

@@ -9,7 +9,7 @@
 //! piece (for NURBS a rational one) whose Bezier control points are the
 //! blossom values `f(u_k^(p-j), u_{k+1}^j)`, by de Boor's algorithm.
 
-use super::{Curve, Jet, MAX_DIM, Order, Point, poly};
+use super::{Curve, Jet, MAX_DIM, Order, Point, SampleSet, poly};
 
 /// Homogeneous control point: up to 4 coordinates, then the weight.
 type Homogeneous = [f64; MAX_DIM + 1];
@@ -284,6 +284,38 @@ impl BSplineCurve {
         }
         a
     }
+
+    /// Segment `segment` at knot parameter `x` (its span's polynomial
+    /// continued outside it).
+    fn evaluate_knot(&self, segment: usize, x: f64, order: Order) -> Jet {
+        let k = self.spans[segment];
+        // Cubics (most curves) with their degree known to the compiler, so
+        // that the triangle's loops unroll; the others in as few rows.
+        let [a, a1, a2] = match self.degree {
+            3 => self.homogeneous::<4>(3, k, x, order),
+            p @ 0..=2 => self.homogeneous::<4>(p, k, x, order),
+            p => self.homogeneous::<11>(p, k, x, order),
+        };
+        let w = a[MAX_DIM];
+        let mut jet = Jet::default();
+        for d in 0..self.dim {
+            jet.value[d] = a[d] / w;
+        }
+        if order >= Order::First {
+            // Quotient rule on C = A / w: C' = (A' - w' C) / w,
+            // C'' = (A'' - 2 w' C' - w'' C) / w; then d/dt = scale d/dx.
+            let (w1, w2) = (a1[MAX_DIM], a2[MAX_DIM]);
+            for d in 0..self.dim {
+                let c1 = (a1[d] - w1 * jet.value[d]) / w;
+                jet.d1[d] = c1 * self.scale;
+                if order == Order::Second {
+                    let c2 = (a2[d] - 2.0 * w1 * c1 - w2 * jet.value[d]) / w;
+                    jet.d2[d] = c2 * self.scale * self.scale;
+                }
+            }
+        }
+        jet
+    }
 }
 
 /// The nonzero B-spline basis functions on span k (`u_k <= x < u_{k+1}`,
@@ -334,34 +366,32 @@ impl Curve for BSplineCurve {
     }
 
     fn evaluate(&self, segment: usize, t: f64, order: Order) -> Jet {
-        let k = self.spans[segment];
-        let x = self.x0 + (t - self.t0) * self.scale;
-        // Cubics (most curves) with their degree known to the compiler, so
-        // that the triangle's loops unroll; the others in as few rows.
-        let [a, a1, a2] = match self.degree {
-            3 => self.homogeneous::<4>(3, k, x, order),
-            p @ 0..=2 => self.homogeneous::<4>(p, k, x, order),
-            p => self.homogeneous::<11>(p, k, x, order),
-        };
-        let w = a[MAX_DIM];
-        let mut jet = Jet::default();
-        for d in 0..self.dim {
-            jet.value[d] = a[d] / w;
+        self.evaluate_knot(segment, self.x0 + (t - self.t0) * self.scale, order)
+    }
+
+    /// `x = x0 + ((break - t0) + offset) scale`: t is never formed
+    /// (`break - t0` is exact when both are within a factor of 2). The
+    /// rounding is that of x, whose magnitude in t's units is returned.
+    fn evaluate_run_at_offsets(
+        &self,
+        segment: usize,
+        offsets: &[f64],
+        order: Order,
+        out: &mut SampleSet,
+    ) -> f64 {
+        let from_t0 = self.breaks[segment] - self.t0;
+        let mut largest = 0.0_f64;
+        for &offset in offsets {
+            let x = self.x0 + (from_t0 + offset) * self.scale;
+            largest = largest.max(x.abs());
+            let jet = self.evaluate_knot(segment, x, order);
+            super::sampling::push_jet(out, &jet, order, None);
         }
-        if order >= Order::First {
-            // Quotient rule on C = A / w: C' = (A' - w' C) / w,
-            // C'' = (A'' - 2 w' C' - w'' C) / w; then d/dt = scale d/dx.
-            let (w1, w2) = (a1[MAX_DIM], a2[MAX_DIM]);
-            for d in 0..self.dim {
-                let c1 = (a1[d] - w1 * jet.value[d]) / w;
-                jet.d1[d] = c1 * self.scale;
-                if order == Order::Second {
-                    let c2 = (a2[d] - 2.0 * w1 * c1 - w2 * jet.value[d]) / w;
-                    jet.d2[d] = c2 * self.scale * self.scale;
-                }
-            }
+        if self.scale > 0.0 {
+            largest / self.scale
+        } else {
+            0.0
         }
-        jet
     }
 
     fn local_polynomial(&self, segment: usize) -> Vec<Vec<f64>> {

@@ -139,6 +139,35 @@ pub trait Curve: Send + Sync {
         sampling::evaluate_run_by_points(self, segment, ts, order, out);
     }
 
+    /// [`Curve::evaluate_run`] at `t = breaks[segment] + offset` for each of
+    /// `offsets` (each inside the segment, or beyond it on the extended
+    /// piece). A curve that can evaluates the offset without forming `t`:
+    /// far from t = 0, t's grid is coarse (an ulp of 1.7e9, a time in Unix
+    /// seconds, is 2.4e-7), and the offset keeps the digits that `t` would
+    /// round away. Returns the largest magnitude, in t's units, of the
+    /// parameters it computed with (what its rounding is relative to: the
+    /// offsets themselves at best). The default forms `t`, and returns the
+    /// largest `|t|` or `|offset|` (the offsets' own rounding, and t's).
+    fn evaluate_run_at_offsets(
+        &self,
+        segment: usize,
+        offsets: &[f64],
+        order: Order,
+        out: &mut SampleSet,
+    ) -> f64 {
+        let start = self.breaks()[segment];
+        let mut ts = [0.0; 32];
+        let mut scale = 0.0_f64;
+        for chunk in offsets.chunks(ts.len()) {
+            for (t, offset) in ts.iter_mut().zip(chunk) {
+                *t = start + offset;
+                scale = scale.max(t.abs()).max(offset.abs());
+            }
+            self.evaluate_run(segment, &ts[..chunk.len()], order, out);
+        }
+        scale
+    }
+
     /// The polynomial of segment `segment` in the local variable `u`, one
     /// vector per dimension, lowest power first, of length
     /// `segment_degree(segment) + 1` (for a [`SegmentForm::Polynomial`]).

@@ -57,15 +57,28 @@ impl PiecewisePolynomial {
         }
     }
 
-    /// [`Curve::evaluate_run`] on pieces of `n = degree + 1` coefficients.
+    /// [`Curve::evaluate_run`] on pieces of `n = degree + 1` coefficients;
+    /// with `OFFSETS`, `ts` are offsets from the segment's start
+    /// ([`Curve::evaluate_run_at_offsets`]).
     #[inline(always)]
-    fn run(&self, segment: usize, n: usize, ts: &[f64], order: Order, out: &mut SampleSet) {
+    fn run<const OFFSETS: bool>(
+        &self,
+        segment: usize,
+        n: usize,
+        ts: &[f64],
+        order: Order,
+        out: &mut SampleSet,
+    ) {
         let dim = self.dim;
         let (t0, h, inv_h) = self.frame(segment);
         let coef = &self.coef[segment * dim * n..(segment + 1) * dim * n];
         let end = self.end.filter(|_| segment + 2 == self.breaks.len());
         for &t in ts {
-            let u = if h > 0.0 { (t - t0) / h } else { 0.0 };
+            let u = match h > 0.0 {
+                true if OFFSETS => t / h,
+                true => (t - t0) / h,
+                false => 0.0,
+            };
             let row = out.values.len();
             for c in coef.chunks_exact(n) {
                 let (p, dp, ddp) = piece_jet(c, u, inv_h, order);
@@ -165,9 +178,24 @@ impl Curve for PiecewisePolynomial {
         // With the length 4 of cubic pieces (most methods) known to the
         // compiler, their loop is the unrolled Horner alone.
         match self.degree + 1 {
-            4 => self.run(segment, 4, ts, order, out),
-            n => self.run(segment, n, ts, order, out),
+            4 => self.run::<false>(segment, 4, ts, order, out),
+            n => self.run::<false>(segment, n, ts, order, out),
         }
+    }
+
+    /// `u = offset / h`: t is never formed.
+    fn evaluate_run_at_offsets(
+        &self,
+        segment: usize,
+        offsets: &[f64],
+        order: Order,
+        out: &mut SampleSet,
+    ) -> f64 {
+        match self.degree + 1 {
+            4 => self.run::<true>(segment, 4, offsets, order, out),
+            n => self.run::<true>(segment, n, offsets, order, out),
+        }
+        offsets.iter().fold(0.0, |m: f64, o| m.max(o.abs()))
     }
 
     fn local_polynomial(&self, segment: usize) -> Vec<Vec<f64>> {

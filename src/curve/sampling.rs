@@ -279,7 +279,12 @@ pub fn evaluate_run_by_points<C: Curve + ?Sized>(
 /// Appends a jet's rows up to `order` (the derivatives replaced by `zero`
 /// when given: a clamped sample holds still).
 #[inline]
-fn push_jet(out: &mut SampleSet, jet: &super::Jet, order: Order, zero: Option<&super::Point>) {
+pub(crate) fn push_jet(
+    out: &mut SampleSet,
+    jet: &super::Jet,
+    order: Order,
+    zero: Option<&super::Point>,
+) {
     let dim = out.dim;
     push_row(&mut out.values, &jet.value[..dim]);
     if order >= Order::First {

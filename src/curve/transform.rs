@@ -2,7 +2,7 @@
 //! output (values, derivatives, coefficients), so the samples always equal
 //! the transformed samples of the untransformed curve, whatever the method.
 
-use super::{Curve, Jet, MAX_DIM, Order, Point, SegmentForm, Variable};
+use super::{Curve, Jet, MAX_DIM, Order, Point, SampleSet, SegmentForm, Variable};
 
 /// `x -> linear * x + offset` in `dim` dimensions.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -148,6 +148,33 @@ impl Curve for Transformed {
             d1: self.map.vector(&j.d1),
             d2: self.map.vector(&j.d2),
         }
+    }
+
+    /// The inner curve's offsets (whatever it rounds at) into `out`, then
+    /// the map on the rows it appended, in place.
+    fn evaluate_run_at_offsets(
+        &self,
+        segment: usize,
+        offsets: &[f64],
+        order: Order,
+        out: &mut SampleSet,
+    ) -> f64 {
+        let dim = self.inner.dimension().max(1);
+        let starts = [out.values.len(), out.d1.len(), out.d2.len()];
+        let scale = self
+            .inner
+            .evaluate_run_at_offsets(segment, offsets, order, out);
+        let map_rows = |rows: &mut [f64], map: &dyn Fn(&Point) -> Point| {
+            for row in rows.chunks_exact_mut(dim) {
+                let mut p = [0.0; MAX_DIM];
+                p[..dim].copy_from_slice(row);
+                row.copy_from_slice(&map(&p)[..dim]);
+            }
+        };
+        map_rows(&mut out.values[starts[0]..], &|p| self.map.point(p));
+        map_rows(&mut out.d1[starts[1]..], &|p| self.map.vector(p));
+        map_rows(&mut out.d2[starts[2]..], &|p| self.map.vector(p));
+        scale
     }
 
     fn local_polynomial(&self, segment: usize) -> Vec<Vec<f64>> {
