@@ -5,13 +5,17 @@
 //! cargo build --release --example harness
 //! target/release/examples/harness json|csv|ndjson|f32 SAMPLES REPS
 //! target/release/examples/harness arc|time SAMPLES REPS KEYS
+//! target/release/examples/harness router SAMPLES REPS
 //! ```
 //!
 //! `json`, `csv`, `ndjson` and `f32` parse and plan the yardstick's body (20
 //! keys, 3-D natural cubic spline; `BODY_FILE=path` for another) and write
 //! its pieces, each into a fresh 64 KiB buffer as the server's stream does.
 //! `arc` and `time` sample a KEYS-key 3-D centripetal Catmull-Rom by
-//! distance or by time, as `benches/arc_length.rs` does. Each prints the
+//! distance or by time, as `benches/arc_length.rs` does. `router` sends the
+//! yardstick's body through the whole application (`http::router`: its
+//! middleware, extractor and handler) without sockets, and reads the
+//! answer's body. Each prints the
 //! time per repetition; `benches/alternate.sh` runs two builds in turn.
 
 #[path = "../benches/common/mod.rs"]
@@ -80,6 +84,10 @@ fn main() {
         return;
     }
     let b = body(samples as u64);
+    if mode == "router" {
+        through_the_router(&b, reps);
+        return;
+    }
     let mut total = 0;
     let started = Instant::now();
     for _ in 0..reps {
@@ -101,4 +109,33 @@ fn main() {
         };
     }
     eprintln!("{total} bytes, {:?}/rep", started.elapsed() / reps as u32);
+}
+
+/// `reps` requests of `body` through the application, one after another.
+fn through_the_router(body: &[u8], reps: usize) {
+    use tower::ServiceExt;
+    let runtime = tokio::runtime::Builder::new_current_thread()
+        .enable_all()
+        .build()
+        .expect("a runtime");
+    let state = inbetween::http::AppState::new(inbetween::config::Config::defaults());
+    let app = inbetween::http::router(state);
+    let body = axum::body::Bytes::copy_from_slice(body);
+    runtime.block_on(async {
+        let started = Instant::now();
+        let mut total = 0;
+        for _ in 0..reps {
+            let request = axum::http::Request::post("/v1/sample")
+                .header("content-type", "application/json")
+                .body(axum::body::Body::from(body.clone()))
+                .expect("a request");
+            let response = app.clone().oneshot(request).await.expect("an answer");
+            assert_eq!(response.status(), 200);
+            let bytes = axum::body::to_bytes(response.into_body(), usize::MAX)
+                .await
+                .expect("the body");
+            total += bytes.len();
+        }
+        eprintln!("{total} bytes, {:?}/rep", started.elapsed() / reps as u32);
+    });
 }
