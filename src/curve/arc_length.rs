@@ -600,19 +600,22 @@ fn inverse_guesses(
     });
     // dx/ds at point i.
     let slope: [f64; DEGREE + 1] = std::array::from_fn(|i| 1.0 / (half * f[DEGREE - i]));
+    // (A plain loop: as `array::from_fn`'s closure this was a call of its
+    // own per lane.)
+    let mut guesses = [0.0; LANES];
     let mut q = 0;
-    std::array::from_fn(|l| {
-        let r = targets[l];
+    for (guess, &r) in guesses.iter_mut().zip(targets) {
         while q + 2 < DEGREE + 1 && s[q + 1] <= r {
             q += 1;
         }
         let (x0, x1, ds) = (x[q], x[q + 1], s[q + 1] - s[q]);
         if ds.is_nan() || ds <= 0.0 {
-            return x0;
+            *guess = x0;
+            continue;
         }
         let u = ((r - s[q]) / ds).clamp(0.0, 1.0);
         let (m0, m1) = (ds * slope[q], ds * slope[q + 1]);
-        let guess = if m0.is_finite() && m1.is_finite() {
+        let hermite = if m0.is_finite() && m1.is_finite() {
             let (u2, u3) = (u * u, u * u * u);
             (2.0 * u3 - 3.0 * u2 + 1.0) * x0
                 + (u3 - 2.0 * u2 + u) * m0
@@ -621,8 +624,9 @@ fn inverse_guesses(
         } else {
             x0 + u * (x1 - x0)
         };
-        guess.clamp(x0, x1)
-    })
+        *guess = hermite.clamp(x0, x1);
+    }
+    guesses
 }
 
 /// The speed on `[a, b]` of one segment as a Chebyshev series (interpolated
