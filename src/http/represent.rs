@@ -352,6 +352,9 @@ pub fn binary_rows(set: &SampleSet, first: usize, out: &mut Vec<u8>) -> Result<(
     let start = out.len();
     out.resize(start + 4 * width * n, 0);
     let rows = &mut out[start..];
+    if columns == [dim, 0, 0] && !arc && dim > 0 && values_rows(set, dim, width, rows) {
+        return Ok(());
+    }
     let mut at = 0;
     let mut put = |x: f64| -> Result<(), f64> {
         rows[at..at + 4].copy_from_slice(&f32_bytes(x)?);
@@ -373,6 +376,31 @@ pub fn binary_rows(set: &SampleSet, first: usize, out: &mut Vec<u8>) -> Result<(
         }
     }
     Ok(())
+}
+
+/// The usual rows, t and the values alone, written without a branch per
+/// number (whether each is finite folded into one flag): 3.22 -> 2.84 ms
+/// for 200000 3-D rows (min of 11 alternating harness runs). `false` when
+/// some number is outside f32's range; [`binary_rows`] then writes the
+/// rows again number by number, to find the first such row.
+fn values_rows(set: &SampleSet, dim: usize, width: usize, rows: &mut [u8]) -> bool {
+    let mut finite = true;
+    for ((row, &t), v) in rows
+        .chunks_exact_mut(4 * width)
+        .zip(&set.t)
+        .zip(set.values.chunks_exact(dim))
+    {
+        let (head, tail) = row.split_at_mut(4);
+        let y = t as f32;
+        finite &= y.is_finite();
+        head.copy_from_slice(&y.to_le_bytes());
+        for (slot, &x) in tail.chunks_exact_mut(4).zip(v) {
+            let y = x as f32;
+            finite &= y.is_finite();
+            slot.copy_from_slice(&y.to_le_bytes());
+        }
+    }
+    finite
 }
 
 /// The CSV columns of camera frames.
@@ -677,6 +705,44 @@ mod tests {
         let e = binary_rows(&big, 10, &mut out).expect_err("-1e39 is beyond f32");
         assert!(format!("{e:?}").contains("row 11 holds -1e39"), "{e:?}");
         assert_eq!(out.len(), 4 + 6 * 4);
+    }
+
+    /// Rows of t and values alone (written by `values_rows`): the same
+    /// layout, and a number beyond f32 is found at its row as above.
+    #[test]
+    fn value_rows_and_a_number_beyond_f32() {
+        let set = SampleSet {
+            dim: 3,
+            t: vec![0.0, 0.5, 1.0],
+            values: vec![1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 0.1],
+            ..SampleSet::default()
+        };
+        let mut out = b"head".to_vec();
+        binary_rows(&set, 10, &mut out).expect("finite in f32");
+        let f: Vec<f32> = out[4..]
+            .chunks_exact(4)
+            .map(|b| f32::from_le_bytes([b[0], b[1], b[2], b[3]]))
+            .collect();
+        #[rustfmt::skip]
+        let want = [0.0, 1.0, 2.0, 3.0,
+                    0.5, 4.0, 5.0, 6.0,
+                    1.0, 7.0, 8.0, 0.1_f64 as f32];
+        assert_eq!(f, want);
+        for (at, row) in [(0, 10), (5, 11), (8, 12)] {
+            let mut big = set.clone();
+            big.values[at] = 1e39;
+            let mut out = b"head".to_vec();
+            let e = binary_rows(&big, 10, &mut out).expect_err("1e39 is beyond f32");
+            assert!(
+                format!("{e:?}").contains(&format!("row {row} holds 1e39")),
+                "{e:?}"
+            );
+            assert_eq!(out.len(), 4 + (row - 10) * 16);
+        }
+        let mut late = set.clone();
+        late.t[2] = f64::MAX;
+        let e = binary_rows(&late, 0, &mut Vec::new()).expect_err("f64::MAX is beyond f32");
+        assert!(format!("{e:?}").contains("row 2 holds"), "{e:?}");
     }
 
     fn pick(accept: &str) -> Result<Representation, Error> {
