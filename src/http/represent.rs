@@ -675,6 +675,13 @@ mod tests {
     use super::*;
     use axum::http::HeaderValue;
 
+    /// Little-endian f32 rows back as numbers.
+    fn decoded(rows: &[u8]) -> Vec<f32> {
+        rows.chunks_exact(4)
+            .map(|b| f32::from_le_bytes([b[0], b[1], b[2], b[3]]))
+            .collect()
+    }
+
     /// f32 rows: t, values, derivatives, distance per row, little-endian;
     /// a number beyond f32's range stops them at its row, which the error
     /// names (counting from `first`), leaving the rows before it.
@@ -690,10 +697,7 @@ mod tests {
         };
         let mut out = b"head".to_vec();
         binary_rows(&set, 10, &mut out).expect("finite in f32");
-        let f: Vec<f32> = out[4..]
-            .chunks_exact(4)
-            .map(|b| f32::from_le_bytes([b[0], b[1], b[2], b[3]]))
-            .collect();
+        let f = decoded(&out[4..]);
         #[rustfmt::skip]
         let want = [0.0, 1.0, 2.0, 0.25, -0.5, 0.0,
                     0.5, 3.0, 4.0, 0.75, -1.0, 1.5,
@@ -719,10 +723,7 @@ mod tests {
         };
         let mut out = b"head".to_vec();
         binary_rows(&set, 10, &mut out).expect("finite in f32");
-        let f: Vec<f32> = out[4..]
-            .chunks_exact(4)
-            .map(|b| f32::from_le_bytes([b[0], b[1], b[2], b[3]]))
-            .collect();
+        let f = decoded(&out[4..]);
         #[rustfmt::skip]
         let want = [0.0, 1.0, 2.0, 3.0,
                     0.5, 4.0, 5.0, 6.0,
