@@ -49,6 +49,9 @@ struct Context<'a> {
     work: Work,
     slopes: Option<Slopes>,
     table: Option<ArcLengthTable>,
+    /// The parameters the queries ask for by distance, all told (how the
+    /// table prepares its inverse).
+    inversions: usize,
     /// The first segment that is neither a polynomial in t nor a Bezier in
     /// (time, value), and what it is.
     other: Option<(usize, String)>,
@@ -101,7 +104,7 @@ impl Context<'_> {
         let table = match self.table.take() {
             Some(table) => table,
             None => {
-                let table = ArcLengthTable::new(self.curve, self.deadline.at)
+                let table = ArcLengthTable::new(self.curve, self.deadline.at, self.inversions)
                     .map_err(|e| plan::arc_error(e, self.deadline))?;
                 if !table.length().is_finite() {
                     return Err(plan::arc_error(ArcLengthError::NotFinite, self.deadline));
@@ -171,6 +174,7 @@ pub fn query(req: &QueryRequest, limits: &Limits, deadline: Deadline) -> Result<
         work: Work::new(WORK_BUDGET, deadline.at),
         slopes: None,
         table: None,
+        inversions: s_total,
         other: (0..curve.segment_count()).find_map(|i| match curve.form(i) {
             SegmentForm::Other(why) => Some((i, why)),
             _ => None,

@@ -125,31 +125,10 @@ fn speed(curve: &dyn Curve, segment: usize, t: f64) -> f64 {
     norm(&curve.evaluate(segment, t, Order::First).d1[..curve.dimension()])
 }
 
-/// The Euclidean length of a velocity (for [`speed`] and [`speeds_at_offsets`] alike,
-/// so that both sum the same way).
+/// The Euclidean length of a velocity, summed as
+/// [`Curve::speeds_at_offsets`] sums it (so that [`speed`] agrees with it).
 fn norm(d: &[f64]) -> f64 {
     d.iter().map(|x| x * x).sum::<f64>().sqrt()
-}
-
-/// [`speed`] at each of `offsets` from the segment's start (inside the
-/// segment), into `out`: one run of the curve's evaluation
-/// ([`Curve::evaluate_run_at_offsets`]), `set` its scratch. Returns the
-/// magnitude the curve rounded its parameters at (in t's units).
-fn speeds_at_offsets(
-    curve: &dyn Curve,
-    segment: usize,
-    offsets: &[f64],
-    set: &mut SampleSet,
-    out: &mut [f64],
-) -> f64 {
-    set.dim = curve.dimension();
-    set.values.clear();
-    set.d1.clear();
-    let scale = curve.evaluate_run_at_offsets(segment, offsets, Order::First, set);
-    for (o, d) in out.iter_mut().zip(set.d1.chunks_exact(set.dim.max(1))) {
-        *o = norm(d);
-    }
-    scale
 }
 
 /// 8-point Gauss–Legendre of the speed over [a, b] on one segment's piece.
@@ -174,7 +153,7 @@ fn gauss_and_slope(curve: &dyn Curve, segment: usize, a: f64, b: f64) -> (f64, f
     let (mid, half) = (0.5 * (oa + ob), 0.5 * (b - a));
     let offsets = NODES.map(|x| mid + half * x);
     let mut f = [0.0; NODES.len()];
-    let scale = speeds_at_offsets(curve, segment, &offsets, &mut SampleSet::default(), &mut f);
+    let scale = curve.speeds_at_offsets(segment, &offsets, &mut SampleSet::default(), &mut f);
     let integral = half * f.iter().zip(&WEIGHTS).map(|(f, w)| w * f).sum::<f64>();
     let slope = (1..NODES.len())
         .map(|i| ((f[i] - f[i - 1]) / (offsets[i] - offsets[i - 1])).abs())
@@ -395,8 +374,22 @@ fn clenshaw_lanes<const N: usize>(c: &[f64], x: [f64; N]) -> [f64; N] {
     std::array::from_fn(|l| c[0] + x[l] * b1[l] - b2[l])
 }
 
-/// Targets of one leaf whose inverse series are summed together.
+/// Targets of one leaf whose inverse series are summed together (or which
+/// are solved for together, [`ArcLengthTable::solve_in_leaf`]).
 const BATCH: usize = 16;
+/// Parameters asked for per segment from which a table makes each leaf's
+/// inverse series (15 Newton solves and a transform per leaf, then one sum
+/// per parameter) rather than solving for each parameter (a Newton solve
+/// from its Hermite guess, [`ArcLengthTable::solve_in_leaf`]). Measured:
+/// see docs/performance.md.
+const INVERSE_SERIES_MIN: f64 = 12.0;
+
+/// The table of [`cosines`], computed once.
+fn lobatto_cosines() -> &'static [[f64; DEGREE + 1]; DEGREE + 1] {
+    static COSINES: std::sync::OnceLock<[[f64; DEGREE + 1]; DEGREE + 1]> =
+        std::sync::OnceLock::new();
+    COSINES.get_or_init(cosines)
+}
 
 /// `cos(pi j k / DEGREE)` for the Chebyshev–Lobatto transform.
 fn cosines() -> [[f64; DEGREE + 1]; DEGREE + 1] {
@@ -427,22 +420,6 @@ fn coefficients(f: &[f64; DEGREE + 1], cos: &[[f64; DEGREE + 1]; DEGREE + 1], ou
     }
     out[0] *= 0.5;
     out[DEGREE] *= 0.5;
-}
-
-/// `sum a_k T_k(x)` and `sum b_k T_k(x)` together (two independent
-/// Clenshaw recurrences in one loop); `b` is one longer than `a`.
-fn clenshaw2(a: &[f64], b: &[f64], x: f64) -> (f64, f64) {
-    let n = b.len() - 1;
-    let (mut a1, mut a2, mut b1, mut b2) = (0.0, 0.0, b[n], 0.0);
-    for k in (1..n).rev() {
-        let a0 = a[k] + 2.0 * x * a1 - a2;
-        let b0 = b[k] + 2.0 * x * b1 - b2;
-        a2 = a1;
-        a1 = a0;
-        b2 = b1;
-        b1 = b0;
-    }
-    (a[0] + x * a1 - a2, b[0] + x * b1 - b2)
 }
 
 /// One safeguarded Newton solve of `g(x) = 0` for an increasing `g`: its
@@ -510,24 +487,6 @@ fn safeguarded_newton(
     x
 }
 
-/// Solves `integral(x) = r` for x in [lo, hi] from `x`, on the series (the
-/// derivative `half * speed`); stops at `tolerance` in distance.
-fn solve(
-    speed_c: &[f64],
-    integral: &[f64],
-    half: f64,
-    r: f64,
-    bracket: (f64, f64),
-    x: f64,
-    tolerance: f64,
-) -> f64 {
-    let g = |x: f64| {
-        let (v, s) = clenshaw2(speed_c, integral, x);
-        (s - r, half * v)
-    };
-    safeguarded_newton(g, bracket, x, tolerance)
-}
-
 /// The interior Chebyshev–Lobatto points of a leaf, where its inverse is
 /// solved for.
 const LANES: usize = DEGREE - 1;
@@ -536,28 +495,28 @@ const LANES: usize = DEGREE - 1;
 /// [-1, 1]), in lockstep: every lane takes [`Bracket::step`]'s steps, and
 /// the lanes' Clenshaw recurrences run side by side ([`clenshaw_lanes`])
 /// until every lane has finished.
-fn solve_lanes(
+fn solve_lanes<const N: usize>(
     speed_c: &[f64],
     integral: &[f64],
     half: f64,
-    targets: &[f64; LANES],
-    x: &mut [f64; LANES],
+    targets: &[f64; N],
+    x: &mut [f64; N],
     tolerance: f64,
 ) {
-    let mut state = [Bracket::new((-1.0, 1.0)); LANES];
+    let mut state = [Bracket::new((-1.0, 1.0)); N];
     for _ in 0..100 {
         // The distances first: once every lane is within the tolerance
         // (after one step from the guesses, as a rule) the speeds are not
         // needed.
         let s = clenshaw_lanes(integral, *x);
-        let f: [f64; LANES] = std::array::from_fn(|l| s[l] - targets[l]);
+        let f: [f64; N] = std::array::from_fn(|l| s[l] - targets[l]);
         let finished = |l: usize| state[l].done || f[l].abs() <= tolerance;
-        if (0..LANES).all(finished) {
+        if (0..N).all(finished) {
             break;
         }
         let v = clenshaw_lanes(speed_c, *x);
         let mut running = false;
-        for l in 0..LANES {
+        for l in 0..N {
             if state[l].done {
                 continue;
             }
@@ -570,51 +529,74 @@ fn solve_lanes(
     }
 }
 
-/// First guesses of the leaf's inverse at `targets` (increasing distances
-/// in [0, length]): the integral series at the Lobatto points (a cosine
-/// sum, like [`coefficients`] backwards), then per target the cubic
-/// Hermite interpolant of x(s) on the interval of points around it (ends
-/// and slopes `1 / (half * speed)` known there), kept inside it.
-fn inverse_guesses(
-    f: &[f64; DEGREE + 1],
-    integral: &[f64],
-    half: f64,
-    cos: &[[f64; DEGREE + 1]; DEGREE + 1],
-    targets: &[f64; LANES],
-) -> [f64; LANES] {
-    // Point i (ascending x) is Lobatto point DEGREE - i; T_{DEGREE+1} at
-    // cos(pi k / DEGREE) is (-1)^k cos(pi k / DEGREE).
-    let x: [f64; DEGREE + 1] = std::array::from_fn(|i| cos[DEGREE - i][1]);
-    // By Lobatto point k (cos is symmetric: row m holds T_m at every point),
-    // the points side by side.
+/// A series at the Chebyshev–Lobatto points: `sum c_k cos(pi j k / DEGREE)`
+/// at point j, for `c` of `DEGREE + 1` terms (the transform [`coefficients`]
+/// inverts), or `DEGREE + 2` (an integral: T_{DEGREE+1} at point j is
+/// (-1)^j cos(pi j / DEGREE)). The points side by side, as there.
+fn at_lobatto(c: &[f64], cos: &[[f64; DEGREE + 1]; DEGREE + 1]) -> [f64; DEGREE + 1] {
+    // cos is symmetric: row m holds T_m at every point.
     let mut by_point = [0.0; DEGREE + 1];
-    for (m, &am) in integral[..=DEGREE].iter().enumerate() {
-        for (sk, c) in by_point.iter_mut().zip(&cos[m]) {
-            *sk += am * c;
+    for (m, &cm) in c[..=DEGREE].iter().enumerate() {
+        for (sk, t) in by_point.iter_mut().zip(&cos[m]) {
+            *sk += cm * t;
         }
     }
-    let s: [f64; DEGREE + 1] = std::array::from_fn(|i| {
-        let k = DEGREE - i;
-        let last = integral[DEGREE + 1] * x[i];
-        by_point[k] + if k % 2 == 1 { -last } else { last }
-    });
-    // dx/ds at point i.
-    let slope: [f64; DEGREE + 1] = std::array::from_fn(|i| 1.0 / (half * f[DEGREE - i]));
-    // (A plain loop: as `array::from_fn`'s closure this was a call of its
-    // own per lane.)
-    let mut guesses = [0.0; LANES];
-    let mut q = 0;
-    for (guess, &r) in guesses.iter_mut().zip(targets) {
-        while q + 2 < DEGREE + 1 && s[q + 1] <= r {
-            q += 1;
+    if let Some(&last) = c.get(DEGREE + 1) {
+        for (k, sk) in by_point.iter_mut().enumerate() {
+            let t = last * cos[k][1];
+            *sk += if k % 2 == 1 { -t } else { t };
         }
+    }
+    by_point
+}
+
+/// A leaf's distance `s` and slope `dx/ds = 1 / (half * speed)` at its
+/// Chebyshev–Lobatto points, ascending in x: the first guesses of its
+/// inverse are the cubic Hermite interpolant of x(s) through them.
+struct LobattoInverse {
+    x: [f64; DEGREE + 1],
+    s: [f64; DEGREE + 1],
+    slope: [f64; DEGREE + 1],
+}
+
+impl LobattoInverse {
+    /// From the speeds `f` at the points (in the transform's order, from
+    /// x = 1 down) and the integral series (scaled to t by `half`).
+    fn new(
+        f: &[f64; DEGREE + 1],
+        integral: &[f64],
+        half: f64,
+        cos: &[[f64; DEGREE + 1]; DEGREE + 1],
+    ) -> Self {
+        // Point i (ascending x) is Lobatto point DEGREE - i.
+        let by_point = at_lobatto(integral, cos);
+        Self {
+            x: std::array::from_fn(|i| cos[DEGREE - i][1]),
+            s: std::array::from_fn(|i| by_point[DEGREE - i]),
+            slope: std::array::from_fn(|i| 1.0 / (half * f[DEGREE - i])),
+        }
+    }
+
+    /// The guess at distance `r` (in [0, length]): the Hermite interpolant
+    /// on the interval of points around it (ends and slopes known), kept
+    /// inside it. `q` is that interval's index, kept from the previous
+    /// target (targets in increasing order step it forward).
+    #[inline(always)]
+    fn guess(&self, r: f64, q: &mut usize) -> f64 {
+        let (x, s) = (&self.x, &self.s);
+        while *q > 0 && s[*q] > r {
+            *q -= 1;
+        }
+        while *q + 2 < DEGREE + 1 && s[*q + 1] <= r {
+            *q += 1;
+        }
+        let q = *q;
         let (x0, x1, ds) = (x[q], x[q + 1], s[q + 1] - s[q]);
         if ds.is_nan() || ds <= 0.0 {
-            *guess = x0;
-            continue;
+            return x0;
         }
         let u = ((r - s[q]) / ds).clamp(0.0, 1.0);
-        let (m0, m1) = (ds * slope[q], ds * slope[q + 1]);
+        let (m0, m1) = (ds * self.slope[q], ds * self.slope[q + 1]);
         let hermite = if m0.is_finite() && m1.is_finite() {
             let (u2, u3) = (u * u, u * u * u);
             (2.0 * u3 - 3.0 * u2 + 1.0) * x0
@@ -624,9 +606,19 @@ fn inverse_guesses(
         } else {
             x0 + u * (x1 - x0)
         };
-        *guess = hermite.clamp(x0, x1);
+        hermite.clamp(x0, x1)
     }
-    guesses
+
+    /// [`LobattoInverse::guess`] at each of `targets`. (A plain loop: as
+    /// `array::from_fn`'s closure this was a call of its own per lane.)
+    fn guesses<const N: usize>(&self, targets: &[f64; N]) -> [f64; N] {
+        let mut out = [0.0; N];
+        let mut q = 0;
+        for (guess, &r) in out.iter_mut().zip(targets) {
+            *guess = self.guess(r, &mut q);
+        }
+        out
+    }
 }
 
 /// The speed on `[a, b]` of one segment as a Chebyshev series (interpolated
@@ -634,11 +626,13 @@ fn inverse_guesses(
 /// scaled to t, and the inverse `x(y)` of the distance (y in [-1, 1] over
 /// the leaf's length) as a series through its values at the same points.
 /// Returns the length, the inverse's terms that count (0: it did not
-/// converge) and whether the speed series converged.
+/// converge, or `with_inverse` is false and it was not made) and whether
+/// the speed series converged.
 fn leaf_series(
     curve: &dyn Curve,
     segment: usize,
     (a, b): (f64, f64),
+    with_inverse: bool,
     cos: &[[f64; DEGREE + 1]; DEGREE + 1],
     set: &mut SampleSet,
     out: &mut [f64; PER_LEAF],
@@ -650,7 +644,7 @@ fn leaf_series(
     let offsets: [f64; DEGREE + 1] =
         std::array::from_fn(|j| (mid + half * cos[j][1]).clamp(oa, ob));
     let mut f = [0.0; DEGREE + 1];
-    let scale = speeds_at_offsets(curve, segment, &offsets, set, &mut f);
+    let scale = curve.speeds_at_offsets(segment, &offsets, set, &mut f);
     let (speed_c, rest) = out.split_at_mut(DEGREE + 1);
     let (integral, inverse) = rest.split_at_mut(DEGREE + 2);
     coefficients(&f, cos, speed_c);
@@ -671,14 +665,14 @@ fn leaf_series(
     let length: f64 = integral.iter().sum();
     let noise = rounding(speed_c, node_noise(scale, half));
     let smooth = converged(speed_c, noise);
-    if !(length > 0.0 && length.is_finite() && smooth) {
+    if !(with_inverse && length > 0.0 && length.is_finite() && smooth) {
         return (length, 0, smooth);
     }
     // The inverse at y_j = cos(pi j / n), lane l at j = n - 1 - l (from
     // y = -1 up), every lane from its Hermite guess.
     let targets: [f64; LANES] =
         std::array::from_fn(|l| 0.5 * (cos[DEGREE - 1 - l][1] + 1.0) * length);
-    let mut x = inverse_guesses(&f, integral, half, cos, &targets);
+    let mut x = LobattoInverse::new(&f, integral, half, cos).guesses(&targets);
     solve_lanes(speed_c, integral, half, &targets, &mut x, 1e-15 * length);
     let mut g = [0.0; DEGREE + 1];
     g[DEGREE] = -1.0;
@@ -758,13 +752,22 @@ impl Leaf {
 
 impl ArcLengthTable {
     /// Integrates every segment of `curve`: a segment whose speed series
-    /// has not converged is halved, down to `MAX_DEPTH`.
-    pub fn new(curve: &dyn Curve, deadline: Instant) -> Result<Self, ArcLengthError> {
+    /// has not converged is halved, down to `MAX_DEPTH`. `inversions` is
+    /// how many parameters the caller means to ask for by distance: each
+    /// leaf's inverse series is made only when they are at least
+    /// [`INVERSE_SERIES_MIN`] per segment (else each is solved for on the
+    /// integral series, see [`ArcLengthTable::parameters_at`]).
+    pub fn new(
+        curve: &dyn Curve,
+        deadline: Instant,
+        inversions: usize,
+    ) -> Result<Self, ArcLengthError> {
         let breaks = curve.breaks();
         let mut leaves = Vec::with_capacity(curve.segment_count());
         let mut series = Vec::with_capacity(KEPT_PER_LEAF * curve.segment_count());
         let mut s = 0.0;
-        let cos = cosines();
+        let cos = lobatto_cosines();
+        let with_inverse = inversions as f64 >= INVERSE_SERIES_MIN * curve.segment_count() as f64;
         // A leaf costs DEGREE + 1 evaluations: costly curves get fewer.
         let affordable = super::WORK_BUDGET / ((DEGREE + 1) as f64 * curve.cost().max(1.0));
         let mut budget = Budget::new(deadline, MAX_LEAVES.min(affordable as usize));
@@ -783,8 +786,15 @@ impl ArcLengthTable {
             // Depth first, left before right, so leaves stay in order.
             stack.push((a, b, 0));
             while let Some((lo, hi, depth)) = stack.pop() {
-                let (length, inverse, smooth) =
-                    leaf_series(curve, segment, (lo, hi), &cos, &mut set, &mut buffer);
+                let (length, inverse, smooth) = leaf_series(
+                    curve,
+                    segment,
+                    (lo, hi),
+                    with_inverse,
+                    cos,
+                    &mut set,
+                    &mut buffer,
+                );
                 if !length.is_finite() || (!smooth && depth >= SERIES_DEPTH) {
                     // An infinite speed at an end (a vertical tangent) or a
                     // kink (a 1-D turn): Gauss–Legendre, whose nodes are
@@ -924,8 +934,7 @@ impl ArcLengthTable {
                 0
             };
             let leaf = self.leaves.get(i).copied();
-            let Some(leaf) =
-                leaf.filter(|l| by_series && l.gauss.is_none() && l.length > 0.0 && l.inverse > 0)
+            let Some(leaf) = leaf.filter(|l| by_series && l.gauss.is_none() && l.length > 0.0)
             else {
                 out.push(self.parameter_at(curve, s, cursor));
                 k += 1;
@@ -936,14 +945,14 @@ impl ArcLengthTable {
                 .leaves
                 .get(i + 1)
                 .map_or(self.length, |l| l.s0.min(self.length));
-            let mut y = [0.0; BATCH];
+            let mut into = [0.0; BATCH];
             let mut m = 0;
             while m < BATCH && k + m < targets.len() {
                 let s = targets[k + m];
                 if !(s >= leaf.s0 && s < end && s > 0.0) {
                     break;
                 }
-                y[m] = leaf.y_of(s - leaf.s0);
+                into[m] = s - leaf.s0;
                 m += 1;
             }
             if m == 0 {
@@ -951,10 +960,17 @@ impl ArcLengthTable {
                 k += 1;
                 continue;
             }
-            let inverse = self.series(&leaf).1;
-            let x = clenshaw_lanes(inverse, y);
-            for &x in &x[..m] {
-                out.push(leaf.t_of(x));
+            if leaf.inverse > 0 {
+                let x = clenshaw_lanes(self.series(&leaf).1, into.map(|r| leaf.y_of(r)));
+                out.extend(x[..m].iter().map(|&x| leaf.t_of(x)));
+            } else {
+                // As few lanes as hold the m targets.
+                match m {
+                    1..=4 => self.solve_into::<4>(&leaf, &into[..m], out),
+                    5..=8 => self.solve_into::<8>(&leaf, &into[..m], out),
+                    9..=12 => self.solve_into::<12>(&leaf, &into[..m], out),
+                    _ => self.solve_into::<BATCH>(&leaf, &into[..m], out),
+                }
             }
             k += m;
         }
@@ -980,18 +996,44 @@ impl ArcLengthTable {
         if let Some(segment) = leaf.gauss {
             return self.gauss_parameter(curve, segment, &leaf, target);
         }
-        let (integral, rest) = self.series(&leaf);
-        let y = leaf.y_of(target);
-        // The solve's x stays in its bracket [-1, 1].
         let x = if leaf.inverse > 0 {
-            clenshaw(rest, y)
+            clenshaw(self.series(&leaf).1, leaf.y_of(target))
         } else {
-            let speed_c = rest;
-            let tolerance = 1e-14 * self.length.max(f64::MIN_POSITIVE);
-            let half = 0.5 * (leaf.t1 - leaf.t0);
-            solve(speed_c, integral, half, target, (-1.0, 1.0), y, tolerance)
+            self.solve_in_leaf(&leaf, &[target])[0]
         };
         leaf.t_of(x)
+    }
+
+    /// [`ArcLengthTable::solve_in_leaf`] for `targets` (at most `N`: the
+    /// lanes past them solve the last one again), their parameters appended
+    /// to `out`.
+    fn solve_into<const N: usize>(&self, leaf: &Leaf, targets: &[f64], out: &mut Vec<f64>) {
+        let last = targets.len() - 1;
+        let lanes: [f64; N] = std::array::from_fn(|l| targets[l.min(last)]);
+        let x = self.solve_in_leaf(leaf, &lanes);
+        out.extend(x[..=last].iter().map(|&x| leaf.t_of(x)));
+    }
+
+    /// The leaf's x in [-1, 1] at each of `targets` (distances into a
+    /// series leaf without an inverse series): from the Hermite guesses
+    /// through its Lobatto points, Newton on its integral series, the
+    /// targets in lockstep ([`solve_lanes`]) to 1e-15 of the leaf's length.
+    /// Each lane's numbers are those of a lane alone.
+    fn solve_in_leaf<const N: usize>(&self, leaf: &Leaf, targets: &[f64; N]) -> [f64; N] {
+        let cos = lobatto_cosines();
+        let (integral, speed_c) = self.series(leaf);
+        let half = 0.5 * (leaf.t1 - leaf.t0);
+        let speeds = at_lobatto(speed_c, cos);
+        let mut x = LobattoInverse::new(&speeds, integral, half, cos).guesses(targets);
+        solve_lanes(
+            speed_c,
+            integral,
+            half,
+            targets,
+            &mut x,
+            1e-15 * leaf.length,
+        );
+        x
     }
 }
 
@@ -1040,7 +1082,15 @@ mod tests {
             crate::curve::cubic_spline::BoundaryCondition::Natural,
         );
         let far = Instant::now() + std::time::Duration::from_secs(60);
-        let table = ArcLengthTable::new(&curve, far).expect("a smooth curve");
+        // Each leaf's inverse series (many inversions asked for), and a
+        // solve per target (none asked for).
+        for inversions in [usize::MAX, 0] {
+            let table = ArcLengthTable::new(&curve, far, inversions).expect("a smooth curve");
+            batches_match_one_at_a_time(&curve, &table);
+        }
+    }
+
+    fn batches_match_one_at_a_time(curve: &dyn Curve, table: &ArcLengthTable) {
         let length = table.length();
         let mut targets: Vec<f64> = (0..=997).map(|k| length * k as f64 / 997.0).collect();
         targets.extend([
@@ -1051,12 +1101,15 @@ mod tests {
             0.71 * length,
             1e-300,
         ]);
+        // Also fewer than a batch in one leaf, then one, in reverse order.
+        targets.extend((0..=6).rev().map(|k| length * (0.5 + k as f64 * 1e-4)));
+        targets.extend([0.2 * length, 0.9 * length, 0.1 * length]);
         let mut batched = Vec::new();
-        table.parameters_at(&curve, &targets, &mut 0, &mut batched);
+        table.parameters_at(curve, &targets, &mut 0, &mut batched);
         let mut cursor = 0;
         let single: Vec<f64> = targets
             .iter()
-            .map(|&s| table.parameter_at(&curve, s, &mut cursor))
+            .map(|&s| table.parameter_at(curve, s, &mut cursor))
             .collect();
         assert_eq!(batched, single);
     }
@@ -1085,34 +1138,41 @@ mod tests {
         ];
         let c = from_slopes(&ts, &values, &slopes, 3);
         let far = Instant::now() + std::time::Duration::from_secs(60);
-        let table = ArcLengthTable::new(&c, far).unwrap();
+        for inversions in [usize::MAX, 0] {
+            let table = ArcLengthTable::new(&c, far, inversions).unwrap();
+            agree_with_gauss_legendre(&c, &ts, &table);
+        }
+    }
+
+    fn agree_with_gauss_legendre(c: &dyn Curve, ts: &[f64], table: &ArcLengthTable) {
+        let far = Instant::now() + std::time::Duration::from_secs(60);
         // The independent reference: adaptive 8-point Gauss-Legendre per segment.
         let before: Vec<f64> = (0..ts.len())
             .scan(0.0, |acc, i| {
                 let here = *acc;
                 if i + 1 < ts.len() {
-                    *acc += piece_length(&c, i, ts[i], ts[i + 1], far).unwrap();
+                    *acc += piece_length(c, i, ts[i], ts[i + 1], far).unwrap();
                 }
                 Some(here)
             })
             .collect();
         let reference = |t: f64| {
             let i = ts.partition_point(|&k| k <= t).clamp(1, ts.len() - 1) - 1;
-            before[i] + piece_length(&c, i, ts[i], t, far).unwrap()
+            before[i] + piece_length(c, i, ts[i], t, far).unwrap()
         };
         let total = before[ts.len() - 1];
         assert!((table.length() - total).abs() <= 1e-13 * total);
         let (mut c1, mut c2) = (0, 0);
         for k in 0..=2000 {
             let s = total * k as f64 / 2000.0;
-            let t = table.parameter_at(&c, s, &mut c1);
+            let t = table.parameter_at(c, s, &mut c1);
             assert!(
                 (reference(t) - s).abs() <= 1e-12 * total,
                 "s {s}: t {t} is at {}",
                 reference(t)
             );
             let tk = 7.0 * k as f64 / 2000.0;
-            assert!((table.distance_at(&c, tk, &mut c2) - reference(tk)).abs() <= 1e-12 * total);
+            assert!((table.distance_at(c, tk, &mut c2) - reference(tk)).abs() <= 1e-12 * total);
         }
     }
 
@@ -1124,9 +1184,9 @@ mod tests {
         // above TOLERANCE; halving cannot remove it. It must cost no more
         // than [0, 0.25].
         let far = Instant::now() + std::time::Duration::from_secs(60);
-        let near = ArcLengthTable::new(&parabola_over([0.0, 0.25]), far).unwrap();
+        let near = ArcLengthTable::new(&parabola_over([0.0, 0.25]), far, usize::MAX).unwrap();
         let c = InT(parabola_over([10000.0, 10000.25]));
-        let table = ArcLengthTable::new(&c, far).unwrap();
+        let table = ArcLengthTable::new(&c, far, usize::MAX).unwrap();
         // (No more leaves: the rounding allowance may accept one sooner.)
         assert!(table.leaves.len() <= near.leaves.len());
         assert!(
@@ -1175,16 +1235,16 @@ mod tests {
         };
         let (near, epoch) = (spline(0.0), spline(1.7e9));
         let (a, b) = (
-            ArcLengthTable::new(&near, far).unwrap(),
-            ArcLengthTable::new(&epoch, far).unwrap(),
+            ArcLengthTable::new(&near, far, usize::MAX).unwrap(),
+            ArcLengthTable::new(&epoch, far, usize::MAX).unwrap(),
         );
         assert_eq!(a.length().to_bits(), b.length().to_bits());
         assert_eq!(a.leaves.len(), b.leaves.len());
         assert!(b.leaves.iter().all(|l| l.gauss.is_none()));
         // A Bezier piece likewise (the parabola over [t0, t0 + 0.25]).
         let (a, b) = (
-            ArcLengthTable::new(&parabola_over([0.0, 0.25]), far).unwrap(),
-            ArcLengthTable::new(&parabola_over([1.7e9, 1.7e9 + 0.25]), far).unwrap(),
+            ArcLengthTable::new(&parabola_over([0.0, 0.25]), far, usize::MAX).unwrap(),
+            ArcLengthTable::new(&parabola_over([1.7e9, 1.7e9 + 0.25]), far, usize::MAX).unwrap(),
         );
         assert_eq!(a.length().to_bits(), b.length().to_bits());
         let exact = parabola_distance(1.0);
@@ -1199,7 +1259,7 @@ mod tests {
                 .map(|i| [(-1f64).powi(i) * (1.0 + 0.01 * i as f64), 0.0, 0.0, 0.0])
                 .collect();
             let c = cubic_spline(&t, &v, 1, BoundaryCondition::Natural);
-            ArcLengthTable::new(&c, far).unwrap().length()
+            ArcLengthTable::new(&c, far, usize::MAX).unwrap().length()
         };
         let (a, b) = (turning(0.0), turning(1.7e9));
         assert!((a - b).abs() <= 1e-12 * a, "{a} vs {b}");
@@ -1223,7 +1283,7 @@ mod tests {
             // takes offsets, `times_in_unix_seconds_...` below).
             let c = InT(cubic_spline(&t, &v, 1, BoundaryCondition::Natural));
             let far = Instant::now() + std::time::Duration::from_secs(60);
-            ArcLengthTable::new(&c, far).unwrap()
+            ArcLengthTable::new(&c, far, usize::MAX).unwrap()
         };
         let (near, far) = (table(0.0), table(1e6));
         // Keys 1e6 + 0.1 i round by up to 5.8e-11: the two curves differ
@@ -1254,7 +1314,7 @@ mod tests {
             [0.0, 1.0],
         );
         let far = Instant::now() + std::time::Duration::from_secs(60);
-        let table = ArcLengthTable::new(&c, far).unwrap();
+        let table = ArcLengthTable::new(&c, far, usize::MAX).unwrap();
         let exact = 0.5 * (0.995f64.powi(2) + 0.005f64.powi(2));
         assert!(
             (table.length() - exact).abs() <= 1e-13 * exact,
@@ -1296,16 +1356,16 @@ mod tests {
         let mut out = [0.0; PER_LEAF];
         // A quarter of it, which one leaf of 17 points integrates to 1e-13.
         let (half, mid) = (0.125, 0.125);
-        let (length, terms, _) = leaf_series(&c, 0, (0.0, 0.25), &cos, &mut set, &mut out);
+        let (length, terms, _) = leaf_series(&c, 0, (0.0, 0.25), true, &cos, &mut set, &mut out);
         assert!(terms > 0, "{length} {terms}");
         assert!((length - s_of(0.25)).abs() <= 1e-13 * length);
         let offsets: [f64; DEGREE + 1] = std::array::from_fn(|j| mid + half * cos[j][1]);
         let mut f = [0.0; DEGREE + 1];
-        speeds_at_offsets(&c, 0, &offsets, &mut set, &mut f);
+        c.speeds_at_offsets(0, &offsets, &mut set, &mut f);
         let (speed_c, integral) = (&out[..=DEGREE], &out[DEGREE + 1..2 * DEGREE + 3]);
         let targets: [f64; LANES] =
             std::array::from_fn(|l| 0.5 * (cos[DEGREE - 1 - l][1] + 1.0) * length);
-        let guesses = inverse_guesses(&f, integral, half, &cos, &targets);
+        let guesses = LobattoInverse::new(&f, integral, half, &cos).guesses(&targets);
         let mut x = guesses;
         solve_lanes(speed_c, integral, half, &targets, &mut x, 1e-15 * length);
         for l in 0..LANES {
@@ -1327,17 +1387,19 @@ mod tests {
         // L = (2 sqrt 5 + asinh 2) / 4.
         let c = parabola();
         let far = Instant::now() + std::time::Duration::from_secs(60);
-        let table = ArcLengthTable::new(&c, far).unwrap();
-        let exact = (2.0 * 5f64.sqrt() + 2f64.asinh()) / 4.0;
-        assert!((table.length() - exact).abs() <= 1e-13 * exact);
-        let s_of = parabola_distance;
-        let mut cursor = 0;
-        for k in 0..=10 {
-            let x = k as f64 / 10.0;
-            let t = table.parameter_at(&c, s_of(x), &mut cursor);
-            assert!((t - x).abs() < 1e-12, "{t} vs {x}");
-            let mut c2 = 0;
-            assert!((table.distance_at(&c, x, &mut c2) - s_of(x)).abs() < 1e-13);
+        for inversions in [usize::MAX, 0] {
+            let table = ArcLengthTable::new(&c, far, inversions).unwrap();
+            let exact = (2.0 * 5f64.sqrt() + 2f64.asinh()) / 4.0;
+            assert!((table.length() - exact).abs() <= 1e-13 * exact);
+            let s_of = parabola_distance;
+            let mut cursor = 0;
+            for k in 0..=10 {
+                let x = k as f64 / 10.0;
+                let t = table.parameter_at(&c, s_of(x), &mut cursor);
+                assert!((t - x).abs() < 1e-12, "{inversions}: {t} vs {x}");
+                let mut c2 = 0;
+                assert!((table.distance_at(&c, x, &mut c2) - s_of(x)).abs() < 1e-13);
+            }
         }
     }
 }

@@ -168,6 +168,33 @@ pub trait Curve: Send + Sync {
         scale
     }
 
+    /// The speed `|C'(t)|` at `t = breaks[segment] + offset` for each of
+    /// `offsets`, into `out` (as long): the Euclidean norms of
+    /// [`Curve::evaluate_run_at_offsets`]'s first derivatives, summed in
+    /// the order of the dimensions, bit for bit; `scratch` holds them.
+    /// Returns what that returns. A curve whose derivatives cost less alone
+    /// (the piecewise polynomial's) overrides it: arc length's tables
+    /// evaluate nothing else.
+    fn speeds_at_offsets(
+        &self,
+        segment: usize,
+        offsets: &[f64],
+        scratch: &mut SampleSet,
+        out: &mut [f64],
+    ) -> f64 {
+        scratch.dim = self.dimension();
+        scratch.values.clear();
+        scratch.d1.clear();
+        let scale = self.evaluate_run_at_offsets(segment, offsets, Order::First, scratch);
+        for (o, d) in out
+            .iter_mut()
+            .zip(scratch.d1.chunks_exact(scratch.dim.max(1)))
+        {
+            *o = d.iter().map(|x| x * x).sum::<f64>().sqrt();
+        }
+        scale
+    }
+
     /// The polynomial of segment `segment` in the local variable `u`, one
     /// vector per dimension, lowest power first, of length
     /// `segment_degree(segment) + 1` (for a [`SegmentForm::Polynomial`]).

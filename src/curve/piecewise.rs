@@ -96,6 +96,25 @@ impl PiecewisePolynomial {
         }
     }
 
+    /// [`Curve::speeds_at_offsets`] on pieces of `n = degree + 1`
+    /// coefficients: the first derivatives of [`PiecewisePolynomial::run`],
+    /// their squares summed as its default sums them, and nothing else.
+    #[inline(always)]
+    fn speeds(&self, segment: usize, n: usize, offsets: &[f64], out: &mut [f64]) {
+        let dim = self.dim;
+        let (_, h, inv_h) = self.frame(segment);
+        let coef = &self.coef[segment * dim * n..(segment + 1) * dim * n];
+        for (speed, &offset) in out.iter_mut().zip(offsets) {
+            let u = if h > 0.0 { offset / h } else { 0.0 };
+            let mut sum = -0.0;
+            for c in coef.chunks_exact(n) {
+                let dp = piece_jet(c, u, inv_h, Order::First).1;
+                sum += dp * dp;
+            }
+            *speed = f64::sqrt(sum);
+        }
+    }
+
     /// Segment `segment`'s start `t0`, its length `h` and `1 / h` (0 for a
     /// zero-length segment, which only a single key makes: a constant).
     fn frame(&self, segment: usize) -> (f64, f64, f64) {
@@ -194,6 +213,20 @@ impl Curve for PiecewisePolynomial {
         match self.degree + 1 {
             4 => self.run::<true>(segment, 4, offsets, order, out),
             n => self.run::<true>(segment, n, offsets, order, out),
+        }
+        offsets.iter().fold(0.0, |m: f64, o| m.max(o.abs()))
+    }
+
+    fn speeds_at_offsets(
+        &self,
+        segment: usize,
+        offsets: &[f64],
+        _scratch: &mut SampleSet,
+        out: &mut [f64],
+    ) -> f64 {
+        match self.degree + 1 {
+            4 => self.speeds(segment, 4, offsets, out),
+            n => self.speeds(segment, n, offsets, out),
         }
         offsets.iter().fold(0.0, |m: f64, o| m.max(o.abs()))
     }
