@@ -69,10 +69,12 @@ const DEGREE: usize = 16;
 /// infinite end) is left to Gauss–Legendre.
 const SERIES_DEPTH: u32 = 6;
 /// Coefficients of one leaf while it is built: the speed's (DEGREE + 1),
-/// its integral's (DEGREE + 2), then the inverse's (DEGREE + 1).
+/// its integral's (DEGREE + 2), then the inverse's (DEGREE + 1) or, when
+/// there is none, the speeds at the Lobatto points.
 const PER_LEAF: usize = 3 * DEGREE + 4;
 /// The most a leaf keeps: its integral's coefficients, then the inverse's
-/// terms that count or (when the inverse did not converge) the speed's.
+/// terms that count or (without an inverse series) its speeds at the
+/// Lobatto points.
 const KEPT_PER_LEAF: usize = 2 * DEGREE + 3;
 
 /// One accepted interval of a segment, the distance before it, and where
@@ -374,6 +376,20 @@ fn clenshaw_lanes<const N: usize>(c: &[f64], x: [f64; N]) -> [f64; N] {
     std::array::from_fn(|l| c[0] + x[l] * b1[l] - b2[l])
 }
 
+/// `sum c_j U_j(x)` (Chebyshev polynomials of the second kind) at `N`
+/// points at once, by Clenshaw's recurrence (U_0 = 1, U_1 = 2x).
+fn clenshaw_u_lanes<const N: usize>(c: &[f64], x: [f64; N]) -> [f64; N] {
+    let (mut b1, mut b2) = ([0.0; N], [0.0; N]);
+    for &cj in c.iter().rev() {
+        for l in 0..N {
+            let b0 = cj + 2.0 * x[l] * b1[l] - b2[l];
+            b2[l] = b1[l];
+            b1[l] = b0;
+        }
+    }
+    b1
+}
+
 /// Targets of one leaf whose inverse series are summed together (or which
 /// are solved for together, [`ArcLengthTable::solve_in_leaf`]).
 const BATCH: usize = 16;
@@ -491,14 +507,14 @@ fn safeguarded_newton(
 /// solved for.
 const LANES: usize = DEGREE - 1;
 
-/// [`solve`] for each of `targets` (each from its `x`, on the bracket
-/// [-1, 1]), in lockstep: every lane takes [`Bracket::step`]'s steps, and
-/// the lanes' Clenshaw recurrences run side by side ([`clenshaw_lanes`])
-/// until every lane has finished.
+/// Solves `integral(x) = target` for each of `targets` (each from its `x`,
+/// on the bracket [-1, 1]) to `tolerance` in distance, in lockstep: every
+/// lane takes [`Bracket::step`]'s steps, with the integral's derivative
+/// at the lanes from `slope`, and the lanes' Clenshaw recurrences run
+/// side by side ([`clenshaw_lanes`]) until every lane has finished.
 fn solve_lanes<const N: usize>(
-    speed_c: &[f64],
     integral: &[f64],
-    half: f64,
+    slope: impl Fn(&[f64; N]) -> [f64; N],
     targets: &[f64; N],
     x: &mut [f64; N],
     tolerance: f64,
@@ -514,13 +530,13 @@ fn solve_lanes<const N: usize>(
         if (0..N).all(finished) {
             break;
         }
-        let v = clenshaw_lanes(speed_c, *x);
+        let v = slope(x);
         let mut running = false;
         for l in 0..N {
             if state[l].done {
                 continue;
             }
-            x[l] = state[l].step(x[l], f[l], half * v[l], tolerance);
+            x[l] = state[l].step(x[l], f[l], v[l], tolerance);
             running |= !state[l].done;
         }
         if !running {
@@ -666,6 +682,7 @@ fn leaf_series(
     let noise = rounding(speed_c, node_noise(scale, half));
     let smooth = converged(speed_c, noise);
     if !(with_inverse && length > 0.0 && length.is_finite() && smooth) {
+        inverse.copy_from_slice(&f);
         return (length, 0, smooth);
     }
     // The inverse at y_j = cos(pi j / n), lane l at j = n - 1 - l (from
@@ -673,7 +690,8 @@ fn leaf_series(
     let targets: [f64; LANES] =
         std::array::from_fn(|l| 0.5 * (cos[DEGREE - 1 - l][1] + 1.0) * length);
     let mut x = LobattoInverse::new(&f, integral, half, cos).guesses(&targets);
-    solve_lanes(speed_c, integral, half, &targets, &mut x, 1e-15 * length);
+    let slope = |x: &[f64; LANES]| clenshaw_lanes(speed_c, *x).map(|v| half * v);
+    solve_lanes(integral, slope, &targets, &mut x, 1e-15 * length);
     let mut g = [0.0; DEGREE + 1];
     g[DEGREE] = -1.0;
     g[0] = 1.0;
@@ -684,6 +702,7 @@ fn leaf_series(
     // The inverse's nodes are in the leaf's own variable, which nothing
     // rounds; but it inverts the speed series, rounding's noise and all.
     if !converged(inverse, noise) {
+        inverse.copy_from_slice(&f);
         return (length, 0, true);
     }
     let largest = inverse.iter().fold(0.0_f64, |m, c| m.max(c.abs()));
@@ -845,14 +864,11 @@ impl ArcLengthTable {
                     gauss: None,
                     at: series.len(),
                 });
-                let (speed_c, rest) = buffer.split_at(DEGREE + 1);
-                let (integral, inverse_c) = rest.split_at(DEGREE + 2);
+                let (integral, inverse_c) = buffer[DEGREE + 1..].split_at(DEGREE + 2);
                 series.extend_from_slice(integral);
-                if inverse > 0 {
-                    series.extend_from_slice(&inverse_c[..inverse]);
-                } else {
-                    series.extend_from_slice(speed_c);
-                }
+                // The inverse's terms that count, or the speeds.
+                let kept = if inverse > 0 { inverse } else { DEGREE + 1 };
+                series.extend_from_slice(&inverse_c[..kept]);
                 s += length;
             }
         }
@@ -885,8 +901,9 @@ impl ArcLengthTable {
     }
 
     /// A series leaf's integral series, and after it the inverse's terms
-    /// that count (`leaf.inverse` of them) or, when the inverse did not
-    /// converge, the speed series.
+    /// that count (`leaf.inverse` of them) or, without an inverse series,
+    /// the speeds at its Chebyshev–Lobatto points (in the transform's
+    /// order).
     fn series(&self, leaf: &Leaf) -> (&[f64], &[f64]) {
         let rest = if leaf.inverse > 0 {
             leaf.inverse
@@ -1021,18 +1038,16 @@ impl ArcLengthTable {
     /// Each lane's numbers are those of a lane alone.
     fn solve_in_leaf<const N: usize>(&self, leaf: &Leaf, targets: &[f64; N]) -> [f64; N] {
         let cos = lobatto_cosines();
-        let (integral, speed_c) = self.series(leaf);
+        let (integral, speeds) = self.series(leaf);
+        let speeds: &[f64; DEGREE + 1] = speeds.try_into().expect("a leaf keeps its speeds");
         let half = 0.5 * (leaf.t1 - leaf.t0);
-        let speeds = at_lobatto(speed_c, cos);
-        let mut x = LobattoInverse::new(&speeds, integral, half, cos).guesses(targets);
-        solve_lanes(
-            speed_c,
-            integral,
-            half,
-            targets,
-            &mut x,
-            1e-15 * leaf.length,
-        );
+        let mut x = LobattoInverse::new(speeds, integral, half, cos).guesses(targets);
+        // The integral's derivative in x (`half` times the speed), the
+        // series of U_j: d/dx sum A_k T_k = sum k A_k U_{k-1}.
+        let derivative: [f64; DEGREE + 1] =
+            std::array::from_fn(|j| (j + 1) as f64 * integral[j + 1]);
+        let slope = |x: &[f64; N]| clenshaw_u_lanes(&derivative, *x);
+        solve_lanes(integral, slope, targets, &mut x, 1e-15 * leaf.length);
         x
     }
 }
@@ -1367,7 +1382,8 @@ mod tests {
             std::array::from_fn(|l| 0.5 * (cos[DEGREE - 1 - l][1] + 1.0) * length);
         let guesses = LobattoInverse::new(&f, integral, half, &cos).guesses(&targets);
         let mut x = guesses;
-        solve_lanes(speed_c, integral, half, &targets, &mut x, 1e-15 * length);
+        let slope = |x: &[f64; LANES]| clenshaw_lanes(speed_c, *x).map(|v| half * v);
+        solve_lanes(integral, slope, &targets, &mut x, 1e-15 * length);
         for l in 0..LANES {
             // The guess is a cubic through points 0.2 apart or less (in x):
             // within 1e-5 of the root, one Newton step from it.
