@@ -89,6 +89,8 @@ struct Leaf {
     /// 1e-16 of its largest); 0 when it did not converge (`parameter_at`
     /// then solves by Newton on the integral series).
     inverse: usize,
+    /// How many terms of the integral series count (the same rule).
+    integral: usize,
     /// A leaf integrated by Gauss–Legendre (on this segment) instead of a
     /// series: where the speed is infinite at an end or has a kink.
     gauss: Option<usize>,
@@ -445,6 +447,8 @@ struct Bracket {
     lo: f64,
     hi: f64,
     done: bool,
+    /// Whether the last step was Newton's (not a bisection).
+    newton: bool,
 }
 
 impl Bracket {
@@ -453,6 +457,7 @@ impl Bracket {
             lo,
             hi,
             done: false,
+            newton: false,
         }
     }
 
@@ -471,7 +476,8 @@ impl Bracket {
             self.lo = x;
         }
         let newton = x - f / slope;
-        let next = if slope > 0.0 && newton > self.lo && newton < self.hi {
+        self.newton = slope > 0.0 && newton > self.lo && newton < self.hi;
+        let next = if self.newton {
             newton
         } else {
             0.5 * (self.lo + self.hi)
@@ -511,10 +517,15 @@ const LANES: usize = DEGREE - 1;
 /// on the bracket [-1, 1]) to `tolerance` in distance, in lockstep: every
 /// lane takes [`Bracket::step`]'s steps, with the integral's derivative
 /// at the lanes from `slope`, and the lanes' Clenshaw recurrences run
-/// side by side ([`clenshaw_lanes`]) until every lane has finished.
+/// side by side ([`clenshaw_lanes`]) until every lane has finished. A lane
+/// whose Newton step `d` leaves a residual of at most `curvature d^2 / 2`
+/// (Taylor's remainder, `curvature` bounding |integral''| on [-1, 1],
+/// [`curvature_bound`]) within the tolerance has finished without its
+/// distance summed again.
 fn solve_lanes<const N: usize>(
     integral: &[f64],
     slope: impl Fn(&[f64; N]) -> [f64; N],
+    curvature: f64,
     targets: &[f64; N],
     x: &mut [f64; N],
     tolerance: f64,
@@ -536,7 +547,12 @@ fn solve_lanes<const N: usize>(
             if state[l].done {
                 continue;
             }
-            x[l] = state[l].step(x[l], f[l], v[l], tolerance);
+            let before = x[l];
+            x[l] = state[l].step(before, f[l], v[l], tolerance);
+            let d = x[l] - before;
+            if state[l].newton && 0.5 * curvature * d * d <= tolerance {
+                state[l].done = true;
+            }
             running |= !state[l].done;
         }
         if !running {
@@ -545,14 +561,29 @@ fn solve_lanes<const N: usize>(
     }
 }
 
+/// A bound on |p''| over [-1, 1] for `p = sum c_k T_k`: `sum |c_k| T_k''(1)`,
+/// `T_k''(1) = k^2 (k^2 - 1) / 3` (Markov's inequality for the second
+/// derivative, reached at the ends).
+fn curvature_bound(c: &[f64]) -> f64 {
+    c.iter()
+        .enumerate()
+        .skip(2)
+        .map(|(k, ck)| {
+            let k2 = (k * k) as f64;
+            ck.abs() * (k2 * (k2 - 1.0) / 3.0)
+        })
+        .sum()
+}
+
 /// A series at the Chebyshev–Lobatto points: `sum c_k cos(pi j k / DEGREE)`
-/// at point j, for `c` of `DEGREE + 1` terms (the transform [`coefficients`]
-/// inverts), or `DEGREE + 2` (an integral: T_{DEGREE+1} at point j is
-/// (-1)^j cos(pi j / DEGREE)). The points side by side, as there.
+/// at point j, for `c` of up to `DEGREE + 1` terms (the transform
+/// [`coefficients`] inverts), or `DEGREE + 2` (an integral: T_{DEGREE+1}
+/// at point j is (-1)^j cos(pi j / DEGREE)). The points side by side, as
+/// there.
 fn at_lobatto(c: &[f64], cos: &[[f64; DEGREE + 1]; DEGREE + 1]) -> [f64; DEGREE + 1] {
     // cos is symmetric: row m holds T_m at every point.
     let mut by_point = [0.0; DEGREE + 1];
-    for (m, &cm) in c[..=DEGREE].iter().enumerate() {
+    for (m, &cm) in c.iter().take(DEGREE + 1).enumerate() {
         for (sk, t) in by_point.iter_mut().zip(&cos[m]) {
             *sk += cm * t;
         }
@@ -691,7 +722,8 @@ fn leaf_series(
         std::array::from_fn(|l| 0.5 * (cos[DEGREE - 1 - l][1] + 1.0) * length);
     let mut x = LobattoInverse::new(&f, integral, half, cos).guesses(&targets);
     let slope = |x: &[f64; LANES]| clenshaw_lanes(speed_c, *x).map(|v| half * v);
-    solve_lanes(integral, slope, &targets, &mut x, 1e-15 * length);
+    let curvature = curvature_bound(integral);
+    solve_lanes(integral, slope, curvature, &targets, &mut x, 1e-15 * length);
     let mut g = [0.0; DEGREE + 1];
     g[DEGREE] = -1.0;
     g[0] = 1.0;
@@ -705,12 +737,16 @@ fn leaf_series(
         inverse.copy_from_slice(&f);
         return (length, 0, true);
     }
-    let largest = inverse.iter().fold(0.0_f64, |m, c| m.max(c.abs()));
-    let terms = inverse
-        .iter()
+    (length, terms_that_count(inverse), true)
+}
+
+/// How many of a series' terms count: up to its last above 1e-16 of its
+/// largest (the rest add less than rounding does), at least one.
+fn terms_that_count(c: &[f64]) -> usize {
+    let largest = c.iter().fold(0.0_f64, |m, c| m.max(c.abs()));
+    c.iter()
         .rposition(|c| c.abs() > 1e-16 * largest)
-        .map_or(1, |k| k + 1);
-    (length, terms, true)
+        .map_or(1, |k| k + 1)
 }
 
 /// Whether a leaf's series has converged: its last two coefficients are
@@ -840,6 +876,7 @@ impl ArcLengthTable {
                             s0: s,
                             length,
                             inverse: 0,
+                            integral: 0,
                             gauss: Some(segment),
                             at: series.len(),
                         });
@@ -855,16 +892,18 @@ impl ArcLengthTable {
                     continue;
                 }
                 budget.leaves = budget.leaves.saturating_sub(1);
+                let (integral, inverse_c) = buffer[DEGREE + 1..].split_at(DEGREE + 2);
+                let integral = &integral[..terms_that_count(integral)];
                 leaves.push(Leaf {
                     t0: lo,
                     t1: hi,
                     s0: s,
                     length,
                     inverse,
+                    integral: integral.len(),
                     gauss: None,
                     at: series.len(),
                 });
-                let (integral, inverse_c) = buffer[DEGREE + 1..].split_at(DEGREE + 2);
                 series.extend_from_slice(integral);
                 // The inverse's terms that count, or the speeds.
                 let kept = if inverse > 0 { inverse } else { DEGREE + 1 };
@@ -910,8 +949,8 @@ impl ArcLengthTable {
         } else {
             DEGREE + 1
         };
-        let kept = &self.series[leaf.at..leaf.at + DEGREE + 2 + rest];
-        kept.split_at(DEGREE + 2)
+        let kept = &self.series[leaf.at..leaf.at + leaf.integral + rest];
+        kept.split_at(leaf.integral)
     }
 
     /// The distance from the start to parameter `t` in the domain.
@@ -1044,10 +1083,21 @@ impl ArcLengthTable {
         let mut x = LobattoInverse::new(speeds, integral, half, cos).guesses(targets);
         // The integral's derivative in x (`half` times the speed), the
         // series of U_j: d/dx sum A_k T_k = sum k A_k U_{k-1}.
-        let derivative: [f64; DEGREE + 1] =
-            std::array::from_fn(|j| (j + 1) as f64 * integral[j + 1]);
-        let slope = |x: &[f64; N]| clenshaw_u_lanes(&derivative, *x);
-        solve_lanes(integral, slope, targets, &mut x, 1e-15 * leaf.length);
+        let mut derivative = [0.0; DEGREE + 1];
+        for (j, d) in derivative.iter_mut().enumerate().take(integral.len() - 1) {
+            *d = (j + 1) as f64 * integral[j + 1];
+        }
+        let derivative = &derivative[..(integral.len() - 1).max(1)];
+        let slope = |x: &[f64; N]| clenshaw_u_lanes(derivative, *x);
+        let curvature = curvature_bound(integral);
+        solve_lanes(
+            integral,
+            slope,
+            curvature,
+            targets,
+            &mut x,
+            1e-15 * leaf.length,
+        );
         x
     }
 }
@@ -1383,7 +1433,8 @@ mod tests {
         let guesses = LobattoInverse::new(&f, integral, half, &cos).guesses(&targets);
         let mut x = guesses;
         let slope = |x: &[f64; LANES]| clenshaw_lanes(speed_c, *x).map(|v| half * v);
-        solve_lanes(integral, slope, &targets, &mut x, 1e-15 * length);
+        let curvature = curvature_bound(integral);
+        solve_lanes(integral, slope, curvature, &targets, &mut x, 1e-15 * length);
         for l in 0..LANES {
             // The guess is a cubic through points 0.2 apart or less (in x):
             // within 1e-5 of the root, one Newton step from it.
