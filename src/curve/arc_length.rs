@@ -12,19 +12,24 @@
 //! Unix seconds) t's grid is coarse, and nodes rounded to it put noise
 //! into the series that no halving removes. Distances and their
 //! inverse then cost no evaluation of the curve: `s(t)` is the leaf's
-//! integral series at t (Clenshaw), and `t(s)` solves `s(t) = s` by Newton
-//! on the series (the derivative is the speed series) inside the leaf,
-//! bisecting whenever Newton would leave it or the speed vanishes (flat
-//! spots, cusps). An extended piece beyond the domain is integrated by
-//! adaptive 8-point Gauss–Legendre ([`piece_length`]).
+//! integral series at t (Clenshaw; its terms below 1e-16 of its largest
+//! dropped), and `t(s)` solves `s(t) = s` by Newton on the series inside
+//! the leaf, bisecting whenever Newton would leave it or the speed
+//! vanishes (flat spots, cusps). An extended piece beyond the domain is
+//! integrated by adaptive 8-point Gauss–Legendre ([`piece_length`]).
 //!
-//! Each leaf also keeps its inverse `t(s)` as a Chebyshev series through
-//! its values at the Lobatto points in `s`, so that a sample by distance
-//! is one Clenshaw sum. Those values are found by Newton on the integral
-//! series, the 15 interior points in lockstep, each from the cubic Hermite
-//! interpolant of `t(s)` between the Lobatto points in `t` (whose
-//! distances and speeds the series give): one step and one check, as a
-//! rule.
+//! Newton starts from the cubic Hermite interpolant of `t(s)` between the
+//! Lobatto points in `t` (whose distances and speeds the leaf gives), and
+//! stops when its residual, or Taylor's bound on it after a step, is within
+//! 1e-15 of the leaf's length: one step, as a rule. When the caller asks
+//! for many parameters (at least [`INVERSE_SERIES_MIN`] per segment),
+//! each leaf keeps its inverse `t(s)` as a Chebyshev series through its
+//! values at the Lobatto points in `s`, so that a sample by distance is
+//! one Clenshaw sum (those values solved for as above, the 15 interior
+//! points in lockstep; the derivative is the speed series). Otherwise the
+//! leaf keeps its speeds at the Lobatto points, and each parameter is
+//! solved for (the derivative is the integral series' own, a series of
+//! U_k), up to 16 of a leaf in lockstep.
 
 use std::time::Instant;
 
@@ -86,11 +91,11 @@ struct Leaf {
     s0: f64,
     length: f64,
     /// How many terms of the inverse series count (those beyond are below
-    /// 1e-16 of its largest); 0 when it did not converge (`parameter_at`
-    /// then solves by Newton on the integral series).
-    inverse: usize,
+    /// 1e-16 of its largest); 0 when it was not made or did not converge
+    /// (`parameter_at` then solves by Newton on the integral series).
+    inverse: u8,
     /// How many terms of the integral series count (the same rule).
-    integral: usize,
+    integral: u8,
     /// A leaf integrated by Gauss–Legendre (on this segment) instead of a
     /// series: where the speed is infinite at an end or has a kink.
     gauss: Option<usize>,
@@ -99,9 +104,10 @@ struct Leaf {
     at: usize,
 }
 
-/// The arc-length table of a curve over its domain: per leaf, the speed as
-/// a Chebyshev series in `x = (2t - t0 - t1) / (t1 - t0)` and the distance
-/// from the leaf's start as that series' integral.
+/// The arc-length table of a curve over its domain: per leaf, the distance
+/// from the leaf's start as a Chebyshev series in `x = (2t - t0 - t1) /
+/// (t1 - t0)` (the integral of the speed's), and its inverse series or its
+/// speeds at the Lobatto points.
 #[derive(Debug, Clone)]
 pub struct ArcLengthTable {
     leaves: Vec<Leaf>,
@@ -218,7 +224,7 @@ struct Budget {
     steps: u32,
 }
 
-/// The most leaves of one table beyond two per segment (40 bytes each).
+/// The most leaves of one table beyond two per segment (64 bytes each).
 const MAX_LEAVES: usize = 1 << 20;
 /// The most leaves of one extended piece.
 const MAX_PIECE_LEAVES: usize = 1 << 12;
@@ -379,7 +385,9 @@ fn clenshaw_lanes<const N: usize>(c: &[f64], x: [f64; N]) -> [f64; N] {
 }
 
 /// `sum c_j U_j(x)` (Chebyshev polynomials of the second kind) at `N`
-/// points at once, by Clenshaw's recurrence (U_0 = 1, U_1 = 2x).
+/// points at once, by Clenshaw's recurrence (Clenshaw, "A note on the
+/// summation of Chebyshev series", 1955) `b_j = c_j + 2x b_{j+1} -
+/// b_{j+2}`, whose sum is `b_0` for U (U_0 = 1, U_1 = 2x).
 fn clenshaw_u_lanes<const N: usize>(c: &[f64], x: [f64; N]) -> [f64; N] {
     let (mut b1, mut b2) = ([0.0; N], [0.0; N]);
     for &cj in c.iter().rev() {
@@ -626,14 +634,11 @@ impl LobattoInverse {
 
     /// The guess at distance `r` (in [0, length]): the Hermite interpolant
     /// on the interval of points around it (ends and slopes known), kept
-    /// inside it. `q` is that interval's index, kept from the previous
-    /// target (targets in increasing order step it forward).
+    /// inside it. `q` is that interval's index, stepped forward from the
+    /// previous target's (or from 0: see [`LobattoInverse::guesses`]).
     #[inline(always)]
     fn guess(&self, r: f64, q: &mut usize) -> f64 {
         let (x, s) = (&self.x, &self.s);
-        while *q > 0 && s[*q] > r {
-            *q -= 1;
-        }
         while *q + 2 < DEGREE + 1 && s[*q + 1] <= r {
             *q += 1;
         }
@@ -656,12 +661,21 @@ impl LobattoInverse {
         hermite.clamp(x0, x1)
     }
 
-    /// [`LobattoInverse::guess`] at each of `targets`. (A plain loop: as
-    /// `array::from_fn`'s closure this was a call of its own per lane.)
+    /// [`LobattoInverse::guess`] at each of `targets`, each the guess of a
+    /// target alone: the interval steps forward from the previous target's
+    /// while they increase, and from 0 after one that decreases (the
+    /// points' distances need not increase where the speed is rounding's
+    /// noise, so stepping back could find another interval). (A plain
+    /// loop: as `array::from_fn`'s closure this was a call of its own per
+    /// lane.)
     fn guesses<const N: usize>(&self, targets: &[f64; N]) -> [f64; N] {
         let mut out = [0.0; N];
-        let mut q = 0;
+        let (mut q, mut previous) = (0, f64::NEG_INFINITY);
         for (guess, &r) in out.iter_mut().zip(targets) {
+            if r < previous || r.is_nan() {
+                q = 0;
+            }
+            previous = r;
             *guess = self.guess(r, &mut q);
         }
         out
@@ -899,8 +913,8 @@ impl ArcLengthTable {
                     t1: hi,
                     s0: s,
                     length,
-                    inverse,
-                    integral: integral.len(),
+                    inverse: inverse as u8,
+                    integral: integral.len() as u8,
                     gauss: None,
                     at: series.len(),
                 });
@@ -945,12 +959,13 @@ impl ArcLengthTable {
     /// order).
     fn series(&self, leaf: &Leaf) -> (&[f64], &[f64]) {
         let rest = if leaf.inverse > 0 {
-            leaf.inverse
+            usize::from(leaf.inverse)
         } else {
             DEGREE + 1
         };
-        let kept = &self.series[leaf.at..leaf.at + leaf.integral + rest];
-        kept.split_at(leaf.integral)
+        let integral = usize::from(leaf.integral);
+        let kept = &self.series[leaf.at..leaf.at + integral + rest];
+        kept.split_at(integral)
     }
 
     /// The distance from the start to parameter `t` in the domain.
@@ -971,8 +986,9 @@ impl ArcLengthTable {
     }
 
     /// [`ArcLengthTable::parameter_at`] at each of `targets` (distances in
-    /// [0, L]), appended to `out`: the same numbers, with the inverse series
-    /// of up to [`BATCH`] targets in one leaf summed together ([`clenshaw_lanes`]).
+    /// [0, L]), appended to `out`: the same numbers, up to [`BATCH`] targets
+    /// in one leaf at a time (its inverse series summed at them together,
+    /// [`clenshaw_lanes`], or their Newton solves in lockstep).
     pub fn parameters_at(
         &self,
         curve: &dyn Curve,
@@ -1033,8 +1049,10 @@ impl ArcLengthTable {
     }
 
     /// The parameter at distance `s` from the start (`s` clamped to [0, L]):
-    /// Newton on the leaf's integral series (its derivative the speed
-    /// series), bisecting whenever Newton would leave the bracket.
+    /// the leaf's inverse series at it, or (without one) Newton on the
+    /// leaf's integral series from its Hermite guess
+    /// ([`ArcLengthTable::solve_in_leaf`]), bisecting whenever Newton would
+    /// leave the bracket.
     pub fn parameter_at(&self, curve: &dyn Curve, s: f64, cursor: &mut usize) -> f64 {
         let [a, b] = self.domain;
         if self.leaves.is_empty() || s <= 0.0 {
@@ -1152,6 +1170,45 @@ mod tests {
         for inversions in [usize::MAX, 0] {
             let table = ArcLengthTable::new(&curve, far, inversions).expect("a smooth curve");
             batches_match_one_at_a_time(&curve, &table);
+        }
+    }
+
+    /// Where the speed is rounding's noise (a flat stretch), the distances
+    /// at the Lobatto points need not increase: a decreasing target must
+    /// still get the guess, so the parameter, it would get alone.
+    #[test]
+    fn decreasing_targets_on_a_flat_stretch_match_one_at_a_time() {
+        use crate::curve::PiecewisePolynomial;
+        let far = Instant::now() + std::time::Duration::from_secs(60);
+        // 3.466 u^13, and 3.055 (1 - (1 - u)^13) expanded (flat at u = 1).
+        let binomial = |k: usize| (0..k).fold(1.0, |b, i| b * (13 - i) as f64 / (i + 1) as f64);
+        let curves = [
+            PiecewisePolynomial::from_segments(vec![0.0, 1.0], 1, 13, |_, c| c[13] = 3.466),
+            PiecewisePolynomial::from_segments(vec![0.0, 1.0], 1, 13, |_, c| {
+                for (k, ck) in c.iter_mut().enumerate().skip(1) {
+                    *ck = -3.055 * binomial(k) * if k % 2 == 0 { 1.0 } else { -1.0 };
+                }
+            }),
+        ];
+        for curve in &curves {
+            let table = ArcLengthTable::new(curve, far, 0).expect("a smooth curve");
+            let length = table.length();
+            let targets = [
+                0.5 * length,
+                4.87e-17,
+                3.05499999999995,
+                3.05499999999992,
+                0.9 * length,
+                0.1 * length,
+            ];
+            let mut batched = Vec::new();
+            table.parameters_at(curve, &targets, &mut 0, &mut batched);
+            let mut cursor = 0;
+            let single: Vec<f64> = targets
+                .iter()
+                .map(|&s| table.parameter_at(curve, s.min(length), &mut cursor))
+                .collect();
+            assert_eq!(batched, single);
         }
     }
 
