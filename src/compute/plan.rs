@@ -170,19 +170,22 @@ impl SamplePlan {
         // Every limit the request alone decides is checked before the
         // arc-length table is built: the grid in time has the same size in
         // distance except for a step (a distance, known with the length).
-        // A step in distance is taken as many samples (inverted through
-        // each leaf's series); without arc length as the parameter, the
-        // table is asked for distances alone.
-        let mut inversions = usize::MAX;
-        if !(by_distance && spec.step.is_some()) {
+        let count = if by_distance && spec.step.is_some() {
+            None
+        } else {
             let [a, b] = curve.domain();
             let count = grid(&spec, b - a, None, limits)?.0.len();
             affordable(count, curve.as_ref())?;
-            inversions = count;
-        }
-        if !by_distance {
-            inversions = 0;
-        }
+            Some(count)
+        };
+        // Without arc length as the parameter the table is asked for
+        // distances alone; a step in distance (its count unknown before
+        // the length) is taken as many samples.
+        let inversions = match (by_distance, count) {
+            (false, _) => 0,
+            (true, Some(count)) => count,
+            (true, None) => usize::MAX,
+        };
         let table = if by_distance || req.include_arc_length {
             let table = ArcLengthTable::new(curve.as_ref(), deadline.at, inversions)
                 .map_err(|e| arc_error(e, deadline))?;

@@ -34,7 +34,7 @@
 use std::time::Instant;
 
 use super::sampling::SampleSet;
-use super::{Curve, Order};
+use super::{Curve, Order, norm};
 
 /// Gauss–Legendre nodes on [-1, 1] (8 points, exact to degree 15).
 const NODES: [f64; 8] = [
@@ -133,12 +133,6 @@ pub enum ArcLengthError {
 /// integral infinite, which the callers refuse as `NotFinite`.)
 fn speed(curve: &dyn Curve, segment: usize, t: f64) -> f64 {
     norm(&curve.evaluate(segment, t, Order::First).d1[..curve.dimension()])
-}
-
-/// The Euclidean length of a velocity, summed as
-/// [`Curve::speeds_at_offsets`] sums it (so that [`speed`] agrees with it).
-fn norm(d: &[f64]) -> f64 {
-    d.iter().map(|x| x * x).sum::<f64>().sqrt()
 }
 
 /// 8-point Gauss–Legendre of the speed over [a, b] on one segment's piece.
@@ -369,35 +363,35 @@ fn clenshaw(c: &[f64], x: f64) -> f64 {
     c[0] + x * b1 - b2
 }
 
-/// [`clenshaw`] at `N` points at once: `N` independent recurrences, each
-/// the same operations as one call, so that the core works on the others
-/// while one waits on its previous step.
-fn clenshaw_lanes<const N: usize>(c: &[f64], x: [f64; N]) -> [f64; N] {
+/// Clenshaw's recurrence (Clenshaw, "A note on the summation of Chebyshev
+/// series", 1955) `b_j = c_j + 2x b_{j+1} - b_{j+2}` over `c` from its
+/// last term down, at `N` points at once: `N` independent recurrences, so
+/// that the core works on the others while one waits on its previous
+/// step. Returns the last two `b` (`b_first`, `b_first+1`).
+fn clenshaw_recurrence<const N: usize>(c: &[f64], x: &[f64; N]) -> ([f64; N], [f64; N]) {
     let (mut b1, mut b2) = ([0.0; N], [0.0; N]);
-    for &ck in c[1..].iter().rev() {
+    for &ck in c.iter().rev() {
         for l in 0..N {
             let b0 = ck + 2.0 * x[l] * b1[l] - b2[l];
             b2[l] = b1[l];
             b1[l] = b0;
         }
     }
+    (b1, b2)
+}
+
+/// [`clenshaw`] at `N` points at once, each the same operations as one
+/// call ([`clenshaw_recurrence`] over `c[1..]`, then `c_0 + x b_1 - b_2`).
+fn clenshaw_lanes<const N: usize>(c: &[f64], x: [f64; N]) -> [f64; N] {
+    let (b1, b2) = clenshaw_recurrence(&c[1..], &x);
     std::array::from_fn(|l| c[0] + x[l] * b1[l] - b2[l])
 }
 
 /// `sum c_j U_j(x)` (Chebyshev polynomials of the second kind) at `N`
-/// points at once, by Clenshaw's recurrence (Clenshaw, "A note on the
-/// summation of Chebyshev series", 1955) `b_j = c_j + 2x b_{j+1} -
-/// b_{j+2}`, whose sum is `b_0` for U (U_0 = 1, U_1 = 2x).
+/// points at once: [`clenshaw_recurrence`] over all of `c`, whose `b_0` is
+/// the sum for U (U_0 = 1, U_1 = 2x).
 fn clenshaw_u_lanes<const N: usize>(c: &[f64], x: [f64; N]) -> [f64; N] {
-    let (mut b1, mut b2) = ([0.0; N], [0.0; N]);
-    for &cj in c.iter().rev() {
-        for l in 0..N {
-            let b0 = cj + 2.0 * x[l] * b1[l] - b2[l];
-            b2[l] = b1[l];
-            b1[l] = b0;
-        }
-    }
-    b1
+    clenshaw_recurrence(c, &x).0
 }
 
 /// Targets of one leaf whose inverse series are summed together (or which

@@ -205,7 +205,7 @@ impl Curve for BezierSpline {
             let jet = self.evaluate_local(segment, offset / h, h, order);
             super::sampling::push_jet(out, &jet, order, None);
         }
-        offsets.iter().fold(0.0, |m: f64, o| m.max(o.abs()))
+        super::largest_magnitude(offsets)
     }
 
     fn local_polynomial(&self, segment: usize) -> Vec<Vec<f64>> {

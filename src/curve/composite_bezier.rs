@@ -8,7 +8,7 @@
 //! only collinear.
 
 use super::bezier::BezierSpline;
-use super::{MAX_DIM, Point};
+use super::{MAX_DIM, Point, norm};
 
 /// One side's handle as given on a key.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -154,7 +154,6 @@ pub fn composite_bezier(
 /// C1 when the one-sided derivatives agree (to 1e-12 relative), G1 when they
 /// point the same way, else C0.
 fn classify(d_in: &[f64], d_out: &[f64]) -> Continuity {
-    let norm = |v: &[f64]| v.iter().map(|x| x * x).sum::<f64>().sqrt();
     let (a, b) = (norm(d_in), norm(d_out));
     let diff: Vec<f64> = d_in.iter().zip(d_out).map(|(x, y)| x - y).collect();
     if norm(&diff) <= 1e-12 * a.max(b) {

@@ -190,7 +190,7 @@ pub trait Curve: Send + Sync {
             .iter_mut()
             .zip(scratch.d1.chunks_exact(scratch.dim.max(1)))
         {
-            *o = d.iter().map(|x| x * x).sum::<f64>().sqrt();
+            *o = norm(d);
         }
         scale
     }
@@ -246,6 +246,19 @@ pub trait Curve: Send + Sync {
     fn cost(&self) -> f64 {
         (3 * (self.degree() + 1) * self.dimension()) as f64
     }
+}
+
+/// The Euclidean length of `v`, its squares summed in order (the one sum
+/// that speeds use, so that a speed is the same number however it was
+/// evaluated).
+pub fn norm(v: &[f64]) -> f64 {
+    v.iter().map(|x| x * x).sum::<f64>().sqrt()
+}
+
+/// The largest `|x|` of `xs` (0 for none): the magnitude a run of
+/// parameters was computed at ([`Curve::evaluate_run_at_offsets`]).
+pub fn largest_magnitude(xs: &[f64]) -> f64 {
+    xs.iter().fold(0.0, |m: f64, x| m.max(x.abs()))
 }
 
 /// The work one request may ask for, in the units of [`Curve::cost`]

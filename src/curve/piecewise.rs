@@ -1,7 +1,7 @@
 //! A piecewise polynomial in each segment's local variable: the common form of
 //! every spline-like method, built once per request and evaluated many times.
 
-use super::{Curve, Jet, MAX_DIM, Order, Point, SampleSet, poly};
+use super::{Curve, Jet, MAX_DIM, Order, Point, SampleSet, largest_magnitude, poly};
 
 /// Segments over `breaks`, each a polynomial of `degree` in the local
 /// variable `u = (t - t_i) / (t_{i+1} - t_i)` for each dimension.
@@ -71,7 +71,7 @@ impl PiecewisePolynomial {
     ) {
         let dim = self.dim;
         let (t0, h, inv_h) = self.frame(segment);
-        let coef = &self.coef[segment * dim * n..(segment + 1) * dim * n];
+        let coef = self.pieces(segment, n);
         let end = self.end.filter(|_| segment + 2 == self.breaks.len());
         for &t in ts {
             let u = match h > 0.0 {
@@ -101,9 +101,8 @@ impl PiecewisePolynomial {
     /// their squares summed as its default sums them, and nothing else.
     #[inline(always)]
     fn speeds(&self, segment: usize, n: usize, offsets: &[f64], out: &mut [f64]) {
-        let dim = self.dim;
         let (_, h, inv_h) = self.frame(segment);
-        let coef = &self.coef[segment * dim * n..(segment + 1) * dim * n];
+        let coef = self.pieces(segment, n);
         for (speed, &offset) in out.iter_mut().zip(offsets) {
             let u = if h > 0.0 { offset / h } else { 0.0 };
             let mut sum = -0.0;
@@ -113,6 +112,12 @@ impl PiecewisePolynomial {
             }
             *speed = f64::sqrt(sum);
         }
+    }
+
+    /// Segment `segment`'s pieces, `n` coefficients per dimension.
+    fn pieces(&self, segment: usize, n: usize) -> &[f64] {
+        let stride = self.dim * n;
+        &self.coef[segment * stride..(segment + 1) * stride]
     }
 
     /// Segment `segment`'s start `t0`, its length `h` and `1 / h` (0 for a
@@ -214,7 +219,7 @@ impl Curve for PiecewisePolynomial {
             4 => self.run::<true>(segment, 4, offsets, order, out),
             n => self.run::<true>(segment, n, offsets, order, out),
         }
-        offsets.iter().fold(0.0, |m: f64, o| m.max(o.abs()))
+        largest_magnitude(offsets)
     }
 
     fn speeds_at_offsets(
@@ -228,7 +233,7 @@ impl Curve for PiecewisePolynomial {
             4 => self.speeds(segment, 4, offsets, out),
             n => self.speeds(segment, n, offsets, out),
         }
-        offsets.iter().fold(0.0, |m: f64, o| m.max(o.abs()))
+        largest_magnitude(offsets)
     }
 
     fn local_polynomial(&self, segment: usize) -> Vec<Vec<f64>> {
