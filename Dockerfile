@@ -8,6 +8,8 @@ WORKDIR /src
 # requests) must be there too; examples/ and tests/ are found by
 # auto-discovery only, so the build needs neither.
 COPY Cargo.toml Cargo.lock ./
+# The target CPU (x86-64-v2 on x86-64) is set there, for dependencies too.
+COPY .cargo ./.cargo
 COPY benches ./benches
 RUN mkdir src && echo 'fn main() {}' > src/main.rs && touch src/lib.rs \
     && cargo build --release --locked --bin inbetween && rm -rf src
