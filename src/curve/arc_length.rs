@@ -387,11 +387,31 @@ fn clenshaw_lanes<const N: usize>(c: &[f64], x: [f64; N]) -> [f64; N] {
     std::array::from_fn(|l| c[0] + x[l] * b1[l] - b2[l])
 }
 
-/// `sum c_j U_j(x)` (Chebyshev polynomials of the second kind) at `N`
-/// points at once: [`clenshaw_recurrence`] over all of `c`, whose `b_0` is
-/// the sum for U (U_0 = 1, U_1 = 2x).
-fn clenshaw_u_lanes<const N: usize>(c: &[f64], x: [f64; N]) -> [f64; N] {
-    clenshaw_recurrence(c, &x).0
+/// `sum c_k T_k` and `sum d_j U_j` (Chebyshev polynomials of the second
+/// kind) at `N` points at once, for `d` one term shorter than `c` (the U
+/// series of c's derivative, `d_j = (j + 1) c_{j+1}`). The two Clenshaw
+/// recurrences take their steps side by side: for T each lane does what
+/// [`clenshaw_lanes`] does, for U the recurrence over all of `d`, whose
+/// `b_0` is the sum (U_0 = 1, U_1 = 2x).
+fn clenshaw_t_and_u_lanes<const N: usize>(
+    c: &[f64],
+    d: &[f64],
+    x: &[f64; N],
+) -> ([f64; N], [f64; N]) {
+    debug_assert_eq!(d.len() + 1, c.len().max(2));
+    let (mut b1, mut b2) = ([0.0; N], [0.0; N]);
+    let (mut u1, mut u2) = ([0.0; N], [0.0; N]);
+    for (&ck, &dk) in c[1..].iter().zip(d).rev() {
+        for l in 0..N {
+            let b0 = ck + 2.0 * x[l] * b1[l] - b2[l];
+            b2[l] = b1[l];
+            b1[l] = b0;
+            let u0 = dk + 2.0 * x[l] * u1[l] - u2[l];
+            u2[l] = u1[l];
+            u1[l] = u0;
+        }
+    }
+    (std::array::from_fn(|l| c[0] + x[l] * b1[l] - b2[l]), u1)
 }
 
 /// Targets of one leaf whose inverse series are summed together (or which
@@ -517,16 +537,15 @@ const LANES: usize = DEGREE - 1;
 
 /// Solves `integral(x) = target` for each of `targets` (each from its `x`,
 /// on the bracket [-1, 1]) to `tolerance` in distance, in lockstep: every
-/// lane takes [`Bracket::step`]'s steps, with the integral's derivative
-/// at the lanes from `slope`, and the lanes' Clenshaw recurrences run
-/// side by side ([`clenshaw_lanes`]) until every lane has finished. A lane
+/// lane takes [`Bracket::step`]'s steps, with the integral and its
+/// derivative at the lanes from `value_and_slope` (the lanes' Clenshaw
+/// recurrences side by side), until every lane has finished. A lane
 /// whose Newton step `d` leaves a residual of at most `curvature d^2 / 2`
 /// (Taylor's remainder, `curvature` bounding |integral''| on [-1, 1],
 /// [`curvature_bound`]) within the tolerance has finished without its
 /// distance summed again.
 fn solve_lanes<const N: usize>(
-    integral: &[f64],
-    slope: impl Fn(&[f64; N]) -> [f64; N],
+    value_and_slope: impl Fn(&[f64; N]) -> ([f64; N], [f64; N]),
     curvature: f64,
     targets: &[f64; N],
     x: &mut [f64; N],
@@ -534,16 +553,12 @@ fn solve_lanes<const N: usize>(
 ) {
     let mut state = [Bracket::new((-1.0, 1.0)); N];
     for _ in 0..100 {
-        // The distances first: once every lane is within the tolerance
-        // (after one step from the guesses, as a rule) the speeds are not
-        // needed.
-        let s = clenshaw_lanes(integral, *x);
+        let (s, v) = value_and_slope(x);
         let f: [f64; N] = std::array::from_fn(|l| s[l] - targets[l]);
         let finished = |l: usize| state[l].done || f[l].abs() <= tolerance;
         if (0..N).all(finished) {
             break;
         }
-        let v = slope(x);
         let mut running = false;
         for l in 0..N {
             if state[l].done {
@@ -567,15 +582,26 @@ fn solve_lanes<const N: usize>(
 /// `T_k''(1) = k^2 (k^2 - 1) / 3` (Markov's inequality for the second
 /// derivative, reached at the ends).
 fn curvature_bound(c: &[f64]) -> f64 {
+    debug_assert!(c.len() <= T_SECOND_AT_ONE.len());
     c.iter()
-        .enumerate()
+        .zip(&T_SECOND_AT_ONE)
         .skip(2)
-        .map(|(k, ck)| {
-            let k2 = (k * k) as f64;
-            ck.abs() * (k2 * (k2 - 1.0) / 3.0)
-        })
+        .map(|(ck, t)| ck.abs() * t)
         .sum()
 }
+
+/// `T_k''(1) = k^2 (k^2 - 1) / 3` for the terms of an integral series
+/// (`DEGREE + 2`): integers, exact in f64.
+const T_SECOND_AT_ONE: [f64; DEGREE + 2] = {
+    let mut t = [0.0; DEGREE + 2];
+    let mut k = 0;
+    while k < DEGREE + 2 {
+        let k2 = (k * k) as u64;
+        t[k] = (k2 * k2.saturating_sub(1) / 3) as f64;
+        k += 1;
+    }
+    t
+};
 
 /// A series at the Chebyshev–Lobatto points: `sum c_k cos(pi j k / DEGREE)`
 /// at point j, for `c` of up to `DEGREE + 1` terms (the transform
@@ -729,9 +755,12 @@ fn leaf_series(
     let targets: [f64; LANES] =
         std::array::from_fn(|l| 0.5 * (cos[DEGREE - 1 - l][1] + 1.0) * length);
     let mut x = LobattoInverse::new(&f, integral, half, cos).guesses(&targets);
-    let slope = |x: &[f64; LANES]| clenshaw_lanes(speed_c, *x).map(|v| half * v);
+    let eval = |x: &[f64; LANES]| {
+        let s = clenshaw_lanes(integral, *x);
+        (s, clenshaw_lanes(speed_c, *x).map(|v| half * v))
+    };
     let curvature = curvature_bound(integral);
-    solve_lanes(integral, slope, curvature, &targets, &mut x, 1e-15 * length);
+    solve_lanes(eval, curvature, &targets, &mut x, 1e-15 * length);
     let mut g = [0.0; DEGREE + 1];
     g[DEGREE] = -1.0;
     g[0] = 1.0;
@@ -1030,12 +1059,18 @@ impl ArcLengthTable {
                 let x = clenshaw_lanes(self.series(&leaf).1, into.map(|r| leaf.y_of(r)));
                 out.extend(x[..m].iter().map(|&x| leaf.t_of(x)));
             } else {
-                // As few lanes as hold the m targets.
+                // As few lanes as hold the m targets, in pairs (a vector
+                // register holds two).
+                let into = &into[..m];
                 match m {
-                    1..=4 => self.solve_into::<4>(&leaf, &into[..m], out),
-                    5..=8 => self.solve_into::<8>(&leaf, &into[..m], out),
-                    9..=12 => self.solve_into::<12>(&leaf, &into[..m], out),
-                    _ => self.solve_into::<BATCH>(&leaf, &into[..m], out),
+                    1..=2 => self.solve_into::<2>(&leaf, into, out),
+                    3..=4 => self.solve_into::<4>(&leaf, into, out),
+                    5..=6 => self.solve_into::<6>(&leaf, into, out),
+                    7..=8 => self.solve_into::<8>(&leaf, into, out),
+                    9..=10 => self.solve_into::<10>(&leaf, into, out),
+                    11..=12 => self.solve_into::<12>(&leaf, into, out),
+                    13..=14 => self.solve_into::<14>(&leaf, into, out),
+                    _ => self.solve_into::<BATCH>(&leaf, into, out),
                 }
             }
             k += m;
@@ -1100,16 +1135,9 @@ impl ArcLengthTable {
             *d = (j + 1) as f64 * integral[j + 1];
         }
         let derivative = &derivative[..(integral.len() - 1).max(1)];
-        let slope = |x: &[f64; N]| clenshaw_u_lanes(derivative, *x);
+        let eval = |x: &[f64; N]| clenshaw_t_and_u_lanes(integral, derivative, x);
         let curvature = curvature_bound(integral);
-        solve_lanes(
-            integral,
-            slope,
-            curvature,
-            targets,
-            &mut x,
-            1e-15 * leaf.length,
-        );
+        solve_lanes(eval, curvature, targets, &mut x, 1e-15 * leaf.length);
         x
     }
 }
@@ -1483,9 +1511,12 @@ mod tests {
             std::array::from_fn(|l| 0.5 * (cos[DEGREE - 1 - l][1] + 1.0) * length);
         let guesses = LobattoInverse::new(&f, integral, half, &cos).guesses(&targets);
         let mut x = guesses;
-        let slope = |x: &[f64; LANES]| clenshaw_lanes(speed_c, *x).map(|v| half * v);
+        let eval = |x: &[f64; LANES]| {
+            let s = clenshaw_lanes(integral, *x);
+            (s, clenshaw_lanes(speed_c, *x).map(|v| half * v))
+        };
         let curvature = curvature_bound(integral);
-        solve_lanes(integral, slope, curvature, &targets, &mut x, 1e-15 * length);
+        solve_lanes(eval, curvature, &targets, &mut x, 1e-15 * length);
         for l in 0..LANES {
             // The guess is a cubic through points 0.2 apart or less (in x):
             // within 1e-5 of the root, one Newton step from it.
