@@ -34,7 +34,7 @@
 use std::time::Instant;
 
 use super::sampling::SampleSet;
-use super::{Curve, Order, norm};
+use super::{Curve, Order, largest_magnitude, norm};
 
 /// Gauss–Legendre nodes on [-1, 1] (8 points, exact to degree 15).
 const NODES: [f64; 8] = [
@@ -746,41 +746,46 @@ fn leaf_series(
     let length: f64 = integral.iter().sum();
     let noise = rounding(speed_c, node_noise(scale, half));
     let smooth = converged(speed_c, noise);
-    if !(with_inverse && length > 0.0 && length.is_finite() && smooth) {
-        inverse.copy_from_slice(&f);
-        return (length, 0, smooth);
-    }
-    // The inverse at y_j = cos(pi j / n), lane l at j = n - 1 - l (from
-    // y = -1 up), every lane from its Hermite guess.
-    let targets: [f64; LANES] =
-        std::array::from_fn(|l| 0.5 * (cos[DEGREE - 1 - l][1] + 1.0) * length);
-    let mut x = LobattoInverse::new(&f, integral, half, cos).guesses(&targets);
-    let eval = |x: &[f64; LANES]| {
-        let s = clenshaw_lanes(integral, *x);
-        (s, clenshaw_lanes(speed_c, *x).map(|v| half * v))
+    let terms = 'inverse: {
+        if !(with_inverse && length > 0.0 && length.is_finite() && smooth) {
+            break 'inverse 0;
+        }
+        // The inverse at y_j = cos(pi j / n), lane l at j = n - 1 - l (from
+        // y = -1 up), every lane from its Hermite guess.
+        let targets: [f64; LANES] =
+            std::array::from_fn(|l| 0.5 * (cos[DEGREE - 1 - l][1] + 1.0) * length);
+        let mut x = LobattoInverse::new(&f, integral, half, cos).guesses(&targets);
+        let eval = |x: &[f64; LANES]| {
+            let s = clenshaw_lanes(integral, *x);
+            (s, clenshaw_lanes(speed_c, *x).map(|v| half * v))
+        };
+        let curvature = curvature_bound(integral);
+        solve_lanes(eval, curvature, &targets, &mut x, 1e-15 * length);
+        let mut g = [0.0; DEGREE + 1];
+        g[DEGREE] = -1.0;
+        g[0] = 1.0;
+        for (l, &xl) in x.iter().enumerate() {
+            g[DEGREE - 1 - l] = xl;
+        }
+        coefficients(&g, cos, inverse);
+        // The inverse's nodes are in the leaf's own variable, which nothing
+        // rounds; but it inverts the speed series, rounding's noise and all.
+        if !converged(inverse, noise) {
+            break 'inverse 0;
+        }
+        terms_that_count(inverse)
     };
-    let curvature = curvature_bound(integral);
-    solve_lanes(eval, curvature, &targets, &mut x, 1e-15 * length);
-    let mut g = [0.0; DEGREE + 1];
-    g[DEGREE] = -1.0;
-    g[0] = 1.0;
-    for (l, &xl) in x.iter().enumerate() {
-        g[DEGREE - 1 - l] = xl;
-    }
-    coefficients(&g, cos, inverse);
-    // The inverse's nodes are in the leaf's own variable, which nothing
-    // rounds; but it inverts the speed series, rounding's noise and all.
-    if !converged(inverse, noise) {
+    if terms == 0 {
+        // No inverse series: the leaf keeps its speeds instead.
         inverse.copy_from_slice(&f);
-        return (length, 0, true);
     }
-    (length, terms_that_count(inverse), true)
+    (length, terms, smooth)
 }
 
 /// How many of a series' terms count: up to its last above 1e-16 of its
 /// largest (the rest add less than rounding does), at least one.
 fn terms_that_count(c: &[f64]) -> usize {
-    let largest = c.iter().fold(0.0_f64, |m, c| m.max(c.abs()));
+    let largest = largest_magnitude(c);
     c.iter()
         .rposition(|c| c.abs() > 1e-16 * largest)
         .map_or(1, |k| k + 1)
@@ -791,7 +796,7 @@ fn terms_that_count(c: &[f64]) -> usize {
 /// speed, and its integral the length, to about that), plus `rounding`
 /// (relative, from [`rounding`]).
 fn converged(c: &[f64], rounding: f64) -> bool {
-    let largest = c.iter().fold(0.0_f64, |m, c| m.max(c.abs()));
+    let largest = largest_magnitude(c);
     c[DEGREE - 1].abs() + c[DEGREE].abs() <= (TOLERANCE + rounding) * largest
 }
 
@@ -805,7 +810,7 @@ fn converged(c: &[f64], rounding: f64) -> bool {
 /// and on one that is not (a cusp still unresolved) its slowly falling
 /// tail must not buy itself an allowance.
 fn rounding(speed_c: &[f64], node_noise: f64) -> f64 {
-    let largest = speed_c.iter().fold(0.0_f64, |m, c| m.max(c.abs()));
+    let largest = largest_magnitude(speed_c);
     let slope: f64 = (1..=DEGREE / 2)
         .map(|k| (k * k) as f64 * speed_c[k].abs())
         .sum();

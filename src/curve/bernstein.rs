@@ -4,7 +4,7 @@
 //! repeated linear interpolation evaluates and splits it stably at any degree,
 //! and the derivative is the degree-(n - 1) polynomial on `n (b_{k+1} - b_k)`.
 
-use super::{Curve, SegmentForm};
+use super::{Curve, SegmentForm, largest_magnitude};
 
 /// Value and first derivative of `b` at `u` by de Casteljau: the last two
 /// values of the triangle are the control values of the two halves' common
@@ -112,11 +112,6 @@ pub fn elevate(b: &[f64]) -> Vec<f64> {
             s * before + (1.0 - s) * here
         })
         .collect()
-}
-
-/// The largest absolute control value (0 for none).
-pub fn magnitude(b: &[f64]) -> f64 {
-    b.iter().fold(0.0, |m, x| m.max(x.abs()))
 }
 
 /// Where the local variable `u` of a segment's Bernstein pieces lies in t,
@@ -309,12 +304,13 @@ impl Piece {
         let n = self.points().max(1) as f64;
         let b = &self.control[d];
         match &self.weights {
-            None => (derivative(b), 4.0 * n * f64::EPSILON * magnitude(b)),
+            None => (derivative(b), 4.0 * n * f64::EPSILON * largest_magnitude(b)),
             Some(w) => {
                 let a: Vec<f64> = b.iter().zip(w).map(|(p, w)| p * w).collect();
                 let q = product(&derivative(&a), w);
                 let r = product(&a, &derivative(w));
-                let tolerance = 16.0 * n * f64::EPSILON * magnitude(&a) * magnitude(w);
+                let tolerance =
+                    16.0 * n * f64::EPSILON * largest_magnitude(&a) * largest_magnitude(w);
                 (q.iter().zip(&r).map(|(q, r)| q - r).collect(), tolerance)
             }
         }

@@ -60,7 +60,7 @@ impl LagrangeCurve {
             })
             .collect();
         // A common factor cancels in the barycentric quotient: keep them near 1.
-        let scale = weights.iter().fold(0.0_f64, |m, w| m.max(w.abs()));
+        let scale = super::largest_magnitude(&weights);
         if scale > 0.0 && scale.is_finite() {
             weights.iter_mut().for_each(|w| *w /= scale);
         }

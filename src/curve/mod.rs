@@ -255,8 +255,9 @@ pub fn norm(v: &[f64]) -> f64 {
     v.iter().map(|x| x * x).sum::<f64>().sqrt()
 }
 
-/// The largest `|x|` of `xs` (0 for none): the magnitude a run of
-/// parameters was computed at ([`Curve::evaluate_run_at_offsets`]).
+/// The largest `|x|` of `xs` (0 for none): a series' or a polygon's
+/// scale, or the magnitude a run of parameters was computed at
+/// ([`Curve::evaluate_run_at_offsets`]).
 pub fn largest_magnitude(xs: &[f64]) -> f64 {
     xs.iter().fold(0.0, |m: f64, x| m.max(x.abs()))
 }

@@ -30,7 +30,7 @@ use std::collections::BinaryHeap;
 
 use super::bernstein::{self, Clock, Piece};
 use super::roots::{self, Leaf, Stop, Work};
-use super::{Curve, Order, Point};
+use super::{Curve, Order, Point, largest_magnitude};
 
 /// The nearest point found.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -72,7 +72,7 @@ fn gradient(piece: &Piece, p: &Point) -> (Vec<f64>, f64) {
     let size = piece
         .control
         .iter()
-        .map(|r| bernstein::magnitude(r))
+        .map(|r| largest_magnitude(r))
         .fold(0.0, f64::max);
     let far = (0..dim).fold(0.0f64, |m, d| m.max(p[d].abs()));
     let mut g: Vec<f64> = Vec::new();
@@ -89,23 +89,23 @@ fn gradient(piece: &Piece, p: &Point) -> (Vec<f64>, f64) {
             for (d, row) in piece.control.iter().enumerate() {
                 let e: Vec<f64> = row.iter().map(|x| x - p[d]).collect();
                 let de = bernstein::derivative(row);
-                noise += bernstein::magnitude(&e) * 2.0 * n * eps * size
-                    + bernstein::magnitude(&de) * eps * (size + far);
+                noise += largest_magnitude(&e) * 2.0 * n * eps * size
+                    + largest_magnitude(&de) * eps * (size + far);
                 add(bernstein::product(&e, &de));
             }
         }
         Some(w) => {
             let dw = bernstein::derivative(w);
-            let sw = bernstein::magnitude(w);
+            let sw = largest_magnitude(w);
             for (d, row) in piece.control.iter().enumerate() {
                 let a: Vec<f64> = row.iter().zip(w).map(|(x, w)| x * w).collect();
                 let e: Vec<f64> = a.iter().zip(w).map(|(a, w)| a - p[d] * w).collect();
                 let q = bernstein::product(&bernstein::derivative(&a), w);
                 let r = bernstein::product(&a, &dw);
                 let num: Vec<f64> = q.iter().zip(&r).map(|(q, r)| q - r).collect();
-                let sa = bernstein::magnitude(&a);
-                noise += bernstein::magnitude(&e) * 4.0 * n * eps * sa * sw
-                    + bernstein::magnitude(&num) * eps * (sa + far * sw);
+                let sa = largest_magnitude(&a);
+                noise += largest_magnitude(&e) * 4.0 * n * eps * sa * sw
+                    + largest_magnitude(&num) * eps * (sa + far * sw);
                 add(bernstein::product(&e, &num));
             }
         }

@@ -40,7 +40,7 @@ pub enum RotationMethod {
 /// scale (tiny or near overflow: it is divided by its largest component
 /// first); `None` for zero or a non-finite component.
 pub fn unit_quaternion(xyzw: [f64; 4]) -> Option<DQuat> {
-    let largest = xyzw.iter().fold(0.0_f64, |m, c| m.max(c.abs()));
+    let largest = super::largest_magnitude(&xyzw);
     if !(largest > 0.0 && largest.is_finite()) {
         return None;
     }
