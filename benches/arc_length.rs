@@ -10,7 +10,8 @@ use std::time::{Duration, Instant};
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use inbetween::api::SampleRequest;
-use inbetween::compute::{Deadline, Limits, sample};
+use inbetween::compute::sample;
+use inbetween::limits::{Deadline, Limits};
 use serde_json::json;
 
 /// The service's allocator (`src/main.rs`), as in the service.

@@ -25,10 +25,10 @@ use std::time::Instant;
 
 use common::{deadline, plan};
 use inbetween::api::SampleRequest;
-use inbetween::compute::Limits;
 use inbetween::http::pieces::{RowPieces, SampleJson, SampleRows};
 use inbetween::http::represent::Representation;
 use inbetween::http::stream::Pieces;
+use inbetween::limits::Limits;
 use serde_json::json;
 
 #[global_allocator]

@@ -1,5 +1,7 @@
 //! inbetween: a keyframe interpolation service.
 //!
+//! - [`error`], [`limits`]: the domain's errors and a request's limits, shared
+//!   by every layer.
 //! - [`curve`]: the mathematics, usable without a server.
 //! - [`api`]: the JSON wire types.
 //! - [`method`]: every interpolation method, one file each, and their registry.
@@ -18,6 +20,7 @@ pub mod config;
 pub mod curve;
 pub mod error;
 pub mod http;
+pub mod limits;
 pub mod log_writer;
 pub mod method;
 pub mod openapi;

@@ -6,8 +6,9 @@ mod common;
 
 use common::start;
 use inbetween::api::{SampleRequest, parse};
-use inbetween::compute::{self, Deadline, Limits};
+use inbetween::compute;
 use inbetween::http::handlers::sample_json;
+use inbetween::limits::{Deadline, Limits};
 use serde_json::{Value, json};
 use std::time::{Duration, Instant};
 

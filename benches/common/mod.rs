@@ -5,7 +5,8 @@
 use std::time::{Duration, Instant};
 
 use inbetween::api::{SampleRequest, parse};
-use inbetween::compute::{Deadline, Limits, SamplePlan};
+use inbetween::compute::SamplePlan;
+use inbetween::limits::{Deadline, Limits};
 use serde_json::json;
 
 /// The yardstick's keys and method with `samples` samples.

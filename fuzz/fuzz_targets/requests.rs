@@ -9,7 +9,8 @@
 use std::time::{Duration, Instant};
 
 use inbetween::api::{CameraRequest, CoefficientsRequest, EasingRequest, SampleRequest, parse};
-use inbetween::compute::{self, Deadline, Limits};
+use inbetween::compute;
+use inbetween::limits::{Deadline, Limits};
 use libfuzzer_sys::fuzz_target;
 
 fn finite(xs: &[f64]) {
@@ -42,8 +43,10 @@ fuzz_target!(|body: &[u8]| {
         }
     }
     if let Ok(req) = parse::from_slice_limited::<CameraRequest>(body, limits.max_keyframes) {
-        if let Ok(path) = compute::camera::camera_path(req, &limits, deadline) {
-            for f in &path.frames {
+        let plan = compute::camera::CameraPlan::new(req, &limits, deadline);
+        let mut cursors = compute::camera::CameraCursors::default();
+        if let Ok(frames) = plan.and_then(|p| p.chunk(0..p.len(), &mut cursors, deadline.at)) {
+            for f in &frames {
                 finite(&f.position);
                 finite(&f.orientation);
                 finite(&[f.fov, f.t]);

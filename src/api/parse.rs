@@ -1,13 +1,136 @@
 //! JSON parsing that reports where it failed, as a JSON Pointer, in words a
 //! client understands, and that reads request objects only as objects.
 
+use std::cell::Cell;
+use std::fmt;
 use std::marker::PhantomData;
 
-use serde::de::{DeserializeOwned, DeserializeSeed, Deserializer, Visitor};
+use serde::de::{self, DeserializeOwned, DeserializeSeed, Deserializer, SeqAccess, Visitor};
 use serde::{Deserialize, forward_to_deserialize_any};
 use serde_json::Value;
 
 use crate::error::{Error, push_token};
+
+thread_local! {
+    /// The most keyframes a request parsed on this thread may carry.
+    static KEYFRAME_LIMIT: Cell<usize> = const { Cell::new(usize::MAX) };
+}
+
+/// Starts the message of the error a keyframe list over the limit raises.
+const KEYFRAME_LIMIT_MARKER: &str = "keyframe limit exceeded";
+
+/// Runs `parse` with keyframe lists cut off after `limit` items, so that an
+/// oversized list is refused while it is read, not after it is in memory.
+fn with_keyframe_limit<T>(limit: usize, parse: impl FnOnce() -> T) -> T {
+    let before = KEYFRAME_LIMIT.replace(limit);
+    let out = parse();
+    KEYFRAME_LIMIT.set(before);
+    out
+}
+
+/// Reads a keyframe list, failing as soon as it passes the thread's limit.
+pub fn bounded_keyframes<'de, D, T>(deserializer: D) -> Result<Vec<T>, D::Error>
+where
+    D: Deserializer<'de>,
+    T: Deserialize<'de>,
+{
+    struct Bounded<T>(PhantomData<T>);
+    impl<'de, T: Deserialize<'de>> Visitor<'de> for Bounded<T> {
+        type Value = Vec<T>;
+
+        fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+            f.write_str("an array of keyframes")
+        }
+
+        fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<Vec<T>, A::Error> {
+            let limit = KEYFRAME_LIMIT.get();
+            // serde_json gives no length hint; growing a Vec of keyframes
+            // (hundreds of bytes each) from empty copied them five times
+            // for 40 keys, 6% of a small request's instructions. The first
+            // allocation holds 32 KiB of them (within the limit).
+            let first = (32 * 1024 / std::mem::size_of::<T>().max(1)).clamp(1, limit.max(1));
+            let mut out = Vec::with_capacity(seq.size_hint().unwrap_or(first).min(4096));
+            while let Some(key) = seq.next_element_seed(ObjectSeed(PhantomData))? {
+                if out.len() == limit {
+                    return Err(de::Error::custom(format!(
+                        "{KEYFRAME_LIMIT_MARKER}: more than {limit} keyframes"
+                    )));
+                }
+                out.push(key);
+            }
+            Ok(out)
+        }
+    }
+    deserializer.deserialize_seq(Bounded(PhantomData))
+}
+
+/// Starts the message of the error a query list over the limit raises.
+pub const QUERY_LIMIT_MARKER: &str = "query limit exceeded";
+
+/// An optional field that is present: `null` is refused like any other
+/// value of the wrong type (use with `#[serde(default)]`).
+pub fn present<'de, D, T>(deserializer: D) -> Result<Option<T>, D::Error>
+where
+    D: Deserializer<'de>,
+    T: Deserialize<'de>,
+{
+    T::deserialize(deserializer).map(Some)
+}
+
+/// A non-negative integer field. As in JSON Schema, a number with no
+/// fractional part is an integer (`3.0` is 3); a fraction or a negative is
+/// refused. An integer past u64 counts as u64::MAX (a count that large is
+/// refused by its limit, with the limit's status); past a narrower type's
+/// range it is refused.
+pub fn integer<'de, D, T>(deserializer: D) -> Result<T, D::Error>
+where
+    D: Deserializer<'de>,
+    T: TryFrom<u64>,
+{
+    struct Integer<T>(PhantomData<T>);
+    impl<T: TryFrom<u64>> Visitor<'_> for Integer<T> {
+        type Value = T;
+
+        fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+            f.write_str("a non-negative integer")
+        }
+
+        fn visit_u64<E: de::Error>(self, n: u64) -> Result<T, E> {
+            T::try_from(n).map_err(|_| {
+                E::invalid_value(
+                    de::Unexpected::Unsigned(n),
+                    &"a smaller non-negative integer",
+                )
+            })
+        }
+
+        fn visit_i64<E: de::Error>(self, n: i64) -> Result<T, E> {
+            match u64::try_from(n) {
+                Ok(n) => self.visit_u64(n),
+                Err(_) => Err(E::invalid_value(de::Unexpected::Signed(n), &self)),
+            }
+        }
+
+        fn visit_f64<E: de::Error>(self, x: f64) -> Result<T, E> {
+            if x >= 0.0 && x.fract() == 0.0 {
+                // `as` saturates at u64::MAX.
+                self.visit_u64(x as u64)
+            } else {
+                Err(E::invalid_value(de::Unexpected::Float(x), &self))
+            }
+        }
+    }
+    deserializer.deserialize_any(Integer(PhantomData))
+}
+
+/// [`integer`] for an optional field (with `#[serde(default)]`).
+pub fn present_integer<'de, D, T>(deserializer: D) -> Result<Option<T>, D::Error>
+where
+    D: Deserializer<'de>,
+    T: TryFrom<u64>,
+{
+    integer(deserializer).map(Some)
+}
 
 /// A deserializer that reads a struct only from a JSON object. serde's
 /// derived structs also accept an array of their fields in order, which a
@@ -94,7 +217,7 @@ pub fn from_slice_limited<T: DeserializeOwned>(
     body: &[u8],
     max_keyframes: usize,
 ) -> Result<T, Error> {
-    super::request::with_keyframe_limit(max_keyframes, || from_slice(body))
+    with_keyframe_limit(max_keyframes, || from_slice(body))
 }
 
 /// Parses a JSON text found at `prefix` of the body (e.g. `/params`).
@@ -174,8 +297,8 @@ fn to_error(e: serde_path_to_error::Error<serde_json::Error>, prefix: &str) -> E
         }
     }
     for (marker, at) in [
-        (super::request::KEYFRAME_LIMIT_MARKER, "/keyframes"),
-        (super::request::QUERY_LIMIT_MARKER, "/queries"),
+        (KEYFRAME_LIMIT_MARKER, "/keyframes"),
+        (QUERY_LIMIT_MARKER, "/queries"),
     ] {
         if message.starts_with(marker) {
             return Error::TooLarge {

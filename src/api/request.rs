@@ -6,9 +6,7 @@
 //! parser. Optional fields are `Option`s that refuse an explicit `null`
 //! ([`present`]): absent means the default, and `null` is not a number.
 
-use std::cell::Cell;
 use std::fmt;
-use std::marker::PhantomData;
 
 use schemars::JsonSchema;
 use serde::de::{self, Deserializer, SeqAccess, Visitor};
@@ -16,129 +14,15 @@ use serde::{Deserialize, Serialize};
 use serde_json::value::RawValue;
 
 use super::animation::{KeyEasing, KeyHandle, KeyHandleType, KeyInterpolation};
-use super::parse::{ObjectSeed, present_object};
+use super::easing::EasingSpec;
+use super::gltf::GltfOptions;
+use super::parse::{
+    QUERY_LIMIT_MARKER, bounded_keyframes, integer, present, present_integer, present_object,
+};
 use super::vector::Vector;
 use crate::curve::Variable;
 use crate::curve::rotation::RotationMethod;
 use crate::curve::sampling::Extrapolate;
-
-thread_local! {
-    /// The most keyframes a request parsed on this thread may carry.
-    static KEYFRAME_LIMIT: Cell<usize> = const { Cell::new(usize::MAX) };
-}
-
-/// Starts the message of the error a keyframe list over the limit raises.
-pub const KEYFRAME_LIMIT_MARKER: &str = "keyframe limit exceeded";
-
-/// Runs `parse` with keyframe lists cut off after `limit` items, so that an
-/// oversized list is refused while it is read, not after it is in memory.
-pub fn with_keyframe_limit<T>(limit: usize, parse: impl FnOnce() -> T) -> T {
-    let before = KEYFRAME_LIMIT.replace(limit);
-    let out = parse();
-    KEYFRAME_LIMIT.set(before);
-    out
-}
-
-/// Reads a keyframe list, failing as soon as it passes the thread's limit.
-fn bounded_keyframes<'de, D, T>(deserializer: D) -> Result<Vec<T>, D::Error>
-where
-    D: Deserializer<'de>,
-    T: Deserialize<'de>,
-{
-    struct Bounded<T>(PhantomData<T>);
-    impl<'de, T: Deserialize<'de>> Visitor<'de> for Bounded<T> {
-        type Value = Vec<T>;
-
-        fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
-            f.write_str("an array of keyframes")
-        }
-
-        fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<Vec<T>, A::Error> {
-            let limit = KEYFRAME_LIMIT.get();
-            // serde_json gives no length hint; growing a Vec of keyframes
-            // (hundreds of bytes each) from empty copied them five times
-            // for 40 keys, 6% of a small request's instructions. The first
-            // allocation holds 32 KiB of them (within the limit).
-            let first = (32 * 1024 / std::mem::size_of::<T>().max(1)).clamp(1, limit.max(1));
-            let mut out = Vec::with_capacity(seq.size_hint().unwrap_or(first).min(4096));
-            while let Some(key) = seq.next_element_seed(ObjectSeed(PhantomData))? {
-                if out.len() == limit {
-                    return Err(de::Error::custom(format!(
-                        "{KEYFRAME_LIMIT_MARKER}: more than {limit} keyframes"
-                    )));
-                }
-                out.push(key);
-            }
-            Ok(out)
-        }
-    }
-    deserializer.deserialize_seq(Bounded(PhantomData))
-}
-
-/// An optional field that is present: `null` is refused like any other
-/// value of the wrong type (use with `#[serde(default)]`).
-pub fn present<'de, D, T>(deserializer: D) -> Result<Option<T>, D::Error>
-where
-    D: Deserializer<'de>,
-    T: Deserialize<'de>,
-{
-    T::deserialize(deserializer).map(Some)
-}
-
-/// A non-negative integer field. As in JSON Schema, a number with no
-/// fractional part is an integer (`3.0` is 3); a fraction or a negative is
-/// refused. An integer past u64 counts as u64::MAX (a count that large is
-/// refused by its limit, with the limit's status); past a narrower type's
-/// range it is refused.
-pub fn integer<'de, D, T>(deserializer: D) -> Result<T, D::Error>
-where
-    D: Deserializer<'de>,
-    T: TryFrom<u64>,
-{
-    struct Integer<T>(PhantomData<T>);
-    impl<T: TryFrom<u64>> Visitor<'_> for Integer<T> {
-        type Value = T;
-
-        fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
-            f.write_str("a non-negative integer")
-        }
-
-        fn visit_u64<E: de::Error>(self, n: u64) -> Result<T, E> {
-            T::try_from(n).map_err(|_| {
-                E::invalid_value(
-                    de::Unexpected::Unsigned(n),
-                    &"a smaller non-negative integer",
-                )
-            })
-        }
-
-        fn visit_i64<E: de::Error>(self, n: i64) -> Result<T, E> {
-            match u64::try_from(n) {
-                Ok(n) => self.visit_u64(n),
-                Err(_) => Err(E::invalid_value(de::Unexpected::Signed(n), &self)),
-            }
-        }
-
-        fn visit_f64<E: de::Error>(self, x: f64) -> Result<T, E> {
-            if x >= 0.0 && x.fract() == 0.0 {
-                // `as` saturates at u64::MAX.
-                self.visit_u64(x as u64)
-            } else {
-                Err(E::invalid_value(de::Unexpected::Float(x), &self))
-            }
-        }
-    }
-    deserializer.deserialize_any(Integer(PhantomData))
-}
-
-/// [`integer`] for an optional field (with `#[serde(default)]`).
-pub fn present_integer<'de, D, T>(deserializer: D) -> Result<Option<T>, D::Error>
-where
-    D: Deserializer<'de>,
-    T: TryFrom<u64>,
-{
-    integer(deserializer).map(Some)
-}
 
 /// Declares a keyframe type: its own fields, then the fields every curve key
 /// may carry (tangents, handles, tcb), defined here once. serde's `flatten`
@@ -462,21 +346,6 @@ pub struct Transform {
     pub matrix: Option<Vec<Vec<f64>>>,
 }
 
-/// An easing as it arrives: a name, `{"cubic_bezier": [..]}` or
-/// `{"steps": {..}}`; read by `compute::timing`, which gives precise errors.
-#[derive(Debug, Clone, Deserialize)]
-pub struct EasingSpec(pub serde_json::Value);
-
-impl JsonSchema for EasingSpec {
-    fn schema_name() -> std::borrow::Cow<'static, str> {
-        "Easing".into()
-    }
-
-    fn json_schema(_: &mut schemars::SchemaGenerator) -> schemars::Schema {
-        crate::compute::timing::easing_schema()
-    }
-}
-
 curve_request! {
     /// Body of `POST /v1/sample`.
     pub struct SampleRequest {
@@ -523,41 +392,6 @@ curve_request! {
     }
 }
 
-/// How a glTF answer (`Accept: model/gltf+json` or `model/gltf-binary`) is
-/// made. The curve animates one node: a `translation` channel (and on
-/// `/v1/camera-path` a `rotation` channel, a perspective camera and its
-/// `yfov` through `KHR_animation_pointer`).
-#[derive(Debug, Clone, Default, Deserialize, JsonSchema)]
-#[serde(deny_unknown_fields, expecting = "a gltf object")]
-pub struct GltfOptions {
-    /// The node's name (default `curve`, or `camera` for a camera path).
-    #[serde(default, deserialize_with = "present")]
-    #[schemars(length(max = 256))]
-    pub node: Option<String>,
-    /// The animation's name (default `inbetween`).
-    #[serde(default, deserialize_with = "present")]
-    #[schemars(length(max = 256))]
-    pub animation: Option<String>,
-    /// Bake every channel at the samples (`LINEAR`), even where an exact
-    /// sampler exists: for importers that ignore `CUBICSPLINE` tangents
-    /// (Blender 3.4's).
-    #[serde(default)]
-    pub bake: bool,
-    /// Camera paths: the perspective camera's aspect ratio (width / height;
-    /// absent: the viewport's).
-    #[serde(default, deserialize_with = "present")]
-    #[schemars(extend("exclusiveMinimum" = 0))]
-    pub aspect_ratio: Option<f64>,
-    /// Camera paths: the near plane distance (default 0.1).
-    #[serde(default, deserialize_with = "present")]
-    #[schemars(extend("exclusiveMinimum" = 0))]
-    pub znear: Option<f64>,
-    /// Camera paths: the far plane distance, > znear (absent: infinite).
-    #[serde(default, deserialize_with = "present")]
-    #[schemars(extend("exclusiveMinimum" = 0))]
-    pub zfar: Option<f64>,
-}
-
 curve_request! {
     /// Body of `POST /v1/coefficients`.
     pub struct CoefficientsRequest {
@@ -570,9 +404,6 @@ curve_request! {
 
 /// The most queries one `/v1/query` request may ask.
 pub const MAX_QUERIES: usize = 1000;
-
-/// Starts the message of the error a query list over the limit raises.
-pub const QUERY_LIMIT_MARKER: &str = "query limit exceeded";
 
 /// Reads a query list, failing as soon as it passes [`MAX_QUERIES`].
 fn bounded_queries<'de, D: Deserializer<'de>>(deserializer: D) -> Result<Vec<Query>, D::Error> {

@@ -95,17 +95,6 @@ pub struct CameraFrame {
     pub fov: f64,
 }
 
-/// Body of a `/v1/camera-path` answer.
-#[derive(Debug, Serialize)]
-pub struct CameraResponse {
-    pub fps: f64,
-    pub count: usize,
-    /// `follow` on a closed path: the frame's twist at the seam, radians.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub twist_at_seam: Option<f64>,
-    pub frames: Vec<CameraFrame>,
-}
-
 /// Body of a `/v1/query` answer.
 #[derive(Debug, Serialize)]
 pub struct QueryResponse<'a> {

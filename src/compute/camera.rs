@@ -7,8 +7,8 @@ use glam::{DMat3, DQuat, DVec3};
 use serde_json::value::RawValue;
 
 use crate::api::{
-    CameraFrame, CameraKeyframe, CameraOrientation, CameraRequest, FovInterpolation, Keyframe,
-    RawParams, SampleRequest, Samples, Vector,
+    CameraFrame, CameraKeyframe, CameraOrientation, CameraRequest, FovInterpolation, GltfOptions,
+    Keyframe, RawParams, SampleRequest, Samples, Vector,
 };
 use crate::curve::rig::{RigError, RotationMinimizingFrames, jet_at};
 use crate::curve::rotation::{OrientationTrack, unit_quaternion};
@@ -21,19 +21,12 @@ use crate::curve::sampling::{self, Extrapolate, SegmentCursor};
 use crate::curve::{Curve, Order};
 
 use super::plan::{Cursors, SamplePlan};
-use super::{Deadline, Limits};
+use crate::limits::{Deadline, Limits};
 
 /// The default vertical field of view, degrees (three.js's PerspectiveCamera).
 pub const DEFAULT_FOV: f64 = 50.0;
 /// The default frame rate.
 pub const DEFAULT_FPS: f64 = 24.0;
-
-/// The frames of a camera flight.
-#[derive(Debug)]
-pub struct CameraPath {
-    pub fps: f64,
-    pub frames: Vec<CameraFrame>,
-}
 
 fn vec3(v: &Vector, pointer: String) -> Result<DVec3, Error> {
     if v.len != 3 || v.scalar {
@@ -206,7 +199,8 @@ impl CameraPlan {
         }
         let up = (up / largest).normalize();
         rig_options_apply(&req)?;
-        super::gltf::check_options(req.gltf.as_ref())?;
+        let gltf = req.gltf.clone().unwrap_or_default();
+        gltf.check()?;
         let mut times = Vec::with_capacity(n);
         let mut quats = Vec::with_capacity(n);
         for (i, key) in req.keyframes.iter().enumerate() {
@@ -529,6 +523,7 @@ impl CameraPlan {
             fov,
             aim,
             roll,
+            gltf,
         })
     }
 }
@@ -704,6 +699,8 @@ pub struct CameraPlan {
     aim: Aim,
     /// Key roll over time, on top of a rig (`follow`, `target`).
     roll: Option<Box<dyn Curve>>,
+    /// The request's glTF options, checked.
+    gltf: GltfOptions,
 }
 
 /// Where a sweep over frames is.
@@ -714,6 +711,11 @@ pub struct CameraCursors {
 }
 
 impl CameraPlan {
+    /// The request's glTF options, checked.
+    pub fn gltf(&self) -> &GltfOptions {
+        &self.gltf
+    }
+
     /// The positions' plan (its curve, and when each frame is shown).
     pub fn position(&self) -> &SamplePlan {
         &self.position
@@ -849,19 +851,4 @@ impl CameraPlan {
             })
             .collect()
     }
-}
-
-/// Serves `/v1/camera-path` in one go.
-pub fn camera_path(
-    req: CameraRequest,
-    limits: &Limits,
-    deadline: Deadline,
-) -> Result<CameraPath, Error> {
-    let plan = CameraPlan::new(req, limits, deadline)?;
-    let mut cursors = CameraCursors::default();
-    let frames = plan.chunk(0..plan.len(), &mut cursors, deadline.at)?;
-    Ok(CameraPath {
-        fps: plan.fps,
-        frames,
-    })
 }

@@ -15,7 +15,7 @@
 use glam::DQuat;
 use serde_json::{Value, json};
 
-use crate::api::GltfOptions;
+use crate::api::gltf::DEFAULT_ZNEAR;
 use crate::curve::Curve;
 use crate::curve::keyed::{KeyedTrack, TrackInterpolation, keyed};
 use crate::curve::rotation::RotationMethod;
@@ -265,60 +265,14 @@ fn document(
     }
 }
 
-/// The camera's near plane when the request gives none.
-pub const DEFAULT_ZNEAR: f64 = 0.1;
-/// The longest name echoed into a document.
-const MAX_NAME: usize = 256;
-
-/// Refuses `gltf` options out of their range, whatever representation the
-/// request asks for (the schema says so for every answer).
-pub fn check_options(options: Option<&GltfOptions>) -> Result<(), Error> {
-    let Some(options) = options else {
-        return Ok(());
-    };
-    for (name, pointer) in [
-        (&options.node, "/gltf/node"),
-        (&options.animation, "/gltf/animation"),
-    ] {
-        if name.as_ref().is_some_and(|n| n.chars().count() > MAX_NAME) {
-            return Err(Error::unprocessable(
-                pointer,
-                format!("a glTF name here is at most {MAX_NAME} characters"),
-            ));
-        }
-    }
-    for (value, pointer) in [
-        (options.znear, "/gltf/znear"),
-        (options.zfar, "/gltf/zfar"),
-        (options.aspect_ratio, "/gltf/aspect_ratio"),
-    ] {
-        if let Some(v) = value.filter(|&v| v <= 0.0) {
-            return Err(Error::unprocessable(
-                pointer,
-                format!("must be greater than 0, got {v:?}"),
-            ));
-        }
-    }
-    let znear = options.znear.unwrap_or(DEFAULT_ZNEAR);
-    if let Some(zfar) = options.zfar.filter(|&f| f <= znear) {
-        return Err(Error::unprocessable(
-            "/gltf/zfar",
-            format!("zfar must be greater than znear ({znear:?}), got {zfar:?}"),
-        ));
-    }
-    Ok(())
-}
-
-/// A name from the request (checked by [`check_options`]) or the default.
+/// A name from the request (checked by [`GltfOptions::check`]) or the default.
 fn name(given: Option<&String>, default: &str) -> String {
     given.cloned().unwrap_or_else(|| default.to_string())
 }
 
 /// A 3-D curve as a node with a `translation` channel.
-pub fn sample_asset(plan: &SamplePlan, options: Option<&GltfOptions>) -> Result<GltfAsset, Error> {
-    check_options(options)?;
-    let default = GltfOptions::default();
-    let options = options.unwrap_or(&default);
+pub fn sample_asset(plan: &SamplePlan) -> Result<GltfAsset, Error> {
+    let options = plan.gltf();
     let curve = plan.curve.as_ref();
     let channel = match exact_track(curve, plan, options.bake) {
         Some(track) => keyed_channel(Target::Node("translation"), &track, 3, 1.0)?,
@@ -350,14 +304,8 @@ pub fn sample_asset(plan: &SamplePlan, options: Option<&GltfOptions>) -> Result<
 
 /// A camera path as a node with a perspective camera, `translation` and
 /// `rotation` channels, and the fov on `/cameras/0/perspective/yfov`.
-pub fn camera_asset(
-    plan: &CameraPlan,
-    options: Option<&GltfOptions>,
-    deadline: std::time::Instant,
-) -> Result<GltfAsset, Error> {
-    let default = GltfOptions::default();
-    let options = options.unwrap_or(&default);
-    check_options(Some(options))?;
+pub fn camera_asset(plan: &CameraPlan, deadline: std::time::Instant) -> Result<GltfAsset, Error> {
+    let options = plan.gltf();
     let znear = options.znear.unwrap_or(DEFAULT_ZNEAR);
     let position = plan.position();
     let in_time = !options.bake && position.in_time();

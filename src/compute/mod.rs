@@ -2,49 +2,26 @@
 //! report its pieces. Every failure is an [`Error`] with a pointer.
 
 pub mod camera;
+pub mod catalogue;
 pub mod gltf;
 pub mod plan;
 pub mod query;
 pub mod timing;
 pub mod transform;
 
-use std::time::Instant;
-
 use crate::api::{Basis, CoefficientsRequest, CurveSpec, SampleRequest, SegmentOut};
 use crate::curve::sampling::{Extrapolate, SampleSet};
 use crate::curve::transform::{Affine, Transformed};
 use crate::curve::{SegmentForm, Variable};
 use crate::error::Error;
+use crate::limits::{Deadline, Limits};
 use crate::method::{self, Built, Context};
 pub use plan::SamplePlan;
-
-/// Limits on what one request may ask for.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct Limits {
-    pub max_keyframes: usize,
-    pub max_samples: usize,
-}
-
-impl Default for Limits {
-    fn default() -> Self {
-        Self {
-            max_keyframes: 100_000,
-            max_samples: 1_000_000,
-        }
-    }
-}
 
 /// The sample count when the request gives no `samples`.
 pub const DEFAULT_COUNT: u64 = 100;
 /// The frame rate when `samples` has a `duration` but no `fps`.
 pub const DEFAULT_FPS: f64 = 24.0;
-
-/// When a computation must give up, and the limit to report then.
-#[derive(Debug, Clone, Copy)]
-pub struct Deadline {
-    pub at: Instant,
-    pub limit_ms: u64,
-}
 
 /// A sampled curve, ready to be written in any representation.
 #[derive(Debug)]

@@ -5,14 +5,15 @@
 use std::ops::Range;
 use std::time::Instant;
 
-use crate::api::{Parameterization, SampleRequest, Samples};
+use crate::api::{GltfOptions, Parameterization, SampleRequest, Samples};
 use crate::curve::arc_length::{ArcLengthError, ArcLengthTable, piece_length};
 use crate::curve::easing::Easing;
 use crate::curve::sampling::{self, EvaluateError, Extrapolate, Grid, SampleSet, SegmentCursor};
 use crate::curve::{Curve, Order, Point};
 use crate::error::Error;
 
-use super::{DEFAULT_COUNT, DEFAULT_FPS, Deadline, Limits, Sampled, build, timing};
+use super::{DEFAULT_COUNT, DEFAULT_FPS, Sampled, build};
+use crate::limits::{Deadline, Limits};
 
 /// How many parameters are computed between two looks at the clock.
 const CLOCK_STRIDE: usize = 64;
@@ -94,6 +95,8 @@ pub struct SamplePlan {
     clock_scale: f64,
     /// The frame rate of an fps grid.
     fps: Option<f64>,
+    /// The request's glTF options, checked.
+    gltf: GltfOptions,
 }
 
 /// Where a sweep is, carried from one chunk to the next.
@@ -121,12 +124,13 @@ impl SamplePlan {
     /// [`SamplePlan::new`], with the parameter range that control points
     /// span when their params give none (default [0, 1]).
     pub fn with_domain(
-        req: SampleRequest,
+        mut req: SampleRequest,
         limits: &Limits,
         deadline: Deadline,
         default_domain: Option<[f64; 2]>,
     ) -> Result<Self, Error> {
-        super::gltf::check_options(req.gltf.as_ref())?;
+        let gltf = req.gltf.take().unwrap_or_default();
+        gltf.check()?;
         let (method, built, map) = build(req.curve(), limits, default_domain, req.extrapolate)?;
         let keys = req
             .keyframes
@@ -153,7 +157,7 @@ impl SamplePlan {
         let easing = req
             .easing
             .as_ref()
-            .map(|e| timing::parse_easing(&e.0, "/easing"))
+            .map(|e| e.easing("/easing"))
             .transpose()?;
         if spec.t.is_some() && by_distance {
             return Err(Error::unprocessable(
@@ -229,6 +233,7 @@ impl SamplePlan {
             deadline,
             clock_scale,
             fps: fps_mode.then(|| spec.fps.unwrap_or(DEFAULT_FPS)),
+            gltf,
         };
         // Refuse out-of-domain samples before anything is produced.
         if plan.extrapolate == Extrapolate::Error && !plan.by_distance {
@@ -350,6 +355,11 @@ impl SamplePlan {
     /// The frame rate, when the samples are an fps grid.
     pub fn fps(&self) -> Option<f64> {
         self.fps
+    }
+
+    /// The request's glTF options, checked.
+    pub fn gltf(&self) -> &GltfOptions {
+        &self.gltf
     }
 
     /// How samples outside the domain are taken.

@@ -20,7 +20,8 @@ use crate::curve::sampling::{Extrapolate, count_grid, snap_to_ends};
 use crate::curve::{Curve, MAX_DIM, Order, Point, SegmentForm, WORK_BUDGET};
 use crate::error::Error;
 
-use super::{Deadline, Limits, build, plan};
+use super::{build, plan};
+use crate::limits::{Deadline, Limits};
 
 /// The most control points whose 3-D hull one request may ask for.
 pub const MAX_HULL_POINTS_3D: usize = 200_000;

@@ -94,7 +94,7 @@ async fn admit(
     state: &AppState,
     body: &[u8],
     mut charges: Vec<admission::Charge>,
-    deadline: crate::compute::Deadline,
+    deadline: crate::limits::Deadline,
 ) -> Result<Hold, Error> {
     let slot = state.admission.slot(deadline.at).await?;
     charges.push(
@@ -111,7 +111,7 @@ async fn admit(
 async fn respond<P: Pieces>(
     state: &AppState,
     hold: Hold,
-    deadline: crate::compute::Deadline,
+    deadline: crate::limits::Deadline,
     build: impl FnOnce(&MemoryBudgetRef) -> Result<(Head, P), Error> + Send + 'static,
 ) -> Result<Response, Error> {
     let memory = state.admission.memory().clone();
@@ -236,11 +236,10 @@ const INLINE_WORK: f64 = 3e5;
 fn sample_pieces(
     req: SampleRequest,
     representation: Representation,
-    limits: &crate::compute::Limits,
-    deadline: crate::compute::Deadline,
+    limits: &crate::limits::Limits,
+    deadline: crate::limits::Deadline,
     memory: &MemoryBudgetRef,
 ) -> Result<(Head, Box<dyn Pieces>, Estimate), Error> {
-    let mut plan_gltf = req.gltf.clone();
     let plan = SamplePlan::new(req, limits, deadline)?;
     let n = plan.len();
     let dim = plan.curve.dimension();
@@ -282,9 +281,7 @@ fn sample_pieces(
             }
             // Built whole: the samples (or keys), their f32 copy, base64.
             memory.charge(n.saturating_mul(8 * numbers + 64))?;
-            let options = plan_gltf.take();
-            let (head, body) =
-                gltf_answer(gltf::sample_asset(&plan, options.as_ref())?, representation);
+            let (head, body) = gltf_answer(gltf::sample_asset(&plan)?, representation);
             Ok((head, Box::new(body), estimate))
         }
         Representation::Svg => {
@@ -459,7 +456,7 @@ pub async fn easing(
         let req: crate::api::EasingRequest =
             parse::from_slice_limited(&body, limits.max_keyframes)?;
         // The request's shape is checked before its size is charged.
-        compute::timing::parse_easing(&req.easing.0, "/easing")?;
+        req.easing.easing("/easing")?;
         let count = req.count.unwrap_or(compute::timing::DEFAULT_EASING_COUNT) as usize;
         memory.charge(count.min(limits.max_samples).saturating_mul(64))?;
         let (x, y) = compute::timing::easing_samples(&req, &limits)?;
@@ -487,13 +484,12 @@ pub async fn camera_path(
     let limits = state.config.limits();
     respond(&state, hold, deadline, move |memory| {
         let req: CameraRequest = parse::from_slice_limited(&body, limits.max_keyframes)?;
-        let options = req.gltf.clone();
         let plan = CameraPlan::new(req, &limits, deadline)?;
         let n = plan.len();
         if matches!(representation, Gltf | Glb) {
             // Built whole: the frames, their f32 copy, base64.
             memory.charge(n.saturating_mul(512))?;
-            let asset = gltf::camera_asset(&plan, options.as_ref(), deadline.at)?;
+            let asset = gltf::camera_asset(&plan, deadline.at)?;
             let (head, body) = gltf_answer(asset, representation);
             return Ok((head, Box::new(body) as Box<dyn Pieces>));
         }
@@ -564,7 +560,7 @@ pub const PLAYGROUND_HTML: &str = include_str!("playground.html");
 
 /// `GET /v1/methods`.
 pub async fn methods() -> Result<Response, Error> {
-    json(&crate::method::catalogue::catalogue())
+    json(&crate::compute::catalogue::catalogue())
 }
 
 /// `GET /healthz`: the process is alive (also while draining).

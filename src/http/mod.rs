@@ -73,8 +73,8 @@ impl AppState {
     }
 
     /// The deadline of a computation that starts now.
-    pub fn deadline(&self) -> crate::compute::Deadline {
-        crate::compute::Deadline {
+    pub fn deadline(&self) -> crate::limits::Deadline {
+        crate::limits::Deadline {
             at: std::time::Instant::now() + self.config.request_timeout(),
             limit_ms: self.config.request_timeout_ms,
         }

@@ -5,7 +5,7 @@ use crate::curve::Point;
 use crate::error::Error;
 
 use super::KeyRule;
-use crate::compute::Limits;
+use crate::limits::Limits;
 
 /// Validated keyframes: strictly increasing times and values of one dimension.
 #[derive(Debug, Clone)]

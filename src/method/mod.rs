@@ -8,11 +8,10 @@
 //! `crate::curve`. The maths stays in `crate::curve`, free of HTTP.
 //!
 //! [`registry::METHODS`] is the only list of every method: dispatch
-//! ([`find`]), the `/v1/methods` catalogue and the OpenAPI document's method
+//! ([`find`]), the `/v1/methods` catalogue (`crate::compute::catalogue`) and the OpenAPI document's method
 //! schemas all come from it. To add a method, write its file and add one line
 //! there.
 
-pub mod catalogue;
 pub mod keys;
 pub mod registry;
 
@@ -35,10 +34,10 @@ use serde::Serialize;
 use serde::de::DeserializeOwned;
 
 use crate::api::{Keyframe, RawParams, parse};
-use crate::compute::Limits;
 use crate::curve::sampling::Extrapolate;
 use crate::curve::{Curve, Point};
 use crate::error::Error;
+use crate::limits::Limits;
 
 pub use keys::Keys;
 pub use registry::METHODS;

@@ -91,6 +91,7 @@ impl Server {
     }
 
     pub async fn post(&self, path: &str, body: &Value) -> Reply {
+        record(path, body);
         self.reply(self.client.post(self.url(path)).json(body))
             .await
     }
@@ -152,6 +153,24 @@ impl Server {
         }
         self.handle.take().unwrap().await.unwrap()
     }
+}
+
+/// With `INBETWEEN_RECORD_BODIES=FILE`, appends each posted body to FILE as
+/// one JSON line `{"path": .., "body": ..}`: the corpus that
+/// `tests/oracle/replay.py` sends to two builds to compare their answers.
+fn record(path: &str, body: &Value) {
+    use std::io::Write;
+    let Some(file) = std::env::var_os("INBETWEEN_RECORD_BODIES") else {
+        return;
+    };
+    let line = serde_json::json!({"path": path, "body": body}).to_string() + "\n";
+    let mut f = std::fs::OpenOptions::new()
+        .create(true)
+        .append(true)
+        .open(file)
+        .expect("INBETWEEN_RECORD_BODIES: cannot open the file");
+    f.write_all(line.as_bytes())
+        .expect("INBETWEEN_RECORD_BODIES: cannot write");
 }
 
 /// `a` equals `b` to 1e-12 relative (plus 1e-14 absolute, for expected zeros).

@@ -4,11 +4,11 @@
 
 use serde_json::{Value, json};
 
-use super::{Entry, Kind, METHODS};
+use super::camera::{DEFAULT_POSITION_METHOD, DEFAULT_POSITION_PARAMS};
 use crate::api::{Parameterization, Samples};
-use crate::compute::camera::{DEFAULT_POSITION_METHOD, DEFAULT_POSITION_PARAMS};
 use crate::curve::easing::Easing;
 use crate::curve::sampling::Extrapolate;
+use crate::method::{Entry, Kind, METHODS};
 use crate::schema;
 
 /// The catalogue entry of one method.
@@ -46,7 +46,7 @@ pub fn catalogue() -> Value {
         "methods": methods,
         "sample_options": {
             "samples": schema::inline::<Samples>(),
-            "default_samples": {"count": crate::compute::DEFAULT_COUNT},
+            "default_samples": {"count": super::DEFAULT_COUNT},
             "max_derivatives": 2,
             "extrapolate": schema::inline::<Extrapolate>(),
             "parameterization": schema::inline::<Parameterization>(),
@@ -59,8 +59,8 @@ pub fn catalogue() -> Value {
             "approximating_methods_span_the_key_times": METHODS.iter().filter(|m| m.about().kind == Kind::Approximating).map(|m| m.name()).collect::<Vec<_>>(),
             "orientation": schema::inline::<crate::api::CameraOrientation>(),
             "fov_interpolation": schema::inline::<crate::api::FovInterpolation>(),
-            "default_fps": crate::compute::camera::DEFAULT_FPS,
-            "default_fov": crate::compute::camera::DEFAULT_FOV,
+            "default_fps": super::camera::DEFAULT_FPS,
+            "default_fov": super::camera::DEFAULT_FOV,
         },
     })
 }
