@@ -12,8 +12,8 @@ use std::hint::black_box;
 use common::{body, deadline, plan};
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use inbetween::api::{SampleRequest, parse};
+use inbetween::http::negotiate::Representation;
 use inbetween::http::pieces::{RowPieces, SampleJson, SampleRows};
-use inbetween::http::represent::Representation;
 use inbetween::http::stream::Pieces;
 
 /// The service's allocator (`src/main.rs`): large answers reuse freed

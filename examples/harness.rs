@@ -25,8 +25,8 @@ use std::time::Instant;
 
 use common::{deadline, plan};
 use inbetween::api::SampleRequest;
+use inbetween::http::negotiate::Representation;
 use inbetween::http::pieces::{RowPieces, SampleJson, SampleRows};
-use inbetween::http::represent::Representation;
 use inbetween::http::stream::Pieces;
 use inbetween::limits::Limits;
 use serde_json::json;

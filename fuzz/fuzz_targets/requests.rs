@@ -54,7 +54,7 @@ fuzz_target!(|body: &[u8]| {
         }
     }
     if let Ok(req) = parse::from_slice_limited::<EasingRequest>(body, limits.max_keyframes) {
-        if let Ok((x, y)) = compute::timing::easing_samples(&req, &limits) {
+        if let Ok((x, y)) = compute::easing::easing_samples(&req, &limits) {
             finite(&x);
             finite(&y);
         }

@@ -44,10 +44,10 @@ where
 
         fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<Vec<T>, A::Error> {
             let limit = KEYFRAME_LIMIT.get();
-            // serde_json gives no length hint; growing a Vec of keyframes
-            // (hundreds of bytes each) from empty copied them five times
-            // for 40 keys, 6% of a small request's instructions. The first
-            // allocation holds 32 KiB of them (within the limit).
+            // serde_json gives no length hint, and growing a Vec of
+            // keyframes (hundreds of bytes each) from empty copies them at
+            // each doubling: the first allocation holds 32 KiB of them
+            // (within the limit).
             let first = (32 * 1024 / std::mem::size_of::<T>().max(1)).clamp(1, limit.max(1));
             let mut out = Vec::with_capacity(seq.size_hint().unwrap_or(first).min(4096));
             while let Some(key) = seq.next_element_seed(ObjectSeed(PhantomData))? {

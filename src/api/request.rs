@@ -305,7 +305,17 @@ pub struct Samples {
 }
 
 /// `basis` of `/v1/coefficients`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize, Serialize, JsonSchema)]
+#[derive(
+    Debug,
+    Clone,
+    Copy,
+    PartialEq,
+    Eq,
+    Default,
+    Deserialize,
+    Serialize,
+    JsonSchema
+)]
 #[serde(rename_all = "snake_case")]
 pub enum Basis {
     /// Powers of the variable, highest first.
@@ -316,7 +326,17 @@ pub enum Basis {
 }
 
 /// `parameterization` of `/v1/sample` and `/v1/camera-path`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize, Serialize, JsonSchema)]
+#[derive(
+    Debug,
+    Clone,
+    Copy,
+    PartialEq,
+    Eq,
+    Default,
+    Deserialize,
+    Serialize,
+    JsonSchema
+)]
 #[serde(rename_all = "snake_case")]
 pub enum Parameterization {
     /// The grid is in time.
@@ -635,7 +655,17 @@ pub struct CameraRequest {
 }
 
 /// `orientation` of `/v1/camera-path`: how the camera is aimed.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize, Serialize, JsonSchema)]
+#[derive(
+    Debug,
+    Clone,
+    Copy,
+    PartialEq,
+    Eq,
+    Default,
+    Deserialize,
+    Serialize,
+    JsonSchema
+)]
 #[serde(rename_all = "snake_case")]
 pub enum CameraOrientation {
     /// Spherical linear interpolation of the keys' orientations (C0).
@@ -662,7 +692,17 @@ impl CameraOrientation {
 }
 
 /// `fov_interpolation` of `/v1/camera-path`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize, Serialize, JsonSchema)]
+#[derive(
+    Debug,
+    Clone,
+    Copy,
+    PartialEq,
+    Eq,
+    Default,
+    Deserialize,
+    Serialize,
+    JsonSchema
+)]
 #[serde(rename_all = "snake_case")]
 pub enum FovInterpolation {
     /// Straight between keys.

@@ -1,4 +1,5 @@
-//! glTF 2.0 answers: a curve, or a camera path, as one animated node.
+//! glTF 2.0 documents of one animated node, written for `/v1/sample`
+//! (`sample::gltf`) and `/v1/camera-path` (`camera::gltf`).
 //!
 //! A sampler is exact where the curve allows it (see
 //! [`crate::curve::keyed`]): `CUBICSPLINE` at the curve's own keys with
@@ -15,15 +16,8 @@
 use glam::DQuat;
 use serde_json::{Value, json};
 
-use crate::api::gltf::DEFAULT_ZNEAR;
-use crate::curve::Curve;
-use crate::curve::keyed::{KeyedTrack, TrackInterpolation, keyed};
-use crate::curve::rotation::RotationMethod;
-use crate::curve::sampling::Extrapolate;
+use crate::curve::keyed::{KeyedTrack, TrackInterpolation};
 use crate::error::Error;
-
-use super::camera::{CameraCursors, CameraPlan};
-use super::plan::SamplePlan;
 
 /// A glTF document and its one binary buffer (the buffer's URI, or the GLB
 /// chunk, is added when it is written).
@@ -79,18 +73,18 @@ impl Builder {
 }
 
 /// One animation channel, before it is written.
-struct Channel {
+pub(crate) struct Channel {
     /// `translation`, `rotation`, or a `KHR_animation_pointer` pointer.
-    target: Target,
-    interpolation: TrackInterpolation,
-    times: Vec<f32>,
+    pub(crate) target: Target,
+    pub(crate) interpolation: TrackInterpolation,
+    pub(crate) times: Vec<f32>,
     /// Per key: the value, or (CUBICSPLINE) in-tangent, value, out-tangent.
-    output: Vec<f32>,
-    components: usize,
-    exact: bool,
+    pub(crate) output: Vec<f32>,
+    pub(crate) components: usize,
+    pub(crate) exact: bool,
 }
 
-enum Target {
+pub(crate) enum Target {
     Node(&'static str),
     Pointer(&'static str),
 }
@@ -105,7 +99,7 @@ impl Target {
 }
 
 /// `x` as f32, refused when it does not fit (glTF stores FLOAT).
-fn f32_of(x: f64, what: &str) -> Result<f32, Error> {
+pub(crate) fn f32_of(x: f64, what: &str) -> Result<f32, Error> {
     let y = x as f32;
     if y.is_finite() {
         Ok(y)
@@ -118,7 +112,7 @@ fn f32_of(x: f64, what: &str) -> Result<f32, Error> {
 }
 
 /// Key times as f32, strictly increasing as glTF requires.
-fn times_of(times: &[f64], pointer: &str) -> Result<Vec<f32>, Error> {
+pub(crate) fn times_of(times: &[f64], pointer: &str) -> Result<Vec<f32>, Error> {
     let mut out = Vec::with_capacity(times.len());
     for (i, &t) in times.iter().enumerate() {
         let t32 = f32_of(t, "the time")?;
@@ -145,7 +139,7 @@ fn times_of(times: &[f64], pointer: &str) -> Result<Vec<f32>, Error> {
 
 /// The exact channel of `track` (its first `components` dimensions, scaled
 /// by `scale`).
-fn keyed_channel(
+pub(crate) fn keyed_channel(
     target: Target,
     track: &KeyedTrack,
     components: usize,
@@ -178,22 +172,6 @@ fn keyed_channel(
     })
 }
 
-/// The exact track of `curve`, when it has one and the plan samples it in
-/// time within what glTF's held ends show.
-fn exact_track(curve: &dyn Curve, plan: &SamplePlan, bake: bool) -> Option<KeyedTrack> {
-    if bake || !plan.in_time() {
-        return None;
-    }
-    // glTF holds the end values outside the keys: clamp, or no sample outside.
-    if plan.extrapolate() != Extrapolate::Clamp {
-        let [a, b] = curve.domain();
-        if (0..plan.len()).any(|k| !(a..=b).contains(&plan.clock(k))) {
-            return None;
-        }
-    }
-    keyed(curve)
-}
-
 fn interpolation_name(i: TrackInterpolation) -> &'static str {
     match i {
         TrackInterpolation::Step => "STEP",
@@ -202,14 +180,8 @@ fn interpolation_name(i: TrackInterpolation) -> &'static str {
     }
 }
 
-/// The clock times of every sample, strictly increasing in f32.
-fn sample_clock(plan: &SamplePlan) -> Result<Vec<f32>, Error> {
-    let clock: Vec<f64> = (0..plan.len()).map(|k| plan.clock(k)).collect();
-    times_of(&clock, "/samples")
-}
-
 /// Writes the document around `channels`.
-fn document(
+pub(crate) fn document(
     channels: Vec<Channel>,
     node: Value,
     camera: Option<Value>,
@@ -266,157 +238,11 @@ fn document(
 }
 
 /// A name from the request (checked by [`GltfOptions::check`]) or the default.
-fn name(given: Option<&String>, default: &str) -> String {
+pub(crate) fn name(given: Option<&String>, default: &str) -> String {
     given.cloned().unwrap_or_else(|| default.to_string())
 }
 
-/// A 3-D curve as a node with a `translation` channel.
-pub fn sample_asset(plan: &SamplePlan) -> Result<GltfAsset, Error> {
-    let options = plan.gltf();
-    let curve = plan.curve.as_ref();
-    let channel = match exact_track(curve, plan, options.bake) {
-        Some(track) => keyed_channel(Target::Node("translation"), &track, 3, 1.0)?,
-        None => {
-            let times = sample_clock(plan)?;
-            let set = {
-                let mut cursors = plan.cursors();
-                plan.chunk(0..plan.len(), &mut cursors, plan.deadline().at)?
-            };
-            let output = set
-                .values
-                .iter()
-                .map(|&x| f32_of(x, "a value"))
-                .collect::<Result<Vec<_>, _>>()?;
-            Channel {
-                target: Target::Node("translation"),
-                interpolation: TrackInterpolation::Linear,
-                times,
-                output,
-                components: 3,
-                exact: false,
-            }
-        }
-    };
-    let node = json!({"name": name(options.node.as_ref(), "curve")});
-    let animation = name(options.animation.as_ref(), "inbetween");
-    Ok(document(vec![channel], node, None, &animation, plan.fps()))
-}
-
-/// A camera path as a node with a perspective camera, `translation` and
-/// `rotation` channels, and the fov on `/cameras/0/perspective/yfov`.
-pub fn camera_asset(plan: &CameraPlan, deadline: std::time::Instant) -> Result<GltfAsset, Error> {
-    let options = plan.gltf();
-    let znear = options.znear.unwrap_or(DEFAULT_ZNEAR);
-    let position = plan.position();
-    let in_time = !options.bake && position.in_time();
-    let frames = plan.chunk(0..plan.len(), &mut CameraCursors::default(), deadline)?;
-    let clock = sample_clock(position)?;
-    let radians = std::f64::consts::PI / 180.0;
-
-    let translation = match exact_track(position.curve.as_ref(), position, options.bake) {
-        Some(track) => keyed_channel(Target::Node("translation"), &track, 3, 1.0)?,
-        None => Channel {
-            target: Target::Node("translation"),
-            interpolation: TrackInterpolation::Linear,
-            times: clock.clone(),
-            output: frames
-                .iter()
-                .flat_map(|f| f.position)
-                .map(|x| f32_of(x, "a position"))
-                .collect::<Result<_, _>>()?,
-            components: 3,
-            exact: false,
-        },
-    };
-
-    let track = plan.track();
-    let rotation =
-        if let Some(track) = track.filter(|t| in_time && t.method() == RotationMethod::Slerp) {
-            let (times, keys) = track.keys();
-            Channel {
-                target: Target::Node("rotation"),
-                interpolation: TrackInterpolation::Linear,
-                times: times_of(times, "/keyframes")?,
-                output: keys.iter().flat_map(|q| quat(*q)).collect(),
-                components: 4,
-                exact: true,
-            }
-        } else {
-            // Consecutive frames in one hemisphere, so that slerp between them
-            // takes the short way whatever the player.
-            let mut prev: Option<DQuat> = None;
-            let mut output = Vec::with_capacity(4 * frames.len());
-            for f in &frames {
-                let mut q = DQuat::from_array(f.orientation);
-                if prev.is_some_and(|p| p.dot(q) < 0.0) {
-                    q = -q;
-                }
-                prev = Some(q);
-                output.extend(quat(q));
-            }
-            Channel {
-                target: Target::Node("rotation"),
-                interpolation: TrackInterpolation::Linear,
-                times: clock.clone(),
-                output,
-                components: 4,
-                exact: false,
-            }
-        };
-
-    let yfov = Target::Pointer("/cameras/0/perspective/yfov");
-    let exact_fov = plan.fov_curve().filter(|_| in_time).and_then(keyed);
-    let fov = match (plan.fov_curve(), exact_fov) {
-        (Some(_), Some(track)) => keyed_channel(yfov, &track, 1, radians)?,
-        (Some(_), None) => Channel {
-            target: yfov,
-            interpolation: TrackInterpolation::Linear,
-            times: clock,
-            output: frames.iter().map(|f| (f.fov * radians) as f32).collect(),
-            components: 1,
-            exact: false,
-        },
-        // No fov keys: the camera's fov does not move, no channel.
-        (None, _) => Channel {
-            target: yfov,
-            interpolation: TrackInterpolation::Step,
-            times: Vec::new(),
-            output: Vec::new(),
-            components: 1,
-            exact: true,
-        },
-    };
-    let mut channels = vec![translation, rotation];
-    if !fov.times.is_empty() {
-        channels.push(fov);
-    }
-    let first = frames.first();
-    let mut perspective = json!({
-        "yfov": first.map_or(super::camera::DEFAULT_FOV, |f| f.fov) * radians,
-        "znear": znear,
-    });
-    if let Some(zfar) = options.zfar {
-        perspective["zfar"] = json!(zfar);
-    }
-    if let Some(aspect) = options.aspect_ratio {
-        perspective["aspectRatio"] = json!(aspect);
-    }
-    let mut node = json!({"name": name(options.node.as_ref(), "camera"), "camera": 0});
-    if let Some(f) = first {
-        node["translation"] = json!(f.position);
-        node["rotation"] = json!(f.orientation);
-    }
-    let animation = name(options.animation.as_ref(), "inbetween");
-    Ok(document(
-        channels,
-        node,
-        Some(json!({"type": "perspective", "perspective": perspective})),
-        &animation,
-        Some(plan.fps),
-    ))
-}
-
-fn quat(q: DQuat) -> [f32; 4] {
+pub(crate) fn quat(q: DQuat) -> [f32; 4] {
     let q = q.normalize();
     [q.x as f32, q.y as f32, q.z as f32, q.w as f32]
 }

@@ -20,7 +20,7 @@ use crate::curve::sampling::{Extrapolate, count_grid, snap_to_ends};
 use crate::curve::{Curve, MAX_DIM, Order, Point, SegmentForm, WORK_BUDGET};
 use crate::error::Error;
 
-use super::{build, plan};
+use super::{build, sample};
 use crate::limits::{Deadline, Limits};
 
 /// The most control points whose 3-D hull one request may ask for.
@@ -106,9 +106,9 @@ impl Context<'_> {
             Some(table) => table,
             None => {
                 let table = ArcLengthTable::new(self.curve, self.deadline.at, self.inversions)
-                    .map_err(|e| plan::arc_error(e, self.deadline))?;
+                    .map_err(|e| sample::arc_error(e, self.deadline))?;
                 if !table.length().is_finite() {
-                    return Err(plan::arc_error(ArcLengthError::NotFinite, self.deadline));
+                    return Err(sample::arc_error(ArcLengthError::NotFinite, self.deadline));
                 }
                 table
             }

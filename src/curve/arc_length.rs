@@ -62,7 +62,7 @@ const WEIGHTS: [f64; 8] = [
 const TOLERANCE: f64 = 1e-13;
 /// The most a leaf's convergence test allows for rounding its nodes to t's
 /// grid ([`node_noise`]), relative to its largest coefficient: a leaf that
-/// would need more is halved as before.
+/// would need more is halved, as one that has not converged is.
 const NOISE_CAP: f64 = 1e-10;
 /// Deepest bisection of one segment (2^24 leaves at most is never reached
 /// by a polynomial piece; the bound keeps a pathological input finite).
@@ -128,9 +128,9 @@ pub enum ArcLengthError {
     NotFinite,
 }
 
-/// |C'(t)|. (Plainly: this is the hot loop of arc length, and a guarded
-/// version measured twice as slow. A speed whose square overflows makes the
-/// integral infinite, which the callers refuse as `NotFinite`.)
+/// |C'(t)|, unguarded because this is arc length's hot loop: a speed whose
+/// square overflows makes the integral infinite, which the callers refuse
+/// as `NotFinite`.
 fn speed(curve: &dyn Curve, segment: usize, t: f64) -> f64 {
     norm(&curve.evaluate(segment, t, Order::First).d1[..curve.dimension()])
 }
@@ -685,9 +685,8 @@ impl LobattoInverse {
     /// target alone: the interval steps forward from the previous target's
     /// while they increase, and from 0 after one that decreases (the
     /// points' distances need not increase where the speed is rounding's
-    /// noise, so stepping back could find another interval). (A plain
-    /// loop: as `array::from_fn`'s closure this was a call of its own per
-    /// lane.)
+    /// noise, so stepping back could find another interval). A plain
+    /// loop, since `array::from_fn`'s closure is not inlined here.
     fn guesses<const N: usize>(&self, targets: &[f64; N]) -> [f64; N] {
         let mut out = [0.0; N];
         let (mut q, mut previous) = (0, f64::NEG_INFINITY);

@@ -15,9 +15,8 @@ use super::{Curve, Jet, MAX_DIM, Order, Point, SampleSet, poly};
 type Homogeneous = [f64; MAX_DIM + 1];
 
 /// A named knot vector: clamped or uniform.
-#[derive(
-    Debug, Clone, Copy, PartialEq, Eq, serde::Deserialize, serde::Serialize, schemars::JsonSchema,
-)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(serde::Deserialize, serde::Serialize, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum KnotRule {
     /// p + 1 equal knots at each end: the curve starts and ends at the end points.

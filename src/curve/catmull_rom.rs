@@ -16,17 +16,8 @@ use super::hermite::hermite_cubic;
 use super::{MAX_DIM, PiecewisePolynomial, Point};
 
 /// How the open ends get their outer neighbours.
-#[derive(
-    Debug,
-    Clone,
-    Copy,
-    PartialEq,
-    Eq,
-    Default,
-    serde::Deserialize,
-    serde::Serialize,
-    schemars::JsonSchema,
-)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[derive(serde::Deserialize, serde::Serialize, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum CatmullRomEnds {
     /// Phantom points `P_{-1} = 2 P_0 - P_1`, `P_n = 2 P_{n-1} - P_{n-2}`.

@@ -29,17 +29,8 @@ pub struct KeyHandles {
 }
 
 /// How missing handles are chosen.
-#[derive(
-    Debug,
-    Clone,
-    Copy,
-    PartialEq,
-    Eq,
-    Default,
-    serde::Deserialize,
-    serde::Serialize,
-    schemars::JsonSchema,
-)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[derive(serde::Deserialize, serde::Serialize, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum AutoHandles {
     /// C1, Catmull-Rom-like: dP/dt = (P_{i+1} - P_{i-1}) / (t_{i+1} - t_{i-1}).

@@ -12,16 +12,8 @@ use super::{PiecewisePolynomial, Point};
 
 /// The end conditions of the spline. (The slopes of `Clamped` are points
 /// here; on the wire each is a number or one number per dimension.)
-#[derive(
-    Debug,
-    Clone,
-    Copy,
-    PartialEq,
-    Default,
-    serde::Deserialize,
-    serde::Serialize,
-    schemars::JsonSchema,
-)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[derive(serde::Deserialize, serde::Serialize, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case")]
 #[schemars(rename = "BoundaryCondition")]
 pub enum BoundaryCondition<S = Point> {

@@ -1,6 +1,11 @@
 //! The mathematics of interpolation: curves, their segments and how to sample them.
 //!
-//! Nothing here knows about HTTP or JSON. Every method builds a value that
+//! Nothing here knows about HTTP, and nothing here reads or writes JSON. A
+//! few plain enums of options (ends, boundary conditions, extrapolation, the
+//! variable, rotation methods) and the `extrema::Extremum` record also
+//! derive serde's (and schemars') traits, on a `derive` line of their own,
+//! so that the wire types in `crate::api` hold them as they are instead of
+//! a mirror mapped by hand; nothing else in `curve` uses serde. Every method builds a value that
 //! implements [`Curve`]: a sequence of segments over breakpoints
 //! `t_0 <= t_1 <= ... <= t_m`, each of which can be evaluated (value, first and
 //! second derivative with respect to `t`) and reported as a polynomial.
@@ -61,17 +66,8 @@ pub enum Order {
 }
 
 /// The variable in which a segment's polynomial is written.
-#[derive(
-    Debug,
-    Clone,
-    Copy,
-    PartialEq,
-    Eq,
-    Default,
-    serde::Deserialize,
-    serde::Serialize,
-    schemars::JsonSchema,
-)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[derive(serde::Deserialize, serde::Serialize, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum Variable {
     /// `u = (t - t0) / (t1 - t0)`, in [0, 1] on the segment.

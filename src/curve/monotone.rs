@@ -22,17 +22,8 @@ use super::hermite::{column, from_slopes, gather, secants};
 use super::{PiecewisePolynomial, Point};
 
 /// Which rule picks the slopes.
-#[derive(
-    Debug,
-    Clone,
-    Copy,
-    PartialEq,
-    Eq,
-    Default,
-    serde::Deserialize,
-    serde::Serialize,
-    schemars::JsonSchema,
-)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[derive(serde::Deserialize, serde::Serialize, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum MonotoneVariant {
     /// scipy's PchipInterpolator (Fritsch–Butland 1984 weighted harmonic mean, one-sided shape-preserving ends).

@@ -10,16 +10,8 @@ use super::{PiecewisePolynomial, Point};
 
 /// How the first piece starts. (The slope is a point here; on the wire a
 /// number or one number per dimension.)
-#[derive(
-    Debug,
-    Clone,
-    Copy,
-    PartialEq,
-    Default,
-    serde::Deserialize,
-    serde::Serialize,
-    schemars::JsonSchema,
-)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[derive(serde::Deserialize, serde::Serialize, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case")]
 #[schemars(rename = "QuadraticStart")]
 pub enum QuadraticStart<S = Point> {

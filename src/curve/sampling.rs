@@ -7,17 +7,8 @@ use std::time::Instant;
 use super::{Curve, Order};
 
 /// What to do with a parameter outside the curve's domain.
-#[derive(
-    Debug,
-    Clone,
-    Copy,
-    PartialEq,
-    Eq,
-    Default,
-    serde::Deserialize,
-    serde::Serialize,
-    schemars::JsonSchema,
-)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[derive(serde::Deserialize, serde::Serialize, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum Extrapolate {
     /// Hold the end value; derivatives are 0.

@@ -8,17 +8,8 @@
 use super::{Curve, Jet, Order, Point};
 
 /// Which key's value a segment holds between two keys.
-#[derive(
-    Debug,
-    Clone,
-    Copy,
-    PartialEq,
-    Eq,
-    Default,
-    serde::Deserialize,
-    serde::Serialize,
-    schemars::JsonSchema,
-)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[derive(serde::Deserialize, serde::Serialize, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum StepHold {
     /// Hold each key's value until the next key (glTF STEP, scipy kind="previous").

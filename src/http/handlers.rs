@@ -12,9 +12,10 @@ use std::time::Instant;
 
 use super::AppState;
 use super::admission;
+use super::encode;
 use super::extract::JsonBytes;
+use super::negotiate::{Representation, negotiate};
 use super::pieces;
-use super::represent::{self, Representation, negotiate};
 use super::stream::{self, Head, Hold, Pieces};
 use crate::api::{
     CameraRequest, CoefficientsResponse, Parameterization, QueryRequest, QueryResponse, Rows,
@@ -22,7 +23,7 @@ use crate::api::{
 };
 use crate::compute::camera::{CameraCursors, CameraPlan};
 use crate::compute::gltf;
-use crate::compute::plan::Cursors;
+use crate::compute::sample::Cursors;
 use crate::compute::{self, Coefficients, SamplePlan, Sampled};
 use crate::curve::Order;
 use crate::error::Error;
@@ -281,7 +282,8 @@ fn sample_pieces(
             }
             // Built whole: the samples (or keys), their f32 copy, base64.
             memory.charge(n.saturating_mul(8 * numbers + 64))?;
-            let (head, body) = gltf_answer(gltf::sample_asset(&plan)?, representation);
+            let (head, body) =
+                gltf_answer(compute::sample::gltf::sample_asset(&plan)?, representation);
             Ok((head, Box::new(body), estimate))
         }
         Representation::Svg => {
@@ -293,14 +295,14 @@ fn sample_pieces(
             // Drawn whole: the samples, their path, the keys.
             memory.charge(n.saturating_mul(8 * numbers + 24 * 2))?;
             let keys = plan.keys.clone();
-            let svg = represent::svg(&plan.run()?.samples.values, &keys)?;
+            let svg = encode::svg(&plan.run()?.samples.values, &keys)?;
             let (head, body) = written_whole(Representation::Svg.content_type(), svg);
             Ok((head, Box::new(body), estimate))
         }
         streamed => {
             memory.charge(stream_buffer(whole, pieces::CHUNK * row))?;
             let columns =
-                represent::sample_columns(dim, order >= Order::First, order == Order::Second, arc);
+                encode::sample_columns(dim, order >= Order::First, order == Order::Second, arc);
             let mut extra_headers: Vec<_> = [extra("x-count", n), extra("x-dimension", dim)]
                 .into_iter()
                 .flatten()
@@ -457,9 +459,9 @@ pub async fn easing(
             parse::from_slice_limited(&body, limits.max_keyframes)?;
         // The request's shape is checked before its size is charged.
         req.easing.easing("/easing")?;
-        let count = req.count.unwrap_or(compute::timing::DEFAULT_EASING_COUNT) as usize;
+        let count = req.count.unwrap_or(compute::easing::DEFAULT_EASING_COUNT) as usize;
         memory.charge(count.min(limits.max_samples).saturating_mul(64))?;
-        let (x, y) = compute::timing::easing_samples(&req, &limits)?;
+        let (x, y) = compute::easing::easing_samples(&req, &limits)?;
         let response = crate::api::EasingResponse {
             easing: &req.easing.0,
             x: &x,
@@ -489,7 +491,7 @@ pub async fn camera_path(
         if matches!(representation, Gltf | Glb) {
             // Built whole: the frames, their f32 copy, base64.
             memory.charge(n.saturating_mul(512))?;
-            let asset = gltf::camera_asset(&plan, deadline.at)?;
+            let asset = compute::camera::gltf::camera_asset(&plan, deadline.at)?;
             let (head, body) = gltf_answer(asset, representation);
             return Ok((head, Box::new(body) as Box<dyn Pieces>));
         }
@@ -499,18 +501,18 @@ pub async fn camera_path(
         let (prefix, suffix, extra_headers) = match representation {
             Json => {
                 let mut prefix = b"{\"fps\":".to_vec();
-                represent::number(&mut prefix, plan.fps);
+                encode::number(&mut prefix, plan.fps);
                 prefix.extend_from_slice(format!(",\"count\":{n},").as_bytes());
                 if let Some(twist) = plan.twist_at_seam() {
                     prefix.extend_from_slice(b"\"twist_at_seam\":");
-                    represent::number(&mut prefix, twist);
+                    encode::number(&mut prefix, twist);
                     prefix.push(b',');
                 }
                 prefix.extend_from_slice(b"\"frames\":[");
                 (prefix, &b"]}"[..], Vec::new())
             }
             Csv => {
-                let mut prefix = represent::CAMERA_CSV_COLUMNS.as_bytes().to_vec();
+                let mut prefix = encode::CAMERA_CSV_COLUMNS.as_bytes().to_vec();
                 prefix.extend_from_slice(b"\r\n");
                 (prefix, &b""[..], Vec::new())
             }
@@ -518,8 +520,8 @@ pub async fn camera_path(
                 Vec::new(),
                 &b""[..],
                 [
-                    extra("x-columns", represent::CAMERA_BINARY_COLUMNS),
-                    extra("x-dimension", represent::CAMERA_BINARY_DIMENSION),
+                    extra("x-columns", encode::CAMERA_BINARY_COLUMNS),
+                    extra("x-dimension", encode::CAMERA_BINARY_DIMENSION),
                 ]
                 .into_iter()
                 .flatten()

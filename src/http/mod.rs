@@ -1,12 +1,13 @@
 //! The HTTP face of the service: routes, middleware, limits.
 
 pub mod admission;
+pub mod encode;
 pub mod extract;
 pub mod handlers;
 pub mod metrics;
+pub mod negotiate;
 pub mod pieces;
 pub mod problem;
-pub mod represent;
 pub mod stream;
 
 use std::sync::Arc;

@@ -11,11 +11,12 @@
 use std::ops::Range;
 use std::time::Instant;
 
-use super::represent::{self, Representation, number, number_array};
+use super::encode::{self, number, number_array};
+use super::negotiate::Representation;
 use super::stream::Pieces;
 use crate::compute::SamplePlan;
 use crate::compute::camera::{CameraCursors, CameraPlan};
-use crate::compute::plan::Cursors;
+use crate::compute::sample::Cursors;
 use crate::curve::Order;
 use crate::curve::sampling::SampleSet;
 use crate::error::Error;
@@ -109,9 +110,9 @@ impl RowSource for SampleRows {
         let first = range.start;
         let set = self.plan.chunk(range, &mut self.cursors, deadline)?;
         match representation {
-            Representation::Csv => represent::csv_rows(&set, out),
-            Representation::Ndjson => represent::ndjson_rows(&set, out),
-            _ => represent::binary_rows(&set, first, out)?,
+            Representation::Csv => encode::csv_rows(&set, out),
+            Representation::Ndjson => encode::ndjson_rows(&set, out),
+            _ => encode::binary_rows(&set, first, out)?,
         }
         Ok(())
     }
@@ -142,7 +143,7 @@ impl RowSource for CameraRows {
             .iter()
             .enumerate()
         {
-            represent::camera_row(frame, first + i, representation, out)?;
+            encode::camera_row(frame, first + i, representation, out)?;
         }
         Ok(())
     }
@@ -244,7 +245,7 @@ impl SampleJson {
             Column::T | Column::ArcLength => (1, 0),
             _ => (self.plan.curve.dimension(), 2),
         };
-        represent::reserve_numbers(out, range.len() * per_sample, brackets * range.len());
+        encode::reserve_numbers(out, range.len() * per_sample, brackets * range.len());
         let sep = |out: &mut Vec<u8>, i: usize| {
             if i > 0 {
                 out.push(b',');
@@ -255,12 +256,12 @@ impl SampleJson {
                 let (ts, distances) =
                     self.plan
                         .parameters(range.clone(), &mut self.cursors, deadline)?;
-                represent::separated(out, &ts, b',', range.start == 0);
+                encode::separated(out, &ts, b',', range.start == 0);
                 self.ts.extend_from_slice(&ts);
                 self.distances.extend_from_slice(&distances);
             }
             Column::ArcLength => {
-                represent::separated(out, &self.distances[range.clone()], b',', range.start == 0);
+                encode::separated(out, &self.distances[range.clone()], b',', range.start == 0);
             }
             Column::Values | Column::D1 | Column::D2 => {
                 // One piece per column: one evaluation (the derivatives'

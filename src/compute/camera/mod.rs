@@ -3,6 +3,8 @@
 //! path (`follow`, [`crate::curve::rig`]) or at an interpolated target
 //! (`target`), fov by lerp or the position's method.
 
+pub mod gltf;
+
 use glam::{DMat3, DQuat, DVec3};
 use serde_json::value::RawValue;
 
@@ -20,7 +22,7 @@ use std::time::Instant;
 use crate::curve::sampling::{self, Extrapolate, SegmentCursor};
 use crate::curve::{Curve, Order};
 
-use super::plan::{Cursors, SamplePlan};
+use super::sample::{Cursors, SamplePlan};
 use crate::limits::{Deadline, Limits};
 
 /// The default vertical field of view, degrees (three.js's PerspectiveCamera).

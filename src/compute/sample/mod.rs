@@ -2,6 +2,8 @@
 //! parameters. Samples are produced in chunks, so a streamed answer needs
 //! memory for one chunk, not for the whole request.
 
+pub mod gltf;
+
 use std::ops::Range;
 use std::time::Instant;
 
