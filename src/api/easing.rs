@@ -1,6 +1,7 @@
 //! An easing as it arrives, read into a [`Easing`] with precise errors, and
 //! the JSON Schema of what it accepts.
 
+use schemars::JsonSchema;
 use serde::Deserialize;
 use serde_json::Value;
 
@@ -19,7 +20,7 @@ impl EasingSpec {
     }
 }
 
-impl schemars::JsonSchema for EasingSpec {
+impl JsonSchema for EasingSpec {
     fn schema_name() -> std::borrow::Cow<'static, str> {
         "Easing".into()
     }
@@ -27,6 +28,18 @@ impl schemars::JsonSchema for EasingSpec {
     fn json_schema(_: &mut schemars::SchemaGenerator) -> schemars::Schema {
         easing_schema()
     }
+}
+
+/// CSS `steps()`: `count` levels, jumping at `position`.
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields, expecting = "a steps object")]
+pub struct KeySteps {
+    /// At least 1 (2 with position none).
+    #[serde(deserialize_with = "super::integer")]
+    #[schemars(range(min = 1, max = 4294967295u32))]
+    pub count: u32,
+    #[serde(default)]
+    pub position: Jump,
 }
 
 /// Reads `"name"`, `{"cubic_bezier": [x1, y1, x2, y2]}` or
@@ -48,22 +61,7 @@ fn parse_easing(spec: &Value, pointer: &str) -> Result<Easing, Error> {
                     let p: [f64; 4] = serde_json::from_value(value.clone()).map_err(|_| {
                         Error::schema(at.as_str(), "cubic_bezier is [x1, y1, x2, y2], four numbers")
                     })?;
-                    for i in [0, 2] {
-                        if !(0.0..=1.0).contains(&p[i]) {
-                            return Err(Error::unprocessable(
-                                format!("{at}/{i}"),
-                                "x1 and x2 of a CSS cubic-bezier must be in [0, 1]",
-                            ));
-                        }
-                    }
-                    // |y(s)| <= 3 (|y1| + |y2|) + 1 on [0, 1]: finite when that is.
-                    if !(3.0 * (p[1].abs() + p[3].abs()) + 1.0).is_finite() {
-                        return Err(Error::unprocessable(
-                            format!("{at}/1"),
-                            "y1 and y2 are so large that the easing overflows f64",
-                        ));
-                    }
-                    Ok(Easing::CubicBezier(p))
+                    Ok(Easing::CubicBezier(cubic_bezier(p, &at)?))
                 }
                 "steps" => parse_steps(value, &at),
                 other => Err(shape(format!(
@@ -78,38 +76,51 @@ fn parse_easing(spec: &Value, pointer: &str) -> Result<Easing, Error> {
 }
 
 fn parse_steps(value: &Value, at: &str) -> Result<Easing, Error> {
-    #[derive(serde::Deserialize)]
-    #[serde(deny_unknown_fields)]
-    struct Steps {
-        #[serde(deserialize_with = "super::integer")]
-        count: u32,
-        #[serde(default, deserialize_with = "super::present")]
-        position: Option<String>,
-    }
-    let steps: Steps = super::parse::from_value(value.clone(), at)?;
-    let jump = match steps.position.as_deref().unwrap_or("end") {
-        "end" => Jump::End,
-        "start" => Jump::Start,
-        "none" => Jump::None,
-        "both" => Jump::Both,
-        other => {
-            return Err(Error::schema(
-                format!("{at}/position"),
-                format!("position is end, start, none or both, not {other:?}"),
+    let given: KeySteps = super::parse::from_value(value.clone(), at)?;
+    let (count, jump) = steps(given, at)?;
+    Ok(Easing::Steps(count, jump))
+}
+
+/// CSS `cubic-bezier(x1, y1, x2, y2)` found at `at`, checked (422): x1 and
+/// x2 in [0, 1], y1 and y2 small enough that the easing stays finite. The
+/// one check of a request's `easing` and of `animation_curve` keys.
+pub fn cubic_bezier(p: [f64; 4], at: &str) -> Result<[f64; 4], Error> {
+    for i in [0, 2] {
+        if !(0.0..=1.0).contains(&p[i]) {
+            return Err(Error::unprocessable(
+                format!("{at}/{i}"),
+                "x1 and x2 of a CSS cubic-bezier must be in [0, 1]",
             ));
         }
-    };
-    let least = if jump == Jump::None { 2 } else { 1 };
-    if steps.count < least {
+    }
+    // |y(s)| <= 3 (|y1| + |y2|) + 1 on [0, 1]: finite when that is.
+    if !(3.0 * (p[1].abs() + p[3].abs()) + 1.0).is_finite() {
         return Err(Error::unprocessable(
-            format!("{at}/count"),
-            format!(
-                "steps with position {:?} need count >= {least}",
-                steps.position.as_deref().unwrap_or("end")
-            ),
+            format!("{at}/1"),
+            "y1 and y2 are so large that the easing overflows f64",
         ));
     }
-    Ok(Easing::Steps(steps.count, jump))
+    Ok(p)
+}
+
+/// CSS `steps(count, position)` found at `at`, checked (422): at least one
+/// step, two with position none (which has count - 1 jumps). The one check
+/// of a request's `easing` and of `animation_curve` keys.
+pub fn steps(given: KeySteps, at: &str) -> Result<(u32, Jump), Error> {
+    let KeySteps { count, position } = given;
+    let least = if position == Jump::None { 2 } else { 1 };
+    if count < least {
+        let which = if position == Jump::None {
+            " with position \"none\""
+        } else {
+            ""
+        };
+        return Err(Error::unprocessable(
+            format!("{at}/count"),
+            format!("steps{which} need count >= {least}, got {count}"),
+        ));
+    }
+    Ok((count, position))
 }
 
 /// The JSON Schema of what [`parse_easing`] reads: the names of

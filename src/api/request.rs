@@ -13,7 +13,7 @@ use serde::de::{self, Deserializer, SeqAccess, Visitor};
 use serde::{Deserialize, Serialize};
 use serde_json::value::RawValue;
 
-use super::animation::{KeyEasing, KeyHandle, KeyHandleType, KeyInterpolation};
+use super::animation::{KeyHandle, KeyInterpolation};
 use super::easing::EasingSpec;
 use super::gltf::GltfOptions;
 use super::parse::{
@@ -21,6 +21,7 @@ use super::parse::{
 };
 use super::vector::Vector;
 use crate::curve::Variable;
+use crate::curve::animation::{EaseMode, HandleType};
 use crate::curve::rotation::RotationMethod;
 use crate::curve::sampling::Extrapolate;
 
@@ -62,7 +63,7 @@ macro_rules! keyframe_type {
             pub interpolation: Option<KeyInterpolation>,
             /// `animation_curve`, Penner interpolations: which end eases.
             #[serde(default, deserialize_with = "present")]
-            pub easing: Option<KeyEasing>,
+            pub easing: Option<EaseMode>,
             /// `animation_curve`, `back`: the overshoot (default 1.70158).
             #[serde(default, deserialize_with = "present")]
             pub back: Option<f64>,
@@ -78,13 +79,13 @@ macro_rules! keyframe_type {
             pub period: Option<f64>,
             /// `animation_curve`: the type of both handles (default auto_clamped).
             #[serde(default, deserialize_with = "present")]
-            pub handle_type: Option<KeyHandleType>,
+            pub handle_type: Option<HandleType>,
             /// `animation_curve`: the left handle's type (over handle_type).
             #[serde(default, deserialize_with = "present")]
-            pub left_handle_type: Option<KeyHandleType>,
+            pub left_handle_type: Option<HandleType>,
             /// `animation_curve`: the right handle's type (over handle_type).
             #[serde(default, deserialize_with = "present")]
-            pub right_handle_type: Option<KeyHandleType>,
+            pub right_handle_type: Option<HandleType>,
             /// `animation_curve`: the handle before the key, `{t, value}`
             /// (needed when free or aligned; recomputed otherwise).
             #[serde(default, deserialize_with = "present")]

@@ -29,11 +29,15 @@
 
 use super::dual::{Dual2, Real};
 use super::easing::{self, Family, Jump, Mode};
+use super::solve::safeguarded_newton;
 use super::{Curve, Jet, MAX_DIM, Order, Point, SegmentForm};
 
-/// Which way a Penner easing goes; `Auto` is Blender's choice per family
-/// (out for back, bounce and elastic, in for the others).
+/// Which end a Penner easing eases: `auto` is Blender's choice (out for
+/// back, bounce and elastic, in for the others).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[derive(serde::Deserialize, schemars::JsonSchema)]
+#[serde(rename_all = "snake_case")]
+#[schemars(rename = "KeyEasing")]
 pub enum EaseMode {
     #[default]
     Auto,
@@ -98,12 +102,15 @@ pub enum Interpolation {
     Steps(u32, Jump),
 }
 
-/// How a key's handle on one side is made.
+/// How a handle is made (Blender's handle types).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[derive(serde::Deserialize, schemars::JsonSchema)]
+#[serde(rename_all = "snake_case")]
+#[schemars(rename = "KeyHandleType")]
 pub enum HandleType {
     /// As given.
     Free,
-    /// As given in length, opposite the other handle in direction.
+    /// As given in length, turned opposite the other handle.
     Aligned,
     /// A third of the way to the neighbouring key.
     Vector,
@@ -772,8 +779,7 @@ fn derivatives(c: &[f64; 4], u: f64) -> [f64; 3] {
 }
 
 /// The `u` in [0, 1] where the non-decreasing cubic `c` (from `lo` at 0 to
-/// `hi` at 1) reaches `t`: Newton from the linear guess, bisecting whenever
-/// Newton would leave the bracket.
+/// `hi` at 1) reaches `t`: [`safeguarded_newton`] from the linear guess.
 fn solve_increasing(c: &[f64; 4], lo: f64, hi: f64, t: f64) -> f64 {
     if t <= lo {
         return 0.0;
@@ -781,31 +787,12 @@ fn solve_increasing(c: &[f64; 4], lo: f64, hi: f64, t: f64) -> f64 {
     if t >= hi {
         return 1.0;
     }
-    let (mut a, mut b) = (0.0_f64, 1.0_f64);
-    let mut u = (t - lo) / (hi - lo);
-    let tolerance = 2.0 * f64::EPSILON * lo.abs().max(hi.abs());
-    for _ in 0..100 {
+    let g = |u: f64| {
         let f = ((c[3] * u + c[2]) * u + c[1]) * u + c[0] - t;
-        if f.abs() <= tolerance {
-            break;
-        }
-        if f > 0.0 {
-            b = u;
-        } else {
-            a = u;
-        }
-        let slope = c[1] + (2.0 * c[2] + 3.0 * c[3] * u) * u;
-        let newton = u - f / slope;
-        u = if slope > 0.0 && newton > a && newton < b {
-            newton
-        } else {
-            0.5 * (a + b)
-        };
-        if b - a <= f64::EPSILON {
-            break;
-        }
-    }
-    u
+        (f, c[1] + (2.0 * c[2] + 3.0 * c[3] * u) * u)
+    };
+    let tolerance = 2.0 * f64::EPSILON * lo.abs().max(hi.abs());
+    safeguarded_newton(g, (0.0, 1.0), (t - lo) / (hi - lo), tolerance)
 }
 
 /// `dy/dx` and `d2y/dx2` of a parametric curve from `[x', x'', x''']` and

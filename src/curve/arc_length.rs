@@ -34,6 +34,8 @@
 use std::time::Instant;
 
 use super::sampling::SampleSet;
+use super::search::locate;
+use super::solve::{Bracket, safeguarded_newton};
 use super::{Curve, Order, largest_magnitude, norm};
 
 /// Gauss–Legendre nodes on [-1, 1] (8 points, exact to degree 15).
@@ -328,30 +330,6 @@ pub fn piece_length(
     Ok(if a <= b { s } else { -s })
 }
 
-/// Index of the last leaf whose key is `<= x` (or 0), stepping forward from
-/// `cursor` for increasing input and searching otherwise.
-fn locate(leaves: &[Leaf], key: impl Fn(&Leaf) -> f64, x: f64, cursor: &mut usize) -> usize {
-    let last = leaves.len() - 1;
-    let mut i = (*cursor).min(last);
-    if key(&leaves[i]) <= x {
-        let mut steps = 0;
-        while i < last && key(&leaves[i + 1]) <= x {
-            i += 1;
-            steps += 1;
-            if steps == 8 {
-                i += leaves[i + 1..].partition_point(|l| key(l) <= x);
-                break;
-            }
-        }
-    } else {
-        i = leaves[..i]
-            .partition_point(|l| key(l) <= x)
-            .saturating_sub(1);
-    }
-    *cursor = i;
-    i
-}
-
 /// `sum c_k T_k(x)` by Clenshaw's recurrence.
 fn clenshaw(c: &[f64], x: f64) -> f64 {
     let (mut b1, mut b2) = (0.0, 0.0);
@@ -460,75 +438,6 @@ fn coefficients(f: &[f64; DEGREE + 1], cos: &[[f64; DEGREE + 1]; DEGREE + 1], ou
     }
     out[0] *= 0.5;
     out[DEGREE] *= 0.5;
-}
-
-/// One safeguarded Newton solve of `g(x) = 0` for an increasing `g`: its
-/// bracket, and whether it has finished.
-#[derive(Debug, Clone, Copy)]
-struct Bracket {
-    lo: f64,
-    hi: f64,
-    done: bool,
-    /// Whether the last step was Newton's (not a bisection).
-    newton: bool,
-}
-
-impl Bracket {
-    fn new((lo, hi): (f64, f64)) -> Self {
-        Self {
-            lo,
-            hi,
-            done: false,
-            newton: false,
-        }
-    }
-
-    /// The next x from `x`, where `g` is `f` with derivative `slope`: x
-    /// itself, finished, once `|f| <= tolerance`; else Newton while it stays
-    /// in the bracket and bisection otherwise (a flat spot, a cusp),
-    /// finished once the bracket is a few ulps wide.
-    fn step(&mut self, x: f64, f: f64, slope: f64, tolerance: f64) -> f64 {
-        if f.abs() <= tolerance {
-            self.done = true;
-            return x;
-        }
-        if f > 0.0 {
-            self.hi = x;
-        } else {
-            self.lo = x;
-        }
-        let newton = x - f / slope;
-        self.newton = slope > 0.0 && newton > self.lo && newton < self.hi;
-        let next = if self.newton {
-            newton
-        } else {
-            0.5 * (self.lo + self.hi)
-        };
-        let (lo, hi) = (self.lo, self.hi);
-        if hi - lo <= 4.0 * f64::EPSILON * hi.abs().max(lo.abs()).max(1.0) {
-            self.done = true;
-        }
-        next
-    }
-}
-
-/// Solves `g(x) = 0` for an increasing `g` on `bracket` from `x`: `g`
-/// gives its value and derivative; [`Bracket::step`] at most 100 times.
-fn safeguarded_newton(
-    g: impl Fn(f64) -> (f64, f64),
-    bracket: (f64, f64),
-    mut x: f64,
-    tolerance: f64,
-) -> f64 {
-    let mut state = Bracket::new(bracket);
-    for _ in 0..100 {
-        let (f, slope) = g(x);
-        x = state.step(x, f, slope, tolerance);
-        if state.done {
-            break;
-        }
-    }
-    x
 }
 
 /// The interior Chebyshev–Lobatto points of a leaf, where its inverse is

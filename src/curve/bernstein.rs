@@ -4,6 +4,7 @@
 //! repeated linear interpolation evaluates and splits it stably at any degree,
 //! and the derivative is the degree-(n - 1) polynomial on `n (b_{k+1} - b_k)`.
 
+use super::solve::safeguarded_newton;
 use super::{Curve, SegmentForm, largest_magnitude};
 
 /// Value and first derivative of `b` at `u` by de Casteljau: the last two
@@ -156,8 +157,8 @@ impl Clock {
         t.clamp(a, b)
     }
 
-    /// The `u` of dimension `d` at time `t` (the inverse of [`Clock::t`]):
-    /// bisection with Newton's steps kept inside the bracket.
+    /// The `u` of dimension `d` at time `t` (the inverse of [`Clock::t`]),
+    /// by [`safeguarded_newton`] from the linear guess.
     pub fn u(&self, d: usize, t: f64) -> f64 {
         let [a, b] = self.span;
         let Some(x) = &self.times else {
@@ -174,31 +175,12 @@ impl Clock {
         if t >= x[3] {
             return 1.0;
         }
-        let (mut lo, mut hi) = (0.0_f64, 1.0_f64);
-        let mut u = (t - x[0]) / (x[3] - x[0]);
-        let tolerance = 2.0 * f64::EPSILON * x[0].abs().max(x[3].abs());
-        for _ in 0..200 {
+        let g = |u| {
             let (f, slope) = eval(x, u);
-            let f = f - t;
-            if f.abs() <= tolerance {
-                return u;
-            }
-            if f > 0.0 {
-                hi = u;
-            } else {
-                lo = u;
-            }
-            if hi - lo <= f64::EPSILON {
-                break;
-            }
-            let newton = u - f / slope;
-            u = if slope > 0.0 && newton > lo && newton < hi {
-                newton
-            } else {
-                0.5 * (lo + hi)
-            };
-        }
-        u
+            (f - t, slope)
+        };
+        let tolerance = 2.0 * f64::EPSILON * x[0].abs().max(x[3].abs());
+        safeguarded_newton(g, (0.0, 1.0), (t - x[0]) / (x[3] - x[0]), tolerance)
     }
 }
 

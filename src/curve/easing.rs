@@ -5,6 +5,8 @@
 
 use std::f64::consts::PI;
 
+use super::solve::safeguarded_newton;
+
 /// The Penner families.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Family {
@@ -74,16 +76,22 @@ impl Mode {
     }
 }
 
-/// CSS `steps()` jump positions.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+/// CSS `steps()` jump positions (`jump-end` is `end`, ...): `jump-end`
+/// makes the last jump at 1, `jump-start` the first at 0, `jump-none` none
+/// at either end (count - 1 jumps), `jump-both` one at each end (count + 1
+/// levels).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[derive(serde::Deserialize, schemars::JsonSchema)]
+#[serde(rename_all = "snake_case")]
+#[schemars(
+    rename = "StepPosition",
+    description = "CSS `steps()` jump positions (`jump-end` is `end`, ...)."
+)]
 pub enum Jump {
-    /// `jump-start`: the first jump happens at 0.
-    Start,
-    /// `jump-end`: the last jump happens at 1.
+    #[default]
     End,
-    /// `jump-none`: no jump at either end (count - 1 jumps).
+    Start,
     None,
-    /// `jump-both`: jumps at both ends (count + 1 levels).
     Both,
 }
 
@@ -267,36 +275,15 @@ fn bezier_slope(a: f64, b: f64, s: f64) -> f64 {
     (3.0 * (1.0 + 3.0 * a - 3.0 * b) * s + 2.0 * (3.0 * b - 6.0 * a)) * s + 3.0 * a
 }
 
-/// CSS `cubic-bezier`: solve x(s) = x for s (Newton from s = x, keeping a
-/// bracket and bisecting whenever Newton would leave it or stalls on a flat
-/// spot), then return y(s). x(s) is monotone since x1, x2 are in [0, 1].
+/// CSS `cubic-bezier`: solve x(s) = x for s ([`safeguarded_newton`] from
+/// s = x on [0, 1]), then return y(s). x(s) is monotone since x1, x2 are in
+/// [0, 1].
 pub fn cubic_bezier([x1, y1, x2, y2]: [f64; 4], x: f64) -> f64 {
     if x <= 0.0 || x >= 1.0 {
         return x.clamp(0.0, 1.0);
     }
-    let (mut lo, mut hi) = (0.0_f64, 1.0_f64);
-    let mut s = x;
-    for _ in 0..100 {
-        let f = bezier_coordinate(x1, x2, s) - x;
-        if f.abs() <= 1e-15 {
-            break;
-        }
-        if f > 0.0 {
-            hi = s;
-        } else {
-            lo = s;
-        }
-        let slope = bezier_slope(x1, x2, s);
-        let newton = s - f / slope;
-        s = if slope.abs() > 1e-12 && newton > lo && newton < hi {
-            newton
-        } else {
-            0.5 * (lo + hi)
-        };
-        if hi - lo <= 1e-16 {
-            break;
-        }
-    }
+    let g = |s| (bezier_coordinate(x1, x2, s) - x, bezier_slope(x1, x2, s));
+    let s = safeguarded_newton(g, (0.0, 1.0), x, 1e-15);
     bezier_coordinate(y1, y2, s)
 }
 

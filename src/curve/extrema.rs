@@ -22,6 +22,7 @@ use serde::Serialize;
 
 use super::bernstein::{Clock, Piece};
 use super::roots::{self, Leaf, Stop, Work};
+use super::search::interval;
 use super::{Curve, Order, Point};
 
 /// What the derivative of one coordinate does on a stretch of the domain.
@@ -96,8 +97,7 @@ pub struct Bounds {
 /// The segment whose piece the curve takes at `t` (as sampling does: a key's
 /// time belongs to the segment that starts there; the ends to the end ones).
 pub fn segment_at(breaks: &[f64], t: f64) -> usize {
-    let last = breaks.len() - 2;
-    breaks[1..=last].partition_point(|&b| b <= t)
+    interval(&breaks[..breaks.len() - 1], t)
 }
 
 /// The value of the curve at `t` (in the domain).

@@ -36,6 +36,8 @@ pub mod rig;
 pub mod roots;
 pub mod rotation;
 pub mod sampling;
+pub mod search;
+pub mod solve;
 pub mod step;
 pub mod transform;
 pub mod tridiagonal;

@@ -22,6 +22,7 @@
 use glam::DVec3;
 
 use super::sampling::SegmentCursor;
+use super::search::interval;
 use super::{Curve, Jet, Order};
 
 /// Grid steps per segment of the curve.
@@ -177,11 +178,7 @@ impl RotationMinimizingFrames {
     pub fn at(&self, curve: &dyn Curve, t: f64) -> Result<(DVec3, DVec3, DVec3), RigError> {
         let (t0, t1) = (self.times[0], self.times[self.times.len() - 1]);
         let t = t.clamp(t0, t1);
-        let j = self
-            .times
-            .partition_point(|&g| g <= t)
-            .saturating_sub(1)
-            .min(self.times.len() - 1);
+        let j = interval(&self.times, t);
         let scale = self.points[0].abs().max_element().max(1.0);
         let (p, tan) = if self.times[j] == t {
             (self.points[j], self.tangents[j])

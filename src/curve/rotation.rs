@@ -15,6 +15,8 @@
 
 use glam::{DQuat, DVec3};
 
+use super::search::interval;
+
 /// How orientations are interpolated.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 #[derive(serde::Deserialize, serde::Serialize, schemars::JsonSchema)]
@@ -136,7 +138,7 @@ impl OrientationTrack {
         if t >= self.times[n - 1] {
             return self.keys[n - 1];
         }
-        let i = self.times.partition_point(|&x| x <= t) - 1;
+        let i = interval(&self.times[..n - 1], t);
         let u = (t - self.times[i]) / (self.times[i + 1] - self.times[i]);
         let (p, q) = (self.keys[i], self.keys[i + 1]);
         let r = match self.method {

@@ -4,7 +4,7 @@
 use std::ops::Range;
 use std::time::Instant;
 
-use super::{Curve, Order};
+use super::{Curve, Order, search};
 
 /// What to do with a parameter outside the curve's domain.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -99,32 +99,9 @@ impl<'a> SegmentCursor<'a> {
     /// The segment `i` with `breaks[i] <= t < breaks[i + 1]`, the last one for
     /// `t >= breaks[last]` and the first for `t < breaks[0]`.
     pub fn locate(&mut self, t: f64) -> usize {
-        let last = self.breaks.len() - 2;
-        let b = self.breaks;
-        let mut s = self.segment;
-        if t >= b[s] {
-            // A few linear steps cover sorted input; then search the rest.
-            let mut steps = 0;
-            while s < last && t >= b[s + 1] {
-                s += 1;
-                steps += 1;
-                if steps == 8 {
-                    s = search(b, t, s, last);
-                    break;
-                }
-            }
-        } else {
-            s = search(b, t, 0, s);
-        }
-        self.segment = s;
-        s
+        let starts = &self.breaks[..self.breaks.len() - 1];
+        search::locate(starts, |&b| b, t, &mut self.segment)
     }
-}
-
-/// The last segment index in `lo..=hi` whose start is `<= t` (or `lo`).
-fn search(breaks: &[f64], t: f64, lo: usize, hi: usize) -> usize {
-    let n = breaks[lo + 1..=hi].partition_point(|&b| b <= t);
-    lo + n
 }
 
 /// Why [`evaluate`] stopped.

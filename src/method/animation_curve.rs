@@ -11,13 +11,14 @@
 
 use super::keys::per_dimension;
 use super::{About, Built, Degree, Input, KeyRule, Kind, Method, NoParams};
-use crate::api::animation::{KeyEasing, KeyHandle, KeyHandleType, KeyInterpolation, StepPosition};
+use crate::api::animation::{KeyHandle, KeyInterpolation};
+use crate::api::easing;
 use crate::curve::Point;
 use crate::curve::animation::{
     AnimationCurve, AnimationKey, DEFAULT_AMPLITUDE, DEFAULT_BACK, DEFAULT_PERIOD, EaseMode,
     EaseShape, HandleType, Interpolation,
 };
-use crate::curve::easing::{Family, Jump};
+use crate::curve::easing::Family;
 use crate::curve::sampling::Extrapolate;
 use crate::error::Error;
 
@@ -78,7 +79,7 @@ impl Method for AnimationCurveMethod {
                 let interpolation = match interpolation {
                     Interpolation::Penner(family, _, _) => Interpolation::Penner(
                         family,
-                        ease_mode(key.easing.unwrap_or_default()),
+                        key.easing.unwrap_or_default(),
                         EaseShape {
                             back: key.back.unwrap_or(DEFAULT_BACK),
                             amplitude,
@@ -88,8 +89,8 @@ impl Method for AnimationCurveMethod {
                     other => other,
                 };
                 let both = key.handle_type.unwrap_or_default();
-                let left_type = handle_type(key.left_handle_type.unwrap_or(both));
-                let right_type = handle_type(key.right_handle_type.unwrap_or(both));
+                let left_type = key.left_handle_type.unwrap_or(both);
+                let right_type = key.right_handle_type.unwrap_or(both);
                 let handle = |h: Option<KeyHandle>, kind: HandleType, field: &str| {
                     let needed = matches!(kind, HandleType::Free | HandleType::Aligned);
                     match h {
@@ -142,60 +143,11 @@ fn interpolation(spec: KeyInterpolation, pointer: &str) -> Result<Interpolation,
         K::Bounce => penner(Family::Bounce),
         K::Elastic => penner(Family::Elastic),
         K::CubicBezier(p) => {
-            for i in [0, 2] {
-                if !(0.0..=1.0).contains(&p[i]) {
-                    return Err(Error::unprocessable(
-                        format!("{pointer}/cubic_bezier/{i}"),
-                        "x1 and x2 of a CSS cubic-bezier must be in [0, 1]",
-                    ));
-                }
-            }
-            // |y(s)| <= 3 (|y1| + |y2|) + 1 on [0, 1]: finite when that is.
-            if !(3.0 * (p[1].abs() + p[3].abs()) + 1.0).is_finite() {
-                return Err(Error::unprocessable(
-                    format!("{pointer}/cubic_bezier/1"),
-                    "y1 and y2 are so large that the easing overflows f64",
-                ));
-            }
-            Interpolation::CubicBezier(p)
+            Interpolation::CubicBezier(easing::cubic_bezier(p, &format!("{pointer}/cubic_bezier"))?)
         }
-        K::Steps(steps) => {
-            let jump = match steps.position {
-                StepPosition::End => Jump::End,
-                StepPosition::Start => Jump::Start,
-                StepPosition::None => Jump::None,
-                StepPosition::Both => Jump::Both,
-            };
-            let least = if jump == Jump::None { 2 } else { 1 };
-            if steps.count < least {
-                return Err(Error::unprocessable(
-                    format!("{pointer}/steps/count"),
-                    format!(
-                        "steps with this position need count >= {least}, got {}",
-                        steps.count
-                    ),
-                ));
-            }
-            Interpolation::Steps(steps.count, jump)
+        K::Steps(given) => {
+            let (count, jump) = easing::steps(given, &format!("{pointer}/steps"))?;
+            Interpolation::Steps(count, jump)
         }
     })
-}
-
-fn ease_mode(e: KeyEasing) -> EaseMode {
-    match e {
-        KeyEasing::Auto => EaseMode::Auto,
-        KeyEasing::In => EaseMode::In,
-        KeyEasing::Out => EaseMode::Out,
-        KeyEasing::InOut => EaseMode::InOut,
-    }
-}
-
-fn handle_type(h: KeyHandleType) -> HandleType {
-    match h {
-        KeyHandleType::Free => HandleType::Free,
-        KeyHandleType::Aligned => HandleType::Aligned,
-        KeyHandleType::Vector => HandleType::Vector,
-        KeyHandleType::Auto => HandleType::Auto,
-        KeyHandleType::AutoClamped => HandleType::AutoClamped,
-    }
 }

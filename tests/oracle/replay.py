@@ -9,12 +9,14 @@ The corpus holds one JSON line {"path": .., "body": ..} per body the
 integration tests posted (tests/common/mod.rs writes it). Each body is sent
 with each Accept below; a server answers 406 to the ones its endpoint does
 not offer, and that answer is compared too (a problem's `instance`, the
-request's id, aside). Exits 1 on the first few
-differences, printing them. Python's standard library only.
+request's id, aside). Exits 1 on any
+difference, printing the first ORACLE_SHOW (default 5) of them. Python's
+standard library only.
 """
 
 import http.client
 import json
+import os
 import re
 import socket
 import subprocess
@@ -32,6 +34,7 @@ ACCEPTS = [
 ]
 
 
+SHOW = int(os.environ.get("ORACLE_SHOW", "5"))
 INSTANCE = re.compile(rb'"instance":"urn:x-request-id:[^"]*"')
 
 
@@ -102,7 +105,7 @@ def main():
                 compared += 1
                 if a != b:
                     differ += 1
-                    if differ <= 5:
+                    if differ <= SHOW:
                         print(f"differs: POST {path} accept {accept}\n  body {body[:300]!r}")
                         print(f"  old {a[0]} {a[1]} {a[2][:300]!r}\n  new {b[0]} {b[1]} {b[2][:300]!r}")
         print(f"{compared} answers compared, {differ} differ")
