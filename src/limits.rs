@@ -4,6 +4,8 @@
 
 use std::time::Instant;
 
+use crate::error::Error;
+
 /// Limits on what one request may ask for.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Limits {
@@ -17,6 +19,22 @@ impl Default for Limits {
             max_keyframes: 100_000,
             max_samples: 1_000_000,
         }
+    }
+}
+
+impl Limits {
+    /// Refuses (413 at `/keyframes`) `n` keyframes over the limit: the check
+    /// of every endpoint's keys once they are read. (The parser also stops
+    /// reading a list at the limit, so that an oversized one is never held
+    /// whole: `api::parse::from_slice_limited`.)
+    pub fn check_keyframes(&self, n: usize) -> Result<(), Error> {
+        if n > self.max_keyframes {
+            return Err(Error::too_large(
+                "/keyframes",
+                format!("{n} keyframes exceed the limit of {}", self.max_keyframes),
+            ));
+        }
+        Ok(())
     }
 }
 

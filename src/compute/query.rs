@@ -9,7 +9,7 @@ use std::time::Instant;
 
 use crate::api::{
     Answer, AtLengthAnswer, BoundsAnswer, ExtremaAnswer, HullAnswer, LengthAnswer, NearestAnswer,
-    Query, QueryRequest,
+    Query, QueryRequest, Vector,
 };
 use crate::curve::arc_length::{ArcLengthError, ArcLengthTable};
 use crate::curve::extrema::{Slopes, segment_at, value_at};
@@ -141,33 +141,11 @@ pub fn query(req: &QueryRequest, limits: &Limits, deadline: Deadline) -> Result<
     if req.queries.is_empty() {
         return Err(Error::unprocessable("/queries", "give at least one query"));
     }
-    let s_total: usize = req
-        .queries
-        .iter()
-        .map(|q| match q {
-            Query::AtLength(a) => a.s.len(),
-            _ => 0,
-        })
-        .sum();
-    if s_total > limits.max_samples {
-        let i = req
-            .queries
-            .iter()
-            .position(|q| matches!(q, Query::AtLength(_)))
-            .unwrap_or(0);
-        return Err(Error::too_large(
-            format!("/queries/{i}/at_length/s"),
-            format!(
-                "{s_total} distances exceed the limit of {} (the sample limit)",
-                limits.max_samples
-            ),
-        ));
-    }
+    let s_total = distances_asked(&req.queries, limits)?;
     // Queries describe the curve as `/v1/sample` draws it by default (only
     // animation_curve's shape depends on extrapolate: its end handles).
     let (method, built, map) = build(req.curve(), limits, None, Extrapolate::default())?;
     let curve = built.curve.as_ref();
-    let dim = curve.dimension();
     let mut cx = Context {
         curve,
         domain: curve.domain(),
@@ -189,87 +167,8 @@ pub fn query(req: &QueryRequest, limits: &Limits, deadline: Deadline) -> Result<
             });
         }
         let at = format!("/queries/{i}");
-        let answer = match q {
-            Query::Bounds(b) => {
-                cx.polynomial("bounds", &at)?;
-                let range = cx.range(b.t, &format!("{at}/bounds/t"))?;
-                let b = cx.slopes(&at)?.bounds(curve, range);
-                Answer::Bounds(BoundsAnswer {
-                    t: range,
-                    min: b.min,
-                    max: b.max,
-                    t_min: b.t_min,
-                    t_max: b.t_max,
-                })
-            }
-            Query::Extrema(_) => {
-                cx.polynomial("extrema", &at)?;
-                Answer::Extrema(ExtremaAnswer {
-                    dimensions: cx.slopes(&at)?.extrema(curve),
-                })
-            }
-            Query::Nearest(n) => {
-                let point = n.point.as_slice();
-                if point.len() != dim || (n.point.scalar && dim != 1) {
-                    return Err(Error::unprocessable(
-                        format!("{at}/nearest/point"),
-                        format!(
-                            "the point needs the curve's dimension {dim}, got {}",
-                            point.len()
-                        ),
-                    ));
-                }
-                cx.polynomial("nearest", &at)?;
-                let found =
-                    nearest(curve, &n.point.data, &mut cx.work).map_err(|s| cx.stopped(s, &at))?;
-                Answer::Nearest(NearestAnswer {
-                    t: found.t,
-                    value: found.value[..dim].to_vec(),
-                    distance: found.distance,
-                })
-            }
-            Query::AtLength(a) => {
-                // Inverting arc length takes up to a few dozen quadratures each.
-                cx.work
-                    .charge(a.s.len() as f64 * 400.0 * curve.cost())
-                    .map_err(|s| cx.stopped(s, &at))?;
-                let deadline = cx.deadline;
-                let table = cx.table()?;
-                let (mut t, mut values) =
-                    (Vec::with_capacity(a.s.len()), Vec::with_capacity(a.s.len()));
-                let mut cursor = 0;
-                for (k, &s) in a.s.iter().enumerate() {
-                    if k % 64 == 63 && Instant::now() > deadline.at {
-                        return Err(Error::Timeout {
-                            limit_ms: deadline.limit_ms,
-                        });
-                    }
-                    let tk = table.parameter_at(curve, s.clamp(0.0, table.length()), &mut cursor);
-                    values.push(value_at(curve, tk)[..dim].to_vec());
-                    t.push(tk);
-                }
-                Answer::AtLength(AtLengthAnswer {
-                    length: table.length(),
-                    t,
-                    values,
-                })
-            }
-            Query::Length(l) => {
-                let [t0, t1] = cx.range(l.t, &format!("{at}/length/t"))?;
-                let table = cx.table()?;
-                let mut cursor = 0;
-                let s0 = table.distance_at(curve, t0, &mut cursor);
-                let s1 = table.distance_at(curve, t1, &mut cursor);
-                Answer::Length(LengthAnswer {
-                    t: [t0, t1],
-                    length: (s1 - s0).max(0.0),
-                })
-            }
-            Query::Hull(_) => {
-                let points = control_points(method, req, map.as_ref(), curve, &at)?;
-                Answer::Hull(hull_answer(&mut cx, &points, &at)?)
-            }
-        };
+        let control = || control_points(method, req, map.as_ref(), curve, &at);
+        let answer = cx.answer(q, &at, control)?;
         if !answer.is_finite() {
             return Err(Error::unprocessable(
                 at,
@@ -280,10 +179,134 @@ pub fn query(req: &QueryRequest, limits: &Limits, deadline: Deadline) -> Result<
     }
     Ok(Queried {
         method,
-        dimension: dim,
+        dimension: curve.dimension(),
         domain: cx.domain,
         answers,
     })
+}
+
+/// The distances that `at_length` queries ask for in all, within the
+/// sample limit (413 at the first such query).
+fn distances_asked(queries: &[Query], limits: &Limits) -> Result<usize, Error> {
+    let s_total: usize = queries
+        .iter()
+        .map(|q| match q {
+            Query::AtLength(a) => a.s.len(),
+            _ => 0,
+        })
+        .sum();
+    if s_total > limits.max_samples {
+        let i = queries
+            .iter()
+            .position(|q| matches!(q, Query::AtLength(_)))
+            .unwrap_or(0);
+        return Err(Error::too_large(
+            format!("/queries/{i}/at_length/s"),
+            format!(
+                "{s_total} distances exceed the limit of {} (the sample limit)",
+                limits.max_samples
+            ),
+        ));
+    }
+    Ok(s_total)
+}
+
+impl Context<'_> {
+    /// The answer to the query found at `at`; `control` gives the curve's
+    /// control points, which only `hull` reads.
+    fn answer(
+        &mut self,
+        q: &Query,
+        at: &str,
+        control: impl FnOnce() -> Result<Vec<Point>, Error>,
+    ) -> Result<Answer, Error> {
+        let curve = self.curve;
+        Ok(match q {
+            Query::Bounds(b) => {
+                self.polynomial("bounds", at)?;
+                let range = self.range(b.t, &format!("{at}/bounds/t"))?;
+                let b = self.slopes(at)?.bounds(curve, range);
+                Answer::Bounds(BoundsAnswer {
+                    t: range,
+                    min: b.min,
+                    max: b.max,
+                    t_min: b.t_min,
+                    t_max: b.t_max,
+                })
+            }
+            Query::Extrema(_) => {
+                self.polynomial("extrema", at)?;
+                Answer::Extrema(ExtremaAnswer {
+                    dimensions: self.slopes(at)?.extrema(curve),
+                })
+            }
+            Query::Nearest(n) => Answer::Nearest(self.nearest(&n.point, at)?),
+            Query::AtLength(a) => Answer::AtLength(self.at_length(&a.s, at)?),
+            Query::Length(l) => {
+                let [t0, t1] = self.range(l.t, &format!("{at}/length/t"))?;
+                let table = self.table()?;
+                let mut cursor = 0;
+                let s0 = table.distance_at(curve, t0, &mut cursor);
+                let s1 = table.distance_at(curve, t1, &mut cursor);
+                Answer::Length(LengthAnswer {
+                    t: [t0, t1],
+                    length: (s1 - s0).max(0.0),
+                })
+            }
+            Query::Hull(_) => Answer::Hull(hull_answer(self, &control()?, at)?),
+        })
+    }
+
+    /// The point of the curve nearest `point` (of the curve's dimension).
+    fn nearest(&mut self, point: &Vector, at: &str) -> Result<NearestAnswer, Error> {
+        let dim = self.curve.dimension();
+        if point.len != dim || (point.scalar && dim != 1) {
+            return Err(Error::unprocessable(
+                format!("{at}/nearest/point"),
+                format!(
+                    "the point needs the curve's dimension {dim}, got {}",
+                    point.len
+                ),
+            ));
+        }
+        self.polynomial("nearest", at)?;
+        let found =
+            nearest(self.curve, &point.data, &mut self.work).map_err(|s| self.stopped(s, at))?;
+        Ok(NearestAnswer {
+            t: found.t,
+            value: found.value[..dim].to_vec(),
+            distance: found.distance,
+        })
+    }
+
+    /// The parameters and points at distances `s` along the curve.
+    fn at_length(&mut self, s: &[f64], at: &str) -> Result<AtLengthAnswer, Error> {
+        let curve = self.curve;
+        let dim = curve.dimension();
+        // Inverting arc length takes up to a few dozen quadratures each.
+        self.work
+            .charge(s.len() as f64 * 400.0 * curve.cost())
+            .map_err(|stop| self.stopped(stop, at))?;
+        let deadline = self.deadline;
+        let table = self.table()?;
+        let (mut t, mut values) = (Vec::with_capacity(s.len()), Vec::with_capacity(s.len()));
+        let mut cursor = 0;
+        for (k, &s) in s.iter().enumerate() {
+            if k % 64 == 63 && Instant::now() > deadline.at {
+                return Err(Error::Timeout {
+                    limit_ms: deadline.limit_ms,
+                });
+            }
+            let tk = table.parameter_at(curve, s.clamp(0.0, table.length()), &mut cursor);
+            values.push(value_at(curve, tk)[..dim].to_vec());
+            t.push(tk);
+        }
+        Ok(AtLengthAnswer {
+            length: table.length(),
+            t,
+            values,
+        })
+    }
 }
 
 /// The control points of a control-point method (after the transform):

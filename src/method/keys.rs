@@ -23,12 +23,7 @@ pub fn validate(
     rule: &KeyRule,
 ) -> Result<Keys, Error> {
     let n = keyframes.len();
-    if n > limits.max_keyframes {
-        return Err(Error::too_large(
-            "/keyframes",
-            format!("{n} keyframes exceed the limit of {}", limits.max_keyframes),
-        ));
-    }
+    limits.check_keyframes(n)?;
     if n < rule.min {
         let why = rule
             .why_min

@@ -183,341 +183,24 @@ impl CameraPlan {
                 "give at least one camera keyframe",
             ));
         }
-        if n > limits.max_keyframes {
-            return Err(Error::too_large(
-                "/keyframes",
-                format!("{n} keyframes exceed the limit of {}", limits.max_keyframes),
-            ));
-        }
-        let up = match &req.up {
-            Some(u) => vec3(u, "/up".into())?,
-            None => DVec3::Y,
-        };
-        // Only up's direction matters: scaled by its largest component, it
-        // neither underflows nor overflows.
-        let largest = up.abs().max_element();
-        if largest == 0.0 {
-            return Err(Error::unprocessable("/up", "up [0, 0, 0] has no direction"));
-        }
-        let up = (up / largest).normalize();
+        limits.check_keyframes(n)?;
+        let up = up_direction(req.up.as_ref())?;
         rig_options_apply(&req)?;
         let gltf = req.gltf.clone().unwrap_or_default();
         gltf.check()?;
-        let mut times = Vec::with_capacity(n);
-        let mut quats = Vec::with_capacity(n);
-        for (i, key) in req.keyframes.iter().enumerate() {
-            let t = key.t.ok_or_else(|| {
-                Error::unprocessable(
-                    format!("/keyframes/{i}/t"),
-                    "every camera keyframe needs a time t",
-                )
-            })?;
-            if let Some(&prev) = times.last().filter(|&&p| t <= p) {
-                return Err(Error::unprocessable(
-                    format!("/keyframes/{i}/t"),
-                    format!("times must be strictly increasing: {t:?} follows {prev:?}"),
-                ));
-            }
-            times.push(t);
-            vec3(&key.position, format!("/keyframes/{i}/position"))?;
-            match req.orientation {
-                CameraOrientation::Slerp | CameraOrientation::Squad => {
-                    quats.push(orientation(key, i, up)?)
-                }
-                CameraOrientation::Follow => {
-                    if let Some(field) = [
-                        ("orientation", key.orientation.is_some()),
-                        ("look_at", key.look_at.is_some()),
-                    ]
-                    .into_iter()
-                    .find_map(|(f, given)| given.then_some(f))
-                    {
-                        return Err(Error::unprocessable(
-                            format!("/keyframes/{i}/{field}"),
-                            format!(
-                                "orientation follow aims along the path: a key carries no {field} (roll still applies)"
-                            ),
-                        ));
-                    }
-                }
-                CameraOrientation::Target => {
-                    if key.orientation.is_some() {
-                        return Err(Error::unprocessable(
-                            format!("/keyframes/{i}/orientation"),
-                            "orientation target aims at the keys' look_at: a key carries no orientation",
-                        ));
-                    }
-                    match &key.look_at {
-                        Some(v) => {
-                            vec3(v, format!("/keyframes/{i}/look_at"))?;
-                        }
-                        None => {
-                            return Err(Error::unprocessable(
-                                format!("/keyframes/{i}/look_at"),
-                                "orientation target needs a look_at on every key",
-                            ));
-                        }
-                    }
-                }
-            }
-        }
-        let fov_keys: Vec<Option<f64>> = req.keyframes.iter().map(|k| k.fov).collect();
-        if let Some(i) = fov_keys
-            .iter()
-            .position(|f| f.is_none())
-            .filter(|_| fov_keys.iter().any(|f| f.is_some()))
-        {
-            return Err(Error::unprocessable(
-                format!("/keyframes/{i}/fov"),
-                "give fov on every keyframe or on none",
-            ));
-        }
-        if let Some(i) = fov_keys
-            .iter()
-            .position(|f| f.is_some_and(|f| !(f > 0.0 && f < 180.0)))
-        {
-            return Err(Error::unprocessable(
-                format!("/keyframes/{i}/fov"),
-                "fov is in degrees, strictly between 0 and 180",
-            ));
-        }
-        let name = req
-            .position_method
-            .as_deref()
-            .unwrap_or(DEFAULT_POSITION_METHOD);
-        let method = method::find(name, "/position_method")?;
-        let params = match &req.params {
-            None if method.name() == DEFAULT_POSITION_METHOD => Some(RawParams(
-                RawValue::from_string(DEFAULT_POSITION_PARAMS.into()).map_err(|e| {
-                    Error::Internal {
-                        detail: format!("the default position params: {e}"),
-                    }
-                })?,
-            )),
-            p => p.clone(),
-        };
-        // The user may not have named the method: say which one needs more keys.
-        let rule = method.rule(params.as_ref()).map_err(repoint)?;
-        if n < rule.min {
-            let which = match &req.position_method {
-                Some(_) => format!("position_method {}", method.name()),
-                None => format!("the default position_method, {}", method.name()),
-            };
-            return Err(Error::unprocessable(
-                "/keyframes",
-                format!(
-                    "{which} needs at least {} keyframes, got {n}; add keys or choose another position_method (step takes one)",
-                    rule.min
-                ),
-            ));
-        }
+        let (times, quats) = key_times_and_orientations(&req, up)?;
+        let fov_keys = fov_keys(&req.keyframes)?;
+        let position = position_channel(&req, &times)?;
         let fps = req.fps.unwrap_or(DEFAULT_FPS);
-        let samples = Samples {
-            fps: Some(fps),
-            duration: req.duration,
-            ..Default::default()
-        };
-        let position = Channel {
-            method,
-            params,
-            times: &times,
-        };
-        // Position keys carry the camera keys' tangents, handles and tcb through.
-        let position_keys = req
-            .keyframes
-            .iter()
-            .map(|k| k.curve_key(None, k.position))
-            .collect();
-        let mut position_req = position.request(position_keys, samples);
-        position_req.parameterization = req.parameterization;
-        position_req.easing = req.easing.clone();
-        let position_plan =
-            SamplePlan::with_domain(position_req, limits, deadline, position.domain())
-                .map_err(repoint)?;
-        // fov: a 1-D curve on the same key times, evaluated at the positions' t.
-        let fov = if fov_keys[0].is_none() {
-            None
-        } else {
-            if req.fov_interpolation == FovInterpolation::Position
-                && method.default_rule().needs_tangents
-            {
-                return Err(Error::unprocessable(
-                    "/fov_interpolation",
-                    format!(
-                        "{} needs fov tangents, which keys do not carry; use linear fov interpolation",
-                        method.name()
-                    ),
-                ));
-            }
-            // The fov keys share the position keys' tcb (kochanek_bartels).
-            let values = fov_keys
-                .iter()
-                .zip(&req.keyframes)
-                .map(|(f, key)| {
-                    let fov = Vector {
-                        len: 1,
-                        data: [f.unwrap_or(DEFAULT_FOV), 0.0, 0.0, 0.0],
-                        scalar: true,
-                    };
-                    // Shared with the position keys: tcb (kochanek_bartels)
-                    // and how each segment moves (animation_curve; the fov
-                    // has its own automatic handles, the handles given
-                    // being the position's).
-                    Keyframe {
-                        tcb: key.tcb,
-                        interpolation: key.interpolation,
-                        easing: key.easing,
-                        back: key.back,
-                        amplitude: key.amplitude,
-                        period: key.period,
-                        value: fov,
-                        ..Keyframe::default()
-                    }
-                })
-                .collect();
-            let channel = match (req.fov_interpolation, n) {
-                (_, 1) => Channel {
-                    method: method::find("step", "/fov_interpolation")?,
-                    params: None,
-                    times: &times,
-                },
-                (FovInterpolation::Linear, _) => Channel {
-                    method: method::find("linear", "/fov_interpolation")?,
-                    params: None,
-                    times: &times,
-                },
-                (FovInterpolation::Position, _) => Channel {
-                    method,
-                    params: position.params.clone(),
-                    times: &times,
-                },
-            };
-            let fov_req = channel.request(values, Samples::default());
-            let (_, built, _) = super::build(
-                fov_req.curve(),
-                limits,
-                channel.domain(),
-                fov_req.extrapolate,
-            )
-            .map_err(|e| match e {
-                // The fov channel's keyframe values are the keys' fov.
-                Error::Unprocessable {
-                    detail,
-                    pointer: Some(p),
-                } if p.ends_with("/value") => Error::Unprocessable {
-                    detail,
-                    pointer: Some(format!("{}/fov", &p[..p.len() - "/value".len()])),
-                },
-                other => repoint(other),
-            })?;
-            Some(built.curve)
-        };
-        let roll = if matches!(
-            req.orientation,
-            CameraOrientation::Follow | CameraOrientation::Target
-        ) && req.keyframes.iter().any(|k| k.roll.is_some())
-        {
-            // Key roll on top of a rig: straight between keys (0 where a key has none).
-            let keys = req
-                .keyframes
-                .iter()
-                .map(|k| Keyframe {
-                    value: Vector {
-                        len: 1,
-                        data: [k.roll.unwrap_or(0.0), 0.0, 0.0, 0.0],
-                        scalar: true,
-                    },
-                    ..Keyframe::default()
-                })
-                .collect();
-            let channel = Channel {
-                method: method::find(if n == 1 { "step" } else { "linear" }, "/keyframes")?,
-                params: None,
-                times: &times,
-            };
-            let roll_req = channel.request(keys, Samples::default());
-            Some(
-                super::build(roll_req.curve(), limits, None, Extrapolate::Clamp)
-                    .map_err(repoint)?
-                    .1
-                    .curve,
-            )
-        } else {
-            None
-        };
+        let position_plan = position_plan(&req, &position, fps, limits, deadline)?;
+        let fov = fov_curve(&req, &fov_keys, &position, limits)?;
+        let roll = roll_curve(&req, &times, limits)?;
         let aim = match req.orientation.rotation_method() {
             Some(m) => Aim::Keys(OrientationTrack::new(&times, &quats, m)),
             None if req.orientation == CameraOrientation::Follow => {
-                let mut frames = RotationMinimizingFrames::new(position_plan.curve.as_ref(), up)
-                    .map_err(|e| rig_error(e, "/keyframes"))?;
-                if req.close_twist && !frames.close_twist() {
-                    return Err(Error::unprocessable(
-                        "/close_twist",
-                        "close_twist needs a closed path (the last key's position and direction of travel those of the first)",
-                    ));
-                }
-                Aim::Follow(FollowRig {
-                    frames,
-                    look_ahead: req.look_ahead.unwrap_or(0.0),
-                    bank: req.bank.unwrap_or(0.0),
-                    max_bank: req.max_bank.unwrap_or(std::f64::consts::FRAC_PI_4),
-                    gravity: req.gravity.unwrap_or(9.81),
-                })
+                follow_rig(&req, &position_plan, up)?
             }
-            None => {
-                let target_method = match &req.target_method {
-                    Some(name) => method::find(name, "/target_method")?,
-                    None => method,
-                };
-                let target_params = match &req.target_method {
-                    Some(_) => req.target_params.clone(),
-                    None => position.params.clone(),
-                };
-                if target_method
-                    .rule(target_params.as_ref())
-                    .map_err(target_error)?
-                    .needs_tangents
-                {
-                    return Err(Error::unprocessable(
-                        "/target_method",
-                        format!(
-                            "{} needs tangents, which look_at points do not carry; name another target_method",
-                            target_method.name()
-                        ),
-                    ));
-                }
-                let keys = req
-                    .keyframes
-                    .iter()
-                    .map(|k| Keyframe {
-                        tcb: k.tcb,
-                        interpolation: k.interpolation,
-                        easing: k.easing,
-                        back: k.back,
-                        amplitude: k.amplitude,
-                        period: k.period,
-                        value: k.look_at.unwrap_or_default(),
-                        ..Keyframe::default()
-                    })
-                    .collect();
-                let channel = Channel {
-                    method: target_method,
-                    params: target_params,
-                    times: &times,
-                };
-                let target_req = channel.request(keys, Samples::default());
-                let (_, built, _) = super::build(
-                    target_req.curve(),
-                    limits,
-                    channel.domain(),
-                    Extrapolate::Clamp,
-                )
-                .map_err(target_error)?;
-                Aim::Target {
-                    curve: built.curve,
-                    up,
-                }
-            }
+            None => target_aim(&req, &position, up, limits)?,
         };
         Ok(CameraPlan {
             fps,
@@ -528,6 +211,378 @@ impl CameraPlan {
             gltf,
         })
     }
+}
+
+/// The unit `up` of the request (default +Y). Only its direction matters:
+/// scaled by its largest component, it neither underflows nor overflows.
+fn up_direction(up: Option<&Vector>) -> Result<DVec3, Error> {
+    let up = match up {
+        Some(u) => vec3(u, "/up".into())?,
+        None => DVec3::Y,
+    };
+    let largest = up.abs().max_element();
+    if largest == 0.0 {
+        return Err(Error::unprocessable("/up", "up [0, 0, 0] has no direction"));
+    }
+    Ok((up / largest).normalize())
+}
+
+/// The keys' times (given on every key, strictly increasing), and their
+/// orientations when the keys carry them (`slerp`, `squad`); each key's
+/// fields checked against the orientation mode.
+fn key_times_and_orientations(
+    req: &CameraRequest,
+    up: DVec3,
+) -> Result<(Vec<f64>, Vec<DQuat>), Error> {
+    let n = req.keyframes.len();
+    let mut times = Vec::with_capacity(n);
+    let mut quats = Vec::with_capacity(n);
+    for (i, key) in req.keyframes.iter().enumerate() {
+        let t = key.t.ok_or_else(|| {
+            Error::unprocessable(
+                format!("/keyframes/{i}/t"),
+                "every camera keyframe needs a time t",
+            )
+        })?;
+        if let Some(&prev) = times.last().filter(|&&p| t <= p) {
+            return Err(Error::unprocessable(
+                format!("/keyframes/{i}/t"),
+                format!("times must be strictly increasing: {t:?} follows {prev:?}"),
+            ));
+        }
+        times.push(t);
+        vec3(&key.position, format!("/keyframes/{i}/position"))?;
+        match req.orientation {
+            CameraOrientation::Slerp | CameraOrientation::Squad => {
+                quats.push(orientation(key, i, up)?)
+            }
+            CameraOrientation::Follow => check_follow_key(key, i)?,
+            CameraOrientation::Target => check_target_key(key, i)?,
+        }
+    }
+    Ok((times, quats))
+}
+
+/// A `follow` key aims along the path: it carries no orientation or look_at.
+fn check_follow_key(key: &CameraKeyframe, i: usize) -> Result<(), Error> {
+    let given = [
+        ("orientation", key.orientation.is_some()),
+        ("look_at", key.look_at.is_some()),
+    ];
+    match given.into_iter().find_map(|(f, given)| given.then_some(f)) {
+        Some(field) => Err(Error::unprocessable(
+            format!("/keyframes/{i}/{field}"),
+            format!(
+                "orientation follow aims along the path: a key carries no {field} (roll still applies)"
+            ),
+        )),
+        None => Ok(()),
+    }
+}
+
+/// A `target` key carries a look_at and no orientation.
+fn check_target_key(key: &CameraKeyframe, i: usize) -> Result<(), Error> {
+    if key.orientation.is_some() {
+        return Err(Error::unprocessable(
+            format!("/keyframes/{i}/orientation"),
+            "orientation target aims at the keys' look_at: a key carries no orientation",
+        ));
+    }
+    match &key.look_at {
+        Some(v) => vec3(v, format!("/keyframes/{i}/look_at")).map(|_| ()),
+        None => Err(Error::unprocessable(
+            format!("/keyframes/{i}/look_at"),
+            "orientation target needs a look_at on every key",
+        )),
+    }
+}
+
+/// The keys' fov: on every key or on none, in degrees within (0, 180).
+fn fov_keys(keys: &[CameraKeyframe]) -> Result<Vec<Option<f64>>, Error> {
+    let fov_keys: Vec<Option<f64>> = keys.iter().map(|k| k.fov).collect();
+    if let Some(i) = fov_keys
+        .iter()
+        .position(|f| f.is_none())
+        .filter(|_| fov_keys.iter().any(|f| f.is_some()))
+    {
+        return Err(Error::unprocessable(
+            format!("/keyframes/{i}/fov"),
+            "give fov on every keyframe or on none",
+        ));
+    }
+    if let Some(i) = fov_keys
+        .iter()
+        .position(|f| f.is_some_and(|f| !(f > 0.0 && f < 180.0)))
+    {
+        return Err(Error::unprocessable(
+            format!("/keyframes/{i}/fov"),
+            "fov is in degrees, strictly between 0 and 180",
+        ));
+    }
+    Ok(fov_keys)
+}
+
+/// The position channel: the method named (default centripetal Catmull-Rom,
+/// with its default params), with enough keys for it.
+fn position_channel<'a>(req: &CameraRequest, times: &'a [f64]) -> Result<Channel<'a>, Error> {
+    let n = req.keyframes.len();
+    let name = req
+        .position_method
+        .as_deref()
+        .unwrap_or(DEFAULT_POSITION_METHOD);
+    let method = method::find(name, "/position_method")?;
+    let params = match &req.params {
+        None if method.name() == DEFAULT_POSITION_METHOD => Some(RawParams(
+            RawValue::from_string(DEFAULT_POSITION_PARAMS.into()).map_err(|e| Error::Internal {
+                detail: format!("the default position params: {e}"),
+            })?,
+        )),
+        p => p.clone(),
+    };
+    // The user may not have named the method: say which one needs more keys.
+    let rule = method.rule(params.as_ref()).map_err(repoint)?;
+    if n < rule.min {
+        let which = match &req.position_method {
+            Some(_) => format!("position_method {}", method.name()),
+            None => format!("the default position_method, {}", method.name()),
+        };
+        return Err(Error::unprocessable(
+            "/keyframes",
+            format!(
+                "{which} needs at least {} keyframes, got {n}; add keys or choose another position_method (step takes one)",
+                rule.min
+            ),
+        ));
+    }
+    Ok(Channel {
+        method,
+        params,
+        times,
+    })
+}
+
+/// The frames' positions, planned as `/v1/sample` plans a curve at `fps`.
+/// Position keys carry the camera keys' tangents, handles and tcb through.
+fn position_plan(
+    req: &CameraRequest,
+    position: &Channel,
+    fps: f64,
+    limits: &Limits,
+    deadline: Deadline,
+) -> Result<SamplePlan, Error> {
+    let samples = Samples {
+        fps: Some(fps),
+        duration: req.duration,
+        ..Default::default()
+    };
+    let position_keys = req
+        .keyframes
+        .iter()
+        .map(|k| k.curve_key(None, k.position))
+        .collect();
+    let mut position_req = position.request(position_keys, samples);
+    position_req.parameterization = req.parameterization;
+    position_req.easing = req.easing.clone();
+    SamplePlan::with_domain(position_req, limits, deadline, position.domain()).map_err(repoint)
+}
+
+/// A key of a 1-D or look-at channel with `value`, sharing the camera key's
+/// tcb (kochanek_bartels) and how each segment moves (animation_curve; the
+/// channel has its own automatic handles, the handles given being the
+/// position's).
+fn timed_like(key: &CameraKeyframe, value: Vector) -> Keyframe {
+    Keyframe {
+        tcb: key.tcb,
+        interpolation: key.interpolation,
+        easing: key.easing,
+        back: key.back,
+        amplitude: key.amplitude,
+        period: key.period,
+        value,
+        ..Keyframe::default()
+    }
+}
+
+/// A number as a 1-D key value.
+fn scalar(x: f64) -> Vector {
+    Vector {
+        len: 1,
+        data: [x, 0.0, 0.0, 0.0],
+        scalar: true,
+    }
+}
+
+/// The fov, when the keys carry it: a 1-D curve on the same key times,
+/// evaluated at the positions' t (step for one key, linear, or the
+/// position's method).
+fn fov_curve(
+    req: &CameraRequest,
+    fov_keys: &[Option<f64>],
+    position: &Channel,
+    limits: &Limits,
+) -> Result<Option<Box<dyn Curve>>, Error> {
+    if fov_keys[0].is_none() {
+        return Ok(None);
+    }
+    let method = position.method;
+    if req.fov_interpolation == FovInterpolation::Position && method.default_rule().needs_tangents {
+        return Err(Error::unprocessable(
+            "/fov_interpolation",
+            format!(
+                "{} needs fov tangents, which keys do not carry; use linear fov interpolation",
+                method.name()
+            ),
+        ));
+    }
+    let values = fov_keys
+        .iter()
+        .zip(&req.keyframes)
+        .map(|(f, key)| timed_like(key, scalar(f.unwrap_or(DEFAULT_FOV))))
+        .collect();
+    let times = position.times;
+    let channel = match (req.fov_interpolation, req.keyframes.len()) {
+        (_, 1) => Channel {
+            method: method::find("step", "/fov_interpolation")?,
+            params: None,
+            times,
+        },
+        (FovInterpolation::Linear, _) => Channel {
+            method: method::find("linear", "/fov_interpolation")?,
+            params: None,
+            times,
+        },
+        (FovInterpolation::Position, _) => Channel {
+            method,
+            params: position.params.clone(),
+            times,
+        },
+    };
+    let fov_req = channel.request(values, Samples::default());
+    let (_, built, _) = super::build(
+        fov_req.curve(),
+        limits,
+        channel.domain(),
+        fov_req.extrapolate,
+    )
+    .map_err(|e| match e {
+        // The fov channel's keyframe values are the keys' fov.
+        Error::Unprocessable {
+            detail,
+            pointer: Some(p),
+        } if p.ends_with("/value") => Error::Unprocessable {
+            detail,
+            pointer: Some(format!("{}/fov", &p[..p.len() - "/value".len()])),
+        },
+        other => repoint(other),
+    })?;
+    Ok(Some(built.curve))
+}
+
+/// Key roll on top of a rig (`follow`, `target`), when a key gives one:
+/// straight between keys, 0 where a key has none.
+fn roll_curve(
+    req: &CameraRequest,
+    times: &[f64],
+    limits: &Limits,
+) -> Result<Option<Box<dyn Curve>>, Error> {
+    let rig = matches!(
+        req.orientation,
+        CameraOrientation::Follow | CameraOrientation::Target
+    );
+    if !rig || !req.keyframes.iter().any(|k| k.roll.is_some()) {
+        return Ok(None);
+    }
+    let keys = req
+        .keyframes
+        .iter()
+        .map(|k| Keyframe {
+            value: scalar(k.roll.unwrap_or(0.0)),
+            ..Keyframe::default()
+        })
+        .collect();
+    let n = req.keyframes.len();
+    let channel = Channel {
+        method: method::find(if n == 1 { "step" } else { "linear" }, "/keyframes")?,
+        params: None,
+        times,
+    };
+    let roll_req = channel.request(keys, Samples::default());
+    let built =
+        super::build(roll_req.curve(), limits, None, Extrapolate::Clamp).map_err(repoint)?;
+    Ok(Some(built.1.curve))
+}
+
+/// `follow`: rotation-minimizing frames along the positions' curve, banked
+/// and looking ahead as the request asks.
+fn follow_rig(req: &CameraRequest, position_plan: &SamplePlan, up: DVec3) -> Result<Aim, Error> {
+    let mut frames = RotationMinimizingFrames::new(position_plan.curve.as_ref(), up)
+        .map_err(|e| rig_error(e, "/keyframes"))?;
+    if req.close_twist && !frames.close_twist() {
+        return Err(Error::unprocessable(
+            "/close_twist",
+            "close_twist needs a closed path (the last key's position and direction of travel those of the first)",
+        ));
+    }
+    Ok(Aim::Follow(FollowRig {
+        frames,
+        look_ahead: req.look_ahead.unwrap_or(0.0),
+        bank: req.bank.unwrap_or(0.0),
+        max_bank: req.max_bank.unwrap_or(std::f64::consts::FRAC_PI_4),
+        gravity: req.gravity.unwrap_or(9.81),
+    }))
+}
+
+/// `target`: a curve through the keys' look_at points (by `target_method`,
+/// default the position's method and params) that the camera aims at.
+fn target_aim(
+    req: &CameraRequest,
+    position: &Channel,
+    up: DVec3,
+    limits: &Limits,
+) -> Result<Aim, Error> {
+    let target_method = match &req.target_method {
+        Some(name) => method::find(name, "/target_method")?,
+        None => position.method,
+    };
+    let target_params = match &req.target_method {
+        Some(_) => req.target_params.clone(),
+        None => position.params.clone(),
+    };
+    if target_method
+        .rule(target_params.as_ref())
+        .map_err(target_error)?
+        .needs_tangents
+    {
+        return Err(Error::unprocessable(
+            "/target_method",
+            format!(
+                "{} needs tangents, which look_at points do not carry; name another target_method",
+                target_method.name()
+            ),
+        ));
+    }
+    let keys = req
+        .keyframes
+        .iter()
+        .map(|k| timed_like(k, k.look_at.unwrap_or_default()))
+        .collect();
+    let channel = Channel {
+        method: target_method,
+        params: target_params,
+        times: position.times,
+    };
+    let target_req = channel.request(keys, Samples::default());
+    let (_, built, _) = super::build(
+        target_req.curve(),
+        limits,
+        channel.domain(),
+        Extrapolate::Clamp,
+    )
+    .map_err(target_error)?;
+    Ok(Aim::Target {
+        curve: built.curve,
+        up,
+    })
 }
 
 /// The options of the rigs, given only with their rig.

@@ -101,6 +101,72 @@ pub struct SamplePlan {
     gltf: GltfOptions,
 }
 
+/// The derivatives asked for, as an [`Order`].
+fn order_of(derivatives: u8) -> Result<Order, Error> {
+    match derivatives {
+        0 => Ok(Order::Value),
+        1 => Ok(Order::First),
+        2 => Ok(Order::Second),
+        n => Err(Error::unprocessable(
+            "/derivatives",
+            format!("derivatives must be 0, 1 or 2, got {n}"),
+        )),
+    }
+}
+
+/// Given times (`samples.t`) are sampled as they are: neither spread by
+/// arc length nor retimed by an easing.
+fn check_given_times(spec: &Samples, by_distance: bool, eased: bool) -> Result<(), Error> {
+    if spec.t.is_some() && by_distance {
+        return Err(Error::unprocessable(
+            "/parameterization",
+            "arc_length spreads its own samples; it cannot be combined with samples.t",
+        ));
+    }
+    if spec.t.is_some() && eased {
+        return Err(Error::unprocessable(
+            "/easing",
+            "easing retimes a sample grid; it cannot be combined with samples.t",
+        ));
+    }
+    Ok(())
+}
+
+/// The grid's size in time, within the limits and affordable on `curve`:
+/// checked before an arc-length table is built, since the grid in distance
+/// has the same size (but for a step, a distance known with the length).
+fn checked_count(spec: &Samples, curve: &dyn Curve, limits: &Limits) -> Result<usize, Error> {
+    let [a, b] = curve.domain();
+    let count = grid(spec, b - a, None, limits)?.0.len();
+    affordable(count, curve)?;
+    Ok(count)
+}
+
+/// How many distances the arc-length table will be inverted at: the
+/// grid's count, or for a step in distance (whose count is unknown before
+/// the length) as many as there may be.
+fn inversions_asked(spec: &Samples, curve: &dyn Curve, limits: &Limits) -> Result<usize, Error> {
+    if spec.step.is_some() {
+        return Ok(usize::MAX);
+    }
+    checked_count(spec, curve, limits)
+}
+
+/// The arc-length table of `curve`, to be inverted at `inversions`
+/// distances; a length that is not finite is refused.
+fn arc_table(
+    curve: &dyn Curve,
+    inversions: usize,
+    deadline: Deadline,
+) -> Result<ArcLengthTable, Error> {
+    let table =
+        ArcLengthTable::new(curve, deadline.at, inversions).map_err(|e| arc_error(e, deadline))?;
+    if !table.length().is_finite() {
+        return Err(arc_error(ArcLengthError::NotFinite, deadline));
+    }
+    Ok(table)
+}
+
 /// Where a sweep is, carried from one chunk to the next.
 #[derive(Debug, Clone, Copy, Default)]
 pub struct Cursors {
@@ -143,17 +209,7 @@ impl SamplePlan {
             })
             .collect();
         let curve = built.curve;
-        let order = match req.derivatives {
-            0 => Order::Value,
-            1 => Order::First,
-            2 => Order::Second,
-            n => {
-                return Err(Error::unprocessable(
-                    "/derivatives",
-                    format!("derivatives must be 0, 1 or 2, got {n}"),
-                ));
-            }
-        };
+        let order = order_of(req.derivatives)?;
         let spec = req.samples.unwrap_or_default();
         let by_distance = req.parameterization == Parameterization::ArcLength;
         let easing = req
@@ -161,45 +217,17 @@ impl SamplePlan {
             .as_ref()
             .map(|e| e.easing("/easing"))
             .transpose()?;
-        if spec.t.is_some() && by_distance {
-            return Err(Error::unprocessable(
-                "/parameterization",
-                "arc_length spreads its own samples; it cannot be combined with samples.t",
-            ));
-        }
-        if spec.t.is_some() && easing.is_some() {
-            return Err(Error::unprocessable(
-                "/easing",
-                "easing retimes a sample grid; it cannot be combined with samples.t",
-            ));
-        }
-        // Every limit the request alone decides is checked before the
-        // arc-length table is built: the grid in time has the same size in
-        // distance except for a step (a distance, known with the length).
-        let count = if by_distance && spec.step.is_some() {
-            None
-        } else {
-            let [a, b] = curve.domain();
-            let count = grid(&spec, b - a, None, limits)?.0.len();
-            affordable(count, curve.as_ref())?;
-            Some(count)
-        };
-        // Without arc length as the parameter the table is asked for
-        // distances alone; a step in distance (its count unknown before
-        // the length) is taken as many samples.
-        let inversions = match (by_distance, count) {
-            (false, _) => 0,
-            (true, Some(count)) => count,
-            (true, None) => usize::MAX,
-        };
+        check_given_times(&spec, by_distance, easing.is_some())?;
         let table = if by_distance || req.include_arc_length {
-            let table = ArcLengthTable::new(curve.as_ref(), deadline.at, inversions)
-                .map_err(|e| arc_error(e, deadline))?;
-            if !table.length().is_finite() {
-                return Err(arc_error(ArcLengthError::NotFinite, deadline));
-            }
-            Some(table)
+            let inversions = if by_distance {
+                inversions_asked(&spec, curve.as_ref(), limits)?
+            } else {
+                checked_count(&spec, curve.as_ref(), limits)?;
+                0
+            };
+            Some(arc_table(curve.as_ref(), inversions, deadline)?)
         } else {
+            checked_count(&spec, curve.as_ref(), limits)?;
             None
         };
         let [a, b] = curve.domain();
@@ -218,7 +246,7 @@ impl SamplePlan {
             None => 1.0,
         };
         let extrapolate = req.extrapolate;
-        let plan = Self {
+        Self {
             method,
             curve,
             continuity: built.continuity,
@@ -236,27 +264,34 @@ impl SamplePlan {
             clock_scale,
             fps: fps_mode.then(|| spec.fps.unwrap_or(DEFAULT_FPS)),
             gltf,
-        };
-        // Refuse out-of-domain samples before anything is produced.
-        if plan.extrapolate == Extrapolate::Error && !plan.by_distance {
-            let outside = |t: f64| !(a..=b).contains(&sampling::snap_to_ends(t, a, b));
-            if let Some(i) = (0..plan.len()).find(|&i| outside(plan.time_of(plan.offset(i)))) {
-                // Blame the easing when the grid point itself was inside.
-                let uneased = plan.time_of(plan.grid_offset(i));
-                let pointer = if plan.easing.is_some() && !outside(uneased) {
-                    "/easing".to_string()
-                } else {
-                    plan.pointer.at(i)
-                };
-                return Err(Error::unprocessable(
-                    pointer,
-                    format!(
-                        "sample {i} lies outside the domain [{a:?}, {b:?}] and extrapolate is \"error\""
-                    ),
-                ));
-            }
         }
-        Ok(plan)
+        .inside_when_asked()
+    }
+
+    /// The plan, or (under `extrapolate: "error"`, on a time grid) the error
+    /// of its first sample outside the domain, before anything is produced.
+    fn inside_when_asked(self) -> Result<Self, Error> {
+        if self.extrapolate != Extrapolate::Error || self.by_distance {
+            return Ok(self);
+        }
+        let [a, b] = self.domain;
+        let outside = |t: f64| !(a..=b).contains(&sampling::snap_to_ends(t, a, b));
+        let Some(i) = (0..self.len()).find(|&i| outside(self.time_of(self.offset(i)))) else {
+            return Ok(self);
+        };
+        // Blame the easing when the grid point itself was inside.
+        let uneased = self.time_of(self.grid_offset(i));
+        let pointer = if self.easing.is_some() && !outside(uneased) {
+            "/easing".to_string()
+        } else {
+            self.pointer.at(i)
+        };
+        Err(Error::unprocessable(
+            pointer,
+            format!(
+                "sample {i} lies outside the domain [{a:?}, {b:?}] and extrapolate is \"error\""
+            ),
+        ))
     }
 
     /// Number of samples.
@@ -567,6 +602,10 @@ pub(crate) fn arc_error(e: ArcLengthError, deadline: Deadline) -> Error {
     }
 }
 
+/// A grid: its offsets, its span, and where a sample outside the domain is
+/// blamed.
+type Planned = (Offsets, f64, OutsidePointer);
+
 /// Builds the grid a `samples` spec asks for, checked against the limit
 /// before anything is allocated. `time_span` is the domain's length;
 /// `length`, when given, the curve's length (the grid is then in distance).
@@ -575,7 +614,7 @@ fn grid(
     time_span: f64,
     length: Option<f64>,
     limits: &Limits,
-) -> Result<(Offsets, f64, OutsidePointer), Error> {
+) -> Result<Planned, Error> {
     let fps_mode = spec.fps.is_some() || spec.duration.is_some();
     let modes = [
         spec.count.is_some(),
@@ -590,76 +629,15 @@ fn grid(
         ));
     }
     let max = limits.max_samples;
-    // The limit is checked against the grid that is produced (its end
-    // snapped or appended), counted in f64 first so that a huge request is
-    // refused before anything is allocated.
-    let check = |n: f64, pointer: &str| {
-        if n > max as f64 {
-            Err(Error::too_large(
-                pointer,
-                format!("{n} samples exceed the limit of {max}"),
-            ))
-        } else {
-            Ok(n as usize)
-        }
-    };
-    let checked = |grid: Grid, pointer: &'static str| {
-        check(grid.len() as f64, pointer)?;
-        Ok((Offsets::Grid(grid), OutsidePointer::Field(pointer)))
-    };
     let span = length.unwrap_or(time_span);
     if let Some(ts) = &spec.t {
-        if ts.is_empty() {
-            return Err(Error::unprocessable("/samples/t", "give at least one t"));
-        }
-        check(ts.len() as f64, "/samples/t")?;
-        return Ok((
-            Offsets::Explicit(ts.clone()),
-            span,
-            OutsidePointer::Explicit,
-        ));
+        return given_grid(ts, span, max);
     }
     if let Some(h) = spec.step {
-        if h <= 0.0 {
-            return Err(Error::unprocessable(
-                "/samples/step",
-                "step must be positive",
-            ));
-        }
-        let len = check(sampling::regular_grid_len(span, h), "/samples/step")?;
-        let (offsets, pointer) = checked(Grid::step(len, h, Some(span)), "/samples/step")?;
-        return Ok((offsets, span, pointer));
+        return step_grid(h, span, max);
     }
     if fps_mode {
-        let fps = spec.fps.unwrap_or(DEFAULT_FPS);
-        if fps <= 0.0 {
-            return Err(Error::unprocessable("/samples/fps", "fps must be positive"));
-        }
-        let duration = spec.duration.unwrap_or(time_span);
-        if duration < 0.0 {
-            return Err(Error::unprocessable(
-                "/samples/duration",
-                "duration must not be negative",
-            ));
-        }
-        let len = check(
-            sampling::regular_grid_len(duration, 1.0 / fps),
-            "/samples/fps",
-        )?;
-        // In distance, the frames cover the whole path in `duration` seconds.
-        let (span, per_second) = match length {
-            Some(l) if duration > 0.0 => (l, l / duration),
-            Some(l) => (l, 0.0),
-            None => (duration, 1.0),
-        };
-        let end = spec.duration.is_none().then_some(span);
-        let grid = Grid::rate(len, fps, per_second, end);
-        check(grid.len() as f64, "/samples/fps")?;
-        return Ok((
-            Offsets::Grid(grid),
-            span,
-            OutsidePointer::Field("/samples/duration"),
-        ));
+        return fps_grid(spec, time_span, length, max);
     }
     let count = spec.count.unwrap_or(DEFAULT_COUNT);
     if count < 2 {
@@ -668,10 +646,95 @@ fn grid(
             "count must be at least 2",
         ));
     }
-    let count = check(count as f64, "/samples/count")?;
+    let count = within_limit(count as f64, max, "/samples/count")?;
     Ok((
         Offsets::Grid(Grid::count(count, span)),
         span,
         OutsidePointer::Field("/samples/count"),
+    ))
+}
+
+/// `n` samples, refused (413 at `pointer`) over `max`. The limit is checked
+/// against the grid that is produced (its end snapped or appended), counted
+/// in f64 first so that a huge request is refused before anything is
+/// allocated.
+fn within_limit(n: f64, max: usize, pointer: &str) -> Result<usize, Error> {
+    if n > max as f64 {
+        Err(Error::too_large(
+            pointer,
+            format!("{n} samples exceed the limit of {max}"),
+        ))
+    } else {
+        Ok(n as usize)
+    }
+}
+
+/// `samples.t`: the times given, as they are.
+fn given_grid(ts: &[f64], span: f64, max: usize) -> Result<Planned, Error> {
+    if ts.is_empty() {
+        return Err(Error::unprocessable("/samples/t", "give at least one t"));
+    }
+    within_limit(ts.len() as f64, max, "/samples/t")?;
+    Ok((
+        Offsets::Explicit(ts.to_vec()),
+        span,
+        OutsidePointer::Explicit,
+    ))
+}
+
+/// `samples.step`: every `h` over `span`, the end included.
+fn step_grid(h: f64, span: f64, max: usize) -> Result<Planned, Error> {
+    if h <= 0.0 {
+        return Err(Error::unprocessable(
+            "/samples/step",
+            "step must be positive",
+        ));
+    }
+    let len = within_limit(sampling::regular_grid_len(span, h), max, "/samples/step")?;
+    let grid = Grid::step(len, h, Some(span));
+    within_limit(grid.len() as f64, max, "/samples/step")?;
+    Ok((
+        Offsets::Grid(grid),
+        span,
+        OutsidePointer::Field("/samples/step"),
+    ))
+}
+
+/// `samples.fps` (and `duration`): frames at the rate; in distance, the
+/// frames cover the whole path in `duration` seconds.
+fn fps_grid(
+    spec: &Samples,
+    time_span: f64,
+    length: Option<f64>,
+    max: usize,
+) -> Result<Planned, Error> {
+    let fps = spec.fps.unwrap_or(DEFAULT_FPS);
+    if fps <= 0.0 {
+        return Err(Error::unprocessable("/samples/fps", "fps must be positive"));
+    }
+    let duration = spec.duration.unwrap_or(time_span);
+    if duration < 0.0 {
+        return Err(Error::unprocessable(
+            "/samples/duration",
+            "duration must not be negative",
+        ));
+    }
+    let len = within_limit(
+        sampling::regular_grid_len(duration, 1.0 / fps),
+        max,
+        "/samples/fps",
+    )?;
+    let (span, per_second) = match length {
+        Some(l) if duration > 0.0 => (l, l / duration),
+        Some(l) => (l, 0.0),
+        None => (duration, 1.0),
+    };
+    let end = spec.duration.is_none().then_some(span);
+    let grid = Grid::rate(len, fps, per_second, end);
+    within_limit(grid.len() as f64, max, "/samples/fps")?;
+    Ok((
+        Offsets::Grid(grid),
+        span,
+        OutsidePointer::Field("/samples/duration"),
     ))
 }
