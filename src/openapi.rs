@@ -152,42 +152,81 @@ pub fn components() -> Map<String, Value> {
         ("CoefficientsRequest", &coefficients),
         ("QueryRequest", &query),
     ] {
-        let mut one_of = Vec::new();
-        let mut mapping = Map::new();
-        for (m, params) in METHODS.iter().zip(&params) {
-            let p = pascal(m.name());
-            let name = format!("{p}{kind}");
-            let keyframe = format!("{p}Keyframe");
-            let schema = method_request(base, kind, *m, "method", true, params, &keyframe);
-            alternatives.insert(name.clone(), schema);
-            one_of.push(reference(&name));
-            mapping.insert(
-                m.name().into(),
-                json!(format!("#{}/{name}", schema::COMPONENTS)),
-            );
-        }
-        let description = base.get("description").cloned().unwrap_or(Value::Null);
-        defs.insert(
-            kind.into(),
-            json!({
-                "description": description,
-                "oneOf": one_of,
-                "discriminator": {"propertyName": "method", "mapping": mapping},
-            }),
+        let union = curve_request_union(kind, base, &params, &mut alternatives);
+        defs.insert(kind.into(), union);
+    }
+    let camera_one_of = camera_request_union(
+        &camera,
+        &keyframe,
+        &camera_keyframe,
+        &params,
+        &mut defs,
+        &mut alternatives,
+    );
+    defs.insert(
+        "CameraRequest".into(),
+        json!({
+            "description": camera.get("description").cloned().unwrap_or(Value::Null),
+            "oneOf": camera_one_of,
+        }),
+    );
+    defs.extend(alternatives);
+    defs.sort_keys();
+    defs
+}
+
+/// A curve request (`kind`) as a `oneOf` of one request per method,
+/// discriminated by `method`; each method's request goes in `alternatives`.
+fn curve_request_union(
+    kind: &str,
+    base: &Value,
+    params: &[Value],
+    alternatives: &mut Map<String, Value>,
+) -> Value {
+    let mut one_of = Vec::new();
+    let mut mapping = Map::new();
+    for (m, params) in METHODS.iter().zip(params) {
+        let p = pascal(m.name());
+        let name = format!("{p}{kind}");
+        let keyframe = format!("{p}Keyframe");
+        let schema = method_request(base, kind, *m, "method", true, params, &keyframe);
+        alternatives.insert(name.clone(), schema);
+        one_of.push(reference(&name));
+        mapping.insert(
+            m.name().into(),
+            json!(format!("#{}/{name}", schema::COMPONENTS)),
         );
     }
+    let description = base.get("description").cloned().unwrap_or(Value::Null);
+    json!({
+        "description": description,
+        "oneOf": one_of,
+        "discriminator": {"propertyName": "method", "mapping": mapping},
+    })
+}
+
+/// Each method's keyframe and camera keyframe (into `defs`) and camera
+/// request (into `alternatives`); the references to the camera requests.
+fn camera_request_union(
+    camera: &Value,
+    keyframe: &Value,
+    camera_keyframe: &Value,
+    params: &[Value],
+    defs: &mut Map<String, Value>,
+    alternatives: &mut Map<String, Value>,
+) -> Vec<Value> {
     let mut camera_one_of = Vec::new();
-    for (m, params) in METHODS.iter().zip(&params) {
+    for (m, params) in METHODS.iter().zip(params) {
         let p = pascal(m.name());
         let rule = m.default_rule();
         defs.insert(
             format!("{p}Keyframe"),
-            method_keyframe(&keyframe, &rule, Some("t")),
+            method_keyframe(keyframe, &rule, Some("t")),
         );
         defs.insert(
             format!("{p}CameraKeyframe"),
             method_keyframe(
-                &camera_keyframe,
+                camera_keyframe,
                 &KeyRule {
                     timed: true,
                     ..rule
@@ -199,7 +238,7 @@ pub fn components() -> Map<String, Value> {
         // A request without position_method takes the default method.
         let default = m.name() == crate::compute::camera::DEFAULT_POSITION_METHOD;
         let mut schema = method_request(
-            &camera,
+            camera,
             "CameraRequest",
             *m,
             "position_method",
@@ -215,16 +254,7 @@ pub fn components() -> Map<String, Value> {
         alternatives.insert(name.clone(), schema);
         camera_one_of.push(reference(&name));
     }
-    defs.insert(
-        "CameraRequest".into(),
-        json!({
-            "description": camera.get("description").cloned().unwrap_or(Value::Null),
-            "oneOf": camera_one_of,
-        }),
-    );
-    defs.extend(alternatives);
-    defs.sort_keys();
-    defs
+    camera_one_of
 }
 
 /// The generated tail of the document: [`MARKER`], then every component

@@ -78,100 +78,25 @@ pub fn svg(values: &[f64], keys: &[Point]) -> Result<Vec<u8>, Error> {
     use svg_px::*;
     let points: Vec<(f64, f64)> = values.chunks_exact(2).map(|p| (p[0], p[1])).collect();
     let key_points: Vec<(f64, f64)> = keys.iter().map(|k| (k[0], k[1])).collect();
-    let (mut x0, mut y0, mut x1, mut y1) = (
-        f64::INFINITY,
-        f64::INFINITY,
-        f64::NEG_INFINITY,
-        f64::NEG_INFINITY,
-    );
-    for &(x, y) in points.iter().chain(&key_points) {
-        x0 = x0.min(x);
-        x1 = x1.max(x);
-        y0 = y0.min(y);
-        y1 = y1.max(y);
-    }
-    if !x0.is_finite() {
-        (x0, y0, x1, y1) = (0.0, 0.0, 1.0, 1.0);
-    }
-    let too_large = || {
-        Error::unprocessable(
-            "/keyframes",
-            "the curve's extent overflows f64: it cannot be drawn as SVG",
-        )
-    };
-    let (dw, dh) = (x1 - x0, y1 - y0);
-    if !(dw.is_finite() && dh.is_finite()) {
-        return Err(too_large());
-    }
-    // A point or a flat line still gets a visible extent.
-    let size = dw.max(dh);
-    let least = if size > 0.0 {
-        size * 1e-3
-    } else {
-        x0.abs().max(y0.abs()).max(1.0) * 1e-3
-    };
-    let (dw, dh) = (dw.max(least), dh.max(least));
-    // Pixels per unit, the same along x and y; the data centred.
-    let k = ((WIDTH - LEFT - RIGHT) / dw).min((MAX_HEIGHT - TOP - BOTTOM) / dh);
-    let height = (dh * k + TOP + BOTTOM)
-        .clamp(MIN_HEIGHT, MAX_HEIGHT)
-        .round();
-    let (cx, cy) = (x0 + (x1 - x0) / 2.0, y0 + (y1 - y0) / 2.0);
-    let (mid_x, mid_y) = (
-        LEFT + (WIDTH - LEFT - RIGHT) / 2.0,
-        TOP + (height - TOP - BOTTOM) / 2.0,
-    );
-    let px = |x: f64| mid_x + (x - cx) * k;
-    let py = |y: f64| mid_y - (y - cy) * k;
-    if !(k.is_finite() && k > 0.0 && px(x0).is_finite() && py(y0).is_finite()) {
-        return Err(too_large());
-    }
-    let (left, right, top, bottom) = (LEFT, WIDTH - RIGHT, TOP, height - BOTTOM);
+    let view = View::fit(&points, &key_points)?;
+    let height = view.height;
     let mut out = Vec::with_capacity(24 * (points.len() + key_points.len()) + 4096);
     let _ = write!(
         out,
         "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{WIDTH}\" height=\"{height}\" viewBox=\"0 0 {WIDTH} {height}\"><rect fill=\"#ffffff\" width=\"{WIDTH}\" height=\"{height}\"/>"
     );
-    // Axes: light grid lines at round values, labelled outside the plot area.
+    axes(&mut out, &view);
     let _ = write!(
         out,
-        "<g class=\"axes\" stroke=\"#e3e6eb\" stroke-width=\"{THIN}\">"
-    );
-    let xt = ticks(cx + (left - mid_x) / k, cx + (right - mid_x) / k);
-    let yt = ticks(cy - (bottom - mid_y) / k, cy - (top - mid_y) / k);
-    for (x, _) in &xt {
-        line(&mut out, px(*x), top, px(*x), bottom);
-    }
-    for (y, _) in &yt {
-        line(&mut out, left, py(*y), right, py(*y));
-    }
-    let _ = write!(
-        out,
-        "</g><g class=\"labels\" fill=\"#5b6474\" font-family=\"sans-serif\" font-size=\"{FONT}\">"
-    );
-    for (x, label) in &xt {
-        text(&mut out, px(*x), bottom + 1.4 * FONT, "middle", label);
-    }
-    for (y, label) in &yt {
-        text(
-            &mut out,
-            left - 0.5 * FONT,
-            py(*y) + 0.35 * FONT,
-            "end",
-            label,
-        );
-    }
-    let _ = write!(
-        out,
-        "</g><polyline class=\"control\" fill=\"none\" stroke=\"#999999\" stroke-width=\"{THIN}\" stroke-dasharray=\"4 3\" points=\""
+        "<polyline class=\"control\" fill=\"none\" stroke=\"#999999\" stroke-width=\"{THIN}\" stroke-dasharray=\"4 3\" points=\""
     );
     for (i, &(x, y)) in key_points.iter().enumerate() {
         if i > 0 {
             out.push(b' ');
         }
-        svg_number(&mut out, px(x));
+        svg_number(&mut out, view.px(x));
         out.push(b',');
-        svg_number(&mut out, py(y));
+        svg_number(&mut out, view.py(y));
     }
     let _ = write!(
         out,
@@ -179,19 +104,138 @@ pub fn svg(values: &[f64], keys: &[Point]) -> Result<Vec<u8>, Error> {
     );
     for (i, &(x, y)) in points.iter().enumerate() {
         out.extend_from_slice(if i == 0 { b"M" } else { b" L" });
-        svg_number(&mut out, px(x));
+        svg_number(&mut out, view.px(x));
         out.push(b' ');
-        svg_number(&mut out, py(y));
+        svg_number(&mut out, view.py(y));
     }
     out.extend_from_slice(b"\"/>");
     for &(x, y) in &key_points {
         out.extend_from_slice(b"<circle class=\"key\" fill=\"#d9480f\"");
-        attr(&mut out, "cx", px(x));
-        attr(&mut out, "cy", py(y));
+        attr(&mut out, "cx", view.px(x));
+        attr(&mut out, "cy", view.py(y));
         let _ = write!(out, " r=\"{KEY_RADIUS}\"/>");
     }
     out.extend_from_slice(b"</svg>\n");
     Ok(out)
+}
+
+/// Where the data goes on the page: `k` pixels a unit along x and y alike,
+/// the data's centre `(cx, cy)` at the plot area's centre `(mid_x, mid_y)`.
+struct View {
+    k: f64,
+    cx: f64,
+    cy: f64,
+    mid_x: f64,
+    mid_y: f64,
+    height: f64,
+}
+
+impl View {
+    /// The view of the points and keys; one whose extent overflows f64 is
+    /// refused.
+    fn fit(points: &[(f64, f64)], keys: &[(f64, f64)]) -> Result<Self, Error> {
+        use svg_px::*;
+        let (mut x0, mut y0, mut x1, mut y1) = (
+            f64::INFINITY,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NEG_INFINITY,
+        );
+        for &(x, y) in points.iter().chain(keys) {
+            x0 = x0.min(x);
+            x1 = x1.max(x);
+            y0 = y0.min(y);
+            y1 = y1.max(y);
+        }
+        if !x0.is_finite() {
+            (x0, y0, x1, y1) = (0.0, 0.0, 1.0, 1.0);
+        }
+        let too_large = || {
+            Error::unprocessable(
+                "/keyframes",
+                "the curve's extent overflows f64: it cannot be drawn as SVG",
+            )
+        };
+        let (dw, dh) = (x1 - x0, y1 - y0);
+        if !(dw.is_finite() && dh.is_finite()) {
+            return Err(too_large());
+        }
+        // A point or a flat line still gets a visible extent.
+        let size = dw.max(dh);
+        let least = if size > 0.0 {
+            size * 1e-3
+        } else {
+            x0.abs().max(y0.abs()).max(1.0) * 1e-3
+        };
+        let (dw, dh) = (dw.max(least), dh.max(least));
+        let k = ((WIDTH - LEFT - RIGHT) / dw).min((MAX_HEIGHT - TOP - BOTTOM) / dh);
+        let height = (dh * k + TOP + BOTTOM)
+            .clamp(MIN_HEIGHT, MAX_HEIGHT)
+            .round();
+        let view = View {
+            k,
+            cx: x0 + (x1 - x0) / 2.0,
+            cy: y0 + (y1 - y0) / 2.0,
+            mid_x: LEFT + (WIDTH - LEFT - RIGHT) / 2.0,
+            mid_y: TOP + (height - TOP - BOTTOM) / 2.0,
+            height,
+        };
+        if !(k.is_finite() && k > 0.0 && view.px(x0).is_finite() && view.py(y0).is_finite()) {
+            return Err(too_large());
+        }
+        Ok(view)
+    }
+
+    fn px(&self, x: f64) -> f64 {
+        self.mid_x + (x - self.cx) * self.k
+    }
+
+    fn py(&self, y: f64) -> f64 {
+        self.mid_y - (y - self.cy) * self.k
+    }
+}
+
+/// Axes: light grid lines at round values, labelled outside the plot area.
+fn axes(out: &mut Vec<u8>, view: &View) {
+    use svg_px::*;
+    let (left, right, top, bottom) = (LEFT, WIDTH - RIGHT, TOP, view.height - BOTTOM);
+    let View {
+        k,
+        cx,
+        cy,
+        mid_x,
+        mid_y,
+        ..
+    } = *view;
+    let _ = write!(
+        out,
+        "<g class=\"axes\" stroke=\"#e3e6eb\" stroke-width=\"{THIN}\">"
+    );
+    let xt = ticks(cx + (left - mid_x) / k, cx + (right - mid_x) / k);
+    let yt = ticks(cy - (bottom - mid_y) / k, cy - (top - mid_y) / k);
+    for (x, _) in &xt {
+        line(out, view.px(*x), top, view.px(*x), bottom);
+    }
+    for (y, _) in &yt {
+        line(out, left, view.py(*y), right, view.py(*y));
+    }
+    let _ = write!(
+        out,
+        "</g><g class=\"labels\" fill=\"#5b6474\" font-family=\"sans-serif\" font-size=\"{FONT}\">"
+    );
+    for (x, label) in &xt {
+        text(out, view.px(*x), bottom + 1.4 * FONT, "middle", label);
+    }
+    for (y, label) in &yt {
+        text(
+            out,
+            left - 0.5 * FONT,
+            view.py(*y) + 0.35 * FONT,
+            "end",
+            label,
+        );
+    }
+    out.extend_from_slice(b"</g>");
 }
 
 /// ` name="v"`.
