@@ -31,7 +31,7 @@ pub enum KeyInterpolation {
     Elastic,
     /// CSS `cubic-bezier(x1, y1, x2, y2)` on the segment's progress; x1 and
     /// x2 in [0, 1].
-    CubicBezier(#[schemars(schema_with = "cubic_bezier_schema")] [f64; 4]),
+    CubicBezier(#[schemars(schema_with = "super::easing::cubic_bezier_schema")] [f64; 4]),
     /// CSS `steps(count, position)` on the segment's progress.
     Steps(KeySteps),
 }
@@ -42,20 +42,4 @@ pub enum KeyInterpolation {
 pub struct KeyHandle {
     pub t: f64,
     pub value: Vector,
-}
-
-/// `[x1, y1, x2, y2]`, x1 and x2 in [0, 1].
-fn cubic_bezier_schema(_: &mut schemars::SchemaGenerator) -> schemars::Schema {
-    schemars::json_schema!({
-        "type": "array",
-        "prefixItems": [
-            {"type": "number", "minimum": 0, "maximum": 1},
-            {"type": "number"},
-            {"type": "number", "minimum": 0, "maximum": 1},
-            {"type": "number"}
-        ],
-        "items": false,
-        "minItems": 4,
-        "maxItems": 4
-    })
 }

@@ -123,6 +123,24 @@ pub fn steps(given: KeySteps, at: &str) -> Result<(u32, Jump), Error> {
     Ok((count, position))
 }
 
+/// `[x1, y1, x2, y2]`, x1 and x2 in [0, 1]: the schema of a CSS
+/// cubic-bezier's numbers, in a request's easing and in an
+/// `animation_curve` key's interpolation.
+pub fn cubic_bezier_schema(_: &mut schemars::SchemaGenerator) -> schemars::Schema {
+    schemars::json_schema!({
+        "type": "array",
+        "prefixItems": [
+            {"type": "number", "minimum": 0, "maximum": 1},
+            {"type": "number"},
+            {"type": "number", "minimum": 0, "maximum": 1},
+            {"type": "number"}
+        ],
+        "items": false,
+        "minItems": 4,
+        "maxItems": 4
+    })
+}
+
 /// The JSON Schema of what [`parse_easing`] reads: the names of
 /// [`Easing::names`], `{"cubic_bezier": [x1, y1, x2, y2]}` or
 /// `{"steps": {"count": n, "position": ..}}`.
@@ -136,18 +154,7 @@ fn easing_schema() -> schemars::Schema {
                 "additionalProperties": false,
                 "required": ["cubic_bezier"],
                 "properties": {
-                    "cubic_bezier": {
-                        "type": "array",
-                        "prefixItems": [
-                            {"type": "number", "minimum": 0, "maximum": 1},
-                            {"type": "number"},
-                            {"type": "number", "minimum": 0, "maximum": 1},
-                            {"type": "number"}
-                        ],
-                        "items": false,
-                        "minItems": 4,
-                        "maxItems": 4
-                    }
+                    "cubic_bezier": cubic_bezier_schema(&mut schemars::SchemaGenerator::default())
                 }
             },
             {

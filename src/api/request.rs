@@ -306,17 +306,8 @@ pub struct Samples {
 }
 
 /// `basis` of `/v1/coefficients`.
-#[derive(
-    Debug,
-    Clone,
-    Copy,
-    PartialEq,
-    Eq,
-    Default,
-    Deserialize,
-    Serialize,
-    JsonSchema
-)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[derive(Deserialize, Serialize, JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum Basis {
     /// Powers of the variable, highest first.
@@ -327,17 +318,8 @@ pub enum Basis {
 }
 
 /// `parameterization` of `/v1/sample` and `/v1/camera-path`.
-#[derive(
-    Debug,
-    Clone,
-    Copy,
-    PartialEq,
-    Eq,
-    Default,
-    Deserialize,
-    Serialize,
-    JsonSchema
-)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[derive(Deserialize, Serialize, JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum Parameterization {
     /// The grid is in time.
@@ -656,17 +638,8 @@ pub struct CameraRequest {
 }
 
 /// `orientation` of `/v1/camera-path`: how the camera is aimed.
-#[derive(
-    Debug,
-    Clone,
-    Copy,
-    PartialEq,
-    Eq,
-    Default,
-    Deserialize,
-    Serialize,
-    JsonSchema
-)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[derive(Deserialize, Serialize, JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum CameraOrientation {
     /// Spherical linear interpolation of the keys' orientations (C0).
@@ -693,17 +666,8 @@ impl CameraOrientation {
 }
 
 /// `fov_interpolation` of `/v1/camera-path`.
-#[derive(
-    Debug,
-    Clone,
-    Copy,
-    PartialEq,
-    Eq,
-    Default,
-    Deserialize,
-    Serialize,
-    JsonSchema
-)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[derive(Deserialize, Serialize, JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum FovInterpolation {
     /// Straight between keys.

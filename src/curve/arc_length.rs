@@ -299,6 +299,33 @@ fn adaptive(
     }
 }
 
+/// `[lo, hi]` of one piece cut into Gauss–Legendre parts `(t0, t1,
+/// length)` by [`adaptive`] (from `depth`) to [`TOLERANCE`] of its length,
+/// appended to `out`; a length that is not finite is refused.
+fn gauss_parts(
+    curve: &dyn Curve,
+    segment: usize,
+    (lo, hi): (f64, f64),
+    depth: u32,
+    budget: &mut Budget,
+    out: &mut Vec<(f64, f64, f64)>,
+) -> Result<(), ArcLengthError> {
+    let whole = gauss(curve, segment, lo, hi);
+    if !whole.is_finite() {
+        return Err(ArcLengthError::NotFinite);
+    }
+    adaptive(
+        curve,
+        segment,
+        (lo, hi),
+        whole,
+        TOLERANCE * whole,
+        depth,
+        budget,
+        out,
+    )
+}
+
 /// The length of `[a, b]` on one piece (which may lie outside the segment:
 /// the extended piece), adaptively within a small budget of leaves;
 /// negative when `b < a`.
@@ -310,22 +337,9 @@ pub fn piece_length(
     deadline: Instant,
 ) -> Result<f64, ArcLengthError> {
     let (lo, hi) = if a <= b { (a, b) } else { (b, a) };
-    let whole = gauss(curve, segment, lo, hi);
-    if !whole.is_finite() {
-        return Err(ArcLengthError::NotFinite);
-    }
     let mut parts = Vec::new();
     let mut budget = Budget::new(deadline, MAX_PIECE_LEAVES);
-    adaptive(
-        curve,
-        segment,
-        (lo, hi),
-        whole,
-        TOLERANCE * whole,
-        0,
-        &mut budget,
-        &mut parts,
-    )?;
+    gauss_parts(curve, segment, (lo, hi), 0, &mut budget, &mut parts)?;
     let s: f64 = parts.iter().map(|p| p.2).sum();
     Ok(if a <= b { s } else { -s })
 }
@@ -804,21 +818,8 @@ impl ArcLengthTable {
                     // An infinite speed at an end (a vertical tangent) or a
                     // kink (a 1-D turn): Gauss–Legendre, whose nodes are
                     // inside, adaptively.
-                    let whole = gauss(curve, segment, lo, hi);
-                    if !whole.is_finite() {
-                        return Err(ArcLengthError::NotFinite);
-                    }
                     parts.clear();
-                    adaptive(
-                        curve,
-                        segment,
-                        (lo, hi),
-                        whole,
-                        TOLERANCE * whole,
-                        depth,
-                        &mut budget,
-                        &mut parts,
-                    )?;
+                    gauss_parts(curve, segment, (lo, hi), depth, &mut budget, &mut parts)?;
                     for &(t0, t1, length) in &parts {
                         leaves.push(Leaf {
                             t0,

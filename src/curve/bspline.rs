@@ -119,22 +119,20 @@ fn de_boor(
 ) -> Homogeneous {
     // Cubics and below (most curves) work in 4 rows, not 11: the rows are
     // set up on every call, per sample and derivative.
+    let span = (control, knots, p, k);
     if p <= 3 {
-        de_boor_rows::<4>(control, knots, p, k, args)
+        de_boor_rows::<4>(span, args)
     } else {
-        de_boor_rows::<11>(control, knots, p, k, args)
+        de_boor_rows::<11>(span, args)
     }
 }
 
+/// [`de_boor`]'s control points, knots, degree and span.
+type Span<'a> = (&'a [Homogeneous], &'a [f64], usize, usize);
+
 /// [`de_boor`] with `N > p` rows of working space.
 #[inline]
-fn de_boor_rows<const N: usize>(
-    control: &[Homogeneous],
-    knots: &[f64],
-    p: usize,
-    k: usize,
-    args: &[f64],
-) -> Homogeneous {
+fn de_boor_rows<const N: usize>((control, knots, p, k): Span, args: &[f64]) -> Homogeneous {
     let mut d = [[0.0; MAX_DIM + 1]; N];
     for (j, dj) in d.iter_mut().enumerate().take(p + 1) {
         *dj = control[j + k - p];

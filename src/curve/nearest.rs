@@ -232,118 +232,134 @@ impl Best {
 
 /// The point of `curve` nearest to `p` over its whole domain.
 pub fn nearest(curve: &dyn Curve, p: &Point, work: &mut Work) -> Result<Nearest, Stop> {
-    let dim = curve.dimension();
     let breaks = curve.breaks();
     let segments = curve.segment_count();
-    let mut best = Best {
-        dim,
-        p: *p,
-        found: None,
+    let mut search = Search {
+        best: Best {
+            dim: curve.dimension(),
+            p: *p,
+            found: None,
+        },
+        queue: BinaryHeap::new(),
+        work,
     };
     // The curve at every break: the upper bound to start with, and all the
     // values a step curve takes.
     for (j, &t) in breaks.iter().enumerate() {
-        work.charge(curve.cost())?;
-        best.offer(curve, j.min(segments - 1), t);
+        search.work.charge(curve.cost())?;
+        search.best.offer(curve, j.min(segments - 1), t);
     }
     let n = (curve.degree() + 1) as f64;
-    let rows = (dim + usize::from(curve.bernstein_weights(0).is_some())) as f64;
+    let rows = (curve.dimension() + usize::from(curve.bernstein_weights(0).is_some())) as f64;
     let clocks: Vec<Clock> = (0..segments).map(|s| Clock::of(curve, s)).collect();
-    let mut queue = BinaryHeap::new();
     if curve.degree() > 0 {
         for segment in (0..segments).filter(|&s| breaks[s + 1] > breaks[s]) {
-            work.charge(rows * n * n)?;
+            search.work.charge(rows * n * n)?;
             let piece = Piece::of(curve, segment);
             if !piece.is_finite() {
                 return Err(Stop::NotFinite);
             }
-            let bound = box_distance(&piece, p);
-            if bound < best.distance() {
-                queue.push(Pending {
-                    bound,
-                    segment,
-                    part: [0.0, 1.0],
-                });
-            }
+            search.push(&piece, segment, [0.0, 1.0]);
         }
     }
     // Clipping, g (a product per dimension, twice for a rational piece),
     // halving, and two evaluations of the curve.
     let per_piece = 8.0 * rows * n * n + 2.0 * curve.cost();
-    while let Some(next) = queue.pop() {
-        if next.bound >= best.distance() {
+    while let Some(next) = search.queue.pop() {
+        if next.bound >= search.best.distance() {
             break;
         }
-        work.charge(per_piece)?;
-        let Pending {
-            segment,
-            part: [u0, u1],
-            ..
-        } = next;
-        let (a, b) = (breaks[segment], breaks[segment + 1]);
-        let clock = &clocks[segment];
-        if !clock.shared() {
-            // Parts of the segment in t: offered at ends and middle, halved
-            // while a half's box may hold a nearer point.
-            work.charge(4.0 * dim as f64 * curve.cost())?;
-            let at = |f: f64| (a + f * (b - a)).clamp(a, b);
-            let mid = 0.5 * (u0 + u1);
-            for f in [u0, mid, u1] {
-                best.offer(curve, segment, at(f));
-            }
-            if u1 - u0 <= TIME_LEAF {
-                work.charge(GOLDEN_STEPS as f64 * curve.cost())?;
-                golden(curve, segment, [at(u0), at(u1)], &mut best);
-                continue;
-            }
-            for part in [[u0, mid], [mid, u1]] {
-                let half = in_time(curve, clock, segment, [at(part[0]), at(part[1])]);
-                let bound = box_distance(&half, p);
-                if bound < best.distance() {
-                    queue.push(Pending {
-                        bound,
-                        segment,
-                        part,
-                    });
-                }
-            }
-            continue;
-        }
-        let at = |u: f64| clock.t(0, u0 + u * (u1 - u0));
-        let piece = Piece::on(curve, segment, [u0, u1]);
-        let (g, tolerance) = gradient(&piece, p);
-        let settled = roots::classify(&g, tolerance);
-        if settled.is_some() || u1 - u0 <= roots::MIN_WIDTH {
-            best.offer(curve, segment, at(0.0));
-            best.offer(curve, segment, at(1.0));
-            match settled {
-                Some(Leaf::Root { before: -1, .. }) => {
-                    let r = roots::refine(&g, 0.0, 1.0, -1, work)?;
-                    best.offer(curve, segment, at(r));
-                }
-                None => best.offer(curve, segment, at(0.5)),
-                _ => {}
-            }
-            continue;
-        }
-        let mid = 0.5 * (u0 + u1);
-        let (left, right) = piece.split(0.5);
-        for (half, part) in [(left, [u0, mid]), (right, [mid, u1])] {
-            let bound = box_distance(&half, p);
-            if bound < best.distance() {
-                queue.push(Pending {
-                    bound,
-                    segment,
-                    part,
-                });
-            }
+        search.work.charge(per_piece)?;
+        let clock = &clocks[next.segment];
+        if clock.shared() {
+            search.clip(curve, clock, next)?;
+        } else {
+            search.in_time(curve, clock, next)?;
         }
     }
-    Ok(best.found.unwrap_or(Nearest {
+    Ok(search.best.found.unwrap_or(Nearest {
         t: breaks[0],
         value: curve.evaluate(0, breaks[0], Order::Value).value,
         distance: f64::NAN,
     }))
+}
+
+/// A best-first search: the nearest point so far, and the parts of
+/// segments whose box may hold a nearer one, nearest box first.
+struct Search<'w> {
+    best: Best,
+    queue: BinaryHeap<Pending>,
+    work: &'w mut Work,
+}
+
+impl Search<'_> {
+    /// Queues `part` of `segment` (drawn as `piece`) while its box may hold
+    /// a point nearer than the best so far.
+    fn push(&mut self, piece: &Piece, segment: usize, part: [f64; 2]) {
+        let bound = box_distance(piece, &self.best.p);
+        if bound < self.best.distance() {
+            self.queue.push(Pending {
+                bound,
+                segment,
+                part,
+            });
+        }
+    }
+
+    /// A part of a segment whose coordinates have a clock of their own
+    /// (parts in t): offered at ends and middle, then golden-section
+    /// searched once small, or halved.
+    fn in_time(&mut self, curve: &dyn Curve, clock: &Clock, next: Pending) -> Result<(), Stop> {
+        let (segment, [u0, u1], work) = (next.segment, next.part, &mut *self.work);
+        let breaks = curve.breaks();
+        let (a, b) = (breaks[segment], breaks[segment + 1]);
+        work.charge(4.0 * self.best.dim as f64 * curve.cost())?;
+        let at = |f: f64| (a + f * (b - a)).clamp(a, b);
+        let mid = 0.5 * (u0 + u1);
+        for f in [u0, mid, u1] {
+            self.best.offer(curve, segment, at(f));
+        }
+        if u1 - u0 <= TIME_LEAF {
+            work.charge(GOLDEN_STEPS as f64 * curve.cost())?;
+            golden(curve, segment, [at(u0), at(u1)], &mut self.best);
+            return Ok(());
+        }
+        for part in [[u0, mid], [mid, u1]] {
+            let half = in_time(curve, clock, segment, [at(part[0]), at(part[1])]);
+            self.push(&half, segment, part);
+        }
+        Ok(())
+    }
+
+    /// A part of a segment in its shared variable: settled where the
+    /// gradient of the squared distance has at most one sign change (its
+    /// root refined and offered), else halved.
+    fn clip(&mut self, curve: &dyn Curve, clock: &Clock, next: Pending) -> Result<(), Stop> {
+        let (segment, [u0, u1], work) = (next.segment, next.part, &mut *self.work);
+        let at = |u: f64| clock.t(0, u0 + u * (u1 - u0));
+        let piece = Piece::on(curve, segment, [u0, u1]);
+        let (g, tolerance) = gradient(&piece, &self.best.p);
+        let settled = roots::classify(&g, tolerance);
+        if settled.is_some() || u1 - u0 <= roots::MIN_WIDTH {
+            self.best.offer(curve, segment, at(0.0));
+            self.best.offer(curve, segment, at(1.0));
+            match settled {
+                Some(Leaf::Root { before: -1, .. }) => {
+                    let r = roots::refine(&g, 0.0, 1.0, -1, work)?;
+                    self.best.offer(curve, segment, at(r));
+                }
+                None => self.best.offer(curve, segment, at(0.5)),
+                _ => {}
+            }
+            return Ok(());
+        }
+        let mid = 0.5 * (u0 + u1);
+        let (left, right) = piece.split(0.5);
+        for (half, part) in [(left, [u0, mid]), (right, [mid, u1])] {
+            self.push(&half, segment, part);
+        }
+        Ok(())
+    }
 }
 
 #[cfg(test)]

@@ -18,8 +18,8 @@ use super::negotiate::{Representation, negotiate};
 use super::pieces;
 use super::stream::{self, Head, Hold, Pieces};
 use crate::api::{
-    CameraRequest, CoefficientsResponse, Parameterization, QueryRequest, QueryResponse, Rows,
-    SampleRequest, SampleResponse, parse,
+    CameraRequest, CoefficientsRequest, CoefficientsResponse, Parameterization, QueryRequest,
+    QueryResponse, Rows, SampleRequest, SampleResponse, parse,
 };
 use crate::compute::camera::{CameraCursors, CameraPlan};
 use crate::compute::gltf;
@@ -27,6 +27,7 @@ use crate::compute::sample::Cursors;
 use crate::compute::{self, Coefficients, SamplePlan, Sampled};
 use crate::curve::Order;
 use crate::error::Error;
+use crate::limits::{Deadline, Limits};
 
 /// The OpenAPI document, served byte for byte as it is in the repository.
 pub const OPENAPI_YAML: &str = include_str!("../../openapi.yaml");
@@ -95,7 +96,7 @@ async fn admit(
     state: &AppState,
     body: &[u8],
     mut charges: Vec<admission::Charge>,
-    deadline: crate::limits::Deadline,
+    deadline: Deadline,
 ) -> Result<Hold, Error> {
     let slot = state.admission.slot(deadline.at).await?;
     charges.push(
@@ -112,7 +113,7 @@ async fn admit(
 async fn respond<P: Pieces>(
     state: &AppState,
     hold: Hold,
-    deadline: crate::limits::Deadline,
+    deadline: Deadline,
     build: impl FnOnce(&MemoryBudgetRef) -> Result<(Head, P), Error> + Send + 'static,
 ) -> Result<Response, Error> {
     let memory = state.admission.memory().clone();
@@ -130,6 +131,31 @@ async fn respond<P: Pieces>(
             build(&budget)
         },
     )
+    .await
+}
+
+/// Admits a JSON body, then on the blocking pool parses it as a `T` (its
+/// keyframe lists cut off at the limit while read) and builds the answer
+/// with `build` from the request, the limits, the deadline and the memory
+/// budget: an endpoint's whole path through the HTTP face.
+async fn serve<T, P>(
+    state: &AppState,
+    JsonBytes(body, body_charges): JsonBytes,
+    build: impl FnOnce(T, Limits, Deadline, &MemoryBudgetRef) -> Result<(Head, P), Error>
+    + Send
+    + 'static,
+) -> Result<Response, Error>
+where
+    T: serde::de::DeserializeOwned,
+    P: Pieces,
+{
+    let deadline = state.deadline();
+    let hold = admit(state, &body, body_charges, deadline).await?;
+    let limits = state.config.limits();
+    respond(state, hold, deadline, move |memory| {
+        let req: T = parse::from_slice_limited(&body, limits.max_keyframes)?;
+        build(req, limits, deadline, memory)
+    })
     .await
 }
 
@@ -237,8 +263,8 @@ const INLINE_WORK: f64 = 3e5;
 fn sample_pieces(
     req: SampleRequest,
     representation: Representation,
-    limits: &crate::limits::Limits,
-    deadline: crate::limits::Deadline,
+    limits: &Limits,
+    deadline: Deadline,
     memory: &MemoryBudgetRef,
 ) -> Result<(Head, Box<dyn Pieces>, Estimate), Error> {
     let plan = SamplePlan::new(req, limits, deadline)?;
@@ -388,13 +414,9 @@ pub async fn sample(
 /// `POST /v1/coefficients`.
 pub async fn coefficients(
     State(state): State<AppState>,
-    JsonBytes(body, body_charges): JsonBytes,
+    body: JsonBytes,
 ) -> Result<Response, Error> {
-    let deadline = state.deadline();
-    let hold = admit(&state, &body, body_charges, deadline).await?;
-    let limits = state.config.limits();
-    respond(&state, hold, deadline, move |_| {
-        let req = parse::from_slice_limited(&body, limits.max_keyframes)?;
+    serve(&state, body, |req: CoefficientsRequest, limits, _, _| {
         let Coefficients {
             method,
             dimension,
@@ -423,53 +445,46 @@ pub async fn coefficients(
 
 /// `POST /v1/query`: every answer computed, then written whole (and
 /// charged to the memory budget as it stands).
-pub async fn query(
-    State(state): State<AppState>,
-    JsonBytes(body, body_charges): JsonBytes,
-) -> Result<Response, Error> {
-    let deadline = state.deadline();
-    let hold = admit(&state, &body, body_charges, deadline).await?;
-    let limits = state.config.limits();
-    respond(&state, hold, deadline, move |memory| {
-        let req: QueryRequest = parse::from_slice_limited(&body, limits.max_keyframes)?;
-        let queried = compute::query::query(&req, &limits, deadline)?;
-        let response = QueryResponse {
-            method: queried.method,
-            dimension: queried.dimension,
-            domain: queried.domain,
-            answers: &queried.answers,
-        };
-        let bytes = json_bytes(&response, 256)?;
-        memory.charge(bytes.len())?;
-        Ok(written_whole("application/json", bytes))
-    })
+pub async fn query(State(state): State<AppState>, body: JsonBytes) -> Result<Response, Error> {
+    serve(
+        &state,
+        body,
+        |req: QueryRequest, limits, deadline, memory| {
+            let queried = compute::query::query(&req, &limits, deadline)?;
+            let response = QueryResponse {
+                method: queried.method,
+                dimension: queried.dimension,
+                domain: queried.domain,
+                answers: &queried.answers,
+            };
+            let bytes = json_bytes(&response, 256)?;
+            memory.charge(bytes.len())?;
+            Ok(written_whole("application/json", bytes))
+        },
+    )
     .await
 }
 
 /// `POST /v1/easing`.
-pub async fn easing(
-    State(state): State<AppState>,
-    JsonBytes(body, body_charges): JsonBytes,
-) -> Result<Response, Error> {
-    let deadline = state.deadline();
-    let hold = admit(&state, &body, body_charges, deadline).await?;
-    let limits = state.config.limits();
-    respond(&state, hold, deadline, move |memory| {
-        let req: crate::api::EasingRequest =
-            parse::from_slice_limited(&body, limits.max_keyframes)?;
-        // The request's shape is checked before its size is charged.
-        req.easing.easing("/easing")?;
-        let count = req.count.unwrap_or(compute::easing::DEFAULT_EASING_COUNT) as usize;
-        memory.charge(count.min(limits.max_samples).saturating_mul(64))?;
-        let (x, y) = compute::easing::easing_samples(&req, &limits)?;
-        let response = crate::api::EasingResponse {
-            easing: &req.easing.0,
-            x: &x,
-            y: &y,
-        };
-        let bytes = json_bytes(&response, 64 + x.len() * 40)?;
-        Ok(written_whole("application/json", bytes))
-    })
+pub async fn easing(State(state): State<AppState>, body: JsonBytes) -> Result<Response, Error> {
+    serve(
+        &state,
+        body,
+        |req: crate::api::EasingRequest, limits, _, memory| {
+            // The request's shape is checked before its size is charged.
+            req.easing.easing("/easing")?;
+            let count = req.count.unwrap_or(compute::easing::DEFAULT_EASING_COUNT) as usize;
+            memory.charge(count.min(limits.max_samples).saturating_mul(64))?;
+            let (x, y) = compute::easing::easing_samples(&req, &limits)?;
+            let response = crate::api::EasingResponse {
+                easing: &req.easing.0,
+                x: &x,
+                y: &y,
+            };
+            let bytes = json_bytes(&response, 64 + x.len() * 40)?;
+            Ok(written_whole("application/json", bytes))
+        },
+    )
     .await
 }
 
@@ -477,78 +492,78 @@ pub async fn easing(
 pub async fn camera_path(
     State(state): State<AppState>,
     headers: HeaderMap,
-    JsonBytes(body, body_charges): JsonBytes,
+    body: JsonBytes,
 ) -> Result<Response, Error> {
     use Representation::*;
     let representation = negotiate(&headers, &[Json, Csv, Ndjson, Binary, Gltf, Glb])?;
-    let deadline = state.deadline();
-    let hold = admit(&state, &body, body_charges, deadline).await?;
-    let limits = state.config.limits();
-    respond(&state, hold, deadline, move |memory| {
-        let req: CameraRequest = parse::from_slice_limited(&body, limits.max_keyframes)?;
-        let plan = CameraPlan::new(req, &limits, deadline)?;
-        let n = plan.len();
-        if matches!(representation, Gltf | Glb) {
-            // Built whole: the frames, their f32 copy, base64.
-            memory.charge(n.saturating_mul(512))?;
-            let asset = compute::camera::gltf::camera_asset(&plan, deadline.at)?;
-            let (head, body) = gltf_answer(asset, representation);
-            return Ok((head, Box::new(body) as Box<dyn Pieces>));
-        }
-        let numbers = 15;
-        let row = row_bytes(representation, numbers);
-        memory.charge(stream_buffer(n.saturating_mul(row), pieces::CHUNK * row))?;
-        let (prefix, suffix, extra_headers) = match representation {
-            Json => {
-                let mut prefix = b"{\"fps\":".to_vec();
-                encode::number(&mut prefix, plan.fps);
-                prefix.extend_from_slice(format!(",\"count\":{n},").as_bytes());
-                if let Some(twist) = plan.twist_at_seam() {
-                    prefix.extend_from_slice(b"\"twist_at_seam\":");
-                    encode::number(&mut prefix, twist);
-                    prefix.push(b',');
+    serve(
+        &state,
+        body,
+        move |req: CameraRequest, limits, deadline, memory| {
+            let plan = CameraPlan::new(req, &limits, deadline)?;
+            let n = plan.len();
+            if matches!(representation, Gltf | Glb) {
+                // Built whole: the frames, their f32 copy, base64.
+                memory.charge(n.saturating_mul(512))?;
+                let asset = compute::camera::gltf::camera_asset(&plan, deadline.at)?;
+                let (head, body) = gltf_answer(asset, representation);
+                return Ok((head, Box::new(body) as Box<dyn Pieces>));
+            }
+            let numbers = 15;
+            let row = row_bytes(representation, numbers);
+            memory.charge(stream_buffer(n.saturating_mul(row), pieces::CHUNK * row))?;
+            let (prefix, suffix, extra_headers) = match representation {
+                Json => {
+                    let mut prefix = b"{\"fps\":".to_vec();
+                    encode::number(&mut prefix, plan.fps);
+                    prefix.extend_from_slice(format!(",\"count\":{n},").as_bytes());
+                    if let Some(twist) = plan.twist_at_seam() {
+                        prefix.extend_from_slice(b"\"twist_at_seam\":");
+                        encode::number(&mut prefix, twist);
+                        prefix.push(b',');
+                    }
+                    prefix.extend_from_slice(b"\"frames\":[");
+                    (prefix, &b"]}"[..], Vec::new())
                 }
-                prefix.extend_from_slice(b"\"frames\":[");
-                (prefix, &b"]}"[..], Vec::new())
+                Csv => {
+                    let mut prefix = encode::CAMERA_CSV_COLUMNS.as_bytes().to_vec();
+                    prefix.extend_from_slice(b"\r\n");
+                    (prefix, &b""[..], Vec::new())
+                }
+                Binary => (
+                    Vec::new(),
+                    &b""[..],
+                    [
+                        extra("x-columns", encode::CAMERA_BINARY_COLUMNS),
+                        extra("x-dimension", encode::CAMERA_BINARY_DIMENSION),
+                    ]
+                    .into_iter()
+                    .flatten()
+                    .collect(),
+                ),
+                _ => (Vec::new(), &b""[..], Vec::new()),
+            };
+            let mut extra_headers: Vec<_> = extra_headers;
+            if representation != Json {
+                extra_headers.extend(extra("x-count", n));
             }
-            Csv => {
-                let mut prefix = encode::CAMERA_CSV_COLUMNS.as_bytes().to_vec();
-                prefix.extend_from_slice(b"\r\n");
-                (prefix, &b""[..], Vec::new())
+            if let Some(twist) = plan.twist_at_seam() {
+                extra_headers.extend(extra("x-twist-at-seam", twist));
             }
-            Binary => (
-                Vec::new(),
-                &b""[..],
-                [
-                    extra("x-columns", encode::CAMERA_BINARY_COLUMNS),
-                    extra("x-dimension", encode::CAMERA_BINARY_DIMENSION),
-                ]
-                .into_iter()
-                .flatten()
-                .collect(),
-            ),
-            _ => (Vec::new(), &b""[..], Vec::new()),
-        };
-        let mut extra_headers: Vec<_> = extra_headers;
-        if representation != Json {
-            extra_headers.extend(extra("x-count", n));
-        }
-        if let Some(twist) = plan.twist_at_seam() {
-            extra_headers.extend(extra("x-twist-at-seam", twist));
-        }
-        let rows = pieces::CameraRows {
-            plan,
-            cursors: CameraCursors::default(),
-        };
-        Ok((
-            Head {
-                content_type: representation.content_type(),
-                extra: extra_headers,
-            },
-            Box::new(pieces::RowPieces::new(rows, representation, prefix, suffix))
-                as Box<dyn Pieces>,
-        ))
-    })
+            let rows = pieces::CameraRows {
+                plan,
+                cursors: CameraCursors::default(),
+            };
+            Ok((
+                Head {
+                    content_type: representation.content_type(),
+                    extra: extra_headers,
+                },
+                Box::new(pieces::RowPieces::new(rows, representation, prefix, suffix))
+                    as Box<dyn Pieces>,
+            ))
+        },
+    )
     .await
 }
 
