@@ -542,73 +542,8 @@ fn calc_handles(
     let p3 = next.unwrap_or_else(|| mirror(p1));
     let da = [p[0] - p1[0], p[1] - p1[1]];
     let db = [p3[0] - p[0], p3[1] - p[1]];
-    let mut la = if da[0] == 0.0 { 1.0 } else { da[0] };
-    let mut lb = if db[0] == 0.0 { 1.0 } else { db[0] };
     if left_type.is_auto() || right_type.is_auto() {
-        let tvec = [db[0] / lb + da[0] / la, db[1] / lb + da[1] / la];
-        let len = tvec[0] * 2.5614;
-        if len != 0.0 {
-            if la > 5.0 * lb {
-                la = 5.0 * lb;
-            }
-            if lb > 5.0 * la {
-                lb = 5.0 * la;
-            }
-            let (mut left_violate, mut right_violate) = (false, false);
-            let extreme = |prev: [f64; 2], next: [f64; 2]| {
-                let (yd1, yd2) = (prev[1] - p[1], next[1] - p[1]);
-                (
-                    (yd1 <= 0.0 && yd2 <= 0.0) || (yd1 >= 0.0 && yd2 >= 0.0),
-                    yd1,
-                )
-            };
-            if left_type.is_auto() {
-                let f = la / len;
-                h[0] = [p[0] - tvec[0] * f, p[1] - tvec[1] * f];
-                if let (AutoClamped, Some(pv), Some(nx)) = (left_type, prev, next) {
-                    let (flat, yd1) = extreme(pv, nx);
-                    if flat {
-                        h[0][1] = p[1];
-                    } else if yd1 <= 0.0 {
-                        if pv[1] > h[0][1] {
-                            h[0][1] = pv[1];
-                            left_violate = true;
-                        }
-                    } else if pv[1] < h[0][1] {
-                        h[0][1] = pv[1];
-                        left_violate = true;
-                    }
-                }
-            }
-            if right_type.is_auto() {
-                let f = lb / len;
-                h[1] = [p[0] + tvec[0] * f, p[1] + tvec[1] * f];
-                if let (AutoClamped, Some(pv), Some(nx)) = (right_type, prev, next) {
-                    let (flat, yd1) = extreme(pv, nx);
-                    if flat {
-                        h[1][1] = p[1];
-                    } else if yd1 <= 0.0 {
-                        if nx[1] < h[1][1] {
-                            h[1][1] = nx[1];
-                            right_violate = true;
-                        }
-                    } else if nx[1] > h[1][1] {
-                        h[1][1] = nx[1];
-                        right_violate = true;
-                    }
-                }
-            }
-            if left_violate || right_violate {
-                // Keep the two handles on one line through the key.
-                let h1x = h[0][0] - p[0];
-                let h2x = p[0] - h[1][0];
-                if left_violate {
-                    h[1][1] = p[1] + ((p[1] - h[0][1]) / h1x) * h2x;
-                } else {
-                    h[0][1] = p[1] + ((p[1] - h[1][1]) / h2x) * h1x;
-                }
-            }
-        }
+        auto_handles(p, (prev, next), (da, db), (left_type, right_type), h);
     }
     if left_type == Vector {
         h[0] = [p[0] - da[0] / 3.0, p[1] - da[1] / 3.0];
@@ -616,9 +551,96 @@ fn calc_handles(
     if right_type == Vector {
         h[1] = [p[0] + db[0] / 3.0, p[1] + db[1] / 3.0];
     }
-    if left_type == Free || right_type == Free || (left_type != Aligned && right_type != Aligned) {
-        return;
+    if left_type != Free && right_type != Free && (left_type == Aligned || right_type == Aligned) {
+        align_handles(p, left_type, right_type, h);
     }
+}
+
+/// [`calc_handles`]' automatic handles (`auto`, `auto_clamped`) of key `p`
+/// from the differences `da` to it and `db` from it: along the mean
+/// direction, their lengths the neighbours' time distances (neither more
+/// than five times the other), clamped at extremes and at the neighbours'
+/// values, and kept on one line through the key when clamped.
+fn auto_handles(
+    p: [f64; 2],
+    (prev, next): (Option<[f64; 2]>, Option<[f64; 2]>),
+    (da, db): ([f64; 2], [f64; 2]),
+    (left_type, right_type): (HandleType, HandleType),
+    h: &mut [Handle; 2],
+) {
+    use HandleType::*;
+    let mut la = if da[0] == 0.0 { 1.0 } else { da[0] };
+    let mut lb = if db[0] == 0.0 { 1.0 } else { db[0] };
+    let tvec = [db[0] / lb + da[0] / la, db[1] / lb + da[1] / la];
+    let len = tvec[0] * 2.5614;
+    if len != 0.0 {
+        if la > 5.0 * lb {
+            la = 5.0 * lb;
+        }
+        if lb > 5.0 * la {
+            lb = 5.0 * la;
+        }
+        let (mut left_violate, mut right_violate) = (false, false);
+        let extreme = |prev: [f64; 2], next: [f64; 2]| {
+            let (yd1, yd2) = (prev[1] - p[1], next[1] - p[1]);
+            (
+                (yd1 <= 0.0 && yd2 <= 0.0) || (yd1 >= 0.0 && yd2 >= 0.0),
+                yd1,
+            )
+        };
+        if left_type.is_auto() {
+            let f = la / len;
+            h[0] = [p[0] - tvec[0] * f, p[1] - tvec[1] * f];
+            if let (AutoClamped, Some(pv), Some(nx)) = (left_type, prev, next) {
+                let (flat, yd1) = extreme(pv, nx);
+                if flat {
+                    h[0][1] = p[1];
+                } else if yd1 <= 0.0 {
+                    if pv[1] > h[0][1] {
+                        h[0][1] = pv[1];
+                        left_violate = true;
+                    }
+                } else if pv[1] < h[0][1] {
+                    h[0][1] = pv[1];
+                    left_violate = true;
+                }
+            }
+        }
+        if right_type.is_auto() {
+            let f = lb / len;
+            h[1] = [p[0] + tvec[0] * f, p[1] + tvec[1] * f];
+            if let (AutoClamped, Some(pv), Some(nx)) = (right_type, prev, next) {
+                let (flat, yd1) = extreme(pv, nx);
+                if flat {
+                    h[1][1] = p[1];
+                } else if yd1 <= 0.0 {
+                    if nx[1] < h[1][1] {
+                        h[1][1] = nx[1];
+                        right_violate = true;
+                    }
+                } else if nx[1] > h[1][1] {
+                    h[1][1] = nx[1];
+                    right_violate = true;
+                }
+            }
+        }
+        if left_violate || right_violate {
+            // Keep the two handles on one line through the key.
+            let h1x = h[0][0] - p[0];
+            let h2x = p[0] - h[1][0];
+            if left_violate {
+                h[1][1] = p[1] + ((p[1] - h[0][1]) / h1x) * h2x;
+            } else {
+                h[0][1] = p[1] + ((p[1] - h[1][1]) / h2x) * h1x;
+            }
+        }
+    }
+}
+
+/// [`calc_handles`]' aligned handles: an aligned side turned opposite the
+/// other handle, keeping its own length (the left one leads).
+fn align_handles(p: [f64; 2], left_type: HandleType, right_type: HandleType, h: &mut [Handle; 2]) {
+    use HandleType::*;
     let length = |q: Handle| (p[0] - q[0]).hypot(p[1] - q[1]);
     let mut la = length(h[0]);
     let mut lb = length(h[1]);
@@ -842,20 +864,45 @@ pub fn blender_ease<R: Real>(
     let (t, b, c, d) = (time, begin, change, duration);
     let k = R::of;
     let half = d / 2.0;
-    match (family, mode) {
-        (Family::Back, Mode::In) => {
-            let s = shape.back;
+    match family {
+        Family::Back => back(mode, t, b, c, d, shape.back),
+        Family::Bounce => match mode {
+            Mode::Out => bounce_out(t, b, c, d),
+            Mode::In => bounce_in(t, b, c, d),
+            Mode::InOut if t.value() < half => bounce_in(t * k(2.0), 0.0, c, d) * k(0.5) + k(b),
+            Mode::InOut => bounce_out(t * k(2.0) - k(d), 0.0, c, d) * k(0.5) + k(c * 0.5 + b),
+        },
+        Family::Circ => circ(mode, t, b, c, d),
+        Family::Cubic | Family::Quart | Family::Quint | Family::Quad => {
+            power(family, mode, t, b, c, d)
+        }
+        Family::Sine => sine(mode, t, b, c, d),
+        Family::Expo => match mode {
+            Mode::In => expo_in(t, b, c, d),
+            Mode::Out => expo_out(t, b, c, d),
+            Mode::InOut if t.value() <= half => expo_in(t, b, c / 2.0, half),
+            Mode::InOut => expo_out(t - k(half), b + c / 2.0, c / 2.0, half),
+        },
+        Family::Elastic => elastic(mode, t, b, c, d, shape.amplitude, shape.period),
+    }
+}
+
+/// Blender's `BLI_easing_back_ease_*` with overshoot `s` (1.525 times it
+/// in-out).
+fn back<R: Real>(mode: Mode, t: R, b: f64, c: f64, d: f64, s: f64) -> R {
+    let k = R::of;
+    match mode {
+        Mode::In => {
             let t = t / k(d);
             k(c) * t * t * (k(s + 1.0) * t - k(s)) + k(b)
         }
-        (Family::Back, Mode::Out) => {
-            let s = shape.back;
+        Mode::Out => {
             let t = t / k(d) - k(1.0);
             k(c) * (t * t * (k(s + 1.0) * t + k(s)) + k(1.0)) + k(b)
         }
-        (Family::Back, Mode::InOut) => {
-            let s = shape.back * 1.525;
-            let t = t / k(half);
+        Mode::InOut => {
+            let s = s * 1.525;
+            let t = t / k(d / 2.0);
             if t.value() < 1.0 {
                 k(c / 2.0) * (t * t * (k(s + 1.0) * t - k(s))) + k(b)
             } else {
@@ -863,25 +910,23 @@ pub fn blender_ease<R: Real>(
                 k(c / 2.0) * (t * t * (k(s + 1.0) * t + k(s)) + k(2.0)) + k(b)
             }
         }
-        (Family::Bounce, Mode::Out) => bounce_out(t, b, c, d),
-        (Family::Bounce, Mode::In) => bounce_in(t, b, c, d),
-        (Family::Bounce, Mode::InOut) => {
-            if t.value() < half {
-                bounce_in(t * k(2.0), 0.0, c, d) * k(0.5) + k(b)
-            } else {
-                bounce_out(t * k(2.0) - k(d), 0.0, c, d) * k(0.5) + k(c * 0.5 + b)
-            }
-        }
-        (Family::Circ, Mode::In) => {
+    }
+}
+
+/// Blender's `BLI_easing_circ_ease_*`.
+fn circ<R: Real>(mode: Mode, t: R, b: f64, c: f64, d: f64) -> R {
+    let k = R::of;
+    match mode {
+        Mode::In => {
             let t = t / k(d);
             -k(c) * ((k(1.0) - t * t).sqrt() - k(1.0)) + k(b)
         }
-        (Family::Circ, Mode::Out) => {
+        Mode::Out => {
             let t = t / k(d) - k(1.0);
             k(c) * (k(1.0) - t * t).sqrt() + k(b)
         }
-        (Family::Circ, Mode::InOut) => {
-            let t = t / k(half);
+        Mode::InOut => {
+            let t = t / k(d / 2.0);
             if t.value() < 1.0 {
                 k(-c / 2.0) * ((k(1.0) - t * t).sqrt() - k(1.0)) + k(b)
             } else {
@@ -889,59 +934,53 @@ pub fn blender_ease<R: Real>(
                 k(c / 2.0) * ((k(1.0) - t * t).sqrt() + k(1.0)) + k(b)
             }
         }
-        (Family::Cubic | Family::Quart | Family::Quint | Family::Quad, _) => {
-            let power = |t: R| match family {
-                Family::Quad => t * t,
-                Family::Cubic => t * t * t,
-                Family::Quart => t * t * t * t,
-                _ => t * t * t * t * t,
-            };
-            // Odd powers come back up from -1; even ones come down.
-            let odd = matches!(family, Family::Cubic | Family::Quint);
-            match mode {
-                Mode::In => k(c) * power(t / k(d)) + k(b),
-                Mode::Out => {
-                    let t = t / k(d) - k(1.0);
-                    if odd {
-                        k(c) * (power(t) + k(1.0)) + k(b)
-                    } else {
-                        -k(c) * (power(t) - k(1.0)) + k(b)
-                    }
-                }
-                Mode::InOut => {
-                    let t = t / k(half);
-                    if t.value() < 1.0 {
-                        k(c / 2.0) * power(t) + k(b)
-                    } else {
-                        let t = t - k(2.0);
-                        if odd {
-                            k(c / 2.0) * (power(t) + k(2.0)) + k(b)
-                        } else {
-                            k(-c / 2.0) * (power(t) - k(2.0)) + k(b)
-                        }
-                    }
-                }
-            }
-        }
-        (Family::Sine, Mode::In) => {
-            -k(c) * (t / k(d) * k(std::f64::consts::FRAC_PI_2)).cos() + k(c + b)
-        }
-        (Family::Sine, Mode::Out) => {
-            k(c) * (t / k(d) * k(std::f64::consts::FRAC_PI_2)).sin() + k(b)
-        }
-        (Family::Sine, Mode::InOut) => {
-            k(-c / 2.0) * ((k(std::f64::consts::PI) * t / k(d)).cos() - k(1.0)) + k(b)
-        }
-        (Family::Expo, Mode::In) => expo_in(t, b, c, d),
-        (Family::Expo, Mode::Out) => expo_out(t, b, c, d),
-        (Family::Expo, Mode::InOut) => {
-            if t.value() <= half {
-                expo_in(t, b, c / 2.0, half)
+    }
+}
+
+/// Blender's quad, cubic, quart and quint easings: odd powers come back up
+/// from -1, even ones come down.
+fn power<R: Real>(family: Family, mode: Mode, t: R, b: f64, c: f64, d: f64) -> R {
+    let k = R::of;
+    let power = |t: R| match family {
+        Family::Quad => t * t,
+        Family::Cubic => t * t * t,
+        Family::Quart => t * t * t * t,
+        _ => t * t * t * t * t,
+    };
+    let odd = matches!(family, Family::Cubic | Family::Quint);
+    match mode {
+        Mode::In => k(c) * power(t / k(d)) + k(b),
+        Mode::Out => {
+            let t = t / k(d) - k(1.0);
+            if odd {
+                k(c) * (power(t) + k(1.0)) + k(b)
             } else {
-                expo_out(t - k(half), b + c / 2.0, c / 2.0, half)
+                -k(c) * (power(t) - k(1.0)) + k(b)
             }
         }
-        (Family::Elastic, mode) => elastic(mode, t, b, c, d, shape.amplitude, shape.period),
+        Mode::InOut => {
+            let t = t / k(d / 2.0);
+            if t.value() < 1.0 {
+                k(c / 2.0) * power(t) + k(b)
+            } else {
+                let t = t - k(2.0);
+                if odd {
+                    k(c / 2.0) * (power(t) + k(2.0)) + k(b)
+                } else {
+                    k(-c / 2.0) * (power(t) - k(2.0)) + k(b)
+                }
+            }
+        }
+    }
+}
+
+/// Blender's `BLI_easing_sine_ease_*`.
+fn sine<R: Real>(mode: Mode, t: R, b: f64, c: f64, d: f64) -> R {
+    let k = R::of;
+    match mode {
+        Mode::In => -k(c) * (t / k(d) * k(std::f64::consts::FRAC_PI_2)).cos() + k(c + b),
+        Mode::Out => k(c) * (t / k(d) * k(std::f64::consts::FRAC_PI_2)).sin() + k(b),
+        Mode::InOut => k(-c / 2.0) * ((k(std::f64::consts::PI) * t / k(d)).cos() - k(1.0)) + k(b),
     }
 }
 

@@ -44,92 +44,17 @@ pub fn cubic_spline(
 /// Knot slopes of every coordinate. The matrix depends on the times and the
 /// end conditions only, so it is factored once for all coordinates.
 fn knot_slopes(x: &[f64], columns: &[Vec<f64>], bc: BoundaryCondition) -> Vec<Vec<f64>> {
-    let n = x.len();
     let dx: Vec<f64> = x.windows(2).map(|w| w[1] - w[0]).collect();
+    if let Some(slopes) = few_key_slopes(x, &dx, columns, bc) {
+        return slopes;
+    }
     let secant = |y: &[f64]| secants(x, y).1;
-    match (n, bc) {
-        (2, BoundaryCondition::NotAKnot | BoundaryCondition::Periodic) => {
-            return columns.iter().map(|y| vec![secant(y)[0]; 2]).collect();
-        }
-        (3, BoundaryCondition::NotAKnot) => {
-            // The parabola through the three keys: p' = m0 + c (2t - x0 - x1).
-            return columns
-                .iter()
-                .map(|y| {
-                    let m = secant(y);
-                    let c = (m[1] - m[0]) / (x[2] - x[0]);
-                    vec![
-                        m[0] - c * dx[0],
-                        m[0] + c * dx[0],
-                        m[0] + c * (dx[0] + 2.0 * dx[1]),
-                    ]
-                })
-                .collect();
-        }
-        (3, BoundaryCondition::Periodic) => {
-            return columns
-                .iter()
-                .map(|y| {
-                    let m = secant(y);
-                    let t = (m[0] / dx[0] + m[1] / dx[1]) / (1.0 / dx[0] + 1.0 / dx[1]);
-                    vec![t; 3]
-                })
-                .collect();
-        }
-        (_, BoundaryCondition::Periodic) => return periodic_slopes(&dx, columns, secant),
-        _ => {}
-    }
-    // Interior rows; the end rows follow from the condition.
-    let mut lower = vec![0.0; n];
-    let mut diag = vec![0.0; n];
-    let mut upper = vec![0.0; n];
-    for i in 1..n - 1 {
-        lower[i] = dx[i];
-        diag[i] = 2.0 * (dx[i - 1] + dx[i]);
-        upper[i] = dx[i - 1];
-    }
-    let interior_rhs = |m: &[f64]| -> Vec<f64> {
-        let mut rhs = vec![0.0; n];
-        for i in 1..n - 1 {
-            rhs[i] = 3.0 * (dx[i] * m[i - 1] + dx[i - 1] * m[i]);
-        }
-        rhs
-    };
     match bc {
-        BoundaryCondition::NotAKnot => {
-            // The not-a-knot end rows are not diagonally dominant. Row 0,
-            // dx1 s0 + (x2 - x0) s1 = b0, is subtracted from row 1, leaving
-            // (dx0 + dx1) s1 + dx0 s2 = b1 - b0 (and likewise at the end):
-            // rows 1..n-2 are then a dominant system, solved stably, and
-            // the end slopes follow from the end rows.
-            let d0 = x[2] - x[0];
-            let d1 = x[n - 1] - x[n - 3];
-            diag[1] = dx[0] + dx[1];
-            diag[n - 2] = dx[n - 3] + dx[n - 2];
-            lower[1] = 0.0;
-            upper[n - 2] = 0.0;
-            let system =
-                Tridiagonal::new(lower[1..n - 1].to_vec(), &diag[1..n - 1], &upper[1..n - 1]);
-            columns
-                .iter()
-                .map(|y| {
-                    let m = secant(y);
-                    let b0 = ((dx[0] + 2.0 * d0) * dx[1] * m[0] + dx[0] * dx[0] * m[1]) / d0;
-                    let b1 = (dx[n - 2] * dx[n - 2] * m[n - 3]
-                        + (2.0 * d1 + dx[n - 2]) * dx[n - 3] * m[n - 2])
-                        / d1;
-                    let mut s = interior_rhs(&m);
-                    s[1] -= b0;
-                    s[n - 2] -= b1;
-                    system.solve(&mut s[1..n - 1]);
-                    s[0] = (b0 - d0 * s[1]) / dx[1];
-                    s[n - 1] = (b1 - d1 * s[n - 2]) / dx[n - 3];
-                    s
-                })
-                .collect()
-        }
+        BoundaryCondition::NotAKnot => not_a_knot_slopes(x, &dx, columns),
         BoundaryCondition::Natural => {
             // 2 s0 + s1 = 3 m0 and s_{n-2} + 2 s_{n-1} = 3 m_{n-2}.
+            let n = x.len();
+            let (mut lower, mut diag, mut upper) = interior_rows(&dx);
             diag[0] = 2.0;
             upper[0] = 1.0;
             lower[n - 1] = 1.0;
@@ -139,7 +64,7 @@ fn knot_slopes(x: &[f64], columns: &[Vec<f64>], bc: BoundaryCondition) -> Vec<Ve
                 .iter()
                 .map(|y| {
                     let m = secant(y);
-                    let mut s = interior_rhs(&m);
+                    let mut s = interior_rhs(&dx, &m);
                     s[0] = 3.0 * m[0];
                     s[n - 1] = 3.0 * m[n - 2];
                     system.solve(&mut s);
@@ -148,6 +73,8 @@ fn knot_slopes(x: &[f64], columns: &[Vec<f64>], bc: BoundaryCondition) -> Vec<Ve
                 .collect()
         }
         BoundaryCondition::Clamped(a, b) => {
+            let n = x.len();
+            let (lower, mut diag, upper) = interior_rows(&dx);
             diag[0] = 1.0;
             diag[n - 1] = 1.0;
             let system = Tridiagonal::new(lower, &diag, &upper);
@@ -155,7 +82,7 @@ fn knot_slopes(x: &[f64], columns: &[Vec<f64>], bc: BoundaryCondition) -> Vec<Ve
                 .iter()
                 .enumerate()
                 .map(|(d, y)| {
-                    let mut s = interior_rhs(&secant(y));
+                    let mut s = interior_rhs(&dx, &secant(y));
                     s[0] = a[d];
                     s[n - 1] = b[d];
                     system.solve(&mut s);
@@ -163,8 +90,108 @@ fn knot_slopes(x: &[f64], columns: &[Vec<f64>], bc: BoundaryCondition) -> Vec<Ve
                 })
                 .collect()
         }
-        BoundaryCondition::Periodic => unreachable!("handled above"),
+        BoundaryCondition::Periodic => periodic_slopes(&dx, columns, secant),
     }
+}
+
+/// The slopes of not-a-knot and periodic splines on two or three keys,
+/// which have closed forms (the line, the parabola, one common slope).
+fn few_key_slopes(
+    x: &[f64],
+    dx: &[f64],
+    columns: &[Vec<f64>],
+    bc: BoundaryCondition,
+) -> Option<Vec<Vec<f64>>> {
+    let secant = |y: &[f64]| secants(x, y).1;
+    let slopes = match (x.len(), bc) {
+        (2, BoundaryCondition::NotAKnot | BoundaryCondition::Periodic) => {
+            columns.iter().map(|y| vec![secant(y)[0]; 2]).collect()
+        }
+        // The parabola through the three keys: p' = m0 + c (2t - x0 - x1).
+        (3, BoundaryCondition::NotAKnot) => columns
+            .iter()
+            .map(|y| {
+                let m = secant(y);
+                let c = (m[1] - m[0]) / (x[2] - x[0]);
+                vec![
+                    m[0] - c * dx[0],
+                    m[0] + c * dx[0],
+                    m[0] + c * (dx[0] + 2.0 * dx[1]),
+                ]
+            })
+            .collect(),
+        (3, BoundaryCondition::Periodic) => columns
+            .iter()
+            .map(|y| {
+                let m = secant(y);
+                let t = (m[0] / dx[0] + m[1] / dx[1]) / (1.0 / dx[0] + 1.0 / dx[1]);
+                vec![t; 3]
+            })
+            .collect(),
+        _ => return None,
+    };
+    Some(slopes)
+}
+
+/// The interior rows `dx_i s_{i-1} + 2 (dx_{i-1} + dx_i) s_i + dx_{i-1}
+/// s_{i+1}` of the slopes' system (lower, diagonal, upper); the end rows,
+/// zero here, follow from the end condition.
+fn interior_rows(dx: &[f64]) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
+    let n = dx.len() + 1;
+    let mut lower = vec![0.0; n];
+    let mut diag = vec![0.0; n];
+    let mut upper = vec![0.0; n];
+    for i in 1..n - 1 {
+        lower[i] = dx[i];
+        diag[i] = 2.0 * (dx[i - 1] + dx[i]);
+        upper[i] = dx[i - 1];
+    }
+    (lower, diag, upper)
+}
+
+/// The interior right-hand sides `3 (dx_i m_{i-1} + dx_{i-1} m_i)` for the
+/// secant slopes `m`; the end entries 0.
+fn interior_rhs(dx: &[f64], m: &[f64]) -> Vec<f64> {
+    let n = dx.len() + 1;
+    let mut rhs = vec![0.0; n];
+    for i in 1..n - 1 {
+        rhs[i] = 3.0 * (dx[i] * m[i - 1] + dx[i - 1] * m[i]);
+    }
+    rhs
+}
+
+/// Not-a-knot slopes on four or more keys. The not-a-knot end rows are
+/// not diagonally dominant. Row 0, dx1 s0 + (x2 - x0) s1 = b0, is
+/// subtracted from row 1, leaving (dx0 + dx1) s1 + dx0 s2 = b1 - b0 (and
+/// likewise at the end): rows 1..n-2 are then a dominant system, solved
+/// stably, and the end slopes follow from the end rows.
+fn not_a_knot_slopes(x: &[f64], dx: &[f64], columns: &[Vec<f64>]) -> Vec<Vec<f64>> {
+    let n = x.len();
+    let (mut lower, mut diag, mut upper) = interior_rows(dx);
+    let d0 = x[2] - x[0];
+    let d1 = x[n - 1] - x[n - 3];
+    diag[1] = dx[0] + dx[1];
+    diag[n - 2] = dx[n - 3] + dx[n - 2];
+    lower[1] = 0.0;
+    upper[n - 2] = 0.0;
+    let system = Tridiagonal::new(lower[1..n - 1].to_vec(), &diag[1..n - 1], &upper[1..n - 1]);
+    columns
+        .iter()
+        .map(|y| {
+            let m = secants(x, y).1;
+            let b0 = ((dx[0] + 2.0 * d0) * dx[1] * m[0] + dx[0] * dx[0] * m[1]) / d0;
+            let b1 = (dx[n - 2] * dx[n - 2] * m[n - 3]
+                + (2.0 * d1 + dx[n - 2]) * dx[n - 3] * m[n - 2])
+                / d1;
+            let mut s = interior_rhs(dx, &m);
+            s[1] -= b0;
+            s[n - 2] -= b1;
+            system.solve(&mut s[1..n - 1]);
+            s[0] = (b0 - d0 * s[1]) / dx[1];
+            s[n - 1] = (b1 - d1 * s[n - 2]) / dx[n - 3];
+            s
+        })
+        .collect()
 }
 
 /// Slopes of the periodic spline on n >= 4 keys: the n - 1 distinct knots

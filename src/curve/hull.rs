@@ -173,27 +173,54 @@ fn side(points: &[Point], face: &[usize; 3], q: usize) -> f64 {
     )
 }
 
-/// The hull of points in space (the first three coordinates).
+/// The hull of points in space (the first three coordinates): Quickhull
+/// from the largest tetrahedron's faces, each face taking its farthest
+/// outside point in turn until no point is outside.
 pub fn hull_3d(points: &[Point], work: &mut Work) -> Result<Hull, Stop> {
+    let tetrahedron = match first_tetrahedron(points, work)? {
+        Ok(v) => v,
+        Err(flat) => return Ok(flat),
+    };
+    let mut hull = Quickhull::around(tetrahedron);
+    for q in (0..points.len()).filter(|q| !tetrahedron.contains(q)) {
+        work.charge(4.0 * 30.0)?;
+        if let Some(f) = (0..4).find(|&f| side(points, &hull.faces[f].v, q) < 0.0) {
+            hull.faces[f].outside.push(q);
+        }
+    }
+    let mut stack: Vec<usize> = (0..4).collect();
+    while let Some(f) = stack.pop() {
+        if !hull.faces[f].alive || hull.faces[f].outside.is_empty() {
+            continue;
+        }
+        stack.extend(hull.expand(points, f, work)?);
+    }
+    Ok(hull.finish())
+}
+
+/// The largest tetrahedron's vertices `[a, b, c, d]`, `abc` counter-clockwise
+/// seen from outside (away from `d`); or, for points of a lower rank, their
+/// hull (a point, a segment, a polygon).
+fn first_tetrahedron(points: &[Point], work: &mut Work) -> Result<Result<[usize; 4], Hull>, Stop> {
     let n = points.len();
     let order = lexicographic(points, 3);
     let Some(a) = (0..n).min_by(&order) else {
-        return Ok(Hull {
+        return Ok(Err(Hull {
             rank: 0,
             vertices: Vec::new(),
             faces: Vec::new(),
-        });
+        }));
     };
     let far = |i: usize| dot(&sub(&points[i], &points[a]), &sub(&points[i], &points[a]));
     let b = (0..n)
         .max_by(|&i, &j| far(i).total_cmp(&far(j)))
         .unwrap_or(a);
     if points[b][..3] == points[a][..3] {
-        return Ok(Hull {
+        return Ok(Err(Hull {
             rank: 0,
             vertices: vec![a],
             faces: Vec::new(),
-        });
+        }));
     }
     work.charge(4.0 * n as f64)?;
     let ab = sub(&points[b], &points[a]);
@@ -213,97 +240,148 @@ pub fn hull_3d(points: &[Point], work: &mut Work) -> Result<Hull, Stop> {
         let hi = (0..n)
             .max_by(|&i, &j| along(i).total_cmp(&along(j)))
             .unwrap_or(b);
-        return Ok(Hull {
+        return Ok(Err(Hull {
             rank: 1,
             vertices: vec![lo, hi],
             faces: Vec::new(),
-        });
+        }));
     };
     let volume = |i: usize| side(points, &[a, b, c], i).abs();
     let d = (0..n)
         .max_by(|&i, &j| volume(i).total_cmp(&volume(j)))
         .unwrap_or(a);
     if volume(d) == 0.0 {
-        return Ok(planar(points, [a, b, c]));
+        return Ok(Err(planar(points, [a, b, c])));
     }
-    // The first tetrahedron, every face counter-clockwise from outside.
-    let (b, c) = if side(points, &[a, b, c], d) > 0.0 {
-        (b, c)
+    Ok(Ok(if side(points, &[a, b, c], d) > 0.0 {
+        [a, b, c, d]
     } else {
-        (c, b)
-    };
-    let mut faces: Vec<Face> = [[a, b, c], [a, d, b], [b, d, c], [c, d, a]]
-        .iter()
-        .map(|&v| Face {
-            v,
-            adjacent: [0; 3],
-            alive: true,
-            outside: Vec::new(),
-        })
-        .collect();
-    let mut edges = HashMap::new();
-    for (f, face) in faces.iter().enumerate() {
-        for k in 0..3 {
-            edges.insert((face.v[k], face.v[(k + 1) % 3]), f);
+        [a, c, b, d]
+    }))
+}
+
+/// The 3-D hull in the making: its faces (dead ones kept, so that indices
+/// stay), and per face the last round it was found visible and tested in.
+struct Quickhull {
+    faces: Vec<Face>,
+    visible_at: Vec<usize>,
+    tested_at: Vec<usize>,
+    round: usize,
+}
+
+impl Quickhull {
+    /// The tetrahedron's four faces, every face counter-clockwise from
+    /// outside, each with its neighbours across its edges.
+    fn around([a, b, c, d]: [usize; 4]) -> Self {
+        let mut faces: Vec<Face> = [[a, b, c], [a, d, b], [b, d, c], [c, d, a]]
+            .iter()
+            .map(|&v| Face {
+                v,
+                adjacent: [0; 3],
+                alive: true,
+                outside: Vec::new(),
+            })
+            .collect();
+        let mut edges = HashMap::new();
+        for (f, face) in faces.iter().enumerate() {
+            for k in 0..3 {
+                edges.insert((face.v[k], face.v[(k + 1) % 3]), f);
+            }
+        }
+        for face in faces.iter_mut() {
+            for k in 0..3 {
+                face.adjacent[k] = edges[&(face.v[(k + 1) % 3], face.v[k])];
+            }
+        }
+        Quickhull {
+            faces,
+            visible_at: vec![usize::MAX; 4],
+            tested_at: vec![usize::MAX; 4],
+            round: 0,
         }
     }
-    for face in faces.iter_mut() {
-        for k in 0..3 {
-            face.adjacent[k] = edges[&(face.v[(k + 1) % 3], face.v[k])];
-        }
-    }
-    for q in (0..n).filter(|q| ![a, b, c, d].contains(q)) {
-        work.charge(4.0 * 30.0)?;
-        if let Some(f) = (0..4).find(|&f| side(points, &faces[f].v, q) < 0.0) {
-            faces[f].outside.push(q);
-        }
-    }
-    let mut stack: Vec<usize> = (0..4).collect();
-    let mut visible_at: Vec<usize> = vec![usize::MAX; 4];
-    let mut tested_at: Vec<usize> = vec![usize::MAX; 4];
-    let mut round = 0;
-    while let Some(f) = stack.pop() {
-        if !faces[f].alive || faces[f].outside.is_empty() {
-            continue;
-        }
-        round += 1;
-        let face_v = faces[f].v;
-        let q = faces[f]
+
+    /// Takes face `f`'s farthest outside point into the hull: the faces it
+    /// sees die, a cone of new faces joins it to their horizon, and their
+    /// outside points go to the new faces. The new faces' indices.
+    fn expand(
+        &mut self,
+        points: &[Point],
+        f: usize,
+        work: &mut Work,
+    ) -> Result<std::ops::Range<usize>, Stop> {
+        self.round += 1;
+        let face_v = self.faces[f].v;
+        let q = self.faces[f]
             .outside
             .iter()
             .copied()
             .min_by(|&i, &j| side(points, &face_v, i).total_cmp(&side(points, &face_v, j)))
             .unwrap_or(face_v[0]);
-        // The faces q sees, found across edges from the one it was kept by.
+        let visible = self.visible_from(points, f, q, work)?;
+        let new_faces = self.cone(&visible, q);
+        let mut orphans = Vec::new();
+        for &x in &visible {
+            self.faces[x].alive = false;
+            orphans.append(&mut self.faces[x].outside);
+        }
+        for r in orphans.into_iter().filter(|&r| r != q) {
+            for new in new_faces.clone() {
+                work.charge(30.0)?;
+                if side(points, &self.faces[new].v, r) < 0.0 {
+                    self.faces[new].outside.push(r);
+                    break;
+                }
+            }
+        }
+        Ok(new_faces)
+    }
+
+    /// The faces `q` sees, found across edges from `f`, the one it was kept
+    /// by.
+    fn visible_from(
+        &mut self,
+        points: &[Point],
+        f: usize,
+        q: usize,
+        work: &mut Work,
+    ) -> Result<Vec<usize>, Stop> {
+        let round = self.round;
         let mut visible = vec![f];
-        visible_at[f] = round;
-        tested_at[f] = round;
+        self.visible_at[f] = round;
+        self.tested_at[f] = round;
         let mut i = 0;
         while i < visible.len() {
             let x = visible[i];
             i += 1;
             for k in 0..3 {
-                let y = faces[x].adjacent[k];
-                if tested_at[y] == round {
+                let y = self.faces[x].adjacent[k];
+                if self.tested_at[y] == round {
                     continue;
                 }
-                tested_at[y] = round;
+                self.tested_at[y] = round;
                 work.charge(30.0)?;
-                if side(points, &faces[y].v, q) < 0.0 {
-                    visible_at[y] = round;
+                if side(points, &self.faces[y].v, q) < 0.0 {
+                    self.visible_at[y] = round;
                     visible.push(y);
                 }
             }
         }
-        // The cone over the horizon: one new face per edge from a visible
-        // face to a hidden one, with the edge's direction kept.
+        Ok(visible)
+    }
+
+    /// The cone over the horizon of `visible` to `q`: one new face per edge
+    /// from a visible face to a hidden one, with the edge's direction kept,
+    /// joined to its neighbours. The new faces' indices.
+    fn cone(&mut self, visible: &[usize], q: usize) -> std::ops::Range<usize> {
+        let faces = &mut self.faces;
         let mut starts = HashMap::new();
         let mut ends = HashMap::new();
         let first_new = faces.len();
-        for &x in &visible {
+        for &x in visible {
             for k in 0..3 {
                 let y = faces[x].adjacent[k];
-                if visible_at[y] == round {
+                if self.visible_at[y] == self.round {
                     continue;
                 }
                 let (u, w) = (faces[x].v[k], faces[x].v[(k + 1) % 3]);
@@ -319,8 +397,8 @@ pub fn hull_3d(points: &[Point], work: &mut Work) -> Result<Hull, Stop> {
                     alive: true,
                     outside: Vec::new(),
                 });
-                visible_at.push(usize::MAX);
-                tested_at.push(usize::MAX);
+                self.visible_at.push(usize::MAX);
+                self.tested_at.push(usize::MAX);
                 starts.insert(u, new);
                 ends.insert(w, new);
             }
@@ -330,37 +408,28 @@ pub fn hull_3d(points: &[Point], work: &mut Work) -> Result<Hull, Stop> {
             faces[new].adjacent[1] = starts.get(&w).copied().unwrap_or(new);
             faces[new].adjacent[2] = ends.get(&u).copied().unwrap_or(new);
         }
-        let mut orphans = Vec::new();
-        for &x in &visible {
-            faces[x].alive = false;
-            orphans.append(&mut faces[x].outside);
-        }
-        for r in orphans.into_iter().filter(|&r| r != q) {
-            for new in first_new..faces.len() {
-                work.charge(30.0)?;
-                if side(points, &faces[new].v, r) < 0.0 {
-                    faces[new].outside.push(r);
-                    break;
-                }
-            }
-        }
-        stack.extend(first_new..faces.len());
+        first_new..faces.len()
     }
-    let alive: Vec<[usize; 3]> = faces.iter().filter(|f| f.alive).map(|f| f.v).collect();
-    let mut vertices: Vec<usize> = alive.iter().flatten().copied().collect();
-    vertices.sort_unstable();
-    vertices.dedup();
-    let position: HashMap<usize, usize> =
-        vertices.iter().enumerate().map(|(k, &v)| (v, k)).collect();
-    let faces = alive
-        .iter()
-        .map(|f| f.map(|v| position.get(&v).copied().unwrap_or(0)))
-        .collect();
-    Ok(Hull {
-        rank: 3,
-        vertices,
-        faces,
-    })
+
+    /// The living faces, with the vertices they use (sorted) and their
+    /// corners as indices into those.
+    fn finish(self) -> Hull {
+        let alive: Vec<[usize; 3]> = self.faces.iter().filter(|f| f.alive).map(|f| f.v).collect();
+        let mut vertices: Vec<usize> = alive.iter().flatten().copied().collect();
+        vertices.sort_unstable();
+        vertices.dedup();
+        let position: HashMap<usize, usize> =
+            vertices.iter().enumerate().map(|(k, &v)| (v, k)).collect();
+        let faces = alive
+            .iter()
+            .map(|f| f.map(|v| position.get(&v).copied().unwrap_or(0)))
+            .collect();
+        Hull {
+            rank: 3,
+            vertices,
+            faces,
+        }
+    }
 }
 
 /// The hull of coplanar points in space (the plane through `a`, `b`, `c`):
@@ -442,117 +511,132 @@ impl Hull {
     /// What measures how far a point lies outside this hull of `points`
     /// (in `dim` dimensions).
     pub fn containment(&self, points: &[Point], dim: usize) -> Containment {
-        let at = |k: usize| {
-            let mut p = points[self.vertices[k]];
-            p[dim.min(MAX_DIM)..].fill(0.0);
-            p
-        };
+        let vertices: Vec<Point> = self
+            .vertices
+            .iter()
+            .map(|&v| {
+                let mut p = points[v];
+                p[dim.min(MAX_DIM)..].fill(0.0);
+                p
+            })
+            .collect();
+        let m = vertices.len();
         let mut out = Containment {
             walls: Vec::new(),
             plane: None,
             segment: None,
             dim,
         };
-        let m = self.vertices.len();
         match (dim, self.rank) {
-            (_, 0) if m > 0 => out.segment = Some((at(0), at(0))),
-            (_, 1) => out.segment = Some((at(0), at(m - 1))),
+            (_, 0) if m > 0 => out.segment = Some((vertices[0], vertices[0])),
+            (_, 1) => out.segment = Some((vertices[0], vertices[m - 1])),
             (2, 2) => {
                 // Counter-clockwise: the outward normal of edge a -> b is (dy, -dx).
                 for k in 0..m {
-                    let (a, b) = (at(k), at((k + 1) % m));
+                    let (a, b) = (vertices[k], vertices[(k + 1) % m]);
                     out.walls
                         .extend(Plane::through(&a, [b[1] - a[1], a[0] - b[0], 0.0, 0.0]));
                 }
             }
-            (3, 2) => {
-                // The plane from the widest triangle of vertices: the
-                // vertex farthest from the first, then the one farthest from
-                // their line. Points in line to rounding (a straight
-                // composite_bezier piece: two keys and their handles) are
-                // flat for the exact predicates, but no plane through them
-                // is known: a segment then.
-                let (a, far) = (at(0), |p: &Point, q: &Point| dot(&sub(p, q), &sub(p, q)));
-                let b = (1..m).map(at).fold(a, |best, p| {
-                    if far(&p, &a) > far(&best, &a) {
-                        p
-                    } else {
-                        best
-                    }
-                });
-                let ab = sub(&b, &a);
-                let (c, normal) = (1..m).map(at).fold((a, [0.0; MAX_DIM]), |best, p| {
-                    let n = cross(&ab, &sub(&p, &a));
-                    if dot(&n, &n) > dot(&best.1, &best.1) {
-                        (p, n)
-                    } else {
-                        best
-                    }
-                });
-                if dot(&normal, &normal).sqrt() <= 1e-6 * (far(&b, &a) * far(&c, &a)).sqrt() {
-                    let a = (0..m).map(at).fold(b, |best, p| {
-                        if far(&p, &b) > far(&best, &b) {
-                            p
-                        } else {
-                            best
-                        }
-                    });
-                    out.segment = Some((a, b));
-                    return out;
-                }
-                out.plane = Plane::through(&a, normal);
-                // Either way round, an edge's outward normal in the plane is
-                // (b - a) x N or its opposite: the one the centroid is behind.
-                let centroid = (0..m).fold([0.0; MAX_DIM], |s, k| {
-                    let p = at(k);
-                    [
-                        s[0] + p[0] / m as f64,
-                        s[1] + p[1] / m as f64,
-                        s[2] + p[2] / m as f64,
-                        0.0,
-                    ]
-                });
-                for k in 0..m {
-                    let (a, b) = (at(k), at((k + 1) % m));
-                    if let Some(wall) = Plane::through(&a, cross(&sub(&b, &a), &normal)) {
-                        out.walls.push(if wall.past(&centroid) > 0.0 {
-                            Plane::through(&a, wall.normal.map(|x| -x)).unwrap_or(wall)
-                        } else {
-                            wall
-                        });
-                    }
-                }
-            }
+            (3, 2) => out.flat_polygon(&vertices),
             (3, 3) => {
                 for f in &self.faces {
-                    // From the corner opposite the longest edge (its angle is
-                    // the widest, so the cross product is the most accurate).
-                    let [p, q, r] = [at(f[0]), at(f[1]), at(f[2])];
-                    let len2 = |u: &Point, v: &Point| {
-                        let d = sub(u, v);
-                        dot(&d, &d)
-                    };
-                    let (a, b, c) = match [len2(&q, &r), len2(&r, &p), len2(&p, &q)] {
-                        [x, y, z] if x >= y && x >= z => (p, q, r),
-                        [_, y, z] if y >= z => (q, r, p),
-                        _ => (r, p, q),
-                    };
-                    let (u, v) = (sub(&b, &a), sub(&c, &a));
-                    let n = cross(&u, &v);
-                    // A sliver (three points in line to rounding: a smooth
-                    // key between its handles) is no facet of the hull: its
-                    // normal is rounding noise that would put curve samples
-                    // outside it, while its neighbours bound the hull there.
-                    // Kept when its angle's sine is over 1e-6, the normal is
-                    // good to 1e-10, the containment tolerance.
-                    if dot(&n, &n).sqrt() > 1e-6 * (dot(&u, &u) * dot(&v, &v)).sqrt() {
-                        out.walls.extend(Plane::through(&a, n));
-                    }
+                    out.walls
+                        .extend(face_wall([vertices[f[0]], vertices[f[1]], vertices[f[2]]]));
                 }
             }
             _ => {}
         }
         out
+    }
+}
+
+/// The supporting plane of a face of a 3-D hull, from the corner opposite
+/// the longest edge (its angle is the widest, so the cross product is the
+/// most accurate). A sliver (three points in line to rounding: a smooth key
+/// between its handles) is no facet of the hull: its normal is rounding
+/// noise that would put curve samples outside it, while its neighbours
+/// bound the hull there. Kept when its angle's sine is over 1e-6, the
+/// normal is good to 1e-10, the containment tolerance.
+fn face_wall([p, q, r]: [Point; 3]) -> Option<Plane> {
+    let len2 = |u: &Point, v: &Point| {
+        let d = sub(u, v);
+        dot(&d, &d)
+    };
+    let (a, b, c) = match [len2(&q, &r), len2(&r, &p), len2(&p, &q)] {
+        [x, y, z] if x >= y && x >= z => (p, q, r),
+        [_, y, z] if y >= z => (q, r, p),
+        _ => (r, p, q),
+    };
+    let (u, v) = (sub(&b, &a), sub(&c, &a));
+    let n = cross(&u, &v);
+    if dot(&n, &n).sqrt() > 1e-6 * (dot(&u, &u) * dot(&v, &v)).sqrt() {
+        Plane::through(&a, n)
+    } else {
+        None
+    }
+}
+
+impl Containment {
+    /// A flat 3-D hull, the polygon `vertices`: its plane, from the widest
+    /// triangle of vertices (the vertex farthest from the first, then the
+    /// one farthest from their line), and its edges' walls in the plane.
+    /// Points in line to rounding (a straight composite_bezier piece: two
+    /// keys and their handles) are flat for the exact predicates, but no
+    /// plane through them is known: a segment then.
+    fn flat_polygon(&mut self, vertices: &[Point]) {
+        let m = vertices.len();
+        let (a, far) = (vertices[0], |p: &Point, q: &Point| {
+            dot(&sub(p, q), &sub(p, q))
+        });
+        let b = vertices[1..].iter().fold(a, |best, &p| {
+            if far(&p, &a) > far(&best, &a) {
+                p
+            } else {
+                best
+            }
+        });
+        let ab = sub(&b, &a);
+        let (c, normal) = vertices[1..].iter().fold((a, [0.0; MAX_DIM]), |best, &p| {
+            let n = cross(&ab, &sub(&p, &a));
+            if dot(&n, &n) > dot(&best.1, &best.1) {
+                (p, n)
+            } else {
+                best
+            }
+        });
+        if dot(&normal, &normal).sqrt() <= 1e-6 * (far(&b, &a) * far(&c, &a)).sqrt() {
+            let a = vertices.iter().fold(b, |best, &p| {
+                if far(&p, &b) > far(&best, &b) {
+                    p
+                } else {
+                    best
+                }
+            });
+            self.segment = Some((a, b));
+            return;
+        }
+        self.plane = Plane::through(&a, normal);
+        // Either way round, an edge's outward normal in the plane is
+        // (b - a) x N or its opposite: the one the centroid is behind.
+        let centroid = vertices.iter().fold([0.0; MAX_DIM], |s, p| {
+            [
+                s[0] + p[0] / m as f64,
+                s[1] + p[1] / m as f64,
+                s[2] + p[2] / m as f64,
+                0.0,
+            ]
+        });
+        for k in 0..m {
+            let (a, b) = (vertices[k], vertices[(k + 1) % m]);
+            if let Some(wall) = Plane::through(&a, cross(&sub(&b, &a), &normal)) {
+                self.walls.push(if wall.past(&centroid) > 0.0 {
+                    Plane::through(&a, wall.normal.map(|x| -x)).unwrap_or(wall)
+                } else {
+                    wall
+                });
+            }
+        }
     }
 }
 
