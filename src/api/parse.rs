@@ -5,30 +5,17 @@ use std::cell::Cell;
 use std::fmt;
 use std::marker::PhantomData;
 
-use serde::de::{self, DeserializeOwned, DeserializeSeed, Deserializer, SeqAccess, Visitor};
+use serde::de::{
+    self, DeserializeOwned, DeserializeSeed, Deserializer, IgnoredAny, MapAccess, SeqAccess,
+    Visitor,
+};
 use serde::{Deserialize, forward_to_deserialize_any};
 use serde_json::Value;
 
 use crate::error::{Error, push_token};
 
-thread_local! {
-    /// The most keyframes a request parsed on this thread may carry.
-    static KEYFRAME_LIMIT: Cell<usize> = const { Cell::new(usize::MAX) };
-}
-
-/// Starts the message of the error a keyframe list over the limit raises.
-const KEYFRAME_LIMIT_MARKER: &str = "keyframe limit exceeded";
-
-/// Runs `parse` with keyframe lists cut off after `limit` items, so that an
-/// oversized list is refused while it is read, not after it is in memory.
-fn with_keyframe_limit<T>(limit: usize, parse: impl FnOnce() -> T) -> T {
-    let before = KEYFRAME_LIMIT.replace(limit);
-    let out = parse();
-    KEYFRAME_LIMIT.set(before);
-    out
-}
-
-/// Reads a keyframe list, failing as soon as it passes the thread's limit.
+/// Reads a keyframe list, each keyframe only from an object. Its length is
+/// within the limit already ([`from_slice_limited`]).
 pub fn bounded_keyframes<'de, D, T>(deserializer: D) -> Result<Vec<T>, D::Error>
 where
     D: Deserializer<'de>,
@@ -43,19 +30,12 @@ where
         }
 
         fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<Vec<T>, A::Error> {
-            let limit = KEYFRAME_LIMIT.get();
             // serde_json gives no length hint, and growing a Vec of
             // keyframes (hundreds of bytes each) from empty copies them at
-            // each doubling: the first allocation holds 32 KiB of them
-            // (within the limit).
-            let first = (32 * 1024 / std::mem::size_of::<T>().max(1)).clamp(1, limit.max(1));
+            // each doubling: the first allocation holds 32 KiB of them.
+            let first = (32 * 1024 / std::mem::size_of::<T>().max(1)).max(1);
             let mut out = Vec::with_capacity(seq.size_hint().unwrap_or(first).min(4096));
             while let Some(key) = seq.next_element_seed(ObjectSeed(PhantomData))? {
-                if out.len() == limit {
-                    return Err(de::Error::custom(format!(
-                        "{KEYFRAME_LIMIT_MARKER}: more than {limit} keyframes"
-                    )));
-                }
                 out.push(key);
             }
             Ok(out)
@@ -211,13 +191,82 @@ pub fn from_slice<T: DeserializeOwned>(body: &[u8]) -> Result<T, Error> {
     Ok(parsed)
 }
 
-/// [`from_slice`] refusing (413) keyframe lists longer than `max_keyframes`
-/// while they are read.
+/// [`from_slice`], refusing (413 at `/keyframes`) a body whose `keyframes`
+/// list is longer than `max_keyframes` before anything of it is kept. A
+/// body too short to hold more (a keyframe takes three bytes at the least,
+/// `{},`) is parsed at once; a longer one is first scanned for the list's
+/// length, up to the limit, keeping nothing. (serde's derived readers take
+/// no context, so the limit cannot reach the list's own reader.)
 pub fn from_slice_limited<T: DeserializeOwned>(
     body: &[u8],
     max_keyframes: usize,
 ) -> Result<T, Error> {
-    with_keyframe_limit(max_keyframes, || from_slice(body))
+    if body.len() / 3 > max_keyframes && keyframes_over(body, max_keyframes) {
+        return Err(Error::TooLarge {
+            detail: format!("keyframe limit exceeded: more than {max_keyframes} keyframes"),
+            pointer: Some("/keyframes".into()),
+        });
+    }
+    from_slice(body)
+}
+
+/// Whether the top-level `keyframes` array of `body` has more than `limit`
+/// elements, by a scan that stops there. A body that is no such JSON is
+/// not over: its parse says what is wrong with it.
+fn keyframes_over(body: &[u8], limit: usize) -> bool {
+    let body = body.strip_prefix(BOM).unwrap_or(body);
+    let over = Cell::new(false);
+    let mut de = serde_json::Deserializer::from_slice(body);
+    let _ = de.deserialize_map(KeyframeCount { limit, over: &over });
+    over.get()
+}
+
+/// Counts the elements of a request's `keyframes` (see [`keyframes_over`]):
+/// as a map visitor it finds the field, as a seed and a sequence visitor it
+/// counts, setting `over` and stopping once the count passes `limit`.
+#[derive(Clone, Copy)]
+struct KeyframeCount<'a> {
+    limit: usize,
+    over: &'a Cell<bool>,
+}
+
+impl<'de> Visitor<'de> for KeyframeCount<'_> {
+    type Value = ();
+
+    fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+        f.write_str("a request object with a keyframes array")
+    }
+
+    fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<(), A::Error> {
+        while let Some(key) = map.next_key::<String>()? {
+            if key == "keyframes" {
+                map.next_value_seed(self)?;
+            } else {
+                map.next_value::<IgnoredAny>()?;
+            }
+        }
+        Ok(())
+    }
+
+    fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<(), A::Error> {
+        let mut n = 0usize;
+        while seq.next_element::<IgnoredAny>()?.is_some() {
+            n += 1;
+            if n > self.limit {
+                self.over.set(true);
+                return Err(de::Error::custom("over the keyframe limit"));
+            }
+        }
+        Ok(())
+    }
+}
+
+impl<'de> DeserializeSeed<'de> for KeyframeCount<'_> {
+    type Value = ();
+
+    fn deserialize<D: Deserializer<'de>>(self, deserializer: D) -> Result<(), D::Error> {
+        deserializer.deserialize_seq(self)
+    }
 }
 
 /// Parses a JSON text found at `prefix` of the body (e.g. `/params`).
@@ -296,16 +345,11 @@ fn to_error(e: serde_path_to_error::Error<serde_json::Error>, prefix: &str) -> E
             }
         }
     }
-    for (marker, at) in [
-        (KEYFRAME_LIMIT_MARKER, "/keyframes"),
-        (QUERY_LIMIT_MARKER, "/queries"),
-    ] {
-        if message.starts_with(marker) {
-            return Error::TooLarge {
-                detail: message,
-                pointer: Some(at.into()),
-            };
-        }
+    if message.starts_with(QUERY_LIMIT_MARKER) {
+        return Error::TooLarge {
+            detail: message,
+            pointer: Some("/queries".into()),
+        };
     }
     let pointer = Some(pointer).filter(|p| !p.is_empty());
     let detail = message;
@@ -338,5 +382,30 @@ mod tests {
         assert!(matches!(e, Error::InvalidJson { .. }));
         let e = err(r#"{"method":"linear","keyframes":[]} x"#);
         assert!(matches!(e, Error::InvalidJson { .. }));
+    }
+
+    fn limited(body: &str, max: usize) -> Result<SampleRequest, Error> {
+        from_slice_limited(body.as_bytes(), max)
+    }
+
+    /// Four keyframes against a limit of 3 are a 413 at /keyframes (before
+    /// an unknown field later on is seen); three pass; the count ignores a
+    /// `keyframes` inside another field and follows an escaped key.
+    #[test]
+    fn the_keyframe_limit_is_counted_before_the_parse() {
+        let keys = |n: usize| vec![r#"{"t":0,"value":1}"#; n].join(",");
+        let four = format!(r#"{{"method":"linear","keyframes":[{}],"colour":1}}"#, keys(4));
+        let e = limited(&four, 3).unwrap_err();
+        assert_eq!((e.status(), e.pointer()), (413, Some("/keyframes")));
+        assert_eq!(e.detail(), "keyframe limit exceeded: more than 3 keyframes");
+        let three = format!(r#"{{"method":"linear","keyframes":[{}]}}"#, keys(3));
+        assert_eq!(limited(&three, 3).map(|r| r.keyframes.len()).ok(), Some(3));
+        let escaped = format!(r#"{{"method":"linear","keyfr\u0061mes":[{}]}}"#, keys(4));
+        assert_eq!(limited(&escaped, 3).unwrap_err().status(), 413);
+        // Not the request's keyframes: the parse's own error, a 400.
+        let nested = format!(r#"{{"method":"linear","params":{{"keyframes":[{}]}}}}"#, keys(9));
+        assert_eq!(limited(&nested, 3).unwrap_err().status(), 400);
+        let not_a_list = r#"{"method":"linear","keyframes":{"a":1,"b":2,"c":3,"d":4}}"#;
+        assert_eq!(limited(not_a_list, 3).unwrap_err().status(), 400);
     }
 }
