@@ -22,7 +22,7 @@ use tracing_subscriber::fmt::MakeWriter;
 pub const QUEUE_LINES: usize = 16 * 1024;
 
 /// How long the exit waits for queued lines to be written.
-pub const FLUSH_WAIT: Duration = Duration::from_secs(1);
+const FLUSH_WAIT: Duration = Duration::from_secs(1);
 
 /// How long the writing thread lets lines gather after writing a batch.
 const GATHER: Duration = Duration::from_millis(5);
@@ -113,7 +113,7 @@ fn write_lines<W: Write>(out: W, lines: Receiver<Message>, dropped: &AtomicU64) 
 impl FlushOnDrop {
     /// Waits at most `wait` for the lines queued so far to be written:
     /// whether they were.
-    pub fn flush(&self, wait: Duration) -> bool {
+    fn flush(&self, wait: Duration) -> bool {
         let until = Instant::now() + wait;
         let (done, written) = mpsc::channel();
         let mut message = Message::Flush(done);

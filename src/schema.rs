@@ -84,7 +84,7 @@ pub fn inline<T: schemars::JsonSchema + ?Sized>() -> Value {
 
 /// Drops the root-only keywords (`$schema`, `title` of the type) so a schema
 /// can be embedded.
-pub fn strip_root(schema: &mut Schema) {
+fn strip_root(schema: &mut Schema) {
     if let Some(obj) = schema.as_object_mut() {
         obj.remove("$schema");
         obj.remove("title");

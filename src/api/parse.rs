@@ -145,7 +145,7 @@ impl<'de, D: Deserializer<'de>> Deserializer<'de> for ObjectsOnly<D> {
 }
 
 /// Deserializes a `T` through [`ObjectsOnly`] (for sequence elements).
-pub struct ObjectSeed<T>(pub PhantomData<T>);
+struct ObjectSeed<T>(pub PhantomData<T>);
 
 impl<'de, T: Deserialize<'de>> DeserializeSeed<'de> for ObjectSeed<T> {
     type Value = T;
@@ -394,7 +394,10 @@ mod tests {
     #[test]
     fn the_keyframe_limit_is_counted_before_the_parse() {
         let keys = |n: usize| vec![r#"{"t":0,"value":1}"#; n].join(",");
-        let four = format!(r#"{{"method":"linear","keyframes":[{}],"colour":1}}"#, keys(4));
+        let four = format!(
+            r#"{{"method":"linear","keyframes":[{}],"colour":1}}"#,
+            keys(4)
+        );
         let e = limited(&four, 3).unwrap_err();
         assert_eq!((e.status(), e.pointer()), (413, Some("/keyframes")));
         assert_eq!(e.detail(), "keyframe limit exceeded: more than 3 keyframes");
@@ -403,7 +406,10 @@ mod tests {
         let escaped = format!(r#"{{"method":"linear","keyfr\u0061mes":[{}]}}"#, keys(4));
         assert_eq!(limited(&escaped, 3).unwrap_err().status(), 413);
         // Not the request's keyframes: the parse's own error, a 400.
-        let nested = format!(r#"{{"method":"linear","params":{{"keyframes":[{}]}}}}"#, keys(9));
+        let nested = format!(
+            r#"{{"method":"linear","params":{{"keyframes":[{}]}}}}"#,
+            keys(9)
+        );
         assert_eq!(limited(&nested, 3).unwrap_err().status(), 400);
         let not_a_list = r#"{"method":"linear","keyframes":{"a":1,"b":2,"c":3,"d":4}}"#;
         assert_eq!(limited(not_a_list, 3).unwrap_err().status(), 400);

@@ -406,7 +406,7 @@ curve_request! {
 }
 
 /// The most queries one `/v1/query` request may ask.
-pub const MAX_QUERIES: usize = 1000;
+const MAX_QUERIES: usize = 1000;
 
 /// Reads a query list, failing as soon as it passes [`MAX_QUERIES`].
 fn bounded_queries<'de, D: Deserializer<'de>>(deserializer: D) -> Result<Vec<Query>, D::Error> {

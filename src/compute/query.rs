@@ -24,7 +24,7 @@ use super::{build, sample};
 use crate::limits::{Deadline, Limits};
 
 /// The most control points whose 3-D hull one request may ask for.
-pub const MAX_HULL_POINTS_3D: usize = 200_000;
+const MAX_HULL_POINTS_3D: usize = 200_000;
 /// The most samples of the curve a hull answer checks.
 const HULL_SAMPLES: usize = 1025;
 /// A sample counts as inside the hull within this fraction of the control

@@ -852,7 +852,7 @@ fn parametric_slope(dx: [f64; 3], dy: [f64; 3], x_scale: f64, y_scale: f64) -> (
 /// Blender 3.4's `BLI_easing_<family>_<mode>(time, begin, change, duration)`
 /// in f64, generic over [`Real`] so that one formula gives the value and,
 /// with [`Dual2`], both derivatives with respect to time.
-pub fn blender_ease<R: Real>(
+fn blender_ease<R: Real>(
     family: Family,
     mode: Mode,
     time: R,

@@ -101,20 +101,6 @@ pub fn product(a: &[f64], b: &[f64]) -> Vec<f64> {
     out
 }
 
-/// The control values of `b` raised to degree `n + 1` (the same polynomial):
-/// `b'_k = k / (n + 1) b_{k-1} + (1 - k / (n + 1)) b_k`.
-pub fn elevate(b: &[f64]) -> Vec<f64> {
-    let n1 = b.len() as f64;
-    (0..=b.len())
-        .map(|k| {
-            let s = k as f64 / n1;
-            let before = if k > 0 { b[k - 1] } else { 0.0 };
-            let here = b.get(k).copied().unwrap_or(0.0);
-            s * before + (1.0 - s) * here
-        })
-        .collect()
-}
-
 /// Where the local variable `u` of a segment's Bernstein pieces lies in t,
 /// per dimension: `t0 + u (t1 - t0)` for a polynomial in t, or the
 /// segment's control times for a cubic Bezier in (time, value)
@@ -302,6 +288,20 @@ impl Piece {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The control values of `b` raised to degree `n + 1` (the same polynomial):
+    /// `b'_k = k / (n + 1) b_{k-1} + (1 - k / (n + 1)) b_k`.
+    fn elevate(b: &[f64]) -> Vec<f64> {
+        let n1 = b.len() as f64;
+        (0..=b.len())
+            .map(|k| {
+                let s = k as f64 / n1;
+                let before = if k > 0 { b[k - 1] } else { 0.0 };
+                let here = b.get(k).copied().unwrap_or(0.0);
+                s * before + (1.0 - s) * here
+            })
+            .collect()
+    }
     use crate::curve::poly;
 
     fn monomial_at(b: &[f64], u: f64) -> f64 {

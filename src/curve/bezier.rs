@@ -30,7 +30,7 @@ pub struct BezierSpline {
 }
 
 /// The control points of the derivative (in u) of a Bezier curve.
-pub fn hodograph(control: &[Point], dim: usize) -> Vec<Point> {
+fn hodograph(control: &[Point], dim: usize) -> Vec<Point> {
     let n = control.len().saturating_sub(1) as f64;
     control
         .windows(2)

@@ -46,7 +46,7 @@ pub fn change_variable(c: &[f64], t0: f64, h: f64, variable: super::Variable) ->
 }
 
 /// Expands `sum a_k (t - t0)^k` into powers of `t`.
-pub fn taylor_shift(a: &[f64], t0: f64) -> Vec<f64> {
+fn taylor_shift(a: &[f64], t0: f64) -> Vec<f64> {
     let n = a.len();
     let mut out = vec![0.0; n];
     // Horner: out = out * (t - t0) + a_k, from the highest k down.

@@ -26,9 +26,9 @@ use super::search::interval;
 use super::{Curve, Jet, Order};
 
 /// Grid steps per segment of the curve.
-pub const STEPS_PER_SEGMENT: usize = 32;
+const STEPS_PER_SEGMENT: usize = 32;
 /// Grid steps in all (curves with many segments get fewer per segment).
-pub const MAX_STEPS: usize = 1 << 16;
+const MAX_STEPS: usize = 1 << 16;
 
 /// Why a path has no frame.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -51,7 +51,7 @@ pub fn jet_at(curve: &dyn Curve, t: f64, order: Order) -> (DVec3, DVec3, DVec3) 
 
 /// One double-reflection step from `(x0, t0, r0)` to the point `x1` with
 /// unit tangent `t1`: the reference vector there.
-pub fn double_reflection(x0: DVec3, t0: DVec3, r0: DVec3, x1: DVec3, t1: DVec3) -> DVec3 {
+fn double_reflection(x0: DVec3, t0: DVec3, r0: DVec3, x1: DVec3, t1: DVec3) -> DVec3 {
     let v1 = x1 - x0;
     let c1 = v1.dot(v1);
     let (r_l, t_l) = if c1 > 0.0 {

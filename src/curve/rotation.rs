@@ -53,7 +53,7 @@ pub fn log(q: DQuat) -> DVec3 {
 }
 
 /// `exp v` of a pure quaternion: a unit quaternion.
-pub fn exp(v: DVec3) -> DQuat {
+fn exp(v: DVec3) -> DQuat {
     let theta = v.length();
     if theta < 1e-300 {
         return DQuat::IDENTITY;

@@ -207,10 +207,10 @@ pub fn evaluate_with(
 
 /// How many units in the last place a parameter may lie past a domain end
 /// and still count as that end.
-pub const END_ULPS: u64 = 4;
+const END_ULPS: u64 = 4;
 
 /// The distance between two finite floats in units in the last place.
-pub fn ulps_between(x: f64, y: f64) -> u64 {
+fn ulps_between(x: f64, y: f64) -> u64 {
     // Floats ordered as integers: negative ones mirrored below zero.
     let key = |v: f64| {
         let bits = v.to_bits() as i64;
@@ -284,7 +284,7 @@ pub fn wrap(t: f64, a: f64, b: f64) -> f64 {
 
 /// Relative tolerance with which a `step` or `fps` grid point counts as
 /// landing on the end of the range.
-pub const GRID_TOLERANCE: f64 = 1e-9;
+const GRID_TOLERANCE: f64 = 1e-9;
 
 /// `count` points evenly spaced over `[a, b]`, both ends included exactly.
 pub fn count_grid(a: f64, b: f64, count: usize) -> Vec<f64> {

@@ -34,7 +34,7 @@ const LINGER_TIME: Duration = Duration::from_secs(5);
 
 /// Whether a `Content-Type` value names JSON (`application/json` or any
 /// `application/*+json`, parameters such as `charset` allowed).
-pub fn is_json(content_type: &str) -> bool {
+fn is_json(content_type: &str) -> bool {
     let essence = content_type
         .split(';')
         .next()

@@ -30,7 +30,7 @@ use crate::error::Error;
 use crate::limits::{Deadline, Limits};
 
 /// The OpenAPI document, served byte for byte as it is in the repository.
-pub const OPENAPI_YAML: &str = include_str!("../../openapi.yaml");
+const OPENAPI_YAML: &str = include_str!("../../openapi.yaml");
 
 /// A body with its content type.
 fn with_type(body: impl Into<axum::body::Body>, content_type: &'static str) -> Response {
@@ -161,7 +161,7 @@ where
 
 /// The memory budget as a build sees it: charges it makes live as long as
 /// the answer.
-pub struct MemoryBudgetRef {
+struct MemoryBudgetRef {
     memory: Arc<admission::MemoryBudget>,
     charges: Arc<std::sync::Mutex<Vec<admission::Charge>>>,
 }
@@ -573,7 +573,7 @@ pub async fn playground() -> Response {
 }
 
 /// The playground page (HTML, CSS and script in one file, no external assets).
-pub const PLAYGROUND_HTML: &str = include_str!("playground.html");
+const PLAYGROUND_HTML: &str = include_str!("playground.html");
 
 /// `GET /v1/methods`.
 pub async fn methods() -> Result<Response, Error> {

@@ -7,7 +7,7 @@ use serde::Serialize;
 use crate::error::{ECHO_LIMIT, Error, shortened};
 
 /// The media type of every error body.
-pub const PROBLEM_JSON: &str = "application/problem+json";
+const PROBLEM_JSON: &str = "application/problem+json";
 
 #[derive(Serialize)]
 struct Problem<'a> {

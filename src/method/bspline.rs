@@ -14,7 +14,7 @@ use crate::error::Error;
 pub struct Bspline;
 
 /// The largest degree accepted.
-pub const MAX_DEGREE: u64 = 10;
+const MAX_DEGREE: u64 = 10;
 
 fn default_degree() -> u64 {
     3

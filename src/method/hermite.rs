@@ -12,7 +12,7 @@ use crate::error::Error;
 pub struct Hermite;
 
 /// The tangent fields of a key.
-pub const TANGENT_FIELDS: &[&str] = &["tangent", "in_tangent", "out_tangent"];
+const TANGENT_FIELDS: &[&str] = &["tangent", "in_tangent", "out_tangent"];
 
 impl Method for Hermite {
     const NAME: &'static str = "hermite";
