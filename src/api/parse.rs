@@ -172,7 +172,7 @@ const BOM: &[u8] = "\u{feff}".as_bytes();
 ///
 /// A body is parsed once, plainly; only when that fails is it parsed again
 /// with the path tracked, for the pointer (tracking the path of every
-/// value measured as much as the parse itself).
+/// value costs as much as the parse itself: docs/performance.md).
 pub fn from_slice<T: DeserializeOwned>(body: &[u8]) -> Result<T, Error> {
     let body = body.strip_prefix(BOM).unwrap_or(body);
     let mut de = serde_json::Deserializer::from_slice(body);

@@ -175,9 +175,8 @@ fn gauss_and_slope(curve: &dyn Curve, segment: usize, a: f64, b: f64) -> (f64, f
 /// by `slope` times that, and each of the sums (weights adding to b - a) by
 /// b - a times it. Far from 0 in t (at t = 1e6 a node moves by up to
 /// 1.2e-10) it exceeds the tolerance, and halving does not bring the sums
-/// closer: without it, every piece was halved until the table's leaves ran
-/// out, and turns left for last went unresolved (a 1-D spline's length off
-/// by 5.5e-5).
+/// closer: without this allowance every piece would be halved until the
+/// table's leaves ran out, leaving turns unresolved.
 fn node_rounding(scale: f64, width: f64, slope: f64) -> f64 {
     2.0 * f64::EPSILON * scale * slope * width
 }
@@ -185,8 +184,8 @@ fn node_rounding(scale: f64, width: f64, slope: f64) -> f64 {
 /// Whether the velocity reverses between an end of `[a, b]` and the
 /// nearest node of its halves' quadratures (a 1-D turn, a cusp): there the
 /// speed has a corner that no node of the whole or of the halves sees, so
-/// the two agree on the wrong value (a turn in the last 1% of a 1-D
-/// segment was integrated as if the curve went on).
+/// the two agree on the wrong value (a turn near a 1-D segment's end would
+/// be integrated as if the curve went on).
 fn turns_near_ends(curve: &dyn Curve, segment: usize, a: f64, b: f64) -> bool {
     let dim = curve.dimension();
     let (oa, ob) = offsets_of(curve, segment, a, b);

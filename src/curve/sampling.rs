@@ -264,8 +264,8 @@ pub(crate) fn push_jet(
 }
 
 /// Appends a row of 1 to 4 numbers one by one: `extend_from_slice` of a
-/// slice this short is a call to `memcpy`, which measured a fifth of
-/// sampling's time.
+/// slice this short is a call to `memcpy`, slow for so few numbers
+/// (docs/performance.md).
 #[inline]
 fn push_row(column: &mut Vec<f64>, row: &[f64]) {
     for &x in row {
