@@ -3123,7 +3123,7 @@ components:
           minimum: -1
         continuity:
           type: number
-          description: "0 keeps C1; other values make corners."
+          description: "0 keeps C1; -1 makes box corners (each segment leaves and reaches\nits keys along its own chord), 1 inverted corners (along the\nneighbouring chords), as Kochanek and Bartels (1984) define it."
           default: 0.0
           maximum: 1
           minimum: -1

@@ -209,15 +209,26 @@ async fn kochanek_bartels() {
             &floats(&cr["segments"][i]["coefficients"][0]),
         );
     }
-    // Key 2 with continuity 1: leaving tangent = the outgoing difference, arriving = the incoming one.
-    let mut with_tcb = keys.clone();
-    with_tcb[2]["tcb"] = json!([0, 1, 0]);
-    let r = s
-        .sample(&json!({"method": "kochanek_bartels", "keyframes": with_tcb, "derivatives": 1, "samples": {"t": [2, 1.999999999999]}}))
-        .await;
-    let d = rows(&r["derivatives"]);
-    assert!(close(d[0][0], p[3] - p[2]), "leaving {d:?}");
-    assert!((d[1][0] - (p[2] - p[1])).abs() < 1e-9, "arriving {d:?}");
+    // Key 2 with continuity -1 (box corners): the leaving tangent is the
+    // outgoing difference, the arriving one the incoming difference; with
+    // continuity 1 (inverted corners) the other way round (Kochanek and
+    // Bartels 1984: source (1 + c)/2 on the incoming difference, (1 - c)/2 on
+    // the outgoing; destination the c's swapped).
+    for (c, leaving, arriving) in [
+        (-1, p[3] - p[2], p[2] - p[1]),
+        (1, p[2] - p[1], p[3] - p[2]),
+    ] {
+        let mut with_tcb = keys.clone();
+        with_tcb[2]["tcb"] = json!([0, c, 0]);
+        let r = s
+            .sample(&json!({"method": "kochanek_bartels", "keyframes": with_tcb, "derivatives": 1, "samples": {"t": [2, 1.999999999999]}}))
+            .await;
+        let d = rows(&r["derivatives"]);
+        assert!(close(d[0][0], leaving), "c = {c}: leaving {d:?}");
+        // 1e-12 before the key the slope is within about 1e-11 of the
+        // arriving tangent (the second derivative is a few units): 1e-9.
+        assert!((d[1][0] - arriving).abs() < 1e-9, "c = {c}: arriving {d:?}");
+    }
     // Tension 1 everywhere: flat at every key.
     let r = s
         .sample(&json!({"method": "kochanek_bartels", "params": {"tension": 1}, "keyframes": keys, "derivatives": 1, "samples": {"t": [0, 1, 2, 3, 4]}}))
@@ -239,6 +250,8 @@ async fn kochanek_bartels() {
         )
         .await;
     r.assert_problem(422, Some("/keyframes/1/tcb/2"));
+    let mut with_tcb = keys.clone();
+    with_tcb[2]["tcb"] = json!([0, 1, 0]);
     let r = s
         .post(
             "/v1/sample",

@@ -18,7 +18,9 @@ pub struct KochanekBartelsParams {
     #[serde(default)]
     #[schemars(range(min = -1, max = 1))]
     pub tension: f64,
-    /// 0 keeps C1; other values make corners.
+    /// 0 keeps C1; -1 makes box corners (each segment leaves and reaches
+    /// its keys along its own chord), 1 inverted corners (along the
+    /// neighbouring chords), as Kochanek and Bartels (1984) define it.
     #[serde(default)]
     #[schemars(range(min = -1, max = 1))]
     pub continuity: f64,

@@ -2119,7 +2119,9 @@ export interface components {
              */
             bias?: number;
             /**
-             * @description 0 keeps C1; other values make corners.
+             * @description 0 keeps C1; -1 makes box corners (each segment leaves and reaches
+             *     its keys along its own chord), 1 inverted corners (along the
+             *     neighbouring chords), as Kochanek and Bartels (1984) define it.
              * @default 0
              */
             continuity?: number;
