@@ -175,4 +175,86 @@ mod tests {
         assert!((mid.dot(DQuat::from_rotation_y(0.25)).abs() - 1.0).abs() < 1e-15);
         assert_eq!(track.at(0.0), a);
     }
+
+    /// Quaternions `[x, y, z, w]` as plain arrays, for a squad written
+    /// from Shoemake (1987) alone, without this module's helpers.
+    type Q = [f64; 4];
+
+    fn mul([ax, ay, az, aw]: Q, [bx, by, bz, bw]: Q) -> Q {
+        [
+            aw * bx + ax * bw + ay * bz - az * by,
+            aw * by - ax * bz + ay * bw + az * bx,
+            aw * bz + ax * by - ay * bx + az * bw,
+            aw * bw - ax * bx - ay * by - az * bz,
+        ]
+    }
+
+    fn conj([x, y, z, w]: Q) -> Q {
+        [-x, -y, -z, w]
+    }
+
+    /// `log q = theta * axis` for `q = (axis sin theta, cos theta)`.
+    fn ln([x, y, z, w]: Q) -> [f64; 3] {
+        let s = (x * x + y * y + z * z).sqrt();
+        let k = s.atan2(w) / s;
+        [x * k, y * k, z * k]
+    }
+
+    fn ex([x, y, z]: [f64; 3]) -> Q {
+        let theta = (x * x + y * y + z * z).sqrt();
+        let k = theta.sin() / theta;
+        [x * k, y * k, z * k, theta.cos()]
+    }
+
+    fn sl(p: Q, q: Q, u: f64) -> Q {
+        let theta = (p[0] * q[0] + p[1] * q[1] + p[2] * q[2] + p[3] * q[3]).acos();
+        let (a, b) = (
+            ((1.0 - u) * theta).sin() / theta.sin(),
+            (u * theta).sin() / theta.sin(),
+        );
+        [0, 1, 2, 3].map(|k| a * p[k] + b * q[k])
+    }
+
+    /// Shoemake's inner control `s_i = q_i exp(-(log(q_i^-1 q_{i+1}) +
+    /// log(q_i^-1 q_{i-1})) / 4)`.
+    fn control(prev: Q, q: Q, next: Q) -> Q {
+        let (plus, minus) = (ln(mul(conj(q), next)), ln(mul(conj(q), prev)));
+        mul(q, ex([0, 1, 2].map(|k| -(plus[k] + minus[k]) / 4.0)))
+    }
+
+    /// On evenly spaced keys the track's squad is Shoemake's:
+    /// `slerp(slerp(q_i, q_{i+1}, u), slerp(s_i, s_{i+1}, u), 2u(1-u))`,
+    /// to 1e-12 on the middle segment of four keys (each control from its
+    /// two neighbours).
+    #[test]
+    fn squad_on_even_keys_is_shoemakes() {
+        let axis_angle = |[x, y, z]: [f64; 3], angle: f64| -> Q {
+            let n = (x * x + y * y + z * z).sqrt();
+            let s = (angle / 2.0).sin() / n;
+            [x * s, y * s, z * s, (angle / 2.0).cos()]
+        };
+        let keys: [Q; 4] = [
+            axis_angle([0.0, 1.0, 0.0], 0.2),
+            axis_angle([1.0, 0.5, 0.0], 0.9),
+            axis_angle([0.3, -1.0, 0.4], 1.4),
+            axis_angle([0.0, 0.2, 1.0], 2.0),
+        ];
+        let times = [0.0, 0.5, 1.0, 1.5];
+        let glam_keys: Vec<DQuat> = keys.iter().map(|&k| DQuat::from_array(k)).collect();
+        let track = OrientationTrack::new(&times, &glam_keys, RotationMethod::Squad);
+        let (s1, s2) = (
+            control(keys[0], keys[1], keys[2]),
+            control(keys[1], keys[2], keys[3]),
+        );
+        for u in [0.0, 0.1, 0.25, 0.5, 0.8, 0.95] {
+            let want = sl(sl(keys[1], keys[2], u), sl(s1, s2, u), 2.0 * u * (1.0 - u));
+            let got = track.at(0.5 + 0.5 * u).to_array();
+            for k in 0..4 {
+                assert!(
+                    (got[k] - want[k]).abs() <= 1e-12,
+                    "u = {u}: {got:?} != {want:?}"
+                );
+            }
+        }
+    }
 }
