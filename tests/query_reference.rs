@@ -1475,6 +1475,10 @@ async fn hull_against_the_tests_own_hull() {
         "hull: {checked} curves; samples at most {:e} of the scale outside",
         worst[0]
     );
+    // 36 curves are drawn; a B-spline with too few keys for its degree, or
+    // points with too few distinct ones to span their dimension, are
+    // skipped. Most must be checked, or the test tests nothing.
+    assert!(checked >= 30, "only {checked} of 36 curves were checked");
 }
 
 /// Found by the hull check (both answered `contains_curve: false`): a

@@ -290,11 +290,16 @@ async fn camera_frames_in_every_representation() {
         .await
         .unwrap();
     let frames = j["frames"].as_array().unwrap();
+    // 10 fps over the keys' one second, both ends: 11 frames.
+    assert_eq!(frames.len(), 11);
     let csv = ask(&s, "/v1/camera-path", "text/csv", &body)
         .await
         .text()
         .await
         .unwrap();
+    // The header, then a row per frame: zipping the rows below with the
+    // frames would pass on an empty CSV.
+    assert_eq!(csv.lines().count(), 1 + frames.len());
     let mut lines = csv.lines();
     assert_eq!(
         lines.next().unwrap(),
