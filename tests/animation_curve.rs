@@ -354,8 +354,9 @@ async fn css_keyframes_per_segment_easing() {
         .await;
     let v = floats(&r["values"]);
     // ease, cubic-bezier(0.25, 0.1, 0.25, 1), at progress 0.5 is
-    // 0.802403387584857 (solved by hand to 1e-15; the easing unit test).
-    assert!((v[0] - 80.2403387584857).abs() < 1e-9, "{}", v[0]);
+    // 0.802403387584857 (to 1e-14, as the easing unit test says why; the
+    // key values scale it by 100).
+    assert!((v[0] - 80.2403387584857).abs() < 1e-12, "{}", v[0]);
     assert_eq!(&v[1..], &[75.0, 50.0, 50.0]);
 }
 

@@ -503,7 +503,8 @@ async fn css_timing_functions() {
         )
         .await
         .json();
-    assert!((r["y"][1].as_f64().unwrap() - 0.802403387584857).abs() < 1e-9);
+    // To 1e-14, as the easing unit test says why.
+    assert!((r["y"][1].as_f64().unwrap() - 0.802403387584857).abs() < 1e-14);
     // Steep and flat control points, and y outside [0, 1], still solve.
     for p in [
         [0.0, 0.0, 0.0, 1.0],

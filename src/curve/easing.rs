@@ -310,7 +310,10 @@ mod tests {
     #[test]
     fn css_ease_at_one_half() {
         let y = cubic_bezier([0.25, 0.1, 0.25, 1.0], 0.5);
-        assert!((y - 0.802403387584857).abs() < 1e-9, "{y}");
+        // 0.80240338758485698952 by 50-digit bisection; the solve stops at
+        // |x(s) - x| <= 1e-15, which moves y by at most y'(x) (about 1.5
+        // here) times that: 1e-14.
+        assert!((y - 0.802403387584857).abs() < 1e-14, "{y}");
         // Flat ends (x'(0) = 0) and a steep middle still solve; this curve is
         // point-symmetric about (1/2, 1/2).
         for x in [0.001, 0.3, 0.5, 0.9] {
