@@ -127,6 +127,11 @@ pub fn steps(given: KeySteps, at: &str) -> Result<(u32, Jump), Error> {
 /// cubic-bezier's numbers, in a request's easing and in an
 /// `animation_curve` key's interpolation.
 pub fn cubic_bezier_schema(_: &mut schemars::SchemaGenerator) -> schemars::Schema {
+    cubic_bezier_numbers()
+}
+
+/// [`cubic_bezier_schema`], which needs no generator.
+fn cubic_bezier_numbers() -> schemars::Schema {
     schemars::json_schema!({
         "type": "array",
         "prefixItems": [
@@ -154,7 +159,7 @@ fn easing_schema() -> schemars::Schema {
                 "additionalProperties": false,
                 "required": ["cubic_bezier"],
                 "properties": {
-                    "cubic_bezier": cubic_bezier_schema(&mut schemars::SchemaGenerator::default())
+                    "cubic_bezier": cubic_bezier_numbers()
                 }
             },
             {

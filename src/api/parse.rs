@@ -201,6 +201,7 @@ pub fn from_slice_limited<T: DeserializeOwned>(
     body: &[u8],
     max_keyframes: usize,
 ) -> Result<T, Error> {
+    let body = body.strip_prefix(BOM).unwrap_or(body);
     if body.len() / 3 > max_keyframes && keyframes_over(body, max_keyframes) {
         return Err(Error::TooLarge {
             detail: format!("keyframe limit exceeded: more than {max_keyframes} keyframes"),
@@ -211,10 +212,10 @@ pub fn from_slice_limited<T: DeserializeOwned>(
 }
 
 /// Whether the top-level `keyframes` array of `body` has more than `limit`
-/// elements, by a scan that stops there. A body that is no such JSON is
-/// not over: its parse says what is wrong with it.
+/// elements (`body` without its byte order mark), by a scan that stops
+/// there. A body that is no such JSON is not over: its parse says what is
+/// wrong with it.
 fn keyframes_over(body: &[u8], limit: usize) -> bool {
-    let body = body.strip_prefix(BOM).unwrap_or(body);
     let over = Cell::new(false);
     let mut de = serde_json::Deserializer::from_slice(body);
     let _ = de.deserialize_map(KeyframeCount { limit, over: &over });

@@ -178,8 +178,8 @@ fn side(points: &[Point], face: &[usize; 3], q: usize) -> f64 {
 /// outside point in turn until no point is outside.
 pub fn hull_3d(points: &[Point], work: &mut Work) -> Result<Hull, Stop> {
     let tetrahedron = match first_tetrahedron(points, work)? {
-        Ok(v) => v,
-        Err(flat) => return Ok(flat),
+        Start::Tetrahedron(v) => v,
+        Start::Lower(hull) => return Ok(hull),
     };
     let mut hull = Quickhull::around(tetrahedron);
     for q in (0..points.len()).filter(|q| !tetrahedron.contains(q)) {
@@ -198,14 +198,21 @@ pub fn hull_3d(points: &[Point], work: &mut Work) -> Result<Hull, Stop> {
     Ok(hull.finish())
 }
 
+/// Where Quickhull starts: the largest tetrahedron, or the hull itself
+/// when the points have a lower rank.
+enum Start {
+    Tetrahedron([usize; 4]),
+    Lower(Hull),
+}
+
 /// The largest tetrahedron's vertices `[a, b, c, d]`, `abc` counter-clockwise
 /// seen from outside (away from `d`); or, for points of a lower rank, their
 /// hull (a point, a segment, a polygon).
-fn first_tetrahedron(points: &[Point], work: &mut Work) -> Result<Result<[usize; 4], Hull>, Stop> {
+fn first_tetrahedron(points: &[Point], work: &mut Work) -> Result<Start, Stop> {
     let n = points.len();
     let order = lexicographic(points, 3);
     let Some(a) = (0..n).min_by(&order) else {
-        return Ok(Err(Hull {
+        return Ok(Start::Lower(Hull {
             rank: 0,
             vertices: Vec::new(),
             faces: Vec::new(),
@@ -216,7 +223,7 @@ fn first_tetrahedron(points: &[Point], work: &mut Work) -> Result<Result<[usize;
         .max_by(|&i, &j| far(i).total_cmp(&far(j)))
         .unwrap_or(a);
     if points[b][..3] == points[a][..3] {
-        return Ok(Err(Hull {
+        return Ok(Start::Lower(Hull {
             rank: 0,
             vertices: vec![a],
             faces: Vec::new(),
@@ -240,7 +247,7 @@ fn first_tetrahedron(points: &[Point], work: &mut Work) -> Result<Result<[usize;
         let hi = (0..n)
             .max_by(|&i, &j| along(i).total_cmp(&along(j)))
             .unwrap_or(b);
-        return Ok(Err(Hull {
+        return Ok(Start::Lower(Hull {
             rank: 1,
             vertices: vec![lo, hi],
             faces: Vec::new(),
@@ -251,9 +258,9 @@ fn first_tetrahedron(points: &[Point], work: &mut Work) -> Result<Result<[usize;
         .max_by(|&i, &j| volume(i).total_cmp(&volume(j)))
         .unwrap_or(a);
     if volume(d) == 0.0 {
-        return Ok(Err(planar(points, [a, b, c])));
+        return Ok(Start::Lower(planar(points, [a, b, c])));
     }
-    Ok(Ok(if side(points, &[a, b, c], d) > 0.0 {
+    Ok(Start::Tetrahedron(if side(points, &[a, b, c], d) > 0.0 {
         [a, b, c, d]
     } else {
         [a, c, b, d]

@@ -218,16 +218,17 @@ impl SamplePlan {
             .map(|e| e.easing("/easing"))
             .transpose()?;
         check_given_times(&spec, by_distance, easing.is_some())?;
-        let table = if by_distance || req.include_arc_length {
-            let inversions = if by_distance {
-                inversions_asked(&spec, curve.as_ref(), limits)?
-            } else {
-                checked_count(&spec, curve.as_ref(), limits)?;
-                0
-            };
-            Some(arc_table(curve.as_ref(), inversions, deadline)?)
+        // Without arc length as the parameter the table (when asked for) is
+        // asked for distances alone, no inversions.
+        let inversions = if by_distance {
+            inversions_asked(&spec, curve.as_ref(), limits)?
         } else {
             checked_count(&spec, curve.as_ref(), limits)?;
+            0
+        };
+        let table = if by_distance || req.include_arc_length {
+            Some(arc_table(curve.as_ref(), inversions, deadline)?)
+        } else {
             None
         };
         let [a, b] = curve.domain();
