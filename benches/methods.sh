@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Per-method load, side by side with the peer (../shared/bench/peer, FastAPI +
+# Per-method load, side by side with the peer (benches/yardstick/peer, FastAPI +
 # SciPy) in one run: the small request of compare.sh is a natural cubic
 # spline; these are the other methods both serve, on 40 keys (3-D, 240
 # samples), without and with both derivatives. wrk -t2, c connections, each
@@ -7,11 +7,11 @@
 #
 #   benches/methods.sh target/release/inbetween [seconds] [connections]
 #
-# Needs wrk, curl, python3 and `pip install -r ../shared/bench/peer/requirements.txt`.
+# Needs wrk, curl, python3 and `pip install -r benches/yardstick/peer/requirements.txt`.
 # Ports 18280 (project) and 18281 (peer).
 set -u
 here=$(cd "$(dirname "$0")" && pwd)
-bench=${BENCH:-$here/../../shared/bench}
+bench=${BENCH:-$here/yardstick}
 bin=${1:?usage: methods.sh BINARY [seconds] [connections]}
 secs=${2:-5}; conns=${3:-32}
 work=$(mktemp -d)

@@ -1,4 +1,4 @@
-//! A request without HTTP: the small request of ../shared/bench (20 keys,
+//! A request without HTTP: the small request of benches/yardstick (20 keys,
 //! 3-D natural cubic spline, 240 samples) from its body to the JSON answer,
 //! its parts, and row formatting of the large one (200000 samples) in every
 //! representation.

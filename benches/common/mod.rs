@@ -1,5 +1,5 @@
 //! What the request benches and `examples/harness.rs` share: the
-//! yardstick's small body of ../shared/bench (20 keys, 3-D natural cubic
+//! yardstick's small body of benches/yardstick (20 keys, 3-D natural cubic
 //! spline) at any sample count, a deadline that never passes, and its plan.
 
 use std::time::{Duration, Instant};
