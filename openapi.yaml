@@ -22,6 +22,14 @@ info:
       empty t) is a 422.
     - A per-dimension keyframe field (a tangent) given as a bare number applies
       to every dimension.
+    - Catmull-Rom with `alpha` guards coincident points relative to the data,
+      not by three.js's absolute 1e-4: a knot spacing at most 1e-4 of the
+      largest in its segment's window borrows the segment's spacing, and a
+      segment whose own spacing is that small is the straight line between
+      its keys. Scaling every value by s then scales the curve by s (data in
+      degrees, kilometres or at 1e-150 keep their shape), and a short segment
+      stays on its keys where three.js gives it a spacing of 1 and throws it
+      off them. Where no guard fires the curve is three.js's.
     - Request time limit and load shedding answer 503 with `Retry-After: 1`.
     - Problem `type`s are `tag:inbetween,2026:problem/<slug>` URIs; the slugs are
       listed in the Problem schema.

@@ -8,9 +8,18 @@
 //! `1 - tension`. On unit spacing this is the course's `(P[i+1] - P[i-1]) / 2`.
 //!
 //! Knots: the keyframe times, or (with `alpha`) spaced `|P_{i+1} - P_i|^alpha`,
-//! each segment then re-timed linearly onto `[t_i, t_{i+1}]`. A spacing under
-//! 1e-4 borrows its neighbour's (three.js's guard), so coincident points give
-//! no NaN.
+//! each segment then re-timed linearly onto `[t_i, t_{i+1}]`.
+//!
+//! Coincident points: three.js replaces a spacing under an absolute 1e-4 (the
+//! segment's own by 1, a neighbour's by the segment's), which makes the shape
+//! depend on the data's units and throws a short segment far off its keys.
+//! Here the guard is relative to the segment's window, so scaling every value
+//! by `s` scales the curve by `s`: a spacing at most 1e-4 of the largest of the
+//! three is degenerate. A degenerate neighbour borrows the segment's spacing
+//! (three.js's rule); a degenerate segment is the straight line between its
+//! keys (its chord as both tangents, times `1 - tension`): the formula's
+//! tangents shrink with the chord there, so this keeps their size without the
+//! 0/0.
 
 use super::hermite::hermite_cubic;
 use super::{MAX_DIM, PiecewisePolynomial, Point};
@@ -38,11 +47,38 @@ pub struct CatmullRomOptions {
     pub ends: CatmullRomEnds,
 }
 
-/// The spacing guard of three.js: below this a knot interval is degenerate.
-const MIN_SPACING: f64 = 1e-4;
+/// A knot interval at most this fraction of the largest in its segment's
+/// window is degenerate (three.js's 1e-4, taken relative to the data).
+const MIN_RELATIVE_SPACING: f64 = 1e-4;
 
+/// The Euclidean distance, without overflow or underflow of the squares: the
+/// plain sum where it is a normal number well inside f64, else the sum of
+/// squares of the components divided by the largest (as `hypot` does).
 fn distance(a: &Point, b: &Point, dim: usize) -> f64 {
-    (0..dim).map(|d| (a[d] - b[d]).powi(2)).sum::<f64>().sqrt()
+    let plain = (0..dim).map(|d| (a[d] - b[d]).powi(2)).sum::<f64>();
+    if plain.is_finite() && plain >= f64::MIN_POSITIVE / f64::EPSILON {
+        return plain.sqrt();
+    }
+    let largest = (0..dim).map(|d| (a[d] - b[d]).abs()).fold(0.0, f64::max);
+    if largest == 0.0 || !largest.is_finite() {
+        return largest;
+    }
+    largest
+        * (0..dim)
+            .map(|d| ((a[d] - b[d]) / largest).powi(2))
+            .sum::<f64>()
+            .sqrt()
+}
+
+/// The knot spacings of segment `[Q1, Q2]` and its neighbours, `(dt0, dt1, dt2)`,
+/// after the relative guard; `None` when the segment's own is degenerate.
+fn guarded_spacing(dt0: f64, dt1: f64, dt2: f64) -> Option<(f64, f64, f64)> {
+    let floor = MIN_RELATIVE_SPACING * dt0.max(dt1).max(dt2);
+    if dt1 <= floor {
+        return None;
+    }
+    let borrow = |dt: f64| if dt <= floor { dt1 } else { dt };
+    Some((borrow(dt0), dt1, borrow(dt2)))
 }
 
 /// The Catmull-Rom curve through the keys (at least two).
@@ -96,18 +132,18 @@ pub fn catmull_rom(
     PiecewisePolynomial::from_segments(times.to_vec(), dim, 3, |i, out| {
         // Segment i is Q[i+1] -> Q[i+2], neighbours Q[i], Q[i+3].
         let (p0, p1, p2, p3) = (&points[i], &points[i + 1], &points[i + 2], &points[i + 3]);
-        let (mut dt0, mut dt1, mut dt2) = (spacing[i], spacing[i + 1], spacing[i + 2]);
-        if options.alpha.is_some() {
-            if dt1 < MIN_SPACING {
-                dt1 = 1.0;
+        let window = (spacing[i], spacing[i + 1], spacing[i + 2]);
+        let guarded = match options.alpha {
+            None => Some(window),
+            Some(_) => guarded_spacing(window.0, window.1, window.2),
+        };
+        let Some((dt0, dt1, dt2)) = guarded else {
+            for d in 0..dim {
+                let m = scale * (p2[d] - p1[d]);
+                out[4 * d..4 * d + 4].copy_from_slice(&hermite_cubic(p1[d], p2[d], m, m));
             }
-            if dt0 < MIN_SPACING {
-                dt0 = dt1;
-            }
-            if dt2 < MIN_SPACING {
-                dt2 = dt1;
-            }
-        }
+            return;
+        };
         for d in 0..dim {
             let m1 = (p1[d] - p0[d]) / dt0 - (p2[d] - p0[d]) / (dt0 + dt1) + (p2[d] - p1[d]) / dt1;
             let m2 = (p2[d] - p1[d]) / dt1 - (p3[d] - p1[d]) / (dt1 + dt2) + (p3[d] - p2[d]) / dt2;
@@ -122,6 +158,31 @@ pub fn catmull_rom(
 mod tests {
     use super::*;
     use crate::curve::Curve;
+
+    #[test]
+    fn distance_holds_from_1e_minus_300_to_1e300() {
+        for scale in [1e-300, 1e-160, 1e-150, 1.0, 1e150, 1e160, 1e300] {
+            let b = [3.0 * scale, -4.0 * scale, 0.0, 0.0];
+            let d = distance(&[0.0; 4], &b, 2);
+            assert!(
+                (d / (5.0 * scale) - 1.0).abs() <= 2.0 * f64::EPSILON,
+                "{scale}: {d}"
+            );
+        }
+        assert_eq!(distance(&[1.0; 4], &[1.0; 4], 3), 0.0);
+    }
+
+    #[test]
+    fn the_guard_is_relative_to_the_window() {
+        // three.js's absolute rule would replace all of these.
+        assert_eq!(guarded_spacing(2e-5, 1e-5, 3e-5), Some((2e-5, 1e-5, 3e-5)));
+        // A neighbour at most 1e-4 of the window borrows the segment's spacing.
+        assert_eq!(guarded_spacing(1e-9, 1.0, 0.5), Some((1.0, 1.0, 0.5)));
+        assert_eq!(guarded_spacing(0.0, 1.0, 0.0), Some((1.0, 1.0, 1.0)));
+        // The segment's own: degenerate, also when everything coincides.
+        assert_eq!(guarded_spacing(1.0, 1e-5, 1.0), None);
+        assert_eq!(guarded_spacing(0.0, 0.0, 0.0), None);
+    }
 
     #[test]
     fn uniform_tangents_are_the_course_ones() {
