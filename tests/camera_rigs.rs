@@ -417,15 +417,12 @@ async fn rigs_refuse_what_they_cannot_aim() {
         .await
         .assert_problem(422, Some("/up"));
     assert!(p["detail"].as_str().unwrap().contains("t = 0.0"), "{p}");
-    // A stop: the camera holds still over the second segment.
+    // A path that never moves.
     let still = json!({"keyframes": [
-        {"t": 0, "position": [0, 0, 0]}, {"t": 1, "position": [1, 0, 0]}, {"t": 2, "position": [1, 0, 0]}
+        {"t": 0, "position": [1, 0, 0]}, {"t": 1, "position": [1, 0, 0]}, {"t": 2, "position": [1, 0, 0]}
     ], "orientation": "follow", "position_method": "linear"});
     let p = post(still).await.assert_problem(422, Some("/keyframes"));
-    assert!(
-        p["detail"].as_str().unwrap().contains("stops at t = 1.0"),
-        "{p}"
-    );
+    assert!(p["detail"].as_str().unwrap().contains("never moves"), "{p}");
     // The target on the camera.
     let on_camera = json!({"keyframes": [
         {"t": 0, "position": [0, 0, 0], "look_at": [0, 0, -1]},
@@ -443,4 +440,103 @@ async fn rigs_refuse_what_they_cannot_aim() {
     post(tangents)
         .await
         .assert_problem(422, Some("/target_method"));
+}
+
+/// `follow` at `fps` 4 over keys at whole seconds: each frame's forward.
+async fn follow_forwards(s: &Server, method: &str, params: Value, keys: Value) -> Vec<V> {
+    let body = json!({"keyframes": keys, "orientation": "follow", "position_method": method,
+                      "params": params, "fps": 4});
+    let (frames, _) = frames(s, &body).await;
+    frames.iter().map(|f| v3(&f["forward"])).collect()
+}
+
+#[track_caller]
+fn assert_along(got: V, want: V, what: &str) {
+    let want = unit(want);
+    assert!(dist(got, want) < 1e-9, "{what}: {got:?} vs {want:?}");
+}
+
+/// No flip: consecutive frames (a quarter second apart) turn by less than
+/// a right angle.
+#[track_caller]
+fn assert_no_flip(forwards: &[V], what: &str) {
+    for (i, w) in forwards.windows(2).enumerate() {
+        assert!(
+            dot(w[0], w[1]) > 0.0,
+            "{what}: frames {i} and {}: {w:?}",
+            i + 1
+        );
+    }
+}
+
+/// Camera moves that start or end at rest, or pause: the direction at a
+/// point of rest is the limit of the tangent; in a pause the one it had.
+#[tokio::test]
+async fn follow_starts_and_ends_at_rest() {
+    let s = start().await;
+    // The line: animation_curve's default handles are flat at the
+    // end keys, so the camera starts and stops there; the path is the line.
+    let line = json!([{"t": 0, "position": [0, 0, 0]}, {"t": 1, "position": [1, 0, -1]},
+                      {"t": 2, "position": [2, 0, -2]}]);
+    let f = follow_forwards(&s, "animation_curve", json!({}), line.clone()).await;
+    assert_eq!(f.len(), 9);
+    for (i, forward) in f.iter().enumerate() {
+        assert_along(
+            *forward,
+            [1.0, 0.0, -1.0],
+            &format!("animation_curve frame {i}"),
+        );
+    }
+    // cubic_spline clamped to rest at both ends, on a curve: the velocity is
+    // 0 at t = 0, so the tangent's limit is the acceleration's direction
+    // there (p'(h) = h p''(0) + O(h^2)), and at t = 2 minus the acceleration.
+    let curved = json!([{"t": 0, "position": [0, 0, 0]}, {"t": 1, "position": [2, 1, -1]},
+                        {"t": 2, "position": [4, 0, -3]}]);
+    let clamped = json!({"bc": {"clamped": [[0, 0, 0], [0, 0, 0]]}});
+    let f = follow_forwards(&s, "cubic_spline", clamped.clone(), curved.clone()).await;
+    let keys: Vec<Value> = curved.as_array().unwrap().clone();
+    let c = s
+        .sample(&json!({"method": "cubic_spline", "params": clamped,
+                        "keyframes": keys.iter().map(|k| json!({"t": k["t"], "value": k["position"]})).collect::<Vec<_>>(),
+                        "samples": {"t": [0, 2]}, "derivatives": 2}))
+        .await;
+    assert_eq!(floats(&c["derivatives"][0]), vec![0.0, 0.0, 0.0]);
+    assert_along(f[0], v3(&c["second_derivatives"][0]), "clamped start");
+    let d2_end = v3(&c["second_derivatives"][1]);
+    assert_along(f[8], [-d2_end[0], -d2_end[1], -d2_end[2]], "clamped end");
+    assert_no_flip(&f, "clamped");
+    // Hermite, tangent 0 at the middle key: arriving at P1 = (1, 0, 0) from
+    // P0 = 0 with tangent m0 = (1, 1, 0), p''(1-) = 6 P0 + 2 m0 - 6 P1 =
+    // (-4, 2, 0), so the direction it had is (4, -2, 0); leaving towards
+    // P2 = (3, -1, 0) with m2 = (2, -1, 0), p''(1+) = 6 (P2 - P1) - 2 m2 =
+    // (8, -4, 0): the same direction, no flip.
+    let hermite = json!([
+        {"t": 0, "position": [0, 0, 0], "tangent": [1, 1, 0]},
+        {"t": 1, "position": [1, 0, 0], "tangent": [0, 0, 0]},
+        {"t": 2, "position": [3, -1, 0], "tangent": [2, -1, 0]}
+    ]);
+    let f = follow_forwards(&s, "hermite", json!({}), hermite).await;
+    assert_along(f[4], [4.0, -2.0, 0.0], "hermite at the key at rest");
+    assert_along(f[0], [1.0, 1.0, 0.0], "hermite start");
+    assert_no_flip(&f, "hermite");
+    // Linear with a pause on a repeated key: the direction it had through
+    // the pause, then the next leg's.
+    let pause = json!([{"t": 0, "position": [0, 0, 0]}, {"t": 1, "position": [1, 0, 0]},
+                       {"t": 2, "position": [1, 0, 0]}, {"t": 3, "position": [2, 0, -1]}]);
+    let f = follow_forwards(&s, "linear", json!({}), pause).await;
+    for (i, forward) in f.iter().enumerate() {
+        let want = if i < 8 {
+            [1.0, 0.0, 0.0]
+        } else {
+            [1.0, 0.0, -1.0]
+        };
+        assert_along(*forward, want, &format!("pause frame {i}"));
+    }
+    // A pause at the very start: the direction it is about to have.
+    let late = json!([{"t": 0, "position": [0, 0, 0]}, {"t": 1, "position": [0, 0, 0]},
+                      {"t": 2, "position": [0, 1, -1]}]);
+    let f = follow_forwards(&s, "linear", json!({}), late).await;
+    for (i, forward) in f.iter().enumerate() {
+        assert_along(*forward, [0.0, 1.0, -1.0], &format!("late start frame {i}"));
+    }
 }

@@ -648,7 +648,8 @@ pub enum CameraOrientation {
     #[default]
     Squad,
     /// Along the direction of travel, up carried by a rotation-minimizing
-    /// frame seeded by `up`; keys carry no orientation or look_at.
+    /// frame seeded by `up`; keys carry no orientation or look_at. At rest,
+    /// the limit of the direction of travel (in a pause, the one it had).
     Follow,
     /// At the keys' `look_at` points, interpolated as a curve of their own.
     Target,

@@ -33,8 +33,8 @@ const MAX_STEPS: usize = 1 << 16;
 /// Why a path has no frame.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum RigError {
-    /// The path stops (zero velocity) at `t`: no direction of travel.
-    ZeroSpeed { t: f64 },
+    /// The path never moves: no direction of travel anywhere.
+    NeverMoves,
     /// `up` is along the direction of travel at `t`.
     UpAlongPath { t: f64 },
 }
@@ -85,20 +85,114 @@ pub struct RotationMinimizingFrames {
     twist_at_seam: Option<f64>,
     /// Spread `twist_at_seam` along the path.
     close: bool,
+    /// What counts as at rest on this path.
+    rest: Rest,
 }
 
-/// The unit tangent at `t`, or `ZeroSpeed` where the velocity vanishes
-/// (relative to the path's scale).
-fn tangent(curve: &dyn Curve, t: f64, scale: f64) -> Result<(DVec3, DVec3), RigError> {
-    let (p, d1, _) = jet_at(curve, t, Order::First);
-    let speed = d1.length();
-    let [a, b] = curve.domain();
-    // A speed that moves the camera less than 1e-12 of the scene over the whole domain is a stop.
-    let least = 1e-12 * scale / (b - a).max(f64::MIN_POSITIVE);
-    if speed.is_nan() || speed <= least || !speed.is_finite() {
-        return Err(RigError::ZeroSpeed { t });
+/// Positions and directions of travel on the grid. A pause (at rest to
+/// second order) holds the direction the path had; one at the very start
+/// takes the first direction it will have. Only a path that never moves has
+/// none: `NeverMoves`.
+fn grid_directions(
+    curve: &dyn Curve,
+    times: &[f64],
+    rest: Rest,
+) -> Result<(Vec<DVec3>, Vec<DVec3>), RigError> {
+    let mut points = Vec::with_capacity(times.len());
+    let mut directions = Vec::with_capacity(times.len());
+    for &t in times {
+        let (p, direction) = travel(curve, t, rest, side_at(curve, t));
+        points.push(p);
+        directions.push(direction);
     }
-    Ok((p, d1 / speed))
+    let first = directions
+        .iter()
+        .find_map(|d| *d)
+        .ok_or(RigError::NeverMoves)?;
+    let mut held = first;
+    let tangents = directions
+        .into_iter()
+        .map(|d| {
+            held = d.unwrap_or(held);
+            held
+        })
+        .collect();
+    Ok((points, tangents))
+}
+
+/// Which one-sided limit of the direction of travel a rest point takes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Side {
+    /// The direction it had (every rest point but the very start).
+    Before,
+    /// The direction it is about to have (the start of the path).
+    After,
+}
+
+/// Speeds (and accelerations) below these move the camera less than 1e-12
+/// of the scene over the whole domain: the path is at rest.
+#[derive(Debug, Clone, Copy)]
+struct Rest {
+    speed: f64,
+    acceleration: f64,
+}
+
+impl Rest {
+    fn of(curve: &dyn Curve, scale: f64) -> Self {
+        let [a, b] = curve.domain();
+        let span = (b - a).max(f64::MIN_POSITIVE);
+        let speed = 1e-12 * scale / span;
+        Rest {
+            speed,
+            acceleration: speed / span,
+        }
+    }
+}
+
+/// The position at `t` and the unit direction of travel there, `None` for
+/// the direction where the path is at rest to second order (a pause).
+///
+/// A moving path takes the velocity of the segment that starts at `t`. At
+/// rest the direction is the limit of the tangent from `side`: the velocity
+/// of the segment that ends at `t` (`Before`, at a key), else that of the
+/// acceleration, since `p'(t0 + h) ~ h p''(t0)`: `-p''(t0-)` from `Before`,
+/// `+p''(t0+)` from `After` (they agree unless the path turns back).
+fn travel(curve: &dyn Curve, t: f64, rest: Rest, side: Side) -> (DVec3, Option<DVec3>) {
+    let [a, b] = curve.domain();
+    let t = t.clamp(a, b);
+    let breaks = curve.breaks();
+    let segment = SegmentCursor::new(breaks).locate(t);
+    let jet = |segment: usize| {
+        let Jet { value, d1, d2 } = curve.evaluate(segment, t, Order::Second);
+        let v = |p: [f64; 4]| DVec3::new(p[0], p[1], p[2]);
+        (v(value), v(d1), v(d2))
+    };
+    let unit = |d: DVec3, least: f64| {
+        let length = d.length();
+        (length.is_finite() && length > least).then(|| d / length)
+    };
+    let (p, d1, d2) = jet(segment);
+    if let Some(direction) = unit(d1, rest.speed) {
+        return (p, Some(direction));
+    }
+    let direction = match side {
+        Side::After => unit(d2, rest.acceleration),
+        Side::Before if segment > 0 && breaks[segment] == t => {
+            let (_, d1, d2) = jet(segment - 1);
+            unit(d1, rest.speed).or_else(|| unit(-d2, rest.acceleration))
+        }
+        Side::Before => unit(-d2, rest.acceleration),
+    };
+    (p, direction)
+}
+
+/// The side a grid or sample time at `t` takes its rest-point limit from.
+fn side_at(curve: &dyn Curve, t: f64) -> Side {
+    if t <= curve.domain()[0] {
+        Side::After
+    } else {
+        Side::Before
+    }
 }
 
 impl RotationMinimizingFrames {
@@ -118,24 +212,21 @@ impl RotationMinimizingFrames {
         let scale = times
             .iter()
             .map(|&t| jet_at(curve, t, Order::Value).0.abs().max_element())
-            .fold(1.0_f64, f64::max);
-        let mut points = Vec::with_capacity(times.len());
-        let mut tangents = Vec::with_capacity(times.len());
-        let mut normals = Vec::with_capacity(times.len());
-        for &t in &times {
-            let (p, tan) = tangent(curve, t, scale)?;
-            let r = match (points.last(), tangents.last(), normals.last()) {
-                (Some(&x0), Some(&t0), Some(&r0)) => double_reflection(x0, t0, r0, p, tan),
-                _ => {
+            .fold(0.0_f64, f64::max);
+        let rest = Rest::of(curve, scale);
+        let (points, tangents) = grid_directions(curve, &times, rest)?;
+        let mut normals: Vec<DVec3> = Vec::with_capacity(times.len());
+        for (i, (&p, &tan)) in points.iter().zip(&tangents).enumerate() {
+            let r = match normals.last() {
+                Some(&r0) => double_reflection(points[i - 1], tangents[i - 1], r0, p, tan),
+                None => {
                     let r = up - up.dot(tan) * tan;
                     if r.length() <= 1e-9 {
-                        return Err(RigError::UpAlongPath { t });
+                        return Err(RigError::UpAlongPath { t: times[0] });
                     }
                     r.normalize()
                 }
             };
-            points.push(p);
-            tangents.push(tan);
             normals.push(r);
         }
         let n = times.len() - 1;
@@ -152,6 +243,7 @@ impl RotationMinimizingFrames {
             normals,
             twist_at_seam,
             close: false,
+            rest,
         })
     }
 
@@ -179,16 +271,15 @@ impl RotationMinimizingFrames {
         let (t0, t1) = (self.times[0], self.times[self.times.len() - 1]);
         let t = t.clamp(t0, t1);
         let j = interval(&self.times, t);
-        let scale = self.points[0].abs().max_element().max(1.0);
-        let (p, tan) = if self.times[j] == t {
-            (self.points[j], self.tangents[j])
+        let (p, tan, mut r) = if self.times[j] == t {
+            (self.points[j], self.tangents[j], self.normals[j])
         } else {
-            tangent(curve, t, scale)?
-        };
-        let mut r = if self.times[j] == t {
-            self.normals[j]
-        } else {
-            double_reflection(self.points[j], self.tangents[j], self.normals[j], p, tan)
+            let (p, direction) = travel(curve, t, self.rest, Side::Before);
+            // In a pause the grid point before holds the direction (it is
+            // the held or the first one).
+            let tan = direction.unwrap_or(self.tangents[j]);
+            let r = double_reflection(self.points[j], self.tangents[j], self.normals[j], p, tan);
+            (p, tan, r)
         };
         if let (true, Some(twist)) = (self.close, self.twist_at_seam) {
             let angle = twist * (t - t0) / (t1 - t0);
@@ -286,13 +377,21 @@ mod tests {
     #[test]
     fn degenerate_paths_say_where() {
         let ts = [0.0, 1.0, 2.0];
-        let still = [p(0.0, 0.0, 0.0), p(0.0, 0.0, 0.0), p(1.0, 0.0, 0.0)];
         let zero = [p(0.0, 0.0, 0.0); 3];
-        let c = from_slopes(&ts, &still, &zero, 3);
+        let c = from_slopes(&ts, &[p(1.0, 2.0, 3.0); 3], &zero, 3);
         assert_eq!(
             RotationMinimizingFrames::new(&c, DVec3::Y).unwrap_err(),
-            RigError::ZeroSpeed { t: 0.0 }
+            RigError::NeverMoves
         );
+        // Still, then off along +x from rest: +x all along (the direction it
+        // is about to have, then the acceleration's at t = 1, then the velocity's).
+        let still = [p(0.0, 0.0, 0.0), p(0.0, 0.0, 0.0), p(1.0, 0.0, 0.0)];
+        let c = from_slopes(&ts, &still, &zero, 3);
+        let rmf = RotationMinimizingFrames::new(&c, DVec3::Y).unwrap();
+        for k in 0..=20 {
+            let (_, tan, _) = rmf.at(&c, k as f64 / 10.0).unwrap();
+            assert!((tan - DVec3::X).length() < 1e-15, "{k}: {tan}");
+        }
         let up_line = [p(0.0, 0.0, 0.0), p(0.0, 1.0, 0.0), p(0.0, 2.0, 0.0)];
         let slopes = [p(0.0, 1.0, 0.0); 3];
         let c = from_slopes(&ts, &up_line, &slopes, 3);

@@ -260,6 +260,11 @@ export interface paths {
          *     `bank` (share of atan(lateral acceleration / gravity), the
          *     acceleration in the curve's own t, at most `max_bank`), reporting
          *     `twist_at_seam` on a closed path and spreading it with `close_twist`;
+         *     where the path is at rest (an eased start or end, a zero tangent, a
+         *     held key) `follow` looks along the limit of the tangent (where only
+         *     the velocity vanishes, the acceleration's direction), through a pause
+         *     along the direction it had (at the start, the one it is about to
+         *     have), and only a path that never moves is a 422;
          *     `target` aims at the keys' `look_at` interpolated by `target_method`
          *     (default the position method). Key roll applies on top of a rig,
          *     linear between keys. fov linearly or by the position's method. Output

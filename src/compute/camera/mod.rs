@@ -647,11 +647,9 @@ fn rig_options_apply(req: &CameraRequest) -> Result<(), Error> {
 /// A rig's degenerate path as a 422.
 fn rig_error(e: RigError, pointer: &str) -> Error {
     match e {
-        RigError::ZeroSpeed { t } => Error::unprocessable(
+        RigError::NeverMoves => Error::unprocessable(
             pointer,
-            format!(
-                "the path stops at t = {t:?} (zero velocity): orientation follow has no direction of travel there; move the keys apart or use slerp or squad"
-            ),
+            "the path never moves (every key at the same position): orientation follow has no direction of travel; move a key or use slerp or squad",
         ),
         RigError::UpAlongPath { t } => Error::unprocessable(
             "/up",
