@@ -30,7 +30,7 @@
 use super::dual::{Dual2, Real};
 use super::easing::{self, Family, Jump, Mode};
 use super::solve::safeguarded_newton;
-use super::{Curve, Jet, MAX_DIM, Order, Point, SegmentForm};
+use super::{Curve, Jet, MAX_DIM, Order, Point, RoughPoint, SegmentForm};
 
 /// Which end a Penner easing eases: `auto` is Blender's choice (out for
 /// back, bounce and elastic, in for the others).
@@ -463,6 +463,23 @@ impl Curve for AnimationCurve {
         AnimationCurve::form(self, segment)
     }
 
+    fn rough_points(&self, segment: usize) -> Vec<RoughPoint> {
+        let duration = self.breaks[segment + 1] - self.breaks[segment];
+        match &self.segments[segment] {
+            _ if duration <= 0.0 => Vec::new(),
+            &Segment::Penner(family, mode, shape) => {
+                penner_rough_points(family, mode, &shape, duration)
+            }
+            Segment::CubicBezier(p) => {
+                vertical_ends(&[0.0, p[0], p[2], 1.0], &[0.0, p[1], p[3], 1.0], duration)
+            }
+            Segment::Bezier(c) => (0..self.dim)
+                .flat_map(|d| vertical_ends(&c.x[d], &c.y[d], duration))
+                .collect(),
+            _ => Vec::new(),
+        }
+    }
+
     fn cost(&self) -> f64 {
         // A Newton-bisection solve of x(u) = t per dimension.
         (150 * self.dim) as f64
@@ -885,6 +902,85 @@ fn blender_ease<R: Real>(
         },
         Family::Elastic => elastic(mode, t, b, c, d, shape.amplitude, shape.period),
     }
+}
+
+/// Where a Penner easing's speed is rough over a segment of `d` (offsets,
+/// increasing): circ's vertical tangents (in: the end, out: the start,
+/// in-out: the middle); bounce's contacts, where the velocity jumps (out:
+/// 1, 2 and 2.5 of 2.75; in: mirrored; in-out: both halves, squeezed);
+/// elastic's blend edge, where the amplitude's slope jumps, a quarter
+/// period from where the oscillation meets the target; and the middle of
+/// every in-out, where two formulas meet.
+fn penner_rough_points(family: Family, mode: Mode, shape: &EaseShape, d: f64) -> Vec<RoughPoint> {
+    let kink = |offset: f64| RoughPoint {
+        offset,
+        infinite: false,
+    };
+    let mut out: Vec<RoughPoint> = match (family, mode) {
+        (Family::Circ, Mode::In) => vec![RoughPoint {
+            offset: d,
+            infinite: true,
+        }],
+        (Family::Circ, Mode::Out) => vec![RoughPoint {
+            offset: 0.0,
+            infinite: true,
+        }],
+        (Family::Circ, Mode::InOut) => vec![RoughPoint {
+            offset: 0.5 * d,
+            infinite: true,
+        }],
+        (Family::Bounce, _) => {
+            let contacts = [1.0 / 2.75, 2.0 / 2.75, 2.5 / 2.75];
+            let (ins, outs) = (contacts.map(|c| 1.0 - c), contacts);
+            match mode {
+                Mode::Out => outs.map(|c| kink(c * d)).to_vec(),
+                Mode::In => ins.iter().rev().map(|c| kink(c * d)).collect(),
+                Mode::InOut => {
+                    let first = ins.iter().rev().map(|c| kink(0.5 * c * d));
+                    let second = outs.iter().map(|c| kink(0.5 * (1.0 + c) * d));
+                    first.chain([kink(0.5 * d)]).chain(second).collect()
+                }
+            }
+        }
+        (Family::Elastic, _) => {
+            let period = match (shape.period, mode) {
+                (p, _) if p != 0.0 => p,
+                (_, Mode::InOut) => d * (0.3 * 1.5),
+                _ => d * 0.3,
+            };
+            let s = (period / 4.0).abs();
+            match mode {
+                Mode::In => vec![kink(d - s)],
+                Mode::Out => vec![kink(s)],
+                Mode::InOut => vec![kink(0.5 * (d - s)), kink(0.5 * d), kink(0.5 * (d + s))],
+            }
+        }
+        (_, Mode::InOut) => vec![kink(0.5 * d)],
+        _ => Vec::new(),
+    };
+    out.retain(|p| {
+        (0.0..=d).contains(&p.offset) && (p.infinite || (p.offset > 0.0 && p.offset < d))
+    });
+    out
+}
+
+/// A (time, value) Bezier over a segment of `d` whose time handle has no
+/// length at an end while its value handle has: a vertical tangent there.
+fn vertical_ends(x: &[f64; 4], y: &[f64; 4], d: f64) -> Vec<RoughPoint> {
+    let mut out = Vec::new();
+    if x[1] == x[0] && y[1] != y[0] {
+        out.push(RoughPoint {
+            offset: 0.0,
+            infinite: true,
+        });
+    }
+    if x[3] == x[2] && y[3] != y[2] {
+        out.push(RoughPoint {
+            offset: d,
+            infinite: true,
+        });
+    }
+    out
 }
 
 /// Blender's `BLI_easing_back_ease_*` with overshoot `s` (1.525 times it

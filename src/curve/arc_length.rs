@@ -36,7 +36,7 @@ use std::time::Instant;
 use super::sampling::SampleSet;
 use super::search::locate;
 use super::solve::{Bracket, safeguarded_newton};
-use super::{Curve, Order, largest_magnitude, norm};
+use super::{Curve, Order, RoughPoint, largest_magnitude, norm};
 
 /// Gauss–Legendre nodes on [-1, 1] (8 points, exact to degree 15).
 const NODES: [f64; 8] = [
@@ -101,6 +101,8 @@ struct Leaf {
     /// A leaf integrated by Gauss–Legendre (on this segment) instead of a
     /// series: where the speed is infinite at an end or has a kink.
     gauss: Option<usize>,
+    /// The end of a Gauss–Legendre leaf where the speed is infinite.
+    singular: Option<Singular>,
     /// Where its series start in the table's `series` (see
     /// [`ArcLengthTable::series`]; nothing for a Gauss–Legendre leaf).
     at: usize,
@@ -148,6 +150,194 @@ fn gauss(curve: &dyn Curve, segment: usize, a: f64, b: f64) -> f64 {
 fn offsets_of(curve: &dyn Curve, segment: usize, a: f64, b: f64) -> (f64, f64) {
     let start = curve.breaks()[segment];
     (a - start, b - start)
+}
+
+/// Which end of a piece the speed is infinite at, as `1 / sqrt(distance)`
+/// ([`RoughPoint::infinite`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Singular {
+    Start,
+    End,
+}
+
+/// [`gauss`] after the substitution that takes away an inverse square root
+/// at the `singular` end: `t = b - (b - a) w^2` (or `a + (b - a) w^2`),
+/// `dt = 2 (b - a) w dw` over `w` in [0, 1], where `2 (b - a) w |C'(t)|` is
+/// smooth (Davis and Rabinowitz, "Methods of Numerical Integration", 2.12).
+fn gauss_toward(curve: &dyn Curve, segment: usize, a: f64, b: f64, singular: Singular) -> f64 {
+    // No quadrature of nothing: its one node would be the infinite end.
+    if b <= a {
+        return 0.0;
+    }
+    let (oa, ob) = offsets_of(curve, segment, a, b);
+    let width = ob - oa;
+    let w = NODES.map(|x| 0.5 * (1.0 + x));
+    let offsets = w.map(|w| match singular {
+        Singular::End => ob - width * (w * w),
+        Singular::Start => oa + width * (w * w),
+    });
+    let mut f = [0.0; NODES.len()];
+    curve.speeds_at_offsets(segment, &offsets, &mut SampleSet::default(), &mut f);
+    width
+        * (0..NODES.len())
+            .map(|i| WEIGHTS[i] * w[i] * f[i])
+            .sum::<f64>()
+}
+
+/// `t` at distance `target` into a leaf whose speed is infinite at its
+/// `singular` end, solved in the substitution's `w` ([`gauss_toward`]),
+/// where the distance from that end has a finite slope, `2 (t1 - t0) w
+/// |C'(t)|`: in t the slope is infinite there and the root (the very end,
+/// say) would be missed by the ulp that, under a square root, moves the
+/// point by 1e-8.
+fn singular_parameter(
+    curve: &dyn Curve,
+    segment: usize,
+    leaf: &Leaf,
+    singular: Singular,
+    target: f64,
+    tolerance: f64,
+) -> f64 {
+    let width = leaf.t1 - leaf.t0;
+    let (from_end, t_of) = match singular {
+        Singular::Start => (target, leaf.t0),
+        Singular::End => (leaf.length - target, leaf.t1),
+    };
+    let t_at = |w: f64| match singular {
+        Singular::Start => t_of + width * (w * w),
+        Singular::End => t_of - width * (w * w),
+    };
+    let g = |w: f64| {
+        let t = t_at(w).clamp(leaf.t0, leaf.t1);
+        let distance = match singular {
+            Singular::Start => gauss_toward(curve, segment, leaf.t0, t, singular),
+            Singular::End => gauss_toward(curve, segment, t, leaf.t1, singular),
+        };
+        (
+            distance - from_end,
+            speed(curve, segment, t) * 2.0 * width * w,
+        )
+    };
+    // Near the end the distance is about `length * w` (within a factor of
+    // a few): a point whose t would round to the end is the end.
+    let w0 = (from_end / leaf.length).clamp(0.0, 1.0);
+    if t_at((4.0 * w0).min(1.0)) == t_of {
+        return t_of;
+    }
+    let w = safeguarded_newton(g, (0.0, 1.0), w0, tolerance);
+    t_at(w).clamp(leaf.t0, leaf.t1)
+}
+
+/// The pieces of segment `[a, b]` between its rough points, each with the
+/// end where its speed is infinite; a piece infinite at both is halved.
+fn pieces(a: f64, b: f64, rough: &[RoughPoint]) -> Vec<(f64, f64, Option<Singular>)> {
+    let mut rough = rough.to_vec();
+    rough.sort_by(|p, q| p.offset.total_cmp(&q.offset));
+    let mut edges = vec![(a, false)];
+    let mut infinite_at_end = false;
+    for p in &rough {
+        let t = a + p.offset;
+        let last = edges.len() - 1;
+        if t >= b {
+            infinite_at_end |= p.infinite;
+        } else if t > edges[last].0 {
+            edges.push((t, p.infinite));
+        } else {
+            edges[last].1 |= p.infinite;
+        }
+    }
+    edges.push((b, infinite_at_end));
+    let mut out = Vec::with_capacity(edges.len());
+    for w in edges.windows(2) {
+        let ((lo, from_start), (hi, to_end)) = (w[0], w[1]);
+        match (from_start, to_end) {
+            (false, false) => out.push((lo, hi, None)),
+            (true, false) => out.push((lo, hi, Some(Singular::Start))),
+            (false, true) => out.push((lo, hi, Some(Singular::End))),
+            (true, true) => {
+                let m = 0.5 * (lo + hi);
+                out.push((lo, m, Some(Singular::Start)));
+                out.push((m, hi, Some(Singular::End)));
+            }
+        }
+    }
+    out
+}
+
+/// `[lo, hi]`, its speed infinite at the `singular` end, cut into
+/// Gauss–Legendre parts `(t0, t1, length, singular end)`: the half at the
+/// singular end by [`gauss_toward`], the other by [`gauss`]; until the two
+/// agree with the whole to `tolerance`, the far half goes to [`adaptive`]
+/// and the near one is cut again.
+#[allow(clippy::too_many_arguments)]
+fn singular_parts(
+    curve: &dyn Curve,
+    segment: usize,
+    (lo, hi): (f64, f64),
+    singular: Singular,
+    whole: f64,
+    tolerance: f64,
+    depth: u32,
+    budget: &mut Budget,
+    out: &mut Vec<(f64, f64, f64, Option<Singular>)>,
+) -> Result<(), ArcLengthError> {
+    let m = 0.5 * (lo + hi);
+    let (near, far) = match singular {
+        Singular::End => ((m, hi), (lo, m)),
+        Singular::Start => ((lo, m), (m, hi)),
+    };
+    let near_length = gauss_toward(curve, segment, near.0, near.1, singular);
+    let far_length = gauss(curve, segment, far.0, far.1);
+    if !(near_length + far_length).is_finite() {
+        return Err(ArcLengthError::NotFinite);
+    }
+    let converged = (near_length + far_length - whole).abs() <= tolerance;
+    let near_part = (near.0, near.1, near_length, Some(singular));
+    if converged || depth >= MAX_DEPTH || m <= lo || m >= hi || !budget.may_split()? {
+        let far_part = (far.0, far.1, far_length, None);
+        out.extend(match singular {
+            Singular::End => [far_part, near_part],
+            Singular::Start => [near_part, far_part],
+        });
+        budget.leaves = budget.leaves.saturating_sub(2);
+        return Ok(());
+    }
+    let mut far_parts = Vec::new();
+    adaptive(
+        curve,
+        segment,
+        far,
+        far_length,
+        tolerance,
+        depth + 1,
+        budget,
+        &mut far_parts,
+    )?;
+    let far_parts = far_parts.into_iter().map(|(t0, t1, l)| (t0, t1, l, None));
+    let mut near_parts = |out: &mut Vec<_>| {
+        singular_parts(
+            curve,
+            segment,
+            near,
+            singular,
+            near_length,
+            tolerance,
+            depth + 1,
+            budget,
+            out,
+        )
+    };
+    match singular {
+        Singular::End => {
+            out.extend(far_parts);
+            near_parts(out)
+        }
+        Singular::Start => {
+            near_parts(out)?;
+            out.extend(far_parts);
+            Ok(())
+        }
+    }
 }
 
 /// [`gauss`]; the steepest slope of the speed between neighbouring nodes
@@ -761,10 +951,189 @@ impl Leaf {
         (2.0 * target / self.length - 1.0).clamp(-1.0, 1.0)
     }
 
+    /// The distance from a Gauss–Legendre leaf's start to `t` in it: from
+    /// the singular end where there is one, by [`gauss_toward`].
+    fn gauss_distance(&self, curve: &dyn Curve, segment: usize, t: f64) -> f64 {
+        // At the ends themselves (where the speed may be infinite) no
+        // quadrature: an empty one would be 0 times infinity.
+        if t <= self.t0 {
+            return 0.0;
+        }
+        if t >= self.t1 {
+            return self.length;
+        }
+        match self.singular {
+            None => gauss(curve, segment, self.t0, t),
+            Some(Singular::Start) => gauss_toward(curve, segment, self.t0, t, Singular::Start),
+            Some(Singular::End) => {
+                self.length - gauss_toward(curve, segment, t, self.t1, Singular::End)
+            }
+        }
+    }
+
     /// The parameter `t` of the leaf's variable `x` in [-1, 1].
     fn t_of(&self, x: f64) -> f64 {
         let half = 0.5 * (self.t1 - self.t0);
         (self.t0 + half * (x.clamp(-1.0, 1.0) + 1.0)).clamp(self.t0, self.t1)
+    }
+}
+
+/// An [`ArcLengthTable`] being built, leaf by leaf in order of t.
+struct TableBuilder<'a> {
+    curve: &'a dyn Curve,
+    leaves: Vec<Leaf>,
+    series: Vec<f64>,
+    /// The distance up to the last leaf.
+    s: f64,
+    with_inverse: bool,
+    budget: Budget,
+    stack: Vec<(f64, f64, u32)>,
+    parts: Vec<(f64, f64, f64)>,
+    tagged: Vec<(f64, f64, f64, Option<Singular>)>,
+    buffer: [f64; PER_LEAF],
+    set: SampleSet,
+}
+
+impl TableBuilder<'_> {
+    /// One Gauss–Legendre leaf.
+    fn push_gauss(
+        &mut self,
+        segment: usize,
+        (t0, t1, length): (f64, f64, f64),
+        singular: Option<Singular>,
+    ) {
+        self.leaves.push(Leaf {
+            t0,
+            t1,
+            s0: self.s,
+            length,
+            inverse: 0,
+            integral: 0,
+            gauss: Some(segment),
+            singular,
+            at: self.series.len(),
+        });
+        self.s += length;
+    }
+
+    /// A piece whose speed is infinite at one end: Gauss–Legendre leaves,
+    /// the one at that end by substitution ([`singular_parts`]).
+    fn singular_piece(
+        &mut self,
+        segment: usize,
+        (lo, hi): (f64, f64),
+        singular: Singular,
+    ) -> Result<(), ArcLengthError> {
+        let whole = gauss_toward(self.curve, segment, lo, hi, singular);
+        if !whole.is_finite() {
+            return Err(ArcLengthError::NotFinite);
+        }
+        let mut tagged = std::mem::take(&mut self.tagged);
+        tagged.clear();
+        let tolerance = TOLERANCE * whole;
+        singular_parts(
+            self.curve,
+            segment,
+            (lo, hi),
+            singular,
+            whole,
+            tolerance,
+            0,
+            &mut self.budget,
+            &mut tagged,
+        )?;
+        for &(t0, t1, length, singular) in &tagged {
+            self.push_gauss(segment, (t0, t1, length), singular);
+        }
+        self.tagged = tagged;
+        Ok(())
+    }
+
+    /// A piece with a smooth speed (but for 1-D turns): series leaves,
+    /// halved until each converges; one that will not by [`SERIES_DEPTH`]
+    /// (a kink, an infinite end) is left to Gauss–Legendre.
+    fn smooth_piece(&mut self, segment: usize, (lo, hi): (f64, f64)) -> Result<(), ArcLengthError> {
+        let cos = lobatto_cosines();
+        // Depth first, left before right, so leaves stay in order.
+        self.stack.push((lo, hi, 0));
+        while let Some((lo, hi, depth)) = self.stack.pop() {
+            let (length, inverse, smooth) = leaf_series(
+                self.curve,
+                segment,
+                (lo, hi),
+                self.with_inverse,
+                cos,
+                &mut self.set,
+                &mut self.buffer,
+            );
+            if !length.is_finite() || (!smooth && depth >= SERIES_DEPTH) {
+                // An infinite speed at an end (a vertical tangent) or a
+                // kink (a 1-D turn): Gauss–Legendre, whose nodes are
+                // inside, adaptively.
+                let mut parts = std::mem::take(&mut self.parts);
+                parts.clear();
+                gauss_parts(
+                    self.curve,
+                    segment,
+                    (lo, hi),
+                    depth,
+                    &mut self.budget,
+                    &mut parts,
+                )?;
+                for &part in &parts {
+                    self.push_gauss(segment, part, None);
+                }
+                self.parts = parts;
+                continue;
+            }
+            let m = 0.5 * (lo + hi);
+            let split = !smooth && m > lo && m < hi && self.budget.may_split()?;
+            if split {
+                self.stack.push((m, hi, depth + 1));
+                self.stack.push((lo, m, depth + 1));
+                continue;
+            }
+            self.budget.leaves = self.budget.leaves.saturating_sub(1);
+            let (integral, inverse_c) = self.buffer[DEGREE + 1..].split_at(DEGREE + 2);
+            let integral = &integral[..terms_that_count(integral)];
+            self.leaves.push(Leaf {
+                t0: lo,
+                t1: hi,
+                s0: self.s,
+                length,
+                inverse: inverse as u8,
+                integral: integral.len() as u8,
+                gauss: None,
+                singular: None,
+                at: self.series.len(),
+            });
+            self.series.extend_from_slice(integral);
+            // The inverse's terms that count, or the speeds.
+            let kept = if inverse > 0 { inverse } else { DEGREE + 1 };
+            self.series.extend_from_slice(&inverse_c[..kept]);
+            self.s += length;
+        }
+        Ok(())
+    }
+
+    /// Segment `segment`, piece by piece between its rough points.
+    fn segment(&mut self, segment: usize) -> Result<(), ArcLengthError> {
+        let breaks = self.curve.breaks();
+        let (a, b) = (breaks[segment], breaks[segment + 1]);
+        if b <= a {
+            return Ok(());
+        }
+        let rough = self.curve.rough_points(segment);
+        if rough.is_empty() {
+            return self.smooth_piece(segment, (a, b));
+        }
+        for (lo, hi, singular) in pieces(a, b, &rough) {
+            match singular {
+                None => self.smooth_piece(segment, (lo, hi))?,
+                Some(singular) => self.singular_piece(segment, (lo, hi), singular)?,
+            }
+        }
+        Ok(())
     }
 }
 
@@ -780,91 +1149,32 @@ impl ArcLengthTable {
         deadline: Instant,
         inversions: usize,
     ) -> Result<Self, ArcLengthError> {
-        let breaks = curve.breaks();
-        let mut leaves = Vec::with_capacity(curve.segment_count());
-        let mut series = Vec::with_capacity(KEPT_PER_LEAF * curve.segment_count());
-        let mut s = 0.0;
-        let cos = lobatto_cosines();
-        let with_inverse = inversions as f64 >= INVERSE_SERIES_MIN * curve.segment_count() as f64;
+        let segments = curve.segment_count();
         // A leaf costs DEGREE + 1 evaluations: costly curves get fewer.
         let affordable = super::WORK_BUDGET / ((DEGREE + 1) as f64 * curve.cost().max(1.0));
-        let mut budget = Budget::new(deadline, MAX_LEAVES.min(affordable as usize));
-        let mut stack: Vec<(f64, f64, u32)> = Vec::new();
-        let mut parts = Vec::new();
-        let mut buffer = [0.0; PER_LEAF];
-        let mut set = SampleSet::default();
-        for segment in 0..curve.segment_count() {
+        let mut builder = TableBuilder {
+            curve,
+            leaves: Vec::with_capacity(segments),
+            series: Vec::with_capacity(KEPT_PER_LEAF * segments),
+            s: 0.0,
+            with_inverse: inversions as f64 >= INVERSE_SERIES_MIN * segments as f64,
+            budget: Budget::new(deadline, MAX_LEAVES.min(affordable as usize)),
+            stack: Vec::new(),
+            parts: Vec::new(),
+            tagged: Vec::new(),
+            buffer: [0.0; PER_LEAF],
+            set: SampleSet::default(),
+        };
+        for segment in 0..segments {
             if segment % 256 == 255 && Instant::now() > deadline {
                 return Err(ArcLengthError::TimedOut);
             }
-            let (a, b) = (breaks[segment], breaks[segment + 1]);
-            if b <= a {
-                continue;
-            }
-            // Depth first, left before right, so leaves stay in order.
-            stack.push((a, b, 0));
-            while let Some((lo, hi, depth)) = stack.pop() {
-                let (length, inverse, smooth) = leaf_series(
-                    curve,
-                    segment,
-                    (lo, hi),
-                    with_inverse,
-                    cos,
-                    &mut set,
-                    &mut buffer,
-                );
-                if !length.is_finite() || (!smooth && depth >= SERIES_DEPTH) {
-                    // An infinite speed at an end (a vertical tangent) or a
-                    // kink (a 1-D turn): Gauss–Legendre, whose nodes are
-                    // inside, adaptively.
-                    parts.clear();
-                    gauss_parts(curve, segment, (lo, hi), depth, &mut budget, &mut parts)?;
-                    for &(t0, t1, length) in &parts {
-                        leaves.push(Leaf {
-                            t0,
-                            t1,
-                            s0: s,
-                            length,
-                            inverse: 0,
-                            integral: 0,
-                            gauss: Some(segment),
-                            at: series.len(),
-                        });
-                        s += length;
-                    }
-                    continue;
-                }
-                let m = 0.5 * (lo + hi);
-                let split = !smooth && m > lo && m < hi && budget.may_split()?;
-                if split {
-                    stack.push((m, hi, depth + 1));
-                    stack.push((lo, m, depth + 1));
-                    continue;
-                }
-                budget.leaves = budget.leaves.saturating_sub(1);
-                let (integral, inverse_c) = buffer[DEGREE + 1..].split_at(DEGREE + 2);
-                let integral = &integral[..terms_that_count(integral)];
-                leaves.push(Leaf {
-                    t0: lo,
-                    t1: hi,
-                    s0: s,
-                    length,
-                    inverse: inverse as u8,
-                    integral: integral.len() as u8,
-                    gauss: None,
-                    at: series.len(),
-                });
-                series.extend_from_slice(integral);
-                // The inverse's terms that count, or the speeds.
-                let kept = if inverse > 0 { inverse } else { DEGREE + 1 };
-                series.extend_from_slice(&inverse_c[..kept]);
-                s += length;
-            }
+            builder.segment(segment)?;
         }
         Ok(Self {
-            leaves,
-            series,
-            length: s,
+            leaves: builder.leaves,
+            series: builder.series,
+            length: builder.s,
             domain: curve.domain(),
         })
     }
@@ -873,11 +1183,14 @@ impl ArcLengthTable {
     /// derivative is the speed) inside the leaf's bracket, bisecting
     /// whenever Newton would leave it or the speed vanishes.
     fn gauss_parameter(&self, curve: &dyn Curve, segment: usize, leaf: &Leaf, target: f64) -> f64 {
-        let t = leaf.t0 + (target / leaf.length).clamp(0.0, 1.0) * (leaf.t1 - leaf.t0);
         let tolerance = 1e-14 * self.length.max(f64::MIN_POSITIVE);
+        if let Some(singular) = leaf.singular {
+            return singular_parameter(curve, segment, leaf, singular, target, tolerance);
+        }
+        let t = leaf.t0 + (target / leaf.length).clamp(0.0, 1.0) * (leaf.t1 - leaf.t0);
         let g = |t: f64| {
             (
-                gauss(curve, segment, leaf.t0, t) - target,
+                leaf.gauss_distance(curve, segment, t) - target,
                 speed(curve, segment, t),
             )
         };
@@ -915,7 +1228,7 @@ impl ArcLengthTable {
         let i = locate(&self.leaves, |l| l.t0, t, cursor);
         let leaf = &self.leaves[i];
         if let Some(segment) = leaf.gauss {
-            return leaf.s0 + gauss(curve, segment, leaf.t0, t);
+            return leaf.s0 + leaf.gauss_distance(curve, segment, t);
         }
         let x = ((2.0 * t - leaf.t0 - leaf.t1) / (leaf.t1 - leaf.t0)).clamp(-1.0, 1.0);
         leaf.s0 + clenshaw(self.series(leaf).0, x)
@@ -1058,6 +1371,39 @@ impl ArcLengthTable {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn pieces_split_at_rough_points_and_mark_infinite_ends() {
+        let kink = |offset| RoughPoint {
+            offset,
+            infinite: false,
+        };
+        let pole = |offset| RoughPoint {
+            offset,
+            infinite: true,
+        };
+        // Unsorted, a duplicate, an infinite start and middle: the piece
+        // between them is infinite at both ends, so halved.
+        let got = pieces(1.0, 3.0, &[kink(1.5), pole(1.0), pole(0.0), kink(1.0)]);
+        assert_eq!(
+            got,
+            vec![
+                (1.0, 1.5, Some(Singular::Start)),
+                (1.5, 2.0, Some(Singular::End)),
+                (2.0, 2.5, Some(Singular::Start)),
+                (2.5, 3.0, None)
+            ]
+        );
+        // Infinite at both ends of one piece: halved.
+        let got = pieces(0.0, 1.0, &[pole(0.0), pole(1.0)]);
+        assert_eq!(
+            got,
+            vec![
+                (0.0, 0.5, Some(Singular::Start)),
+                (0.5, 1.0, Some(Singular::End))
+            ]
+        );
+    }
     use crate::curve::bezier::BezierSpline;
     use crate::curve::hermite::from_slopes;
     use crate::curve::{Jet, Order};

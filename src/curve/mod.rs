@@ -94,6 +94,17 @@ pub enum SegmentForm {
     Other(String),
 }
 
+/// A point of a segment where its speed is not smooth ([`Curve::rough_points`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RoughPoint {
+    /// Offset from the segment's start, in `[0, duration]`.
+    pub offset: f64,
+    /// The speed is infinite there, as `1 / sqrt(distance)` (a vertical
+    /// tangent: circ's ends); otherwise a derivative jumps (bounce's
+    /// contacts, elastic's blend, the middle of an in-out easing).
+    pub infinite: bool,
+}
+
 /// A curve made of segments over increasing breakpoints.
 ///
 /// Segment `i` spans `[breaks[i], breaks[i + 1]]`. A curve with a single key
@@ -235,6 +246,13 @@ pub trait Curve: Send + Sync {
     /// Number of segments.
     fn segment_count(&self) -> usize {
         self.breaks().len() - 1
+    }
+
+    /// Where segment `segment`'s speed is not smooth, by increasing offset:
+    /// arc length integrates between them. None by default (polynomials).
+    fn rough_points(&self, segment: usize) -> Vec<RoughPoint> {
+        let _ = segment;
+        Vec::new()
     }
 
     /// The rough work of one evaluation with both derivatives, in

@@ -2,7 +2,7 @@
 //! output (values, derivatives, coefficients), so the samples always equal
 //! the transformed samples of the untransformed curve, whatever the method.
 
-use super::{Curve, Jet, MAX_DIM, Order, Point, SampleSet, SegmentForm, Variable};
+use super::{Curve, Jet, MAX_DIM, Order, Point, RoughPoint, SampleSet, SegmentForm, Variable};
 
 /// `x -> linear * x + offset` in `dim` dimensions.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -180,6 +180,12 @@ impl Curve for Transformed {
     fn local_polynomial(&self, segment: usize) -> Vec<Vec<f64>> {
         self.map
             .coefficients(self.inner.local_polynomial(segment), false)
+    }
+
+    /// An affine map keeps where the speed is rough (a singular map can
+    /// only make it smoother, which costs a split and nothing else).
+    fn rough_points(&self, segment: usize) -> Vec<RoughPoint> {
+        self.inner.rough_points(segment)
     }
 
     fn cost(&self) -> f64 {
