@@ -125,6 +125,18 @@ impl Clock {
         Self { span, times }
     }
 
+    /// The clock of the part `[ua, ub]` of a polynomial segment's local
+    /// variable, whose own variable runs over [0, 1] on it.
+    pub fn of_part(curve: &dyn Curve, segment: usize, [ua, ub]: [f64; 2]) -> Self {
+        let breaks = curve.breaks();
+        let (a, b) = (breaks[segment], breaks[segment + 1]);
+        let at = |u: f64| if u >= 1.0 { b } else { a + u * (b - a) };
+        Self {
+            span: [at(ua), at(ub)],
+            times: None,
+        }
+    }
+
     /// Whether every dimension keeps the same time at each `u` (then the
     /// segment is one Bezier curve in `u`).
     pub fn shared(&self) -> bool {
@@ -200,11 +212,15 @@ impl Piece {
     /// Segment `segment` of `curve` on the part `[a, b]` of its local
     /// variable, rescaled to [0, 1].
     pub fn on(curve: &dyn Curve, segment: usize, [a, b]: [f64; 2]) -> Self {
-        let whole = Self::of(curve, segment);
         if a == 0.0 && b == 1.0 {
-            whole
-        } else {
-            whole.clip(a, b)
+            return Self::of(curve, segment);
+        }
+        match curve.bernstein_weights(segment) {
+            None => Self {
+                control: curve.bernstein_on(segment, [a, b]),
+                weights: None,
+            },
+            Some(_) => Self::of(curve, segment).clip(a, b),
         }
     }
 

@@ -120,42 +120,20 @@ impl Slopes {
             if b <= a || curve.degree() == 0 {
                 continue;
             }
-            let piece = Piece::of(curve, segment);
-            let clock = Clock::of(curve, segment);
-            for (d, stretches) in per_dim.iter_mut().enumerate() {
-                let at = |u: f64| clock.t(d, u);
-                let (q, tolerance) = piece.slope(d);
-                if !tolerance.is_finite() || q.iter().any(|x| !x.is_finite()) {
-                    return Err(Stop::NotFinite);
-                }
-                for leaf in roots::isolate(&q, tolerance, work)? {
-                    stretches.push(match leaf {
-                        Leaf::Flat => Stretch::Unknown {
-                            t0: a,
-                            t1: b,
-                            whole: true,
-                            segment,
-                        },
-                        Leaf::Sign { lo, hi, sign } => Stretch::Sign {
-                            t0: at(lo),
-                            t1: at(hi),
-                            sign,
-                        },
-                        Leaf::Root { lo, hi, before } => Stretch::Root {
-                            t0: at(lo),
-                            t1: at(hi),
-                            t: at(roots::refine(&q, lo, hi, before, work)?),
-                            before,
-                            segment,
-                        },
-                        Leaf::Unresolved { lo, hi } => Stretch::Unknown {
-                            t0: at(lo),
-                            t1: at(hi),
-                            whole: false,
-                            segment,
-                        },
-                    });
-                }
+            let cuts = curve.conditioning_cuts(segment);
+            if cuts.is_empty() {
+                let piece = Piece::of(curve, segment);
+                let clock = Clock::of(curve, segment);
+                isolate(&piece, &clock, segment, [a, b], work, &mut per_dim)?;
+                continue;
+            }
+            let ends: Vec<f64> = std::iter::once(0.0).chain(cuts).chain([1.0]).collect();
+            for part in ends.windows(2) {
+                work.charge(per_piece * per_piece * per_piece * dim as f64)?;
+                let piece = Piece::on(curve, segment, [part[0], part[1]]);
+                let clock = Clock::of_part(curve, segment, [part[0], part[1]]);
+                let span = [clock.t(0, 0.0), clock.t(0, 1.0)];
+                isolate(&piece, &clock, segment, span, work, &mut per_dim)?;
             }
         }
         Ok(Self { per_dim })
@@ -230,6 +208,54 @@ impl Slopes {
         }
         out
     }
+}
+
+/// The stretches of every coordinate's derivative on one piece (a segment
+/// or a part of one) spanning `[a, b]` in t, appended to `per_dim`.
+fn isolate(
+    piece: &Piece,
+    clock: &Clock,
+    segment: usize,
+    [a, b]: [f64; 2],
+    work: &mut Work,
+    per_dim: &mut [Vec<Stretch>],
+) -> Result<(), Stop> {
+    for (d, stretches) in per_dim.iter_mut().enumerate() {
+        let at = |u: f64| clock.t(d, u);
+        let (q, tolerance) = piece.slope(d);
+        if !tolerance.is_finite() || q.iter().any(|x| !x.is_finite()) {
+            return Err(Stop::NotFinite);
+        }
+        for leaf in roots::isolate(&q, tolerance, work)? {
+            stretches.push(match leaf {
+                Leaf::Flat => Stretch::Unknown {
+                    t0: a,
+                    t1: b,
+                    whole: true,
+                    segment,
+                },
+                Leaf::Sign { lo, hi, sign } => Stretch::Sign {
+                    t0: at(lo),
+                    t1: at(hi),
+                    sign,
+                },
+                Leaf::Root { lo, hi, before } => Stretch::Root {
+                    t0: at(lo),
+                    t1: at(hi),
+                    t: at(roots::refine(&q, lo, hi, before, work)?),
+                    before,
+                    segment,
+                },
+                Leaf::Unresolved { lo, hi } => Stretch::Unknown {
+                    t0: at(lo),
+                    t1: at(hi),
+                    whole: false,
+                    segment,
+                },
+            });
+        }
+    }
+    Ok(())
 }
 
 /// The sign changes of one coordinate's derivative along the stretches.

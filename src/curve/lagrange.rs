@@ -2,11 +2,16 @@
 //! "Polinomio interpolador de Lagrange"): `P(x) = sum_j y_j L_j(x)`,
 //! `L_j(x) = prod_{m != j} (x - x_m) / (x_j - x_m)`.
 //!
-//! Evaluated in the second (true) barycentric form (Berrut & Trefethen 2004)
-//! `P(x) = sum_j a_j y_j / sum_j a_j`, `a_j = w_j / (x - x_j)`,
-//! `w_j = 1 / prod_{m != j} (x_j - x_m)`, on nodes rescaled to [0, 1].
-//! Derivatives use `P^(k)(x) / k! = sum_j a_j P[x,..,x, x_j] / sum_j a_j`
-//! away from the nodes and the differentiation matrices at them.
+//! Evaluated in the first (modified) barycentric form `P(x) = l(x) sum_j
+//! a_j y_j`, `l(x) = prod_j (x - x_j)`, `a_j = w_j / (x - x_j)`, `w_j = 1 /
+//! prod_{m != j} (x_j - x_m)`, on nodes rescaled to [0, 1]: backward
+//! stable whatever the nodes (Higham, "The numerical stability of
+//! barycentric Lagrange interpolation", IMA J. Numer. Anal. 24, 2004),
+//! where the second form `sum_j a_j y_j / sum_j a_j` (Berrut & Trefethen
+//! 2004) loses digits beside a tiny gap between nodes (7 of them at t = 0,
+//! 1e-9, 1, 2). Derivatives use `P^(k)(x) / k! = sum_j a_j P[x,..,x, x_j]
+//! / sum_j a_j` away from the nodes and the differentiation matrices at
+//! them.
 //!
 //! Outside the nodes' interval the second form cancels catastrophically
 //! (`sum_j a_j` tends to `1 / prod (x - x_j)`), so there the polynomial is
@@ -20,6 +25,10 @@ use super::{Curve, Jet, MAX_DIM, Order, Point, Variable, poly};
 /// numerical hazard (Runge's phenomenon) and a spline is the right tool.
 pub const MAX_KEYS: usize = 64;
 
+/// From this many keys on, queries cut the polynomial at its keys
+/// ([`LagrangeCurve::conditioning_cuts`]).
+const CUT_FROM_KEYS: usize = 12;
+
 /// Distances (in the rescaled variable) below which a parameter is its node.
 const NODE_TOLERANCE: f64 = 1e-280;
 
@@ -30,7 +39,9 @@ pub struct LagrangeCurve {
     breaks: [f64; 2],
     /// Nodes rescaled to `u = (t - t0) / (tn - t0)`.
     nodes: Vec<f64>,
+    /// The barycentric weights divided by `weight_scale` (kept near 1).
     weights: Vec<f64>,
+    weight_scale: f64,
     values: Vec<Point>,
     dim: usize,
     /// Newton's form: shifted times `t_j - t_0` and, per dimension, the
@@ -60,9 +71,11 @@ impl LagrangeCurve {
             })
             .collect();
         // A common factor cancels in the barycentric quotient: keep them near 1.
-        let scale = super::largest_magnitude(&weights);
-        if scale > 0.0 && scale.is_finite() {
-            weights.iter_mut().for_each(|w| *w /= scale);
+        let mut weight_scale = super::largest_magnitude(&weights);
+        if weight_scale > 0.0 && weight_scale.is_finite() {
+            weights.iter_mut().for_each(|w| *w /= weight_scale);
+        } else {
+            weight_scale = 1.0;
         }
         let shifted: Vec<f64> = times.iter().map(|&t| t - t0).collect();
         let newton = (0..dim)
@@ -73,6 +86,7 @@ impl LagrangeCurve {
             breaks: [t0, tn],
             nodes,
             weights,
+            weight_scale,
             values: values.to_vec(),
             dim,
             shifted,
@@ -231,9 +245,20 @@ impl Curve for LagrangeCurve {
             a[j] = self.weights[j] / diff[j];
             denom += a[j];
         }
+        // The first form's factor l(u) times the weights' scale; the second
+        // form where that under- or overflows (dozens of nodes bunched
+        // within 1e-9 of each other).
+        let factor = diff[..n].iter().product::<f64>() * self.weight_scale;
+        let factor = if factor.is_normal() { factor } else { f64::NAN };
         let mut jet = Jet::default();
         for d in 0..self.dim {
-            let p = (0..n).map(|j| a[j] * self.values[j][d]).sum::<f64>() / denom;
+            let sum = (0..n).map(|j| a[j] * self.values[j][d]).sum::<f64>();
+            let first = sum * factor;
+            let p = if first.is_finite() {
+                first
+            } else {
+                sum / denom
+            };
             jet.value[d] = p;
             if order == Order::Value {
                 continue;
@@ -260,6 +285,22 @@ impl Curve for LagrangeCurve {
 
     fn bernstein(&self, _segment: usize) -> Vec<Vec<f64>> {
         self.bernstein_between(0.0, 1.0)
+    }
+
+    fn bernstein_on(&self, _segment: usize, [a, b]: [f64; 2]) -> Vec<Vec<f64>> {
+        self.bernstein_between(a, b)
+    }
+
+    /// From [`CUT_FROM_KEYS`] keys on, root finding cuts the polynomial at
+    /// its keys: over the whole domain its control values reach far beyond
+    /// its values (46 keys of sin(t/2): a box that missed a key, extrema
+    /// lost), while on the part between two keys they stay near them.
+    fn conditioning_cuts(&self, _segment: usize) -> Vec<f64> {
+        let n = self.nodes.len();
+        if n < CUT_FROM_KEYS {
+            return Vec::new();
+        }
+        self.nodes[1..n - 1].to_vec()
     }
 
     /// Expands the basis polynomials directly in the requested variable, so

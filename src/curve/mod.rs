@@ -230,6 +230,27 @@ pub trait Curve: Send + Sync {
             .collect()
     }
 
+    /// The control values of the segment on the part `[a, b]` of its local
+    /// variable, rescaled to [0, 1]. By default [`Curve::bernstein`]
+    /// clipped by de Casteljau; a curve that can compute them on the part
+    /// directly, more accurately, does (Lagrange).
+    fn bernstein_on(&self, segment: usize, [a, b]: [f64; 2]) -> Vec<Vec<f64>> {
+        self.bernstein(segment)
+            .iter()
+            .map(|row| bernstein::clip(row, a, b))
+            .collect()
+    }
+
+    /// Where in its local variable (interior, increasing) root finding on
+    /// the segment should cut it into parts ([`Curve::bernstein_on`]): a
+    /// high-degree polynomial's control values over the whole segment can
+    /// exceed its values by many orders, and the roots drown in their
+    /// rounding. None by default.
+    fn conditioning_cuts(&self, segment: usize) -> Vec<f64> {
+        let _ = segment;
+        Vec::new()
+    }
+
     /// The weights of the segment's control values when the curve is
     /// rational (NURBS: the piece is `sum w_k P_k B_k / sum w_k B_k`, with
     /// [`Curve::bernstein`] the `P_k`); `None` for a polynomial piece.
