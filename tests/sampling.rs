@@ -366,3 +366,59 @@ async fn every_method_passes_through_its_keys_in_every_dimension() {
         }
     }
 }
+
+/// At Unix times t's own grid is coarse (2.4e-7 s at 1.7e9): a step grid
+/// never writes a time twice (its last point rounding onto the end), and a
+/// grid by distance reports the distance at the t it returns (checked by
+/// `/v1/query` `length` up to that t), not the target t was rounded from.
+#[tokio::test]
+async fn unix_times_write_each_time_once_and_honest_distances() {
+    let s = start().await;
+    let t0 = 1.7e9;
+    for ulps in 1..40 {
+        let end = t0 + ulps as f64 * 3e-7 + 1e-7;
+        let keys = json!([{"t": t0, "value": 0}, {"t": end, "value": 1}]);
+        for step in [3e-7, 5e-7, 1.3e-6] {
+            let r = s
+                .sample(&json!({"method": "linear", "keyframes": keys, "samples": {"step": step}}))
+                .await;
+            let t = floats(&r["t"]);
+            assert!(
+                t.windows(2).all(|w| w[0] < w[1]),
+                "end {end:?} step {step}: {t:?}"
+            );
+            assert_eq!(*t.last().unwrap(), end);
+        }
+    }
+    let keys = json!([
+        {"t": t0, "value": [0, 0]}, {"t": t0 + 3.0, "value": [2, 3]},
+        {"t": t0 + 7.0, "value": [5, -1]}, {"t": t0 + 10.0, "value": [9, 2]}
+    ]);
+    let r = s
+        .sample(
+            &json!({"method": "cubic_spline", "keyframes": keys, "samples": {"count": 41},
+                        "parameterization": "arc_length", "include_arc_length": true}),
+        )
+        .await;
+    let (t, arc) = (floats(&r["t"]), floats(&r["arc_length"]));
+    let queries: Vec<Value> = t
+        .iter()
+        .map(|&tk| json!({"length": {"t": [t0, tk]}}))
+        .collect();
+    let q = s
+        .post(
+            "/v1/query",
+            &json!({"method": "cubic_spline", "keyframes": keys, "queries": queries}),
+        )
+        .await
+        .json();
+    let total = *arc.last().unwrap();
+    for (k, d) in arc.iter().enumerate() {
+        let want = q["answers"][k]["length"]["length"].as_f64().unwrap();
+        assert!(
+            (d - want).abs() <= 1e-12 * total,
+            "sample {k} at t = {}: {d} vs {want}",
+            t[k]
+        );
+    }
+}

@@ -240,3 +240,81 @@ async fn nearly_coincident_keys_stay_on_their_segment() {
         }
     }
 }
+
+/// Length, the point at a distance, the nearest point and a grid by
+/// distance hold from 1e-300 to 1e300: the same t and the lengths scaled
+/// (to 1e-12), where squared distances once underflowed to 0 (length 0 at
+/// 1e-170) or overflowed (a 422 beyond 1e154).
+#[tokio::test]
+async fn measuring_holds_at_every_scale() {
+    let s = start().await;
+    let request = |scale: f64| {
+        let p = |x: f64, y: f64| json!({"value": [x * scale, y * scale]});
+        json!({"method": "bezier", "keyframes": [p(0.0, 0.0), p(1.0, 1.0), p(3.0, 0.0), p(2.0, -2.0)],
+               "queries": [{"length": {}}, {"at_length": {"s": [0.7 * scale, 2.1 * scale]}},
+                           {"nearest": {"point": [1.5 * scale, 0.5 * scale]}}]})
+    };
+    let answers = |r: &Value| {
+        let a = &r["answers"];
+        let length = a[0]["length"]["length"].as_f64().unwrap();
+        let at = floats(&a[1]["at_length"]["t"]);
+        let near = a[2]["nearest"]["t"].as_f64().unwrap();
+        let distance = a[2]["nearest"]["distance"].as_f64().unwrap();
+        (length, at, near, distance)
+    };
+    let unit = answers(&s.post("/v1/query", &request(1.0)).await.json());
+    assert!(unit.0 > 3.0 && unit.3 > 0.0, "{unit:?}");
+    let close = |a: f64, b: f64| (a - b).abs() <= 1e-12 * b.abs();
+    for k in [-300, -250, -170, -100, 100, 160, 250, 300] {
+        let scale = 10f64.powi(k);
+        let r = s.post("/v1/query", &request(scale)).await;
+        assert_eq!(r.status, 200, "1e{k}: {}", r.text);
+        let (length, at, near, distance) = answers(&r.json());
+        assert!(close(length / scale, unit.0), "1e{k}: length {length}");
+        assert!(
+            at.iter().zip(&unit.1).all(|(a, b)| close(*a, *b)),
+            "1e{k}: at_length {at:?}"
+        );
+        assert!(close(near, unit.2), "1e{k}: nearest t {near} vs {}", unit.2);
+        assert!(
+            close(distance / scale, unit.3),
+            "1e{k}: distance {distance}"
+        );
+        let mut grid = request(scale);
+        grid.as_object_mut().unwrap().remove("queries");
+        grid["samples"] = json!({"count": 5});
+        grid["parameterization"] = json!("arc_length");
+        grid["include_arc_length"] = json!(true);
+        let g = s.sample(&grid).await;
+        let arc = floats(&g["arc_length"]);
+        for (i, d) in arc.iter().enumerate() {
+            assert!(
+                close(d / scale, unit.0 * i as f64 / 4.0),
+                "1e{k}: arc_length {arc:?}"
+            );
+        }
+    }
+}
+
+/// An exactly symmetric Bezier has two nearest points to a point on its
+/// axis; their distances come out a few ulps apart, and the documented tie
+/// rule takes the smaller t.
+#[tokio::test]
+async fn a_symmetric_tie_takes_the_smaller_t() {
+    let s = start().await;
+    let keys = json!([{"value": [0, 0]}, {"value": [3, 3]}, {"value": [-1, 3]}, {"value": [2, 0]}]);
+    let r = s
+        .post("/v1/query", &json!({"method": "bezier", "keyframes": keys, "queries": [{"nearest": {"point": [1, 0.5]}}]}))
+        .await
+        .json();
+    let t = r["answers"][0]["nearest"]["t"].as_f64().unwrap();
+    let d = r["answers"][0]["nearest"]["distance"].as_f64().unwrap();
+    assert!(t < 0.5, "t = {t}");
+    // The mirror point (x -> 2 - x about x = 1) at 1 - t is as near.
+    let m = s
+        .sample(&json!({"method": "bezier", "keyframes": keys, "samples": {"t": [1.0 - t]}}))
+        .await;
+    let p = floats(&m["values"][0]);
+    let mirror = ((p[0] - 1.0).powi(2) + (p[1] - 0.5).powi(2)).sqrt();
+    assert!((mirror - d).abs() <= 1e-14, "{mirror} vs {d}");
+}

@@ -69,16 +69,16 @@ async fn parabola_length_matches_its_closed_form() {
         );
         assert!((p[1] - p[0] * p[0]).abs() < 1e-12);
     }
-    // Large coordinates are measured while their squares fit in f64; beyond, a 422.
+    // Large coordinates are measured also where their squares leave f64
+    // (speeds are scaled first, as hypot does).
     let big = |x: f64| {
         json!({"method": "linear", "keyframes": [{"t": 0, "value": [0, 0]}, {"t": 1, "value": [3.0 * x, 4.0 * x]}],
                               "samples": {"count": 2}, "include_arc_length": true})
     };
-    let r = s.sample(&big(1e150)).await;
-    assert!((r["length"].as_f64().unwrap() - 5e150).abs() <= 1e-12 * 5e150);
-    s.post("/v1/sample", &big(1e160))
-        .await
-        .assert_problem(422, Some("/keyframes"));
+    for x in [1e150, 1e160, 1e300] {
+        let r = s.sample(&big(x)).await;
+        assert!((r["length"].as_f64().unwrap() - 5.0 * x).abs() <= 1e-12 * 5.0 * x, "{x}");
+    }
     // Extended samples integrate the end pieces: signed distance from the start.
     let line = json!({"method": "linear", "keyframes": [{"t": 0, "value": [0, 0]}, {"t": 1, "value": [3, 4]}],
                       "samples": {"t": [-1, 0.5, 2]}, "extrapolate": "extend", "include_arc_length": true});

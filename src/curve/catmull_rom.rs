@@ -22,7 +22,7 @@
 //! 0/0.
 
 use super::hermite::hermite_cubic;
-use super::{MAX_DIM, PiecewisePolynomial, Point};
+use super::{MAX_DIM, PiecewisePolynomial, Point, norm};
 
 /// How the open ends get their outer neighbours.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -51,23 +51,13 @@ pub struct CatmullRomOptions {
 /// window is degenerate (three.js's 1e-4, taken relative to the data).
 const MIN_RELATIVE_SPACING: f64 = 1e-4;
 
-/// The Euclidean distance, without overflow or underflow of the squares: the
-/// plain sum where it is a normal number well inside f64, else the sum of
-/// squares of the components divided by the largest (as `hypot` does).
+/// The Euclidean distance, without overflow or underflow ([`norm`]).
 fn distance(a: &Point, b: &Point, dim: usize) -> f64 {
-    let plain = (0..dim).map(|d| (a[d] - b[d]).powi(2)).sum::<f64>();
-    if plain.is_finite() && plain >= f64::MIN_POSITIVE / f64::EPSILON {
-        return plain.sqrt();
+    let mut difference = [0.0; MAX_DIM];
+    for d in 0..dim {
+        difference[d] = a[d] - b[d];
     }
-    let largest = (0..dim).map(|d| (a[d] - b[d]).abs()).fold(0.0, f64::max);
-    if largest == 0.0 || !largest.is_finite() {
-        return largest;
-    }
-    largest
-        * (0..dim)
-            .map(|d| ((a[d] - b[d]) / largest).powi(2))
-            .sum::<f64>()
-            .sqrt()
+    norm(&difference[..dim])
 }
 
 /// The knot spacings of segment `[Q1, Q2]` and its neighbours, `(dt0, dt1, dt2)`,

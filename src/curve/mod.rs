@@ -287,9 +287,30 @@ pub trait Curve: Send + Sync {
 
 /// The Euclidean length of `v`, its squares summed in order (the one sum
 /// that speeds use, so that a speed is the same number however it was
-/// evaluated).
+/// evaluated). Where that sum over- or underflows (components beyond 1e154
+/// or below 1e-146), the components are divided by the largest first, as
+/// `hypot` does, so lengths hold from 1e-300 to 1e300.
 pub fn norm(v: &[f64]) -> f64 {
-    v.iter().map(|x| x * x).sum::<f64>().sqrt()
+    let plain = v.iter().map(|x| x * x).sum::<f64>();
+    if squares_are_exact(plain) {
+        return plain.sqrt();
+    }
+    let largest = largest_magnitude(v);
+    if largest == 0.0 || !largest.is_finite() {
+        return largest;
+    }
+    largest
+        * v.iter()
+            .map(|x| (x / largest) * (x / largest))
+            .sum::<f64>()
+            .sqrt()
+}
+
+/// Whether a sum of squares is finite and far enough above the subnormals
+/// that its square root is the length to the last bit or so ([`norm`]).
+#[inline(always)]
+pub fn squares_are_exact(sum: f64) -> bool {
+    sum.is_finite() && sum >= f64::MIN_POSITIVE / f64::EPSILON
 }
 
 /// The largest `|x|` of `xs` (0 for none): a series' or a polygon's

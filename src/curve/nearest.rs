@@ -53,6 +53,15 @@ fn distance(a: &Point, b: &Point, dim: usize) -> f64 {
         .sqrt()
 }
 
+/// The power of two at or below `x` (1 for 0 or a value beyond f64's
+/// normal range), by which a scale divides exactly.
+fn power_of_two_near(x: f64) -> f64 {
+    if !x.is_normal() {
+        return 1.0;
+    }
+    f64::from_bits(x.to_bits() & 0x7ff0_0000_0000_0000)
+}
+
 /// The distance from `p` to the bounding box of a piece's control points.
 fn box_distance(piece: &Piece, p: &Point) -> f64 {
     let mut gap = [0.0; super::MAX_DIM];
@@ -65,6 +74,10 @@ fn box_distance(piece: &Piece, p: &Point) -> f64 {
 /// The control values of `g` on a piece, and the rounding they carry: each
 /// factor's differences are off by about an ulp of the coordinates' size
 /// times the degree, its offsets from p by an ulp of both sizes.
+///
+/// Coordinates and `p` are first divided by a power of two near their size
+/// (exactly, so that the signs are those of the unscaled `g`): `g` is of
+/// their size squared, which leaves f64 below 1e-154 and above 1e154.
 fn gradient(piece: &Piece, p: &Point) -> (Vec<f64>, f64) {
     let dim = piece.control.len();
     let n = piece.points() as f64;
@@ -75,6 +88,18 @@ fn gradient(piece: &Piece, p: &Point) -> (Vec<f64>, f64) {
         .map(|r| largest_magnitude(r))
         .fold(0.0, f64::max);
     let far = (0..dim).fold(0.0f64, |m, d| m.max(p[d].abs()));
+    let inv = 1.0 / power_of_two_near(size.max(far));
+    let (size, far) = (size * inv, far * inv);
+    let p: Point = std::array::from_fn(|d| p[d] * inv);
+    let scaled = Piece {
+        control: piece
+            .control
+            .iter()
+            .map(|r| r.iter().map(|x| x * inv).collect())
+            .collect(),
+        weights: piece.weights.clone(),
+    };
+    let piece = &scaled;
     let mut g: Vec<f64> = Vec::new();
     let mut noise = 0.0;
     let mut add = |term: Vec<f64>| {
@@ -200,6 +225,11 @@ impl Ord for Pending {
     }
 }
 
+/// Distances this close (relative) are a tie: the two points' distances
+/// differ by the rounding of their evaluation, not by the curve (an exactly
+/// symmetric curve's two nearest points come out a few ulps apart).
+const TIE: f64 = 8.0 * f64::EPSILON;
+
 /// The best point so far; ties go to the smaller t.
 struct Best {
     dim: usize,
@@ -221,7 +251,10 @@ impl Best {
         let distance = distance(&value, &self.p, self.dim);
         let better = match self.found {
             None => true,
-            Some(b) => distance < b.distance || (distance == b.distance && t < b.t),
+            Some(b) => {
+                let tie = (distance - b.distance).abs() <= TIE * b.distance;
+                if tie { t < b.t } else { distance < b.distance }
+            }
         };
         if better {
             self.found = Some(Nearest { t, value, distance });
@@ -266,7 +299,9 @@ pub fn nearest(curve: &dyn Curve, p: &Point, work: &mut Work) -> Result<Nearest,
     // halving, and two evaluations of the curve.
     let per_piece = 8.0 * rows * n * n + 2.0 * curve.cost();
     while let Some(next) = search.queue.pop() {
-        if next.bound >= search.best.distance() {
+        // A part whose box is within a tie of the best may hold a tie at a
+        // smaller t.
+        if next.bound > search.best.distance() * (1.0 + TIE) {
             break;
         }
         search.work.charge(per_piece)?;
@@ -297,7 +332,7 @@ impl Search<'_> {
     /// a point nearer than the best so far.
     fn push(&mut self, piece: &Piece, segment: usize, part: [f64; 2]) {
         let bound = box_distance(piece, &self.best.p);
-        if bound < self.best.distance() {
+        if bound <= self.best.distance() * (1.0 + TIE) {
             self.queue.push(Pending {
                 bound,
                 segment,

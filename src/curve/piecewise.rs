@@ -110,7 +110,16 @@ impl PiecewisePolynomial {
                 let dp = piece_jet(c, u, inv_h, Order::First).1;
                 sum += dp * dp;
             }
-            *speed = f64::sqrt(sum);
+            *speed = if super::squares_are_exact(sum) {
+                f64::sqrt(sum)
+            } else {
+                // At rest, or at a scale whose squares leave f64: norm's scaling.
+                let mut velocity = [0.0; super::MAX_DIM];
+                for (v, c) in velocity.iter_mut().zip(coef.chunks_exact(n)) {
+                    *v = piece_jet(c, u, inv_h, Order::First).1;
+                }
+                super::norm(&velocity[..self.dim])
+            };
         }
     }
 

@@ -378,6 +378,19 @@ impl Grid {
         grid
     }
 
+    /// The grid as times from `origin`: an appended end whose time the
+    /// last regular point's rounds to (far from t = 0, where t's grid is
+    /// coarser than the spacing's remainder) replaces that point instead,
+    /// so no time is written twice.
+    pub fn from_origin(mut self, origin: f64) -> Self {
+        if let (Some(end), Some(k)) = (self.append, self.len.checked_sub(1))
+            && origin + self.regular_point(k) == origin + end
+        {
+            (self.snap, self.append) = (Some(end), None);
+        }
+        self
+    }
+
     fn regular_point(&self, k: usize) -> f64 {
         match self.spacing {
             Spacing::Count { n, span } => count_point(n, span, k),

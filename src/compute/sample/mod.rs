@@ -137,7 +137,7 @@ fn check_given_times(spec: &Samples, by_distance: bool, eased: bool) -> Result<(
 /// has the same size (but for a step, a distance known with the length).
 fn checked_count(spec: &Samples, curve: &dyn Curve, limits: &Limits) -> Result<usize, Error> {
     let [a, b] = curve.domain();
-    let count = grid(spec, b - a, None, limits)?.0.len();
+    let count = grid(spec, b - a, None, a, limits)?.0.len();
     affordable(count, curve)?;
     Ok(count)
 }
@@ -237,7 +237,9 @@ impl SamplePlan {
             .as_ref()
             .map(|t| t.length())
             .filter(|&l| by_distance && l > 0.0);
-        let (offsets, span, pointer) = grid(&spec, b - a, length, limits)?;
+        // Times are offsets from a; distances from 0.
+        let origin = if length.is_some() { 0.0 } else { a };
+        let (offsets, span, pointer) = grid(&spec, b - a, length, origin, limits)?;
         affordable(offsets.len(), curve.as_ref())?;
         let fps_mode = spec.fps.is_some() || spec.duration.is_some();
         // A grid in distance is shown over the duration (fps) or the domain.
@@ -433,6 +435,15 @@ impl SamplePlan {
         self.evaluate(start, ts, distances, self.order, cursors, deadline)
     }
 
+    /// Whether t itself is too coarse to hold a distance's parameter: far
+    /// from t = 0 (Unix times) its ulp exceeds 1e-13 of the domain, and the
+    /// solved-for t's distance differs from the target by far more than
+    /// the inverse's own 1e-15 of the length (1.9e-7 of it at 1.7e9 s).
+    fn coarse_times(&self) -> bool {
+        let [a, b] = self.domain;
+        f64::EPSILON * a.abs().max(b.abs()) > 1e-13 * (b - a)
+    }
+
     /// The parameters `t` of samples `range` and, with arc length, their
     /// distances from the start (in order; keep `cursors` across chunks).
     pub fn parameters(
@@ -454,6 +465,13 @@ impl SamplePlan {
                     return Err(self.timed_out());
                 }
                 table.parameters_at(self.curve.as_ref(), block, &mut cursors.inverse, &mut ts);
+            }
+            if self.coarse_times() {
+                // Report the distance at the t returned, not the target it
+                // was rounded away from.
+                for (d, &t) in distances.iter_mut().zip(&ts) {
+                    *d = table.distance_at(self.curve.as_ref(), t, &mut cursors.distance);
+                }
             }
             return self.finite_distances(ts, distances);
         }
@@ -614,6 +632,7 @@ fn grid(
     spec: &Samples,
     time_span: f64,
     length: Option<f64>,
+    origin: f64,
     limits: &Limits,
 ) -> Result<Planned, Error> {
     let fps_mode = spec.fps.is_some() || spec.duration.is_some();
@@ -635,10 +654,10 @@ fn grid(
         return given_grid(ts, span, max);
     }
     if let Some(h) = spec.step {
-        return step_grid(h, span, max);
+        return step_grid(h, span, max, origin);
     }
     if fps_mode {
-        return fps_grid(spec, time_span, length, max);
+        return fps_grid(spec, time_span, length, max, origin);
     }
     let count = spec.count.unwrap_or(DEFAULT_COUNT);
     if count < 2 {
@@ -684,7 +703,7 @@ fn given_grid(ts: &[f64], span: f64, max: usize) -> Result<Planned, Error> {
 }
 
 /// `samples.step`: every `h` over `span`, the end included.
-fn step_grid(h: f64, span: f64, max: usize) -> Result<Planned, Error> {
+fn step_grid(h: f64, span: f64, max: usize, origin: f64) -> Result<Planned, Error> {
     if h <= 0.0 {
         return Err(Error::unprocessable(
             "/samples/step",
@@ -692,7 +711,7 @@ fn step_grid(h: f64, span: f64, max: usize) -> Result<Planned, Error> {
         ));
     }
     let len = within_limit(sampling::regular_grid_len(span, h), max, "/samples/step")?;
-    let grid = Grid::step(len, h, Some(span));
+    let grid = Grid::step(len, h, Some(span)).from_origin(origin);
     within_limit(grid.len() as f64, max, "/samples/step")?;
     Ok((
         Offsets::Grid(grid),
@@ -708,6 +727,7 @@ fn fps_grid(
     time_span: f64,
     length: Option<f64>,
     max: usize,
+    origin: f64,
 ) -> Result<Planned, Error> {
     let fps = spec.fps.unwrap_or(DEFAULT_FPS);
     if fps <= 0.0 {
@@ -731,7 +751,7 @@ fn fps_grid(
         None => (duration, 1.0),
     };
     let end = spec.duration.is_none().then_some(span);
-    let grid = Grid::rate(len, fps, per_second, end);
+    let grid = Grid::rate(len, fps, per_second, end).from_origin(origin);
     within_limit(grid.len() as f64, max, "/samples/fps")?;
     Ok((
         Offsets::Grid(grid),
