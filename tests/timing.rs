@@ -77,7 +77,10 @@ async fn parabola_length_matches_its_closed_form() {
     };
     for x in [1e150, 1e160, 1e300] {
         let r = s.sample(&big(x)).await;
-        assert!((r["length"].as_f64().unwrap() - 5.0 * x).abs() <= 1e-12 * 5.0 * x, "{x}");
+        assert!(
+            (r["length"].as_f64().unwrap() - 5.0 * x).abs() <= 1e-12 * 5.0 * x,
+            "{x}"
+        );
     }
     // Extended samples integrate the end pieces: signed distance from the start.
     let line = json!({"method": "linear", "keyframes": [{"t": 0, "value": [0, 0]}, {"t": 1, "value": [3, 4]}],
