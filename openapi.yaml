@@ -30,6 +30,10 @@ info:
       degrees, kilometres or at 1e-150 keep their shape), and a short segment
       stays on its keys where three.js gives it a spacing of 1 and throws it
       off them. Where no guard fires the curve is three.js's.
+    - /v1/coefficients reports per segment how many digits evaluating its
+      coefficients loses (`digits_lost`), and a `warnings` entry when some
+      lose more than half of f64's: global coefficients are exact to the
+      last bit far from t = 0 and still useless there.
     - Request time limit and load shedding answer 503 with `Retry-After: 1`.
     - Problem `type`s are `tag:inbetween,2026:problem/<slug>` URIs; the slugs are
       listed in the Problem schema.
@@ -625,12 +629,33 @@ components:
           enum: [descending, control_points]
         continuity:
           $ref: "#/components/schemas/Continuity"
+        warnings:
+          type: array
+          description: "Present when some segment's coefficients lose more than 8 of f64's 16 digits in the variable asked for (code ill_conditioned_variable: far from t = 0 in global, say); the detail names the variable to ask for instead. Local and Bernstein answers of interpolating curves carry none."
+          items:
+            type: object
+            required: [code, detail, segments]
+            properties:
+              code:
+                type: string
+                enum: [ill_conditioned_variable]
+              detail:
+                type: string
+              segments:
+                type: array
+                items:
+                  type: integer
         segments:
           type: array
           items:
             type: object
-            required: [interval, degree, coefficients]
+            required: [interval, degree, coefficients, digits_lost]
             properties:
+              digits_lost:
+                type: number
+                minimum: 0
+                description: "Decimal digits that evaluating this segment's coefficients in f64 can lose anywhere on it, relative to the curve's largest value: log10(max over dimensions of sum_k |c_k| |x|^k at the segment's farther end in the variable, over the dimension's largest value), or with basis bernstein of the largest |P_k|; at least 0, to one decimal. Horner's error is then within 2 n eps 10^digits_lost of the curve's size."
+
               interval:
                 type: array
                 items:

@@ -265,7 +265,7 @@ async fn step_holds() {
         .await;
     assert_eq!(
         c["segments"],
-        json!([{"interval": [5.0, 5.0], "degree": 0, "coefficients": [[7.0]]}])
+        json!([{"interval": [5.0, 5.0], "degree": 0, "coefficients": [[7.0]], "digits_lost": 0.0}])
     );
 }
 

@@ -65,6 +65,20 @@ pub struct SegmentOut {
     /// `(times[d][j], coefficients[d][j])`.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub times: Option<Vec<Vec<f64>>>,
+    /// Decimal digits that evaluating these coefficients in f64 anywhere on
+    /// the segment can lose, relative to the curve's size: `log10` of the
+    /// largest `sum_k |c_k| |x|^k` (control points: the largest `|P_k|`)
+    /// over the curve's largest value, at least 0, to one decimal.
+    pub digits_lost: f64,
+}
+
+/// Something an answer should be read with.
+#[derive(Debug, Clone, Serialize)]
+pub struct Warning {
+    pub code: &'static str,
+    pub detail: String,
+    /// The segments it concerns.
+    pub segments: Vec<usize>,
 }
 
 /// Body of a `/v1/coefficients` answer.
@@ -78,6 +92,11 @@ pub struct CoefficientsResponse {
     /// `composite_bezier`: how the pieces meet at each interior key.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub continuity: Option<Vec<&'static str>>,
+    /// Segments whose coefficients lose more than half of f64's digits in
+    /// this variable (`ill_conditioned_variable`), with the variable to ask
+    /// for instead.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub warnings: Vec<Warning>,
 }
 
 /// One camera frame, ready for three.js `camera.position` / `camera.quaternion`.

@@ -2,9 +2,9 @@
 //! Bernstein basis, as `/v1/sample` draws the curve by default.
 
 use super::build;
-use crate::api::{Basis, CoefficientsRequest, SegmentOut};
+use crate::api::{Basis, CoefficientsRequest, SegmentOut, Warning};
 use crate::curve::sampling::Extrapolate;
-use crate::curve::{SegmentForm, Variable};
+use crate::curve::{Curve, Order, SegmentForm, Variable};
 use crate::error::Error;
 use crate::limits::Limits;
 use crate::method::Built;
@@ -18,6 +18,84 @@ pub struct Coefficients {
     pub bernstein: bool,
     pub segments: Vec<SegmentOut>,
     pub continuity: Option<Vec<&'static str>>,
+    pub warnings: Vec<Warning>,
+}
+
+/// Digits beyond which a segment's coefficients are reported as
+/// ill-conditioned in their variable: half of f64's sixteen.
+const DIGITS_WARNED: f64 = 8.0;
+
+/// The curve's largest value per dimension, at the ends of its segments:
+/// the size digits are lost against.
+fn value_scale(curve: &dyn Curve) -> Vec<f64> {
+    let breaks = curve.breaks();
+    let mut scale = vec![0.0f64; curve.dimension()];
+    for (i, &t) in breaks.iter().enumerate() {
+        let segment = i.min(curve.segment_count() - 1);
+        let v = curve.evaluate(segment, t, Order::Value).value;
+        for (s, v) in scale.iter_mut().zip(v) {
+            *s = s.max(v.abs());
+        }
+    }
+    scale
+}
+
+/// [`SegmentOut::digits_lost`] of one segment's coefficients (lowest power
+/// first, or control values) over `[t0, t1]` in `variable`.
+fn digits_lost(
+    coefficients: &[Vec<f64>],
+    bernstein: bool,
+    variable: Variable,
+    [t0, t1]: [f64; 2],
+    scale: &[f64],
+) -> f64 {
+    let reach = match variable {
+        Variable::Local => 1.0,
+        Variable::Shifted => t1 - t0,
+        Variable::Global => t0.abs().max(t1.abs()),
+    };
+    let worst = coefficients
+        .iter()
+        .zip(scale)
+        .filter(|(_, s)| **s > 0.0)
+        .map(|(c, &s)| {
+            let terms = if bernstein {
+                c.iter().fold(0.0f64, |m, x| m.max(x.abs()))
+            } else {
+                c.iter().rev().fold(0.0f64, |sum, x| sum * reach + x.abs())
+            };
+            terms / s
+        })
+        .fold(1.0f64, f64::max);
+    (worst.log10() * 10.0).round() / 10.0
+}
+
+/// The warning for the segments that lose more than [`DIGITS_WARNED`].
+fn ill_conditioned(segments: &[SegmentOut], variable: Variable) -> Vec<Warning> {
+    let lossy: Vec<usize> = (0..segments.len())
+        .filter(|&i| segments[i].digits_lost > DIGITS_WARNED)
+        .collect();
+    let Some(&worst) = lossy
+        .iter()
+        .max_by(|&&a, &&b| segments[a].digits_lost.total_cmp(&segments[b].digits_lost))
+    else {
+        return Vec::new();
+    };
+    let (name, instead) = match variable {
+        Variable::Global => ("t", "\"shifted\" (t - t0 of each segment) or \"local\""),
+        Variable::Shifted => ("t - t0", "\"local\""),
+        Variable::Local => ("u", "the bernstein basis"),
+    };
+    vec![Warning {
+        code: "ill_conditioned_variable",
+        detail: format!(
+            "evaluating {} of {} segments in {name} loses more than {DIGITS_WARNED} of f64's 16 digits (segment {worst} the most: {} digits); ask for variable {instead}",
+            lossy.len(),
+            segments.len(),
+            segments[worst].digits_lost
+        ),
+        segments: lossy,
+    }]
 }
 
 /// Serves `/v1/coefficients`.
@@ -44,6 +122,7 @@ pub fn coefficients(req: CoefficientsRequest, limits: &Limits) -> Result<Coeffic
     }
     let variable = req.variable;
     let breaks = curve.breaks();
+    let scale = value_scale(curve.as_ref());
     let mut segments = Vec::with_capacity(curve.segment_count());
     for i in 0..curve.segment_count() {
         let mut times = None;
@@ -81,14 +160,17 @@ pub fn coefficients(req: CoefficientsRequest, limits: &Limits) -> Result<Coeffic
                 ),
             ));
         }
+        let interval = [breaks[i], breaks[i + 1]];
+        let digits_lost = digits_lost(&coefficients, bernstein, variable, interval, &scale);
         if !bernstein {
             coefficients.iter_mut().for_each(|c| c.reverse());
         }
         segments.push(SegmentOut {
-            interval: [breaks[i], breaks[i + 1]],
+            interval,
             degree: curve.segment_degree(i),
             coefficients,
             times,
+            digits_lost,
         });
     }
     Ok(Coefficients {
@@ -96,6 +178,7 @@ pub fn coefficients(req: CoefficientsRequest, limits: &Limits) -> Result<Coeffic
         dimension: curve.dimension(),
         variable,
         bernstein,
+        warnings: ill_conditioned(&segments, variable),
         segments,
         continuity,
     })

@@ -424,6 +424,7 @@ pub async fn coefficients(
             bernstein,
             segments,
             continuity,
+            warnings,
         } = compute::coefficients(req, &limits)?;
         let response = CoefficientsResponse {
             method,
@@ -436,6 +437,7 @@ pub async fn coefficients(
             },
             segments,
             continuity,
+            warnings,
         };
         let bytes = json_bytes(&response, 256 + response.segments.len() * 128)?;
         Ok(written_whole("application/json", bytes))

@@ -333,7 +333,16 @@ export interface components {
             /** @enum {string} */
             order: "descending" | "control_points";
             continuity?: components["schemas"]["Continuity"];
+            /** @description Present when some segment's coefficients lose more than 8 of f64's 16 digits in the variable asked for (code ill_conditioned_variable: far from t = 0 in global, say); the detail names the variable to ask for instead. Local and Bernstein answers of interpolating curves carry none. */
+            warnings?: {
+                /** @enum {string} */
+                code: "ill_conditioned_variable";
+                detail: string;
+                segments: number[];
+            }[];
             segments: {
+                /** @description Decimal digits that evaluating this segment's coefficients in f64 can lose anywhere on it, relative to the curve's largest value: log10(max over dimensions of sum_k |c_k| |x|^k at the segment's farther end in the variable, over the dimension's largest value), or with basis bernstein of the largest |P_k|; at least 0, to one decimal. Horner's error is then within 2 n eps 10^digits_lost of the curve's size. */
+                digits_lost: number;
                 interval: number[];
                 /** @description The segment's degree (step 0, linear 1, quadratic_spline 2, hermite and the cubic methods 3, lagrange and bezier keys - 1, bspline its degree, one bspline segment per non-empty knot span; animation_curve 0 for constant, 1 for linear and 3 for bezier segments). */
                 degree: number;
