@@ -388,9 +388,12 @@ paths:
         squad of the keys' along the shorter arc, evaluated at each frame's t
         (held past the last key); or by a rig: `follow` looks along the path
         with a rotation-minimizing frame (double reflection, Wang et al. 2008)
-        seeded by `up`, optionally `look_ahead` in t, banked into turns by
-        `bank` (share of atan(lateral acceleration / gravity), the
-        acceleration in the curve's own t, at most `max_bank`), reporting
+        seeded by `up`, optionally aimed `look_ahead` seconds ahead on the
+        frames' clock (held at the end, wrapped on a closed path; before
+        this release it was in the curve's t), banked into turns by `bank`
+        (share of atan(lateral acceleration / gravity), the acceleration of
+        the motion as shown, after parameterization and easing, at most
+        `max_bank`), reporting
         `twist_at_seam` on a closed path and spreading it with `close_twist`;
         where the path is at rest (an eased start or end, a zero tangent, a
         held key) `follow` looks along the limit of the tangent (where only
@@ -631,7 +634,7 @@ components:
           $ref: "#/components/schemas/Continuity"
         warnings:
           type: array
-          description: "Present when some segment's coefficients lose more than 8 of f64's 16 digits in the variable asked for (code ill_conditioned_variable: far from t = 0 in global, say); the detail names the variable to ask for instead. Local and Bernstein answers of interpolating curves carry none."
+          description: "Present when some segment's coefficients lose more than 8 of f64's 16 digits in the variable asked for (code ill_conditioned_variable: far from t = 0 in global, say); the detail names the variable (or basis) to ask for instead. Local answers carry one only where the coefficients themselves near f64's limits; Bernstein answers never (no form does better)."
           items:
             type: object
             required: [code, detail, segments]
@@ -1028,7 +1031,7 @@ components:
       properties:
         bank:
           type: number
-          description: "`follow`: roll into turns by this share (0 to 1, default 0) of a\ncoordinated turn's bank, `atan(lateral acceleration / gravity)`."
+          description: "`follow`: roll into turns by this share (0 to 1, default 0) of a\ncoordinated turn's bank, `atan(lateral acceleration / gravity)`, the\nacceleration of the motion as shown (after parameterization and easing)."
           maximum: 1
           minimum: 0
         close_twist:
@@ -1062,7 +1065,7 @@ components:
           minItems: 1
         look_ahead:
           type: number
-          description: "`follow`: aim at the path's point this far ahead in t (clamped at the\nend) instead of along the tangent (default 0)."
+          description: "`follow`: aim at where the camera is this many seconds after the\nframe is shown (held at the end, wrapped on a closed path) instead\nof along the tangent (default 0)."
           minimum: 0
         max_bank:
           type: number
@@ -1302,7 +1305,7 @@ components:
       properties:
         bank:
           type: number
-          description: "`follow`: roll into turns by this share (0 to 1, default 0) of a\ncoordinated turn's bank, `atan(lateral acceleration / gravity)`."
+          description: "`follow`: roll into turns by this share (0 to 1, default 0) of a\ncoordinated turn's bank, `atan(lateral acceleration / gravity)`, the\nacceleration of the motion as shown (after parameterization and easing)."
           maximum: 1
           minimum: 0
         close_twist:
@@ -1336,7 +1339,7 @@ components:
           minItems: 1
         look_ahead:
           type: number
-          description: "`follow`: aim at the path's point this far ahead in t (clamped at the\nend) instead of along the tangent (default 0)."
+          description: "`follow`: aim at where the camera is this many seconds after the\nframe is shown (held at the end, wrapped on a closed path) instead\nof along the tangent (default 0)."
           minimum: 0
         max_bank:
           type: number
@@ -1567,7 +1570,7 @@ components:
       properties:
         bank:
           type: number
-          description: "`follow`: roll into turns by this share (0 to 1, default 0) of a\ncoordinated turn's bank, `atan(lateral acceleration / gravity)`."
+          description: "`follow`: roll into turns by this share (0 to 1, default 0) of a\ncoordinated turn's bank, `atan(lateral acceleration / gravity)`, the\nacceleration of the motion as shown (after parameterization and easing)."
           maximum: 1
           minimum: 0
         close_twist:
@@ -1601,7 +1604,7 @@ components:
           minItems: 1
         look_ahead:
           type: number
-          description: "`follow`: aim at the path's point this far ahead in t (clamped at the\nend) instead of along the tangent (default 0)."
+          description: "`follow`: aim at where the camera is this many seconds after the\nframe is shown (held at the end, wrapped on a closed path) instead\nof along the tangent (default 0)."
           minimum: 0
         max_bank:
           type: number
@@ -1839,7 +1842,7 @@ components:
       properties:
         bank:
           type: number
-          description: "`follow`: roll into turns by this share (0 to 1, default 0) of a\ncoordinated turn's bank, `atan(lateral acceleration / gravity)`."
+          description: "`follow`: roll into turns by this share (0 to 1, default 0) of a\ncoordinated turn's bank, `atan(lateral acceleration / gravity)`, the\nacceleration of the motion as shown (after parameterization and easing)."
           maximum: 1
           minimum: 0
         close_twist:
@@ -1873,7 +1876,7 @@ components:
           minItems: 1
         look_ahead:
           type: number
-          description: "`follow`: aim at the path's point this far ahead in t (clamped at the\nend) instead of along the tangent (default 0)."
+          description: "`follow`: aim at where the camera is this many seconds after the\nframe is shown (held at the end, wrapped on a closed path) instead\nof along the tangent (default 0)."
           minimum: 0
         max_bank:
           type: number
@@ -2131,7 +2134,7 @@ components:
       properties:
         bank:
           type: number
-          description: "`follow`: roll into turns by this share (0 to 1, default 0) of a\ncoordinated turn's bank, `atan(lateral acceleration / gravity)`."
+          description: "`follow`: roll into turns by this share (0 to 1, default 0) of a\ncoordinated turn's bank, `atan(lateral acceleration / gravity)`, the\nacceleration of the motion as shown (after parameterization and easing)."
           maximum: 1
           minimum: 0
         close_twist:
@@ -2165,7 +2168,7 @@ components:
           minItems: 1
         look_ahead:
           type: number
-          description: "`follow`: aim at the path's point this far ahead in t (clamped at the\nend) instead of along the tangent (default 0)."
+          description: "`follow`: aim at where the camera is this many seconds after the\nframe is shown (held at the end, wrapped on a closed path) instead\nof along the tangent (default 0)."
           minimum: 0
         max_bank:
           type: number
@@ -2367,7 +2370,7 @@ components:
       properties:
         bank:
           type: number
-          description: "`follow`: roll into turns by this share (0 to 1, default 0) of a\ncoordinated turn's bank, `atan(lateral acceleration / gravity)`."
+          description: "`follow`: roll into turns by this share (0 to 1, default 0) of a\ncoordinated turn's bank, `atan(lateral acceleration / gravity)`, the\nacceleration of the motion as shown (after parameterization and easing)."
           maximum: 1
           minimum: 0
         close_twist:
@@ -2401,7 +2404,7 @@ components:
           minItems: 1
         look_ahead:
           type: number
-          description: "`follow`: aim at the path's point this far ahead in t (clamped at the\nend) instead of along the tangent (default 0)."
+          description: "`follow`: aim at where the camera is this many seconds after the\nframe is shown (held at the end, wrapped on a closed path) instead\nof along the tangent (default 0)."
           minimum: 0
         max_bank:
           type: number
@@ -2707,7 +2710,7 @@ components:
       properties:
         bank:
           type: number
-          description: "`follow`: roll into turns by this share (0 to 1, default 0) of a\ncoordinated turn's bank, `atan(lateral acceleration / gravity)`."
+          description: "`follow`: roll into turns by this share (0 to 1, default 0) of a\ncoordinated turn's bank, `atan(lateral acceleration / gravity)`, the\nacceleration of the motion as shown (after parameterization and easing)."
           maximum: 1
           minimum: 0
         close_twist:
@@ -2741,7 +2744,7 @@ components:
           minItems: 1
         look_ahead:
           type: number
-          description: "`follow`: aim at the path's point this far ahead in t (clamped at the\nend) instead of along the tangent (default 0)."
+          description: "`follow`: aim at where the camera is this many seconds after the\nframe is shown (held at the end, wrapped on a closed path) instead\nof along the tangent (default 0)."
           minimum: 0
         max_bank:
           type: number
@@ -3041,7 +3044,7 @@ components:
       properties:
         bank:
           type: number
-          description: "`follow`: roll into turns by this share (0 to 1, default 0) of a\ncoordinated turn's bank, `atan(lateral acceleration / gravity)`."
+          description: "`follow`: roll into turns by this share (0 to 1, default 0) of a\ncoordinated turn's bank, `atan(lateral acceleration / gravity)`, the\nacceleration of the motion as shown (after parameterization and easing)."
           maximum: 1
           minimum: 0
         close_twist:
@@ -3075,7 +3078,7 @@ components:
           minItems: 1
         look_ahead:
           type: number
-          description: "`follow`: aim at the path's point this far ahead in t (clamped at the\nend) instead of along the tangent (default 0)."
+          description: "`follow`: aim at where the camera is this many seconds after the\nframe is shown (held at the end, wrapped on a closed path) instead\nof along the tangent (default 0)."
           minimum: 0
         max_bank:
           type: number
@@ -3283,7 +3286,7 @@ components:
       properties:
         bank:
           type: number
-          description: "`follow`: roll into turns by this share (0 to 1, default 0) of a\ncoordinated turn's bank, `atan(lateral acceleration / gravity)`."
+          description: "`follow`: roll into turns by this share (0 to 1, default 0) of a\ncoordinated turn's bank, `atan(lateral acceleration / gravity)`, the\nacceleration of the motion as shown (after parameterization and easing)."
           maximum: 1
           minimum: 0
         close_twist:
@@ -3317,7 +3320,7 @@ components:
           minItems: 1
         look_ahead:
           type: number
-          description: "`follow`: aim at the path's point this far ahead in t (clamped at the\nend) instead of along the tangent (default 0)."
+          description: "`follow`: aim at where the camera is this many seconds after the\nframe is shown (held at the end, wrapped on a closed path) instead\nof along the tangent (default 0)."
           minimum: 0
         max_bank:
           type: number
@@ -3510,7 +3513,7 @@ components:
       properties:
         bank:
           type: number
-          description: "`follow`: roll into turns by this share (0 to 1, default 0) of a\ncoordinated turn's bank, `atan(lateral acceleration / gravity)`."
+          description: "`follow`: roll into turns by this share (0 to 1, default 0) of a\ncoordinated turn's bank, `atan(lateral acceleration / gravity)`, the\nacceleration of the motion as shown (after parameterization and easing)."
           maximum: 1
           minimum: 0
         close_twist:
@@ -3544,7 +3547,7 @@ components:
           minItems: 1
         look_ahead:
           type: number
-          description: "`follow`: aim at the path's point this far ahead in t (clamped at the\nend) instead of along the tangent (default 0)."
+          description: "`follow`: aim at where the camera is this many seconds after the\nframe is shown (held at the end, wrapped on a closed path) instead\nof along the tangent (default 0)."
           minimum: 0
         max_bank:
           type: number
@@ -3726,7 +3729,7 @@ components:
       properties:
         bank:
           type: number
-          description: "`follow`: roll into turns by this share (0 to 1, default 0) of a\ncoordinated turn's bank, `atan(lateral acceleration / gravity)`."
+          description: "`follow`: roll into turns by this share (0 to 1, default 0) of a\ncoordinated turn's bank, `atan(lateral acceleration / gravity)`, the\nacceleration of the motion as shown (after parameterization and easing)."
           maximum: 1
           minimum: 0
         close_twist:
@@ -3760,7 +3763,7 @@ components:
           minItems: 1
         look_ahead:
           type: number
-          description: "`follow`: aim at the path's point this far ahead in t (clamped at the\nend) instead of along the tangent (default 0)."
+          description: "`follow`: aim at where the camera is this many seconds after the\nframe is shown (held at the end, wrapped on a closed path) instead\nof along the tangent (default 0)."
           minimum: 0
         max_bank:
           type: number
@@ -3987,7 +3990,7 @@ components:
       properties:
         bank:
           type: number
-          description: "`follow`: roll into turns by this share (0 to 1, default 0) of a\ncoordinated turn's bank, `atan(lateral acceleration / gravity)`."
+          description: "`follow`: roll into turns by this share (0 to 1, default 0) of a\ncoordinated turn's bank, `atan(lateral acceleration / gravity)`, the\nacceleration of the motion as shown (after parameterization and easing)."
           maximum: 1
           minimum: 0
         close_twist:
@@ -4021,7 +4024,7 @@ components:
           minItems: 1
         look_ahead:
           type: number
-          description: "`follow`: aim at the path's point this far ahead in t (clamped at the\nend) instead of along the tangent (default 0)."
+          description: "`follow`: aim at where the camera is this many seconds after the\nframe is shown (held at the end, wrapped on a closed path) instead\nof along the tangent (default 0)."
           minimum: 0
         max_bank:
           type: number
@@ -4368,7 +4371,7 @@ components:
       properties:
         bank:
           type: number
-          description: "`follow`: roll into turns by this share (0 to 1, default 0) of a\ncoordinated turn's bank, `atan(lateral acceleration / gravity)`."
+          description: "`follow`: roll into turns by this share (0 to 1, default 0) of a\ncoordinated turn's bank, `atan(lateral acceleration / gravity)`, the\nacceleration of the motion as shown (after parameterization and easing)."
           maximum: 1
           minimum: 0
         close_twist:
@@ -4402,7 +4405,7 @@ components:
           minItems: 1
         look_ahead:
           type: number
-          description: "`follow`: aim at the path's point this far ahead in t (clamped at the\nend) instead of along the tangent (default 0)."
+          description: "`follow`: aim at where the camera is this many seconds after the\nframe is shown (held at the end, wrapped on a closed path) instead\nof along the tangent (default 0)."
           minimum: 0
         max_bank:
           type: number

@@ -540,3 +540,142 @@ async fn follow_starts_and_ends_at_rest() {
         assert_along(*forward, [0.0, 1.0, -1.0], &format!("late start frame {i}"));
     }
 }
+
+/// A circle of radius 10 in the horizontal plane through 16 keys at uneven
+/// times (10 s in all), closed, centripetal Catmull-Rom, 24 fps.
+fn uneven_circle() -> Vec<Value> {
+    let gaps: Vec<f64> = (0..16)
+        .map(|k| 0.2 + 0.8 * ((k as f64 * 0.618_034) % 1.0))
+        .collect();
+    let total: f64 = gaps.iter().sum();
+    let mut t = 0.0;
+    let mut keys = Vec::new();
+    for (k, gap) in gaps.iter().chain([&0.0]).enumerate() {
+        let a = 2.0 * std::f64::consts::PI * (k % 16) as f64 / 16.0;
+        keys.push(json!({"t": t, "position": [10.0 * a.cos(), 0.0, 10.0 * a.sin()]}));
+        t += gap * 10.0 / total;
+    }
+    keys[16]["t"] = json!(10.0);
+    keys
+}
+
+/// The path's curvature at `ts`, from `/v1/sample`'s derivatives.
+async fn curvatures(s: &Server, keys: &[Value], ts: &[f64]) -> Vec<f64> {
+    let c = curve(
+        s,
+        "catmull_rom",
+        json!({"alpha": 0.5, "closed": true}),
+        keys,
+        ts,
+    )
+    .await;
+    (0..ts.len())
+        .map(|i| {
+            let (d1, d2) = (v3(&c["derivatives"][i]), v3(&c["second_derivatives"][i]));
+            let n = dot(d1, d1).sqrt();
+            dot(cross(d1, d2), cross(d1, d2)).sqrt() / (n * n * n)
+        })
+        .collect()
+}
+
+/// `bank` on the viewer's clock: the roll is a coordinated turn's
+/// atan(v^2 kappa / g) at every frame, kappa the path's curvature there and
+/// v the speed as shown: L / T by arc length (the keys' uneven timing gone),
+/// L e'(tau / T) / T eased by arc length, |p'(t)| in time, |p'(t)| e'(tau / T)
+/// eased in time.
+#[tokio::test]
+async fn bank_follows_the_motion_as_shown() {
+    let s = start().await;
+    let keys = uneven_circle();
+    let values: Vec<Value> = keys
+        .iter()
+        .map(|k| json!({"t": k["t"], "value": k["position"]}))
+        .collect();
+    let params = json!({"alpha": 0.5, "closed": true});
+    let length = s
+        .post(
+            "/v1/query",
+            &json!({"method": "catmull_rom", "params": params, "keyframes": values, "queries": [{"length": {}}]}),
+        )
+        .await
+        .json()["answers"][0]["length"]["length"]
+        .as_f64()
+        .unwrap();
+    let cubic_slope = |p: f64| {
+        if p < 0.5 {
+            12.0 * p * p
+        } else {
+            12.0 * (1.0 - p) * (1.0 - p)
+        }
+    };
+    for parameterization in ["arc_length", "time"] {
+        for easing in [None, Some("ease_in_out_cubic")] {
+            let mut body = json!({"keyframes": keys, "orientation": "follow", "params": params,
+                                  "bank": 1, "max_bank": 1.5, "fps": 24, "parameterization": parameterization});
+            if let Some(e) = easing {
+                body["easing"] = json!(e);
+            }
+            let (frames, _) = frames(&s, &body).await;
+            assert_eq!(frames.len(), 241);
+            let ts = frame_t(&frames);
+            let kappa = curvatures(&s, &keys, &ts).await;
+            let c = curve(&s, "catmull_rom", params.clone(), &keys, &ts).await;
+            for (k, f) in frames.iter().enumerate() {
+                let tau = k as f64 / 24.0;
+                let slope = easing.map_or(1.0, |_| cubic_slope(tau / 10.0));
+                let v = match parameterization {
+                    "arc_length" => length * slope / 10.0,
+                    _ => {
+                        let d1 = v3(&c["derivatives"][k]);
+                        dot(d1, d1).sqrt() * slope
+                    }
+                };
+                let want = (v * v * kappa[k] / 9.81).atan().min(1.5);
+                let roll = v3(&f["up"])[1].clamp(-1.0, 1.0).acos();
+                assert!(
+                    (roll - want).abs() < 1e-6,
+                    "{parameterization} {easing:?} frame {k}: roll {roll} vs {want}"
+                );
+            }
+        }
+    }
+}
+
+/// `look_ahead` in seconds of the clock: the camera aims at where the path
+/// is look_ahead later, which on a 24 fps grid is the position of the frame
+/// 12 frames on (held at the end of an open path, wrapped on a closed one).
+#[tokio::test]
+async fn look_ahead_is_in_seconds_of_the_clock() {
+    let s = start().await;
+    let keys = uneven_circle();
+    for (closed, easing) in [
+        (true, None),
+        (true, Some("ease_in_out_sine")),
+        (false, None),
+    ] {
+        let mut body = json!({"keyframes": keys, "orientation": "follow", "params": {"closed": closed},
+                              "look_ahead": 0.5, "fps": 24, "parameterization": "arc_length"});
+        if let Some(e) = easing {
+            body["easing"] = json!(e);
+        }
+        if !closed {
+            body["keyframes"] = json!(keys[..16]);
+        }
+        let (frames, _) = frames(&s, &body).await;
+        let n = frames.len();
+        let position = |k: usize| v3(&frames[k]["position"]);
+        for (k, frame) in frames.iter().enumerate().take(n - 1) {
+            let ahead = match (closed, k + 12) {
+                (_, j) if j < n => position(j),
+                (true, j) => position(j - (n - 1)),
+                (false, _) => position(n - 1),
+            };
+            let want = unit(sub(ahead, position(k)));
+            let forward = v3(&frame["forward"]);
+            assert!(
+                dist(forward, want) < 1e-9,
+                "{closed} {easing:?} frame {k}: {forward:?} vs {want:?}"
+            );
+        }
+    }
+}

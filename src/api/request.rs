@@ -581,13 +581,15 @@ pub struct CameraRequest {
     pub params: Option<RawParams>,
     #[serde(default)]
     pub orientation: CameraOrientation,
-    /// `follow`: aim at the path's point this far ahead in t (clamped at the
-    /// end) instead of along the tangent (default 0).
+    /// `follow`: aim at where the camera is this many seconds after the
+    /// frame is shown (held at the end, wrapped on a closed path) instead
+    /// of along the tangent (default 0).
     #[serde(default, deserialize_with = "present")]
     #[schemars(range(min = 0))]
     pub look_ahead: Option<f64>,
     /// `follow`: roll into turns by this share (0 to 1, default 0) of a
-    /// coordinated turn's bank, `atan(lateral acceleration / gravity)`.
+    /// coordinated turn's bank, `atan(lateral acceleration / gravity)`, the
+    /// acceleration of the motion as shown (after parameterization and easing).
     #[serde(default, deserialize_with = "present")]
     #[schemars(range(min = 0, max = 1))]
     pub bank: Option<f64>,

@@ -58,16 +58,37 @@ fn digits_lost(
         .iter()
         .zip(scale)
         .filter(|(_, s)| **s > 0.0)
-        .map(|(c, &s)| {
+        .map(|(c, s)| {
             let terms = if bernstein {
-                c.iter().fold(0.0f64, |m, x| m.max(x.abs()))
+                c.iter().fold(0.0f64, |m, x| m.max(x.abs())).log10()
             } else {
-                c.iter().rev().fold(0.0f64, |sum, x| sum * reach + x.abs())
+                log10_terms(c, reach)
             };
-            terms / s
+            terms - s.log10()
         })
-        .fold(1.0f64, f64::max);
-    (worst.log10() * 10.0).round() / 10.0
+        .fold(0.0f64, f64::max);
+    (worst * 10.0).round() / 10.0
+}
+
+/// `log10(sum_k |c_k| x^k)` (lowest power first) for `x >= 0`, in logarithms
+/// where the sum itself overflows.
+fn log10_terms(c: &[f64], x: f64) -> f64 {
+    let plain = c.iter().rev().fold(0.0f64, |sum, c| sum * x + c.abs());
+    if plain.is_finite() {
+        return plain.log10();
+    }
+    let logs: Vec<f64> = c
+        .iter()
+        .enumerate()
+        .filter(|(_, c)| **c != 0.0)
+        .map(|(k, c)| c.abs().log10() + k as f64 * x.log10())
+        .collect();
+    let top = logs.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    top + logs
+        .iter()
+        .map(|l| 10f64.powf(l - top))
+        .sum::<f64>()
+        .log10()
 }
 
 /// The warning for the segments that lose more than [`DIGITS_WARNED`].
@@ -82,14 +103,17 @@ fn ill_conditioned(segments: &[SegmentOut], variable: Variable) -> Vec<Warning> 
         return Vec::new();
     };
     let (name, instead) = match variable {
-        Variable::Global => ("t", "\"shifted\" (t - t0 of each segment) or \"local\""),
-        Variable::Shifted => ("t - t0", "\"local\""),
-        Variable::Local => ("u", "the bernstein basis"),
+        Variable::Global => (
+            "t",
+            "ask for variable \"shifted\" (t - t0 of each segment) or \"local\"",
+        ),
+        Variable::Shifted => ("t - t0", "ask for variable \"local\""),
+        Variable::Local => ("u", "ask for basis \"bernstein\""),
     };
     vec![Warning {
         code: "ill_conditioned_variable",
         detail: format!(
-            "evaluating {} of {} segments in {name} loses more than {DIGITS_WARNED} of f64's 16 digits (segment {worst} the most: {} digits); ask for variable {instead}",
+            "evaluating {} of {} segments in {name} loses more than {DIGITS_WARNED} of f64's 16 digits (segment {worst} the most: {} digits); {instead}",
             lossy.len(),
             segments.len(),
             segments[worst].digits_lost
@@ -178,8 +202,29 @@ pub fn coefficients(req: CoefficientsRequest, limits: &Limits) -> Result<Coeffic
         dimension: curve.dimension(),
         variable,
         bernstein,
-        warnings: ill_conditioned(&segments, variable),
+        // Control points are the best-conditioned form there is: nothing
+        // to ask for instead.
+        warnings: if bernstein {
+            Vec::new()
+        } else {
+            ill_conditioned(&segments, variable)
+        },
         segments,
         continuity,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn terms_in_logarithms_where_their_sum_overflows() {
+        assert_eq!(log10_terms(&[1.0, -1.0, 0.0, 1.0], 1.0), 3f64.log10());
+        let got = log10_terms(&[0.0, 1.7e308, -1.7e308], 1.0);
+        let want = 1.7e308f64.log10() + 2f64.log10();
+        assert!((got - want).abs() < 1e-12, "{got} vs {want}");
+        // x^k beyond f64: 1e300 x^2 at x = 1e9 is 1e318.
+        assert!((log10_terms(&[0.0, 0.0, 1e300], 1e9) - 318.0).abs() < 1e-12);
+    }
 }

@@ -26,6 +26,14 @@ pub trait Real:
     /// 2^self.
     fn exp2(self) -> Self;
     fn abs(self) -> Self;
+    /// self^n.
+    fn powi(self, n: i32) -> Self;
+    /// 2^self as `2f64.powf(self)` computes it (the CSS/Penner formulas'
+    /// own rounding; [`Real::exp2`] is Blender's).
+    fn pow2(self) -> Self;
+    /// A function known with its derivatives at this value, `f`, `f'` and
+    /// `f''`, applied by the chain rule (a solve no formula expresses).
+    fn map(self, f: f64, f1: f64, f2: f64) -> Self;
 }
 
 impl Real for f64 {
@@ -49,6 +57,15 @@ impl Real for f64 {
     }
     fn abs(self) -> Self {
         f64::abs(self)
+    }
+    fn powi(self, n: i32) -> Self {
+        f64::powi(self, n)
+    }
+    fn pow2(self) -> Self {
+        2f64.powf(self)
+    }
+    fn map(self, f: f64, _: f64, _: f64) -> Self {
+        f
     }
 }
 
@@ -173,6 +190,18 @@ impl Real for Dual2 {
     }
     fn abs(self) -> Self {
         if self.v < 0.0 { -self } else { self }
+    }
+    fn powi(self, n: i32) -> Self {
+        let (v, m) = (self.v, n as f64);
+        self.chain(v.powi(n), m * v.powi(n - 1), m * (m - 1.0) * v.powi(n - 2))
+    }
+    fn pow2(self) -> Self {
+        let e = 2f64.powf(self.v);
+        let l = std::f64::consts::LN_2;
+        self.chain(e, e * l, e * l * l)
+    }
+    fn map(self, f: f64, f1: f64, f2: f64) -> Self {
+        self.chain(f, f1, f2)
     }
 }
 

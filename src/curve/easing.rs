@@ -5,6 +5,7 @@
 
 use std::f64::consts::PI;
 
+use super::dual::{Dual2, Real};
 use super::solve::safeguarded_newton;
 
 /// The Penner families.
@@ -138,20 +139,31 @@ impl Easing {
     /// The eased value of progress `x` (clamped to [0, 1]).
     pub fn apply(&self, x: f64) -> f64 {
         let x = x.clamp(0.0, 1.0);
+        if let Easing::Penner(..) = self
+            && (x == 0.0 || x == 1.0)
+        {
+            return x;
+        }
+        self.eased(x)
+    }
+
+    /// The easing's slope at progress `x` (clamped to [0, 1]), by the chain
+    /// rule through the same formula ([`Dual2`]): infinite at circ's
+    /// vertical ends, 0 between steps.
+    pub fn slope(&self, x: f64) -> f64 {
+        self.eased(Dual2::variable(x.clamp(0.0, 1.0))).d
+    }
+
+    fn eased<R: Real>(&self, x: R) -> R {
         match *self {
             Easing::Linear => x,
-            Easing::Penner(family, mode) => {
-                if x == 0.0 || x == 1.0 {
-                    return x;
-                }
-                match mode {
-                    Mode::In => ease_in(family, x),
-                    Mode::Out => ease_out(family, x),
-                    Mode::InOut => ease_in_out(family, x),
-                }
-            }
-            Easing::CubicBezier(p) => cubic_bezier(p, x),
-            Easing::Steps(n, jump) => steps(n, jump, x),
+            Easing::Penner(family, mode) => match mode {
+                Mode::In => ease_in(family, x),
+                Mode::Out => ease_out(family, x),
+                Mode::InOut => ease_in_out(family, x),
+            },
+            Easing::CubicBezier(p) => cubic_bezier_jet(p, x),
+            Easing::Steps(n, jump) => x.map(steps(n, jump, x.value()), 0.0, 0.0),
         }
     }
 }
@@ -160,109 +172,118 @@ const BACK: f64 = 1.70158;
 const BOUNCE_N: f64 = 7.5625;
 const BOUNCE_D: f64 = 2.75;
 
-fn ease_in(family: Family, x: f64) -> f64 {
+fn ease_in<R: Real>(family: Family, x: R) -> R {
+    let k = R::of;
     match family {
         Family::Quad => x * x,
         Family::Cubic => x.powi(3),
         Family::Quart => x.powi(4),
         Family::Quint => x.powi(5),
-        Family::Sine => 1.0 - (x * PI / 2.0).cos(),
-        Family::Expo => 2f64.powf(10.0 * x - 10.0),
-        Family::Circ => 1.0 - (1.0 - x * x).sqrt(),
-        Family::Back => (BACK + 1.0) * x.powi(3) - BACK * x * x,
+        Family::Sine => k(1.0) - (x * k(PI) / k(2.0)).cos(),
+        Family::Expo => (k(10.0) * x - k(10.0)).pow2(),
+        Family::Circ => k(1.0) - (k(1.0) - x * x).sqrt(),
+        Family::Back => k(BACK + 1.0) * x.powi(3) - k(BACK) * x * x,
         Family::Elastic => {
-            -(2f64.powf(10.0 * x - 10.0)) * ((10.0 * x - 10.75) * (2.0 * PI / 3.0)).sin()
+            -((k(10.0) * x - k(10.0)).pow2()) * ((k(10.0) * x - k(10.75)) * k(2.0 * PI / 3.0)).sin()
         }
-        Family::Bounce => 1.0 - bounce_out(1.0 - x),
+        Family::Bounce => k(1.0) - bounce_out(k(1.0) - x),
     }
 }
 
-fn ease_out(family: Family, x: f64) -> f64 {
+fn ease_out<R: Real>(family: Family, x: R) -> R {
+    let k = R::of;
     match family {
-        Family::Sine => (x * PI / 2.0).sin(),
-        Family::Expo => 1.0 - 2f64.powf(-10.0 * x),
-        Family::Circ => (1.0 - (x - 1.0).powi(2)).sqrt(),
-        Family::Back => 1.0 + (BACK + 1.0) * (x - 1.0).powi(3) + BACK * (x - 1.0).powi(2),
+        Family::Sine => (x * k(PI) / k(2.0)).sin(),
+        Family::Expo => k(1.0) - (k(-10.0) * x).pow2(),
+        Family::Circ => (k(1.0) - (x - k(1.0)).powi(2)).sqrt(),
+        Family::Back => {
+            k(1.0) + k(BACK + 1.0) * (x - k(1.0)).powi(3) + k(BACK) * (x - k(1.0)).powi(2)
+        }
         Family::Elastic => {
-            2f64.powf(-10.0 * x) * ((10.0 * x - 0.75) * (2.0 * PI / 3.0)).sin() + 1.0
+            (k(-10.0) * x).pow2() * ((k(10.0) * x - k(0.75)) * k(2.0 * PI / 3.0)).sin() + k(1.0)
         }
         Family::Bounce => bounce_out(x),
         // The polynomial families: 1 - (1 - x)^k.
-        _ => 1.0 - ease_in(family, 1.0 - x),
+        _ => k(1.0) - ease_in(family, k(1.0) - x),
     }
 }
 
-fn ease_in_out(family: Family, x: f64) -> f64 {
-    let lower = x < 0.5;
+fn ease_in_out<R: Real>(family: Family, x: R) -> R {
+    let k = R::of;
+    let lower = x.value() < 0.5;
     match family {
         Family::Quad | Family::Cubic | Family::Quart | Family::Quint => {
-            let k = match family {
+            let n = match family {
                 Family::Quad => 2,
                 Family::Cubic => 3,
                 Family::Quart => 4,
                 _ => 5,
             };
             if lower {
-                2f64.powi(k - 1) * x.powi(k)
+                k(2f64.powi(n - 1)) * x.powi(n)
             } else {
-                1.0 - (-2.0 * x + 2.0).powi(k) / 2.0
+                k(1.0) - (k(-2.0) * x + k(2.0)).powi(n) / k(2.0)
             }
         }
-        Family::Sine => -((PI * x).cos() - 1.0) / 2.0,
+        Family::Sine => -((k(PI) * x).cos() - k(1.0)) / k(2.0),
         Family::Expo => {
             if lower {
-                2f64.powf(20.0 * x - 10.0) / 2.0
+                (k(20.0) * x - k(10.0)).pow2() / k(2.0)
             } else {
-                (2.0 - 2f64.powf(-20.0 * x + 10.0)) / 2.0
+                (k(2.0) - (k(-20.0) * x + k(10.0)).pow2()) / k(2.0)
             }
         }
         Family::Circ => {
             if lower {
-                (1.0 - (1.0 - (2.0 * x).powi(2)).sqrt()) / 2.0
+                (k(1.0) - (k(1.0) - (k(2.0) * x).powi(2)).sqrt()) / k(2.0)
             } else {
-                ((1.0 - (-2.0 * x + 2.0).powi(2)).sqrt() + 1.0) / 2.0
+                ((k(1.0) - (k(-2.0) * x + k(2.0)).powi(2)).sqrt() + k(1.0)) / k(2.0)
             }
         }
         Family::Back => {
             let c = BACK * 1.525;
             if lower {
-                (2.0 * x).powi(2) * ((c + 1.0) * 2.0 * x - c) / 2.0
+                (k(2.0) * x).powi(2) * (k(c + 1.0) * k(2.0) * x - k(c)) / k(2.0)
             } else {
-                ((2.0 * x - 2.0).powi(2) * ((c + 1.0) * (2.0 * x - 2.0) + c) + 2.0) / 2.0
+                ((k(2.0) * x - k(2.0)).powi(2) * (k(c + 1.0) * (k(2.0) * x - k(2.0)) + k(c))
+                    + k(2.0))
+                    / k(2.0)
             }
         }
         Family::Elastic => {
             let c = 2.0 * PI / 4.5;
-            let s = ((20.0 * x - 11.125) * c).sin();
+            let s = ((k(20.0) * x - k(11.125)) * k(c)).sin();
             if lower {
-                -(2f64.powf(20.0 * x - 10.0) * s) / 2.0
+                -((k(20.0) * x - k(10.0)).pow2() * s) / k(2.0)
             } else {
-                2f64.powf(-20.0 * x + 10.0) * s / 2.0 + 1.0
+                (k(-20.0) * x + k(10.0)).pow2() * s / k(2.0) + k(1.0)
             }
         }
         Family::Bounce => {
             if lower {
-                (1.0 - bounce_out(1.0 - 2.0 * x)) / 2.0
+                (k(1.0) - bounce_out(k(1.0) - k(2.0) * x)) / k(2.0)
             } else {
-                (1.0 + bounce_out(2.0 * x - 1.0)) / 2.0
+                (k(1.0) + bounce_out(k(2.0) * x - k(1.0))) / k(2.0)
             }
         }
     }
 }
 
-fn bounce_out(x: f64) -> f64 {
+fn bounce_out<R: Real>(x: R) -> R {
+    let k = R::of;
     let (n, d) = (BOUNCE_N, BOUNCE_D);
-    if x < 1.0 / d {
-        n * x * x
-    } else if x < 2.0 / d {
-        let x = x - 1.5 / d;
-        n * x * x + 0.75
-    } else if x < 2.5 / d {
-        let x = x - 2.25 / d;
-        n * x * x + 0.9375
+    let v = x.value();
+    if v < 1.0 / d {
+        k(n) * x * x
+    } else if v < 2.0 / d {
+        let x = x - k(1.5 / d);
+        k(n) * x * x + k(0.75)
+    } else if v < 2.5 / d {
+        let x = x - k(2.25 / d);
+        k(n) * x * x + k(0.9375)
     } else {
-        let x = x - 2.625 / d;
-        n * x * x + 0.984375
+        let x = x - k(2.625 / d);
+        k(n) * x * x + k(0.984375)
     }
 }
 
@@ -278,13 +299,30 @@ fn bezier_slope(a: f64, b: f64, s: f64) -> f64 {
 /// CSS `cubic-bezier`: solve x(s) = x for s ([`safeguarded_newton`] from
 /// s = x on [0, 1]), then return y(s). x(s) is monotone since x1, x2 are in
 /// [0, 1].
-pub fn cubic_bezier([x1, y1, x2, y2]: [f64; 4], x: f64) -> f64 {
-    if x <= 0.0 || x >= 1.0 {
-        return x.clamp(0.0, 1.0);
-    }
-    let g = |s| (bezier_coordinate(x1, x2, s) - x, bezier_slope(x1, x2, s));
-    let s = safeguarded_newton(g, (0.0, 1.0), x, 1e-15);
-    bezier_coordinate(y1, y2, s)
+pub fn cubic_bezier(p: [f64; 4], x: f64) -> f64 {
+    cubic_bezier_jet(p, x)
+}
+
+/// [`cubic_bezier`] with its derivatives: `dy/dx = y'(s) / x'(s)` and
+/// `d2y/dx2 = (y'' x' - y' x'') / x'^3` at the solved `s`.
+fn cubic_bezier_jet<R: Real>([x1, y1, x2, y2]: [f64; 4], x: R) -> R {
+    let xv = x.value();
+    let (s, y) = if xv <= 0.0 || xv >= 1.0 {
+        let s = xv.clamp(0.0, 1.0);
+        (s, s)
+    } else {
+        let g = |s| (bezier_coordinate(x1, x2, s) - xv, bezier_slope(x1, x2, s));
+        let s = safeguarded_newton(g, (0.0, 1.0), xv, 1e-15);
+        (s, bezier_coordinate(y1, y2, s))
+    };
+    let (dx, dy) = (bezier_slope(x1, x2, s), bezier_slope(y1, y2, s));
+    let (ddx, ddy) = (bezier_curvature(x1, x2, s), bezier_curvature(y1, y2, s));
+    x.map(y, dy / dx, (ddy * dx - dy * ddx) / (dx * dx * dx))
+}
+
+/// The second derivative of [`bezier_coordinate`] in `s`.
+fn bezier_curvature(a: f64, b: f64, s: f64) -> f64 {
+    6.0 * (1.0 + 3.0 * a - 3.0 * b) * s + 2.0 * (3.0 * b - 6.0 * a)
 }
 
 /// CSS `steps(n, position)` (the "step easing function" algorithm, for
@@ -323,6 +361,31 @@ mod tests {
             );
             assert!((a + b - 1.0).abs() < 1e-12, "{x}: {a} + {b}");
         }
+    }
+
+    #[test]
+    fn slopes_by_the_chain_rule() {
+        let named = |n: &str| Easing::named(n).unwrap();
+        // In-out cubic: 12 x^2 below 1/2, 12 (1 - x)^2 above.
+        for x in [0.1, 0.3, 0.7, 0.95] {
+            let want = if x < 0.5 { 12.0 * x * x } else { 12.0 * (1.0 - x) * (1.0 - x) };
+            let got = named("ease_in_out_cubic").slope(x);
+            assert!((got - want).abs() <= 1e-14 * want, "{x}: {got} vs {want}");
+        }
+        // Circ in: x / sqrt(1 - x^2); sine out: pi/2 cos(pi x / 2).
+        let got = named("ease_in_circ").slope(0.6);
+        assert!((got - 0.6 / 0.64f64.sqrt()).abs() < 1e-15, "{got}");
+        let got = named("ease_out_sine").slope(0.25);
+        assert!((got - PI / 2.0 * (PI / 8.0).cos()).abs() < 1e-15, "{got}");
+        // CSS cubic-bezier: dy/dx against a central difference (h = 1e-6,
+        // error ~ h^2 y''' ~ 1e-12), and steps are flat between their jumps.
+        let ease = Easing::CubicBezier([0.25, 0.1, 0.25, 1.0]);
+        for x in [0.2, 0.5, 0.8] {
+            let h = 1e-6;
+            let want = (ease.apply(x + h) - ease.apply(x - h)) / (2.0 * h);
+            assert!((ease.slope(x) - want).abs() < 1e-8, "{x}: {} vs {want}", ease.slope(x));
+        }
+        assert_eq!(Easing::Steps(4, Jump::End).slope(0.3), 0.0);
     }
 
     #[test]

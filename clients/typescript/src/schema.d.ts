@@ -256,9 +256,12 @@ export interface paths {
          *     squad of the keys' along the shorter arc, evaluated at each frame's t
          *     (held past the last key); or by a rig: `follow` looks along the path
          *     with a rotation-minimizing frame (double reflection, Wang et al. 2008)
-         *     seeded by `up`, optionally `look_ahead` in t, banked into turns by
-         *     `bank` (share of atan(lateral acceleration / gravity), the
-         *     acceleration in the curve's own t, at most `max_bank`), reporting
+         *     seeded by `up`, optionally aimed `look_ahead` seconds ahead on the
+         *     frames' clock (held at the end, wrapped on a closed path; before
+         *     this release it was in the curve's t), banked into turns by `bank`
+         *     (share of atan(lateral acceleration / gravity), the acceleration of
+         *     the motion as shown, after parameterization and easing, at most
+         *     `max_bank`), reporting
          *     `twist_at_seam` on a closed path and spreading it with `close_twist`;
          *     where the path is at rest (an eased start or end, a zero tangent, a
          *     held key) `follow` looks along the limit of the tangent (where only
@@ -333,7 +336,7 @@ export interface components {
             /** @enum {string} */
             order: "descending" | "control_points";
             continuity?: components["schemas"]["Continuity"];
-            /** @description Present when some segment's coefficients lose more than 8 of f64's 16 digits in the variable asked for (code ill_conditioned_variable: far from t = 0 in global, say); the detail names the variable to ask for instead. Local and Bernstein answers of interpolating curves carry none. */
+            /** @description Present when some segment's coefficients lose more than 8 of f64's 16 digits in the variable asked for (code ill_conditioned_variable: far from t = 0 in global, say); the detail names the variable (or basis) to ask for instead. Local answers carry one only where the coefficients themselves near f64's limits; Bernstein answers never (no form does better). */
             warnings?: {
                 /** @enum {string} */
                 code: "ill_conditioned_variable";
@@ -511,7 +514,8 @@ export interface components {
         AnimationCurveCameraRequest: {
             /**
              * @description `follow`: roll into turns by this share (0 to 1, default 0) of a
-             *     coordinated turn's bank, `atan(lateral acceleration / gravity)`.
+             *     coordinated turn's bank, `atan(lateral acceleration / gravity)`, the
+             *     acceleration of the motion as shown (after parameterization and easing).
              */
             bank?: number;
             /**
@@ -539,8 +543,9 @@ export interface components {
             gravity?: number;
             keyframes: components["schemas"]["AnimationCurveCameraKeyframe"][];
             /**
-             * @description `follow`: aim at the path's point this far ahead in t (clamped at the
-             *     end) instead of along the tangent (default 0).
+             * @description `follow`: aim at where the camera is this many seconds after the
+             *     frame is shown (held at the end, wrapped on a closed path) instead
+             *     of along the tangent (default 0).
              */
             look_ahead?: number;
             /** @description `follow`: the largest bank angle, radians, in (0, pi/2] (default pi/4). */
@@ -733,7 +738,8 @@ export interface components {
         BezierCameraRequest: {
             /**
              * @description `follow`: roll into turns by this share (0 to 1, default 0) of a
-             *     coordinated turn's bank, `atan(lateral acceleration / gravity)`.
+             *     coordinated turn's bank, `atan(lateral acceleration / gravity)`, the
+             *     acceleration of the motion as shown (after parameterization and easing).
              */
             bank?: number;
             /**
@@ -761,8 +767,9 @@ export interface components {
             gravity?: number;
             keyframes: components["schemas"]["BezierCameraKeyframe"][];
             /**
-             * @description `follow`: aim at the path's point this far ahead in t (clamped at the
-             *     end) instead of along the tangent (default 0).
+             * @description `follow`: aim at where the camera is this many seconds after the
+             *     frame is shown (held at the end, wrapped on a closed path) instead
+             *     of along the tangent (default 0).
              */
             look_ahead?: number;
             /** @description `follow`: the largest bank angle, radians, in (0, pi/2] (default pi/4). */
@@ -934,7 +941,8 @@ export interface components {
         BsplineCameraRequest: {
             /**
              * @description `follow`: roll into turns by this share (0 to 1, default 0) of a
-             *     coordinated turn's bank, `atan(lateral acceleration / gravity)`.
+             *     coordinated turn's bank, `atan(lateral acceleration / gravity)`, the
+             *     acceleration of the motion as shown (after parameterization and easing).
              */
             bank?: number;
             /**
@@ -962,8 +970,9 @@ export interface components {
             gravity?: number;
             keyframes: components["schemas"]["BsplineCameraKeyframe"][];
             /**
-             * @description `follow`: aim at the path's point this far ahead in t (clamped at the
-             *     end) instead of along the tangent (default 0).
+             * @description `follow`: aim at where the camera is this many seconds after the
+             *     frame is shown (held at the end, wrapped on a closed path) instead
+             *     of along the tangent (default 0).
              */
             look_ahead?: number;
             /** @description `follow`: the largest bank angle, radians, in (0, pi/2] (default pi/4). */
@@ -1141,7 +1150,8 @@ export interface components {
         CatmullRomCameraRequest: {
             /**
              * @description `follow`: roll into turns by this share (0 to 1, default 0) of a
-             *     coordinated turn's bank, `atan(lateral acceleration / gravity)`.
+             *     coordinated turn's bank, `atan(lateral acceleration / gravity)`, the
+             *     acceleration of the motion as shown (after parameterization and easing).
              */
             bank?: number;
             /**
@@ -1169,8 +1179,9 @@ export interface components {
             gravity?: number;
             keyframes: components["schemas"]["CatmullRomCameraKeyframe"][];
             /**
-             * @description `follow`: aim at the path's point this far ahead in t (clamped at the
-             *     end) instead of along the tangent (default 0).
+             * @description `follow`: aim at where the camera is this many seconds after the
+             *     frame is shown (held at the end, wrapped on a closed path) instead
+             *     of along the tangent (default 0).
              */
             look_ahead?: number;
             /** @description `follow`: the largest bank angle, radians, in (0, pi/2] (default pi/4). */
@@ -1360,7 +1371,8 @@ export interface components {
         CompositeBezierCameraRequest: {
             /**
              * @description `follow`: roll into turns by this share (0 to 1, default 0) of a
-             *     coordinated turn's bank, `atan(lateral acceleration / gravity)`.
+             *     coordinated turn's bank, `atan(lateral acceleration / gravity)`, the
+             *     acceleration of the motion as shown (after parameterization and easing).
              */
             bank?: number;
             /**
@@ -1388,8 +1400,9 @@ export interface components {
             gravity?: number;
             keyframes: components["schemas"]["CompositeBezierCameraKeyframe"][];
             /**
-             * @description `follow`: aim at the path's point this far ahead in t (clamped at the
-             *     end) instead of along the tangent (default 0).
+             * @description `follow`: aim at where the camera is this many seconds after the
+             *     frame is shown (held at the end, wrapped on a closed path) instead
+             *     of along the tangent (default 0).
              */
             look_ahead?: number;
             /** @description `follow`: the largest bank angle, radians, in (0, pi/2] (default pi/4). */
@@ -1559,7 +1572,8 @@ export interface components {
         CubicSplineCameraRequest: {
             /**
              * @description `follow`: roll into turns by this share (0 to 1, default 0) of a
-             *     coordinated turn's bank, `atan(lateral acceleration / gravity)`.
+             *     coordinated turn's bank, `atan(lateral acceleration / gravity)`, the
+             *     acceleration of the motion as shown (after parameterization and easing).
              */
             bank?: number;
             /**
@@ -1587,8 +1601,9 @@ export interface components {
             gravity?: number;
             keyframes: components["schemas"]["CubicSplineCameraKeyframe"][];
             /**
-             * @description `follow`: aim at the path's point this far ahead in t (clamped at the
-             *     end) instead of along the tangent (default 0).
+             * @description `follow`: aim at where the camera is this many seconds after the
+             *     frame is shown (held at the end, wrapped on a closed path) instead
+             *     of along the tangent (default 0).
              */
             look_ahead?: number;
             /** @description `follow`: the largest bank angle, radians, in (0, pi/2] (default pi/4). */
@@ -1814,7 +1829,8 @@ export interface components {
         HermiteCameraRequest: {
             /**
              * @description `follow`: roll into turns by this share (0 to 1, default 0) of a
-             *     coordinated turn's bank, `atan(lateral acceleration / gravity)`.
+             *     coordinated turn's bank, `atan(lateral acceleration / gravity)`, the
+             *     acceleration of the motion as shown (after parameterization and easing).
              */
             bank?: number;
             /**
@@ -1842,8 +1858,9 @@ export interface components {
             gravity?: number;
             keyframes: components["schemas"]["HermiteCameraKeyframe"][];
             /**
-             * @description `follow`: aim at the path's point this far ahead in t (clamped at the
-             *     end) instead of along the tangent (default 0).
+             * @description `follow`: aim at where the camera is this many seconds after the
+             *     frame is shown (held at the end, wrapped on a closed path) instead
+             *     of along the tangent (default 0).
              */
             look_ahead?: number;
             /** @description `follow`: the largest bank angle, radians, in (0, pi/2] (default pi/4). */
@@ -2042,7 +2059,8 @@ export interface components {
         KochanekBartelsCameraRequest: {
             /**
              * @description `follow`: roll into turns by this share (0 to 1, default 0) of a
-             *     coordinated turn's bank, `atan(lateral acceleration / gravity)`.
+             *     coordinated turn's bank, `atan(lateral acceleration / gravity)`, the
+             *     acceleration of the motion as shown (after parameterization and easing).
              */
             bank?: number;
             /**
@@ -2070,8 +2088,9 @@ export interface components {
             gravity?: number;
             keyframes: components["schemas"]["KochanekBartelsCameraKeyframe"][];
             /**
-             * @description `follow`: aim at the path's point this far ahead in t (clamped at the
-             *     end) instead of along the tangent (default 0).
+             * @description `follow`: aim at where the camera is this many seconds after the
+             *     frame is shown (held at the end, wrapped on a closed path) instead
+             *     of along the tangent (default 0).
              */
             look_ahead?: number;
             /** @description `follow`: the largest bank angle, radians, in (0, pi/2] (default pi/4). */
@@ -2245,7 +2264,8 @@ export interface components {
         LagrangeCameraRequest: {
             /**
              * @description `follow`: roll into turns by this share (0 to 1, default 0) of a
-             *     coordinated turn's bank, `atan(lateral acceleration / gravity)`.
+             *     coordinated turn's bank, `atan(lateral acceleration / gravity)`, the
+             *     acceleration of the motion as shown (after parameterization and easing).
              */
             bank?: number;
             /**
@@ -2273,8 +2293,9 @@ export interface components {
             gravity?: number;
             keyframes: components["schemas"]["LagrangeCameraKeyframe"][];
             /**
-             * @description `follow`: aim at the path's point this far ahead in t (clamped at the
-             *     end) instead of along the tangent (default 0).
+             * @description `follow`: aim at where the camera is this many seconds after the
+             *     frame is shown (held at the end, wrapped on a closed path) instead
+             *     of along the tangent (default 0).
              */
             look_ahead?: number;
             /** @description `follow`: the largest bank angle, radians, in (0, pi/2] (default pi/4). */
@@ -2431,7 +2452,8 @@ export interface components {
         LinearCameraRequest: {
             /**
              * @description `follow`: roll into turns by this share (0 to 1, default 0) of a
-             *     coordinated turn's bank, `atan(lateral acceleration / gravity)`.
+             *     coordinated turn's bank, `atan(lateral acceleration / gravity)`, the
+             *     acceleration of the motion as shown (after parameterization and easing).
              */
             bank?: number;
             /**
@@ -2459,8 +2481,9 @@ export interface components {
             gravity?: number;
             keyframes: components["schemas"]["LinearCameraKeyframe"][];
             /**
-             * @description `follow`: aim at the path's point this far ahead in t (clamped at the
-             *     end) instead of along the tangent (default 0).
+             * @description `follow`: aim at where the camera is this many seconds after the
+             *     frame is shown (held at the end, wrapped on a closed path) instead
+             *     of along the tangent (default 0).
              */
             look_ahead?: number;
             /** @description `follow`: the largest bank angle, radians, in (0, pi/2] (default pi/4). */
@@ -2617,7 +2640,8 @@ export interface components {
         MonotoneCubicCameraRequest: {
             /**
              * @description `follow`: roll into turns by this share (0 to 1, default 0) of a
-             *     coordinated turn's bank, `atan(lateral acceleration / gravity)`.
+             *     coordinated turn's bank, `atan(lateral acceleration / gravity)`, the
+             *     acceleration of the motion as shown (after parameterization and easing).
              */
             bank?: number;
             /**
@@ -2645,8 +2669,9 @@ export interface components {
             gravity?: number;
             keyframes: components["schemas"]["MonotoneCubicCameraKeyframe"][];
             /**
-             * @description `follow`: aim at the path's point this far ahead in t (clamped at the
-             *     end) instead of along the tangent (default 0).
+             * @description `follow`: aim at where the camera is this many seconds after the
+             *     frame is shown (held at the end, wrapped on a closed path) instead
+             *     of along the tangent (default 0).
              */
             look_ahead?: number;
             /** @description `follow`: the largest bank angle, radians, in (0, pi/2] (default pi/4). */
@@ -2817,7 +2842,8 @@ export interface components {
         QuadraticSplineCameraRequest: {
             /**
              * @description `follow`: roll into turns by this share (0 to 1, default 0) of a
-             *     coordinated turn's bank, `atan(lateral acceleration / gravity)`.
+             *     coordinated turn's bank, `atan(lateral acceleration / gravity)`, the
+             *     acceleration of the motion as shown (after parameterization and easing).
              */
             bank?: number;
             /**
@@ -2845,8 +2871,9 @@ export interface components {
             gravity?: number;
             keyframes: components["schemas"]["QuadraticSplineCameraKeyframe"][];
             /**
-             * @description `follow`: aim at the path's point this far ahead in t (clamped at the
-             *     end) instead of along the tangent (default 0).
+             * @description `follow`: aim at where the camera is this many seconds after the
+             *     frame is shown (held at the end, wrapped on a closed path) instead
+             *     of along the tangent (default 0).
              */
             look_ahead?: number;
             /** @description `follow`: the largest bank angle, radians, in (0, pi/2] (default pi/4). */
@@ -3059,7 +3086,8 @@ export interface components {
         StepCameraRequest: {
             /**
              * @description `follow`: roll into turns by this share (0 to 1, default 0) of a
-             *     coordinated turn's bank, `atan(lateral acceleration / gravity)`.
+             *     coordinated turn's bank, `atan(lateral acceleration / gravity)`, the
+             *     acceleration of the motion as shown (after parameterization and easing).
              */
             bank?: number;
             /**
@@ -3087,8 +3115,9 @@ export interface components {
             gravity?: number;
             keyframes: components["schemas"]["StepCameraKeyframe"][];
             /**
-             * @description `follow`: aim at the path's point this far ahead in t (clamped at the
-             *     end) instead of along the tangent (default 0).
+             * @description `follow`: aim at where the camera is this many seconds after the
+             *     frame is shown (held at the end, wrapped on a closed path) instead
+             *     of along the tangent (default 0).
              */
             look_ahead?: number;
             /** @description `follow`: the largest bank angle, radians, in (0, pi/2] (default pi/4). */

@@ -626,7 +626,7 @@ fn rig_options_apply(req: &CameraRequest) -> Result<(), Error> {
         req.look_ahead,
         "/look_ahead",
         |v| v >= 0.0,
-        "at least 0 (in the keys' time)",
+        "at least 0 (seconds)",
     )?;
     check(
         req.bank,
@@ -702,16 +702,38 @@ fn basis(forward: DVec3, up: DVec3) -> DQuat {
     DQuat::from_mat3(&DMat3::from_cols(forward.cross(up), up, -forward)).normalize()
 }
 
+/// When frame `index` of a plan is shown, for a rig that works on the
+/// viewer's clock rather than the curve's t.
+struct FrameClock<'a> {
+    plan: &'a SamplePlan,
+    index: usize,
+}
+
 impl FollowRig {
-    /// The orientation at `t` (before key roll) on `curve`.
-    fn at(&self, curve: &dyn Curve, t: f64) -> Result<DQuat, Error> {
+    /// The curve's parameter `look_ahead` seconds after frame `clock` is
+    /// shown: held at the end, wrapped on a closed path.
+    fn ahead_of(&self, clock: &FrameClock) -> f64 {
+        let plan = clock.plan;
+        let (start, span) = (plan.clock(0), plan.clock_span());
+        let mut at = plan.clock(clock.index) + self.look_ahead;
+        if self.frames.twist_at_seam().is_some() && span > 0.0 && at > start + span {
+            at = start + (at - start) % span;
+        }
+        plan.parameter_at_clock(at)
+    }
+
+    /// The orientation at `t` (before key roll) on `curve`, for the frame
+    /// shown at `clock`: aimed at where the path is `look_ahead` seconds
+    /// later, banked by the lateral acceleration of the motion as shown
+    /// (the chain rule through the time map: `d2p/dtau2` across the path is
+    /// `p''(t)` across it times `(dt/dtau)^2`).
+    fn at(&self, curve: &dyn Curve, t: f64, clock: &FrameClock) -> Result<DQuat, Error> {
         let (x, tangent, normal) = self
             .frames
             .at(curve, t)
             .map_err(|e| rig_error(e, "/keyframes"))?;
         let forward = if self.look_ahead > 0.0 {
-            let [_, end] = curve.domain();
-            let ahead = jet_at(curve, (t + self.look_ahead).min(end), Order::Value).0 - x;
+            let ahead = jet_at(curve, self.ahead_of(clock), Order::Value).0 - x;
             let scale = x.abs().max_element().max(1.0);
             // At the very end the point ahead is the camera's own: along the tangent.
             if ahead.length() > 1e-9 * scale {
@@ -735,10 +757,11 @@ impl FollowRig {
         if self.bank == 0.0 {
             return Ok(q);
         }
-        // Lateral acceleration (in the curve's t) towards the camera's right
-        // banks it right: up turns towards the centre of the turn.
-        let (_, _, d2) = jet_at(curve, t, Order::Second);
-        let lateral = d2 - d2.dot(tangent) * tangent;
+        // Lateral acceleration (on the viewer's clock) towards the camera's
+        // right banks it right: up turns towards the centre of the turn.
+        let (_, d1, d2) = jet_at(curve, t, Order::Second);
+        let rate = clock.plan.parameter_rate(clock.index, d1.length());
+        let lateral = (d2 - d2.dot(tangent) * tangent) * (rate * rate);
         let right = q * DVec3::X;
         let lean = (self.bank * (lateral.dot(right) / self.gravity).atan())
             .clamp(-self.max_bank, self.max_bank);
@@ -799,11 +822,17 @@ impl CameraPlan {
         }
     }
 
-    /// The orientation of the frame at `t` (the positions' t), at `position`.
-    fn orientation_at(&self, t: f64, position: DVec3) -> Result<DQuat, Error> {
+    /// The orientation of frame `index`, at `t` (the positions' t) and `position`.
+    fn orientation_at(&self, index: usize, t: f64, position: DVec3) -> Result<DQuat, Error> {
         let q = match &self.aim {
             Aim::Keys(track) => return Ok(track.at(t)),
-            Aim::Follow(rig) => rig.at(self.position.curve.as_ref(), t)?,
+            Aim::Follow(rig) => {
+                let clock = FrameClock {
+                    plan: &self.position,
+                    index,
+                };
+                rig.at(self.position.curve.as_ref(), t, &clock)?
+            }
             Aim::Target { curve, up } => {
                 let target = jet_at(curve.as_ref(), t, Order::Value).0;
                 look_at(position, target, *up, "/keyframes").map_err(|e| match e {
@@ -841,6 +870,7 @@ impl CameraPlan {
         cursors: &mut CameraCursors,
         deadline: Instant,
     ) -> Result<Vec<CameraFrame>, Error> {
+        let first = range.start;
         let set = self
             .position
             .chunk(range, &mut cursors.position, deadline)
@@ -879,7 +909,7 @@ impl CameraPlan {
             .enumerate()
             .map(|(i, &t)| {
                 let position = DVec3::new(values[3 * i], values[3 * i + 1], values[3 * i + 2]);
-                let q = self.orientation_at(t, position)?;
+                let q = self.orientation_at(first + i, t, position)?;
                 let forward = q * DVec3::NEG_Z;
                 let up = q * DVec3::Y;
                 let frame = CameraFrame {

@@ -387,6 +387,53 @@ impl SamplePlan {
         }
     }
 
+    /// How fast the curve's parameter runs against the clock at sample k,
+    /// `dt/dtau`, where the curve's speed there is `speed` (the chain rule
+    /// through the time map: an easing's slope; by distance, the distance's
+    /// rate over the speed).
+    pub fn parameter_rate(&self, k: usize, speed: f64) -> f64 {
+        let o = self.grid_offset(k);
+        let slope = match self.easing {
+            Some(e) if self.span > 0.0 && !self.explicit() => e.slope(o / self.span),
+            _ => 1.0,
+        };
+        if self.by_distance {
+            slope / self.clock_scale / speed
+        } else {
+            slope
+        }
+    }
+
+    /// The clock time the whole grid covers (the time span, or the
+    /// duration a grid in distance is shown over).
+    pub fn clock_span(&self) -> f64 {
+        if self.by_distance {
+            self.span * self.clock_scale
+        } else {
+            self.span
+        }
+    }
+
+    /// The curve's parameter at clock time `clock` (the map [`SamplePlan::clock`]
+    /// gives samples, at any time; held at the ends of the grid).
+    pub fn parameter_at_clock(&self, clock: f64) -> f64 {
+        let [a, b] = self.domain;
+        let o = match self.by_distance {
+            true if self.clock_scale > 0.0 => (clock - a) / self.clock_scale,
+            true => self.span,
+            false => clock - a,
+        };
+        let o = o.clamp(0.0, self.span);
+        let eased = match self.easing {
+            Some(e) if self.span > 0.0 && !self.explicit() => self.span * e.apply(o / self.span),
+            _ => o,
+        };
+        match self.table.as_ref().filter(|_| self.by_distance) {
+            Some(table) => table.parameter_at(self.curve.as_ref(), eased, &mut 0),
+            None => self.grid_time()(eased).clamp(a, b),
+        }
+    }
+
     /// Whether each sample's t is its clock time (no arc length, no easing).
     pub fn in_time(&self) -> bool {
         !self.by_distance && self.easing.is_none()
