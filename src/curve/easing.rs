@@ -368,7 +368,11 @@ mod tests {
         let named = |n: &str| Easing::named(n).unwrap();
         // In-out cubic: 12 x^2 below 1/2, 12 (1 - x)^2 above.
         for x in [0.1, 0.3, 0.7, 0.95] {
-            let want = if x < 0.5 { 12.0 * x * x } else { 12.0 * (1.0 - x) * (1.0 - x) };
+            let want = if x < 0.5 {
+                12.0 * x * x
+            } else {
+                12.0 * (1.0 - x) * (1.0 - x)
+            };
             let got = named("ease_in_out_cubic").slope(x);
             assert!((got - want).abs() <= 1e-14 * want, "{x}: {got} vs {want}");
         }
@@ -383,7 +387,11 @@ mod tests {
         for x in [0.2, 0.5, 0.8] {
             let h = 1e-6;
             let want = (ease.apply(x + h) - ease.apply(x - h)) / (2.0 * h);
-            assert!((ease.slope(x) - want).abs() < 1e-8, "{x}: {} vs {want}", ease.slope(x));
+            assert!(
+                (ease.slope(x) - want).abs() < 1e-8,
+                "{x}: {} vs {want}",
+                ease.slope(x)
+            );
         }
         assert_eq!(Easing::Steps(4, Jump::End).slope(0.3), 0.0);
     }
