@@ -34,6 +34,9 @@ info:
       coefficients loses (`digits_lost`), and a `warnings` entry when some
       lose more than half of f64's: global coefficients are exact to the
       last bit far from t = 0 and still useless there.
+    - animation_curve reproduces every key at its own time, except a key
+      whose `steps` position is `start` or `both`: CSS Easing Level 1 jumps
+      at progress 0, so at the key's time the value is the first step.
     - Request time limit and load shedding answer 503 with `Retry-After: 1`.
     - Problem `type`s are `tag:inbetween,2026:problem/<slug>` URIs; the slugs are
       listed in the Problem schema.
@@ -62,6 +65,18 @@ paths:
           description: The page.
           content:
             text/html:
+              schema:
+                type: string
+  /favicon.ico:
+    get:
+      summary: The playground's icon
+      description: A 16-pixel SVG curve in the playground's colours (browsers ask for it on every page of the service), cacheable for a day.
+      operationId: favicon
+      responses:
+        "200":
+          description: The icon.
+          content:
+            image/svg+xml:
               schema:
                 type: string
   /healthz:

@@ -350,14 +350,60 @@ async fn css_keyframes_per_segment_easing() {
         {"t": 2, "value": 50}
     ]);
     let r = s
-        .sample(&json!({"method": "animation_curve", "keyframes": keyframes, "samples": {"t": [0.5, 1.25, 1.75, 2]}}))
+        .sample(&json!({"method": "animation_curve", "keyframes": keyframes, "samples": {"t": [0.5, 1, 1.25, 1.75, 2]}}))
         .await;
     let v = floats(&r["values"]);
     // ease, cubic-bezier(0.25, 0.1, 0.25, 1), at progress 0.5 is
     // 0.802403387584857 (to 1e-14, as the easing unit test says why; the
     // key values scale it by 100).
     assert!((v[0] - 80.2403387584857).abs() < 1e-12, "{}", v[0]);
-    assert_eq!(&v[1..], &[75.0, 50.0, 50.0]);
+    // jump-start is at its first step at its own key (t = 1), as CSS plays it.
+    assert_eq!(&v[1..], &[75.0, 75.0, 50.0, 50.0]);
+}
+
+/// CSS steps at their own key's time, every position (CSS Easing Level 1:
+/// jump-start and jump-both jump at progress 0), and the same at progress 0
+/// and 1 of `/v1/easing`: count 4 from 0 to 10, so a step is 2.5 (jump-both:
+/// 10 / 5).
+#[tokio::test]
+async fn steps_at_their_own_key() {
+    let s = start().await;
+    for (position, at_key, at_one) in [
+        ("start", 2.5, 1.0),
+        ("both", 2.0, 1.0),
+        ("end", 0.0, 1.0),
+        ("none", 0.0, 1.0),
+    ] {
+        let keys = json!([
+            {"t": 0, "value": 5, "interpolation": "linear"},
+            {"t": 1, "value": 0, "interpolation": {"steps": {"count": 4, "position": position}}},
+            {"t": 2, "value": 10}
+        ]);
+        let r = s
+            .sample(
+                &json!({"method": "animation_curve", "keyframes": keys, "samples": {"t": [1, 2]}}),
+            )
+            .await;
+        assert_eq!(floats(&r["values"]), vec![at_key, 10.0], "{position}");
+        let e = s
+            .post(
+                "/v1/easing",
+                &json!({"easing": {"steps": {"count": 4, "position": position}}, "count": 2}),
+            )
+            .await
+            .json();
+        assert_eq!(floats(&e["y"]), vec![at_key / 10.0, at_one], "{position}");
+        // The first key: before it (clamped) the key's own value, the
+        // before flag of CSS; at it, already the first step.
+        let first = json!([
+            {"t": 0, "value": 0, "interpolation": {"steps": {"count": 4, "position": position}}},
+            {"t": 1, "value": 10}
+        ]);
+        let r = s
+            .sample(&json!({"method": "animation_curve", "keyframes": first, "samples": {"t": [-1, 0]}}))
+            .await;
+        assert_eq!(floats(&r["values"]), vec![0.0, at_key], "{position}");
+    }
 }
 
 #[tokio::test]

@@ -410,6 +410,26 @@ async fn playground_is_self_contained() {
             &link[..link.len().min(80)]
         );
     }
+    // What every browser asks for: the same icon, SVG, cacheable.
+    let icon = s.get("/favicon.ico").await;
+    assert_eq!(icon.status, 200);
+    assert_eq!(icon.content_type(), "image/svg+xml");
+    assert_eq!(icon.headers["cache-control"], "public, max-age=86400");
+    assert!(
+        icon.text
+            .starts_with("<svg xmlns='http://www.w3.org/2000/svg'")
+            && icon.text.ends_with("</svg>")
+    );
+    // The page's inline icon is this one, percent-encoded.
+    let encoded = icon
+        .text
+        .replace('<', "%3C")
+        .replace('>', "%3E")
+        .replace('#', "%23");
+    assert!(
+        html.contains(&format!("href=\"data:image/svg+xml,{encoded}\"")),
+        "{encoded}"
+    );
 }
 
 #[tokio::test]

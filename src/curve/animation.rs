@@ -287,6 +287,10 @@ impl AnimationCurve {
         let y0 = &self.values[s];
         let y1 = &self.values[(s + 1).min(self.values.len() - 1)];
         let duration = t1 - t0;
+        let jumps_at_start = matches!(
+            self.segments[s],
+            Segment::Steps(_, Jump::Start | Jump::Both)
+        ) && duration > 0.0;
         let mut jet = Jet::default();
         for d in 0..self.dim {
             let (v, d1, d2) = match &self.segments[s] {
@@ -336,8 +340,10 @@ impl AnimationCurve {
                 }
             };
             // The keys themselves, exactly (Blender returns the key's value
-            // there too).
-            jet.value[d] = if at.start {
+            // there too), but where the key's own timing jumps at it: CSS
+            // steps with jump-start or jump-both are at their first step at
+            // progress 0 (CSS Easing Level 1, as Chromium plays them).
+            jet.value[d] = if at.start && !jumps_at_start {
                 y0[d]
             } else if at.end {
                 y1[d]
@@ -461,6 +467,14 @@ impl Curve for AnimationCurve {
 
     fn form(&self, segment: usize) -> SegmentForm {
         AnimationCurve::form(self, segment)
+    }
+
+    fn held_before_start(&self) -> Option<Point> {
+        let jumps = matches!(
+            self.segments.first(),
+            Some(Segment::Steps(_, Jump::Start | Jump::Both))
+        );
+        jumps.then(|| self.values[0])
     }
 
     fn rough_points(&self, segment: usize) -> Vec<RoughPoint> {

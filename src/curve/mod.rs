@@ -269,6 +269,14 @@ pub trait Curve: Send + Sync {
         self.breaks().len() - 1
     }
 
+    /// The value a sample clamped from before the domain holds, where it is
+    /// not the value at the start: a CSS `steps` key with jump-start at the
+    /// first key shows its own value before the animation (CSS Easing
+    /// Level 1's before flag) and its first step from its own time on.
+    fn held_before_start(&self) -> Option<Point> {
+        None
+    }
+
     /// Where segment `segment`'s speed is not smooth, by increasing offset:
     /// arc length integrates between them. None by default (polynomials).
     fn rough_points(&self, segment: usize) -> Vec<RoughPoint> {

@@ -197,7 +197,10 @@ pub fn evaluate_with(
             Extrapolate::Error => return Err(EvaluateError::Outside(i)),
         };
         let segment = cursor.locate(at);
-        let jet = curve.evaluate(segment, at, order);
+        let mut jet = curve.evaluate(segment, at, order);
+        if let (true, true, Some(value)) = (flat, t < a, curve.held_before_start()) {
+            jet.value = value;
+        }
         push_jet(&mut out, &jet, order, flat.then_some(&zero));
         i += 1;
     }

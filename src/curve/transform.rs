@@ -188,6 +188,10 @@ impl Curve for Transformed {
         self.inner.rough_points(segment)
     }
 
+    fn held_before_start(&self) -> Option<Point> {
+        self.inner.held_before_start().map(|p| self.map.point(&p))
+    }
+
     fn cost(&self) -> f64 {
         let dim = self.inner.dimension() as f64;
         self.inner.cost() + 3.0 * dim * dim

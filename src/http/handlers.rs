@@ -577,6 +577,20 @@ pub async fn playground() -> Response {
 /// The playground page (HTML, CSS and script in one file, no external assets).
 const PLAYGROUND_HTML: &str = include_str!("playground.html");
 
+/// `GET /favicon.ico`: the playground's icon (the page inlines the same
+/// one), as SVG, cacheable for a day.
+pub async fn favicon() -> Response {
+    let mut response = with_type(FAVICON_SVG, "image/svg+xml");
+    response.headers_mut().insert(
+        header::CACHE_CONTROL,
+        HeaderValue::from_static("public, max-age=86400"),
+    );
+    response
+}
+
+/// A curve between two keys in the playground's colours.
+const FAVICON_SVG: &str = "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 16 16'><path d='M2 13C4 1 12 15 14 3' fill='none' stroke='#0b63ce' stroke-width='2'/><circle cx='2' cy='13' r='2' fill='#d9480f'/><circle cx='14' cy='3' r='2' fill='#d9480f'/></svg>";
+
 /// `GET /v1/methods`.
 pub async fn methods() -> Result<Response, Error> {
     json(&crate::compute::catalogue::catalogue())

@@ -29,6 +29,7 @@ use metrics::Metrics;
 /// must list each of them; a test checks it.
 pub const ROUTES: &[(&str, &str)] = &[
     ("GET", "/"),
+    ("GET", "/favicon.ico"),
     ("GET", "/healthz"),
     ("GET", "/readyz"),
     ("GET", "/openapi.yaml"),
@@ -141,6 +142,7 @@ pub fn router(state: AppState) -> App {
         .route("/v1/methods", get(handlers::methods));
     let routes = Router::new()
         .route("/", get(handlers::playground))
+        .route("/favicon.ico", get(handlers::favicon))
         .route("/healthz", get(handlers::healthz))
         .route("/readyz", get(handlers::readyz))
         .route("/openapi.yaml", get(handlers::openapi))

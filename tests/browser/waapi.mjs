@@ -61,10 +61,14 @@ const CASES = {
 };
 
 // The times: 50 across the duration and a little past both ends (fill both
-// holds the ends, as extrapolate clamp does), off every step boundary.
-const TIMES = Array.from({ length: 50 }, (_, i) => DURATION * (-0.05 + (1.1 * (i + 0.31)) / 50));
+// holds the ends, as extrapolate clamp does), off every step boundary; then
+// every key's own time, where a jump-start or jump-both step is already at
+// its first step.
+const GRID = Array.from({ length: 50 }, (_, i) => DURATION * (-0.05 + (1.1 * (i + 0.31)) / 50));
+const timesOf = frames => GRID.concat(frames.map(([offset]) => offset * DURATION));
 
 async function chromiumValues(page, frames) {
+  const times = timesOf(frames);
   return page.evaluate(
     ({ frames, times, duration }) => {
       const el = document.getElementById("box");
@@ -77,7 +81,7 @@ async function chromiumValues(page, frames) {
         return [style.left, style.getPropertyValue("--x")];
       });
     },
-    { frames, times: TIMES, duration: DURATION },
+    { frames, times, duration: DURATION },
   );
 }
 
@@ -90,7 +94,7 @@ async function serviceValues(base, frames) {
       value: [left, x],
       interpolation: interpolation(easing),
     })),
-    samples: { t: TIMES },
+    samples: { t: timesOf(frames) },
   };
   const r = await fetch(`${base}/v1/sample`, {
     method: "POST",
@@ -126,14 +130,14 @@ async function run() {
         want.forEach((w, d) => {
           const err = Math.abs(serviceRows[i][d] - w);
           worst = Math.max(worst, err);
-          if (!(err <= TOLERANCE)) bad.push(`t = ${TIMES[i]}: ${["left", "--x"][d]} ${serviceRows[i][d]} vs Chromium ${w}`);
+          if (!(err <= TOLERANCE)) bad.push(`t = ${timesOf(frames)[i]}: ${["left", "--x"][d]} ${serviceRows[i][d]} vs Chromium ${w}`);
         });
       });
       if (bad.length) {
         failed += 1;
-        console.error(`waapi (${name}): FAILED at ${bad.length} of ${2 * TIMES.length}: ${bad.slice(0, 5).join("; ")}`);
+        console.error(`waapi (${name}): FAILED at ${bad.length} of ${2 * browserRows.length}: ${bad.slice(0, 5).join("; ")}`);
       } else {
-        console.log(`waapi (${name}): ${2 * TIMES.length} values agree, worst ${worst.toExponential(2)}`);
+        console.log(`waapi (${name}): ${2 * browserRows.length} values agree, worst ${worst.toExponential(2)}`);
       }
     }
   } finally {
