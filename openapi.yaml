@@ -111,7 +111,15 @@ paths:
                   status:
                     const: ready
         "503":
-          $ref: "#/components/responses/Unavailable"
+          description: Draining (after SIGTERM, through the drain window and the drain).
+          content:
+            application/json:
+              schema:
+                type: object
+                required: [status]
+                properties:
+                  status:
+                    const: draining
   /openapi.yaml:
     get:
       summary: This document, byte-identical to the repository's openapi.yaml

@@ -125,6 +125,14 @@ pub struct Config {
     #[arg(long, env = "INBETWEEN_DRAIN_IDLE_MS", default_value_t = 500)]
     pub drain_idle_ms: u64,
 
+    /// After SIGTERM, how long the listener stays open before the drain,
+    /// in milliseconds: `/readyz` answers 503 and requests are still served
+    /// (with `connection: close`), so that a load balancer polling
+    /// `/readyz` on new connections sees the 503 and stops sending. 0 (the
+    /// default): the drain starts at once. Ctrl-C skips the window.
+    #[arg(long, env = "INBETWEEN_DRAIN_DELAY_MS", default_value_t = 0)]
+    pub drain_delay_ms: u64,
+
     /// After SIGTERM or Ctrl-C, how long in-flight requests may take to
     /// finish before the server exits anyway, in milliseconds.
     #[arg(long, env = "INBETWEEN_SHUTDOWN_GRACE_MS", default_value_t = 30_000)]

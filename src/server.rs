@@ -8,7 +8,9 @@
 //!   (a slowloris client is cut);
 //! - a keep-alive idle timeout between requests.
 //!
-//! Draining (SIGTERM, Ctrl-C): `/readyz` turns 503, the listener closes,
+//! Draining (SIGTERM, Ctrl-C): `/readyz` turns 503; after SIGTERM the
+//! listener stays open for `--drain-delay-ms` (new connections are still
+//! served, each answer with `connection: close`); then the listener closes,
 //! idle and half-read connections are closed, a request that arrives on a
 //! kept-alive connection within the drain window is still answered (with
 //! `connection: close`), in-flight requests finish. When the grace period
@@ -313,15 +315,61 @@ impl AcceptErrors {
     }
 }
 
-/// Serves on `listener` until `shutdown` completes; then drains (see the
-/// module doc) for at most the configured grace period. An error when the
-/// grace period ran out with requests still in flight.
-pub async fn serve(
+/// What ends the accepting: a stop that drains at once, or the end of the
+/// drain window a [`Stop::Drain`] opens (`/readyz` turns 503 as it opens).
+/// True when accepting ends.
+async fn stop_or_window_end<S: Into<Stop>>(
+    shutdown: Pin<&mut impl Future<Output = S>>,
+    window: Pin<&mut tokio::time::Sleep>,
+    in_window: &mut bool,
+    drain_delay: Duration,
+    state: &AppState,
+) -> bool {
+    if *in_window {
+        window.await;
+        return true;
+    }
+    let stop: Stop = shutdown.await.into();
+    if stop == Stop::Drain && !drain_delay.is_zero() {
+        tracing::info!(
+            delay_ms = drain_delay.as_millis() as u64,
+            "SIGTERM: /readyz answers 503; draining after the drain window"
+        );
+        state.start_draining();
+        window.reset(tokio::time::Instant::now() + drain_delay);
+        *in_window = true;
+        return false;
+    }
+    true
+}
+
+/// How a stop was asked for.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Stop {
+    /// SIGTERM (or a caller's plain future): the drain window, then the drain.
+    Drain,
+    /// Ctrl-C: the drain at once.
+    Now,
+}
+
+impl From<()> for Stop {
+    fn from((): ()) -> Self {
+        Stop::Drain
+    }
+}
+
+/// Serves on `listener` until `shutdown` completes; then keeps accepting
+/// for the drain window (a [`Stop::Drain`] with `--drain-delay-ms` above 0)
+/// and drains (see the module doc) for at most the configured grace
+/// period. An error when the grace period ran out with requests still in
+/// flight.
+pub async fn serve<S: Into<Stop>>(
     listener: TcpListener,
     config: Config,
-    shutdown: impl Future<Output = ()> + Send + 'static,
+    shutdown: impl Future<Output = S> + Send + 'static,
 ) -> io::Result<()> {
     let grace = Duration::from_millis(config.shutdown_grace_ms);
+    let drain_delay = Duration::from_millis(config.drain_delay_ms);
     let limits = ConnectionLimits {
         header_read: Duration::from_millis(config.header_read_timeout_ms),
         keep_alive: Duration::from_millis(config.keep_alive_timeout_ms),
@@ -343,6 +391,10 @@ pub async fn serve(
         suppressed: 0,
     };
     tokio::pin!(shutdown);
+    // The drain window, once it has begun (until then, never).
+    let window = tokio::time::sleep(Duration::from_secs(u64::from(u32::MAX)));
+    tokio::pin!(window);
+    let mut in_window = false;
     loop {
         // At the cap, wait for a connection to close before accepting.
         let permit = tokio::select! {
@@ -350,7 +402,9 @@ pub async fn serve(
                 Ok(p) => p,
                 Err(_) => break,
             },
-            () = &mut shutdown => break,
+            end = stop_or_window_end(shutdown.as_mut(), window.as_mut(), &mut in_window, drain_delay, &state) => {
+                if end { break } else { continue }
+            }
         };
         let stream = tokio::select! {
             accepted = listener.accept() => match accepted {
@@ -362,7 +416,9 @@ pub async fn serve(
                     continue;
                 }
             },
-            () = &mut shutdown => break,
+            end = stop_or_window_end(shutdown.as_mut(), window.as_mut(), &mut in_window, drain_delay, &state) => {
+                if end { break } else { continue }
+            }
         };
         // Reap finished connections without waiting.
         while tasks.try_join_next().is_some() {}
@@ -444,8 +500,8 @@ pub fn healthcheck(addr: &str, timeout: Duration) -> io::Result<()> {
     Err(last)
 }
 
-/// Completes on Ctrl-C or SIGTERM.
-pub async fn shutdown_signal() {
+/// Completes on Ctrl-C ([`Stop::Now`]) or SIGTERM ([`Stop::Drain`]).
+pub async fn shutdown_signal() -> Stop {
     let ctrl_c = async {
         if tokio::signal::ctrl_c().await.is_err() {
             std::future::pending::<()>().await;
@@ -463,7 +519,7 @@ pub async fn shutdown_signal() {
     #[cfg(not(unix))]
     let terminate = std::future::pending::<()>();
     tokio::select! {
-        _ = ctrl_c => {},
-        _ = terminate => {},
+        _ = ctrl_c => Stop::Now,
+        _ = terminate => Stop::Drain,
     }
 }

@@ -623,3 +623,51 @@ async fn echoes_are_short_and_numbers_are_short() {
         .assert_problem(422, Some("/keyframes/0/look_at"));
     assert!(p["detail"].as_str().unwrap().contains("too far"), "{p}");
 }
+
+/// `--drain-delay-ms`: after the stop (SIGTERM's, a plain future here) the
+/// listener stays open for the window: a fresh connection gets `/readyz`
+/// 503 `{"status":"draining"}`, `/healthz` 200 and a `/v1/sample` 200 (with
+/// `connection: close`); after the window, connections are refused. The
+/// window (10 s) dwarfs the few milliseconds the checks take, however
+/// loaded the machine; its end is waited for, not timed.
+#[tokio::test]
+async fn a_drain_window_keeps_the_listener_open() {
+    let window = Duration::from_secs(10);
+    let s = start_with(config(&["--drain-delay-ms", "10000"])).await;
+    let target = addr(&s);
+    let started = Instant::now();
+    let stopped = tokio::spawn(s.stop());
+    let ask = |request: String| {
+        let target = target.clone();
+        async move {
+            let mut c = TcpStream::connect(&target)
+                .await
+                .expect("the listener is open in the window");
+            c.write_all(request.as_bytes()).await.unwrap();
+            read_response(&mut c).await.unwrap()
+        }
+    };
+    let get = |path: &str| format!("GET {path} HTTP/1.1\r\nhost: x\r\n\r\n");
+    // The stop is seen at once (asked until /readyz turns).
+    let ready = loop {
+        let r = ask(get("/readyz")).await;
+        if !r.starts_with("HTTP/1.1 200") {
+            break r;
+        }
+        tokio::time::sleep(Duration::from_millis(20)).await;
+    };
+    assert!(ready.starts_with("HTTP/1.1 503"), "{ready}");
+    assert!(ready.ends_with(r#"{"status":"draining"}"#), "{ready}");
+    let healthz = ask(get("/healthz")).await;
+    assert!(healthz.starts_with("HTTP/1.1 200"), "{healthz}");
+    let sample = ask(post("/v1/sample", SMALL)).await;
+    assert!(sample.starts_with("HTTP/1.1 200"), "{sample}");
+    assert!(
+        sample.to_ascii_lowercase().contains("connection: close"),
+        "{sample}"
+    );
+    // After the window the listener closes, and the server exits cleanly.
+    stopped.await.unwrap().expect("drained");
+    assert!(started.elapsed() >= window);
+    assert!(TcpStream::connect(&target).await.is_err());
+}

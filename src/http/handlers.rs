@@ -605,7 +605,9 @@ pub async fn healthz() -> Response {
 /// draining starts, so that a load balancer stops before the listener closes.
 pub async fn readyz(State(state): State<AppState>) -> Response {
     if state.is_draining() {
-        Error::ShuttingDown.into_response()
+        let mut response = with_type(r#"{"status":"draining"}"#, "application/json");
+        *response.status_mut() = axum::http::StatusCode::SERVICE_UNAVAILABLE;
+        response
     } else {
         with_type(r#"{"status":"ready"}"#, "application/json")
     }

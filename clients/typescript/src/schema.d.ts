@@ -3477,7 +3477,18 @@ export interface operations {
                     };
                 };
             };
-            503: components["responses"]["Unavailable"];
+            /** @description Draining (after SIGTERM, through the drain window and the drain). */
+            503: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": {
+                        /** @constant */
+                        status: "draining";
+                    };
+                };
+            };
         };
     };
     openapi: {
