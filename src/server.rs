@@ -2,8 +2,10 @@
 //!
 //! The accept loop is our own (on hyper-util) so that every connection is
 //! bounded as nginx and envoy bound theirs:
-//! - a cap on open connections (beyond it, new ones wait in the listen
-//!   backlog), and a backlog of its own size;
+//! - a cap on open connections: at it, the idlest connection with nothing
+//!   in flight and nothing half-read is closed to admit a new one (nginx's
+//!   reusable connections); with none idle, new ones wait in the listen
+//!   backlog, which has a size of its own;
 //! - a header-read timeout, from a request's first byte to its last header
 //!   (a slowloris client is cut);
 //! - a keep-alive idle timeout between requests.
@@ -20,7 +22,7 @@ use std::future::Future;
 use std::io;
 use std::pin::Pin;
 use std::sync::Arc;
-use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicU64, AtomicUsize, Ordering};
 use std::task::{Context, Poll};
 use std::time::{Duration, Instant};
 
@@ -88,6 +90,88 @@ struct ConnectionState {
     /// When the first byte of a request not yet handed to the service
     /// arrived (ms), 0 when none is being read.
     head_started: AtomicU64,
+    /// Chosen to close so that a new connection can be served at the cap.
+    evict: AtomicBool,
+}
+
+impl ConnectionState {
+    /// Nothing in flight and nothing half-read: a kept-alive socket
+    /// waiting for its next request, or one that never sent a byte.
+    fn idle(&self) -> bool {
+        self.pending.load(Ordering::Relaxed) == 0 && self.head_started.load(Ordering::Relaxed) == 0
+    }
+}
+
+/// The open connections, for closing the idlest at the cap (as nginx does
+/// with its reusable connections).
+#[derive(Default)]
+struct Registry {
+    open: std::sync::Mutex<Vec<Arc<ConnectionState>>>,
+}
+
+impl Registry {
+    fn add(&self, c: &Arc<ConnectionState>) {
+        self.open
+            .lock()
+            .unwrap_or_else(|e| e.into_inner())
+            .push(c.clone());
+    }
+
+    fn remove(&self, c: &Arc<ConnectionState>) {
+        let mut open = self.open.lock().unwrap_or_else(|e| e.into_inner());
+        if let Some(i) = open.iter().position(|o| Arc::ptr_eq(o, c)) {
+            open.swap_remove(i);
+        }
+    }
+
+    /// Marks the idlest idle connection to close (it does at its next tick,
+    /// unless a request has started on it meanwhile); whether there was one.
+    fn evict_idlest(&self) -> bool {
+        let open = self.open.lock().unwrap_or_else(|e| e.into_inner());
+        let idlest = open
+            .iter()
+            .filter(|c| c.idle() && !c.evict.load(Ordering::Relaxed))
+            .min_by_key(|c| c.last_activity.load(Ordering::Relaxed));
+        idlest.is_some_and(|c| {
+            c.evict.store(true, Ordering::Relaxed);
+            true
+        })
+    }
+}
+
+/// A connection's place in the [`Registry`] while it is open.
+struct Registered(Arc<Registry>, Arc<ConnectionState>);
+
+impl Drop for Registered {
+    fn drop(&mut self) {
+        self.0.remove(&self.1);
+    }
+}
+
+/// Logs evictions at most once every 5 s, with how many there were.
+#[derive(Default)]
+struct EvictionLog {
+    last: Option<Instant>,
+    since: u64,
+}
+
+impl EvictionLog {
+    fn record(&mut self, max_connections: usize) {
+        self.since += 1;
+        if self
+            .last
+            .is_some_and(|t| t.elapsed() < Duration::from_secs(5))
+        {
+            return;
+        }
+        tracing::warn!(
+            evicted = self.since,
+            max_connections,
+            "at the connection cap: closed the idlest idle connection(s) to admit new ones"
+        );
+        self.last = Some(Instant::now());
+        self.since = 0;
+    }
 }
 
 impl ConnectionState {
@@ -97,6 +181,7 @@ impl ConnectionState {
             pending: AtomicUsize::new(0),
             last_activity: AtomicU64::new(clock.now()),
             head_started: AtomicU64::new(0),
+            evict: AtomicBool::new(false),
         }
     }
 
@@ -213,19 +298,32 @@ struct ConnectionLimits {
     drain_idle: Duration,
 }
 
+/// What the accept loop hands each connection besides its stream and app:
+/// the shared clock, the drain signal and the registry of open connections.
+struct Accepted {
+    clock: Clock,
+    draining: watch::Receiver<bool>,
+    registry: Arc<Registry>,
+}
+
 /// Serves one connection until it ends, is idle too long, reads a request
-/// head too slowly, or the drain closes it.
+/// head too slowly, the drain closes it, or it makes way at the cap.
 async fn connection(
     stream: TcpStream,
     app: App,
     state: AppState,
     builder: Arc<auto::Builder<TokioExecutor>>,
     limits: ConnectionLimits,
-    clock: Clock,
-    mut draining: watch::Receiver<bool>,
+    Accepted {
+        clock,
+        mut draining,
+        registry,
+    }: Accepted,
 ) {
     let _ = stream.set_nodelay(true);
     let shared = Arc::new(ConnectionState::new(clock));
+    registry.add(&shared);
+    let _registered = Registered(registry, shared.clone());
     let io = TokioIo::new(Watched {
         stream,
         state: shared.clone(),
@@ -277,6 +375,9 @@ async fn connection(
                 closing = true;
             }
             continue;
+        }
+        if s.evict.load(Ordering::Relaxed) && s.idle() {
+            return;
         }
         let head = s.head_started.load(Ordering::Relaxed);
         let quiet = now.saturating_sub(s.last_activity.load(Ordering::Relaxed));
@@ -395,17 +496,9 @@ pub async fn serve<S: Into<Stop>>(
     let window = tokio::time::sleep(Duration::from_secs(u64::from(u32::MAX)));
     tokio::pin!(window);
     let mut in_window = false;
+    let registry = Arc::new(Registry::default());
+    let mut evictions = EvictionLog::default();
     loop {
-        // At the cap, wait for a connection to close before accepting.
-        let permit = tokio::select! {
-            p = slots.clone().acquire_owned() => match p {
-                Ok(p) => p,
-                Err(_) => break,
-            },
-            end = stop_or_window_end(shutdown.as_mut(), window.as_mut(), &mut in_window, drain_delay, &state) => {
-                if end { break } else { continue }
-            }
-        };
         let stream = tokio::select! {
             accepted = listener.accept() => match accepted {
                 Ok((stream, _)) => stream,
@@ -420,6 +513,26 @@ pub async fn serve<S: Into<Stop>>(
                 if end { break } else { continue }
             }
         };
+        // At the cap, the idlest idle connection makes way for this one;
+        // with none idle, wait for a connection to close.
+        let permit = match slots.clone().try_acquire_owned() {
+            Ok(p) => p,
+            Err(_) => {
+                if registry.evict_idlest() {
+                    state.metrics.count_eviction();
+                    evictions.record(max_connections);
+                }
+                tokio::select! {
+                    p = slots.clone().acquire_owned() => match p {
+                        Ok(p) => p,
+                        Err(_) => break,
+                    },
+                    end = stop_or_window_end(shutdown.as_mut(), window.as_mut(), &mut in_window, drain_delay, &state) => {
+                        if end { break } else { continue }
+                    }
+                }
+            }
+        };
         // Reap finished connections without waiting.
         while tasks.try_join_next().is_some() {}
         let task = connection(
@@ -428,8 +541,11 @@ pub async fn serve<S: Into<Stop>>(
             state.clone(),
             builder.clone(),
             limits,
-            clock,
-            drain_rx.clone(),
+            Accepted {
+                clock,
+                draining: drain_rx.clone(),
+                registry: registry.clone(),
+            },
         );
         tasks.spawn(async move {
             let _permit = permit;
@@ -521,5 +637,44 @@ pub async fn shutdown_signal() -> Stop {
     tokio::select! {
         _ = ctrl_c => Stop::Now,
         _ = terminate => Stop::Drain,
+    }
+}
+
+#[cfg(test)]
+mod registry_tests {
+    use super::*;
+
+    fn connection(clock: Clock, last: u64, pending: usize, head: u64) -> Arc<ConnectionState> {
+        let c = Arc::new(ConnectionState::new(clock));
+        c.last_activity.store(last, Ordering::Relaxed);
+        c.pending.store(pending, Ordering::Relaxed);
+        c.head_started.store(head, Ordering::Relaxed);
+        c
+    }
+
+    /// The idlest idle connection is chosen, once; one with an answer in
+    /// flight or a request half-read never is, however quiet.
+    #[test]
+    fn the_idlest_idle_connection_makes_way() {
+        let clock = Clock(Instant::now());
+        let registry = Registry::default();
+        let busy = connection(clock, 1, 1, 0);
+        let half_read = connection(clock, 2, 0, 2);
+        let idle_old = connection(clock, 10, 0, 0);
+        let idle_new = connection(clock, 20, 0, 0);
+        for c in [&busy, &half_read, &idle_new, &idle_old] {
+            registry.add(c);
+        }
+        assert!(registry.evict_idlest());
+        assert!(idle_old.evict.load(Ordering::Relaxed));
+        assert!(registry.evict_idlest());
+        assert!(idle_new.evict.load(Ordering::Relaxed));
+        assert!(
+            !registry.evict_idlest(),
+            "only busy and half-read ones are left"
+        );
+        assert!(!busy.evict.load(Ordering::Relaxed) && !half_read.evict.load(Ordering::Relaxed));
+        registry.remove(&idle_old);
+        assert_eq!(registry.open.lock().unwrap().len(), 3);
     }
 }

@@ -160,15 +160,20 @@ async fn slowloris_and_idle_connections_are_closed() {
 
 #[tokio::test]
 async fn connections_over_the_cap_wait_for_a_place() {
-    let s = start_with(config(&["--max-connections", "3"])).await;
+    // Each held connection has an answer in flight (a stream it does not
+    // read), which no eviction closes (idle ones make way: the next test).
+    let s = start_with(config(&[
+        "--max-connections",
+        "3",
+        "--request-timeout-ms",
+        "600000",
+        "--concurrency-limit",
+        "4",
+    ]))
+    .await;
     let mut held = Vec::new();
     for _ in 0..3 {
-        let mut c = TcpStream::connect(addr(&s)).await.unwrap();
-        c.write_all(b"GET /healthz HTTP/1.1\r\nhost: x\r\n\r\n")
-            .await
-            .unwrap();
-        assert!(read_response(&mut c).await.is_some());
-        held.push(c);
+        held.push(streaming_unread(&s).await);
     }
     // The fourth connects (the backlog takes it) but is not served...
     let mut fourth = TcpStream::connect(addr(&s)).await.unwrap();
@@ -622,6 +627,93 @@ async fn echoes_are_short_and_numbers_are_short() {
         .await
         .assert_problem(422, Some("/keyframes/0/look_at"));
     assert!(p["detail"].as_str().unwrap().contains("too far"), "{p}");
+}
+
+/// A connection whose request (an NDJSON stream of 1M samples, far more
+/// than the socket buffers hold) is answered but not read beyond its head:
+/// its answer is in flight until the connection is dropped.
+async fn streaming_unread(s: &common::Server) -> TcpStream {
+    let body = r#"{"method":"linear","keyframes":[{"t":0,"value":0},{"t":1,"value":1}],"samples":{"count":1000000}}"#;
+    let mut c = TcpStream::connect(addr(s)).await.unwrap();
+    let request = format!(
+        "POST /v1/sample HTTP/1.1\r\nhost: x\r\naccept: application/x-ndjson\r\ncontent-type: application/json\r\ncontent-length: {}\r\n\r\n{body}",
+        body.len()
+    );
+    c.write_all(request.as_bytes()).await.unwrap();
+    let mut head = [0u8; 12];
+    c.read_exact(&mut head).await.unwrap();
+    assert_eq!(&head, b"HTTP/1.1 200");
+    c
+}
+
+/// `GET /healthz` on `c`, and its answer.
+async fn healthz_on(c: &mut TcpStream) -> Option<String> {
+    c.write_all(b"GET /healthz HTTP/1.1\r\nhost: x\r\n\r\n")
+        .await
+        .ok()?;
+    read_response(c).await
+}
+
+/// At the cap, idle connections (kept alive, or never a byte sent) make
+/// way for new ones, the idlest first; one with an answer in flight is
+/// never closed for this (nor one with a request half-read: the unit test
+/// of the registry). Counted in /metrics. Each step waits on what the
+/// server has done (answers read), not on time.
+#[tokio::test]
+async fn idle_connections_make_way_at_the_cap() {
+    let s = start_with(config(&[
+        "--max-connections",
+        "3",
+        "--keep-alive-timeout-ms",
+        "600000",
+        "--request-timeout-ms",
+        "600000",
+        "--concurrency-limit",
+        "4",
+    ]))
+    .await;
+    // A connection that never sends a byte (accepted first: the idlest),
+    // one kept alive after an answer, one with an answer in flight.
+    let mut silent = TcpStream::connect(addr(&s)).await.unwrap();
+    let mut kept = TcpStream::connect(addr(&s)).await.unwrap();
+    assert!(
+        healthz_on(&mut kept)
+            .await
+            .unwrap()
+            .starts_with("HTTP/1.1 200")
+    );
+    let mut busy = streaming_unread(&s).await;
+    // At the cap a fresh connection is served: the silent one made way.
+    let mut fresh = TcpStream::connect(addr(&s)).await.unwrap();
+    let answer = tokio::time::timeout(Duration::from_secs(60), healthz_on(&mut fresh))
+        .await
+        .expect("served at the cap");
+    assert!(answer.unwrap().starts_with("HTTP/1.1 200"));
+    let (_, closed) = read_until_close(&mut silent, Duration::from_secs(60)).await;
+    assert!(closed, "the idlest connection was closed");
+    // Another: the kept-alive one (idler than fresh) makes way.
+    let mut second = TcpStream::connect(addr(&s)).await.unwrap();
+    assert!(
+        healthz_on(&mut second)
+            .await
+            .unwrap()
+            .starts_with("HTTP/1.1 200")
+    );
+    let (_, closed) = read_until_close(&mut kept, Duration::from_secs(60)).await;
+    assert!(closed, "the kept-alive connection was closed");
+    // The busy one was never closed: its stream reads to the end.
+    let (rest, closed) = read_until_close(&mut busy, Duration::from_millis(200)).await;
+    assert!(!closed && !rest.is_empty(), "the busy connection was cut");
+    // Counted: read on a connection already open (a new one would evict).
+    second
+        .write_all(b"GET /metrics HTTP/1.1\r\nhost: x\r\n\r\n")
+        .await
+        .unwrap();
+    let metrics = read_response(&mut second).await.unwrap();
+    assert!(
+        metrics.contains("inbetween_idle_connections_evicted_total 2\n"),
+        "{metrics}"
+    );
 }
 
 /// `--drain-delay-ms`: after the stop (SIGTERM's, a plain future here) the

@@ -43,6 +43,8 @@ struct Counters {
 pub struct Metrics {
     in_flight: AtomicI64,
     counters: Mutex<Counters>,
+    /// Idle connections closed at the connection cap to admit new ones.
+    evicted: std::sync::atomic::AtomicU64,
 }
 
 /// A verb label that cannot grow without bound (custom verbs become "OTHER").
@@ -60,6 +62,11 @@ fn verb(method: &Method) -> &'static str {
 }
 
 impl Metrics {
+    /// One idle connection closed at the cap.
+    pub fn count_eviction(&self) {
+        self.evicted.fetch_add(1, Ordering::Relaxed);
+    }
+
     fn record(&self, verb: &'static str, route: &'static str, status: u16, seconds: f64) {
         let mut c = self.counters.lock().unwrap_or_else(|e| e.into_inner());
         *c.requests.entry((verb, route, status)).or_default() += 1;
@@ -116,6 +123,13 @@ impl Metrics {
             out,
             "inbetween_http_requests_in_flight {}",
             self.in_flight.load(Ordering::Relaxed)
+        );
+        out.push_str("# HELP inbetween_idle_connections_evicted_total Idle connections closed at the connection cap to admit new ones.\n");
+        out.push_str("# TYPE inbetween_idle_connections_evicted_total counter\n");
+        let _ = writeln!(
+            out,
+            "inbetween_idle_connections_evicted_total {}",
+            self.evicted.load(Ordering::Relaxed)
         );
         out
     }
