@@ -117,22 +117,28 @@ impl Metrics {
                 h.count
             );
         }
-        out.push_str("# HELP inbetween_http_requests_in_flight Requests being answered now.\n");
-        out.push_str("# TYPE inbetween_http_requests_in_flight gauge\n");
-        let _ = writeln!(
-            out,
-            "inbetween_http_requests_in_flight {}",
-            self.in_flight.load(Ordering::Relaxed)
+        scalar(
+            &mut out,
+            ("inbetween_http_requests_in_flight", "gauge"),
+            "Requests being answered now.",
+            self.in_flight.load(Ordering::Relaxed),
         );
-        out.push_str("# HELP inbetween_idle_connections_evicted_total Idle connections closed at the connection cap to admit new ones.\n");
-        out.push_str("# TYPE inbetween_idle_connections_evicted_total counter\n");
-        let _ = writeln!(
-            out,
-            "inbetween_idle_connections_evicted_total {}",
-            self.evicted.load(Ordering::Relaxed)
+        scalar(
+            &mut out,
+            ("inbetween_idle_connections_evicted_total", "counter"),
+            "Idle connections closed at the connection cap to admit new ones.",
+            self.evicted.load(Ordering::Relaxed),
         );
         out
     }
+}
+
+/// One unlabelled metric, `(name, type)`, with its help line.
+fn scalar(out: &mut String, (name, kind): (&str, &str), help: &str, value: impl std::fmt::Display) {
+    let _ = write!(
+        out,
+        "# HELP {name} {help}\n# TYPE {name} {kind}\n{name} {value}\n"
+    );
 }
 
 /// `x` rounded to a multiple of `1 / per_unit` (microseconds, say), so that
