@@ -16,12 +16,17 @@ fn keys(ts: &[f64]) -> Vec<Value> {
 }
 
 async fn query(s: &Server, keys: &[Value]) -> Value {
-    let r = s
-        .post(
-            "/v1/query",
-            &json!({"method": "lagrange", "keyframes": keys, "queries": [{"bounds": {}}, {"extrema": {}}]}),
-        )
-        .await;
+    query_mapped(s, keys, Value::Null).await
+}
+
+/// The bounds and extrema of the Lagrange curve through `keys`, after
+/// `transform` (none when null).
+async fn query_mapped(s: &Server, keys: &[Value], transform: Value) -> Value {
+    let mut body = json!({"method": "lagrange", "keyframes": keys, "queries": [{"bounds": {}}, {"extrema": {}}]});
+    if !transform.is_null() {
+        body["transform"] = transform;
+    }
+    let r = s.post("/v1/query", &body).await;
     assert_eq!(r.status, 200, "{}", r.text);
     r.json()
 }
@@ -92,6 +97,29 @@ async fn queries_on_dozens_of_keys_find_every_extremum() {
             );
         }
     }
+}
+
+/// The same through a transform (x -> 2x + 1): the mapped curve is cut at
+/// its keys too, so the box holds every mapped key and the 7 extrema stay.
+#[tokio::test]
+async fn queries_after_a_transform_cut_at_the_keys_too() {
+    let s = start().await;
+    let even: Vec<f64> = (0..46).map(f64::from).collect();
+    let keys = keys(&even);
+    let a = query_mapped(&s, &keys, json!({"translate": [1.0], "scale": [2.0]})).await;
+    let bounds = &a["answers"][0]["bounds"];
+    let (lo, hi) = (
+        bounds["min"][0].as_f64().unwrap(),
+        bounds["max"][0].as_f64().unwrap(),
+    );
+    for k in &keys {
+        let v = 2.0 * k["value"].as_f64().unwrap() + 1.0;
+        assert!(lo <= v && v <= hi, "mapped key {v} outside [{lo}, {hi}]");
+    }
+    let extrema = a["answers"][1]["extrema"]["dimensions"][0]
+        .as_array()
+        .unwrap();
+    assert_eq!(extrema.len(), 7, "{extrema:?}");
 }
 
 /// t = [0, 1e-9, 1, 2]: the values at 42 times to 1e-15 relative (the

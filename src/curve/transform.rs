@@ -206,6 +206,18 @@ impl Curve for Transformed {
         self.map.coefficients(self.inner.bernstein(segment), true)
     }
 
+    /// The inner curve's control values on the part (computed there as
+    /// accurately as it can), then the map, as for the whole segment.
+    fn bernstein_on(&self, segment: usize, part: [f64; 2]) -> Vec<Vec<f64>> {
+        self.map
+            .coefficients(self.inner.bernstein_on(segment, part), true)
+    }
+
+    /// An affine map keeps where a high-degree piece needs cutting.
+    fn conditioning_cuts(&self, segment: usize) -> Vec<f64> {
+        self.inner.conditioning_cuts(segment)
+    }
+
     /// An affine map moves a rational curve's points and keeps its weights.
     fn bernstein_weights(&self, segment: usize) -> Option<Vec<f64>> {
         self.inner.bernstein_weights(segment)
