@@ -94,14 +94,6 @@ struct ConnectionState {
     evict: AtomicBool,
 }
 
-impl ConnectionState {
-    /// Nothing in flight and nothing half-read: a kept-alive socket
-    /// waiting for its next request, or one that never sent a byte.
-    fn idle(&self) -> bool {
-        self.pending.load(Ordering::Relaxed) == 0 && self.head_started.load(Ordering::Relaxed) == 0
-    }
-}
-
 /// The open connections, for closing the idlest at the cap (as nginx does
 /// with its reusable connections).
 #[derive(Default)]
@@ -115,6 +107,12 @@ impl Registry {
             .lock()
             .unwrap_or_else(|e| e.into_inner())
             .push(c.clone());
+    }
+
+    /// Adds `c` for as long as the returned place is held.
+    fn register(self: Arc<Self>, c: &Arc<ConnectionState>) -> Registered {
+        self.add(c);
+        Registered(self, c.clone())
     }
 
     fn remove(&self, c: &Arc<ConnectionState>) {
@@ -148,29 +146,33 @@ impl Drop for Registered {
     }
 }
 
-/// Logs evictions at most once every 5 s, with how many there were.
-#[derive(Default)]
-struct EvictionLog {
+/// At most one log line per `period`, and how many events were held back
+/// since the last one (a full file table fails every accept; a cap under
+/// load evicts on every one).
+struct Throttle {
+    period: Duration,
     last: Option<Instant>,
-    since: u64,
+    held: u64,
 }
 
-impl EvictionLog {
-    fn record(&mut self, max_connections: usize) {
-        self.since += 1;
-        if self
-            .last
-            .is_some_and(|t| t.elapsed() < Duration::from_secs(5))
-        {
-            return;
+impl Throttle {
+    fn new(period: Duration) -> Self {
+        Self {
+            period,
+            last: None,
+            held: 0,
         }
-        tracing::warn!(
-            evicted = self.since,
-            max_connections,
-            "at the connection cap: closed the idlest idle connection(s) to admit new ones"
-        );
+    }
+
+    /// `Some(events held back since the last line)` when this one may be
+    /// logged; `None` (and it is counted) when it may not.
+    fn admit(&mut self) -> Option<u64> {
+        if self.last.is_some_and(|t| t.elapsed() < self.period) {
+            self.held += 1;
+            return None;
+        }
         self.last = Some(Instant::now());
-        self.since = 0;
+        Some(std::mem::take(&mut self.held))
     }
 }
 
@@ -188,6 +190,12 @@ impl ConnectionState {
     fn touch(&self) {
         self.last_activity
             .store(self.clock.now(), Ordering::Relaxed);
+    }
+
+    /// Nothing in flight and nothing half-read: a kept-alive socket
+    /// waiting for its next request, or one that never sent a byte.
+    fn idle(&self) -> bool {
+        self.pending.load(Ordering::Relaxed) == 0 && self.head_started.load(Ordering::Relaxed) == 0
     }
 }
 
@@ -322,8 +330,7 @@ async fn connection(
 ) {
     let _ = stream.set_nodelay(true);
     let shared = Arc::new(ConnectionState::new(clock));
-    registry.add(&shared);
-    let _registered = Registered(registry, shared.clone());
+    let _registered = registry.register(&shared);
     let io = TokioIo::new(Watched {
         stream,
         state: shared.clone(),
@@ -391,28 +398,6 @@ async fn connection(
         if cut {
             return;
         }
-    }
-}
-
-/// Logs accept errors at most once a second (a full file table fails every
-/// accept until a connection closes).
-struct AcceptErrors {
-    last: Option<Instant>,
-    suppressed: u64,
-}
-
-impl AcceptErrors {
-    fn report(&mut self, e: &io::Error) {
-        if self
-            .last
-            .is_some_and(|t| t.elapsed() < Duration::from_secs(1))
-        {
-            self.suppressed += 1;
-            return;
-        }
-        tracing::warn!(suppressed = self.suppressed, "accept error: {e}");
-        self.last = Some(Instant::now());
-        self.suppressed = 0;
     }
 }
 
@@ -487,23 +472,23 @@ pub async fn serve<S: Into<Stop>>(
     let (drain_tx, drain_rx) = watch::channel(false);
     let slots = Arc::new(Semaphore::new(max_connections));
     let mut tasks = tokio::task::JoinSet::new();
-    let mut errors = AcceptErrors {
-        last: None,
-        suppressed: 0,
-    };
+    // Accept errors at most once a second, evictions once every 5 s.
+    let mut accept_errors = Throttle::new(Duration::from_secs(1));
+    let mut evictions = Throttle::new(Duration::from_secs(5));
     tokio::pin!(shutdown);
     // The drain window, once it has begun (until then, never).
     let window = tokio::time::sleep(Duration::from_secs(u64::from(u32::MAX)));
     tokio::pin!(window);
     let mut in_window = false;
     let registry = Arc::new(Registry::default());
-    let mut evictions = EvictionLog::default();
     loop {
         let stream = tokio::select! {
             accepted = listener.accept() => match accepted {
                 Ok((stream, _)) => stream,
                 Err(e) => {
-                    errors.report(&e);
+                    if let Some(suppressed) = accept_errors.admit() {
+                        tracing::warn!(suppressed, "accept error: {e}");
+                    }
                     // Out of file descriptors or similar: let closes catch up.
                     tokio::time::sleep(Duration::from_millis(50)).await;
                     continue;
@@ -518,10 +503,7 @@ pub async fn serve<S: Into<Stop>>(
         let permit = match slots.clone().try_acquire_owned() {
             Ok(p) => p,
             Err(_) => {
-                if registry.evict_idlest() {
-                    state.metrics.count_eviction();
-                    evictions.record(max_connections);
-                }
+                make_way(&registry, &state, &mut evictions, max_connections);
                 tokio::select! {
                     p = slots.clone().acquire_owned() => match p {
                         Ok(p) => p,
@@ -559,23 +541,49 @@ pub async fn serve<S: Into<Stop>>(
     state.start_draining();
     drop(listener);
     let _ = drain_tx.send(true);
+    finish(tasks, grace).await
+}
+
+/// At the cap: asks the idlest idle connection to close, counted and
+/// logged (at most once every 5 s), so that the next place goes to the new
+/// connection; with none idle, nothing (the new one waits for a close).
+fn make_way(
+    registry: &Registry,
+    state: &AppState,
+    evictions: &mut Throttle,
+    max_connections: usize,
+) {
+    if !registry.evict_idlest() {
+        return;
+    }
+    state.metrics.count_eviction();
+    if let Some(held) = evictions.admit() {
+        tracing::warn!(
+            evicted = held + 1,
+            max_connections,
+            "at the connection cap: closed the idlest idle connection(s) to admit new ones"
+        );
+    }
+}
+
+/// Waits for the draining connections, for at most `grace`: an error (and
+/// the rest aborted) when it runs out with some still busy.
+async fn finish(mut tasks: tokio::task::JoinSet<()>, grace: Duration) -> io::Result<()> {
     let drained =
         tokio::time::timeout(grace, async { while tasks.join_next().await.is_some() {} }).await;
-    match drained {
-        Ok(()) => Ok(()),
-        Err(_) => {
-            let open = tasks.len();
-            tracing::error!(
-                connections = open,
-                "grace period over with requests still in flight: exiting anyway"
-            );
-            tasks.abort_all();
-            Err(io::Error::other(format!(
-                "the {} ms grace period ran out with {open} connection(s) still busy",
-                grace.as_millis()
-            )))
-        }
+    if drained.is_ok() {
+        return Ok(());
     }
+    let open = tasks.len();
+    tracing::error!(
+        connections = open,
+        "grace period over with requests still in flight: exiting anyway"
+    );
+    tasks.abort_all();
+    Err(io::Error::other(format!(
+        "the {} ms grace period ran out with {open} connection(s) still busy",
+        grace.as_millis()
+    )))
 }
 
 /// Asks the server at `addr` for `GET /readyz` over HTTP/1.1: `Ok` on a
