@@ -43,7 +43,16 @@ pub enum RigError {
 pub fn jet_at(curve: &dyn Curve, t: f64, order: Order) -> (DVec3, DVec3, DVec3) {
     let [a, b] = curve.domain();
     let t = t.clamp(a, b);
-    let segment = SegmentCursor::new(curve.breaks()).locate(t);
+    jet_in(
+        curve,
+        SegmentCursor::new(curve.breaks()).locate(t),
+        t,
+        order,
+    )
+}
+
+/// Segment `segment`'s jet at `t`, in 3-D.
+fn jet_in(curve: &dyn Curve, segment: usize, t: f64, order: Order) -> (DVec3, DVec3, DVec3) {
     let Jet { value, d1, d2 } = curve.evaluate(segment, t, order);
     let v = |p: [f64; 4]| DVec3::new(p[0], p[1], p[2]);
     (v(value), v(d1), v(d2))
@@ -162,26 +171,24 @@ fn travel(curve: &dyn Curve, t: f64, rest: Rest, side: Side) -> (DVec3, Option<D
     let t = t.clamp(a, b);
     let breaks = curve.breaks();
     let segment = SegmentCursor::new(breaks).locate(t);
-    let jet = |segment: usize| {
-        let Jet { value, d1, d2 } = curve.evaluate(segment, t, Order::Second);
-        let v = |p: [f64; 4]| DVec3::new(p[0], p[1], p[2]);
-        (v(value), v(d1), v(d2))
-    };
     let unit = |d: DVec3, least: f64| {
         let length = d.length();
         (length.is_finite() && length > least).then(|| d / length)
     };
-    let (p, d1, d2) = jet(segment);
+    // The velocity alone while moving (every grid point, as a rule); the
+    // acceleration only at rest.
+    let (p, d1, _) = jet_in(curve, segment, t, Order::First);
     if let Some(direction) = unit(d1, rest.speed) {
         return (p, Some(direction));
     }
+    let second = |segment: usize| jet_in(curve, segment, t, Order::Second);
     let direction = match side {
-        Side::After => unit(d2, rest.acceleration),
+        Side::After => unit(second(segment).2, rest.acceleration),
         Side::Before if segment > 0 && breaks[segment] == t => {
-            let (_, d1, d2) = jet(segment - 1);
+            let (_, d1, d2) = second(segment - 1);
             unit(d1, rest.speed).or_else(|| unit(-d2, rest.acceleration))
         }
-        Side::Before => unit(-d2, rest.acceleration),
+        Side::Before => unit(-second(segment).2, rest.acceleration),
     };
     (p, direction)
 }
