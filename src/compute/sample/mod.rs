@@ -329,10 +329,19 @@ impl SamplePlan {
 
     /// Offset k after easing.
     fn offset(&self, k: usize) -> f64 {
-        let o = self.grid_offset(k);
-        match self.easing {
-            Some(e) if self.span > 0.0 && !self.explicit() => self.span * e.apply(o / self.span),
-            _ => o,
+        self.eased(self.grid_offset(k))
+    }
+
+    /// The easing the grid is retimed by (none on an empty span or given t).
+    fn grid_easing(&self) -> Option<Easing> {
+        self.easing.filter(|_| self.span > 0.0 && !self.explicit())
+    }
+
+    /// A grid offset after easing.
+    fn eased(&self, o: f64) -> f64 {
+        match self.grid_easing() {
+            Some(e) => self.span * e.apply(o / self.span),
+            None => o,
         }
     }
 
@@ -393,10 +402,7 @@ impl SamplePlan {
     /// rate over the speed).
     pub fn parameter_rate(&self, k: usize, speed: f64) -> f64 {
         let o = self.grid_offset(k);
-        let slope = match self.easing {
-            Some(e) if self.span > 0.0 && !self.explicit() => e.slope(o / self.span),
-            _ => 1.0,
-        };
+        let slope = self.grid_easing().map_or(1.0, |e| e.slope(o / self.span));
         if self.by_distance {
             slope / self.clock_scale / speed
         } else {
@@ -423,11 +429,7 @@ impl SamplePlan {
             true => self.span,
             false => clock - a,
         };
-        let o = o.clamp(0.0, self.span);
-        let eased = match self.easing {
-            Some(e) if self.span > 0.0 && !self.explicit() => self.span * e.apply(o / self.span),
-            _ => o,
-        };
+        let eased = self.eased(o.clamp(0.0, self.span));
         match self.table.as_ref().filter(|_| self.by_distance) {
             Some(table) => table.parameter_at(self.curve.as_ref(), eased, &mut 0),
             None => self.grid_time()(eased).clamp(a, b),
