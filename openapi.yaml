@@ -1203,7 +1203,7 @@ components:
           $ref: "#/components/schemas/NoParams"
         queries:
           type: array
-          description: "At least 1 query, at most 1000: more is a 413, a limit like the\nbody's size and the keyframes' (so not a schema bound)."
+          description: "At least 1 query, at most `--max-queries` (1000 by default):\nmore is a 413, a limit like the body's size and the keyframes'\n(so not a schema bound)."
           items:
             $ref: "#/components/schemas/Query"
           minItems: 1
@@ -1461,7 +1461,7 @@ components:
           $ref: "#/components/schemas/BezierParams"
         queries:
           type: array
-          description: "At least 1 query, at most 1000: more is a 413, a limit like the\nbody's size and the keyframes' (so not a schema bound)."
+          description: "At least 1 query, at most `--max-queries` (1000 by default):\nmore is a 413, a limit like the body's size and the keyframes'\n(so not a schema bound)."
           items:
             $ref: "#/components/schemas/Query"
           minItems: 1
@@ -1739,7 +1739,7 @@ components:
           $ref: "#/components/schemas/BsplineParams"
         queries:
           type: array
-          description: "At least 1 query, at most 1000: more is a 413, a limit like the\nbody's size and the keyframes' (so not a schema bound)."
+          description: "At least 1 query, at most `--max-queries` (1000 by default):\nmore is a 413, a limit like the body's size and the keyframes'\n(so not a schema bound)."
           items:
             $ref: "#/components/schemas/Query"
           minItems: 1
@@ -2015,7 +2015,7 @@ components:
           $ref: "#/components/schemas/CatmullRomParams"
         queries:
           type: array
-          description: "At least 1 query, at most 1000: more is a 413, a limit like the\nbody's size and the keyframes' (so not a schema bound)."
+          description: "At least 1 query, at most `--max-queries` (1000 by default):\nmore is a 413, a limit like the body's size and the keyframes'\n(so not a schema bound)."
           items:
             $ref: "#/components/schemas/Query"
           minItems: 1
@@ -2298,7 +2298,7 @@ components:
           $ref: "#/components/schemas/CompositeBezierParams"
         queries:
           type: array
-          description: "At least 1 query, at most 1000: more is a 413, a limit like the\nbody's size and the keyframes' (so not a schema bound)."
+          description: "At least 1 query, at most `--max-queries` (1000 by default):\nmore is a 413, a limit like the body's size and the keyframes'\n(so not a schema bound)."
           items:
             $ref: "#/components/schemas/Query"
           minItems: 1
@@ -2519,7 +2519,7 @@ components:
           $ref: "#/components/schemas/CubicSplineParams"
         queries:
           type: array
-          description: "At least 1 query, at most 1000: more is a 413, a limit like the\nbody's size and the keyframes' (so not a schema bound)."
+          description: "At least 1 query, at most `--max-queries` (1000 by default):\nmore is a 413, a limit like the body's size and the keyframes'\n(so not a schema bound)."
           items:
             $ref: "#/components/schemas/Query"
           minItems: 1
@@ -2859,7 +2859,7 @@ components:
           $ref: "#/components/schemas/NoParams"
         queries:
           type: array
-          description: "At least 1 query, at most 1000: more is a 413, a limit like the\nbody's size and the keyframes' (so not a schema bound)."
+          description: "At least 1 query, at most `--max-queries` (1000 by default):\nmore is a 413, a limit like the body's size and the keyframes'\n(so not a schema bound)."
           items:
             $ref: "#/components/schemas/Query"
           minItems: 1
@@ -3214,7 +3214,7 @@ components:
           $ref: "#/components/schemas/KochanekBartelsParams"
         queries:
           type: array
-          description: "At least 1 query, at most 1000: more is a 413, a limit like the\nbody's size and the keyframes' (so not a schema bound)."
+          description: "At least 1 query, at most `--max-queries` (1000 by default):\nmore is a 413, a limit like the body's size and the keyframes'\n(so not a schema bound)."
           items:
             $ref: "#/components/schemas/Query"
           minItems: 1
@@ -3428,7 +3428,7 @@ components:
           $ref: "#/components/schemas/NoParams"
         queries:
           type: array
-          description: "At least 1 query, at most 1000: more is a 413, a limit like the\nbody's size and the keyframes' (so not a schema bound)."
+          description: "At least 1 query, at most `--max-queries` (1000 by default):\nmore is a 413, a limit like the body's size and the keyframes'\n(so not a schema bound)."
           items:
             $ref: "#/components/schemas/Query"
           minItems: 1
@@ -3653,7 +3653,7 @@ components:
           $ref: "#/components/schemas/NoParams"
         queries:
           type: array
-          description: "At least 1 query, at most 1000: more is a 413, a limit like the\nbody's size and the keyframes' (so not a schema bound)."
+          description: "At least 1 query, at most `--max-queries` (1000 by default):\nmore is a 413, a limit like the body's size and the keyframes'\n(so not a schema bound)."
           items:
             $ref: "#/components/schemas/Query"
           minItems: 1
@@ -3878,7 +3878,7 @@ components:
           $ref: "#/components/schemas/MonotoneCubicParams"
         queries:
           type: array
-          description: "At least 1 query, at most 1000: more is a 413, a limit like the\nbody's size and the keyframes' (so not a schema bound)."
+          description: "At least 1 query, at most `--max-queries` (1000 by default):\nmore is a 413, a limit like the body's size and the keyframes'\n(so not a schema bound)."
           items:
             $ref: "#/components/schemas/Query"
           minItems: 1
@@ -4139,7 +4139,7 @@ components:
           $ref: "#/components/schemas/QuadraticSplineParams"
         queries:
           type: array
-          description: "At least 1 query, at most 1000: more is a 413, a limit like the\nbody's size and the keyframes' (so not a schema bound)."
+          description: "At least 1 query, at most `--max-queries` (1000 by default):\nmore is a 413, a limit like the body's size and the keyframes'\n(so not a schema bound)."
           items:
             $ref: "#/components/schemas/Query"
           minItems: 1
@@ -4533,7 +4533,7 @@ components:
           $ref: "#/components/schemas/StepParams"
         queries:
           type: array
-          description: "At least 1 query, at most 1000: more is a 413, a limit like the\nbody's size and the keyframes' (so not a schema bound)."
+          description: "At least 1 query, at most `--max-queries` (1000 by default):\nmore is a 413, a limit like the body's size and the keyframes'\n(so not a schema bound)."
           items:
             $ref: "#/components/schemas/Query"
           minItems: 1

@@ -63,6 +63,10 @@ pub struct Config {
     #[arg(long, env = "INBETWEEN_MAX_SAMPLES", default_value_t = 1_000_000)]
     pub max_samples: usize,
 
+    /// Most queries in one `/v1/query` request (more: 413).
+    #[arg(long, env = "INBETWEEN_MAX_QUERIES", default_value_t = 1000)]
+    pub max_queries: usize,
+
     /// Longest time one API request may take, in milliseconds (then: 503).
     #[arg(long, env = "INBETWEEN_REQUEST_TIMEOUT_MS", default_value_t = 10_000)]
     pub request_timeout_ms: u64,
@@ -186,6 +190,7 @@ impl Config {
         Limits {
             max_keyframes: self.max_keyframes,
             max_samples: self.max_samples,
+            max_queries: self.max_queries,
         }
     }
 

@@ -11,6 +11,8 @@ use crate::error::Error;
 pub struct Limits {
     pub max_keyframes: usize,
     pub max_samples: usize,
+    /// Most queries one `/v1/query` request may ask.
+    pub max_queries: usize,
 }
 
 impl Default for Limits {
@@ -18,6 +20,7 @@ impl Default for Limits {
         Self {
             max_keyframes: 100_000,
             max_samples: 1_000_000,
+            max_queries: 1000,
         }
     }
 }
@@ -32,6 +35,19 @@ impl Limits {
             return Err(Error::too_large(
                 "/keyframes",
                 format!("{n} keyframes exceed the limit of {}", self.max_keyframes),
+            ));
+        }
+        Ok(())
+    }
+
+    /// Refuses (413 at `/queries`) `n` queries over the limit. The list is
+    /// read whole first: it is bounded by the body's size, and a query is
+    /// a few dozen bytes.
+    pub fn check_queries(&self, n: usize) -> Result<(), Error> {
+        if n > self.max_queries {
+            return Err(Error::too_large(
+                "/queries",
+                format!("{n} queries exceed the limit of {}", self.max_queries),
             ));
         }
         Ok(())

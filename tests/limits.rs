@@ -78,3 +78,31 @@ async fn the_keyframe_limit_fits_the_default_body_limit_in_4d_at_full_precision(
     let r = s.post_raw("/v1/sample", "application/json", body).await;
     assert_eq!(r.status, 200, "{}", &r.text[..r.text.len().min(300)]);
 }
+
+#[tokio::test]
+async fn the_query_limit_is_a_flag_and_a_413_at_the_list() {
+    let s = start_with(config(&["--max-queries", "3"])).await;
+    let body = |n: usize| {
+        json!({"method": "linear",
+               "keyframes": [{"t": 0, "value": 0}, {"t": 2, "value": 4}],
+               "queries": vec![json!({"length": {}}); n]})
+    };
+    // Three queries are within it, each answered (the line rises by 4).
+    let r = s.post("/v1/query", &body(3)).await;
+    assert_eq!(r.status, 200, "{}", r.text);
+    let answers = r.json()["answers"].as_array().cloned().unwrap_or_default();
+    assert_eq!(answers.len(), 3, "{}", r.text);
+    for a in &answers {
+        assert_eq!(a["length"]["length"], 4.0, "{a}");
+    }
+    // A fourth is over, and the problem names the list and the limit.
+    let p = s
+        .post("/v1/query", &body(4))
+        .await
+        .assert_problem(413, Some("/queries"));
+    let detail = p["detail"].as_str().unwrap_or_default();
+    assert!(
+        detail.contains("4 queries") && detail.contains("limit of 3"),
+        "{detail}"
+    );
+}

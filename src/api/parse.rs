@@ -44,9 +44,6 @@ where
     deserializer.deserialize_seq(Bounded(PhantomData))
 }
 
-/// Starts the message of the error a query list over the limit raises.
-pub const QUERY_LIMIT_MARKER: &str = "query limit exceeded";
-
 /// An optional field that is present: `null` is refused like any other
 /// value of the wrong type (use with `#[serde(default)]`).
 pub fn present<'de, D, T>(deserializer: D) -> Result<Option<T>, D::Error>
@@ -345,12 +342,6 @@ fn to_error(e: serde_path_to_error::Error<serde_json::Error>, prefix: &str) -> E
                 pointer.push_str(&leaf);
             }
         }
-    }
-    if message.starts_with(QUERY_LIMIT_MARKER) {
-        return Error::TooLarge {
-            detail: message,
-            pointer: Some("/queries".into()),
-        };
     }
     let pointer = Some(pointer).filter(|p| !p.is_empty());
     let detail = message;

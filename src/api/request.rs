@@ -6,19 +6,15 @@
 //! parser. Optional fields are `Option`s that refuse an explicit `null`
 //! ([`present`]): absent means the default, and `null` is not a number.
 
-use std::fmt;
-
 use schemars::JsonSchema;
-use serde::de::{self, Deserializer, SeqAccess, Visitor};
+use serde::de::{self, Deserializer};
 use serde::{Deserialize, Serialize};
 use serde_json::value::RawValue;
 
 use super::animation::{KeyHandle, KeyInterpolation};
 use super::easing::EasingSpec;
 use super::gltf::GltfOptions;
-use super::parse::{
-    QUERY_LIMIT_MARKER, bounded_keyframes, integer, present, present_integer, present_object,
-};
+use super::parse::{bounded_keyframes, integer, present, present_integer, present_object};
 use super::vector::Vector;
 use crate::curve::Variable;
 use crate::curve::animation::{EaseMode, HandleType};
@@ -405,35 +401,6 @@ curve_request! {
     }
 }
 
-/// The most queries one `/v1/query` request may ask.
-const MAX_QUERIES: usize = 1000;
-
-/// Reads a query list, failing as soon as it passes [`MAX_QUERIES`].
-fn bounded_queries<'de, D: Deserializer<'de>>(deserializer: D) -> Result<Vec<Query>, D::Error> {
-    struct Bounded;
-    impl<'de> Visitor<'de> for Bounded {
-        type Value = Vec<Query>;
-
-        fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
-            f.write_str("an array of queries")
-        }
-
-        fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<Vec<Query>, A::Error> {
-            let mut out = Vec::with_capacity(seq.size_hint().unwrap_or(0).min(64));
-            while let Some(query) = seq.next_element()? {
-                if out.len() == MAX_QUERIES {
-                    return Err(de::Error::custom(format!(
-                        "{QUERY_LIMIT_MARKER}: more than {MAX_QUERIES} queries"
-                    )));
-                }
-                out.push(query);
-            }
-            Ok(out)
-        }
-    }
-    deserializer.deserialize_seq(Bounded)
-}
-
 /// One question about the curve: an object with exactly one of these keys.
 #[derive(Debug, Clone, JsonSchema)]
 #[serde(rename_all = "snake_case")]
@@ -547,9 +514,9 @@ curve_request! {
     /// Body of `POST /v1/query`: questions about one curve, answered in
     /// order.
     pub struct QueryRequest {
-        /// At least 1 query, at most 1000: more is a 413, a limit like the
-        /// body's size and the keyframes' (so not a schema bound).
-        #[serde(deserialize_with = "bounded_queries")]
+        /// At least 1 query, at most `--max-queries` (1000 by default):
+        /// more is a 413, a limit like the body's size and the keyframes'
+        /// (so not a schema bound).
         #[schemars(length(min = 1))]
         pub queries: Vec<Query>,
     }

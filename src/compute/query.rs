@@ -141,6 +141,7 @@ pub fn query(req: &QueryRequest, limits: &Limits, deadline: Deadline) -> Result<
     if req.queries.is_empty() {
         return Err(Error::unprocessable("/queries", "give at least one query"));
     }
+    limits.check_queries(req.queries.len())?;
     let s_total = distances_asked(&req.queries, limits)?;
     // Queries describe the curve as `/v1/sample` draws it by default (only
     // animation_curve's shape depends on extrapolate: its end handles).

@@ -656,8 +656,9 @@ export interface components {
             method: "animation_curve";
             params?: components["schemas"]["NoParams"];
             /**
-             * @description At least 1 query, at most 1000: more is a 413, a limit like the
-             *     body's size and the keyframes' (so not a schema bound).
+             * @description At least 1 query, at most `--max-queries` (1000 by default):
+             *     more is a 413, a limit like the body's size and the keyframes'
+             *     (so not a schema bound).
              */
             queries: components["schemas"]["Query"][];
             /** @description An affine map of the resulting curve. */
@@ -856,8 +857,9 @@ export interface components {
             method: "bezier";
             params?: components["schemas"]["BezierParams"];
             /**
-             * @description At least 1 query, at most 1000: more is a 413, a limit like the
-             *     body's size and the keyframes' (so not a schema bound).
+             * @description At least 1 query, at most `--max-queries` (1000 by default):
+             *     more is a 413, a limit like the body's size and the keyframes'
+             *     (so not a schema bound).
              */
             queries: components["schemas"]["Query"][];
             /** @description An affine map of the resulting curve. */
@@ -1076,8 +1078,9 @@ export interface components {
             method: "bspline";
             params?: components["schemas"]["BsplineParams"];
             /**
-             * @description At least 1 query, at most 1000: more is a 413, a limit like the
-             *     body's size and the keyframes' (so not a schema bound).
+             * @description At least 1 query, at most `--max-queries` (1000 by default):
+             *     more is a 413, a limit like the body's size and the keyframes'
+             *     (so not a schema bound).
              */
             queries: components["schemas"]["Query"][];
             /** @description An affine map of the resulting curve. */
@@ -1289,8 +1292,9 @@ export interface components {
             method: "catmull_rom";
             params?: components["schemas"]["CatmullRomParams"];
             /**
-             * @description At least 1 query, at most 1000: more is a 413, a limit like the
-             *     body's size and the keyframes' (so not a schema bound).
+             * @description At least 1 query, at most `--max-queries` (1000 by default):
+             *     more is a 413, a limit like the body's size and the keyframes'
+             *     (so not a schema bound).
              */
             queries: components["schemas"]["Query"][];
             /** @description An affine map of the resulting curve. */
@@ -1502,8 +1506,9 @@ export interface components {
             method: "composite_bezier";
             params?: components["schemas"]["CompositeBezierParams"];
             /**
-             * @description At least 1 query, at most 1000: more is a 413, a limit like the
-             *     body's size and the keyframes' (so not a schema bound).
+             * @description At least 1 query, at most `--max-queries` (1000 by default):
+             *     more is a 413, a limit like the body's size and the keyframes'
+             *     (so not a schema bound).
              */
             queries: components["schemas"]["Query"][];
             /** @description An affine map of the resulting curve. */
@@ -1694,8 +1699,9 @@ export interface components {
             method: "cubic_spline";
             params?: components["schemas"]["CubicSplineParams"];
             /**
-             * @description At least 1 query, at most 1000: more is a 413, a limit like the
-             *     body's size and the keyframes' (so not a schema bound).
+             * @description At least 1 query, at most `--max-queries` (1000 by default):
+             *     more is a 413, a limit like the body's size and the keyframes'
+             *     (so not a schema bound).
              */
             queries: components["schemas"]["Query"][];
             /** @description An affine map of the resulting curve. */
@@ -1948,8 +1954,9 @@ export interface components {
             method: "hermite";
             params?: components["schemas"]["NoParams"];
             /**
-             * @description At least 1 query, at most 1000: more is a 413, a limit like the
-             *     body's size and the keyframes' (so not a schema bound).
+             * @description At least 1 query, at most `--max-queries` (1000 by default):
+             *     more is a 413, a limit like the body's size and the keyframes'
+             *     (so not a schema bound).
              */
             queries: components["schemas"]["Query"][];
             /** @description An affine map of the resulting curve. */
@@ -2194,8 +2201,9 @@ export interface components {
             method: "kochanek_bartels";
             params?: components["schemas"]["KochanekBartelsParams"];
             /**
-             * @description At least 1 query, at most 1000: more is a 413, a limit like the
-             *     body's size and the keyframes' (so not a schema bound).
+             * @description At least 1 query, at most `--max-queries` (1000 by default):
+             *     more is a 413, a limit like the body's size and the keyframes'
+             *     (so not a schema bound).
              */
             queries: components["schemas"]["Query"][];
             /** @description An affine map of the resulting curve. */
@@ -2377,8 +2385,9 @@ export interface components {
             method: "lagrange";
             params?: components["schemas"]["NoParams"];
             /**
-             * @description At least 1 query, at most 1000: more is a 413, a limit like the
-             *     body's size and the keyframes' (so not a schema bound).
+             * @description At least 1 query, at most `--max-queries` (1000 by default):
+             *     more is a 413, a limit like the body's size and the keyframes'
+             *     (so not a schema bound).
              */
             queries: components["schemas"]["Query"][];
             /** @description An affine map of the resulting curve. */
@@ -2565,8 +2574,9 @@ export interface components {
             method: "linear";
             params?: components["schemas"]["NoParams"];
             /**
-             * @description At least 1 query, at most 1000: more is a 413, a limit like the
-             *     body's size and the keyframes' (so not a schema bound).
+             * @description At least 1 query, at most `--max-queries` (1000 by default):
+             *     more is a 413, a limit like the body's size and the keyframes'
+             *     (so not a schema bound).
              */
             queries: components["schemas"]["Query"][];
             /** @description An affine map of the resulting curve. */
@@ -2761,8 +2771,9 @@ export interface components {
             method: "monotone_cubic";
             params?: components["schemas"]["MonotoneCubicParams"];
             /**
-             * @description At least 1 query, at most 1000: more is a 413, a limit like the
-             *     body's size and the keyframes' (so not a schema bound).
+             * @description At least 1 query, at most `--max-queries` (1000 by default):
+             *     more is a 413, a limit like the body's size and the keyframes'
+             *     (so not a schema bound).
              */
             queries: components["schemas"]["Query"][];
             /** @description An affine map of the resulting curve. */
@@ -2964,8 +2975,9 @@ export interface components {
             method: "quadratic_spline";
             params?: components["schemas"]["QuadraticSplineParams"];
             /**
-             * @description At least 1 query, at most 1000: more is a 413, a limit like the
-             *     body's size and the keyframes' (so not a schema bound).
+             * @description At least 1 query, at most `--max-queries` (1000 by default):
+             *     more is a 413, a limit like the body's size and the keyframes'
+             *     (so not a schema bound).
              */
             queries: components["schemas"]["Query"][];
             /** @description An affine map of the resulting curve. */
@@ -3214,8 +3226,9 @@ export interface components {
             method: "step";
             params?: components["schemas"]["StepParams"];
             /**
-             * @description At least 1 query, at most 1000: more is a 413, a limit like the
-             *     body's size and the keyframes' (so not a schema bound).
+             * @description At least 1 query, at most `--max-queries` (1000 by default):
+             *     more is a 413, a limit like the body's size and the keyframes'
+             *     (so not a schema bound).
              */
             queries: components["schemas"]["Query"][];
             /** @description An affine map of the resulting curve. */
