@@ -159,6 +159,8 @@ paths:
             application/json:
               schema:
                 $ref: "#/components/schemas/MethodsResponse"
+        "406":
+          $ref: "#/components/responses/NotAcceptable"
         "503":
           $ref: "#/components/responses/Unavailable"
   /v1/sample:
@@ -266,6 +268,8 @@ paths:
                 $ref: "#/components/schemas/CoefficientsResponse"
         "400":
           $ref: "#/components/responses/BadRequest"
+        "406":
+          $ref: "#/components/responses/NotAcceptable"
         "408":
           $ref: "#/components/responses/BodyTimeout"
         "413":
@@ -358,6 +362,8 @@ paths:
                 $ref: "#/components/schemas/QueryResponse"
         "400":
           $ref: "#/components/responses/BadRequest"
+        "406":
+          $ref: "#/components/responses/NotAcceptable"
         "408":
           $ref: "#/components/responses/BodyTimeout"
         "413":
@@ -390,6 +396,8 @@ paths:
                 $ref: "#/components/schemas/EasingResponse"
         "400":
           $ref: "#/components/responses/BadRequest"
+        "406":
+          $ref: "#/components/responses/NotAcceptable"
         "408":
           $ref: "#/components/responses/BodyTimeout"
         "413":
@@ -533,7 +541,7 @@ components:
           schema:
             $ref: "#/components/schemas/Problem"
     NotAcceptable:
-      description: The Accept header names no representation this resource can produce (or SVG for a curve that is not 2-D).
+      description: The Accept header names no representation this resource can produce (or SVG for a curve that is not 2-D). Every endpoint negotiates the same way; `application/ndjson` names NDJSON as `application/x-ndjson` does.
       content:
         application/problem+json:
           schema:

@@ -516,3 +516,83 @@ async fn head_carries_the_headers_of_get() {
     assert!(head.headers().contains_key("x-request-id"));
     assert!(head.bytes().await.unwrap().is_empty());
 }
+
+/// Every JSON-only endpoint negotiates as `/v1/sample` does: 406 for what
+/// it cannot write, JSON for a range that admits it.
+#[tokio::test]
+async fn json_only_endpoints_refuse_what_they_cannot_write() {
+    let s = start().await;
+    let keys = json!([{"t": 0, "value": 0}, {"t": 1, "value": 2}]);
+    let posts = [
+        (
+            "/v1/coefficients",
+            json!({"method": "linear", "keyframes": keys}),
+        ),
+        (
+            "/v1/query",
+            json!({"method": "linear", "keyframes": keys, "queries": [{"length": {}}]}),
+        ),
+        ("/v1/easing", json!({"easing": "linear", "count": 3})),
+    ];
+    for (path, body) in &posts {
+        for accept in ["text/csv", "application/xml", "application/json;q=0, */*"] {
+            let r = s
+                .reply(
+                    s.client
+                        .post(s.url(path))
+                        .header("accept", accept)
+                        .json(body),
+                )
+                .await;
+            let p = r.assert_problem(406, None);
+            assert!(
+                p["detail"]
+                    .as_str()
+                    .unwrap_or_default()
+                    .contains("application/json"),
+                "{path} {accept}: {p}"
+            );
+        }
+        for accept in [
+            "application/json",
+            "application/*",
+            "*/*",
+            "text/csv, */*;q=0.1",
+        ] {
+            let r = s
+                .reply(
+                    s.client
+                        .post(s.url(path))
+                        .header("accept", accept)
+                        .json(body),
+                )
+                .await;
+            assert_eq!(
+                (r.status.as_u16(), r.content_type()),
+                (200, "application/json"),
+                "{path} {accept}: {}",
+                r.text
+            );
+        }
+    }
+    let r = s
+        .reply(
+            s.client
+                .get(s.url("/v1/methods"))
+                .header("accept", "text/csv"),
+        )
+        .await;
+    r.assert_problem(406, None);
+}
+
+/// `application/ndjson` (no `x-`) names NDJSON too.
+#[tokio::test]
+async fn ndjson_without_its_prefix_is_ndjson() {
+    let s = start().await;
+    let r = ask(&s, "/v1/sample", "application/ndjson", &curve(2)).await;
+    assert_eq!(r.status(), 200);
+    assert_eq!(r.headers()["content-type"], "application/x-ndjson");
+    let text = r.text().await.unwrap();
+    let lines: Vec<&str> = text.lines().collect();
+    assert_eq!(lines.len(), 9, "{text}");
+}

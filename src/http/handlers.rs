@@ -414,8 +414,10 @@ pub async fn sample(
 /// `POST /v1/coefficients`.
 pub async fn coefficients(
     State(state): State<AppState>,
+    headers: HeaderMap,
     body: JsonBytes,
 ) -> Result<Response, Error> {
+    negotiate(&headers, &[Representation::Json])?;
     serve(&state, body, |req: CoefficientsRequest, limits, _, _| {
         let Coefficients {
             method,
@@ -447,7 +449,12 @@ pub async fn coefficients(
 
 /// `POST /v1/query`: every answer computed, then written whole (and
 /// charged to the memory budget as it stands).
-pub async fn query(State(state): State<AppState>, body: JsonBytes) -> Result<Response, Error> {
+pub async fn query(
+    State(state): State<AppState>,
+    headers: HeaderMap,
+    body: JsonBytes,
+) -> Result<Response, Error> {
+    negotiate(&headers, &[Representation::Json])?;
     serve(
         &state,
         body,
@@ -468,7 +475,12 @@ pub async fn query(State(state): State<AppState>, body: JsonBytes) -> Result<Res
 }
 
 /// `POST /v1/easing`.
-pub async fn easing(State(state): State<AppState>, body: JsonBytes) -> Result<Response, Error> {
+pub async fn easing(
+    State(state): State<AppState>,
+    headers: HeaderMap,
+    body: JsonBytes,
+) -> Result<Response, Error> {
+    negotiate(&headers, &[Representation::Json])?;
     serve(
         &state,
         body,
@@ -592,7 +604,8 @@ pub async fn favicon() -> Response {
 const FAVICON_SVG: &str = "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 16 16'><path d='M2 13C4 1 12 15 14 3' fill='none' stroke='#0b63ce' stroke-width='2'/><circle cx='2' cy='13' r='2' fill='#d9480f'/><circle cx='14' cy='3' r='2' fill='#d9480f'/></svg>";
 
 /// `GET /v1/methods`.
-pub async fn methods() -> Result<Response, Error> {
+pub async fn methods(headers: HeaderMap) -> Result<Response, Error> {
+    negotiate(&headers, &[Representation::Json])?;
     json(&crate::compute::catalogue::catalogue())
 }
 

@@ -23,14 +23,20 @@ pub enum Representation {
 impl Representation {
     /// Its media type.
     pub fn media_type(self) -> &'static str {
+        self.names()[0]
+    }
+
+    /// The media types that name it in `Accept`, its own first: NDJSON is
+    /// also the unprefixed `application/ndjson` that newer clients send.
+    fn names(self) -> &'static [&'static str] {
         match self {
-            Representation::Json => "application/json",
-            Representation::Csv => "text/csv",
-            Representation::Ndjson => "application/x-ndjson",
-            Representation::Binary => "application/octet-stream",
-            Representation::Svg => "image/svg+xml",
-            Representation::Gltf => "model/gltf+json",
-            Representation::Glb => "model/gltf-binary",
+            Representation::Json => &["application/json"],
+            Representation::Csv => &["text/csv"],
+            Representation::Ndjson => &["application/x-ndjson", "application/ndjson"],
+            Representation::Binary => &["application/octet-stream"],
+            Representation::Svg => &["image/svg+xml"],
+            Representation::Gltf => &["model/gltf+json"],
+            Representation::Glb => &["model/gltf-binary"],
         }
     }
 
@@ -76,7 +82,7 @@ pub fn negotiate(headers: &HeaderMap, offered: &[Representation]) -> Result<Repr
         let (kind, _) = media.split_once('/').unwrap_or((media, ""));
         let mut best: Option<(u8, f64)> = None;
         for (range, q) in &ranges {
-            let specificity = if range == media {
+            let specificity = if r.names().contains(&range.as_str()) {
                 3
             } else if range.strip_suffix("/*") == Some(kind) {
                 2

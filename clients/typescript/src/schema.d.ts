@@ -3371,7 +3371,7 @@ export interface components {
                 "application/problem+json": components["schemas"]["Problem"];
             };
         };
-        /** @description The Accept header names no representation this resource can produce (or SVG for a curve that is not 2-D). */
+        /** @description The Accept header names no representation this resource can produce (or SVG for a curve that is not 2-D). Every endpoint negotiates the same way; `application/ndjson` names NDJSON as `application/x-ndjson` does. */
         NotAcceptable: {
             headers: {
                 [name: string]: unknown;
@@ -3562,6 +3562,7 @@ export interface operations {
                     "application/json": components["schemas"]["MethodsResponse"];
                 };
             };
+            406: components["responses"]["NotAcceptable"];
             503: components["responses"]["Unavailable"];
         };
     };
@@ -3672,6 +3673,7 @@ export interface operations {
                 };
             };
             400: components["responses"]["BadRequest"];
+            406: components["responses"]["NotAcceptable"];
             408: components["responses"]["BodyTimeout"];
             413: components["responses"]["TooLarge"];
             415: components["responses"]["UnsupportedMediaType"];
@@ -3749,6 +3751,7 @@ export interface operations {
                 };
             };
             400: components["responses"]["BadRequest"];
+            406: components["responses"]["NotAcceptable"];
             408: components["responses"]["BodyTimeout"];
             413: components["responses"]["TooLarge"];
             415: components["responses"]["UnsupportedMediaType"];
@@ -3785,6 +3788,7 @@ export interface operations {
                 };
             };
             400: components["responses"]["BadRequest"];
+            406: components["responses"]["NotAcceptable"];
             408: components["responses"]["BodyTimeout"];
             413: components["responses"]["TooLarge"];
             415: components["responses"]["UnsupportedMediaType"];
