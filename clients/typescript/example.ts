@@ -1,6 +1,8 @@
-// Every endpoint through the client. .ci/run type-checks this file
-// (`npm run check`, tsc --noEmit); the lines marked @ts-expect-error must
-// stay errors, so the generated types keep refusing what the server refuses.
+// Every endpoint through the client, then an error handled on purpose; run
+// against a live server it exits 0. .ci/run type-checks this file
+// (`npm run check`, tsc --noEmit); the lines marked @ts-expect-error (in
+// `refused`, which is type-checked but never called) must stay errors, so the
+// generated types keep refusing what the server refuses.
 
 import { Inbetween, InbetweenError, type CameraPathRequest, type SampleRequest } from "./src/index.js";
 
@@ -84,7 +86,8 @@ console.log(cameraRows.columns, cameraRows.column("qw"));
 const catalogue = await api.methods();
 console.log(catalogue.methods.map(m => `${m.name}: ${m.min_keys_rule}`));
 
-// Errors are InbetweenError, with the problem document.
+// Errors are InbetweenError, with the problem document: here on purpose (two
+// keys at the same t), caught, printed, and the example goes on to exit 0.
 try {
   await api.sample({ method: "linear", keyframes: [{ t: 0, value: 0 }, { t: 0, value: 1 }] });
 } catch (e) {
@@ -93,18 +96,21 @@ try {
   console.log(e.status, e.type, e.title, e.detail, where, e.problem);
 }
 
-// What the types refuse.
-// @ts-expect-error: not a method
-await api.sample({ method: "smoothstep", keyframes: [{ t: 0, value: 0 }] });
-// @ts-expect-error: linear takes no params
-await api.sample({ method: "linear", params: { alpha: 0.5 }, keyframes: [{ t: 0, value: 0 }] });
-// @ts-expect-error: keyframes are required
-await api.coefficients({ method: "cubic_spline" });
-// @ts-expect-error: not a query
-await api.query({ method: "linear", keyframes: [{ t: 0, value: 0 }, { t: 1, value: 1 }], queries: [{ area: {} }] });
-// @ts-expect-error: a Penner name, cubic_bezier or steps
-await api.easing({ easing: "ease_in_out_wobble" });
-// @ts-expect-error: samples has no field `n`
-await api.sampleRows({ method: "linear", keyframes: [{ t: 0, value: 0 }, { t: 1, value: 1 }], samples: { n: 5 } });
-// @ts-expect-error: the orientation interpolation is slerp or squad
-await api.cameraPath({ keyframes: flight.keyframes, orientation: "lerp" });
+// What the types refuse: compile errors, never sent. The function is only
+// type-checked, never called (the server would answer each with a 400 or 422).
+export async function refused(api: Inbetween, flight: CameraPathRequest): Promise<void> {
+  // @ts-expect-error: not a method
+  await api.sample({ method: "smoothstep", keyframes: [{ t: 0, value: 0 }] });
+  // @ts-expect-error: linear takes no params
+  await api.sample({ method: "linear", params: { alpha: 0.5 }, keyframes: [{ t: 0, value: 0 }] });
+  // @ts-expect-error: keyframes are required
+  await api.coefficients({ method: "cubic_spline" });
+  // @ts-expect-error: not a query
+  await api.query({ method: "linear", keyframes: [{ t: 0, value: 0 }, { t: 1, value: 1 }], queries: [{ area: {} }] });
+  // @ts-expect-error: a Penner name, cubic_bezier or steps
+  await api.easing({ easing: "ease_in_out_wobble" });
+  // @ts-expect-error: samples has no field `n`
+  await api.sampleRows({ method: "linear", keyframes: [{ t: 0, value: 0 }, { t: 1, value: 1 }], samples: { n: 5 } });
+  // @ts-expect-error: the orientation interpolation is slerp or squad
+  await api.cameraPath({ keyframes: flight.keyframes, orientation: "lerp" });
+}
