@@ -34,7 +34,12 @@ pub enum Error {
     /// 404: no such path.
     NotFound { path: String },
     /// 405: the path exists, the verb does not.
-    MethodNotAllowed { method: String, path: String },
+    /// `allowed` is the verb the path answers.
+    MethodNotAllowed {
+        method: String,
+        path: String,
+        allowed: &'static str,
+    },
     /// 503: no compute slot, a full wait queue, or the memory budget spent.
     Overloaded { detail: String },
     /// 408: the request body did not arrive within its time limit.
@@ -142,9 +147,17 @@ impl Error {
                 "no resource at {}; see GET /openapi.yaml",
                 shortened(path, ECHO_LIMIT)
             ),
-            Error::MethodNotAllowed { method, path } => {
+            Error::MethodNotAllowed {
+                method,
+                path,
+                allowed,
+            } => {
+                let how = match *allowed {
+                    "POST" => "send a POST with a JSON body".to_string(),
+                    other => format!("it answers {other}"),
+                };
                 format!(
-                    "{} is not allowed on {}",
+                    "{} is not allowed on {}; {how}",
                     shortened(method, ECHO_LIMIT),
                     shortened(path, ECHO_LIMIT)
                 )

@@ -379,3 +379,107 @@ async fn only_objects_are_requests_and_errors_speak_json() {
         .await;
     assert_eq!(r.status, 200, "{}", r.text);
 }
+
+/// The texts a newcomer meets first say what to do (issue 34, part 6).
+#[tokio::test]
+async fn error_texts_a_newcomer_meets() {
+    let s = start().await;
+    let detail = |p: &Value| p["detail"].as_str().unwrap_or_default().to_string();
+    // A position inside params is counted in the body: just past the
+    // misspelt value.
+    let body = r#"{"method":"cubic_spline","params":{"bc":"natrual"},"keyframes":[{"t":0,"value":0},{"t":1,"value":1}]}"#;
+    let end = body.find(r#""natrual""#).unwrap() + r#""natrual""#.len();
+    let p = s
+        .post_raw("/v1/sample", "application/json", body)
+        .await
+        .assert_problem(400, Some("/params/bc"));
+    assert!(
+        detail(&p).ends_with(&format!("at line 1 column {end}")),
+        "{p}"
+    );
+    // NaN and the infinities are named as what JSON lacks.
+    for word in ["NaN", "Infinity", "-Infinity"] {
+        let body = format!(
+            r#"{{"method":"linear","keyframes":[{{"t":0,"value":{word}}},{{"t":1,"value":1}}]}}"#
+        );
+        let p = s
+            .post_raw("/v1/sample", "application/json", body)
+            .await
+            .assert_problem(400, Some("/keyframes/0/value"));
+        assert!(
+            detail(&p).starts_with("NaN and Infinity are not JSON numbers"),
+            "{p}"
+        );
+    }
+    // An empty body.
+    for body in ["", "  \r\n"] {
+        let p = s
+            .post_raw("/v1/sample", "application/json", body)
+            .await
+            .assert_problem(400, None);
+        assert_eq!(detail(&p), "the request body is empty; send a JSON object");
+    }
+    // params on a method without any.
+    let keys = json!([{"t": 0, "value": 0}, {"t": 1, "value": 1}]);
+    let p = s
+        .post(
+            "/v1/sample",
+            &json!({"method": "linear", "params": {"alpha": 1}, "keyframes": keys}),
+        )
+        .await
+        .assert_problem(400, Some("/params/alpha"));
+    assert_eq!(detail(&p), "linear takes no params; remove params");
+    // A misspelt keyframe field lists the fields of this method's keys.
+    let p = s
+        .post(
+            "/v1/sample",
+            &json!({"keyframes": [{"t": 0, "valu": 0}, {"t": 1, "value": 1}], "method": "linear"}),
+        )
+        .await
+        .assert_problem(400, Some("/keyframes/0/valu"));
+    assert!(
+        detail(&p).starts_with(
+            "unknown field `valu`: linear keyframes have `t`, `value` at line 1 column"
+        ),
+        "{p}"
+    );
+    let p = s
+        .post(
+            "/v1/coefficients",
+            &json!({"method": "hermite", "keyframes": [{"t": 0, "value": 0, "tangnt": 1}]}),
+        )
+        .await
+        .assert_problem(400, Some("/keyframes/0/tangnt"));
+    assert!(
+        detail(&p).starts_with(
+            "unknown field `tangnt`: hermite keyframes have `t`, `value`, `tangent`, `in_tangent`, `out_tangent`"
+        ),
+        "{p}"
+    );
+    // A verb the path does not answer says which one it does.
+    let p = s.get("/v1/sample").await.assert_problem(405, None);
+    assert_eq!(
+        detail(&p),
+        "GET is not allowed on /v1/sample; send a POST with a JSON body"
+    );
+    let p = s
+        .post("/v1/methods", &json!({}))
+        .await
+        .assert_problem(405, None);
+    assert_eq!(
+        detail(&p),
+        "POST is not allowed on /v1/methods; it answers GET"
+    );
+    // A glTF camera whose first key is before 0 points at that key's time.
+    let r = s
+        .reply(
+            s.client
+                .post(s.url("/v1/camera-path"))
+                .header("accept", "model/gltf+json")
+                .json(&json!({"keyframes": [
+                    {"t": -1, "position": [0, 0, 0], "look_at": [1, 0, 0]},
+                    {"t": 1, "position": [1, 0, 0], "look_at": [2, 0, 0]}]})),
+        )
+        .await;
+    r.assert_problem(422, Some("/keyframes/0/t"));
+}

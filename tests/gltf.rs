@@ -602,7 +602,7 @@ async fn what_gltf_cannot_hold_is_refused_clearly() {
     // glTF animations start at 0.
     let early = json!({"method": "linear", "keyframes": [{"t": -1, "value": [0, 0, 0]}, {"t": 1, "value": [1, 1, 1]}]});
     let r = ask(&s, "/v1/sample", "model/gltf+json", &early).await;
-    let p = r.assert_problem(422, Some("/keyframes"));
+    let p = r.assert_problem(422, Some("/keyframes/0/t"));
     assert!(
         p["detail"].as_str().unwrap().contains("start at time 0"),
         "{}",

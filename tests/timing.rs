@@ -612,3 +612,48 @@ async fn keys_in_unix_seconds_measure_as_the_same_keys_from_zero() {
     let b = s.sample(&bspline(1.7e9)).await["length"].as_f64().unwrap();
     assert!((a - b).abs() <= 1e-13 * a, "bspline: {a} vs {b}");
 }
+
+/// CSS's own keywords are easings, with CSS's definitions (CSS Easing
+/// Functions Level 1: `ease` is cubic-bezier(0.25, 0.1, 0.25, 1), ...,
+/// `step-start` steps(1, jump-start), `step-end` steps(1, jump-end)).
+#[tokio::test]
+async fn css_keywords_are_the_easings_they_stand_for() {
+    let s = start().await;
+    let y = |easing: Value| {
+        let s = &s;
+        async move {
+            let r = s
+                .post("/v1/easing", &json!({"easing": easing, "count": 5}))
+                .await;
+            assert_eq!(r.status, 200, "{}", r.text);
+            r.json()["y"].clone()
+        }
+    };
+    let ease = y(json!("ease")).await;
+    assert!(
+        (ease[2].as_f64().unwrap() - 0.802403387584857).abs() < 1e-14,
+        "{ease}"
+    );
+    for (keyword, definition) in [
+        ("ease", json!({"cubic_bezier": [0.25, 0.1, 0.25, 1]})),
+        ("ease-in", json!({"cubic_bezier": [0.42, 0, 1, 1]})),
+        ("ease-out", json!({"cubic_bezier": [0, 0, 0.58, 1]})),
+        ("ease-in-out", json!({"cubic_bezier": [0.42, 0, 0.58, 1]})),
+        (
+            "step-start",
+            json!({"steps": {"count": 1, "position": "start"}}),
+        ),
+        (
+            "step-end",
+            json!({"steps": {"count": 1, "position": "end"}}),
+        ),
+    ] {
+        assert_eq!(y(json!(keyword)).await, y(definition).await, "{keyword}");
+    }
+    // One step: all the way up at once, at the start or at the end.
+    assert_eq!(
+        y(json!("step-start")).await,
+        json!([1.0, 1.0, 1.0, 1.0, 1.0])
+    );
+    assert_eq!(y(json!("step-end")).await, json!([0.0, 0.0, 0.0, 0.0, 1.0]));
+}

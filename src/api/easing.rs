@@ -50,7 +50,7 @@ fn parse_easing(spec: &Value, pointer: &str) -> Result<Easing, Error> {
     match spec {
         Value::String(name) => Easing::named(name).ok_or_else(|| {
             shape(format!(
-                "unknown easing {name:?}; the names are linear and ease_in_/ease_out_/ease_in_out_ with quad, cubic, quart, quint, sine, expo, circ, back, elastic, bounce"
+                "unknown easing {name:?}; the names are linear, ease_in_/ease_out_/ease_in_out_ with quad, cubic, quart, quint, sine, expo, circ, back, elastic, bounce, and CSS's ease, ease-in, ease-out, ease-in-out, step-start and step-end"
             ))
         }),
         Value::Object(map) if map.len() == 1 => {

@@ -4,6 +4,7 @@ pub mod animation;
 pub mod easing;
 pub mod gltf;
 pub mod parse;
+pub mod position;
 pub mod request;
 pub mod response;
 pub mod vector;

@@ -165,6 +165,34 @@ where
 /// The byte order mark some editors write first; a body may start with it.
 const BOM: &[u8] = "\u{feff}".as_bytes();
 
+/// A syntax error a newcomer meets, said plainly: an empty body, or a NaN
+/// or an infinity (which JSON does not have) where a number goes.
+fn in_plain_words(error: Error, body: &[u8]) -> Error {
+    if body.iter().all(u8::is_ascii_whitespace) {
+        return Error::InvalidJson {
+            detail: "the request body is empty; send a JSON object".into(),
+            pointer: None,
+        };
+    }
+    let Error::InvalidJson { detail, pointer } = error else {
+        return error;
+    };
+    let named = super::position::named_byte(&detail, body).and_then(|at| body.get(at..));
+    let word = named.map(|rest| {
+        rest.iter()
+            .take(3)
+            .map(u8::to_ascii_lowercase)
+            .collect::<Vec<u8>>()
+    });
+    let detail = match word.as_deref() {
+        Some(b"nan" | b"inf") => {
+            format!("NaN and Infinity are not JSON numbers; send a finite number ({detail})")
+        }
+        _ => detail,
+    };
+    Error::InvalidJson { detail, pointer }
+}
+
 /// Parses a request body; failures are 400 with the pointer of the field.
 ///
 /// A body is parsed once, plainly; only when that fails is it parsed again
@@ -179,8 +207,8 @@ pub fn from_slice<T: DeserializeOwned>(body: &[u8]) -> Result<T, Error> {
         return Ok(parsed);
     }
     let mut de = serde_json::Deserializer::from_slice(body);
-    let parsed: T =
-        serde_path_to_error::deserialize(ObjectsOnly(&mut de)).map_err(|e| to_error(e, ""))?;
+    let parsed: T = serde_path_to_error::deserialize(ObjectsOnly(&mut de))
+        .map_err(|e| in_plain_words(to_error(e, ""), body))?;
     de.end().map_err(|e| Error::InvalidJson {
         detail: e.to_string(),
         pointer: None,

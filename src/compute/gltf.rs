@@ -111,14 +111,28 @@ pub(crate) fn f32_of(x: f64, what: &str) -> Result<f32, Error> {
     }
 }
 
+/// Where the times of a glTF answer come from, for its errors: the list,
+/// and the field of its first time.
+#[derive(Clone, Copy)]
+pub(crate) struct TimesAt {
+    pub list: &'static str,
+    pub first: &'static str,
+}
+
+/// Times a curve's or a camera's keys set: the first key's `t` starts them.
+pub(crate) const KEY_TIMES: TimesAt = TimesAt {
+    list: "/keyframes",
+    first: "/keyframes/0/t",
+};
+
 /// Key times as f32, strictly increasing as glTF requires.
-pub(crate) fn times_of(times: &[f64], pointer: &str) -> Result<Vec<f32>, Error> {
+pub(crate) fn times_of(times: &[f64], at: TimesAt) -> Result<Vec<f32>, Error> {
     let mut out = Vec::with_capacity(times.len());
     for (i, &t) in times.iter().enumerate() {
         let t32 = f32_of(t, "the time")?;
         if t32 < 0.0 {
             return Err(Error::unprocessable(
-                pointer.to_string(),
+                at.first,
                 format!(
                     "glTF animations start at time 0: time {i} is {t:?}; shift the keys to start at 0 or later"
                 ),
@@ -126,7 +140,7 @@ pub(crate) fn times_of(times: &[f64], pointer: &str) -> Result<Vec<f32>, Error> 
         }
         if let Some(&prev) = out.last().filter(|&&p: &&f32| t32 <= p) {
             return Err(Error::unprocessable(
-                pointer.to_string(),
+                at.list,
                 format!(
                     "glTF needs strictly increasing times in f32: time {i} ({t:?}) is not after the one before ({prev:?} in f32)"
                 ),
@@ -145,7 +159,7 @@ pub(crate) fn keyed_channel(
     components: usize,
     scale: f64,
 ) -> Result<Channel, Error> {
-    let times = times_of(&track.times, "/keyframes")?;
+    let times = times_of(&track.times, KEY_TIMES)?;
     let mut output = Vec::new();
     let mut push = |p: &crate::curve::Point, what: &str| -> Result<(), Error> {
         for &x in &p[..components] {

@@ -67,6 +67,50 @@ fn build(
     Ok((method.name(), built, map))
 }
 
+/// A parse error of a curve request in its method's terms: a keyframe
+/// field no method knows (serde lists every method's) is named against the
+/// fields the request's own method reads.
+pub fn in_the_methods_terms(error: Error, body: &[u8]) -> Error {
+    let Error::Schema {
+        detail,
+        pointer: Some(pointer),
+    } = &error
+    else {
+        return error;
+    };
+    let field = match pointer.strip_prefix("/keyframes/").map(|p| p.split('/')) {
+        Some(mut tokens) => match (tokens.next(), tokens.next(), tokens.next()) {
+            (Some(_), Some(field), None) => field,
+            _ => return error,
+        },
+        None => return error,
+    };
+    let method = crate::api::position::value_text(body, &["method"])
+        .and_then(|text| serde_json::from_slice::<String>(text).ok())
+        .and_then(|name| method::find(&name, "/method").ok());
+    let (Some(method), true) = (method, detail.starts_with("unknown field `")) else {
+        return error;
+    };
+    let rule = method.default_rule();
+    let fields: Vec<String> = (rule.timed.then_some("t").into_iter())
+        .chain(["value"])
+        .chain(rule.reads.iter().copied())
+        .map(|f| format!("`{f}`"))
+        .collect();
+    let shown: String = field.chars().take(64).collect();
+    // Where serde found it, in the body's lines and columns.
+    let at = detail.rsplit_once(" at line ").map(|(_, at)| at);
+    let at = at.map(|at| format!(" at line {at}")).unwrap_or_default();
+    Error::schema(
+        pointer.clone(),
+        format!(
+            "unknown field `{shown}`: {} keyframes have {}{at}",
+            method.name(),
+            fields.join(", ")
+        ),
+    )
+}
+
 /// Serves `/v1/sample` in one go.
 pub fn sample(req: SampleRequest, limits: &Limits, deadline: Deadline) -> Result<Sampled, Error> {
     SamplePlan::new(req, limits, deadline)?.run()

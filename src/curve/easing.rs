@@ -107,11 +107,26 @@ pub enum Easing {
     Steps(u32, Jump),
 }
 
+/// CSS's easing keywords and what they stand for (CSS Easing Functions
+/// Level 1, §2.2 and §2.3): four cubic-beziers and two one-step steps.
+pub const CSS_KEYWORDS: [(&str, Easing); 6] = [
+    ("ease", Easing::CubicBezier([0.25, 0.1, 0.25, 1.0])),
+    ("ease-in", Easing::CubicBezier([0.42, 0.0, 1.0, 1.0])),
+    ("ease-out", Easing::CubicBezier([0.0, 0.0, 0.58, 1.0])),
+    ("ease-in-out", Easing::CubicBezier([0.42, 0.0, 0.58, 1.0])),
+    ("step-start", Easing::Steps(1, Jump::Start)),
+    ("step-end", Easing::Steps(1, Jump::End)),
+];
+
 impl Easing {
-    /// Looks up `linear` or a Penner name such as `ease_in_out_cubic`.
+    /// Looks up `linear`, a Penner name such as `ease_in_out_cubic`, or a
+    /// CSS keyword ([`CSS_KEYWORDS`]).
     pub fn named(name: &str) -> Option<Easing> {
         if name == "linear" {
             return Some(Easing::Linear);
+        }
+        if let Some(&(_, css)) = CSS_KEYWORDS.iter().find(|(k, _)| *k == name) {
+            return Some(css);
         }
         // The longest prefix first: ease_in_out_ before ease_in_.
         for mode in [Mode::InOut, Mode::In, Mode::Out] {
@@ -133,6 +148,7 @@ impl Easing {
                 out.push(format!("{}{}", m.prefix(), f.as_str()));
             }
         }
+        out.extend(CSS_KEYWORDS.iter().map(|(k, _)| k.to_string()));
         out
     }
 
@@ -399,7 +415,7 @@ mod tests {
     #[test]
     fn names_round_trip() {
         let names = Easing::names();
-        assert_eq!(names.len(), 31);
+        assert_eq!(names.len(), 37);
         for n in &names {
             assert!(Easing::named(n).is_some(), "{n}");
         }
@@ -408,5 +424,19 @@ mod tests {
             Some(Easing::Penner(Family::Back, Mode::InOut))
         );
         assert_eq!(Easing::named("ease_sideways_quad"), None);
+        // CSS's keywords, as CSS Easing Functions Level 1 defines them.
+        assert_eq!(
+            Easing::named("ease"),
+            Some(Easing::CubicBezier([0.25, 0.1, 0.25, 1.0]))
+        );
+        assert_eq!(
+            Easing::named("ease-in-out"),
+            Some(Easing::CubicBezier([0.42, 0.0, 0.58, 1.0]))
+        );
+        assert_eq!(
+            Easing::named("step-start"),
+            Some(Easing::Steps(1, Jump::Start))
+        );
+        assert_eq!(Easing::named("step-end"), Some(Easing::Steps(1, Jump::End)));
     }
 }

@@ -19,7 +19,7 @@ use super::pieces;
 use super::stream::{self, Head, Hold, Pieces};
 use crate::api::{
     CameraRequest, CoefficientsRequest, CoefficientsResponse, Parameterization, QueryRequest,
-    QueryResponse, Rows, SampleRequest, SampleResponse, parse,
+    QueryResponse, Rows, SampleRequest, SampleResponse, parse, position,
 };
 use crate::compute::camera::{CameraCursors, CameraPlan};
 use crate::compute::gltf;
@@ -141,6 +141,7 @@ async fn respond<P: Pieces>(
 async fn serve<T, P>(
     state: &AppState,
     JsonBytes(body, body_charges): JsonBytes,
+    keyframes: Keyframes,
     build: impl FnOnce(T, Limits, Deadline, &MemoryBudgetRef) -> Result<(Head, P), Error>
     + Send
     + 'static,
@@ -153,10 +154,32 @@ where
     let hold = admit(state, &body, body_charges, deadline).await?;
     let limits = state.config.limits();
     respond(state, hold, deadline, move |memory| {
-        let req: T = parse::from_slice_limited(&body, limits.max_keyframes)?;
-        build(req, limits, deadline, memory)
+        let req: T = parse_request(&body, limits.max_keyframes, keyframes)?;
+        build(req, limits, deadline, memory).map_err(|e| position::in_body(e, &body))
     })
     .await
+}
+
+/// What a request's keyframes are.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Keyframes {
+    /// A curve's: their fields depend on the method.
+    Curve,
+    /// Of another kind (camera keys), or none.
+    Other,
+}
+
+/// Parses a request body; a curve's unknown keyframe field is named
+/// against its method's fields.
+fn parse_request<T: serde::de::DeserializeOwned>(
+    body: &[u8],
+    max_keyframes: usize,
+    keyframes: Keyframes,
+) -> Result<T, Error> {
+    parse::from_slice_limited(body, max_keyframes).map_err(|e| match keyframes {
+        Keyframes::Curve => compute::in_the_methods_terms(e, body),
+        Keyframes::Other => e,
+    })
 }
 
 /// The memory budget as a build sees it: charges it makes live as long as
@@ -381,23 +404,28 @@ pub async fn sample(
     let limits = state.config.limits();
     if body.len() > INLINE_BODY || matches!(representation, Svg | Gltf | Glb) {
         return respond(&state, hold, deadline, move |memory| {
-            let req = parse::from_slice_limited(&body, limits.max_keyframes)?;
-            sample_pieces(req, representation, &limits, deadline, memory).map(|(h, p, _)| (h, p))
+            let req = parse_request(&body, limits.max_keyframes, Keyframes::Curve)?;
+            sample_pieces(req, representation, &limits, deadline, memory)
+                .map(|(h, p, _)| (h, p))
+                .map_err(|e| position::in_body(e, &body))
         })
         .await;
     }
     // A small request is parsed here; if it is cheap as well (no arc-length
     // table, little to evaluate and write), it is answered here too.
-    let req: SampleRequest = parse::from_slice_limited(&body, limits.max_keyframes)?;
+    let req: SampleRequest = parse_request(&body, limits.max_keyframes, Keyframes::Curve)?;
     if req.parameterization == Parameterization::ArcLength || req.include_arc_length {
         return respond(&state, hold, deadline, move |memory| {
-            sample_pieces(req, representation, &limits, deadline, memory).map(|(h, p, _)| (h, p))
+            sample_pieces(req, representation, &limits, deadline, memory)
+                .map(|(h, p, _)| (h, p))
+                .map_err(|e| position::in_body(e, &body))
         })
         .await;
     }
     let memory = MemoryBudgetRef::new(state.admission.memory().clone());
     let (head, mut pieces, estimate) =
-        sample_pieces(req, representation, &limits, deadline, &memory)?;
+        sample_pieces(req, representation, &limits, deadline, &memory)
+            .map_err(|e| position::in_body(e, &body))?;
     if estimate.work > INLINE_WORK {
         return respond(&state, hold, deadline, move |kept| {
             kept.adopt(memory);
@@ -418,32 +446,37 @@ pub async fn coefficients(
     body: JsonBytes,
 ) -> Result<Response, Error> {
     negotiate(&headers, &[Representation::Json])?;
-    serve(&state, body, |req: CoefficientsRequest, limits, _, _| {
-        let Coefficients {
-            method,
-            dimension,
-            variable,
-            bernstein,
-            segments,
-            continuity,
-            warnings,
-        } = compute::coefficients(req, &limits)?;
-        let response = CoefficientsResponse {
-            method,
-            dimension,
-            variable,
-            order: if bernstein {
-                "control_points"
-            } else {
-                "descending"
-            },
-            segments,
-            continuity,
-            warnings,
-        };
-        let bytes = json_bytes(&response, 256 + response.segments.len() * 128)?;
-        Ok(written_whole("application/json", bytes))
-    })
+    serve(
+        &state,
+        body,
+        Keyframes::Curve,
+        |req: CoefficientsRequest, limits, _, _| {
+            let Coefficients {
+                method,
+                dimension,
+                variable,
+                bernstein,
+                segments,
+                continuity,
+                warnings,
+            } = compute::coefficients(req, &limits)?;
+            let response = CoefficientsResponse {
+                method,
+                dimension,
+                variable,
+                order: if bernstein {
+                    "control_points"
+                } else {
+                    "descending"
+                },
+                segments,
+                continuity,
+                warnings,
+            };
+            let bytes = json_bytes(&response, 256 + response.segments.len() * 128)?;
+            Ok(written_whole("application/json", bytes))
+        },
+    )
     .await
 }
 
@@ -458,6 +491,7 @@ pub async fn query(
     serve(
         &state,
         body,
+        Keyframes::Curve,
         |req: QueryRequest, limits, deadline, memory| {
             let queried = compute::query::query(&req, &limits, deadline)?;
             let response = QueryResponse {
@@ -484,6 +518,7 @@ pub async fn easing(
     serve(
         &state,
         body,
+        Keyframes::Other,
         |req: crate::api::EasingRequest, limits, _, memory| {
             // The request's shape is checked before its size is charged.
             req.easing.easing("/easing")?;
@@ -513,6 +548,7 @@ pub async fn camera_path(
     serve(
         &state,
         body,
+        Keyframes::Other,
         move |req: CameraRequest, limits, deadline, memory| {
             let plan = CameraPlan::new(req, &limits, deadline)?;
             let n = plan.len();
@@ -654,9 +690,14 @@ pub async fn not_found(uri: Uri) -> Response {
 
 /// A route asked with a verb it does not serve.
 pub async fn method_not_allowed(method: Method, uri: Uri) -> Response {
+    let allowed = super::ROUTES
+        .iter()
+        .find(|&&(_, path)| path == uri.path())
+        .map_or("GET", |&(verb, _)| verb);
     Error::MethodNotAllowed {
         method: method.to_string(),
         path: uri.path().to_string(),
+        allowed,
     }
     .into_response()
 }

@@ -263,12 +263,25 @@ pub trait Entry: Sync {
     ) -> Result<Built, Error>;
 }
 
-/// Parses `params` (absent: the defaults), reporting under `/params`.
-fn params<T: DeserializeOwned + Default>(raw: Option<&RawParams>) -> Result<T, Error> {
-    match raw {
-        None => Ok(T::default()),
-        Some(raw) => parse::from_raw(raw.0.get(), "/params"),
-    }
+/// Parses `method`'s `params` (absent: the defaults), reporting under
+/// `/params`.
+fn params<T: DeserializeOwned + Default>(
+    raw: Option<&RawParams>,
+    method: &str,
+) -> Result<T, Error> {
+    let Some(raw) = raw else {
+        return Ok(T::default());
+    };
+    parse::from_raw(raw.0.get(), "/params").map_err(|e| match e {
+        // serde's words for a field of a struct without fields.
+        Error::Schema { detail, pointer } if detail.contains(", there are no fields") => {
+            Error::Schema {
+                detail: format!("{method} takes no params; remove params"),
+                pointer,
+            }
+        }
+        other => other,
+    })
 }
 
 impl<M: Method> Entry for M {
@@ -285,7 +298,7 @@ impl<M: Method> Entry for M {
     }
 
     fn rule(&self, raw: Option<&RawParams>) -> Result<KeyRule, Error> {
-        M::keys(&params::<M::Params>(raw)?)
+        M::keys(&params::<M::Params>(raw, M::NAME)?)
     }
 
     fn params_schema(&self) -> serde_json::Value {
@@ -302,7 +315,7 @@ impl<M: Method> Entry for M {
         keyframes: &[Keyframe],
         context: Context,
     ) -> Result<Built, Error> {
-        let params: M::Params = params(raw)?;
+        let params: M::Params = params(raw, M::NAME)?;
         let rule = M::keys(&params)?;
         let keys = keys::validate(keyframes, context.limits, M::NAME, &rule)?;
         let input = Input {

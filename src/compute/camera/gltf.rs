@@ -9,7 +9,7 @@ use super::{CameraCursors, CameraPlan, DEFAULT_FOV};
 use crate::api::CameraFrame;
 use crate::api::gltf::{DEFAULT_ZNEAR, GltfOptions};
 use crate::compute::gltf::{
-    Channel, GltfAsset, Target, document, f32_of, keyed_channel, name, quat, times_of,
+    Channel, GltfAsset, KEY_TIMES, Target, document, f32_of, keyed_channel, name, quat, times_of,
 };
 use crate::compute::sample::gltf::{exact_track, sample_clock};
 use crate::curve::keyed::{TrackInterpolation, keyed};
@@ -23,7 +23,8 @@ pub fn camera_asset(plan: &CameraPlan, deadline: std::time::Instant) -> Result<G
     let position = plan.position();
     let in_time = !options.bake && position.in_time();
     let frames = plan.chunk(0..plan.len(), &mut CameraCursors::default(), deadline)?;
-    let clock = sample_clock(position)?;
+    // The camera's clock is its keys' times.
+    let clock = sample_clock(position, KEY_TIMES)?;
     let mut channels = vec![
         translation(plan, &frames, &clock)?,
         rotation(plan, &frames, &clock, in_time)?,
@@ -83,7 +84,7 @@ fn rotation(
         return Ok(Channel {
             target: Target::Node("rotation"),
             interpolation: TrackInterpolation::Linear,
-            times: times_of(times, "/keyframes")?,
+            times: times_of(times, KEY_TIMES)?,
             output: keys.iter().flat_map(|q| quat(*q)).collect(),
             components: 4,
             exact: true,

@@ -5,7 +5,7 @@ use serde_json::json;
 
 use super::SamplePlan;
 use crate::compute::gltf::{
-    Channel, GltfAsset, Target, document, f32_of, keyed_channel, name, times_of,
+    Channel, GltfAsset, Target, TimesAt, document, f32_of, keyed_channel, name, times_of,
 };
 use crate::curve::Curve;
 use crate::curve::keyed::{KeyedTrack, TrackInterpolation, keyed};
@@ -28,11 +28,18 @@ pub(crate) fn exact_track(curve: &dyn Curve, plan: &SamplePlan, bake: bool) -> O
     keyed(curve)
 }
 
-/// The clock times of every sample, strictly increasing in f32.
-pub(crate) fn sample_clock(plan: &SamplePlan) -> Result<Vec<f32>, Error> {
+/// The clock times of every sample, strictly increasing in f32 (errors
+/// point `at` what set them).
+pub(crate) fn sample_clock(plan: &SamplePlan, at: TimesAt) -> Result<Vec<f32>, Error> {
     let clock: Vec<f64> = (0..plan.len()).map(|k| plan.clock(k)).collect();
-    times_of(&clock, "/samples")
+    times_of(&clock, at)
 }
+
+/// Times a request's `samples` set.
+const SAMPLE_TIMES: TimesAt = TimesAt {
+    list: "/samples",
+    first: "/samples",
+};
 
 /// A 3-D curve as a node with a `translation` channel.
 pub fn sample_asset(plan: &SamplePlan) -> Result<GltfAsset, Error> {
@@ -41,7 +48,7 @@ pub fn sample_asset(plan: &SamplePlan) -> Result<GltfAsset, Error> {
     let channel = match exact_track(curve, plan, options.bake) {
         Some(track) => keyed_channel(Target::Node("translation"), &track, 3, 1.0)?,
         None => {
-            let times = sample_clock(plan)?;
+            let times = sample_clock(plan, SAMPLE_TIMES)?;
             let set = {
                 let mut cursors = plan.cursors();
                 plan.chunk(0..plan.len(), &mut cursors, plan.deadline().at)?
