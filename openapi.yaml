@@ -30,6 +30,14 @@ info:
       degrees, kilometres or at 1e-150 keep their shape), and a short segment
       stays on its keys where three.js gives it a spacing of 1 and throws it
       off them. Where no guard fires the curve is three.js's.
+    - Catmull-Rom with `alpha` takes `timing`: `keys` (the default of
+      /v1/sample, three.js's parameterization) runs each segment linearly on
+      its keys' times, which keeps the shape's tangent at a key but not the
+      speed (7.5% jumps on the README's flight); `smooth` (the default of
+      /v1/camera-path, where a speed step at every key is the first thing a
+      viewer sees) warps each segment by a monotone cubic so that the
+      velocity is continuous at every key, with the same shape, every key at
+      its own time and no stop or reversal: pieces of degree 9.
     - /v1/coefficients reports per segment how many digits evaluating its
       coefficients loses (`digits_lost`), and a `warnings` entry when some
       lose more than half of f64's: global coefficients are exact to the
@@ -413,7 +421,9 @@ paths:
       summary: Camera frames (position, orientation, fov) at a frame rate
       description: |
         Positions by any curve method (default catmull_rom; with no params,
-        centripetal: alpha 0.5) sampled at fps exactly as /v1/sample samples
+        centripetal: alpha 0.5; its timing `smooth` unless the params name
+        one, so that the speed is continuous at the keys) sampled at fps
+        exactly as /v1/sample samples
         (parameterization and easing apply; bezier and bspline take the key
         positions as control points over [t0, tn]); orientations by slerp or
         squad of the keys' along the shorter arc, evaluated at each frame's t
@@ -784,7 +794,7 @@ components:
               continuity:
                 type: string
               degree:
-                description: 'The nominal degree of each segment: an integer, {"keys_minus": 1} (keys - 1) or {"param": name} (the value of that param).'
+                description: 'The nominal degree of each segment: an integer, {"keys_minus": 1} (keys - 1), {"param": name} (the value of that param) or {"param": name, "values": {value: degree}} (by the value of that param).'
                 oneOf:
                   - type: integer
                   - type: object
@@ -799,6 +809,16 @@ components:
                     properties:
                       param:
                         type: string
+                  - type: object
+                    additionalProperties: false
+                    required: [param, values]
+                    properties:
+                      param:
+                        type: string
+                      values:
+                        type: object
+                        additionalProperties:
+                          type: integer
               description:
                 type: string
               min_keys:
@@ -2006,6 +2026,9 @@ components:
           default: 0.0
           maximum: 1
           minimum: 0
+        timing:
+          $ref: "#/components/schemas/Timing"
+          description: "With alpha, how each segment runs in time: `keys` (default in\n/v1/sample; three.js's) linear on its keys' times, the speed jumping\nat keys; `smooth` (default in /v1/camera-path) warped by a monotone\ncubic so that the velocity is continuous at every key, the shape and\nthe key times unchanged (pieces of degree 9). Without alpha the\ncurve is C1 in time already and both are the same."
       additionalProperties: false
     CatmullRomQueryRequest:
       title: QueryRequest with method catmull_rom
@@ -4593,6 +4616,15 @@ components:
           $ref: "#/components/schemas/Transform"
           description: An affine map of the resulting curve.
       additionalProperties: false
+    Timing:
+      description: "How each segment's parameter runs in time when the knots are spaced by\ndistance (`alpha`); knots at the key times are already C1 in time."
+      oneOf:
+        - type: string
+          const: keys
+          description: "Linear on each segment's keys' times (three.js's): the speed jumps\nat keys."
+        - type: string
+          const: smooth
+          description: "Warped by a monotone cubic per segment: the velocity is continuous\nat every key (pieces of degree 9)."
     Transform:
       type: object
       description: "An affine map of the resulting curve: the samples (and coefficients)\nequal the mapped samples of the untransformed curve. Either translate /\nrotate / scale, applied as T R S (scale first), or a homogeneous matrix.\nArc length is measured after it; derivatives are mapped by its linear part."

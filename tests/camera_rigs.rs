@@ -169,8 +169,22 @@ async fn look_ahead_aims_at_the_point_ahead() {
     let ts = frame_t(&frames);
     let end = 6.0;
     let ahead: Vec<f64> = ts.iter().map(|t| (t + look_ahead).min(end)).collect();
-    let c = curve(&s, "catmull_rom", json!({"alpha": 0.5}), &keys, &ahead).await;
-    let here = curve(&s, "catmull_rom", json!({"alpha": 0.5}), &keys, &ts).await;
+    let c = curve(
+        &s,
+        "catmull_rom",
+        json!({"alpha": 0.5, "timing": "smooth"}),
+        &keys,
+        &ahead,
+    )
+    .await;
+    let here = curve(
+        &s,
+        "catmull_rom",
+        json!({"alpha": 0.5, "timing": "smooth"}),
+        &keys,
+        &ts,
+    )
+    .await;
     for (i, f) in frames.iter().enumerate() {
         let forward = v3(&f["forward"]);
         let want = if ts[i] < end {
@@ -201,7 +215,14 @@ async fn bank_leans_into_turns_up_to_max_bank() {
     let flat = json!({"keyframes": keys, "orientation": "follow", "fps": 8});
     let (level, _) = frames(&s, &flat).await;
     let ts = frame_t(&level);
-    let c = curve(&s, "catmull_rom", json!({"alpha": 0.5}), &keys, &ts).await;
+    let c = curve(
+        &s,
+        "catmull_rom",
+        json!({"alpha": 0.5, "timing": "smooth"}),
+        &keys,
+        &ts,
+    )
+    .await;
     for (bank, max_bank, gravity) in [(1.0, 1.2, 9.81), (0.5, 1.2, 2.0), (1.0, 0.05, 9.81)] {
         let mut body = flat.clone();
         body["bank"] = json!(bank);
@@ -311,7 +332,10 @@ async fn target_frames_look_at_the_interpolated_target() {
     .enumerate()
     .map(|(i, (p, at))| json!({"t": i, "position": p, "look_at": at}))
     .collect();
-    for (target_method, params) in [(None, json!({"alpha": 0.5})), (Some("linear"), json!({}))] {
+    for (target_method, params) in [
+        (None, json!({"alpha": 0.5, "timing": "smooth"})),
+        (Some("linear"), json!({})),
+    ] {
         let mut body = json!({"keyframes": keys, "orientation": "target", "fps": 12});
         if let Some(m) = target_method {
             body["target_method"] = json!(m);
@@ -564,7 +588,7 @@ async fn curvatures(s: &Server, keys: &[Value], ts: &[f64]) -> Vec<f64> {
     let c = curve(
         s,
         "catmull_rom",
-        json!({"alpha": 0.5, "closed": true}),
+        json!({"alpha": 0.5, "closed": true, "timing": "smooth"}),
         keys,
         ts,
     )
@@ -591,7 +615,7 @@ async fn bank_follows_the_motion_as_shown() {
         .iter()
         .map(|k| json!({"t": k["t"], "value": k["position"]}))
         .collect();
-    let params = json!({"alpha": 0.5, "closed": true});
+    let params = json!({"alpha": 0.5, "closed": true, "timing": "smooth"});
     let length = s
         .post(
             "/v1/query",

@@ -420,8 +420,20 @@ async fn a_camera_path_is_a_camera_node_with_its_fov_on_a_pointer() {
         {"t": 1, "position": [8, 3, 6], "orientation": axis_angle([0.0, 1.0, 0.0], 0.8), "fov": 40},
         {"t": 2.5, "position": [6, 1, -4], "orientation": axis_angle([1.0, 1.0, 0.0], 2.0), "fov": 60}
     ]);
+    // Centripetal with linear timing: cubic pieces, which glTF holds as
+    // they are (smooth timing's are of degree 9: baked, below).
     let body = json!({"keyframes": keyframes, "orientation": "slerp", "position_method": "catmull_rom",
+        "params": {"alpha": 0.5, "timing": "keys"},
         "fov_interpolation": "linear", "fps": 24, "gltf": {"znear": 0.5, "zfar": 500, "aspect_ratio": 1.5}});
+    let smooth = {
+        let mut b = body.clone();
+        if let Some(o) = b.as_object_mut() {
+            o.remove("params");
+        }
+        gltf(&s, "/v1/camera-path", &b).await.channel("translation")
+    };
+    assert_eq!(smooth.interpolation, "LINEAR");
+    assert_eq!(smooth.times.len(), 61, "2.5 s at 24 fps, both ends");
     let asset = gltf(&s, "/v1/camera-path", &body).await;
     let doc = &asset.json;
     assert_eq!(doc["nodes"][0]["camera"], 0);

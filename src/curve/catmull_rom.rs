@@ -8,7 +8,22 @@
 //! `1 - tension`. On unit spacing this is the course's `(P[i+1] - P[i-1]) / 2`.
 //!
 //! Knots: the keyframe times, or (with `alpha`) spaced `|P_{i+1} - P_i|^alpha`,
-//! each segment then re-timed linearly onto `[t_i, t_{i+1}]`.
+//! each segment then re-timed onto `[t_i, t_{i+1}]`: linearly (timing
+//! `keys`, three.js's), which keeps the shape's tangent direction at a key
+//! but not the speed, or (timing `smooth`) by a monotone cubic per segment
+//! chosen so that the velocity in t is continuous at every key.
+//!
+//! Smooth timing: the knot tangent at a key is shared by both segments, so
+//! the segments' u-derivatives there are `L = d_l m` and `R = d_r m`
+//! (`d` their knot spacings). Warping segment i by `w_i` (cubic, `w(0) = 0`,
+//! `w(1) = 1`, `w'(0) = a_i`, `w'(1) = b_i`) makes the velocities
+//! `L b_l / h_l` and `R a_r / h_r` (`h` the time spans). With the speed
+//! ratio `q = (|R| / h_r) / (|L| / h_l)`, `b_l = 2q / (1 + q)` and
+//! `a_r = 2 / (1 + q)` make both the harmonic mean of the two linear
+//! speeds (Fritsch–Butland's mean, as PCHIP's slopes): equal, and with
+//! `a, b` in (0, 2) each warp is strictly increasing (Fritsch–Carlson:
+//! `a^2 + b^2 < 9`), so the camera never stops or turns back. The ends keep
+//! `a = 1`, `b = 1` (a closed curve's join is matched like a key).
 //!
 //! Coincident points: three.js replaces a spacing under an absolute 1e-4 (the
 //! segment's own by 1, a neighbour's by the segment's), which makes the shape
@@ -36,6 +51,21 @@ pub enum CatmullRomEnds {
     Clamp,
 }
 
+/// How each segment's parameter runs in time when the knots are spaced by
+/// distance (`alpha`); knots at the key times are already C1 in time.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[derive(serde::Deserialize, serde::Serialize, schemars::JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum Timing {
+    /// Linear on each segment's keys' times (three.js's): the speed jumps
+    /// at keys.
+    #[default]
+    Keys,
+    /// Warped by a monotone cubic per segment: the velocity is continuous
+    /// at every key (pieces of degree 9).
+    Smooth,
+}
+
 /// Options of [`catmull_rom`].
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct CatmullRomOptions {
@@ -45,6 +75,7 @@ pub struct CatmullRomOptions {
     /// The last key repeats the first (checked by the caller); neighbours wrap.
     pub closed: bool,
     pub ends: CatmullRomEnds,
+    pub timing: Timing,
 }
 
 /// A knot interval at most this fraction of the largest in its segment's
@@ -119,7 +150,9 @@ pub fn catmull_rom(
             .collect(),
     };
     let scale = 1.0 - options.tension;
-    PiecewisePolynomial::from_segments(times.to_vec(), dim, 3, |i, out| {
+    // Each segment's u-derivatives at its start and end, for smooth timing.
+    let mut tangents: Vec<(Point, Point)> = Vec::with_capacity(n - 1);
+    let curve = PiecewisePolynomial::from_segments(times.to_vec(), dim, 3, |i, out| {
         // Segment i is Q[i+1] -> Q[i+2], neighbours Q[i], Q[i+3].
         let (p0, p1, p2, p3) = (&points[i], &points[i + 1], &points[i + 2], &points[i + 3]);
         let window = (spacing[i], spacing[i + 1], spacing[i + 2]);
@@ -127,21 +160,64 @@ pub fn catmull_rom(
             None => Some(window),
             Some(_) => guarded_spacing(window.0, window.1, window.2),
         };
-        let Some((dt0, dt1, dt2)) = guarded else {
-            for d in 0..dim {
-                let m = scale * (p2[d] - p1[d]);
-                out[4 * d..4 * d + 4].copy_from_slice(&hermite_cubic(p1[d], p2[d], m, m));
-            }
-            return;
-        };
+        let (mut start, mut end) = ([0.0; MAX_DIM], [0.0; MAX_DIM]);
         for d in 0..dim {
-            let m1 = (p1[d] - p0[d]) / dt0 - (p2[d] - p0[d]) / (dt0 + dt1) + (p2[d] - p1[d]) / dt1;
-            let m2 = (p2[d] - p1[d]) / dt1 - (p3[d] - p1[d]) / (dt1 + dt2) + (p3[d] - p2[d]) / dt2;
-            let c = hermite_cubic(p1[d], p2[d], scale * dt1 * m1, scale * dt1 * m2);
+            (start[d], end[d]) = match guarded {
+                // A degenerate segment: its chord as both tangents.
+                None => (scale * (p2[d] - p1[d]), scale * (p2[d] - p1[d])),
+                Some((dt0, dt1, dt2)) => {
+                    let m1 = (p1[d] - p0[d]) / dt0 - (p2[d] - p0[d]) / (dt0 + dt1)
+                        + (p2[d] - p1[d]) / dt1;
+                    let m2 = (p2[d] - p1[d]) / dt1 - (p3[d] - p1[d]) / (dt1 + dt2)
+                        + (p3[d] - p2[d]) / dt2;
+                    (scale * dt1 * m1, scale * dt1 * m2)
+                }
+            };
+            let c = hermite_cubic(p1[d], p2[d], start[d], end[d]);
             out[4 * d..4 * d + 4].copy_from_slice(&c);
         }
+        tangents.push((start, end));
     })
-    .ending_at(values[values.len() - 1])
+    .ending_at(values[values.len() - 1]);
+    match (options.alpha, options.timing) {
+        (Some(_), Timing::Smooth) => {
+            curve.warped(&smooth_warps(&tangents, &h, dim, options.closed))
+        }
+        _ => curve,
+    }
+}
+
+/// Each segment's warp `(a, b)` for smooth timing (see the module's doc):
+/// at every key joining two segments, `b` of the one before and `a` of the
+/// one after make the velocity continuous. `tangents[i]` are segment i's
+/// u-derivatives at its ends, `h[i]` its time span.
+fn smooth_warps(
+    tangents: &[(Point, Point)],
+    h: &[f64],
+    dim: usize,
+    closed: bool,
+) -> Vec<(f64, f64)> {
+    let segments = tangents.len();
+    let mut warps = vec![(1.0, 1.0); segments];
+    let mut join = |left: usize, right: usize| {
+        let arriving = norm(&tangents[left].1[..dim]);
+        let leaving = norm(&tangents[right].0[..dim]);
+        // The speed ratio, right over left, of the linear timing.
+        let q = (leaving / arriving) * (h[left] / h[right]);
+        if q.is_nan() {
+            // No motion on either side (zero tangents): nothing to match.
+            return;
+        }
+        warps[left].1 = 2.0 / (1.0 + 1.0 / q);
+        warps[right].0 = 2.0 / (1.0 + q);
+    };
+    for key in 1..segments {
+        join(key - 1, key);
+    }
+    if closed && segments >= 2 {
+        join(segments - 1, 0);
+    }
+    warps
 }
 
 #[cfg(test)]

@@ -57,6 +57,33 @@ impl PiecewisePolynomial {
         }
     }
 
+    /// The same shape traced at another speed: segment `i` composed with
+    /// its own warp of [0, 1] onto itself, the cubic `w_i` with `w(0) = 0`,
+    /// `w(1) = 1`, `w'(0) = a_i` and `w'(1) = b_i` (`warps[i] = (a_i,
+    /// b_i)`), so `p_i(w_i(u))`, of three times the degree. Each segment
+    /// still starts at its key bit for bit (w has no constant term).
+    pub fn warped(&self, warps: &[(f64, f64)]) -> Self {
+        debug_assert_eq!(warps.len() + 1, self.breaks.len());
+        let degree = 3 * self.degree;
+        let mut warped = Self::from_segments(self.breaks.clone(), self.dim, degree, |i, out| {
+            let (a, b) = warps[i];
+            let w = super::hermite::hermite_cubic(0.0, 1.0, a, b);
+            for d in 0..self.dim {
+                // Horner on polynomials: p(w) = (...(c_n w + c_{n-1}) w ...) w + c_0.
+                let c = self.coefficients(i, d);
+                let mut composed = vec![c[self.degree]];
+                for &ck in c[..self.degree].iter().rev() {
+                    composed = poly::multiply(&composed, &w);
+                    composed[0] += ck;
+                }
+                composed.resize(degree + 1, 0.0);
+                out[d * (degree + 1)..(d + 1) * (degree + 1)].copy_from_slice(&composed);
+            }
+        });
+        warped.end = self.end;
+        warped
+    }
+
     /// [`Curve::evaluate_run`] on pieces of `n = degree + 1` coefficients;
     /// with `OFFSETS`, `ts` are offsets from the segment's start
     /// ([`Curve::evaluate_run_at_offsets`]).

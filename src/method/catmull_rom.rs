@@ -8,7 +8,7 @@ use serde::{Deserialize, Serialize};
 use super::keys::check_closed_loop;
 use super::{About, Built, Degree, Input, KeyRule, Kind, Method, unit_interval};
 use crate::api::present;
-use crate::curve::catmull_rom::{CatmullRomEnds, CatmullRomOptions, catmull_rom};
+use crate::curve::catmull_rom::{CatmullRomEnds, CatmullRomOptions, Timing, catmull_rom};
 use crate::error::Error;
 
 pub struct CatmullRom;
@@ -37,14 +37,26 @@ pub struct CatmullRomParams {
     /// The phantom points beyond the open ends.
     #[serde(default)]
     pub ends: CatmullRomEnds,
+    /// With alpha, how each segment runs in time: `keys` (default in
+    /// /v1/sample; three.js's) linear on its keys' times, the speed jumping
+    /// at keys; `smooth` (default in /v1/camera-path) warped by a monotone
+    /// cubic so that the velocity is continuous at every key, the shape and
+    /// the key times unchanged (pieces of degree 9). Without alpha the
+    /// curve is C1 in time already and both are the same.
+    #[serde(
+        default,
+        deserialize_with = "present",
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub timing: Option<Timing>,
 }
 
 impl Method for CatmullRom {
     const NAME: &'static str = "catmull_rom";
     const ABOUT: About = About {
         kind: Kind::Interpolating,
-        continuity: "C1 (with alpha: C1 as a shape)",
-        degree: Degree::Fixed(3),
+        continuity: "C1 (with alpha: C1 as a shape; with timing smooth also in time)",
+        degree: Degree::Timed { keys: 3, smooth: 9 },
         description: "Barry-Goldman (non-uniform) Catmull-Rom through the keys; tangents (P[i+1] - P[i-1]) / 2 on even spacing.",
         min_keys_rule: "2 (closed: 3)",
     };
@@ -77,6 +89,7 @@ impl Method for CatmullRom {
             tension: p.tension,
             closed: p.closed,
             ends: p.ends,
+            timing: p.timing.unwrap_or_default(),
         };
         Ok(Built::plain(catmull_rom(
             input.times(),

@@ -18,7 +18,7 @@ pub mod registry;
 mod animation_curve;
 mod bezier;
 mod bspline;
-mod catmull_rom;
+pub mod catmull_rom;
 mod composite_bezier;
 mod cubic_spline;
 mod hermite;
@@ -61,6 +61,8 @@ pub enum Degree {
     KeysMinusOne,
     /// The value of this param.
     Param(&'static str),
+    /// By the `timing` param (with `alpha`): `keys` or `smooth`.
+    Timed { keys: usize, smooth: usize },
 }
 
 impl Serialize for Degree {
@@ -76,6 +78,15 @@ impl Serialize for Degree {
             Degree::Param(name) => {
                 let mut m = s.serialize_map(Some(1))?;
                 m.serialize_entry("param", name)?;
+                m.end()
+            }
+            Degree::Timed { keys, smooth } => {
+                let mut m = s.serialize_map(Some(2))?;
+                m.serialize_entry("param", "timing")?;
+                m.serialize_entry(
+                    "values",
+                    &serde_json::json!({"keys": keys, "smooth": smooth}),
+                )?;
                 m.end()
             }
         }

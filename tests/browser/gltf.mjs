@@ -45,6 +45,8 @@ const axisAngle = ([x, y, z], angle) => {
   const s = Math.sin(angle / 2) / Math.hypot(x, y, z);
   return [x * s, y * s, z * s, Math.cos(angle / 2)];
 };
+// The centripetal Catmull-Rom of the camera default with linear timing (cubic pieces).
+const KEYS_TIMING = { alpha: 0.5, timing: "keys" };
 const CAMERA_KEYS = [
   { t: 0, position: [0, 2, 10], orientation: axisAngle([0, 1, 0], 0), fov: 50 },
   { t: 1, position: [8, 3, 6], orientation: axisAngle([0, 1, 0], 0.8), fov: 40 },
@@ -65,22 +67,29 @@ const CASES = [
   [
     "camera, slerp with fov keys, exact",
     "/v1/camera-path",
-    { keyframes: CAMERA_KEYS, orientation: "slerp", position_method: "catmull_rom", fov_interpolation: "linear", fps: 24, gltf: { zfar: 500, aspect_ratio: 1.5 } },
+    // Linear timing: cubic pieces, exact in glTF (the default, smooth timing, is of degree 9 and baked).
+    { keyframes: CAMERA_KEYS, orientation: "slerp", position_method: "catmull_rom", params: KEYS_TIMING, fov_interpolation: "linear", fps: 24, gltf: { zfar: 500, aspect_ratio: 1.5 } },
     { translation: "CUBICSPLINE", rotation: "LINEAR", "/cameras/0/perspective/yfov": "LINEAR" },
   ],
   [
     // At 10000 fps, so that frames fall 1e-4 either side of every key (before the last); 21 of them are compared.
     "camera, slerp, exact, around the keys",
     "/v1/camera-path",
-    { keyframes: CAMERA_KEYS, orientation: "slerp", position_method: "catmull_rom", fov_interpolation: "linear", fps: 10000 },
+    { keyframes: CAMERA_KEYS, orientation: "slerp", position_method: "catmull_rom", params: KEYS_TIMING, fov_interpolation: "linear", fps: 10000 },
     { translation: "CUBICSPLINE", rotation: "LINEAR", "/cameras/0/perspective/yfov": "LINEAR" },
     [0, EPS, 0.15, 0.3, 0.45, 0.6, 0.75, 0.9, 1 - EPS, 1, 1 + EPS, 1.2, 1.4, 1.6, 1.8, 2, 2.2, 2.35, 2.45, 2.5 - EPS, 2.5],
   ],
   [
     "camera, squad, no fov keys, baked",
     "/v1/camera-path",
-    { keyframes: CAMERA_KEYS.map(({ fov, ...k }) => k), orientation: "squad", fps: 24 },
+    { keyframes: CAMERA_KEYS.map(({ fov, ...k }) => k), orientation: "squad", fps: 24, params: KEYS_TIMING },
     { translation: "CUBICSPLINE", rotation: "LINEAR" },
+  ],
+  [
+    "camera, default (smooth) timing, baked",
+    "/v1/camera-path",
+    { keyframes: CAMERA_KEYS.map(({ fov, ...k }) => k), orientation: "squad", fps: 24 },
+    { translation: "LINEAR", rotation: "LINEAR" },
   ],
   [
     "camera, bake: true",

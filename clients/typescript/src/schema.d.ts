@@ -270,7 +270,9 @@ export interface paths {
         /**
          * Camera frames (position, orientation, fov) at a frame rate
          * @description Positions by any curve method (default catmull_rom; with no params,
-         *     centripetal: alpha 0.5) sampled at fps exactly as /v1/sample samples
+         *     centripetal: alpha 0.5; its timing `smooth` unless the params name
+         *     one, so that the speed is continuous at the keys) sampled at fps
+         *     exactly as /v1/sample samples
          *     (parameterization and easing apply; bezier and bspline take the key
          *     positions as control points over [t0, tn]); orientations by slerp or
          *     squad of the keys' along the shorter arc, evaluated at each frame's t
@@ -400,11 +402,16 @@ export interface components {
                 /** @enum {string} */
                 kind: "interpolating" | "approximating";
                 continuity: string;
-                /** @description The nominal degree of each segment: an integer, {"keys_minus": 1} (keys - 1) or {"param": name} (the value of that param). */
+                /** @description The nominal degree of each segment: an integer, {"keys_minus": 1} (keys - 1), {"param": name} (the value of that param) or {"param": name, "values": {value: degree}} (by the value of that param). */
                 degree: number | {
                     keys_minus: number;
                 } | {
                     param: string;
+                } | {
+                    param: string;
+                    values: {
+                        [key: string]: number;
+                    };
                 };
                 description: string;
                 /** @description The least number of keys with the default params. */
@@ -1281,6 +1288,15 @@ export interface components {
              * @default 0
              */
             tension?: number;
+            /**
+             * @description With alpha, how each segment runs in time: `keys` (default in
+             *     /v1/sample; three.js's) linear on its keys' times, the speed jumping
+             *     at keys; `smooth` (default in /v1/camera-path) warped by a monotone
+             *     cubic so that the velocity is continuous at every key, the shape and
+             *     the key times unchanged (pieces of degree 9). Without alpha the
+             *     curve is C1 in time already and both are the same.
+             */
+            timing?: components["schemas"]["Timing"];
         };
         /** QueryRequest with method catmull_rom */
         CatmullRomQueryRequest: {
@@ -3294,6 +3310,11 @@ export interface components {
             /** @description An affine map of the resulting curve. */
             transform?: components["schemas"]["Transform"];
         };
+        /**
+         * @description How each segment's parameter runs in time when the knots are spaced by
+         *     distance (`alpha`); knots at the key times are already C1 in time.
+         */
+        Timing: "keys" | "smooth";
         /**
          * @description An affine map of the resulting curve: the samples (and coefficients)
          *     equal the mapped samples of the untransformed curve. Either translate /

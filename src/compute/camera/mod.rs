@@ -10,12 +10,14 @@ use serde_json::value::RawValue;
 
 use crate::api::{
     CameraFrame, CameraKeyframe, CameraOrientation, CameraRequest, FovInterpolation, GltfOptions,
-    Keyframe, RawParams, SampleRequest, Samples, Vector,
+    Keyframe, RawParams, SampleRequest, Samples, Vector, parse,
 };
+use crate::curve::catmull_rom::Timing;
 use crate::curve::rig::{RigError, RotationMinimizingFrames, jet_at};
 use crate::curve::rotation::{OrientationTrack, unit_quaternion};
 use crate::error::Error;
-use crate::method::{self, Entry, Kind};
+use crate::method::catmull_rom::{CatmullRom, CatmullRomParams};
+use crate::method::{self, Entry, Kind, Method};
 
 use std::time::Instant;
 
@@ -129,7 +131,7 @@ fn repoint(e: Error) -> Error {
 /// (no cusps, no self-intersections).
 pub const DEFAULT_POSITION_METHOD: &str = "catmull_rom";
 /// The params of the default position method when the request gives none.
-pub const DEFAULT_POSITION_PARAMS: &str = r#"{"alpha":0.5}"#;
+pub const DEFAULT_POSITION_PARAMS: &str = r#"{"alpha":0.5,"timing":"smooth"}"#;
 
 /// One channel (position or fov) sampled through `/v1/sample`'s machinery.
 struct Channel<'a> {
@@ -322,6 +324,30 @@ fn fov_keys(keys: &[CameraKeyframe]) -> Result<Vec<Option<f64>>, Error> {
     Ok(fov_keys)
 }
 
+/// Params as the methods read them.
+fn raw_params(json: String) -> Result<RawParams, Error> {
+    RawValue::from_string(json)
+        .map(RawParams)
+        .map_err(|e| Error::Internal {
+            detail: format!("position params: {e}"),
+        })
+}
+
+/// A camera's catmull_rom params with `timing` smooth unless they name one:
+/// a camera should not change speed at its keys (`/v1/sample` keeps
+/// three.js's `keys`).
+fn smooth_by_default(given: &RawParams) -> Result<RawParams, Error> {
+    let mut params: CatmullRomParams = parse::from_raw(given.0.get(), "/params")?;
+    if params.timing.is_some() {
+        return Ok(given.clone());
+    }
+    params.timing = Some(Timing::Smooth);
+    let json = serde_json::to_string(&params).map_err(|e| Error::Internal {
+        detail: format!("position params: {e}"),
+    })?;
+    raw_params(json)
+}
+
 /// The position channel: the method named (default centripetal Catmull-Rom,
 /// with its default params), with enough keys for it.
 fn position_channel<'a>(req: &CameraRequest, times: &'a [f64]) -> Result<Channel<'a>, Error> {
@@ -332,11 +358,10 @@ fn position_channel<'a>(req: &CameraRequest, times: &'a [f64]) -> Result<Channel
         .unwrap_or(DEFAULT_POSITION_METHOD);
     let method = method::find(name, "/position_method")?;
     let params = match &req.params {
-        None if method.name() == DEFAULT_POSITION_METHOD => Some(RawParams(
-            RawValue::from_string(DEFAULT_POSITION_PARAMS.into()).map_err(|e| Error::Internal {
-                detail: format!("the default position params: {e}"),
-            })?,
-        )),
+        None if method.name() == DEFAULT_POSITION_METHOD => {
+            Some(raw_params(DEFAULT_POSITION_PARAMS.into())?)
+        }
+        Some(given) if method.name() == CatmullRom::NAME => Some(smooth_by_default(given)?),
         p => p.clone(),
     };
     // The user may not have named the method: say which one needs more keys.
