@@ -146,8 +146,13 @@ async function exercise(page, origin, log) {
   const pasted = await postJson(first.url, first.body);
   check(pasted.status === 200, `the curl line's request answered ${pasted.status}: ${JSON.stringify(pasted.data)}`);
   const request = JSON.parse(first.body);
-  check(request.params?.alpha === 0.5 && request.samples?.fps === 24 && request.include_arc_length && request.derivatives === 1,
-    `example request: ${first.body}`);
+  check(request.params?.alpha === 0.5 && request.params?.timing === "smooth" && request.samples?.fps === 24
+    && request.include_arc_length && request.derivatives === 1, `example request: ${first.body}`);
+  // The plots take the window's height: the page ends within the last tenth of the window.
+  const plots = await page.locator(".plots").boundingBox();
+  const window = page.viewportSize();
+  check(plots.y + plots.height > 0.9 * window.height && plots.y + plots.height <= window.height,
+    `the plots end at ${plots.y + plots.height} px of a ${window.height} px window`);
   log(`curl: the first line answers 200 (${pasted.data.count} samples)`);
 
   await testQuery(page, origin, log);
@@ -178,10 +183,9 @@ async function exercise(page, origin, log) {
   }
   log(`compare bspline: pixels path ${second.canvas}, distance ${second.distance}, speed ${second.speed}`);
 
-  // Camera: the 3-D camera path draws its path and the camera's frustum, and orbits with the mouse.
-  const cameraCall = page.waitForResponse(r => r.url().endsWith("/v1/camera-path"));
-  await page.check("#camera3d");
-  check((await cameraCall).status() === 200, "camera-path request failed");
+  // Camera: shown from the start, the 3-D camera path draws its path and the camera's frustum, and orbits
+  // with the mouse.
+  check(await page.isChecked("#camera3d"), "the camera view is off at the start");
   await page.waitForFunction(() => Number(document.querySelector("#camera").dataset.frames) > 0);
   const cameraPath = (await pixelsNear(page, "#camera", COLORS.curve)).count;
   const frustum = (await pixelsNear(page, "#camera", COLORS.ink, 30)).count;
