@@ -3,7 +3,8 @@
 #   tests/schemathesis/run.sh BINARY [SECONDS]
 # Starts BINARY on a free loopback port, runs schemathesis on openapi.yaml
 # with tests/schemathesis/schemathesis.toml, stops the server, and exits
-# with schemathesis's status (non-zero on any failure).
+# with schemathesis's status (non-zero on any failure). SCHEMATHESIS names
+# the `st` to run (default: the one on PATH).
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
@@ -30,5 +31,5 @@ for line in open('$log'):
 done
 [ -n "$addr" ] || { echo "the server did not start"; cat "$log"; exit 1; }
 cd "$root"
-st --config-file "$here/schemathesis.toml" run openapi.yaml \
+"${SCHEMATHESIS:-st}" --config-file "$here/schemathesis.toml" run openapi.yaml \
   --url "http://$addr" --checks all --max-time "$seconds" --workers 2 --no-color
