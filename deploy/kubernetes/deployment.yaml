@@ -1,16 +1,17 @@
 # inbetween: the service's pods. Apply the whole folder:
 #   kubectl apply -f deploy/kubernetes/
-# The image is the repository's Dockerfile (`docker build -t inbetween .`),
+# The image is the repository's Dockerfile (`docker build -t inbetween:0.1.0 .`),
 # pushed where the cluster pulls from: replace `image:` below.
 #
 # Sizes, kept in step (see the README, "Deploying on Kubernetes"):
-# - 2 CPUs per pod and INBETWEEN_CONCURRENCY_LIMIT=2: one compute slot per
-#   CPU the pod may use.
+# - 1 CPU per pod and INBETWEEN_CONCURRENCY_LIMIT=1: one compute slot per
+#   CPU the pod may use (scale out with pods; the HPA's minimum of 2 needs
+#   2 CPUs free in the cluster).
 # - 640Mi of memory: the 512 MiB memory budget (INBETWEEN_MEMORY_BUDGET_BYTES,
 #   what answers in progress may take together) plus 128 MiB for the process
 #   itself (its RSS is under 70 MiB serving one 1M-sample answer).
 # - requests equal limits: Guaranteed QoS, and the HPA's CPU percentage is of
-#   the same 2 CPUs the pod can use.
+#   the same CPU the pod can use.
 #
 # Stopping (a rollout, a scale-down, a drain): the pod leaves the Service's
 # endpoints at once; preStop waits 5 s so that every kube-proxy and load
@@ -74,17 +75,17 @@ spec:
             - name: INBETWEEN_LOG_FORMAT
               value: json
             - name: INBETWEEN_CONCURRENCY_LIMIT
-              value: "2"
+              value: "1"
             - name: INBETWEEN_MEMORY_BUDGET_BYTES
               value: "536870912"
             - name: INBETWEEN_SHUTDOWN_GRACE_MS
               value: "30000"
           resources:
             requests:
-              cpu: "2"
+              cpu: "1"
               memory: 640Mi
             limits:
-              cpu: "2"
+              cpu: "1"
               memory: 640Mi
           # Neither probe waits for a compute slot, so a busy pod still answers.
           livenessProbe:
