@@ -201,7 +201,7 @@ paths:
               schema:
                 type: integer
             x-columns:
-              description: The columns of an f32 row, comma-separated (application/octet-stream), e.g. t,x,y,dx,dy,ddx,ddy,s.
+              description: The columns of an f32 row, comma-separated (application/octet-stream), e.g. t,x,y,dx,dy,ddx,ddy,s (time after t when the grid is re-timed).
               schema:
                 type: string
           content:
@@ -211,7 +211,7 @@ paths:
             text/csv:
               schema:
                 type: string
-                description: Header t,x,y[,z[,w]] (t,value in 1-D), then dx.. and ddx.. with derivatives, s with arc length; one row per sample.
+                description: Header t[,time],x,y[,z[,w]] (t,value in 1-D; time when arc length or an easing re-times the grid), then dx.. and ddx.. with derivatives, s with arc length; one row per sample.
             application/x-ndjson:
               schema:
                 type: string
@@ -220,7 +220,7 @@ paths:
               schema:
                 type: string
                 format: binary
-                description: Little-endian f32 rows with the columns named in x-columns, the same as the CSV header, t, the values, dx.. and ddx.. when derivatives are asked, s with arc length (count * columns * 4 bytes).
+                description: Little-endian f32 rows with the columns named in x-columns, the same as the CSV header, t, time when re-timed, the values, dx.. and ddx.. when derivatives are asked, s with arc length (count * columns * 4 bytes).
             image/svg+xml:
               schema:
                 type: string
@@ -463,7 +463,7 @@ paths:
           description: One frame per 1/fps, in the representation Accept picks.
           headers:
             x-columns:
-              description: The columns of an f32 row (application/octet-stream), t,x,y,z,qx,qy,qz,qw,fov.
+              description: The columns of an f32 row (application/octet-stream), t,x,y,z,qx,qy,qz,qw,fov (t,time,x,... when arc length or an easing re-times the flight).
               schema:
                 type: string
             x-twist-at-seam:
@@ -477,7 +477,7 @@ paths:
             text/csv:
               schema:
                 type: string
-                description: Header t,x,y,z,qx,qy,qz,qw,fx,fy,fz,ux,uy,uz,fov.
+                description: Header t,x,y,z,qx,qy,qz,qw,fx,fy,fz,ux,uy,uz,fov (t,time,x,... when arc length or an easing re-times the flight).
             application/x-ndjson:
               schema:
                 type: string
@@ -624,6 +624,12 @@ components:
           type: integer
         t:
           type: array
+          description: The curve parameter of each sample (derivatives are with respect to it).
+          items:
+            type: number
+        time:
+          type: array
+          description: When each sample is shown (the client's clock), where that is not `t`; present when arc_length parameterisation or an easing re-times the grid.
           items:
             type: number
         values:
@@ -755,6 +761,10 @@ components:
             properties:
               t:
                 type: number
+                description: The curve parameter of the frame.
+              time:
+                type: number
+                description: When the frame is shown, where that is not `t`; present when arc_length parameterisation or an easing re-times the flight.
               position:
                 type: array
                 items:

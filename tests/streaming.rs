@@ -39,6 +39,8 @@ async fn streamed_json_is_byte_identical_to_the_buffered_document() {
         json!({"method": "bspline", "keyframes": keys.iter().map(|k| json!({"value": k["value"]})).collect::<Vec<_>>(),
                "samples": {"count": 12_345}, "derivatives": 2}),
         json!({"method": "linear", "keyframes": [{"t": 0, "value": 0}, {"t": 1, "value": 1}], "samples": {"count": 9}}),
+        json!({"method": "linear", "keyframes": [{"t": 0, "value": 0}, {"t": 1, "value": 1}], "samples": {"count": 9},
+               "easing": "ease_in_quad", "derivatives": 1}),
     ];
     for body in &bodies {
         let want = buffered(body);

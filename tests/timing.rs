@@ -657,3 +657,97 @@ async fn css_keywords_are_the_easings_they_stand_for() {
     );
     assert_eq!(y(json!("step-end")).await, json!([0.0, 0.0, 0.0, 0.0, 1.0]));
 }
+
+/// Where arc length or an easing re-times the grid, each sample carries the
+/// clock time it is shown at (`time`) beside the curve parameter (`t`), in
+/// every representation; where nothing re-times it, `t` is the clock and
+/// no `time` is written (issue 34, part 5).
+#[tokio::test]
+async fn a_retimed_grid_carries_its_clock() {
+    let s = start().await;
+    // Two legs, 3 then 1 long, over t in [0, 2]: at constant speed the
+    // distance 2 is reached at clock 1, t = 2/3 on the first leg.
+    let keys =
+        json!([{"t": 0, "value": [0, 0]}, {"t": 1, "value": [3, 0]}, {"t": 2, "value": [3, 1]}]);
+    let body = json!({"method": "linear", "keyframes": keys, "samples": {"fps": 4}, "parameterization": "arc_length"});
+    let r = s.sample(&body).await;
+    let time = floats(&r["time"]);
+    let want: Vec<f64> = (0..9).map(|k| k as f64 / 4.0).collect();
+    assert_eq!(time, want);
+    let t = floats(&r["t"]);
+    assert!((t[4] - 2.0 / 3.0).abs() < 1e-15, "{t:?}");
+    // An easing: the clock is the grid's time before easing.
+    let eased = s
+        .sample(&json!({"method": "linear", "keyframes": keys, "samples": {"count": 5}, "easing": "ease_in_quad"}))
+        .await;
+    assert_eq!(floats(&eased["time"]), [0.0, 0.5, 1.0, 1.5, 2.0]);
+    assert_eq!(floats(&eased["t"]), [0.0, 0.125, 0.5, 1.125, 2.0]);
+    // Nothing re-times it: no time column.
+    let plain = s
+        .sample(&json!({"method": "linear", "keyframes": keys, "samples": {"count": 5}}))
+        .await;
+    assert!(plain.get("time").is_none(), "{plain}");
+    // CSV, NDJSON and f32 rows carry it after t.
+    let ask = |accept: &'static str| {
+        let (s, body) = (&s, &body);
+        async move {
+            let r = s
+                .client
+                .post(s.url("/v1/sample"))
+                .header("accept", accept)
+                .json(body)
+                .send()
+                .await
+                .unwrap();
+            let columns = r
+                .headers()
+                .get("x-columns")
+                .map(|v| v.to_str().unwrap().to_string());
+            (columns, r.bytes().await.unwrap())
+        }
+    };
+    let (_, csv) = ask("text/csv").await;
+    let csv = String::from_utf8(csv.to_vec()).unwrap();
+    let mut lines = csv.lines();
+    // (arc length carries the distance, s, too)
+    assert_eq!(lines.next(), Some("t,time,x,y,s"));
+    let row4: Vec<f64> = lines
+        .nth(4)
+        .unwrap()
+        .split(',')
+        .map(|x| x.parse().unwrap())
+        .collect();
+    assert_eq!(row4[1], 1.0);
+    assert_eq!(row4[0], t[4]);
+    let (_, ndjson) = ask("application/x-ndjson").await;
+    let line: Value =
+        serde_json::from_slice(ndjson.split(|&b| b == b'\n').nth(4).unwrap()).unwrap();
+    assert_eq!(line["time"], 1.0);
+    let (columns, rows) = ask("application/octet-stream").await;
+    assert_eq!(columns.as_deref(), Some("t,time,x,y,s"));
+    let f: Vec<f32> = rows
+        .chunks_exact(4)
+        .map(|b| f32::from_le_bytes([b[0], b[1], b[2], b[3]]))
+        .collect();
+    assert_eq!(f.len(), 9 * 5);
+    assert_eq!(f[4 * 5 + 1], 1.0);
+    // A camera flown at constant speed: its frames carry their clock too.
+    let camera = json!({"keyframes": [
+        {"t": 0, "position": [0, 0, 0], "look_at": [0, 0, -1]},
+        {"t": 1, "position": [3, 0, 0], "look_at": [0, 0, -1]},
+        {"t": 2, "position": [3, 1, 0], "look_at": [0, 0, -1]}],
+        "position_method": "linear", "fps": 4, "parameterization": "arc_length"});
+    let frames = s.post("/v1/camera-path", &camera).await.json();
+    assert_eq!(frames["frames"][4]["time"], 1.0);
+    assert!((frames["frames"][4]["t"].as_f64().unwrap() - 2.0 / 3.0).abs() < 1e-15);
+    let r = s
+        .client
+        .post(s.url("/v1/camera-path"))
+        .header("accept", "text/csv")
+        .json(&camera)
+        .send()
+        .await
+        .unwrap();
+    let text = r.text().await.unwrap();
+    assert!(text.starts_with("t,time,x,y,z,"), "{text}");
+}

@@ -29,6 +29,10 @@ pub struct SampleResponse<'a> {
     pub domain: [f64; 2],
     pub count: usize,
     pub t: &'a [f64],
+    /// When each sample is shown, where that is not `t` (arc length or an
+    /// easing re-times the grid).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub time: Option<&'a [f64]>,
     pub values: Rows<'a>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub derivatives: Option<Rows<'a>>,
@@ -103,6 +107,10 @@ pub struct CoefficientsResponse {
 #[derive(Debug, Clone, Serialize)]
 pub struct CameraFrame {
     pub t: f64,
+    /// When the frame is shown, where that is not `t` (arc length or an
+    /// easing re-times the flight).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub time: Option<f64>,
     pub position: [f64; 3],
     /// Unit quaternion `[x, y, z, w]`.
     pub orientation: [f64; 4],

@@ -33,6 +33,9 @@ pub struct SampleSet {
     pub d2: Vec<f64>,
     /// Distance from the start per sample, when asked for.
     pub arc_length: Vec<f64>,
+    /// When each sample is shown (the clock), where that is not `t`: a
+    /// grid re-timed by arc length or an easing. Else empty.
+    pub time: Vec<f64>,
 }
 
 impl SampleSet {
@@ -151,6 +154,7 @@ pub fn evaluate_with(
         d2: Vec::with_capacity(if order >= Order::Second { n * dim } else { 0 }),
         t: Vec::new(),
         arc_length: Vec::new(),
+        time: Vec::new(),
     };
     let zero = [0.0; super::MAX_DIM];
     let breaks = curve.breaks();

@@ -69,6 +69,7 @@ pub fn sample_json(s: &Sampled) -> Result<Vec<u8>, Error> {
         domain: s.domain,
         count: set.len(),
         t: &set.t,
+        time: (!set.time.is_empty()).then_some(set.time.as_slice()),
         values: rows(&set.values),
         derivatives: (!set.d1.is_empty()).then(|| rows(&set.d1)),
         second_derivatives: (!set.d2.is_empty()).then(|| rows(&set.d2)),
@@ -295,7 +296,8 @@ fn sample_pieces(
     let dim = plan.curve.dimension();
     let order = plan.order;
     let arc = plan.has_arc_length();
-    let numbers = 1 + dim * (1 + order as usize) + usize::from(arc);
+    let retimed = plan.retimed();
+    let numbers = 1 + usize::from(retimed) + dim * (1 + order as usize) + usize::from(arc);
     let row = row_bytes(representation, numbers);
     let whole = n.saturating_mul(row);
     let estimate = Estimate {
@@ -350,8 +352,13 @@ fn sample_pieces(
         }
         streamed => {
             memory.charge(stream_buffer(whole, pieces::CHUNK * row))?;
-            let columns =
-                encode::sample_columns(dim, order >= Order::First, order == Order::Second, arc);
+            let columns = encode::sample_columns(
+                dim,
+                retimed,
+                order >= Order::First,
+                order == Order::Second,
+                arc,
+            );
             let mut extra_headers: Vec<_> = [extra("x-count", n), extra("x-dimension", dim)]
                 .into_iter()
                 .flatten()
@@ -559,7 +566,8 @@ pub async fn camera_path(
                 let (head, body) = gltf_answer(asset, representation);
                 return Ok((head, Box::new(body) as Box<dyn Pieces>));
             }
-            let numbers = 15;
+            let retimed = plan.retimed();
+            let numbers = 15 + usize::from(retimed);
             let row = row_bytes(representation, numbers);
             memory.charge(stream_buffer(n.saturating_mul(row), pieces::CHUNK * row))?;
             let (prefix, suffix, extra_headers) = match representation {
@@ -576,7 +584,7 @@ pub async fn camera_path(
                     (prefix, &b"]}"[..], Vec::new())
                 }
                 Csv => {
-                    let mut prefix = encode::CAMERA_CSV_COLUMNS.as_bytes().to_vec();
+                    let mut prefix = encode::camera_csv_columns(retimed).as_bytes().to_vec();
                     prefix.extend_from_slice(b"\r\n");
                     (prefix, &b""[..], Vec::new())
                 }
@@ -584,8 +592,8 @@ pub async fn camera_path(
                     Vec::new(),
                     &b""[..],
                     [
-                        extra("x-columns", encode::CAMERA_BINARY_COLUMNS),
-                        extra("x-dimension", encode::CAMERA_BINARY_DIMENSION),
+                        extra("x-columns", encode::camera_binary_columns(retimed)),
+                        extra("x-dimension", encode::camera_binary_dimension(retimed)),
                     ]
                     .into_iter()
                     .flatten()

@@ -153,6 +153,7 @@ impl RowSource for CameraRows {
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum Column {
     T,
+    Time,
     Values,
     D1,
     D2,
@@ -163,6 +164,7 @@ impl Column {
     fn key(self) -> &'static [u8] {
         match self {
             Column::T => b"\"t\":[",
+            Column::Time => b",\"time\":[",
             Column::Values => b",\"values\":[",
             Column::D1 => b",\"derivatives\":[",
             Column::D2 => b",\"second_derivatives\":[",
@@ -197,7 +199,11 @@ impl SampleJson {
     pub const CHUNK: usize = 4 * CHUNK;
 
     pub fn new(plan: SamplePlan) -> Self {
-        let mut columns = vec![Column::T, Column::Values];
+        let mut columns = vec![Column::T];
+        if plan.retimed() {
+            columns.push(Column::Time);
+        }
+        columns.push(Column::Values);
         if plan.order >= Order::First {
             columns.push(Column::D1);
         }
@@ -242,7 +248,7 @@ impl SampleJson {
         // Room for the whole range (its numbers with their commas, and a
         // row's brackets).
         let (per_sample, brackets) = match column {
-            Column::T | Column::ArcLength => (1, 0),
+            Column::T | Column::Time | Column::ArcLength => (1, 0),
             _ => (self.plan.curve.dimension(), 2),
         };
         encode::reserve_numbers(out, range.len() * per_sample, brackets * range.len());
@@ -259,6 +265,10 @@ impl SampleJson {
                 encode::separated(out, &ts, b',', range.start == 0);
                 self.ts.extend_from_slice(&ts);
                 self.distances.extend_from_slice(&distances);
+            }
+            Column::Time => {
+                let times: Vec<f64> = range.clone().map(|k| self.plan.clock(k)).collect();
+                encode::separated(out, &times, b',', range.start == 0);
             }
             Column::ArcLength => {
                 encode::separated(out, &self.distances[range.clone()], b',', range.start == 0);

@@ -337,7 +337,10 @@ export interface components {
             dimension: number;
             domain: number[];
             count: number;
+            /** @description The curve parameter of each sample (derivatives are with respect to it). */
             t: number[];
+            /** @description When each sample is shown (the client's clock), where that is not `t`; present when arc_length parameterisation or an easing re-times the grid. */
+            time?: number[];
             /** @description One array of `dimension` numbers per sample, also in 1-D. */
             values: number[][];
             /** @description dP/dt per sample; present when derivatives >= 1. */
@@ -385,7 +388,10 @@ export interface components {
             /** @description orientation follow on a closed path (the last key's position and direction of travel those of the first): the rotation-minimizing frame's twist at the seam, radians about the direction of travel, from the end frame to the start frame (before close_twist). Also the x-twist-at-seam header, in every representation. */
             twist_at_seam?: number;
             frames: {
+                /** @description The curve parameter of the frame. */
                 t: number;
+                /** @description When the frame is shown, where that is not `t`; present when arc_length parameterisation or an easing re-times the flight. */
+                time?: number;
                 position: number[];
                 /** @description Unit quaternion [x, y, z, w]. */
                 orientation: number[];
@@ -3628,7 +3634,7 @@ export interface operations {
                     "x-count"?: number;
                     /** @description Numbers per value (streamed and binary representations). */
                     "x-dimension"?: number;
-                    /** @description The columns of an f32 row, comma-separated (application/octet-stream), e.g. t,x,y,dx,dy,ddx,ddy,s. */
+                    /** @description The columns of an f32 row, comma-separated (application/octet-stream), e.g. t,x,y,dx,dy,ddx,ddy,s (time after t when the grid is re-timed). */
                     "x-columns"?: string;
                     [name: string]: unknown;
                 };
@@ -3870,7 +3876,7 @@ export interface operations {
             /** @description One frame per 1/fps, in the representation Accept picks. */
             200: {
                 headers: {
-                    /** @description The columns of an f32 row (application/octet-stream), t,x,y,z,qx,qy,qz,qw,fov. */
+                    /** @description The columns of an f32 row (application/octet-stream), t,x,y,z,qx,qy,qz,qw,fov (t,time,x,... when arc length or an easing re-times the flight). */
                     "x-columns"?: string;
                     /** @description orientation follow on a closed path, the frame's twist at the seam (radians; see CameraResponse). */
                     "x-twist-at-seam"?: number;

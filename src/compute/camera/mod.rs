@@ -878,6 +878,12 @@ impl CameraPlan {
         })
     }
 
+    /// Whether the frames' clock differs from their `t` (the flight is
+    /// re-timed by arc length or an easing): the frames then carry `time`.
+    pub fn retimed(&self) -> bool {
+        self.position.retimed()
+    }
+
     /// Number of frames.
     pub fn len(&self) -> usize {
         self.position.len()
@@ -939,6 +945,7 @@ impl CameraPlan {
                 let up = q * DVec3::Y;
                 let frame = CameraFrame {
                     t,
+                    time: set.time.get(i).copied(),
                     position: [values[3 * i], values[3 * i + 1], values[3 * i + 2]],
                     orientation: [q.x, q.y, q.z, q.w],
                     forward: forward.to_array(),

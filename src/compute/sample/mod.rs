@@ -600,7 +600,16 @@ impl SamplePlan {
             ));
         }
         set.arc_length = distances;
+        if self.retimed() {
+            set.time = (start..start + set.len()).map(|k| self.clock(k)).collect();
+        }
         Ok(set)
+    }
+
+    /// Whether the samples' clock differs from their `t`: a grid spread in
+    /// distance or eased. The answer then carries the clock as `time`.
+    pub fn retimed(&self) -> bool {
+        self.by_distance || self.grid_easing().is_some()
     }
 
     /// Distance from the start at each time-parameterised sample. Clamped and

@@ -50,13 +50,14 @@ pub fn binary_rows(set: &SampleSet, first: usize, out: &mut Vec<u8>) -> Result<(
         }
     });
     let arc = set.arc_length.len() >= n && !set.arc_length.is_empty();
-    let width = 1 + columns.iter().sum::<usize>() + usize::from(arc);
+    let time = set.time.len() >= n && !set.time.is_empty();
+    let width = 1 + usize::from(time) + columns.iter().sum::<usize>() + usize::from(arc);
     // The rows are written in place into a buffer sized once: a store per
     // number instead of a growth check and a copy.
     let start = out.len();
     out.resize(start + 4 * width * n, 0);
     let rows = &mut out[start..];
-    if columns == [dim, 0, 0] && !arc && dim > 0 && values_rows(set, dim, width, rows) {
+    if columns == [dim, 0, 0] && !arc && !time && dim > 0 && values_rows(set, dim, width, rows) {
         return Ok(());
     }
     let mut at = 0;
@@ -67,6 +68,9 @@ pub fn binary_rows(set: &SampleSet, first: usize, out: &mut Vec<u8>) -> Result<(
     };
     for i in 0..n {
         let written = put(set.t[i]).and_then(|()| {
+            if time {
+                put(set.time[i])?;
+            }
             for (col, &w) in [&set.values, &set.d1, &set.d2].iter().zip(&columns) {
                 for &x in &col[i * w..(i + 1) * w] {
                     put(x)?;

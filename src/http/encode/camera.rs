@@ -6,12 +6,28 @@ use crate::api::CameraFrame;
 use crate::error::Error;
 use crate::http::negotiate::Representation;
 
-/// The CSV columns of camera frames.
-pub const CAMERA_CSV_COLUMNS: &str = "t,x,y,z,qx,qy,qz,qw,fx,fy,fz,ux,uy,uz,fov";
-/// The columns of a binary camera row: t, position, quaternion, fov.
-pub const CAMERA_BINARY_COLUMNS: &str = "t,x,y,z,qx,qy,qz,qw,fov";
-/// Numbers after t in a binary camera row: position 3, quaternion 4, fov 1.
-pub const CAMERA_BINARY_DIMENSION: usize = 8;
+/// The CSV columns of camera frames (`time` after `t` when the flight is
+/// re-timed).
+pub fn camera_csv_columns(time: bool) -> &'static str {
+    match time {
+        false => "t,x,y,z,qx,qy,qz,qw,fx,fy,fz,ux,uy,uz,fov",
+        true => "t,time,x,y,z,qx,qy,qz,qw,fx,fy,fz,ux,uy,uz,fov",
+    }
+}
+
+/// The columns of a binary camera row: t, (time,) position, quaternion, fov.
+pub fn camera_binary_columns(time: bool) -> &'static str {
+    match time {
+        false => "t,x,y,z,qx,qy,qz,qw,fov",
+        true => "t,time,x,y,z,qx,qy,qz,qw,fov",
+    }
+}
+
+/// Numbers after t in a binary camera row: (time 1,) position 3,
+/// quaternion 4, fov 1.
+pub fn camera_binary_dimension(time: bool) -> usize {
+    8 + usize::from(time)
+}
 
 /// One camera frame (row `row`) in CSV, NDJSON, JSON (an element of
 /// `frames`) or binary.
@@ -25,8 +41,9 @@ pub fn camera_row(
         Representation::Csv => {
             number(out, frame.t);
             for x in frame
-                .position
+                .time
                 .iter()
+                .chain(&frame.position)
                 .chain(&frame.orientation)
                 .chain(&frame.forward)
                 .chain(&frame.up)
@@ -49,6 +66,7 @@ pub fn camera_row(
         Representation::Binary => {
             let row_values: Vec<f64> = [frame.t]
                 .iter()
+                .chain(&frame.time)
                 .chain(&frame.position)
                 .chain(&frame.orientation)
                 .chain([&frame.fov])

@@ -7,8 +7,8 @@ use crate::curve::sampling::SampleSet;
 pub fn csv_rows(set: &SampleSet, out: &mut Vec<u8>) {
     let dim = set.dim;
     reserve_numbers(out, numbers_in(set), 2 * set.len());
-    // t, the values and both derivatives, and s at most.
-    let mut row = [0.0; 2 + 3 * crate::curve::MAX_DIM];
+    // t, time, the values and both derivatives, and s at most.
+    let mut row = [0.0; 3 + 3 * crate::curve::MAX_DIM];
     for i in 0..set.len() {
         let mut n = 0;
         let mut put = |x: f64| {
@@ -19,6 +19,9 @@ pub fn csv_rows(set: &SampleSet, out: &mut Vec<u8>) {
             }
         };
         put(set.t[i]);
+        if let Some(&time) = set.time.get(i) {
+            put(time);
+        }
         for col in [&set.values, &set.d1, &set.d2] {
             for &x in col.get(i * dim..(i + 1) * dim).unwrap_or(&[]) {
                 put(x);

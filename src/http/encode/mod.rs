@@ -9,7 +9,7 @@ mod number;
 mod svg;
 
 pub use binary::binary_rows;
-pub use camera::{CAMERA_BINARY_COLUMNS, CAMERA_BINARY_DIMENSION, CAMERA_CSV_COLUMNS, camera_row};
+pub use camera::{camera_binary_columns, camera_binary_dimension, camera_csv_columns, camera_row};
 pub use csv::csv_rows;
 pub use ndjson::ndjson_rows;
 pub use number::{NUMBER_BYTES, number, number_array, reserve_numbers, separated};
@@ -24,11 +24,15 @@ fn names(dim: usize) -> Vec<&'static str> {
     }
 }
 
-/// The column names of samples, in row order: `t`, the values, then `d..`
-/// and `dd..` for derivatives and `s` for arc length when present (the CSV
-/// header row and the `x-columns` header of f32 rows).
-pub fn sample_columns(set_dim: usize, d1: bool, d2: bool, s: bool) -> String {
+/// The column names of samples, in row order: `t`, `time` (the clock, when
+/// the grid is re-timed), the values, then `d..` and `dd..` for derivatives
+/// and `s` for arc length when present (the CSV header row and the
+/// `x-columns` header of f32 rows).
+pub fn sample_columns(set_dim: usize, time: bool, d1: bool, d2: bool, s: bool) -> String {
     let mut cols = vec!["t".to_string()];
+    if time {
+        cols.push("time".into());
+    }
     let n = names(set_dim);
     cols.extend(n.iter().map(|c| c.to_string()));
     if d1 {
@@ -49,7 +53,14 @@ mod tests {
 
     #[test]
     fn columns() {
-        assert_eq!(sample_columns(1, true, false, true), "t,value,dvalue,s");
-        assert_eq!(sample_columns(3, false, true, false), "t,x,y,z,ddx,ddy,ddz");
+        assert_eq!(
+            sample_columns(1, false, true, false, true),
+            "t,value,dvalue,s"
+        );
+        assert_eq!(
+            sample_columns(3, false, false, true, false),
+            "t,x,y,z,ddx,ddy,ddz"
+        );
+        assert_eq!(sample_columns(2, true, false, false, true), "t,time,x,y,s");
     }
 }

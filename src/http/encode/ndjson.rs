@@ -9,6 +9,7 @@ pub fn ndjson_rows(set: &SampleSet, out: &mut Vec<u8>) {
     let dim = set.dim;
     // The keys, brackets and braces of a line, by the columns present.
     let keys = 16
+        + if set.time.is_empty() { 0 } else { 8 }
         + if set.d1.is_empty() { 0 } else { 16 }
         + if set.d2.is_empty() { 0 } else { 23 }
         + if set.arc_length.is_empty() { 0 } else { 14 };
@@ -17,6 +18,10 @@ pub fn ndjson_rows(set: &SampleSet, out: &mut Vec<u8>) {
         let range = i * dim..(i + 1) * dim;
         out.extend_from_slice(b"{\"t\":");
         number(out, set.t[i]);
+        if let Some(&time) = set.time.get(i) {
+            out.extend_from_slice(b",\"time\":");
+            number(out, time);
+        }
         out.extend_from_slice(b",\"value\":");
         number_array(out, &set.values[range.clone()]);
         if let Some(d1) = set.d1.get(range.clone()) {

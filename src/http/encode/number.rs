@@ -19,7 +19,12 @@ pub fn reserve_numbers(out: &mut Vec<u8>, numbers: usize, other: usize) {
 
 /// The numbers of a chunk of samples (every column).
 pub(super) fn numbers_in(set: &SampleSet) -> usize {
-    set.t.len() + set.values.len() + set.d1.len() + set.d2.len() + set.arc_length.len()
+    set.t.len()
+        + set.time.len()
+        + set.values.len()
+        + set.d1.len()
+        + set.d2.len()
+        + set.arc_length.len()
 }
 
 /// Writes a finite number as serde_json does: with zmij, the formatter
