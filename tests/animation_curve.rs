@@ -190,13 +190,65 @@ async fn handles_that_fold_time_back_are_cut_to_the_interval() {
                 assert!(slope >= -1e-12 * (t1 - t0), "x'({u}) = {slope} on {x:?}");
             }
         }
-        // And the sampled curve is a function of time with no jump.
+        // And the sampled curve is that function of time, with no jump: at
+        // each sample, the value of the segment's Bezier where x(u) = t,
+        // u found by bisection here (x is non-decreasing). Where x' is
+        // near 0 (a handle at its key's time) u is ill-conditioned, so the
+        // value may be anywhere v takes over the u for which x is within
+        // 4 ulps of t.
         let r = s
             .sample(&json!({"method": "animation_curve", "keyframes": keyframes, "samples": {"count": 4000}}))
             .await;
-        let v = floats(&r["values"]);
-        assert!(v.iter().all(|v| v.is_finite()));
+        let (ts, v) = (floats(&r["t"]), floats(&r["values"]));
+        let segments: Vec<([f64; 4], [f64; 4])> = c["segments"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|seg| {
+                let (x, y) = (floats(&seg["times"][0]), floats(&seg["coefficients"][0]));
+                ([x[0], x[1], x[2], x[3]], [y[0], y[1], y[2], y[3]])
+            })
+            .collect();
+        let scale = keys.iter().map(|k| k.1.abs()).fold(1.0, f64::max);
+        for (&t, &value) in ts.iter().zip(&v) {
+            let (x, y) = *segments
+                .iter()
+                .find(|(x, _)| t <= x[3])
+                .unwrap_or(&segments[segments.len() - 1]);
+            let eps = 4.0 * f64::EPSILON * t.abs().max(x[3].abs());
+            let (u_lo, u_hi) = (first_u(&x, t - eps), first_u(&x, t + eps));
+            let (a, b) = (bernstein3(&y, u_lo), bernstein3(&y, u_hi));
+            let (lo, hi) = (a.min(b), a.max(b));
+            assert!(
+                value >= lo - 1e-12 * scale && value <= hi + 1e-12 * scale,
+                "t = {t}: {value} is not the Bezier's value in [{lo}, {hi}] ({keys:?})"
+            );
+        }
     }
+}
+
+/// The cubic Bernstein polynomial with coefficients `c` at `u`.
+fn bernstein3(c: &[f64; 4], u: f64) -> f64 {
+    let w = 1.0 - u;
+    c[0] * w * w * w + 3.0 * c[1] * u * w * w + 3.0 * c[2] * u * u * w + c[3] * u * u * u
+}
+
+/// The least u in [0, 1] with x(u) >= t, for a non-decreasing cubic Bezier
+/// x with control times `x`, by bisection to the last bit.
+fn first_u(x: &[f64; 4], t: f64) -> f64 {
+    let (mut lo, mut hi) = (0.0f64, 1.0f64);
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        if mid <= lo || mid >= hi {
+            break;
+        }
+        if bernstein3(x, mid) >= t {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    hi
 }
 
 #[tokio::test]
@@ -494,11 +546,10 @@ async fn a_vertical_tangent_is_reported_not_invented() {
 async fn arc_length_through_a_vertical_tangent() {
     // circ ends with an infinite speed (a vertical tangent in value over
     // time): the table's Chebyshev series cannot hold it, and that piece is
-    // integrated by adaptive Gauss-Legendre instead of failing as not
-    // finite. A 1-D curve's length is its total variation: here 3 - 1 = 2,
-    // and the sample at distance s has the value 1 + s. The speed's
-    // 1/sqrt singularity at the end limits the quadrature (depth 24) to
-    // about 2.5e-5 of the length (as before the series): 1e-4 here.
+    // integrated by the substitution that removes its 1/sqrt singularity
+    // instead of failing as not finite. A 1-D curve's length is its total
+    // variation: here 3 - 1 = 2, and the sample at distance s has the
+    // value 1 + s, both to the contract's 1e-9 of the length.
     let s = common::start().await;
     for easing in ["in", "out", "in_out"] {
         let body = json!({"method": "animation_curve", "keyframes": [
@@ -507,12 +558,12 @@ async fn arc_length_through_a_vertical_tangent() {
         ], "samples": {"count": 9}, "parameterization": "arc_length"});
         let answer = s.sample(&body).await;
         let length = answer["length"].as_f64().unwrap();
-        assert!((length - 2.0).abs() < 1e-4, "{easing}: {length}");
+        assert!((length - 2.0).abs() <= 2e-9, "{easing}: {length}");
         for (k, row) in answer["values"].as_array().unwrap().iter().enumerate() {
             let want = 1.0 + 2.0 * k as f64 / 8.0;
             let got = row[0].as_f64().unwrap();
             assert!(
-                (got - want).abs() < 1e-4,
+                (got - want).abs() <= 2e-9,
                 "{easing}: sample {k} {got} vs {want}"
             );
         }

@@ -39,9 +39,13 @@ fn axis_angle(axis: [f64; 3], angle: f64) -> Quat {
 }
 
 /// The rotation angle from p to q (q and -q are the same rotation).
+/// The angle of the rotation from p to q: `2 atan2(|v|, |w|)` of `p^-1 q`,
+/// accurate near 0 (acos of their dot product turns its last-bit rounding
+/// into 1.5e-8 rad there).
 fn angle_between(p: Quat, q: Quat) -> f64 {
-    let d: f64 = (0..4).map(|i| p[i] * q[i]).sum::<f64>().abs().min(1.0);
-    2.0 * d.acos()
+    let r = mul(conj(p), q);
+    let v = (r[0] * r[0] + r[1] * r[1] + r[2] * r[2]).sqrt();
+    2.0 * v.atan2(r[3].abs())
 }
 
 /// Body angular velocity between consecutive frames: 2 log(p^-1 q) / dt.
@@ -112,7 +116,7 @@ async fn a_flight_with_look_at_and_quaternion_keys() {
     // At t = 1 the key's quaternion, up to sign.
     let q = quat(&f[30]["orientation"]);
     assert!(
-        angle_between(q, q1) < 1e-7,
+        angle_between(q, q1) < 1e-12,
         "angle {}",
         angle_between(q, q1)
     );

@@ -655,9 +655,13 @@ async fn bank_follows_the_motion_as_shown() {
                     }
                 };
                 let want = (v * v * kappa[k] / 9.81).atan().min(1.5);
-                let roll = v3(&f["up"])[1].clamp(-1.0, 1.0).acos();
+                // The angle of up from +Y, by atan2 (acos of up's y would
+                // turn its rounding into 1.5e-8 near zero bank); the speed
+                // by arc length is good to the contract's 1e-9 of itself.
+                let up = v3(&f["up"]);
+                let roll = (up[0] * up[0] + up[2] * up[2]).sqrt().atan2(up[1]);
                 assert!(
-                    (roll - want).abs() < 1e-6,
+                    (roll - want).abs() < 1e-9,
                     "{parameterization} {easing:?} frame {k}: roll {roll} vs {want}"
                 );
             }

@@ -448,8 +448,9 @@ async fn seed_example_8_joins_and_transforms() {
         let d = rows(&r["derivatives"]);
         // Leaving the key: 3 (H_out - P) / h.
         assert!(close(d[1][0], 3.0 * (outh[0] - 2.0)) && close(d[1][1], 3.0 * (outh[1] - 2.0)));
-        // Arriving: 3 (P - H_in) / h.
-        assert!((d[0][0] - 3.0 * (2.0 - inh[0])).abs() < 1e-6);
+        // Arriving: 3 (P - H_in) / h, sampled 1e-9 before the key, where
+        // the derivative differs by that times the second (a few units).
+        assert!((d[0][0] - 3.0 * (2.0 - inh[0])).abs() < 1e-7);
         let c = s
             .coefficients(&{
                 let mut b = joined(inh, outh);

@@ -89,7 +89,10 @@ async fn slow_uploads_hold_no_compute_slot() {
             .unwrap();
         slow.push(c);
     }
-    tokio::time::sleep(Duration::from_millis(200)).await;
+    // Every upload under way: its head read, its handler waiting for the
+    // body (20 requests in flight, and the /metrics request that says so).
+    s.wait_for_gauge("inbetween_http_requests_in_flight", 21.0)
+        .await;
     for _ in 0..5 {
         let r = s
             .post_raw("/v1/sample", "application/json", SMALL.to_string())
@@ -203,19 +206,26 @@ async fn requests_wait_for_a_slot_instead_of_being_shed() {
         "600000",
     ]))
     .await;
-    let keys: Vec<Value> = (0..200)
-        .map(|i| json!({"t": i, "value": [i, i * 2, 3]}))
-        .collect();
-    let body = json!({"method": "cubic_spline", "keyframes": keys, "samples": {"count": 20_000}});
+    // The slot is held by an answer its client does not read...
+    let held = streaming_unread(&s).await;
+    s.wait_for_busy_slots(1.0).await;
     let mut tasks = Vec::new();
-    for _ in 0..6 {
+    for _ in 0..5 {
         let client = s.client.clone();
         let url = s.url("/v1/sample");
-        let body = body.clone();
         tasks.push(tokio::spawn(async move {
-            client.post(url).json(&body).send().await.unwrap().status()
+            let r = client
+                .post(url)
+                .header("content-type", "application/json")
+                .body(SMALL);
+            r.send().await.unwrap().status()
         }));
     }
+    // ...so all five wait in the queue, provably (its gauge)...
+    s.wait_for_gauge("inbetween_compute_queue_waiting", 5.0)
+        .await;
+    // ...and each is served once the slot frees.
+    drop(held);
     for t in tasks {
         assert_eq!(t.await.unwrap(), 200);
     }

@@ -143,3 +143,62 @@ async fn eased_segments_refuse_what_needs_polynomials() {
     let r = s.post("/v1/query", &body).await;
     assert_eq!(r.status, 200, "{}", r.text);
 }
+
+/// `at_length` on an eased `animation_curve`: a 1-D curve's arc length is
+/// its total variation, so on monotone eased segments (0 -> 3 quad in,
+/// 3 -> 5 cubic out, 5 -> 2 expo in_out) the point at distance s has the
+/// value s up to 5 and 10 - s after: closed forms, to the contract's 1e-9
+/// of the length. The `length` query from the start to each answered t
+/// agrees too.
+#[tokio::test]
+async fn at_length_on_eased_curves_lands_at_its_distance() {
+    let s = start().await;
+    let curve = json!({"method": "animation_curve", "keyframes": [
+        {"t": 0, "value": 0, "interpolation": "quad", "easing": "in"},
+        {"t": 1, "value": 3, "interpolation": "cubic", "easing": "out"},
+        {"t": 2, "value": 5, "interpolation": "expo", "easing": "in_out"},
+        {"t": 3, "value": 2}]});
+    let distances = [0.0, 0.7, 1.5, 3.0, 4.2, 5.0, 6.5, 7.9, 8.0];
+    let mut body = curve.clone();
+    body["queries"] = json!([{"at_length": {"s": distances}}, {"length": {}}]);
+    let r = s.post("/v1/query", &body).await;
+    assert_eq!(r.status, 200, "{}", r.text);
+    let answers = r.json()["answers"].clone();
+    let total = answers[1]["length"]["length"].as_f64().unwrap();
+    assert!((total - 8.0).abs() <= 1e-9 * 8.0, "{total}");
+    let at = &answers[0]["at_length"];
+    let ts: Vec<f64> = at["t"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|t| t.as_f64().unwrap())
+        .collect();
+    for (k, &d) in distances.iter().enumerate() {
+        let want = if d <= 5.0 { d } else { 10.0 - d };
+        let value = at["values"][k][0].as_f64().unwrap();
+        assert!(
+            (value - want).abs() <= 1e-9 * 8.0,
+            "s = {d}: value {value}, not {want}"
+        );
+        // The curve itself at that t, and the length up to it.
+        let mut sample = curve.clone();
+        sample["samples"] = json!({"t": [ts[k]]});
+        let sampled = s.sample(&sample).await["values"][0][0].as_f64().unwrap();
+        assert!(
+            (sampled - want).abs() <= 1e-9 * 8.0,
+            "s = {d}: sampled {sampled}"
+        );
+        if ts[k] > 0.0 {
+            let mut length = curve.clone();
+            length["queries"] = json!([{"length": {"t": [0.0, ts[k]]}}]);
+            let up_to = s.post("/v1/query", &length).await.json()["answers"][0]["length"]["length"]
+                .as_f64()
+                .unwrap();
+            assert!(
+                (up_to - d).abs() <= 1e-9 * 8.0,
+                "s = {d}: length to t {} is {up_to}",
+                ts[k]
+            );
+        }
+    }
+}

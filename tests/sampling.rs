@@ -179,7 +179,9 @@ async fn hermite_tangents_may_break_at_a_key() {
         .await;
     assert_eq!(first(&r["values"])[2], 1.0);
     let d = first(&r["derivatives"]);
-    assert!((d[1] - 1.0).abs() < 1e-6, "arriving slope {}", d[1]);
+    // Sampled 1e-9 before the key: the slope there differs from the
+    // arriving one by that times the second derivative (under 10 here).
+    assert!((d[1] - 1.0).abs() < 1e-7, "arriving slope {}", d[1]);
     assert!(close(d[2], -2.0));
     assert!(close(d[3], 0.0));
 }

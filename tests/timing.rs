@@ -145,7 +145,11 @@ async fn circles_measure_two_pi_r() {
             "{k}: {p:?}"
         );
     }
-    // A dense closed Catmull-Rom through 64 points of the unit circle is close to 2 pi.
+    // A dense closed Catmull-Rom through 64 points of the unit circle is
+    // close to 2 pi: not equal, the spline is not the circle (it is 7.3e-6
+    // short, the interpolant's own error at this spacing), so this checks
+    // the order of magnitude; the closed forms above check the arc length
+    // itself to 1e-9.
     let keys: Vec<Value> = (0..=64)
         .map(|k| {
             let a = 2.0 * PI * (k % 64) as f64 / 64.0;

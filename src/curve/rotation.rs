@@ -222,6 +222,53 @@ mod tests {
         mul(q, ex([0, 1, 2].map(|k| -(plus[k] + minus[k]) / 4.0)))
     }
 
+    /// On uneven keys squad is C1 in t: the body angular velocity
+    /// `2 d/dt log(q_i^-1 q(t))` arriving at each interior key equals the
+    /// one leaving it, to 1e-9 of its size. Each side by one-sided
+    /// differences at 4e-4, 2e-4 and 1e-4, Richardson-extrapolated twice
+    /// (error of the third order, about 1e-11 here; rounding 1e-12).
+    #[test]
+    fn squad_on_uneven_keys_is_c1_in_t() {
+        let axis_angle = |[x, y, z]: [f64; 3], angle: f64| -> DQuat {
+            DQuat::from_axis_angle(DVec3::new(x, y, z).normalize(), angle)
+        };
+        let keys = [
+            axis_angle([0.0, 1.0, 0.0], 0.2),
+            axis_angle([1.0, 0.5, 0.0], 0.9),
+            axis_angle([0.3, -1.0, 0.4], 1.4),
+            axis_angle([0.0, 0.2, 1.0], 2.0),
+            axis_angle([1.0, 1.0, 1.0], -0.7),
+        ];
+        let times = [0.0, 0.3, 1.7, 2.1, 4.0];
+        let track = OrientationTrack::new(&times, &keys, RotationMethod::Squad);
+        let as_q = |q: DQuat| -> Q { q.to_array() };
+        for &t in &times[1..4] {
+            let key = as_q(track.at(t));
+            // The difference quotient of the log on one side (`side` = ±1).
+            let quotient = |side: f64, h: f64| -> [f64; 3] {
+                let l = ln(mul(conj(key), as_q(track.at(t + side * h))));
+                l.map(|x| 2.0 * x / (side * h))
+            };
+            let richardson = |side: f64| -> [f64; 3] {
+                let h = 4e-4;
+                let [d1, d2, d4] = [1.0, 2.0, 4.0].map(|k| quotient(side, h / k));
+                [0, 1, 2].map(|k| {
+                    let (r1, r2) = (2.0 * d2[k] - d1[k], 2.0 * d4[k] - d2[k]);
+                    (4.0 * r2 - r1) / 3.0
+                })
+            };
+            let (arriving, leaving) = (richardson(-1.0), richardson(1.0));
+            let size = leaving.iter().map(|x| x * x).sum::<f64>().sqrt();
+            let gap = [0, 1, 2].map(|k| leaving[k] - arriving[k]);
+            let gap = gap.iter().map(|x| x * x).sum::<f64>().sqrt();
+            assert!(size > 0.1, "a key at rest: {leaving:?}");
+            assert!(
+                gap <= 1e-9 * size,
+                "t = {t}: arriving {arriving:?}, leaving {leaving:?}"
+            );
+        }
+    }
+
     /// On evenly spaced keys the track's squad is Shoemake's:
     /// `slerp(slerp(q_i, q_{i+1}, u), slerp(s_i, s_{i+1}, u), 2u(1-u))`,
     /// to 1e-12 on the middle segment of four keys (each control from its

@@ -6,9 +6,12 @@
 //
 //   node tests/browser/waapi.mjs [path/to/inbetween]
 //
-// Computed style prints 6 significant digits, so the values stay below 10
-// (5 decimals, 5e-6); Chromium solves cubic-bezier to 1e-7 of progress. The
-// two agree to 1e-4 at every time, the issue's bound.
+// The error budget: computed style prints 6 significant digits and the
+// values stay below 10, so printing rounds by at most 5e-6; Chromium solves
+// cubic-bezier to 1e-7 of progress, which moves a value by at most 1e-7 x
+// its keyframes' span (at most 10) x the easing's slope (at most 5 in these
+// cases): 5e-6 more. The two agree to that 1e-5 at every time (the worst
+// seen is 5.8e-6).
 //
 // Environment: CHROMIUM  browser binary (default /usr/bin/chromium)
 
@@ -17,7 +20,7 @@ import { limit, startServer, stopServer } from "./server.mjs";
 
 const binary = process.argv[2] ?? "target/debug/inbetween";
 const browserPath = process.env.CHROMIUM ?? "/usr/bin/chromium";
-const TOLERANCE = 1e-4;
+const TOLERANCE = 5e-6 + 1e-7 * 10 * 5;
 const DURATION = 1000;
 
 // CSS easing keywords as the cubic-bezier() they are (CSS Easing Level 1).

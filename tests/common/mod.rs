@@ -141,7 +141,13 @@ impl Server {
     /// Waits (polling /metrics) until `slots` compute slots are taken: a
     /// condition, not a sleep, so that a loaded machine cannot outrun it.
     pub async fn wait_for_busy_slots(&self, slots: f64) {
-        while self.gauge("inbetween_compute_slots_busy").await < slots {
+        self.wait_for_gauge("inbetween_compute_slots_busy", slots)
+            .await;
+    }
+
+    /// Waits (polling /metrics) until gauge `name` is at least `value`.
+    pub async fn wait_for_gauge(&self, name: &str, value: f64) {
+        while self.gauge(name).await < value {
             tokio::time::sleep(Duration::from_millis(20)).await;
         }
     }
