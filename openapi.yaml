@@ -1313,7 +1313,7 @@ components:
           description: "C1, Catmull-Rom-like: dP/dt = (P_{i+1} - P_{i-1}) / (t_{i+1} - t_{i-1})."
         - type: string
           const: clamped
-          description: "Per dimension: flat at local extrema, and elsewhere the smooth slope\nlimited so that both handles stay between the neighbouring keys'\nvalues: the control polygon, so the curve, never overshoots\n(Blender's auto-clamped handles)."
+          description: "Per dimension: flat at local extrema, and elsewhere the smooth slope\nlimited so that both handles stay between the neighbouring keys'\nvalues: the control polygon, so the curve, never overshoots (the aim\nof Blender's auto-clamped handles, by a simpler rule: animation_curve\ncomputes Blender's own)."
     Basis:
       description: "`basis` of `/v1/coefficients`."
       oneOf:

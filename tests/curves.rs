@@ -794,3 +794,70 @@ async fn explicit_knots_keep_their_own_domain() {
         .await;
     assert_eq!(r["domain"], json!([0.0, 1.0]));
 }
+
+/// The automatic handles are the rule the docs state, written here: a key's
+/// slope dP/dt is `(P[i+1] - P[i-1]) / (t[i+1] - t[i-1])` (smooth), the
+/// ends' their secant's; clamped makes it 0 at a local extremum and else
+/// limits it to `3 |dP| / h` of either side. Keys chosen so that clamped
+/// limits keys 1 and 2 and flattens key 3. The handles are the Bernstein
+/// coefficients `P_i + h m_i / 3` and `P_{i+1} - h m_{i+1} / 3`.
+#[tokio::test]
+async fn composite_bezier_auto_handles_are_the_stated_rule() {
+    let s = start().await;
+    let t = [0.0, 1.0, 3.0, 3.2, 5.0];
+    let p = [0.0, 2.0, 2.2, 4.0, 1.0];
+    let keys: Vec<Value> = t
+        .iter()
+        .zip(&p)
+        .map(|(t, p)| json!({"t": t, "value": p}))
+        .collect();
+    let secant = |i: usize, j: usize| (p[j] - p[i]) / (t[j] - t[i]);
+    let smooth: Vec<f64> = (0..5)
+        .map(|i| match i {
+            0 => secant(0, 1),
+            4 => secant(3, 4),
+            _ => secant(i - 1, i + 1),
+        })
+        .collect();
+    let clamped: Vec<f64> = (0..5)
+        .map(|i| {
+            if i == 0 || i == 4 {
+                return smooth[i];
+            }
+            let (into, out) = (p[i] - p[i - 1], p[i + 1] - p[i]);
+            if into * out <= 0.0 {
+                return 0.0;
+            }
+            let limit =
+                (3.0 * into.abs() / (t[i] - t[i - 1])).min(3.0 * out.abs() / (t[i + 1] - t[i]));
+            smooth[i].signum() * smooth[i].abs().min(limit)
+        })
+        .collect();
+    assert!(clamped[1] < smooth[1] && clamped[2] < smooth[2] && clamped[3] == 0.0);
+    for (auto, slopes) in [("smooth", &smooth), ("clamped", &clamped)] {
+        let c = s
+            .coefficients(
+                &json!({"method": "composite_bezier", "params": {"auto": auto},
+                                  "keyframes": keys, "basis": "bernstein"}),
+            )
+            .await;
+        let segments = c["segments"].as_array().unwrap();
+        assert_eq!(segments.len(), 4);
+        for (i, seg) in segments.iter().enumerate() {
+            let h = t[i + 1] - t[i];
+            let want = [
+                p[i],
+                p[i] + h * slopes[i] / 3.0,
+                p[i + 1] - h * slopes[i + 1] / 3.0,
+                p[i + 1],
+            ];
+            let got = floats(&seg["coefficients"][0]);
+            for k in 0..4 {
+                assert!(
+                    (got[k] - want[k]).abs() <= 1e-15 * 4.0,
+                    "{auto} segment {i}: {got:?} vs {want:?}"
+                );
+            }
+        }
+    }
+}

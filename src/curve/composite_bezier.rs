@@ -38,8 +38,9 @@ pub enum AutoHandles {
     Smooth,
     /// Per dimension: flat at local extrema, and elsewhere the smooth slope
     /// limited so that both handles stay between the neighbouring keys'
-    /// values: the control polygon, so the curve, never overshoots
-    /// (Blender's auto-clamped handles).
+    /// values: the control polygon, so the curve, never overshoots (the aim
+    /// of Blender's auto-clamped handles, by a simpler rule: animation_curve
+    /// computes Blender's own).
     Clamped,
 }
 
