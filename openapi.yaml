@@ -45,6 +45,17 @@ info:
     - animation_curve reproduces every key at its own time, except a key
       whose `steps` position is `start` or `both`: CSS Easing Level 1 jumps
       at progress 0, so at the key's time the value is the first step.
+    - A request body may be compressed (`Content-Encoding` gzip, deflate,
+      br or zstd): it is decoded as it arrives and `--max-body-bytes` counts
+      decoded bytes (413 past it). Any other coding is a 415 whose
+      `Accept-Encoding` names those. The body's one `Content-Type` is JSON
+      in UTF-8: another charset is a 415, two Content-Type headers a 400.
+    - Every answer carries `X-Content-Type-Options: nosniff`; the API's
+      `Vary: Accept`. The playground, this document and `/v1/methods` carry
+      a strong `ETag` and `Cache-Control: no-cache`, and answer a matching
+      `If-None-Match` with 304. Answers under 512 bytes go out
+      uncompressed. CORS preflights carry `Access-Control-Max-Age`; OPTIONS
+      on a path that is no route is a 404.
     - Request time limit and load shedding answer 503 with `Retry-After: 1`.
     - Problem `type`s are `tag:inbetween,2026:problem/<slug>` URIs; the slugs are
       listed in the Problem schema.
@@ -75,6 +86,8 @@ paths:
             text/html:
               schema:
                 type: string
+        "304":
+          description: Not modified (If-None-Match names this answer's ETag).
   /favicon.ico:
     get:
       summary: The playground's icon
@@ -141,6 +154,8 @@ paths:
                 description: This document.
                 type: object
                 required: [openapi, info, paths, components]
+        "304":
+          description: Not modified (If-None-Match names this answer's ETag).
   /metrics:
     get:
       summary: Prometheus metrics (text exposition format 0.0.4)
@@ -167,6 +182,8 @@ paths:
             application/json:
               schema:
                 $ref: "#/components/schemas/MethodsResponse"
+        "304":
+          description: Not modified (If-None-Match names this answer's ETag).
         "406":
           $ref: "#/components/responses/NotAcceptable"
         "503":
@@ -4381,6 +4398,7 @@ components:
             type: number
           minItems: 1
       additionalProperties: false
+      minProperties: 1
       not:
         anyOf:
           - required: [count, fps]

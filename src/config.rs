@@ -151,6 +151,16 @@ pub struct Config {
     )]
     pub cors_origins: Vec<String>,
 
+    /// Who may frame the playground page: its Content-Security-Policy
+    /// `frame-ancestors` sources (`'none'`, `'self'`, origins).
+    #[arg(long, env = "INBETWEEN_FRAME_ANCESTORS", default_value = "'self'")]
+    pub frame_ancestors: String,
+
+    /// How long a browser may keep a CORS preflight's answer, in seconds
+    /// (`Access-Control-Max-Age`; 0 sends none).
+    #[arg(long, env = "INBETWEEN_CORS_MAX_AGE_S", default_value_t = 86_400)]
+    pub cors_max_age_s: u64,
+
     /// Log line format.
     #[arg(long, env = "INBETWEEN_LOG_FORMAT", value_enum, default_value_t = LogFormat::Text)]
     pub log_format: LogFormat,

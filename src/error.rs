@@ -22,8 +22,16 @@ pub enum Error {
         detail: String,
         pointer: Option<String>,
     },
+    /// 400: a request HTTP itself finds ambiguous or malformed (two
+    /// Content-Type headers, no or a bad Host, chunked twice).
+    BadRequest { detail: String },
+    /// 501: a transfer coding the server does not implement.
+    NotImplemented { detail: String },
     /// 415: the request body is not declared as JSON.
     UnsupportedMediaType { detail: String },
+    /// 415: the body's `Content-Encoding` is one the server cannot decode
+    /// (the answer names those it can in `Accept-Encoding`).
+    UnsupportedEncoding { detail: String },
     /// 406: no representation the client accepts can be produced.
     NotAcceptable { detail: String },
     /// 422: well-formed, but cannot be served.
@@ -80,12 +88,13 @@ impl Error {
     /// The HTTP status code.
     pub fn status(&self) -> u16 {
         match self {
-            Error::InvalidJson { .. } | Error::Schema { .. } => 400,
+            Error::InvalidJson { .. } | Error::Schema { .. } | Error::BadRequest { .. } => 400,
+            Error::NotImplemented { .. } => 501,
             Error::NotFound { .. } => 404,
             Error::MethodNotAllowed { .. } => 405,
             Error::NotAcceptable { .. } => 406,
             Error::TooLarge { .. } => 413,
-            Error::UnsupportedMediaType { .. } => 415,
+            Error::UnsupportedMediaType { .. } | Error::UnsupportedEncoding { .. } => 415,
             Error::Unprocessable { .. } => 422,
             Error::Internal { .. } => 500,
             Error::BodyTimeout { .. } => 408,
@@ -98,9 +107,12 @@ impl Error {
     pub fn slug(&self) -> &'static str {
         match self {
             Error::InvalidJson { .. } => "invalid-json",
+            Error::BadRequest { .. } => "bad-request",
+            Error::NotImplemented { .. } => "not-implemented",
             Error::Schema { .. } => "schema",
             Error::TooLarge { .. } => "too-large",
             Error::UnsupportedMediaType { .. } => "unsupported-media-type",
+            Error::UnsupportedEncoding { .. } => "unsupported-encoding",
             Error::NotAcceptable { .. } => "not-acceptable",
             Error::Unprocessable { .. } => "unprocessable",
             Error::NotFound { .. } => "not-found",
@@ -117,9 +129,12 @@ impl Error {
     pub fn title(&self) -> &'static str {
         match self {
             Error::InvalidJson { .. } => "Body is not valid JSON",
+            Error::BadRequest { .. } => "Malformed request",
+            Error::NotImplemented { .. } => "Not implemented",
             Error::Schema { .. } => "Body does not match the request schema",
             Error::TooLarge { .. } => "Request exceeds a limit",
             Error::UnsupportedMediaType { .. } => "Content type is not JSON",
+            Error::UnsupportedEncoding { .. } => "Content encoding not supported",
             Error::NotAcceptable { .. } => "No acceptable representation",
             Error::Unprocessable { .. } => "Request cannot be served",
             Error::NotFound { .. } => "Not found",
@@ -139,6 +154,9 @@ impl Error {
             | Error::Schema { detail, .. }
             | Error::TooLarge { detail, .. }
             | Error::UnsupportedMediaType { detail }
+            | Error::UnsupportedEncoding { detail }
+            | Error::BadRequest { detail }
+            | Error::NotImplemented { detail }
             | Error::NotAcceptable { detail }
             | Error::Unprocessable { detail, .. }
             | Error::Overloaded { detail }

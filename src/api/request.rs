@@ -269,8 +269,9 @@ pub struct CurveSpec<'a> {
 ///   appended when the grid misses it.
 /// - t: exactly these parameters, in this order, duplicates kept; outside the
 ///   domain follows `extrapolate`.
-#[derive(Debug, Clone, Default, Deserialize, JsonSchema)]
+#[derive(Debug, Clone, Default, PartialEq, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields, expecting = "a samples object")]
+#[schemars(extend("minProperties" = 1))]
 #[schemars(extend("not" = {"anyOf": [
     {"required": ["count", "fps"]}, {"required": ["count", "duration"]},
     {"required": ["count", "step"]}, {"required": ["count", "t"]},

@@ -7,7 +7,7 @@ use axum::extract::State;
 use axum::http::{HeaderMap, HeaderName, HeaderValue, Method, Uri, header};
 use axum::response::{IntoResponse, Response};
 use serde::Serialize;
-use std::sync::Arc;
+use std::sync::{Arc, OnceLock};
 use std::time::Instant;
 
 use super::AppState;
@@ -17,6 +17,7 @@ use super::extract::JsonBytes;
 use super::negotiate::{Representation, negotiate};
 use super::pieces;
 use super::stream::{self, Head, Hold, Pieces};
+use super::validators::Fixed;
 use crate::api::{
     CameraRequest, CoefficientsRequest, CoefficientsResponse, Parameterization, QueryRequest,
     QueryResponse, Rows, SampleRequest, SampleResponse, parse, position,
@@ -49,11 +50,6 @@ fn json_bytes<T: Serialize>(value: &T, capacity: usize) -> Result<Vec<u8>, Error
         detail: format!("could not serialise the response: {e}"),
     })?;
     Ok(body)
-}
-
-/// A JSON response.
-fn json<T: Serialize>(value: &T) -> Result<Response, Error> {
-    Ok(with_type(json_bytes(value, 256)?, "application/json"))
 }
 
 /// The JSON document of a sampled curve, built whole in memory: the
@@ -626,8 +622,26 @@ pub async fn camera_path(
 }
 
 /// `GET /`: the playground page, self-contained.
-pub async fn playground() -> Response {
-    with_type(PLAYGROUND_HTML, "text/html; charset=utf-8")
+pub async fn playground(State(state): State<AppState>, headers: HeaderMap) -> Response {
+    static PAGE: OnceLock<Fixed> = OnceLock::new();
+    let mut response = PAGE
+        .get_or_init(|| Fixed::new(PLAYGROUND_HTML, "text/html; charset=utf-8"))
+        .answer(&headers);
+    let h = response.headers_mut();
+    // The page loads nothing but itself: its own inline script and style,
+    // the API on its own origin, its inline icon.
+    let policy = format!(
+        "default-src 'none'; script-src 'unsafe-inline'; style-src 'unsafe-inline'; img-src data:; connect-src 'self'; base-uri 'none'; form-action 'none'; frame-ancestors {}",
+        state.config.frame_ancestors
+    );
+    if let Ok(policy) = HeaderValue::from_str(&policy) {
+        h.insert(header::CONTENT_SECURITY_POLICY, policy);
+    }
+    h.insert(
+        header::REFERRER_POLICY,
+        HeaderValue::from_static("no-referrer"),
+    );
+    response
 }
 
 /// The playground page (HTML, CSS and script in one file, no external assets).
@@ -650,7 +664,15 @@ const FAVICON_SVG: &str = "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 
 /// `GET /v1/methods`.
 pub async fn methods(headers: HeaderMap) -> Result<Response, Error> {
     negotiate(&headers, &[Representation::Json])?;
-    json(&crate::compute::catalogue::catalogue())
+    static CATALOGUE: OnceLock<Result<Fixed, Error>> = OnceLock::new();
+    let fixed = CATALOGUE.get_or_init(|| {
+        json_bytes(&crate::compute::catalogue::catalogue(), 64 * 1024)
+            .map(|bytes| Fixed::new(bytes, "application/json"))
+    });
+    fixed
+        .as_ref()
+        .map(|f| f.answer(&headers))
+        .map_err(Clone::clone)
 }
 
 /// `GET /healthz`: the process is alive (also while draining).
@@ -671,8 +693,11 @@ pub async fn readyz(State(state): State<AppState>) -> Response {
 }
 
 /// `GET /openapi.yaml`.
-pub async fn openapi() -> Response {
-    with_type(OPENAPI_YAML, "application/yaml")
+pub async fn openapi(headers: HeaderMap) -> Response {
+    static DOCUMENT: OnceLock<Fixed> = OnceLock::new();
+    DOCUMENT
+        .get_or_init(|| Fixed::new(OPENAPI_YAML, "application/yaml"))
+        .answer(&headers)
 }
 
 /// `GET /metrics`.

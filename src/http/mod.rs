@@ -9,6 +9,7 @@ pub mod negotiate;
 pub mod pieces;
 pub mod problem;
 pub mod stream;
+pub mod validators;
 
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -16,9 +17,16 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use axum::Router;
 use axum::extract::DefaultBodyLimit;
 use axum::http::{HeaderName, HeaderValue, Method, header};
+use axum::middleware::map_response;
+use axum::response::{IntoResponse, Response};
 use axum::routing::{get, post};
+use futures_util::future::{Either, Ready, ready};
+use std::convert::Infallible;
+use std::task::{Context, Poll};
+use tower::Service;
 use tower::ServiceBuilder;
 use tower_http::compression::CompressionLayer;
+use tower_http::compression::predicate::{DefaultPredicate, Predicate, SizeAbove};
 use tower_http::cors::{AllowOrigin, Cors, CorsLayer};
 
 use crate::config::Config;
@@ -88,6 +96,59 @@ impl AppState {
     }
 }
 
+/// `X-Content-Type-Options: nosniff` on every answer: a browser takes each
+/// as the type it is labelled.
+async fn no_sniffing(mut response: Response) -> Response {
+    response.headers_mut().insert(
+        header::X_CONTENT_TYPE_OPTIONS,
+        HeaderValue::from_static("nosniff"),
+    );
+    response
+}
+
+/// `Vary: Accept` on the negotiated answers (every API route picks its
+/// representation by `Accept`), so that no cache hands one client
+/// another's.
+async fn varies_by_accept(mut response: Response) -> Response {
+    response
+        .headers_mut()
+        .append(header::VARY, HeaderValue::from_static("accept"));
+    response
+}
+
+/// OPTIONS (a CORS preflight, or any) on a path that is no route: 404, as
+/// any other verb there, not CORS's 200. Wraps the CORS layer.
+#[derive(Clone)]
+pub struct RoutesOnly<S>(S);
+
+impl<S, B> Service<axum::http::Request<B>> for RoutesOnly<S>
+where
+    S: Service<axum::http::Request<B>, Response = Response, Error = Infallible>,
+{
+    type Response = Response;
+    type Error = Infallible;
+    type Future = Either<Ready<Result<Response, Infallible>>, S::Future>;
+
+    fn poll_ready(&mut self, cx: &mut Context<'_>) -> Poll<Result<(), Infallible>> {
+        self.0.poll_ready(cx)
+    }
+
+    fn call(&mut self, request: axum::http::Request<B>) -> Self::Future {
+        let known = ROUTES.iter().any(|&(_, path)| path == request.uri().path());
+        if request.method() == Method::OPTIONS && !known {
+            let missing = crate::error::Error::NotFound {
+                path: request.uri().path().to_string(),
+            };
+            return Either::Left(ready(Ok(missing.into_response())));
+        }
+        Either::Right(self.0.call(request))
+    }
+}
+
+/// Answers smaller than this go out uncompressed: gzip's own framing would
+/// make them larger.
+const COMPRESS_ABOVE_BYTES: u16 = 512;
+
 fn cors(config: &Config) -> CorsLayer {
     let origins = if config.cors_origins.iter().any(|o| o.trim() == "*") {
         AllowOrigin::any()
@@ -99,7 +160,11 @@ fn cors(config: &Config) -> CorsLayer {
                 .filter_map(|o| HeaderValue::from_str(o.trim()).ok()),
         )
     };
-    CorsLayer::new()
+    let layer = match config.cors_max_age_s {
+        0 => CorsLayer::new(),
+        s => CorsLayer::new().max_age(std::time::Duration::from_secs(s)),
+    };
+    layer
         .allow_origin(origins)
         .allow_methods([Method::GET, Method::POST, Method::OPTIONS])
         .allow_headers([
@@ -119,7 +184,7 @@ fn cors(config: &Config) -> CorsLayer {
 
 /// The application as the server runs it: the routes inside the
 /// middleware that every request passes.
-pub type App = metrics::Tracked<Cors<Router>>;
+pub type App = metrics::Tracked<RoutesOnly<Cors<Router>>>;
 
 /// The application: every route with its middleware. The request id, log,
 /// metrics and CORS wrap the router once, not each route
@@ -139,7 +204,8 @@ pub fn router(state: AppState) -> App {
         .route("/v1/query", post(handlers::query))
         .route("/v1/easing", post(handlers::easing))
         .route("/v1/camera-path", post(handlers::camera_path))
-        .route("/v1/methods", get(handlers::methods));
+        .route("/v1/methods", get(handlers::methods))
+        .layer(map_response(varies_by_accept));
     let routes = Router::new()
         .route("/", get(handlers::playground))
         .route("/favicon.ico", get(handlers::favicon))
@@ -151,10 +217,15 @@ pub fn router(state: AppState) -> App {
         .fallback(handlers::not_found)
         .method_not_allowed_fallback(handlers::method_not_allowed)
         .layer(DefaultBodyLimit::max(config.max_body_bytes))
-        .layer(CompressionLayer::new())
+        .layer(
+            CompressionLayer::new()
+                .compress_when(DefaultPredicate::new().and(SizeAbove::new(COMPRESS_ABOVE_BYTES))),
+        )
+        .layer(map_response(no_sniffing))
         .with_state(state);
     ServiceBuilder::new()
         .layer(metrics::Track { metrics })
+        .layer_fn(RoutesOnly)
         .layer(cors(&config))
         .service(routes)
 }

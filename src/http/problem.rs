@@ -44,6 +44,12 @@ impl IntoResponse for Error {
         let mut response = (status, body).into_response();
         let headers = response.headers_mut();
         headers.insert(header::CONTENT_TYPE, HeaderValue::from_static(PROBLEM_JSON));
+        if matches!(self, Error::UnsupportedEncoding { .. }) {
+            headers.insert(
+                header::ACCEPT_ENCODING,
+                HeaderValue::from_static(super::extract::BODY_ENCODINGS),
+            );
+        }
         if status == StatusCode::SERVICE_UNAVAILABLE {
             headers.insert(header::RETRY_AFTER, HeaderValue::from_static("1"));
         }

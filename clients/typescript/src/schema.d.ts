@@ -3451,6 +3451,13 @@ export interface operations {
                     "text/html": string;
                 };
             };
+            /** @description Not modified (If-None-Match names this answer's ETag). */
+            304: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content?: never;
+            };
         };
     };
     favicon: {
@@ -3549,6 +3556,13 @@ export interface operations {
                     "application/yaml": Record<string, never>;
                 };
             };
+            /** @description Not modified (If-None-Match names this answer's ETag). */
+            304: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content?: never;
+            };
         };
     };
     metrics: {
@@ -3588,6 +3602,13 @@ export interface operations {
                 content: {
                     "application/json": components["schemas"]["MethodsResponse"];
                 };
+            };
+            /** @description Not modified (If-None-Match names this answer's ETag). */
+            304: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content?: never;
             };
             406: components["responses"]["NotAcceptable"];
             503: components["responses"]["Unavailable"];

@@ -210,7 +210,16 @@ impl SamplePlan {
             .collect();
         let curve = built.curve;
         let order = order_of(req.derivatives)?;
-        let spec = req.samples.unwrap_or_default();
+        let spec = match req.samples {
+            // Absent: the default count. Present, it names its form.
+            Some(s) if s == Samples::default() => {
+                return Err(Error::unprocessable(
+                    "/samples",
+                    "samples is empty: give one of count, fps (with optional duration), step or t, or leave samples out for 100 points",
+                ));
+            }
+            given => given.unwrap_or_default(),
+        };
         let by_distance = req.parameterization == Parameterization::ArcLength;
         let easing = req
             .easing
@@ -706,6 +715,7 @@ fn grid(
             "give exactly one of count, fps (with optional duration), step or t",
         ));
     }
+
     let max = limits.max_samples;
     let span = length.unwrap_or(time_span);
     if let Some(ts) = &spec.t {
