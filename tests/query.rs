@@ -60,6 +60,9 @@ async fn animation_curve_bezier_segments_against_a_dense_grid() {
             .map(|v| v[d])
             .fold(f64::NEG_INFINITY, f64::max);
         let (min, max) = (numbers(&bounds["min"])[d], numbers(&bounds["max"])[d]);
+        // The box holds every sample; the samples' own extremes, 1e-5 of the
+        // domain apart, fall short of the true ones by at most the curve's
+        // second derivative times that spacing squared over 8 (under 1e-6).
         assert!(min <= lo && lo - min < 1e-6, "dimension {d}: {min} vs {lo}");
         assert!(max >= hi && max - hi < 1e-6, "dimension {d}: {max} vs {hi}");
         // Every turn of the grid is an extremum of the answer (and no more).
@@ -84,6 +87,9 @@ async fn animation_curve_bezier_segments_against_a_dense_grid() {
             "dimension {d}: {turns:?} vs {extrema:?}"
         );
         for (a, b) in turns.iter().zip(&interior) {
+            // A turn of the grid is found to within its spacing, and a flat
+            // extremum's t is ill-conditioned (its value is what the box
+            // checks): 1e-3 pairs the two lists up.
             assert!((a - b).abs() < 1e-3, "dimension {d}: {a} vs {b}");
         }
     }
@@ -93,6 +99,9 @@ async fn animation_curve_bezier_segments_against_a_dense_grid() {
         .map(|v| ((v[0] - point[0]).powi(2) + (v[1] - point[1]).powi(2)).sqrt())
         .fold(f64::INFINITY, f64::min);
     let got = nearest["distance"].as_f64().unwrap();
+    // Never farther than the nearest sample; nearer by at most what the
+    // grid's spacing leaves between samples (the exact nearest point lies
+    // between two of them).
     assert!(
         got <= brute + 1e-12 && got > brute - 1e-4,
         "{nearest} vs {brute}"
