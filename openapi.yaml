@@ -50,6 +50,11 @@ info:
       decoded bytes (413 past it). Any other coding is a 415 whose
       `Accept-Encoding` names those. The body's one `Content-Type` is JSON
       in UTF-8: another charset is a 415, two Content-Type headers a 400.
+    - Requests as RFC 9112 has them: an HTTP/1.1 request needs one Host
+      that is a host[:port] (400 otherwise); the only transfer coding is
+      chunked, once (501 for another, 400 for chunked twice); a header
+      block over `--max-header-bytes` (16 KiB) is a 431 over HTTP/1 and
+      HTTP/2 alike (h2c advertises it as SETTINGS_MAX_HEADER_LIST_SIZE).
     - Every answer carries `X-Content-Type-Options: nosniff`; the API's
       `Vary: Accept`. The playground, this document and `/v1/methods` carry
       a strong `ETag` and `Cache-Control: no-cache`, and answer a matching

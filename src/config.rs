@@ -63,6 +63,11 @@ pub struct Config {
     #[arg(long, env = "INBETWEEN_MAX_SAMPLES", default_value_t = 1_000_000)]
     pub max_samples: usize,
 
+    /// Largest request header block, in bytes, over HTTP/1 and HTTP/2 alike
+    /// (larger: 431).
+    #[arg(long, env = "INBETWEEN_MAX_HEADER_BYTES", default_value_t = 16 * 1024)]
+    pub max_header_bytes: usize,
+
     /// Most queries in one `/v1/query` request (more: 413).
     #[arg(long, env = "INBETWEEN_MAX_QUERIES", default_value_t = 1000)]
     pub max_queries: usize,

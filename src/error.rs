@@ -25,6 +25,8 @@ pub enum Error {
     /// 400: a request HTTP itself finds ambiguous or malformed (two
     /// Content-Type headers, no or a bad Host, chunked twice).
     BadRequest { detail: String },
+    /// 431: the request's header block is over `--max-header-bytes`.
+    HeadersTooLarge { limit: usize },
     /// 501: a transfer coding the server does not implement.
     NotImplemented { detail: String },
     /// 415: the request body is not declared as JSON.
@@ -90,6 +92,7 @@ impl Error {
         match self {
             Error::InvalidJson { .. } | Error::Schema { .. } | Error::BadRequest { .. } => 400,
             Error::NotImplemented { .. } => 501,
+            Error::HeadersTooLarge { .. } => 431,
             Error::NotFound { .. } => 404,
             Error::MethodNotAllowed { .. } => 405,
             Error::NotAcceptable { .. } => 406,
@@ -109,6 +112,7 @@ impl Error {
             Error::InvalidJson { .. } => "invalid-json",
             Error::BadRequest { .. } => "bad-request",
             Error::NotImplemented { .. } => "not-implemented",
+            Error::HeadersTooLarge { .. } => "headers-too-large",
             Error::Schema { .. } => "schema",
             Error::TooLarge { .. } => "too-large",
             Error::UnsupportedMediaType { .. } => "unsupported-media-type",
@@ -131,6 +135,7 @@ impl Error {
             Error::InvalidJson { .. } => "Body is not valid JSON",
             Error::BadRequest { .. } => "Malformed request",
             Error::NotImplemented { .. } => "Not implemented",
+            Error::HeadersTooLarge { .. } => "Request header fields too large",
             Error::Schema { .. } => "Body does not match the request schema",
             Error::TooLarge { .. } => "Request exceeds a limit",
             Error::UnsupportedMediaType { .. } => "Content type is not JSON",
@@ -178,6 +183,11 @@ impl Error {
                     "{} is not allowed on {}; {how}",
                     shortened(method, ECHO_LIMIT),
                     shortened(path, ECHO_LIMIT)
+                )
+            }
+            Error::HeadersTooLarge { limit } => {
+                format!(
+                    "the request's headers are larger than the server's limit of {limit} bytes (see --max-header-bytes)"
                 )
             }
             Error::BodyTimeout { limit_ms } => {

@@ -462,11 +462,15 @@ pub async fn serve<S: Into<Stop>>(
         drain_idle: Duration::from_millis(config.drain_idle_ms),
     };
     let max_connections = config.effective_max_connections();
+    let max_header_bytes = config.max_header_bytes;
     let state = AppState::new(config);
     let app = router(state.clone());
     let mut builder = auto::Builder::new(TokioExecutor::new());
     builder.http1().timer(hyper_util::rt::TokioTimer::new());
-    builder.http2().timer(hyper_util::rt::TokioTimer::new());
+    builder
+        .http2()
+        .timer(hyper_util::rt::TokioTimer::new())
+        .max_header_list_size(u32::try_from(max_header_bytes).unwrap_or(u32::MAX));
     let builder = Arc::new(builder);
     let clock = Clock(Instant::now());
     let (drain_tx, drain_rx) = watch::channel(false);

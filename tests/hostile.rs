@@ -773,3 +773,70 @@ async fn a_drain_window_keeps_the_listener_open() {
     assert!(started.elapsed() >= window);
     assert!(TcpStream::connect(&target).await.is_err());
 }
+
+/// What HTTP/1.1 itself refuses (RFC 9112), over a raw socket so that no
+/// client library mends the request first: no Host, two, or one that is no
+/// host[:port] (400); a transfer coding other than chunked (501), chunked
+/// twice (400); a header block over `--max-header-bytes` (431). Each as
+/// problem+json.
+#[tokio::test]
+async fn http_itself_refuses_what_a_front_server_would() {
+    let s = start_with(config(&["--max-header-bytes", "4096"])).await;
+    let body = SMALL.as_bytes();
+    let chunked = format!("{:x}\r\n{}\r\n0\r\n\r\n", body.len(), SMALL);
+    let te = |coding: &str| {
+        format!(
+            "POST /v1/sample HTTP/1.1\r\nhost: x\r\ncontent-type: application/json\r\ntransfer-encoding: {coding}\r\n\r\n{chunked}"
+        )
+    };
+    let big = format!(
+        "GET /healthz HTTP/1.1\r\nhost: x\r\nx-big: {}\r\n\r\n",
+        "a".repeat(5000)
+    );
+    let fits = format!(
+        "GET /healthz HTTP/1.1\r\nhost: x\r\nx-big: {}\r\n\r\n",
+        "a".repeat(3000)
+    );
+    let cases: Vec<(String, &str)> = vec![
+        (
+            "GET /healthz HTTP/1.1\r\nhost: localhost:8080\r\n\r\n".into(),
+            "200",
+        ),
+        (
+            "GET /healthz HTTP/1.1\r\nhost: [::1]:8080\r\n\r\n".into(),
+            "200",
+        ),
+        ("GET /healthz HTTP/1.0\r\n\r\n".into(), "200"),
+        ("GET /healthz HTTP/1.1\r\n\r\n".into(), "400"),
+        (
+            "GET /healthz HTTP/1.1\r\nhost: a\r\nhost: b\r\n\r\n".into(),
+            "400",
+        ),
+        ("GET /healthz HTTP/1.1\r\nhost: a/b@c\r\n\r\n".into(), "400"),
+        (te("chunked"), "200"),
+        (te("gzip, chunked"), "501"),
+        (te("identity, chunked"), "501"),
+        (te("chunked, chunked"), "400"),
+        (fits, "200"),
+        (big, "431"),
+    ];
+    for (request, status) in &cases {
+        let mut c = TcpStream::connect(addr(&s)).await.unwrap();
+        c.write_all(request.as_bytes()).await.unwrap();
+        let answer = read_response(&mut c).await.unwrap_or_default();
+        let first = answer.lines().next().unwrap_or_default().to_string();
+        assert!(
+            first.contains(&format!(" {status} ")),
+            "{first} for {}",
+            &request[..request.len().min(90)]
+        );
+        if *status != "200" {
+            assert!(
+                answer
+                    .to_ascii_lowercase()
+                    .contains("content-type: application/problem+json"),
+                "{answer}"
+            );
+        }
+    }
+}

@@ -146,3 +146,32 @@ async fn the_healthcheck_subcommand_asks_readyz() {
         .unwrap();
     assert_eq!(down.status.code(), Some(1));
 }
+
+/// One header limit for HTTP/1 and HTTP/2 (`--max-header-bytes`): over h2c a
+/// header block past it is refused too (431 when the client sends it; a
+/// client that honours the advertised SETTINGS_MAX_HEADER_LIST_SIZE may
+/// refuse to send it at all), and one within it is served.
+#[tokio::test]
+async fn h2c_has_the_same_header_limit() {
+    use clap::Parser;
+    let config = inbetween::Config::parse_from(["inbetween", "--max-header-bytes", "4096"]);
+    let s = common::start_with(config).await;
+    let h2 = h2c();
+    let within = h2
+        .get(s.url("/healthz"))
+        .header("x-big", "a".repeat(3000))
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(within.version(), reqwest::Version::HTTP_2);
+    assert_eq!(within.status(), 200);
+    match h2
+        .get(s.url("/healthz"))
+        .header("x-big", "a".repeat(5000))
+        .send()
+        .await
+    {
+        Ok(r) => assert_eq!(r.status(), 431),
+        Err(e) => assert!(!e.is_timeout(), "{e}"),
+    }
+}

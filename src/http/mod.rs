@@ -30,6 +30,7 @@ use tower_http::compression::predicate::{DefaultPredicate, Predicate, SizeAbove}
 use tower_http::cors::{AllowOrigin, Cors, CorsLayer};
 
 use crate::config::Config;
+use crate::error::Error;
 use admission::Admission;
 use metrics::Metrics;
 
@@ -116,12 +117,18 @@ async fn varies_by_accept(mut response: Response) -> Response {
     response
 }
 
-/// OPTIONS (a CORS preflight, or any) on a path that is no route: 404, as
-/// any other verb there, not CORS's 200. Wraps the CORS layer.
+/// What is checked of every request before anything else sees it: its
+/// header block within `--max-header-bytes` (431), one valid `Host` (RFC
+/// 9112 §3.2: 400), transfer codings this server implements (chunked, once:
+/// 501 for another, 400 for chunked twice), and OPTIONS (a CORS preflight,
+/// or any) only on a route (404 elsewhere, not CORS's 200). Wraps CORS.
 #[derive(Clone)]
-pub struct RoutesOnly<S>(S);
+pub struct FrontDoor<S> {
+    inner: S,
+    max_header_bytes: usize,
+}
 
-impl<S, B> Service<axum::http::Request<B>> for RoutesOnly<S>
+impl<S, B> Service<axum::http::Request<B>> for FrontDoor<S>
 where
     S: Service<axum::http::Request<B>, Response = Response, Error = Infallible>,
 {
@@ -130,19 +137,81 @@ where
     type Future = Either<Ready<Result<Response, Infallible>>, S::Future>;
 
     fn poll_ready(&mut self, cx: &mut Context<'_>) -> Poll<Result<(), Infallible>> {
-        self.0.poll_ready(cx)
+        self.inner.poll_ready(cx)
     }
 
     fn call(&mut self, request: axum::http::Request<B>) -> Self::Future {
-        let known = ROUTES.iter().any(|&(_, path)| path == request.uri().path());
-        if request.method() == Method::OPTIONS && !known {
-            let missing = crate::error::Error::NotFound {
-                path: request.uri().path().to_string(),
-            };
-            return Either::Left(ready(Ok(missing.into_response())));
+        match refusal(&request, self.max_header_bytes) {
+            Some(error) => Either::Left(ready(Ok(error.into_response()))),
+            None => Either::Right(self.inner.call(request)),
         }
-        Either::Right(self.0.call(request))
     }
+}
+
+/// Why a request is refused at the door, if it is.
+fn refusal<B>(request: &axum::http::Request<B>, max_header_bytes: usize) -> Option<Error> {
+    let headers = request.headers();
+    let size: usize = headers
+        .iter()
+        .map(|(name, value)| name.as_str().len() + value.len() + 4)
+        .sum();
+    if size > max_header_bytes {
+        return Some(Error::HeadersTooLarge {
+            limit: max_header_bytes,
+        });
+    }
+    if let Some(detail) = host_problem(request) {
+        return Some(Error::BadRequest { detail });
+    }
+    if let Some(error) = transfer_coding_problem(headers) {
+        return Some(error);
+    }
+    let known = ROUTES.iter().any(|&(_, path)| path == request.uri().path());
+    (request.method() == Method::OPTIONS && !known).then(|| Error::NotFound {
+        path: request.uri().path().to_string(),
+    })
+}
+
+/// HTTP/1.1 needs exactly one Host, an authority without userinfo; HTTP/1.0
+/// and HTTP/2 (`:authority`) may go without, but not with two or a bad one.
+fn host_problem<B>(request: &axum::http::Request<B>) -> Option<String> {
+    let mut hosts = request.headers().get_all(header::HOST).iter();
+    let (first, second) = (hosts.next(), hosts.next());
+    if second.is_some() {
+        return Some("send one Host header, not several".into());
+    }
+    let Some(host) = first else {
+        return (request.version() == axum::http::Version::HTTP_11)
+            .then(|| "an HTTP/1.1 request needs a Host header".into());
+    };
+    let valid = host
+        .to_str()
+        .ok()
+        .and_then(|h| h.parse::<axum::http::uri::Authority>().ok())
+        .is_some_and(|a| !a.as_str().contains('@') && !a.host().is_empty());
+    (!valid).then(|| "the Host header is not a host[:port]".into())
+}
+
+/// `Transfer-Encoding` may only be chunked, once (hyper decodes it).
+fn transfer_coding_problem(headers: &axum::http::HeaderMap) -> Option<Error> {
+    let codings: Vec<String> = headers
+        .get_all(header::TRANSFER_ENCODING)
+        .iter()
+        .flat_map(|v| v.to_str().unwrap_or("?").split(','))
+        .map(|c| c.trim().to_ascii_lowercase())
+        .filter(|c| !c.is_empty())
+        .collect();
+    if let Some(other) = codings.iter().find(|c| c.as_str() != "chunked") {
+        let shown: String = other.chars().take(32).collect();
+        return Some(Error::NotImplemented {
+            detail: format!(
+                "transfer coding {shown:?} is not implemented; send the body chunked or with a Content-Length"
+            ),
+        });
+    }
+    (codings.len() > 1).then(|| Error::BadRequest {
+        detail: "chunked is applied once, not several times".into(),
+    })
 }
 
 /// Answers smaller than this go out uncompressed: gzip's own framing would
@@ -184,7 +253,7 @@ fn cors(config: &Config) -> CorsLayer {
 
 /// The application as the server runs it: the routes inside the
 /// middleware that every request passes.
-pub type App = metrics::Tracked<RoutesOnly<Cors<Router>>>;
+pub type App = metrics::Tracked<FrontDoor<Cors<Router>>>;
 
 /// The application: every route with its middleware. The request id, log,
 /// metrics and CORS wrap the router once, not each route
@@ -223,9 +292,13 @@ pub fn router(state: AppState) -> App {
         )
         .layer(map_response(no_sniffing))
         .with_state(state);
+    let max_header_bytes = config.max_header_bytes;
     ServiceBuilder::new()
         .layer(metrics::Track { metrics })
-        .layer_fn(RoutesOnly)
+        .layer_fn(|inner| FrontDoor {
+            inner,
+            max_header_bytes,
+        })
         .layer(cors(&config))
         .service(routes)
 }
