@@ -483,3 +483,34 @@ async fn error_texts_a_newcomer_meets() {
         .await;
     r.assert_problem(422, Some("/keyframes/0/t"));
 }
+
+/// Error details say what the field takes in JSON, never a Rust type's name
+/// (issue 37).
+#[tokio::test]
+async fn details_name_no_rust_types() {
+    let s = start().await;
+    let keys = json!([{"t": 0, "value": 0}, {"t": 1, "value": 1}, {"t": 2, "value": 0}]);
+    for (bc, says) in [
+        (json!({"clamped": 5}), "expected an array"),
+        (json!({"clamped": [1]}), "expected an array of 2 numbers"),
+        (json!({"periodic": 1}), "expected no value"),
+    ] {
+        let p = s
+            .post(
+                "/v1/sample",
+                &json!({"method": "cubic_spline", "params": {"bc": bc}, "keyframes": keys}),
+            )
+            .await
+            .assert_problem(
+                400,
+                Some("/params/bc/".to_string() + bc.as_object().unwrap().keys().next().unwrap())
+                    .as_deref(),
+            );
+        let detail = p["detail"].as_str().unwrap_or_default();
+        assert!(detail.contains(says), "{detail}");
+        assert!(
+            !detail.contains("::") && !detail.contains("variant"),
+            "{detail}"
+        );
+    }
+}

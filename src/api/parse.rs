@@ -340,9 +340,45 @@ const PLAIN_WORDS: &[(&str, &str)] = &[
 
 /// A serde message in a client's words.
 fn plain(message: String) -> String {
-    PLAIN_WORDS
+    let message = PLAIN_WORDS
         .iter()
-        .fold(message, |m, (rust, words)| m.replace(rust, words))
+        .fold(message, |m, (rust, words)| m.replace(rust, words));
+    without_rust_names(&message)
+}
+
+/// serde names the Rust type it expected (`expected tuple variant
+/// BoundaryCondition::Clamped with 2 elements`, `expected struct Steps`,
+/// `expected unit`): say what JSON goes there instead.
+fn without_rust_names(message: &str) -> String {
+    let kinds = [
+        ("expected tuple variant ", "an array"),
+        ("expected struct variant ", "an object"),
+        ("expected struct ", "an object"),
+    ];
+    for (lead, json) in kinds {
+        let Some(at) = message.find(lead) else {
+            continue;
+        };
+        let rest = &message[at + lead.len()..];
+        let name_end = rest
+            .find(|c: char| !(c.is_ascii_alphanumeric() || c == '_' || c == ':'))
+            .unwrap_or(rest.len());
+        let after = &rest[name_end..];
+        let (what, after) = match after
+            .strip_prefix(" with ")
+            .and_then(|a| a.split_once(" elements"))
+        {
+            Some((n, tail)) => (format!("{json} of {n} numbers"), tail),
+            None => (json.to_string(), after),
+        };
+        return format!("{}expected {what}{after}", &message[..at]);
+    }
+    match message.split_once("expected unit") {
+        Some((head, tail)) => {
+            format!("{head}expected no value (this choice is written as a plain string){tail}")
+        }
+        None => message.to_string(),
+    }
 }
 
 fn to_error(e: serde_path_to_error::Error<serde_json::Error>, prefix: &str) -> Error {
@@ -383,6 +419,31 @@ fn to_error(e: serde_path_to_error::Error<serde_json::Error>, prefix: &str) -> E
 mod tests {
     use super::*;
     use crate::api::SampleRequest;
+
+    #[test]
+    fn no_rust_names_in_messages() {
+        assert_eq!(
+            without_rust_names(
+                "invalid length 1, expected tuple variant BoundaryCondition::Clamped with 2 elements at line 1"
+            ),
+            "invalid length 1, expected an array of 2 numbers at line 1"
+        );
+        assert_eq!(
+            without_rust_names(
+                "invalid type: integer `5`, expected tuple variant BoundaryCondition::Clamped"
+            ),
+            "invalid type: integer `5`, expected an array"
+        );
+        assert_eq!(
+            without_rust_names("invalid type: integer `1`, expected unit at line 1 column 53"),
+            "invalid type: integer `1`, expected no value (this choice is written as a plain string) at line 1 column 53"
+        );
+        assert_eq!(
+            without_rust_names("expected struct Steps"),
+            "expected an object"
+        );
+        assert_eq!(without_rust_names("unknown field `x`"), "unknown field `x`");
+    }
 
     fn err(body: &str) -> Error {
         from_slice::<SampleRequest>(body.as_bytes()).unwrap_err()
