@@ -160,3 +160,29 @@ async fn an_empty_samples_object_names_no_form() {
         .await;
     r.assert_problem(422, Some("/samples"));
 }
+
+/// A preflight is told its own route's methods, and a 405's `Allow` lists
+/// OPTIONS, which every route answers.
+#[tokio::test]
+async fn each_route_names_its_own_methods() {
+    let s = start().await;
+    for (path, methods, allow) in [
+        ("/v1/sample", "POST,OPTIONS", "POST, OPTIONS"),
+        ("/v1/methods", "GET,HEAD,OPTIONS", "GET, HEAD, OPTIONS"),
+    ] {
+        let r = s
+            .reply(
+                s.client
+                    .request(reqwest::Method::OPTIONS, s.url(path))
+                    .header("origin", "http://example.test")
+                    .header("access-control-request-method", "POST"),
+            )
+            .await;
+        assert_eq!(r.headers["access-control-allow-methods"], methods, "{path}");
+        let wrong = s
+            .reply(s.client.request(reqwest::Method::DELETE, s.url(path)))
+            .await;
+        wrong.assert_problem(405, None);
+        assert_eq!(wrong.headers["allow"], allow, "{path}");
+    }
+}

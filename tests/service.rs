@@ -490,3 +490,40 @@ fn bad_settings_name_where_they_came_from() {
     assert_eq!(code, Some(2));
     assert!(err.contains("log filter"), "{err}");
 }
+
+/// The text log quotes and escapes a client's path as it does every other
+/// string field, so that a `"` or a `=` in it cannot forge a field.
+#[cfg(unix)]
+#[test]
+fn the_text_log_quotes_the_path() {
+    use std::io::{BufRead, BufReader, Read, Write};
+    use std::process::{Command, Stdio};
+    let mut child = Command::new(env!("CARGO_BIN_EXE_inbetween"))
+        .args(["--addr", "127.0.0.1:0", "--log-format", "text"])
+        .env("NO_COLOR", "1")
+        .stdout(Stdio::piped())
+        .spawn()
+        .expect("the binary starts");
+    let mut lines = BufReader::new(child.stdout.take().unwrap()).lines();
+    let addr = loop {
+        let line = lines.next().expect("a log line").unwrap();
+        if let Some(rest) = line.split("inbetween listening addr=").nth(1) {
+            break rest.trim().to_string();
+        }
+    };
+    let mut conn = std::net::TcpStream::connect(&addr).unwrap();
+    conn.write_all(b"GET /a\"b=c HTTP/1.1\r\nhost: x\r\nconnection: close\r\n\r\n")
+        .unwrap();
+    let mut answer = String::new();
+    conn.read_to_string(&mut answer).unwrap();
+    assert!(answer.starts_with("HTTP/1.1 404"), "{answer}");
+    let access = loop {
+        let line = lines.next().expect("a log line").unwrap();
+        if line.contains("inbetween::access") {
+            break line;
+        }
+    };
+    assert!(access.contains(r#"path="/a\"b=c""#), "{access}");
+    let _ = child.kill();
+    let _ = child.wait();
+}

@@ -727,10 +727,19 @@ pub async fn method_not_allowed(method: Method, uri: Uri) -> Response {
         .iter()
         .find(|&&(_, path)| path == uri.path())
         .map_or("GET", |&(verb, _)| verb);
-    Error::MethodNotAllowed {
+    let mut response = Error::MethodNotAllowed {
         method: method.to_string(),
         path: uri.path().to_string(),
         allowed,
     }
-    .into_response()
+    .into_response();
+    // OPTIONS is answered on every route too (CORS preflights).
+    let allow = match allowed {
+        "POST" => "POST, OPTIONS",
+        _ => "GET, HEAD, OPTIONS",
+    };
+    response
+        .headers_mut()
+        .insert(header::ALLOW, HeaderValue::from_static(allow));
+    response
 }

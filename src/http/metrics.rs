@@ -271,10 +271,13 @@ where
             let status = response.status().as_u16();
             guard.0.record(verb, route, status, seconds);
             drop(guard);
+            // A str field: quoted and escaped in the text log, a string in
+            // the JSON one (a client's path may hold quotes and spaces).
+            let path = shortened(uri.path(), ECHO_LIMIT);
             tracing::info!(
                 target: "inbetween::access",
                 method = verb,
-                path = %shortened(uri.path(), ECHO_LIMIT),
+                path = path.as_ref() as &str,
                 route,
                 status,
                 latency_ms = round_to(seconds * 1e3, 1e3),

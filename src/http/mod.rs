@@ -22,6 +22,8 @@ use axum::response::{IntoResponse, Response};
 use axum::routing::{get, post};
 use futures_util::future::{Either, Ready, ready};
 use std::convert::Infallible;
+use std::future::Future;
+use std::pin::Pin;
 use std::task::{Context, Poll};
 use tower::Service;
 use tower::ServiceBuilder;
@@ -117,7 +119,9 @@ async fn varies_by_accept(mut response: Response) -> Response {
     response
 }
 
-/// What is checked of every request before anything else sees it: its
+/// What is checked of every request before anything else sees it, and
+/// the methods a CORS preflight is told (its route's, not every route's):
+/// its
 /// header block within `--max-header-bytes` (431), one valid `Host` (RFC
 /// 9112 §3.2: 400), transfer codings this server implements (chunked, once:
 /// 501 for another, 400 for chunked twice), and OPTIONS (a CORS preflight,
@@ -128,22 +132,49 @@ pub struct FrontDoor<S> {
     max_header_bytes: usize,
 }
 
+/// A preflight's answer, rewritten to name the methods of its route.
+type Preflight = Pin<Box<dyn Future<Output = Result<Response, Infallible>> + Send>>;
+
 impl<S, B> Service<axum::http::Request<B>> for FrontDoor<S>
 where
     S: Service<axum::http::Request<B>, Response = Response, Error = Infallible>,
+    S::Future: Send + 'static,
 {
     type Response = Response;
     type Error = Infallible;
-    type Future = Either<Ready<Result<Response, Infallible>>, S::Future>;
+    type Future = Either<Ready<Result<Response, Infallible>>, Either<S::Future, Preflight>>;
 
     fn poll_ready(&mut self, cx: &mut Context<'_>) -> Poll<Result<(), Infallible>> {
         self.inner.poll_ready(cx)
     }
 
     fn call(&mut self, request: axum::http::Request<B>) -> Self::Future {
-        match refusal(&request, self.max_header_bytes) {
-            Some(error) => Either::Left(ready(Ok(error.into_response()))),
-            None => Either::Right(self.inner.call(request)),
+        if let Some(error) = refusal(&request, self.max_header_bytes) {
+            return Either::Left(ready(Ok(error.into_response())));
+        }
+        let preflight = request.method() == Method::OPTIONS
+            && request
+                .headers()
+                .contains_key(header::ACCESS_CONTROL_REQUEST_METHOD);
+        let verb = ROUTES
+            .iter()
+            .find(|&&(_, path)| path == request.uri().path())
+            .map(|&(verb, _)| verb);
+        let answer = self.inner.call(request);
+        match (preflight, verb) {
+            (true, Some(verb)) => Either::Right(Either::Right(Box::pin(async move {
+                let mut response = answer.await?;
+                let methods = match verb {
+                    "POST" => "POST,OPTIONS",
+                    _ => "GET,HEAD,OPTIONS",
+                };
+                response.headers_mut().insert(
+                    header::ACCESS_CONTROL_ALLOW_METHODS,
+                    HeaderValue::from_static(methods),
+                );
+                Ok(response)
+            }))),
+            _ => Either::Right(Either::Left(answer)),
         }
     }
 }
