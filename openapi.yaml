@@ -54,7 +54,12 @@ info:
       that is a host[:port] (400 otherwise); the only transfer coding is
       chunked, once (501 for another, 400 for chunked twice); a header
       block over `--max-header-bytes` (16 KiB) is a 431 over HTTP/1 and
-      HTTP/2 alike (h2c advertises it as SETTINGS_MAX_HEADER_LIST_SIZE).
+      HTTP/2 alike (h2c advertises it as SETTINGS_MAX_HEADER_LIST_SIZE);
+      a request target over 8 KiB is a 414. Requests the HTTP parser itself
+      refuses (not HTTP, or past its own 64 KiB target or 400 KiB head) get
+      its bodiless 400, 414 or 431 and are counted in
+      `inbetween_http_rejected_total` by reason, with a warning line at most
+      once a second.
     - Every answer carries `X-Content-Type-Options: nosniff`; the API's
       `Vary: Accept`. The playground, this document and `/v1/methods` carry
       a strong `ETag` and `Cache-Control: no-cache`, and answer a matching

@@ -25,6 +25,8 @@ pub enum Error {
     /// 400: a request HTTP itself finds ambiguous or malformed (two
     /// Content-Type headers, no or a bad Host, chunked twice).
     BadRequest { detail: String },
+    /// 414: the request target is longer than the server reads.
+    UriTooLong { limit: usize },
     /// 431: the request's header block is over `--max-header-bytes`.
     HeadersTooLarge { limit: usize },
     /// 501: a transfer coding the server does not implement.
@@ -93,6 +95,7 @@ impl Error {
             Error::InvalidJson { .. } | Error::Schema { .. } | Error::BadRequest { .. } => 400,
             Error::NotImplemented { .. } => 501,
             Error::HeadersTooLarge { .. } => 431,
+            Error::UriTooLong { .. } => 414,
             Error::NotFound { .. } => 404,
             Error::MethodNotAllowed { .. } => 405,
             Error::NotAcceptable { .. } => 406,
@@ -113,6 +116,7 @@ impl Error {
             Error::BadRequest { .. } => "bad-request",
             Error::NotImplemented { .. } => "not-implemented",
             Error::HeadersTooLarge { .. } => "headers-too-large",
+            Error::UriTooLong { .. } => "uri-too-long",
             Error::Schema { .. } => "schema",
             Error::TooLarge { .. } => "too-large",
             Error::UnsupportedMediaType { .. } => "unsupported-media-type",
@@ -136,6 +140,7 @@ impl Error {
             Error::BadRequest { .. } => "Malformed request",
             Error::NotImplemented { .. } => "Not implemented",
             Error::HeadersTooLarge { .. } => "Request header fields too large",
+            Error::UriTooLong { .. } => "URI too long",
             Error::Schema { .. } => "Body does not match the request schema",
             Error::TooLarge { .. } => "Request exceeds a limit",
             Error::UnsupportedMediaType { .. } => "Content type is not JSON",
@@ -183,6 +188,11 @@ impl Error {
                     "{} is not allowed on {}; {how}",
                     shortened(method, ECHO_LIMIT),
                     shortened(path, ECHO_LIMIT)
+                )
+            }
+            Error::UriTooLong { limit } => {
+                format!(
+                    "the request target is longer than the server's limit of {limit} bytes; send what it carries in a POST body"
                 )
             }
             Error::HeadersTooLarge { limit } => {

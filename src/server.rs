@@ -37,6 +37,7 @@ use tokio::sync::{Semaphore, watch};
 use tower::ServiceExt;
 
 use crate::config::Config;
+use crate::http::metrics::Rejection;
 use crate::http::{App, AppState, router};
 
 /// How often a connection looks at its clocks.
@@ -312,6 +313,37 @@ struct Accepted {
     clock: Clock,
     draining: watch::Receiver<bool>,
     registry: Arc<Registry>,
+    /// The warnings of requests HTTP parsing refused, at most one a second.
+    rejections: Arc<std::sync::Mutex<Throttle>>,
+}
+
+/// A connection that ended because HTTP parsing refused a request (hyper
+/// answers those itself, 400, 414 or 431, before the application): counted
+/// by reason, and a warning line at most once a second.
+fn note_rejection(
+    error: &(dyn std::error::Error + Send + Sync + 'static),
+    metrics: &crate::http::metrics::Metrics,
+    throttle: &std::sync::Mutex<Throttle>,
+) {
+    let Some(e) = error.downcast_ref::<hyper::Error>() else {
+        return;
+    };
+    let why = if e.is_parse_too_large() {
+        Rejection::TooLarge
+    } else if e.is_parse() {
+        Rejection::Malformed
+    } else {
+        return;
+    };
+    metrics.count_rejection(why);
+    let admitted = throttle.lock().map_or(None, |mut t| t.admit());
+    if let Some(suppressed) = admitted {
+        tracing::warn!(
+            reason = why.as_str(),
+            suppressed,
+            "a request was refused before the application: {e}"
+        );
+    }
 }
 
 /// Serves one connection until it ends, is idle too long, reads a request
@@ -326,6 +358,7 @@ async fn connection(
         clock,
         mut draining,
         registry,
+        rejections,
     }: Accepted,
 ) {
     let _ = stream.set_nodelay(true);
@@ -336,6 +369,7 @@ async fn connection(
         state: shared.clone(),
     });
     let per_request = shared.clone();
+    let metrics = state.metrics.clone();
     let service = hyper::service::service_fn(move |req: Request<Incoming>| {
         let app = app.clone();
         let conn = per_request.clone();
@@ -365,7 +399,12 @@ async fn connection(
     let mut closing = false;
     loop {
         tokio::select! {
-            _ = conn.as_mut() => return,
+            ended = conn.as_mut() => {
+                if let Err(e) = ended {
+                    note_rejection(&*e, &metrics, &rejections);
+                }
+                return;
+            }
             changed = draining.changed(), if drain_started.is_none() => {
                 if changed.is_err() || *draining.borrow() {
                     drain_started = Some(clock.now());
@@ -479,6 +518,7 @@ pub async fn serve<S: Into<Stop>>(
     // Accept errors at most once a second, evictions once every 5 s.
     let mut accept_errors = Throttle::new(Duration::from_secs(1));
     let mut evictions = Throttle::new(Duration::from_secs(5));
+    let rejections = Arc::new(std::sync::Mutex::new(Throttle::new(Duration::from_secs(1))));
     tokio::pin!(shutdown);
     // The drain window, once it has begun (until then, never).
     let window = tokio::time::sleep(Duration::from_secs(u64::from(u32::MAX)));
@@ -531,6 +571,7 @@ pub async fn serve<S: Into<Stop>>(
                 clock,
                 draining: drain_rx.clone(),
                 registry: registry.clone(),
+                rejections: rejections.clone(),
             },
         );
         tasks.spawn(async move {

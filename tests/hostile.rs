@@ -604,7 +604,7 @@ async fn echoes_are_short_and_numbers_are_short() {
         )
         .await;
     r.assert_problem(400, Some("/params/alpha"));
-    // A 7 MB method name and a 64 KB path are not echoed whole.
+    // A 7 MB method name and a 60 KB path are not echoed whole.
     let body = format!(r#"{{"method":"{}","keyframes":[]}}"#, "x".repeat(7_000_000));
     let r = s.post_raw("/v1/sample", "application/json", body).await;
     r.assert_problem(400, Some("/method"));
@@ -613,7 +613,8 @@ async fn echoes_are_short_and_numbers_are_short() {
     let long = format!("GET /{} HTTP/1.1\r\nhost: x\r\n\r\n", "p".repeat(60_000));
     c.write_all(long.as_bytes()).await.unwrap();
     let answer = read_response(&mut c).await.unwrap();
-    assert!(answer.starts_with("HTTP/1.1 404"), "{}", &answer[..200]);
+    // (Over the 8 KiB target limit: a 414 that does not repeat it.)
+    assert!(answer.starts_with("HTTP/1.1 414"), "{}", &answer[..200]);
     assert!(answer.len() < 4096, "{} bytes", answer.len());
     // Numbers in messages are shortest round trip, not 309 digits.
     let body = json!({"method": "linear", "keyframes": [{"t": 1e308, "value": 0}, {"t": 1e307, "value": 1}]});
@@ -839,4 +840,63 @@ async fn http_itself_refuses_what_a_front_server_would() {
             );
         }
     }
+}
+
+/// Requests HTTP parsing refuses before the application (hyper answers
+/// those itself, with no body) are counted by reason in
+/// `inbetween_http_rejected_total`; a long target the server can still
+/// read is a 414 problem of its own.
+#[tokio::test]
+async fn rejections_before_the_application_are_counted() {
+    let s = start().await;
+    let counter = |reason: &'static str| {
+        let s = &s;
+        async move {
+            let text = s.get("/metrics").await.text;
+            let line = format!("inbetween_http_rejected_total{{reason=\"{reason}\"}} ");
+            text.lines()
+                .find_map(|l| l.strip_prefix(line.as_str()))
+                .and_then(|v| v.trim().parse::<u64>().ok())
+                .unwrap_or_else(|| panic!("no {line} in {text}"))
+        }
+    };
+    assert_eq!(
+        (counter("malformed").await, counter("too_large").await),
+        (0, 0)
+    );
+    let ask = |raw: Vec<u8>| {
+        let address = addr(&s);
+        async move {
+            let mut c = TcpStream::connect(address).await.unwrap();
+            c.write_all(&raw).await.unwrap();
+            read_response(&mut c).await.unwrap_or_default()
+        }
+    };
+    let garbage = ask(b"GARBAGE\r\n\r\n".to_vec()).await;
+    assert!(garbage.starts_with("HTTP/1.1 400"), "{garbage}");
+    let mut huge = b"GET /healthz HTTP/1.1\r\nhost: x\r\nx-big: ".to_vec();
+    huge.extend(std::iter::repeat_n(b'a', 500_000));
+    huge.extend_from_slice(b"\r\n\r\n");
+    let answer = ask(huge).await;
+    assert!(
+        answer.starts_with("HTTP/1.1 431"),
+        "{}",
+        &answer[..answer.len().min(80)]
+    );
+    let long = format!("GET /{} HTTP/1.1\r\nhost: x\r\n\r\n", "a".repeat(10_000));
+    let answer = ask(long.into_bytes()).await;
+    assert!(answer.starts_with("HTTP/1.1 414"), "{answer}");
+    assert!(answer.contains("application/problem+json"), "{answer}");
+    // The counts arrive as the connections end (within 30 s on any machine).
+    for _ in 0..3000 {
+        if counter("malformed").await == 1 && counter("too_large").await == 1 {
+            return;
+        }
+        tokio::time::sleep(Duration::from_millis(10)).await;
+    }
+    panic!(
+        "counted malformed {} and too_large {}",
+        counter("malformed").await,
+        counter("too_large").await
+    );
 }

@@ -45,6 +45,30 @@ pub struct Metrics {
     counters: Mutex<Counters>,
     /// Idle connections closed at the connection cap to admit new ones.
     evicted: std::sync::atomic::AtomicU64,
+    /// Requests refused by HTTP parsing before the application, by reason.
+    rejected: [std::sync::atomic::AtomicU64; Rejection::ALL.len()],
+}
+
+/// Why HTTP parsing refused a request before the application saw it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Rejection {
+    /// A request line or header block past what the parser holds (414, 431).
+    TooLarge,
+    /// Not HTTP as the parser reads it (400): bad framing, a bad method,
+    /// version or header line.
+    Malformed,
+}
+
+impl Rejection {
+    pub const ALL: [Rejection; 2] = [Rejection::TooLarge, Rejection::Malformed];
+
+    /// The metric's label.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Rejection::TooLarge => "too_large",
+            Rejection::Malformed => "malformed",
+        }
+    }
 }
 
 /// A verb label that cannot grow without bound (custom verbs become "OTHER").
@@ -65,6 +89,11 @@ impl Metrics {
     /// One idle connection closed at the cap.
     pub fn count_eviction(&self) {
         self.evicted.fetch_add(1, Ordering::Relaxed);
+    }
+
+    /// One request refused before the application.
+    pub fn count_rejection(&self, why: Rejection) {
+        self.rejected[why as usize].fetch_add(1, Ordering::Relaxed);
     }
 
     fn record(&self, verb: &'static str, route: &'static str, status: u16, seconds: f64) {
@@ -129,6 +158,16 @@ impl Metrics {
             "Idle connections closed at the connection cap to admit new ones.",
             self.evicted.load(Ordering::Relaxed),
         );
+        out.push_str("# HELP inbetween_http_rejected_total Requests HTTP parsing refused before the application, by reason.\n");
+        out.push_str("# TYPE inbetween_http_rejected_total counter\n");
+        for why in Rejection::ALL {
+            let _ = writeln!(
+                out,
+                "inbetween_http_rejected_total{{reason=\"{}\"}} {}",
+                why.as_str(),
+                self.rejected[why as usize].load(Ordering::Relaxed)
+            );
+        }
         out
     }
 }

@@ -179,8 +179,21 @@ where
     }
 }
 
+/// The longest request target read (nginx's default buffer for one; hyper
+/// itself refuses past 64 KiB, with no body).
+const MAX_TARGET_BYTES: usize = 8 * 1024;
+
 /// Why a request is refused at the door, if it is.
 fn refusal<B>(request: &axum::http::Request<B>, max_header_bytes: usize) -> Option<Error> {
+    let target = request
+        .uri()
+        .path_and_query()
+        .map_or(0, |p| p.as_str().len());
+    if target > MAX_TARGET_BYTES {
+        return Some(Error::UriTooLong {
+            limit: MAX_TARGET_BYTES,
+        });
+    }
     let headers = request.headers();
     let size: usize = headers
         .iter()
