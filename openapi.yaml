@@ -55,7 +55,7 @@ info:
       chunked, once (501 for another, 400 for chunked twice); a header
       block over `--max-header-bytes` (16 KiB) is a 431 over HTTP/1 and
       HTTP/2 alike (h2c advertises it as SETTINGS_MAX_HEADER_LIST_SIZE);
-      a request target over 8 KiB is a 414. Requests the HTTP parser itself
+      a request target over `--max-target-bytes` (32 KiB) is a 414 that says to POST instead. Requests the HTTP parser itself
       refuses (not HTTP, or past its own 64 KiB target or 400 KiB head) get
       its bodiless 400, 414 or 431 and are counted in
       `inbetween_http_rejected_total` by reason, with a warning line at most
@@ -277,6 +277,94 @@ paths:
           $ref: "#/components/responses/Unprocessable"
         "503":
           $ref: "#/components/responses/Unavailable"
+    get:
+      summary: "Sampled trajectory of one curve, as a cacheable GET"
+      description: >-
+        The answer of the POST of `request`, byte for byte, for links, `<img src>` and caches:
+        a strong ETag from what decides the answer (computed without computing it),
+        `Cache-Control: public, max-age` (`--cache-max-age-s`), and 304 to a matching
+        If-None-Match, before any compute slot is taken. Errors are `no-store`.
+      operationId: sampleGet
+      parameters:
+        - name: request
+          in: query
+          required: true
+          description: The request's JSON, URL-encoded (`curl -G --data-urlencode request@body.json`).
+          content:
+            application/json:
+              schema:
+                $ref: "#/components/schemas/SampleRequest"
+        - name: format
+          in: query
+          required: false
+          description: The representation, over Accept.
+          schema:
+            type: string
+            enum: [json, csv, ndjson, f32, svg, gltf, glb]
+      responses:
+        "200":
+          description: The samples, in the representation Accept picks.
+          headers:
+            x-count:
+              description: Number of samples (streamed and binary representations).
+              schema:
+                type: integer
+            x-dimension:
+              description: Numbers per value (streamed and binary representations).
+              schema:
+                type: integer
+            x-columns:
+              description: The columns of an f32 row, comma-separated (application/octet-stream), e.g. t,x,y,dx,dy,ddx,ddy,s (time after t when the grid is re-timed).
+              schema:
+                type: string
+          content:
+            application/json:
+              schema:
+                $ref: "#/components/schemas/SampleResponse"
+            text/csv:
+              schema:
+                type: string
+                description: Header t[,time],x,y[,z[,w]] (t,value in 1-D; time when arc length or an easing re-times the grid), then dx.. and ddx.. with derivatives, s with arc length; one row per sample.
+            application/x-ndjson:
+              schema:
+                type: string
+                description: 'Streamed, one object per line: {"t", "value": [..], "derivative"?, "second_derivative"?, "arc_length"?}.'
+            application/octet-stream:
+              schema:
+                type: string
+                format: binary
+                description: Little-endian f32 rows with the columns named in x-columns, the same as the CSV header, t, time when re-timed, the values, dx.. and ddx.. when derivatives are asked, s with arc length (count * columns * 4 bytes).
+            image/svg+xml:
+              schema:
+                type: string
+                description: 2-D curves only (else 406); the curve as one path, keys as circles, control polygon dashed.
+            model/gltf+json:
+              schema:
+                type: object
+                description: >-
+                  3-D curves only (else 406). A glTF 2.0 document, its buffer a base64 data URI, animating one node's translation; exact CUBICSPLINE, LINEAR or STEP keys at the curve's own keys where the curve is such a spline and is sampled in time, else LINEAR keys baked at every sample's clock time (and always with gltf.bake). animations[0].extras.inbetween says which (exact, channels, fps when baked). Times start at 0 and must be distinct in f32 (else 422).
+            model/gltf-binary:
+              schema:
+                type: string
+                format: binary
+                description: >-
+                  The same glTF 2.0 document as a GLB file (JSON chunk, then the buffer as the BIN chunk).
+        "304":
+          description: Not modified (If-None-Match names this answer's ETag); no body, nothing computed.
+        "414":
+          $ref: "#/components/responses/UriTooLong"
+        "400":
+          $ref: "#/components/responses/BadRequest"
+        "406":
+          $ref: "#/components/responses/NotAcceptable"
+        "408":
+          $ref: "#/components/responses/BodyTimeout"
+        "413":
+          $ref: "#/components/responses/TooLarge"
+        "422":
+          $ref: "#/components/responses/Unprocessable"
+        "503":
+          $ref: "#/components/responses/Unavailable"
   /v1/coefficients:
     post:
       summary: Piecewise polynomial coefficients of one curve
@@ -311,6 +399,53 @@ paths:
           $ref: "#/components/responses/TooLarge"
         "415":
           $ref: "#/components/responses/UnsupportedMediaType"
+        "422":
+          $ref: "#/components/responses/Unprocessable"
+        "503":
+          $ref: "#/components/responses/Unavailable"
+    get:
+      summary: "Piecewise polynomial coefficients of one curve, as a cacheable GET"
+      description: >-
+        The answer of the POST of `request`, byte for byte, for links, `<img src>` and caches:
+        a strong ETag from what decides the answer (computed without computing it),
+        `Cache-Control: public, max-age` (`--cache-max-age-s`), and 304 to a matching
+        If-None-Match, before any compute slot is taken. Errors are `no-store`.
+      operationId: coefficientsGet
+      parameters:
+        - name: request
+          in: query
+          required: true
+          description: The request's JSON, URL-encoded (`curl -G --data-urlencode request@body.json`).
+          content:
+            application/json:
+              schema:
+                $ref: "#/components/schemas/CoefficientsRequest"
+        - name: format
+          in: query
+          required: false
+          description: The representation, over Accept.
+          schema:
+            type: string
+            enum: [json]
+      responses:
+        "200":
+          description: One entry per segment.
+          content:
+            application/json:
+              schema:
+                $ref: "#/components/schemas/CoefficientsResponse"
+        "304":
+          description: Not modified (If-None-Match names this answer's ETag); no body, nothing computed.
+        "414":
+          $ref: "#/components/responses/UriTooLong"
+        "400":
+          $ref: "#/components/responses/BadRequest"
+        "406":
+          $ref: "#/components/responses/NotAcceptable"
+        "408":
+          $ref: "#/components/responses/BodyTimeout"
+        "413":
+          $ref: "#/components/responses/TooLarge"
         "422":
           $ref: "#/components/responses/Unprocessable"
         "503":
@@ -409,6 +544,53 @@ paths:
           $ref: "#/components/responses/Unprocessable"
         "503":
           $ref: "#/components/responses/Unavailable"
+    get:
+      summary: "Ask a curve questions: bounds, extrema, nearest point, distance and hull, as a cacheable GET"
+      description: >-
+        The answer of the POST of `request`, byte for byte, for links, `<img src>` and caches:
+        a strong ETag from what decides the answer (computed without computing it),
+        `Cache-Control: public, max-age` (`--cache-max-age-s`), and 304 to a matching
+        If-None-Match, before any compute slot is taken. Errors are `no-store`.
+      operationId: queryGet
+      parameters:
+        - name: request
+          in: query
+          required: true
+          description: The request's JSON, URL-encoded (`curl -G --data-urlencode request@body.json`).
+          content:
+            application/json:
+              schema:
+                $ref: "#/components/schemas/QueryRequest"
+        - name: format
+          in: query
+          required: false
+          description: The representation, over Accept.
+          schema:
+            type: string
+            enum: [json]
+      responses:
+        "200":
+          description: One answer per query, in order.
+          content:
+            application/json:
+              schema:
+                $ref: "#/components/schemas/QueryResponse"
+        "304":
+          description: Not modified (If-None-Match names this answer's ETag); no body, nothing computed.
+        "414":
+          $ref: "#/components/responses/UriTooLong"
+        "400":
+          $ref: "#/components/responses/BadRequest"
+        "406":
+          $ref: "#/components/responses/NotAcceptable"
+        "408":
+          $ref: "#/components/responses/BodyTimeout"
+        "413":
+          $ref: "#/components/responses/TooLarge"
+        "422":
+          $ref: "#/components/responses/Unprocessable"
+        "503":
+          $ref: "#/components/responses/Unavailable"
   /v1/easing:
     post:
       summary: Samples of one easing function on [0, 1]
@@ -439,6 +621,53 @@ paths:
           $ref: "#/components/responses/TooLarge"
         "415":
           $ref: "#/components/responses/UnsupportedMediaType"
+        "422":
+          $ref: "#/components/responses/Unprocessable"
+        "503":
+          $ref: "#/components/responses/Unavailable"
+    get:
+      summary: "Samples of one easing function on [0, 1], as a cacheable GET"
+      description: >-
+        The answer of the POST of `request`, byte for byte, for links, `<img src>` and caches:
+        a strong ETag from what decides the answer (computed without computing it),
+        `Cache-Control: public, max-age` (`--cache-max-age-s`), and 304 to a matching
+        If-None-Match, before any compute slot is taken. Errors are `no-store`.
+      operationId: easingGet
+      parameters:
+        - name: request
+          in: query
+          required: true
+          description: The request's JSON, URL-encoded (`curl -G --data-urlencode request@body.json`).
+          content:
+            application/json:
+              schema:
+                $ref: "#/components/schemas/EasingRequest"
+        - name: format
+          in: query
+          required: false
+          description: The representation, over Accept.
+          schema:
+            type: string
+            enum: [json]
+      responses:
+        "200":
+          description: x evenly spaced on [0, 1] (both ends), y the eased values.
+          content:
+            application/json:
+              schema:
+                $ref: "#/components/schemas/EasingResponse"
+        "304":
+          description: Not modified (If-None-Match names this answer's ETag); no body, nothing computed.
+        "414":
+          $ref: "#/components/responses/UriTooLong"
+        "400":
+          $ref: "#/components/responses/BadRequest"
+        "406":
+          $ref: "#/components/responses/NotAcceptable"
+        "408":
+          $ref: "#/components/responses/BodyTimeout"
+        "413":
+          $ref: "#/components/responses/TooLarge"
         "422":
           $ref: "#/components/responses/Unprocessable"
         "503":
@@ -539,6 +768,86 @@ paths:
           $ref: "#/components/responses/Unprocessable"
         "503":
           $ref: "#/components/responses/Unavailable"
+    get:
+      summary: "Camera frames (position, orientation, fov) at a frame rate, as a cacheable GET"
+      description: >-
+        The answer of the POST of `request`, byte for byte, for links, `<img src>` and caches:
+        a strong ETag from what decides the answer (computed without computing it),
+        `Cache-Control: public, max-age` (`--cache-max-age-s`), and 304 to a matching
+        If-None-Match, before any compute slot is taken. Errors are `no-store`.
+      operationId: cameraPathGet
+      parameters:
+        - name: request
+          in: query
+          required: true
+          description: The request's JSON, URL-encoded (`curl -G --data-urlencode request@body.json`).
+          content:
+            application/json:
+              schema:
+                $ref: "#/components/schemas/CameraRequest"
+        - name: format
+          in: query
+          required: false
+          description: The representation, over Accept.
+          schema:
+            type: string
+            enum: [json, csv, ndjson, f32, gltf, glb]
+      responses:
+        "200":
+          description: One frame per 1/fps, in the representation Accept picks.
+          headers:
+            x-columns:
+              description: The columns of an f32 row (application/octet-stream), t,x,y,z,qx,qy,qz,qw,fov (t,time,x,... when arc length or an easing re-times the flight).
+              schema:
+                type: string
+            x-twist-at-seam:
+              description: orientation follow on a closed path, the frame's twist at the seam (radians; see CameraResponse).
+              schema:
+                type: number
+          content:
+            application/json:
+              schema:
+                $ref: "#/components/schemas/CameraResponse"
+            text/csv:
+              schema:
+                type: string
+                description: Header t,x,y,z,qx,qy,qz,qw,fx,fy,fz,ux,uy,uz,fov (t,time,x,... when arc length or an easing re-times the flight).
+            application/x-ndjson:
+              schema:
+                type: string
+                description: One frame object per line.
+            application/octet-stream:
+              schema:
+                type: string
+                format: binary
+                description: Little-endian f32 rows t, x, y, z, qx, qy, qz, qw, fov (x-dimension 8, x-count).
+            model/gltf+json:
+              schema:
+                type: object
+                description: >-
+                  A glTF 2.0 document, its buffer a base64 data URI: one node with a perspective camera (yfov of the first frame, gltf.znear default 0.1, gltf.zfar, gltf.aspect_ratio), translation and rotation channels, and the fov keys (radians) on /cameras/0/perspective/yfov through KHR_animation_pointer. Exact keys where they exist (a cubic or linear position method in time; slerp orientations as LINEAR rotation keys), else LINEAR keys baked at every frame, consecutive quaternions in one hemisphere; always baked with gltf.bake. animations[0].extras.inbetween says which.
+            model/gltf-binary:
+              schema:
+                type: string
+                format: binary
+                description: >-
+                  The same glTF 2.0 document as a GLB file (JSON chunk, then the buffer as the BIN chunk).
+        "304":
+          description: Not modified (If-None-Match names this answer's ETag); no body, nothing computed.
+        "414":
+          $ref: "#/components/responses/UriTooLong"
+        "400":
+          $ref: "#/components/responses/BadRequest"
+        "406":
+          $ref: "#/components/responses/NotAcceptable"
+        "408":
+          $ref: "#/components/responses/BodyTimeout"
+        "413":
+          $ref: "#/components/responses/TooLarge"
+        "422":
+          $ref: "#/components/responses/Unprocessable"
+        "503":
+          $ref: "#/components/responses/Unavailable"
 components:
   responses:
     BadRequest:
@@ -573,6 +882,12 @@ components:
             $ref: "#/components/schemas/Problem"
     Unavailable:
       description: Overloaded (every compute slot busy and the wait queue full, or no slot within the queue's wait limit; or the memory budget spent by answers in progress), past the request time limit, or draining. Carries Retry-After.
+      content:
+        application/problem+json:
+          schema:
+            $ref: "#/components/schemas/Problem"
+    UriTooLong:
+      description: The request target is over `--max-target-bytes`; POST the request instead.
       content:
         application/problem+json:
           schema:

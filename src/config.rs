@@ -156,6 +156,16 @@ pub struct Config {
     )]
     pub cors_origins: Vec<String>,
 
+    /// How long caches may keep a GET answer of a computing endpoint, in
+    /// seconds (`Cache-Control: public, max-age`; 0 sends `no-store`).
+    #[arg(long, env = "INBETWEEN_CACHE_MAX_AGE_S", default_value_t = 86_400)]
+    pub cache_max_age_s: u64,
+
+    /// Longest request target (path and query) read, in bytes (longer:
+    /// 414, which says to POST instead); at most hyper's own 64 KiB.
+    #[arg(long, env = "INBETWEEN_MAX_TARGET_BYTES", default_value_t = 32 * 1024)]
+    pub max_target_bytes: usize,
+
     /// Who may frame the playground page: its Content-Security-Policy
     /// `frame-ancestors` sources (`'none'`, `'self'`, origins).
     #[arg(long, env = "INBETWEEN_FRAME_ANCESTORS", default_value = "'self'")]

@@ -46,7 +46,7 @@ pub enum Error {
     /// 404: no such path.
     NotFound { path: String },
     /// 405: the path exists, the verb does not.
-    /// `allowed` is the verb the path answers.
+    /// `allowed` is what the path answers (an `Allow` value).
     MethodNotAllowed {
         method: String,
         path: String,
@@ -180,9 +180,13 @@ impl Error {
                 path,
                 allowed,
             } => {
-                let how = match *allowed {
-                    "POST" => "send a POST with a JSON body".to_string(),
-                    other => format!("it answers {other}"),
+                let how = if allowed.contains("POST") && allowed.contains("GET") {
+                    "send a POST with a JSON body, or a GET with ?request=<the JSON, URL-encoded>"
+                        .to_string()
+                } else if allowed.contains("POST") {
+                    "send a POST with a JSON body".to_string()
+                } else {
+                    "it answers GET".to_string()
                 };
                 format!(
                     "{} is not allowed on {}; {how}",

@@ -266,8 +266,11 @@ async fn unknown_paths_and_verbs() {
     let s = start().await;
     s.get("/nope").await.assert_problem(404, None);
     s.get("/v1/sample/extra").await.assert_problem(404, None);
-    let r = s.get("/v1/sample").await;
+    let r = s.reply(s.client.put(s.url("/v1/sample"))).await;
     r.assert_problem(405, None);
+    // GET without its request parameter says how to give it.
+    let r = s.get("/v1/sample").await;
+    r.assert_problem(400, None);
     let r = s.reply(s.client.delete(s.url("/healthz"))).await;
     r.assert_problem(405, None);
 }
@@ -457,10 +460,13 @@ async fn error_texts_a_newcomer_meets() {
         "{p}"
     );
     // A verb the path does not answer says which one it does.
-    let p = s.get("/v1/sample").await.assert_problem(405, None);
+    let p = s
+        .reply(s.client.delete(s.url("/v1/sample")))
+        .await
+        .assert_problem(405, None);
     assert_eq!(
         detail(&p),
-        "GET is not allowed on /v1/sample; send a POST with a JSON body"
+        "DELETE is not allowed on /v1/sample; send a POST with a JSON body, or a GET with ?request=<the JSON, URL-encoded>"
     );
     let p = s
         .post("/v1/methods", &json!({}))

@@ -167,7 +167,11 @@ async fn an_empty_samples_object_names_no_form() {
 async fn each_route_names_its_own_methods() {
     let s = start().await;
     for (path, methods, allow) in [
-        ("/v1/sample", "POST,OPTIONS", "POST, OPTIONS"),
+        (
+            "/v1/sample",
+            "GET,HEAD,POST,OPTIONS",
+            "GET, HEAD, POST, OPTIONS",
+        ),
         ("/v1/methods", "GET,HEAD,OPTIONS", "GET, HEAD, OPTIONS"),
     ] {
         let r = s

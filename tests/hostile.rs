@@ -613,7 +613,7 @@ async fn echoes_are_short_and_numbers_are_short() {
     let long = format!("GET /{} HTTP/1.1\r\nhost: x\r\n\r\n", "p".repeat(60_000));
     c.write_all(long.as_bytes()).await.unwrap();
     let answer = read_response(&mut c).await.unwrap();
-    // (Over the 8 KiB target limit: a 414 that does not repeat it.)
+    // (Over the 32 KiB target limit: a 414 that does not repeat it.)
     assert!(answer.starts_with("HTTP/1.1 414"), "{}", &answer[..200]);
     assert!(answer.len() < 4096, "{} bytes", answer.len());
     // Numbers in messages are shortest round trip, not 309 digits.
@@ -883,7 +883,7 @@ async fn rejections_before_the_application_are_counted() {
         "{}",
         &answer[..answer.len().min(80)]
     );
-    let long = format!("GET /{} HTTP/1.1\r\nhost: x\r\n\r\n", "a".repeat(10_000));
+    let long = format!("GET /{} HTTP/1.1\r\nhost: x\r\n\r\n", "a".repeat(40_000));
     let answer = ask(long.into_bytes()).await;
     assert!(answer.starts_with("HTTP/1.1 414"), "{answer}");
     assert!(answer.contains("application/problem+json"), "{answer}");

@@ -135,12 +135,18 @@ async fn every_curl_line_of_the_readme_prints_what_it_shows() {
         let mut url = None;
         let mut headers = Vec::new();
         let mut body = None;
+        let mut query: Vec<(String, String)> = Vec::new();
         let mut args = words[1..].iter();
         while let Some(arg) = args.next() {
             match arg.as_str() {
-                "-s" => {}
+                "-s" | "-sG" | "-G" => {}
                 "-H" => headers.push(args.next().expect("a header").clone()),
                 "-d" => body = args.next().cloned(),
+                "--data-urlencode" => {
+                    let pair = args.next().expect("name=content");
+                    let (name, content) = pair.split_once('=').expect("name=content");
+                    query.push((name.to_string(), content.to_string()));
+                }
                 "-o" => {
                     args.next();
                 }
@@ -156,7 +162,7 @@ async fn every_curl_line_of_the_readme_prints_what_it_shows() {
         let url = url.unwrap_or_else(|| panic!("README line {}: no URL", example.line));
         let mut request = match &body {
             Some(b) => s.client.post(&url).body(b.clone()),
-            None => s.client.get(&url),
+            None => s.client.get(&url).query(&query),
         };
         for h in &headers {
             let (name, value) = h.split_once(": ").expect("name: value");

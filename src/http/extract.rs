@@ -265,6 +265,25 @@ fn linger(body: Body, max: usize) {
     });
 }
 
+impl JsonBytes {
+    /// A body that arrived another way (a GET's `request` parameter), held
+    /// to the same limit and charged to the memory budget alike.
+    pub fn from_bytes(bytes: Bytes, state: &AppState) -> Result<Self, Error> {
+        let limit = state.config.max_body_bytes;
+        if bytes.len() > limit {
+            return Err(too_large(
+                limit,
+                format!("the request ({} bytes)", bytes.len()),
+            ));
+        }
+        let memory = state.admission.memory();
+        let charges = (0..bytes.len().div_ceil(CHARGE_STEP).max(1))
+            .map(|_| memory.charge(CHARGE_STEP))
+            .collect::<Result<Vec<_>, _>>()?;
+        Ok(JsonBytes(bytes, charges))
+    }
+}
+
 impl FromRequest<AppState> for JsonBytes {
     type Rejection = Error;
 

@@ -723,23 +723,15 @@ pub async fn not_found(uri: Uri) -> Response {
 
 /// A route asked with a verb it does not serve.
 pub async fn method_not_allowed(method: Method, uri: Uri) -> Response {
-    let allowed = super::ROUTES
-        .iter()
-        .find(|&&(_, path)| path == uri.path())
-        .map_or("GET", |&(verb, _)| verb);
+    let allowed = super::allowed_methods(uri.path()).unwrap_or("GET, HEAD, OPTIONS");
     let mut response = Error::MethodNotAllowed {
         method: method.to_string(),
         path: uri.path().to_string(),
         allowed,
     }
     .into_response();
-    // OPTIONS is answered on every route too (CORS preflights).
-    let allow = match allowed {
-        "POST" => "POST, OPTIONS",
-        _ => "GET, HEAD, OPTIONS",
-    };
     response
         .headers_mut()
-        .insert(header::ALLOW, HeaderValue::from_static(allow));
+        .insert(header::ALLOW, HeaderValue::from_static(allowed));
     response
 }

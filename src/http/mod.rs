@@ -1,6 +1,7 @@
 //! The HTTP face of the service: routes, middleware, limits.
 
 pub mod admission;
+pub mod cacheable;
 pub mod encode;
 pub mod extract;
 pub mod handlers;
@@ -51,7 +52,24 @@ pub const ROUTES: &[(&str, &str)] = &[
     ("POST", "/v1/query"),
     ("POST", "/v1/easing"),
     ("POST", "/v1/camera-path"),
+    ("GET", "/v1/sample"),
+    ("GET", "/v1/coefficients"),
+    ("GET", "/v1/query"),
+    ("GET", "/v1/easing"),
+    ("GET", "/v1/camera-path"),
 ];
+
+/// The methods `path` answers (its routes' verbs, HEAD with GET, and
+/// OPTIONS for CORS), as an `Allow` value; `None` for no route.
+pub fn allowed_methods(path: &str) -> Option<&'static str> {
+    let answers = |verb: &str| ROUTES.iter().any(|&(v, p)| p == path && v == verb);
+    match (answers("GET"), answers("POST")) {
+        (true, true) => Some("GET, HEAD, POST, OPTIONS"),
+        (true, false) => Some("GET, HEAD, OPTIONS"),
+        (false, true) => Some("POST, OPTIONS"),
+        (false, false) => None,
+    }
+}
 
 /// What every handler can reach.
 #[derive(Clone)]
@@ -129,7 +147,16 @@ async fn varies_by_accept(mut response: Response) -> Response {
 #[derive(Clone)]
 pub struct FrontDoor<S> {
     inner: S,
-    max_header_bytes: usize,
+    limits: DoorLimits,
+}
+
+/// The sizes the front door holds a request to.
+#[derive(Clone, Copy)]
+pub struct DoorLimits {
+    /// The whole header block (`--max-header-bytes`).
+    pub header_bytes: usize,
+    /// The request target, path and query (`--max-target-bytes`).
+    pub target_bytes: usize,
 }
 
 /// A preflight's answer, rewritten to name the methods of its route.
@@ -149,29 +176,24 @@ where
     }
 
     fn call(&mut self, request: axum::http::Request<B>) -> Self::Future {
-        if let Some(error) = refusal(&request, self.max_header_bytes) {
+        if let Some(error) = refusal(&request, &self.limits) {
             return Either::Left(ready(Ok(error.into_response())));
         }
         let preflight = request.method() == Method::OPTIONS
             && request
                 .headers()
                 .contains_key(header::ACCESS_CONTROL_REQUEST_METHOD);
-        let verb = ROUTES
-            .iter()
-            .find(|&&(_, path)| path == request.uri().path())
-            .map(|&(verb, _)| verb);
+        let methods = allowed_methods(request.uri().path());
         let answer = self.inner.call(request);
-        match (preflight, verb) {
-            (true, Some(verb)) => Either::Right(Either::Right(Box::pin(async move {
+        match (preflight, methods) {
+            (true, Some(methods)) => Either::Right(Either::Right(Box::pin(async move {
                 let mut response = answer.await?;
-                let methods = match verb {
-                    "POST" => "POST,OPTIONS",
-                    _ => "GET,HEAD,OPTIONS",
-                };
-                response.headers_mut().insert(
-                    header::ACCESS_CONTROL_ALLOW_METHODS,
-                    HeaderValue::from_static(methods),
-                );
+                let listed = methods.replace(", ", ",");
+                if let Ok(value) = HeaderValue::from_str(&listed) {
+                    response
+                        .headers_mut()
+                        .insert(header::ACCESS_CONTROL_ALLOW_METHODS, value);
+                }
                 Ok(response)
             }))),
             _ => Either::Right(Either::Left(answer)),
@@ -179,19 +201,16 @@ where
     }
 }
 
-/// The longest request target read (nginx's default buffer for one; hyper
-/// itself refuses past 64 KiB, with no body).
-const MAX_TARGET_BYTES: usize = 8 * 1024;
-
 /// Why a request is refused at the door, if it is.
-fn refusal<B>(request: &axum::http::Request<B>, max_header_bytes: usize) -> Option<Error> {
+fn refusal<B>(request: &axum::http::Request<B>, limits: &DoorLimits) -> Option<Error> {
+    let max_header_bytes = limits.header_bytes;
     let target = request
         .uri()
         .path_and_query()
         .map_or(0, |p| p.as_str().len());
-    if target > MAX_TARGET_BYTES {
+    if target > limits.target_bytes {
         return Some(Error::UriTooLong {
-            limit: MAX_TARGET_BYTES,
+            limit: limits.target_bytes,
         });
     }
     let headers = request.headers();
@@ -312,11 +331,14 @@ pub fn router(state: AppState) -> App {
     // The computing routes take a compute slot in their handlers, once the
     // body is read; health, readiness and metrics never wait for one.
     let api = Router::new()
-        .route("/v1/sample", post(handlers::sample))
-        .route("/v1/coefficients", post(handlers::coefficients))
-        .route("/v1/query", post(handlers::query))
-        .route("/v1/easing", post(handlers::easing))
-        .route("/v1/camera-path", post(handlers::camera_path))
+        .route("/v1/sample", post(cacheable::post).get(cacheable::get))
+        .route(
+            "/v1/coefficients",
+            post(cacheable::post).get(cacheable::get),
+        )
+        .route("/v1/query", post(cacheable::post).get(cacheable::get))
+        .route("/v1/easing", post(cacheable::post).get(cacheable::get))
+        .route("/v1/camera-path", post(cacheable::post).get(cacheable::get))
         .route("/v1/methods", get(handlers::methods))
         .layer(map_response(varies_by_accept));
     let routes = Router::new()
@@ -336,13 +358,13 @@ pub fn router(state: AppState) -> App {
         )
         .layer(map_response(no_sniffing))
         .with_state(state);
-    let max_header_bytes = config.max_header_bytes;
+    let limits = DoorLimits {
+        header_bytes: config.max_header_bytes,
+        target_bytes: config.max_target_bytes,
+    };
     ServiceBuilder::new()
         .layer(metrics::Track { metrics })
-        .layer_fn(|inner| FrontDoor {
-            inner,
-            max_header_bytes,
-        })
+        .layer_fn(|inner| FrontDoor { inner, limits })
         .layer(cors(&config))
         .service(routes)
 }

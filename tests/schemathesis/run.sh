@@ -31,5 +31,11 @@ for line in open('$log'):
 done
 [ -n "$addr" ] || { echo "the server did not start"; cat "$log"; exit 1; }
 cd "$root"
+# The GET forms of the computing endpoints (operation ids ending in Get) are
+# left to tests/cacheable.rs: schemathesis 4.32.5 fails inside its own
+# coverage phase walking a request schema given as a query parameter
+# (a Python SystemError, "AST constructor recursion depth mismatch"), and
+# past 64 KiB a target is refused by hyper itself, with no body to check.
 "${SCHEMATHESIS:-st}" --config-file "$here/schemathesis.toml" run openapi.yaml \
-  --url "http://$addr" --checks all --max-time "$seconds" --workers 2 --no-color
+  --url "http://$addr" --checks all --max-time "$seconds" --workers 2 --no-color \
+  --exclude-operation-id-regex 'Get$'

@@ -144,7 +144,11 @@ export interface paths {
             path?: never;
             cookie?: never;
         };
-        get?: never;
+        /**
+         * Sampled trajectory of one curve, as a cacheable GET
+         * @description The answer of the POST of `request`, byte for byte, for links, `<img src>` and caches: a strong ETag from what decides the answer (computed without computing it), `Cache-Control: public, max-age` (`--cache-max-age-s`), and 304 to a matching If-None-Match, before any compute slot is taken. Errors are `no-store`.
+         */
+        get: operations["sampleGet"];
         put?: never;
         /** Sampled trajectory of one curve */
         post: operations["sample"];
@@ -161,7 +165,11 @@ export interface paths {
             path?: never;
             cookie?: never;
         };
-        get?: never;
+        /**
+         * Piecewise polynomial coefficients of one curve, as a cacheable GET
+         * @description The answer of the POST of `request`, byte for byte, for links, `<img src>` and caches: a strong ETag from what decides the answer (computed without computing it), `Cache-Control: public, max-age` (`--cache-max-age-s`), and 304 to a matching If-None-Match, before any compute slot is taken. Errors are `no-store`.
+         */
+        get: operations["coefficientsGet"];
         put?: never;
         /** Piecewise polynomial coefficients of one curve */
         post: operations["coefficients"];
@@ -178,7 +186,11 @@ export interface paths {
             path?: never;
             cookie?: never;
         };
-        get?: never;
+        /**
+         * Ask a curve questions: bounds, extrema, nearest point, distance and hull, as a cacheable GET
+         * @description The answer of the POST of `request`, byte for byte, for links, `<img src>` and caches: a strong ETag from what decides the answer (computed without computing it), `Cache-Control: public, max-age` (`--cache-max-age-s`), and 304 to a matching If-None-Match, before any compute slot is taken. Errors are `no-store`.
+         */
+        get: operations["queryGet"];
         put?: never;
         /**
          * Ask a curve questions: bounds, extrema, nearest point, distance and hull
@@ -248,7 +260,11 @@ export interface paths {
             path?: never;
             cookie?: never;
         };
-        get?: never;
+        /**
+         * Samples of one easing function on [0, 1], as a cacheable GET
+         * @description The answer of the POST of `request`, byte for byte, for links, `<img src>` and caches: a strong ETag from what decides the answer (computed without computing it), `Cache-Control: public, max-age` (`--cache-max-age-s`), and 304 to a matching If-None-Match, before any compute slot is taken. Errors are `no-store`.
+         */
+        get: operations["easingGet"];
         put?: never;
         /** Samples of one easing function on [0, 1] */
         post: operations["easing"];
@@ -265,7 +281,11 @@ export interface paths {
             path?: never;
             cookie?: never;
         };
-        get?: never;
+        /**
+         * Camera frames (position, orientation, fov) at a frame rate, as a cacheable GET
+         * @description The answer of the POST of `request`, byte for byte, for links, `<img src>` and caches: a strong ETag from what decides the answer (computed without computing it), `Cache-Control: public, max-age` (`--cache-max-age-s`), and 304 to a matching If-None-Match, before any compute slot is taken. Errors are `no-store`.
+         */
+        get: operations["cameraPathGet"];
         put?: never;
         /**
          * Camera frames (position, orientation, fov) at a frame rate
@@ -3398,6 +3418,15 @@ export interface components {
                 "application/problem+json": components["schemas"]["Problem"];
             };
         };
+        /** @description The request target is over `--max-target-bytes`; POST the request instead. */
+        UriTooLong: {
+            headers: {
+                [name: string]: unknown;
+            };
+            content: {
+                "application/problem+json": components["schemas"]["Problem"];
+            };
+        };
         /** @description The Accept header names no representation this resource can produce (or SVG for a curve that is not 2-D). Every endpoint negotiates the same way; `application/ndjson` names NDJSON as `application/x-ndjson` does. */
         NotAcceptable: {
             headers: {
@@ -3614,6 +3643,57 @@ export interface operations {
             503: components["responses"]["Unavailable"];
         };
     };
+    sampleGet: {
+        parameters: {
+            query: {
+                /** @description The request's JSON, URL-encoded (`curl -G --data-urlencode request@body.json`). */
+                request: string;
+                /** @description The representation, over Accept. */
+                format?: "json" | "csv" | "ndjson" | "f32" | "svg" | "gltf" | "glb";
+            };
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description The samples, in the representation Accept picks. */
+            200: {
+                headers: {
+                    /** @description Number of samples (streamed and binary representations). */
+                    "x-count"?: number;
+                    /** @description Numbers per value (streamed and binary representations). */
+                    "x-dimension"?: number;
+                    /** @description The columns of an f32 row, comma-separated (application/octet-stream), e.g. t,x,y,dx,dy,ddx,ddy,s (time after t when the grid is re-timed). */
+                    "x-columns"?: string;
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["SampleResponse"];
+                    "text/csv": string;
+                    "application/x-ndjson": string;
+                    "application/octet-stream": string;
+                    "image/svg+xml": string;
+                    "model/gltf+json": Record<string, never>;
+                    "model/gltf-binary": string;
+                };
+            };
+            /** @description Not modified (If-None-Match names this answer's ETag); no body, nothing computed. */
+            304: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content?: never;
+            };
+            400: components["responses"]["BadRequest"];
+            406: components["responses"]["NotAcceptable"];
+            408: components["responses"]["BodyTimeout"];
+            413: components["responses"]["TooLarge"];
+            414: components["responses"]["UriTooLong"];
+            422: components["responses"]["Unprocessable"];
+            503: components["responses"]["Unavailable"];
+        };
+    };
     sample: {
         parameters: {
             query?: never;
@@ -3678,6 +3758,45 @@ export interface operations {
             503: components["responses"]["Unavailable"];
         };
     };
+    coefficientsGet: {
+        parameters: {
+            query: {
+                /** @description The request's JSON, URL-encoded (`curl -G --data-urlencode request@body.json`). */
+                request: string;
+                /** @description The representation, over Accept. */
+                format?: "json";
+            };
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description One entry per segment. */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["CoefficientsResponse"];
+                };
+            };
+            /** @description Not modified (If-None-Match names this answer's ETag); no body, nothing computed. */
+            304: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content?: never;
+            };
+            400: components["responses"]["BadRequest"];
+            406: components["responses"]["NotAcceptable"];
+            408: components["responses"]["BodyTimeout"];
+            413: components["responses"]["TooLarge"];
+            414: components["responses"]["UriTooLong"];
+            422: components["responses"]["Unprocessable"];
+            503: components["responses"]["Unavailable"];
+        };
+    };
     coefficients: {
         parameters: {
             query?: never;
@@ -3725,6 +3844,45 @@ export interface operations {
             408: components["responses"]["BodyTimeout"];
             413: components["responses"]["TooLarge"];
             415: components["responses"]["UnsupportedMediaType"];
+            422: components["responses"]["Unprocessable"];
+            503: components["responses"]["Unavailable"];
+        };
+    };
+    queryGet: {
+        parameters: {
+            query: {
+                /** @description The request's JSON, URL-encoded (`curl -G --data-urlencode request@body.json`). */
+                request: string;
+                /** @description The representation, over Accept. */
+                format?: "json";
+            };
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description One answer per query, in order. */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["QueryResponse"];
+                };
+            };
+            /** @description Not modified (If-None-Match names this answer's ETag); no body, nothing computed. */
+            304: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content?: never;
+            };
+            400: components["responses"]["BadRequest"];
+            406: components["responses"]["NotAcceptable"];
+            408: components["responses"]["BodyTimeout"];
+            413: components["responses"]["TooLarge"];
+            414: components["responses"]["UriTooLong"];
             422: components["responses"]["Unprocessable"];
             503: components["responses"]["Unavailable"];
         };
@@ -3807,6 +3965,45 @@ export interface operations {
             503: components["responses"]["Unavailable"];
         };
     };
+    easingGet: {
+        parameters: {
+            query: {
+                /** @description The request's JSON, URL-encoded (`curl -G --data-urlencode request@body.json`). */
+                request: string;
+                /** @description The representation, over Accept. */
+                format?: "json";
+            };
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description x evenly spaced on [0, 1] (both ends), y the eased values. */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["EasingResponse"];
+                };
+            };
+            /** @description Not modified (If-None-Match names this answer's ETag); no body, nothing computed. */
+            304: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content?: never;
+            };
+            400: components["responses"]["BadRequest"];
+            406: components["responses"]["NotAcceptable"];
+            408: components["responses"]["BodyTimeout"];
+            413: components["responses"]["TooLarge"];
+            414: components["responses"]["UriTooLong"];
+            422: components["responses"]["Unprocessable"];
+            503: components["responses"]["Unavailable"];
+        };
+    };
     easing: {
         parameters: {
             query?: never;
@@ -3840,6 +4037,54 @@ export interface operations {
             408: components["responses"]["BodyTimeout"];
             413: components["responses"]["TooLarge"];
             415: components["responses"]["UnsupportedMediaType"];
+            422: components["responses"]["Unprocessable"];
+            503: components["responses"]["Unavailable"];
+        };
+    };
+    cameraPathGet: {
+        parameters: {
+            query: {
+                /** @description The request's JSON, URL-encoded (`curl -G --data-urlencode request@body.json`). */
+                request: string;
+                /** @description The representation, over Accept. */
+                format?: "json" | "csv" | "ndjson" | "f32" | "gltf" | "glb";
+            };
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description One frame per 1/fps, in the representation Accept picks. */
+            200: {
+                headers: {
+                    /** @description The columns of an f32 row (application/octet-stream), t,x,y,z,qx,qy,qz,qw,fov (t,time,x,... when arc length or an easing re-times the flight). */
+                    "x-columns"?: string;
+                    /** @description orientation follow on a closed path, the frame's twist at the seam (radians; see CameraResponse). */
+                    "x-twist-at-seam"?: number;
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["CameraResponse"];
+                    "text/csv": string;
+                    "application/x-ndjson": string;
+                    "application/octet-stream": string;
+                    "model/gltf+json": Record<string, never>;
+                    "model/gltf-binary": string;
+                };
+            };
+            /** @description Not modified (If-None-Match names this answer's ETag); no body, nothing computed. */
+            304: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content?: never;
+            };
+            400: components["responses"]["BadRequest"];
+            406: components["responses"]["NotAcceptable"];
+            408: components["responses"]["BodyTimeout"];
+            413: components["responses"]["TooLarge"];
+            414: components["responses"]["UriTooLong"];
             422: components["responses"]["Unprocessable"];
             503: components["responses"]["Unavailable"];
         };

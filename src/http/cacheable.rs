@@ -1,0 +1,225 @@
+//! The computing endpoints as caches see them: each answer is a pure
+//! function of its request and the service's version, so it carries a
+//! strong `ETag` computed from what decides it (the path, the request's
+//! JSON text, the headers that pick its representation and coding, the
+//! version), without computing it. `GET <path>?request=<JSON>` (and
+//! `format=`, which wins over `Accept`) answers the bytes the POST of the
+//! same JSON does, with `Cache-Control: public, max-age=N`, and a matching
+//! `If-None-Match` gets 304 before any compute slot is taken. POST answers
+//! carry the same tag (and no 304: RFC 9110 §13.1.2). Errors are never
+//! cacheable.
+
+use std::hash::{Hash, Hasher};
+
+use axum::body::{Body, Bytes};
+use axum::extract::{Query, State};
+use axum::http::{HeaderMap, HeaderValue, StatusCode, Uri, header};
+use axum::response::Response;
+use serde::Deserialize;
+
+use super::AppState;
+use super::extract::JsonBytes;
+use super::handlers;
+use crate::error::Error;
+
+/// The query of a GET answer.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct GetForm {
+    /// The request's JSON, as its POST body would be.
+    request: Option<String>,
+    /// A representation by name, over `Accept`.
+    format: Option<String>,
+}
+
+/// The media type a `format` names.
+fn media_type_of(format: &str) -> Option<&'static str> {
+    Some(match format {
+        "json" => "application/json",
+        "csv" => "text/csv",
+        "ndjson" => "application/x-ndjson",
+        "f32" => "application/octet-stream",
+        "svg" => "image/svg+xml",
+        "gltf" => "model/gltf+json",
+        "glb" => "model/gltf-binary",
+        _ => return None,
+    })
+}
+
+/// The strong tag of the answer to `body` at `path` with `headers`: every
+/// input that decides its bytes, hashed (the same on every replica of a
+/// build).
+fn tag(path: &str, headers: &HeaderMap, body: &[u8]) -> HeaderValue {
+    let mut h = std::collections::hash_map::DefaultHasher::new();
+    env!("CARGO_PKG_VERSION").hash(&mut h);
+    path.hash(&mut h);
+    for name in [header::ACCEPT, header::ACCEPT_ENCODING] {
+        for value in headers.get_all(&name) {
+            value.as_bytes().hash(&mut h);
+        }
+        0u8.hash(&mut h);
+    }
+    body.hash(&mut h);
+    let tag = format!("\"{}-{:016x}\"", env!("CARGO_PKG_VERSION"), h.finish());
+    HeaderValue::from_str(&tag).unwrap_or(HeaderValue::from_static("\"0\""))
+}
+
+/// Whether `If-None-Match` names `tag` (or `*`); weak comparison.
+fn not_modified(headers: &HeaderMap, tag: &HeaderValue) -> bool {
+    headers
+        .get_all(header::IF_NONE_MATCH)
+        .iter()
+        .filter_map(|v| v.to_str().ok())
+        .flat_map(|v| v.split(','))
+        .map(str::trim)
+        .any(|given| {
+            given == "*" || given.strip_prefix("W/").unwrap_or(given).as_bytes() == tag.as_bytes()
+        })
+}
+
+/// The POST answer of the endpoint at `path`.
+async fn answer(
+    path: &str,
+    state: AppState,
+    headers: HeaderMap,
+    body: JsonBytes,
+) -> Result<Response, Error> {
+    let state = State(state);
+    match path {
+        "/v1/sample" => handlers::sample(state, headers, body).await,
+        "/v1/coefficients" => handlers::coefficients(state, headers, body).await,
+        "/v1/query" => handlers::query(state, headers, body).await,
+        "/v1/easing" => handlers::easing(state, headers, body).await,
+        "/v1/camera-path" => handlers::camera_path(state, headers, body).await,
+        other => Err(Error::NotFound {
+            path: other.to_string(),
+        }),
+    }
+}
+
+/// A successful answer's validator, and for GET how long caches keep it;
+/// an error is never kept.
+fn with_validators(mut response: Response, tag: HeaderValue, max_age: Option<u64>) -> Response {
+    let ok = response.status().is_success();
+    let h = response.headers_mut();
+    if !ok {
+        h.insert(header::CACHE_CONTROL, HeaderValue::from_static("no-store"));
+        return response;
+    }
+    h.insert(header::ETAG, tag);
+    if let Some(max_age) = max_age {
+        h.insert(header::CACHE_CONTROL, cache_control(max_age));
+    }
+    response
+}
+
+fn cache_control(max_age: u64) -> HeaderValue {
+    match max_age {
+        0 => HeaderValue::from_static("no-store"),
+        s => HeaderValue::from_str(&format!("public, max-age={s}"))
+            .unwrap_or(HeaderValue::from_static("no-store")),
+    }
+}
+
+/// `POST` on a computing endpoint: its answer, with its tag.
+pub async fn post(
+    State(state): State<AppState>,
+    uri: Uri,
+    headers: HeaderMap,
+    body: JsonBytes,
+) -> Response {
+    let tag = tag(uri.path(), &headers, &body.0);
+    let response = answer(uri.path(), state, headers, body).await;
+    with_validators(into_response(response), tag, None)
+}
+
+/// `GET` on a computing endpoint: the POST answer of `request`, cacheable.
+pub async fn get(
+    State(state): State<AppState>,
+    uri: Uri,
+    mut headers: HeaderMap,
+    form: Result<Query<GetForm>, axum::extract::rejection::QueryRejection>,
+) -> Response {
+    let path = uri.path().to_string();
+    let max_age = state.config.cache_max_age_s;
+    let form = match form {
+        Ok(Query(form)) => form,
+        Err(e) => {
+            return refused(Error::BadRequest {
+                detail: e.body_text(),
+            });
+        }
+    };
+    let Some(request) = form.request else {
+        return refused(Error::BadRequest {
+            detail: format!(
+                "give the request as ?request=<its JSON, URL-encoded> (the body a POST to {path} would send)"
+            ),
+        });
+    };
+    if let Some(format) = &form.format {
+        let Some(media) = media_type_of(format) else {
+            let shown: String = format.chars().take(32).collect();
+            return refused(Error::BadRequest {
+                detail: format!(
+                    "unknown format {shown:?}; the formats are json, csv, ndjson, f32, svg, gltf and glb"
+                ),
+            });
+        };
+        headers.insert(header::ACCEPT, HeaderValue::from_static(media));
+    }
+    let body = Bytes::from(request.into_bytes());
+    let tag = tag(&path, &headers, &body);
+    if not_modified(&headers, &tag) {
+        let mut response = Response::new(Body::empty());
+        *response.status_mut() = StatusCode::NOT_MODIFIED;
+        let h = response.headers_mut();
+        h.insert(header::ETAG, tag);
+        h.insert(header::CACHE_CONTROL, cache_control(max_age));
+        return response;
+    }
+    let body = match JsonBytes::from_bytes(body, &state) {
+        Ok(body) => body,
+        Err(e) => return refused(e),
+    };
+    let response = answer(&path, state, headers, body).await;
+    with_validators(into_response(response), tag, Some(max_age))
+}
+
+fn into_response(answer: Result<Response, Error>) -> Response {
+    use axum::response::IntoResponse;
+    answer.unwrap_or_else(IntoResponse::into_response)
+}
+
+fn refused(error: Error) -> Response {
+    with_validators(
+        into_response(Err(error)),
+        HeaderValue::from_static("\"\""),
+        None,
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn tags_name_what_decides_the_answer() {
+        let h = HeaderMap::new();
+        let base = tag("/v1/sample", &h, b"{}");
+        assert_eq!(base, tag("/v1/sample", &h, b"{}"));
+        assert_ne!(base, tag("/v1/sample", &h, b"{ }"));
+        assert_ne!(base, tag("/v1/query", &h, b"{}"));
+        let mut csv = HeaderMap::new();
+        csv.insert(header::ACCEPT, HeaderValue::from_static("text/csv"));
+        assert_ne!(base, tag("/v1/sample", &csv, b"{}"));
+        let mut gz = HeaderMap::new();
+        gz.insert(header::ACCEPT_ENCODING, HeaderValue::from_static("gzip"));
+        assert_ne!(base, tag("/v1/sample", &gz, b"{}"));
+        let mut asks = HeaderMap::new();
+        asks.insert(header::IF_NONE_MATCH, base.clone());
+        assert!(not_modified(&asks, &base));
+        asks.insert(header::IF_NONE_MATCH, HeaderValue::from_static("\"x\""));
+        assert!(!not_modified(&asks, &base));
+    }
+}

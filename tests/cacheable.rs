@@ -1,0 +1,216 @@
+//! Answers that caches keep (issue 32, part 1): `GET <path>?request=<JSON>`
+//! answers the POST's bytes in every representation (`format` over
+//! `Accept`), with a strong ETag that POST answers share, `Cache-Control:
+//! public, max-age`, and 304 to a matching `If-None-Match` without taking a
+//! compute slot; errors are never cacheable.
+
+mod common;
+
+use clap::Parser;
+use common::{start, start_with};
+use inbetween::Config;
+use serde_json::{Value, json};
+use tokio::io::{AsyncReadExt, AsyncWriteExt};
+
+fn config(args: &[&str]) -> Config {
+    Config::parse_from(std::iter::once("inbetween").chain(args.iter().copied()))
+}
+
+fn bodies() -> Vec<(&'static str, Value, Vec<&'static str>)> {
+    let curve2 = json!({"method": "cubic_spline", "keyframes": [
+        {"t": 0, "value": [0, 0]}, {"t": 1, "value": [1, 2]}, {"t": 2, "value": [3, 1]}], "samples": {"count": 7}});
+    let curve3 = json!({"method": "catmull_rom", "keyframes": [
+        {"t": 0, "value": [0, 0, 0]}, {"t": 1, "value": [1, 2, 0]}, {"t": 2, "value": [3, 1, 1]}], "samples": {"count": 7}});
+    let camera = json!({"keyframes": [
+        {"t": 0, "position": [0, 2, 10], "look_at": [0, 0, 0]},
+        {"t": 2, "position": [8, 3, 6], "look_at": [0, 0, 0]}], "fps": 4});
+    vec![
+        (
+            "/v1/sample",
+            curve2.clone(),
+            vec!["json", "csv", "ndjson", "f32", "svg"],
+        ),
+        ("/v1/sample", curve3, vec!["gltf", "glb"]),
+        (
+            "/v1/coefficients",
+            json!({"method": "linear", "keyframes": curve2["keyframes"]}),
+            vec!["json"],
+        ),
+        (
+            "/v1/query",
+            json!({"method": "linear", "keyframes": curve2["keyframes"], "queries": [{"length": {}}]}),
+            vec!["json"],
+        ),
+        (
+            "/v1/easing",
+            json!({"easing": "ease-in-out", "count": 5}),
+            vec!["json"],
+        ),
+        (
+            "/v1/camera-path",
+            camera,
+            vec!["json", "csv", "ndjson", "f32", "glb"],
+        ),
+    ]
+}
+
+fn media(format: &str) -> &'static str {
+    match format {
+        "json" => "application/json",
+        "csv" => "text/csv",
+        "ndjson" => "application/x-ndjson",
+        "f32" => "application/octet-stream",
+        "svg" => "image/svg+xml",
+        "gltf" => "model/gltf+json",
+        _ => "model/gltf-binary",
+    }
+}
+
+#[tokio::test]
+async fn get_answers_the_posts_bytes_with_one_tag() {
+    let s = start().await;
+    for (path, body, formats) in bodies() {
+        let text = body.to_string();
+        for format in formats {
+            let post = s
+                .client
+                .post(s.url(path))
+                .header("content-type", "application/json")
+                .header("accept", media(format))
+                .body(text.clone())
+                .send()
+                .await
+                .unwrap();
+            assert_eq!(post.status(), 200, "{path} {format}");
+            let post_tag = post.headers()["etag"].clone();
+            assert!(post.headers().get("cache-control").is_none());
+            let post_bytes = post.bytes().await.unwrap();
+            // By `format`, and by Accept.
+            for get in [
+                s.client
+                    .get(s.url(path))
+                    .query(&[("request", text.as_str()), ("format", format)]),
+                s.client
+                    .get(s.url(path))
+                    .query(&[("request", text.as_str())])
+                    .header("accept", media(format)),
+            ] {
+                let r = get.send().await.unwrap();
+                assert_eq!(r.status(), 200, "{path} {format}");
+                assert_eq!(r.headers()["etag"], post_tag, "{path} {format}");
+                assert_eq!(r.headers()["cache-control"], "public, max-age=86400");
+                let vary = r.headers()["vary"].to_str().unwrap().to_ascii_lowercase();
+                assert!(vary.contains("accept"), "{vary}");
+                assert_eq!(r.bytes().await.unwrap(), post_bytes, "{path} {format}");
+            }
+        }
+    }
+}
+
+#[tokio::test]
+async fn a_matching_tag_is_304_without_a_compute_slot() {
+    // One slot and no queue: any request that needed a slot while it is
+    // held would be shed (503).
+    let s = start_with(config(&["--concurrency-limit", "1", "--queue-length", "0"])).await;
+    let (path, body, _) = bodies().remove(0);
+    let text = body.to_string();
+    let first = s
+        .client
+        .get(s.url(path))
+        .query(&[("request", text.as_str())])
+        .send()
+        .await
+        .unwrap();
+    let tag = first.headers()["etag"].clone();
+    // Hold the slot: a streamed answer its client does not read.
+    let held = {
+        let big =
+            json!({"method": "linear", "keyframes": [{"t": 0, "value": 0}, {"t": 1, "value": 1}],
+                         "samples": {"count": 1_000_000}})
+            .to_string();
+        let mut c = tokio::net::TcpStream::connect(s.base.trim_start_matches("http://"))
+            .await
+            .unwrap();
+        let head = format!(
+            "POST /v1/sample HTTP/1.1\r\nhost: x\r\naccept: application/x-ndjson\r\ncontent-type: application/json\r\ncontent-length: {}\r\n\r\n{big}",
+            big.len()
+        );
+        c.write_all(head.as_bytes()).await.unwrap();
+        let mut status = [0u8; 12];
+        c.read_exact(&mut status).await.unwrap();
+        assert_eq!(&status, b"HTTP/1.1 200");
+        c
+    };
+    s.wait_for_busy_slots(1.0).await;
+    let again = s
+        .client
+        .get(s.url(path))
+        .query(&[("request", text.as_str())])
+        .header("if-none-match", tag.clone())
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(again.status(), 304);
+    assert_eq!(again.headers()["etag"], tag);
+    assert!(again.bytes().await.unwrap().is_empty());
+    // The same request without the tag needs the slot: shed.
+    let shed = s
+        .client
+        .get(s.url(path))
+        .query(&[("request", text.as_str())])
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(shed.status(), 503);
+    assert_eq!(shed.headers()["cache-control"], "no-store");
+    drop(held);
+}
+
+#[tokio::test]
+async fn bad_get_forms_are_clear_and_never_cached() {
+    let s = start().await;
+    let good =
+        json!({"method": "linear", "keyframes": [{"t": 0, "value": 0}, {"t": 1, "value": 1}]})
+            .to_string();
+    for (query, status, says) in [
+        (vec![], 400, "?request="),
+        (vec![("request", "{not json")], 400, "line 1"),
+        (
+            vec![("request", good.as_str()), ("format", "xml")],
+            400,
+            "unknown format",
+        ),
+        (
+            vec![("request", good.as_str()), ("other", "1")],
+            400,
+            "other",
+        ),
+        (
+            vec![("request", r#"{"method":"linear","keyframes":[]}"#)],
+            422,
+            "keyframe",
+        ),
+    ] {
+        let r = s
+            .reply(s.client.get(s.url("/v1/sample")).query(&query))
+            .await;
+        let p = r.assert_problem(status, r.json()["pointer"].as_str());
+        assert!(
+            p["detail"].as_str().unwrap().contains(says),
+            "{query:?}: {p}"
+        );
+        assert_eq!(r.headers["cache-control"], "no-store", "{query:?}");
+        assert!(r.headers.get("etag").is_none());
+    }
+    // 0 keeps nothing.
+    let s = start_with(config(&["--cache-max-age-s", "0"])).await;
+    let r = s
+        .reply(
+            s.client
+                .get(s.url("/v1/sample"))
+                .query(&[("request", good.as_str())]),
+        )
+        .await;
+    assert_eq!(r.status, 200);
+    assert_eq!(r.headers["cache-control"], "no-store");
+}
