@@ -99,7 +99,13 @@ async fn get_answers_the_posts_bytes_with_one_tag() {
                 assert_eq!(r.status(), 200, "{path} {format}");
                 assert_eq!(r.headers()["etag"], post_tag, "{path} {format}");
                 assert_eq!(r.headers()["cache-control"], "public, max-age=86400");
-                let vary = r.headers()["vary"].to_str().unwrap().to_ascii_lowercase();
+                let vary: Vec<String> = r
+                    .headers()
+                    .get_all("vary")
+                    .iter()
+                    .map(|v| v.to_str().unwrap().to_ascii_lowercase())
+                    .collect();
+                let vary = vary.join(", ");
                 assert!(vary.contains("accept"), "{vary}");
                 assert_eq!(r.bytes().await.unwrap(), post_bytes, "{path} {format}");
             }

@@ -176,18 +176,22 @@ impl Incoming {
 
     /// The next piece of the (decoded) body, `None` at its end.
     async fn next(&mut self) -> Result<Option<Bytes>, Error> {
+        // A plain body's chunks as they come; a coded one's read into a
+        // piece of its own (only then: zeroing 64 KiB per chunk of a plain
+        // body cost a tenth of a small request).
+        if let Incoming::Plain(stream) = self {
+            return stream
+                .next()
+                .await
+                .transpose()
+                .map_err(|e| Error::InvalidJson {
+                    detail: format!("could not read the body: {e}"),
+                    pointer: None,
+                });
+        }
         let mut piece = vec![0u8; DECODED_CHUNK];
         let read = match self {
-            Incoming::Plain(stream) => {
-                return stream
-                    .next()
-                    .await
-                    .transpose()
-                    .map_err(|e| Error::InvalidJson {
-                        detail: format!("could not read the body: {e}"),
-                        pointer: None,
-                    });
-            }
+            Incoming::Plain(_) => Ok(0),
             Incoming::Gzip(d) => d.read(&mut piece).await,
             Incoming::Deflate(d) => d.read(&mut piece).await,
             Incoming::Brotli(d) => d.read(&mut piece).await,

@@ -18,10 +18,10 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use axum::Router;
 use axum::extract::DefaultBodyLimit;
 use axum::http::{HeaderName, HeaderValue, Method, header};
-use axum::middleware::map_response;
 use axum::response::{IntoResponse, Response};
 use axum::routing::{get, post};
-use futures_util::future::{Either, Ready, ready};
+use futures_util::FutureExt;
+use futures_util::future::{Either, Map, Ready, ready};
 use std::convert::Infallible;
 use std::future::Future;
 use std::pin::Pin;
@@ -119,23 +119,30 @@ impl AppState {
 
 /// `X-Content-Type-Options: nosniff` on every answer: a browser takes each
 /// as the type it is labelled.
-async fn no_sniffing(mut response: Response) -> Response {
-    response.headers_mut().insert(
-        header::X_CONTENT_TYPE_OPTIONS,
-        HeaderValue::from_static("nosniff"),
-    );
-    response
+fn no_sniffing(answer: Result<Response, Infallible>) -> Result<Response, Infallible> {
+    answer.map(|mut response| {
+        response.headers_mut().insert(
+            header::X_CONTENT_TYPE_OPTIONS,
+            HeaderValue::from_static("nosniff"),
+        );
+        response
+    })
 }
 
-/// `Vary: Accept` on the negotiated answers (every API route picks its
-/// representation by `Accept`), so that no cache hands one client
-/// another's.
-async fn varies_by_accept(mut response: Response) -> Response {
-    response
-        .headers_mut()
-        .append(header::VARY, HeaderValue::from_static("accept"));
-    response
+/// [`no_sniffing`], and `Vary: Accept` on the negotiated answers (every
+/// API route picks its representation by `Accept`), so that no cache hands
+/// one client another's.
+fn negotiated(answer: Result<Response, Infallible>) -> Result<Response, Infallible> {
+    no_sniffing(answer).map(|mut response| {
+        response
+            .headers_mut()
+            .append(header::VARY, HeaderValue::from_static("accept"));
+        response
+    })
 }
+
+/// What the door adds to an answer on its way out.
+type Finish = fn(Result<Response, Infallible>) -> Result<Response, Infallible>;
 
 /// What is checked of every request before anything else sees it, and
 /// the methods a CORS preflight is told (its route's, not every route's):
@@ -169,7 +176,8 @@ where
 {
     type Response = Response;
     type Error = Infallible;
-    type Future = Either<Ready<Result<Response, Infallible>>, Either<S::Future, Preflight>>;
+    type Future =
+        Either<Ready<Result<Response, Infallible>>, Either<Map<S::Future, Finish>, Preflight>>;
 
     fn poll_ready(&mut self, cx: &mut Context<'_>) -> Poll<Result<(), Infallible>> {
         self.inner.poll_ready(cx)
@@ -177,8 +185,12 @@ where
 
     fn call(&mut self, request: axum::http::Request<B>) -> Self::Future {
         if let Some(error) = refusal(&request, &self.limits) {
-            return Either::Left(ready(Ok(error.into_response())));
+            return Either::Left(ready(no_sniffing(Ok(error.into_response()))));
         }
+        let finish: Finish = match request.uri().path().starts_with("/v1/") {
+            true => negotiated,
+            false => no_sniffing,
+        };
         let preflight = request.method() == Method::OPTIONS
             && request
                 .headers()
@@ -187,7 +199,7 @@ where
         let answer = self.inner.call(request);
         match (preflight, methods) {
             (true, Some(methods)) => Either::Right(Either::Right(Box::pin(async move {
-                let mut response = answer.await?;
+                let mut response = finish(answer.await)?;
                 let listed = methods.replace(", ", ",");
                 if let Ok(value) = HeaderValue::from_str(&listed) {
                     response
@@ -196,7 +208,7 @@ where
                 }
                 Ok(response)
             }))),
-            _ => Either::Right(Either::Left(answer)),
+            _ => Either::Right(Either::Left(answer.map(finish))),
         }
     }
 }
@@ -339,8 +351,7 @@ pub fn router(state: AppState) -> App {
         .route("/v1/query", post(cacheable::post).get(cacheable::get))
         .route("/v1/easing", post(cacheable::post).get(cacheable::get))
         .route("/v1/camera-path", post(cacheable::post).get(cacheable::get))
-        .route("/v1/methods", get(handlers::methods))
-        .layer(map_response(varies_by_accept));
+        .route("/v1/methods", get(handlers::methods));
     let routes = Router::new()
         .route("/", get(handlers::playground))
         .route("/favicon.ico", get(handlers::favicon))
@@ -356,7 +367,6 @@ pub fn router(state: AppState) -> App {
             CompressionLayer::new()
                 .compress_when(DefaultPredicate::new().and(SizeAbove::new(COMPRESS_ABOVE_BYTES))),
         )
-        .layer(map_response(no_sniffing))
         .with_state(state);
     let limits = DoorLimits {
         header_bytes: config.max_header_bytes,
