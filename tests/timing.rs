@@ -755,3 +755,31 @@ async fn a_retimed_grid_carries_its_clock() {
     let text = r.text().await.unwrap();
     assert!(text.starts_with("t,time,x,y,z,"), "{text}");
 }
+
+/// An easing whose y runs far past [0, 1] over a domain near f64's range
+/// carries the grid past f64: a 422 at the easing in every representation,
+/// never a non-finite t written (schemathesis found it, in a debug build,
+/// as a connection closed without an answer).
+#[tokio::test]
+async fn an_easing_that_carries_the_grid_past_f64_is_refused() {
+    let s = start().await;
+    let body = json!({"keyframes": [{"t": -1e300, "value": 0}, {"t": 1e300, "value": 1}],
+        "method": "catmull_rom", "easing": {"cubic_bezier": [0.0, 0.0, 0.0, 9412397798881832.0]},
+        "samples": {"count": 5}});
+    for accept in [
+        "application/json",
+        "text/csv",
+        "application/x-ndjson",
+        "application/octet-stream",
+    ] {
+        let r = s
+            .reply(
+                s.client
+                    .post(s.url("/v1/sample"))
+                    .header("accept", accept)
+                    .json(&body),
+            )
+            .await;
+        r.assert_problem(422, Some("/easing"));
+    }
+}

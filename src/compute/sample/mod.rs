@@ -554,12 +554,27 @@ impl SamplePlan {
         self.finite_distances(ts, distances)
     }
 
-    /// `(ts, distances)`, unless a distance is not finite.
+    /// `(ts, distances)`, unless a parameter or a distance is not finite
+    /// (an easing whose y runs far outside [0, 1] can carry a grid past
+    /// f64 over a wide domain; nothing non-finite is written).
     fn finite_distances(
         &self,
         ts: Vec<f64>,
         distances: Vec<f64>,
     ) -> Result<(Vec<f64>, Vec<f64>), Error> {
+        if let Some(&t) = ts.iter().find(|t| !t.is_finite()) {
+            let pointer = if self.grid_easing().is_some() {
+                "/easing"
+            } else {
+                "/samples"
+            };
+            return Err(Error::unprocessable(
+                pointer,
+                format!(
+                    "a sample falls at t = {t:?}, beyond f64: the easing carries the grid that far past this domain; use y values nearer [0, 1] or a smaller domain"
+                ),
+            ));
+        }
         if let Some(i) = distances.iter().position(|s| !s.is_finite()) {
             return Err(Error::unprocessable(
                 "/include_arc_length",
