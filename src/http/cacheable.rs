@@ -20,6 +20,8 @@ use serde::Deserialize;
 use super::AppState;
 use super::extract::JsonBytes;
 use super::handlers;
+use super::negotiate::Representation;
+use super::validators::{if_none_match, tag_of};
 use crate::error::Error;
 
 /// The query of a GET answer.
@@ -34,16 +36,7 @@ pub struct GetForm {
 
 /// The media type a `format` names.
 fn media_type_of(format: &str) -> Option<&'static str> {
-    Some(match format {
-        "json" => "application/json",
-        "csv" => "text/csv",
-        "ndjson" => "application/x-ndjson",
-        "f32" => "application/octet-stream",
-        "svg" => "image/svg+xml",
-        "gltf" => "model/gltf+json",
-        "glb" => "model/gltf-binary",
-        _ => return None,
-    })
+    Representation::named(format).map(Representation::media_type)
 }
 
 /// The strong tag of the answer to `body` at `path` with `headers`: every
@@ -60,21 +53,7 @@ fn tag(path: &str, headers: &HeaderMap, body: &[u8]) -> HeaderValue {
         0u8.hash(&mut h);
     }
     body.hash(&mut h);
-    let tag = format!("\"{}-{:016x}\"", env!("CARGO_PKG_VERSION"), h.finish());
-    HeaderValue::from_str(&tag).unwrap_or(HeaderValue::from_static("\"0\""))
-}
-
-/// Whether `If-None-Match` names `tag` (or `*`); weak comparison.
-fn not_modified(headers: &HeaderMap, tag: &HeaderValue) -> bool {
-    headers
-        .get_all(header::IF_NONE_MATCH)
-        .iter()
-        .filter_map(|v| v.to_str().ok())
-        .flat_map(|v| v.split(','))
-        .map(str::trim)
-        .any(|given| {
-            given == "*" || given.strip_prefix("W/").unwrap_or(given).as_bytes() == tag.as_bytes()
-        })
+    tag_of(h.finish())
 }
 
 /// The POST answer of the endpoint at `path`.
@@ -170,7 +149,7 @@ pub async fn get(
     }
     let body = Bytes::from(request.into_bytes());
     let tag = tag(&path, &headers, &body);
-    if not_modified(&headers, &tag) {
+    if if_none_match(&headers, &tag) {
         let mut response = Response::new(Body::empty());
         *response.status_mut() = StatusCode::NOT_MODIFIED;
         let h = response.headers_mut();
@@ -218,8 +197,8 @@ mod tests {
         assert_ne!(base, tag("/v1/sample", &gz, b"{}"));
         let mut asks = HeaderMap::new();
         asks.insert(header::IF_NONE_MATCH, base.clone());
-        assert!(not_modified(&asks, &base));
+        assert!(if_none_match(&asks, &base));
         asks.insert(header::IF_NONE_MATCH, HeaderValue::from_static("\"x\""));
-        assert!(!not_modified(&asks, &base));
+        assert!(!if_none_match(&asks, &base));
     }
 }

@@ -21,6 +21,20 @@ pub enum Representation {
 }
 
 impl Representation {
+    /// The representation a GET's `format` parameter names.
+    pub fn named(format: &str) -> Option<Self> {
+        Some(match format {
+            "json" => Representation::Json,
+            "csv" => Representation::Csv,
+            "ndjson" => Representation::Ndjson,
+            "f32" => Representation::Binary,
+            "svg" => Representation::Svg,
+            "gltf" => Representation::Gltf,
+            "glb" => Representation::Glb,
+            _ => return None,
+        })
+    }
+
     /// Its media type.
     pub fn media_type(self) -> &'static str {
         self.names()[0]

@@ -29,13 +29,7 @@ impl Fixed {
     /// The answer to a request with `headers`: 304 when its
     /// `If-None-Match` names this answer's tag (or `*`), else the body.
     pub fn answer(&self, headers: &HeaderMap) -> Response {
-        let fresh = headers
-            .get_all(header::IF_NONE_MATCH)
-            .iter()
-            .filter_map(|v| v.to_str().ok())
-            .flat_map(|v| v.split(','))
-            .any(|tag| matches_tag(tag.trim(), &self.etag));
-        let mut response = if fresh {
+        let mut response = if if_none_match(headers, &self.etag) {
             let mut r = Response::new(Body::empty());
             *r.status_mut() = StatusCode::NOT_MODIFIED;
             r
@@ -59,13 +53,27 @@ impl Fixed {
 fn strong_tag(body: &[u8]) -> HeaderValue {
     let mut hasher = std::collections::hash_map::DefaultHasher::new();
     body.hash(&mut hasher);
-    let tag = format!("\"{}-{:016x}\"", env!("CARGO_PKG_VERSION"), hasher.finish());
+    tag_of(hasher.finish())
+}
+
+/// The strong tag `"<version>-<hash>"` of what decides an answer, hashed.
+pub fn tag_of(hash: u64) -> HeaderValue {
+    let tag = format!("\"{}-{hash:016x}\"", env!("CARGO_PKG_VERSION"));
     HeaderValue::from_str(&tag).unwrap_or(HeaderValue::from_static("\"0\""))
 }
 
-/// `If-None-Match` compares weakly (RFC 9110 §13.1.2): `W/` is ignored.
-fn matches_tag(given: &str, tag: &HeaderValue) -> bool {
-    given == "*" || given.strip_prefix("W/").unwrap_or(given).as_bytes() == tag.as_bytes()
+/// Whether the request's `If-None-Match` names `tag` (or `*`). It compares
+/// weakly (RFC 9110 §13.1.2): `W/` is ignored.
+pub fn if_none_match(headers: &HeaderMap, tag: &HeaderValue) -> bool {
+    headers
+        .get_all(header::IF_NONE_MATCH)
+        .iter()
+        .filter_map(|v| v.to_str().ok())
+        .flat_map(|v| v.split(','))
+        .map(str::trim)
+        .any(|given| {
+            given == "*" || given.strip_prefix("W/").unwrap_or(given).as_bytes() == tag.as_bytes()
+        })
 }
 
 #[cfg(test)]
