@@ -29,6 +29,54 @@ pub enum Command {
         #[arg(long, default_value_t = 2_000)]
         timeout_ms: u64,
     },
+    /// Answer one `/v1/sample` request without a server: the request's JSON
+    /// from FILE or standard input, the answer on standard output.
+    Sample(RequestArgs),
+    /// Answer one `/v1/coefficients` request without a server.
+    Coefficients(RequestArgs),
+    /// Answer one `/v1/query` request without a server.
+    Query(RequestArgs),
+    /// Answer one `/v1/easing` request without a server.
+    Easing(RequestArgs),
+    /// Answer one `/v1/camera-path` request without a server.
+    CameraPath(RequestArgs),
+}
+
+impl Command {
+    /// The endpoint a request command answers as, and its arguments.
+    pub fn request(&self) -> Option<(&'static str, &RequestArgs)> {
+        Some(match self {
+            Command::Healthcheck { .. } => return None,
+            Command::Sample(args) => ("/v1/sample", args),
+            Command::Coefficients(args) => ("/v1/coefficients", args),
+            Command::Query(args) => ("/v1/query", args),
+            Command::Easing(args) => ("/v1/easing", args),
+            Command::CameraPath(args) => ("/v1/camera-path", args),
+        })
+    }
+}
+
+/// One request on the command line. The answer is the bytes the endpoint
+/// answers over HTTP, under the same limits (the same flags, given before or
+/// after the command); a refused request prints its problem+json on
+/// standard error and exits 2, an I/O error exits 1.
+#[derive(Debug, Clone, clap::Args)]
+pub struct RequestArgs {
+    /// The request's JSON, as the POST body would be (`-` or none: standard
+    /// input).
+    pub file: Option<std::path::PathBuf>,
+    /// The answer's media type, as an `Accept` header asks for it (default
+    /// application/json).
+    #[arg(long, conflicts_with = "format")]
+    pub accept: Option<String>,
+    /// The answer's representation by name: json, csv, ndjson, f32, svg,
+    /// gltf or glb.
+    #[arg(long)]
+    pub format: Option<String>,
+    /// Write the answer to this file instead of standard output (not
+    /// created when the request is refused).
+    #[arg(short = 'o', long)]
+    pub output: Option<std::path::PathBuf>,
 }
 
 /// The service's settings. Every limit has a default and can be changed by a
@@ -52,15 +100,25 @@ pub struct Config {
     /// Largest accepted request body, in bytes (larger: 413). The default
     /// fits the keyframe limit in 4-D at full precision: 100000 keys of five
     /// 24-character numbers are 13.8 MB.
-    #[arg(long, env = "INBETWEEN_MAX_BODY_BYTES", default_value_t = 16 * 1024 * 1024)]
+    #[arg(long, global = true, env = "INBETWEEN_MAX_BODY_BYTES", default_value_t = 16 * 1024 * 1024)]
     pub max_body_bytes: usize,
 
     /// Most keyframes in one request (more: 413).
-    #[arg(long, env = "INBETWEEN_MAX_KEYFRAMES", default_value_t = 100_000)]
+    #[arg(
+        long,
+        global = true,
+        env = "INBETWEEN_MAX_KEYFRAMES",
+        default_value_t = 100_000
+    )]
     pub max_keyframes: usize,
 
     /// Most samples in one response (more: 413).
-    #[arg(long, env = "INBETWEEN_MAX_SAMPLES", default_value_t = 1_000_000)]
+    #[arg(
+        long,
+        global = true,
+        env = "INBETWEEN_MAX_SAMPLES",
+        default_value_t = 1_000_000
+    )]
     pub max_samples: usize,
 
     /// Largest request header block, in bytes, over HTTP/1 and HTTP/2 alike
@@ -69,11 +127,21 @@ pub struct Config {
     pub max_header_bytes: usize,
 
     /// Most queries in one `/v1/query` request (more: 413).
-    #[arg(long, env = "INBETWEEN_MAX_QUERIES", default_value_t = 1000)]
+    #[arg(
+        long,
+        global = true,
+        env = "INBETWEEN_MAX_QUERIES",
+        default_value_t = 1000
+    )]
     pub max_queries: usize,
 
     /// Longest time one API request may take, in milliseconds (then: 503).
-    #[arg(long, env = "INBETWEEN_REQUEST_TIMEOUT_MS", default_value_t = 10_000)]
+    #[arg(
+        long,
+        global = true,
+        env = "INBETWEEN_REQUEST_TIMEOUT_MS",
+        default_value_t = 10_000
+    )]
     pub request_timeout_ms: u64,
 
     /// Compute slots: API requests computed at once (0: one per core). A
@@ -93,7 +161,7 @@ pub struct Config {
     /// Memory the answers being computed and written may take together, in
     /// bytes; a request whose answer would pass it gets 503 with
     /// Retry-After before any work.
-    #[arg(long, env = "INBETWEEN_MEMORY_BUDGET_BYTES", default_value_t = 512 * 1024 * 1024)]
+    #[arg(long, global = true, env = "INBETWEEN_MEMORY_BUDGET_BYTES", default_value_t = 512 * 1024 * 1024)]
     pub memory_budget_bytes: usize,
 
     /// Longest time a request body may take to arrive, in milliseconds

@@ -8,6 +8,8 @@
 //! - [`compute`]: a request served without HTTP (validation, sampling).
 //! - [`http`]: routes, middleware and error responses.
 //! - [`server`]: binding, serving and draining.
+//! - [`cli`]: one request answered on the command line, through the same
+//!   application.
 //! - [`log_writer`]: the log's lines, written off the request's thread.
 
 // The numeric kernels index several parallel arrays (coordinates, control
@@ -15,6 +17,7 @@
 #![allow(clippy::needless_range_loop)]
 
 pub mod api;
+pub mod cli;
 pub mod compute;
 pub mod config;
 pub mod curve;

@@ -5,6 +5,10 @@ use tracing_subscriber::EnvFilter;
 #[tokio::main]
 async fn main() -> std::process::ExitCode {
     let config = Config::from_process();
+    if let Some((path, args)) = config.command.as_ref().and_then(Command::request) {
+        let args = args.clone();
+        return inbetween::cli::run(config, path, &args).await;
+    }
     if let Some(Command::Healthcheck { addr, timeout_ms }) = &config.command {
         return match inbetween::server::healthcheck(
             addr,

@@ -7,63 +7,13 @@
 mod common;
 
 use clap::Parser;
-use common::{start, start_with};
+use common::{media_of as media, requests_of_every_endpoint as bodies, start, start_with};
 use inbetween::Config;
-use serde_json::{Value, json};
+use serde_json::json;
 use tokio::io::{AsyncReadExt, AsyncWriteExt};
 
 fn config(args: &[&str]) -> Config {
     Config::parse_from(std::iter::once("inbetween").chain(args.iter().copied()))
-}
-
-fn bodies() -> Vec<(&'static str, Value, Vec<&'static str>)> {
-    let curve2 = json!({"method": "cubic_spline", "keyframes": [
-        {"t": 0, "value": [0, 0]}, {"t": 1, "value": [1, 2]}, {"t": 2, "value": [3, 1]}], "samples": {"count": 7}});
-    let curve3 = json!({"method": "catmull_rom", "keyframes": [
-        {"t": 0, "value": [0, 0, 0]}, {"t": 1, "value": [1, 2, 0]}, {"t": 2, "value": [3, 1, 1]}], "samples": {"count": 7}});
-    let camera = json!({"keyframes": [
-        {"t": 0, "position": [0, 2, 10], "look_at": [0, 0, 0]},
-        {"t": 2, "position": [8, 3, 6], "look_at": [0, 0, 0]}], "fps": 4});
-    vec![
-        (
-            "/v1/sample",
-            curve2.clone(),
-            vec!["json", "csv", "ndjson", "f32", "svg"],
-        ),
-        ("/v1/sample", curve3, vec!["gltf", "glb"]),
-        (
-            "/v1/coefficients",
-            json!({"method": "linear", "keyframes": curve2["keyframes"]}),
-            vec!["json"],
-        ),
-        (
-            "/v1/query",
-            json!({"method": "linear", "keyframes": curve2["keyframes"], "queries": [{"length": {}}]}),
-            vec!["json"],
-        ),
-        (
-            "/v1/easing",
-            json!({"easing": "ease-in-out", "count": 5}),
-            vec!["json"],
-        ),
-        (
-            "/v1/camera-path",
-            camera,
-            vec!["json", "csv", "ndjson", "f32", "glb"],
-        ),
-    ]
-}
-
-fn media(format: &str) -> &'static str {
-    match format {
-        "json" => "application/json",
-        "csv" => "text/csv",
-        "ndjson" => "application/x-ndjson",
-        "f32" => "application/octet-stream",
-        "svg" => "image/svg+xml",
-        "gltf" => "model/gltf+json",
-        _ => "model/gltf-binary",
-    }
 }
 
 #[tokio::test]

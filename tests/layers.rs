@@ -23,7 +23,7 @@ fn layer(module: &[String]) -> usize {
         Some("api" | "schema") => 2,
         Some("method") => 3,
         Some("compute") => 4,
-        Some("http" | "config" | "openapi" | "server" | "log_writer") => 5,
+        Some("http" | "config" | "openapi" | "server" | "log_writer" | "cli") => 5,
         Some(other) => panic!("src/{other}: a module of no layer; give it one in tests/layers.rs"),
         None => 6,
     }

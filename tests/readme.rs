@@ -1,20 +1,24 @@
 //! The README's `curl` lines, run against a server as written: each answers
 //! 2xx (or what its comment shows), and its output is the `# ` comment under
 //! it, where there is one (`...` stands for anything; the comment's lines
-//! are joined with their leading spaces dropped).
+//! are joined with their leading spaces dropped). Its command lines (`echo
+//! ... | inbetween ...`) run in `sh` with the built binary on the PATH,
+//! alike.
 
 mod common;
 
 use common::start;
 
-/// One `curl` line of a `sh` block and the comment under it.
+/// One example line of a `sh` block and the comment under it.
 struct Example {
     line: usize,
     command: String,
     expected: Option<String>,
 }
 
-fn examples(readme: &str) -> Vec<Example> {
+/// The lines of the README's `sh` blocks that `is_example` picks, each with
+/// the comment under it.
+fn examples(readme: &str, is_example: fn(&str) -> bool) -> Vec<Example> {
     let mut out: Vec<Example> = Vec::new();
     let mut in_sh = false;
     let mut last_was_curl = false;
@@ -27,7 +31,7 @@ fn examples(readme: &str) -> Vec<Example> {
         if !in_sh {
             continue;
         }
-        if line.starts_with("curl ") {
+        if is_example(line) {
             out.push(Example {
                 line: i + 1,
                 command: line.to_string(),
@@ -35,7 +39,7 @@ fn examples(readme: &str) -> Vec<Example> {
             });
             last_was_curl = true;
         } else if let (Some(comment), true) = (line.strip_prefix('#'), last_was_curl) {
-            let example = out.last_mut().expect("a curl line before its comment");
+            let example = out.last_mut().expect("an example line before its comment");
             example
                 .expected
                 .get_or_insert_with(String::new)
@@ -122,7 +126,7 @@ fn the_pattern_rule() {
 async fn every_curl_line_of_the_readme_prints_what_it_shows() {
     let readme = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md"))
         .expect("README.md");
-    let examples = examples(&readme);
+    let examples = examples(&readme, |l| l.starts_with("curl "));
     assert!(
         examples.len() >= 25,
         "only {} curl lines found",
@@ -184,6 +188,74 @@ async fn every_curl_line_of_the_readme_prints_what_it_shows() {
                 example.line,
                 &output[..output.len().min(500)]
             ),
+        }
+    }
+}
+
+/// A command line of the README: it runs the binary, not curl.
+fn is_command_line(line: &str) -> bool {
+    (line.starts_with("echo ") || line.starts_with("inbetween ")) && line.contains("inbetween ")
+}
+
+#[test]
+fn every_command_line_of_the_readme_prints_what_it_shows() {
+    let readme = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md"))
+        .expect("README.md");
+    let examples = examples(&readme, is_command_line);
+    assert!(
+        examples.len() >= 3,
+        "only {} command lines found",
+        examples.len()
+    );
+    let binary = std::path::Path::new(env!("CARGO_BIN_EXE_inbetween"));
+    let path = format!(
+        "{}:{}",
+        binary.parent().unwrap().display(),
+        std::env::var("PATH").unwrap_or_default()
+    );
+    let dir = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("readme");
+    std::fs::create_dir_all(&dir).unwrap();
+    let has_jq = std::process::Command::new("jq")
+        .arg("--version")
+        .output()
+        .is_ok_and(|o| o.status.success());
+    for example in &examples {
+        if example.command.contains("| jq") && !has_jq {
+            eprintln!("README line {}: jq is not installed; not run", example.line);
+            continue;
+        }
+        let out = std::process::Command::new("sh")
+            .args(["-c", &example.command])
+            .env("PATH", &path)
+            .current_dir(&dir)
+            .output()
+            .expect("sh runs");
+        let stdout = String::from_utf8_lossy(&out.stdout);
+        assert!(
+            out.status.success(),
+            "README line {}: {:?}\n{}",
+            example.line,
+            out.status,
+            String::from_utf8_lossy(&out.stderr)
+        );
+        if let Some(expected) = &example.expected {
+            assert!(
+                fits(expected, stdout.trim_end()),
+                "README line {}: prints\n{stdout}\nwhere the README shows\n{expected}",
+                example.line
+            );
+        }
+        let words = words(&example.command);
+        if let Some(at) = words.iter().position(|w| w == "-o") {
+            let written = dir.join(&words[at + 1]);
+            let len = std::fs::metadata(&written).map_or(0, |m| m.len());
+            assert!(
+                len > 0,
+                "README line {}: {} not written",
+                example.line,
+                written.display()
+            );
+            std::fs::remove_file(written).unwrap();
         }
     }
 }

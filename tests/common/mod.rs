@@ -6,7 +6,7 @@ use std::time::Duration;
 use inbetween::Config;
 use reqwest::StatusCode;
 use reqwest::header::HeaderMap;
-use serde_json::Value;
+use serde_json::{Value, json};
 use tokio::sync::oneshot;
 use tokio::task::JoinHandle;
 
@@ -206,4 +206,57 @@ pub fn floats(v: &Value) -> Vec<f64> {
         .iter()
         .map(|x| x.as_f64().unwrap())
         .collect()
+}
+
+/// One request for each computing endpoint, with the representations its
+/// answer is asked for in.
+pub fn requests_of_every_endpoint() -> Vec<(&'static str, Value, Vec<&'static str>)> {
+    let curve2 = json!({"method": "cubic_spline", "keyframes": [
+        {"t": 0, "value": [0, 0]}, {"t": 1, "value": [1, 2]}, {"t": 2, "value": [3, 1]}], "samples": {"count": 7}});
+    let curve3 = json!({"method": "catmull_rom", "keyframes": [
+        {"t": 0, "value": [0, 0, 0]}, {"t": 1, "value": [1, 2, 0]}, {"t": 2, "value": [3, 1, 1]}], "samples": {"count": 7}});
+    let camera = json!({"keyframes": [
+        {"t": 0, "position": [0, 2, 10], "look_at": [0, 0, 0]},
+        {"t": 2, "position": [8, 3, 6], "look_at": [0, 0, 0]}], "fps": 4});
+    vec![
+        (
+            "/v1/sample",
+            curve2.clone(),
+            vec!["json", "csv", "ndjson", "f32", "svg"],
+        ),
+        ("/v1/sample", curve3, vec!["gltf", "glb"]),
+        (
+            "/v1/coefficients",
+            json!({"method": "linear", "keyframes": curve2["keyframes"]}),
+            vec!["json"],
+        ),
+        (
+            "/v1/query",
+            json!({"method": "linear", "keyframes": curve2["keyframes"], "queries": [{"length": {}}]}),
+            vec!["json"],
+        ),
+        (
+            "/v1/easing",
+            json!({"easing": "ease-in-out", "count": 5}),
+            vec!["json"],
+        ),
+        (
+            "/v1/camera-path",
+            camera,
+            vec!["json", "csv", "ndjson", "f32", "glb"],
+        ),
+    ]
+}
+
+/// The media type a `format` names.
+pub fn media_of(format: &str) -> &'static str {
+    match format {
+        "json" => "application/json",
+        "csv" => "text/csv",
+        "ndjson" => "application/x-ndjson",
+        "f32" => "application/octet-stream",
+        "svg" => "image/svg+xml",
+        "gltf" => "model/gltf+json",
+        _ => "model/gltf-binary",
+    }
 }
