@@ -368,6 +368,18 @@ paths:
   /v1/coefficients:
     post:
       summary: Piecewise polynomial coefficients of one curve
+      description: |
+        The curve's pieces, as /v1/sample draws it, and what it takes to
+        evaluate them as /v1/sample does (the TypeScript client's `pieces`
+        does): at t, the piece whose interval starts at or before t (the
+        last one at the end), except at a `jumps` entry's t; a t within 4
+        ulp of a domain end counts as that end. Outside the domain, the
+        request's `extrapolate` (default clamp, echoed when it is not):
+        clamp holds the end value (a jump's, where the end has one) with
+        zero derivatives; periodic wraps t into the domain as
+        `a + (t - a) mod (b - a)`; extend continues the end pieces, holds an
+        end's jump value, or with `end_slopes` (animation_curve) continues
+        the end value linearly; error refuses.
       operationId: coefficients
       requestBody:
         required: true
@@ -1021,6 +1033,32 @@ components:
           enum: [descending, control_points]
         continuity:
           $ref: "#/components/schemas/Continuity"
+        extrapolate:
+          type: string
+          enum: [extend, periodic, error]
+          description: The request's `extrapolate`, when it is not the default (clamp).
+        jumps:
+          type: array
+          description: "Where the curve's value at a break is not its piece's (present only then): a piece holds its value over [start, end) (the last over [start, end]), and a constant piece's curve may take another value at a break itself: step's last key (hold previous), every key but the last (hold next), an animation_curve key after a constant segment. The curve at t is the piece whose interval starts at or before t (the last one at the end), except at a jump's t."
+          items:
+            type: object
+            required: [t, value]
+            properties:
+              t:
+                type: number
+              value:
+                type: array
+                items:
+                  type: number
+        end_slopes:
+          type: array
+          description: "With extrapolate extend, for a curve that extends linearly from its end values rather than by its end pieces (animation_curve, Blender's linear extrapolation): dP/dt before the start and after the end, per dimension. Other curves under extend continue their end pieces."
+          minItems: 2
+          maxItems: 2
+          items:
+            type: array
+            items:
+              type: number
         warnings:
           type: array
           description: "Present when some segment's coefficients lose more than 8 of f64's 16 digits in the variable asked for (code ill_conditioned_variable: far from t = 0 in global, say); the detail names the variable (or basis) to ask for instead. Local answers carry one only where the coefficients themselves near f64's limits; Bernstein answers never (no form does better)."
@@ -1508,6 +1546,10 @@ components:
         basis:
           $ref: "#/components/schemas/Basis"
           default: monomial
+        extrapolate:
+          $ref: "#/components/schemas/Extrapolate"
+          description: "The extrapolation the pieces are to be read with, as /v1/sample's\n(default clamp). It decides animation_curve's end handles; with\nextend, a curve that extends linearly rather than by its end\npieces (animation_curve) reports its `end_slopes`."
+          default: clamp
         keyframes:
           type: array
           items:
@@ -1782,6 +1824,10 @@ components:
         basis:
           $ref: "#/components/schemas/Basis"
           default: monomial
+        extrapolate:
+          $ref: "#/components/schemas/Extrapolate"
+          description: "The extrapolation the pieces are to be read with, as /v1/sample's\n(default clamp). It decides animation_curve's end handles; with\nextend, a curve that extends linearly rather than by its end\npieces (animation_curve) reports its `end_slopes`."
+          default: clamp
         keyframes:
           type: array
           items:
@@ -2047,6 +2093,10 @@ components:
         basis:
           $ref: "#/components/schemas/Basis"
           default: monomial
+        extrapolate:
+          $ref: "#/components/schemas/Extrapolate"
+          description: "The extrapolation the pieces are to be read with, as /v1/sample's\n(default clamp). It decides animation_curve's end handles; with\nextend, a curve that extends linearly rather than by its end\npieces (animation_curve) reports its `end_slopes`."
+          default: clamp
         keyframes:
           type: array
           items:
@@ -2319,6 +2369,10 @@ components:
         basis:
           $ref: "#/components/schemas/Basis"
           default: monomial
+        extrapolate:
+          $ref: "#/components/schemas/Extrapolate"
+          description: "The extrapolation the pieces are to be read with, as /v1/sample's\n(default clamp). It decides animation_curve's end handles; with\nextend, a curve that extends linearly rather than by its end\npieces (animation_curve) reports its `end_slopes`."
+          default: clamp
         keyframes:
           type: array
           items:
@@ -2614,6 +2668,10 @@ components:
         basis:
           $ref: "#/components/schemas/Basis"
           default: monomial
+        extrapolate:
+          $ref: "#/components/schemas/Extrapolate"
+          description: "The extrapolation the pieces are to be read with, as /v1/sample's\n(default clamp). It decides animation_curve's end handles; with\nextend, a curve that extends linearly rather than by its end\npieces (animation_curve) reports its `end_slopes`."
+          default: clamp
         keyframes:
           type: array
           items:
@@ -2850,6 +2908,10 @@ components:
         basis:
           $ref: "#/components/schemas/Basis"
           default: monomial
+        extrapolate:
+          $ref: "#/components/schemas/Extrapolate"
+          description: "The extrapolation the pieces are to be read with, as /v1/sample's\n(default clamp). It decides animation_curve's end handles; with\nextend, a curve that extends linearly rather than by its end\npieces (animation_curve) reports its `end_slopes`."
+          default: clamp
         keyframes:
           type: array
           items:
@@ -3190,6 +3252,10 @@ components:
         basis:
           $ref: "#/components/schemas/Basis"
           default: monomial
+        extrapolate:
+          $ref: "#/components/schemas/Extrapolate"
+          description: "The extrapolation the pieces are to be read with, as /v1/sample's\n(default clamp). It decides animation_curve's end handles; with\nextend, a curve that extends linearly rather than by its end\npieces (animation_curve) reports its `end_slopes`."
+          default: clamp
         keyframes:
           type: array
           items:
@@ -3524,6 +3590,10 @@ components:
         basis:
           $ref: "#/components/schemas/Basis"
           default: monomial
+        extrapolate:
+          $ref: "#/components/schemas/Extrapolate"
+          description: "The extrapolation the pieces are to be read with, as /v1/sample's\n(default clamp). It decides animation_curve's end handles; with\nextend, a curve that extends linearly rather than by its end\npieces (animation_curve) reports its `end_slopes`."
+          default: clamp
         keyframes:
           type: array
           items:
@@ -3766,6 +3836,10 @@ components:
         basis:
           $ref: "#/components/schemas/Basis"
           default: monomial
+        extrapolate:
+          $ref: "#/components/schemas/Extrapolate"
+          description: "The extrapolation the pieces are to be read with, as /v1/sample's\n(default clamp). It decides animation_curve's end handles; with\nextend, a curve that extends linearly rather than by its end\npieces (animation_curve) reports its `end_slopes`."
+          default: clamp
         keyframes:
           type: array
           items:
@@ -3993,6 +4067,10 @@ components:
         basis:
           $ref: "#/components/schemas/Basis"
           default: monomial
+        extrapolate:
+          $ref: "#/components/schemas/Extrapolate"
+          description: "The extrapolation the pieces are to be read with, as /v1/sample's\n(default clamp). It decides animation_curve's end handles; with\nextend, a curve that extends linearly rather than by its end\npieces (animation_curve) reports its `end_slopes`."
+          default: clamp
         keyframes:
           type: array
           items:
@@ -4209,6 +4287,10 @@ components:
         basis:
           $ref: "#/components/schemas/Basis"
           default: monomial
+        extrapolate:
+          $ref: "#/components/schemas/Extrapolate"
+          description: "The extrapolation the pieces are to be read with, as /v1/sample's\n(default clamp). It decides animation_curve's end handles; with\nextend, a curve that extends linearly rather than by its end\npieces (animation_curve) reports its `end_slopes`."
+          default: clamp
         keyframes:
           type: array
           items:
@@ -4470,6 +4552,10 @@ components:
         basis:
           $ref: "#/components/schemas/Basis"
           default: monomial
+        extrapolate:
+          $ref: "#/components/schemas/Extrapolate"
+          description: "The extrapolation the pieces are to be read with, as /v1/sample's\n(default clamp). It decides animation_curve's end handles; with\nextend, a curve that extends linearly rather than by its end\npieces (animation_curve) reports its `end_slopes`."
+          default: clamp
         keyframes:
           type: array
           items:
@@ -4852,6 +4938,10 @@ components:
         basis:
           $ref: "#/components/schemas/Basis"
           default: monomial
+        extrapolate:
+          $ref: "#/components/schemas/Extrapolate"
+          description: "The extrapolation the pieces are to be read with, as /v1/sample's\n(default clamp). It decides animation_curve's end handles; with\nextend, a curve that extends linearly rather than by its end\npieces (animation_curve) reports its `end_slopes`."
+          default: clamp
         keyframes:
           type: array
           items:

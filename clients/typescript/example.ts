@@ -34,6 +34,18 @@ const { segments } = await api.coefficients({
 const cubic: number[] = segments[0]!.coefficients[0]!;
 console.log(cubic);
 
+// The same curve evaluated here, from its pieces, as /v1/sample would.
+const local = await api.pieces({
+  method: "hermite",
+  keyframes: [
+    { t: 0, value: 1, tangent: 0 },
+    { t: 1, value: 1, tangent: 1 },
+  ],
+  extrapolate: "extend",
+});
+const at = new Float64Array(local.dimension);
+console.log(local.domain, local.value(0.25, at)[0], local.derivative(0.25, 1, at)[0]);
+
 // Questions about a curve: its box, the point nearest to the mouse, its hull.
 const { answers } = await api.query({
   method: "bezier",
@@ -111,6 +123,8 @@ export async function refused(api: Inbetween, flight: CameraPathRequest): Promis
   await api.easing({ easing: "ease_in_out_wobble" });
   // @ts-expect-error: samples has no field `n`
   await api.sampleRows({ method: "linear", keyframes: [{ t: 0, value: 0 }, { t: 1, value: 1 }], samples: { n: 5 } });
+  // @ts-expect-error: extrapolate is clamp, extend, periodic or error
+  await api.pieces({ method: "linear", keyframes: [{ t: 0, value: 0 }, { t: 1, value: 1 }], extrapolate: "mirror" });
   // @ts-expect-error: the orientation interpolation is slerp or squad
   await api.cameraPath({ keyframes: flight.keyframes, orientation: "lerp" });
 }

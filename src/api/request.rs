@@ -399,6 +399,12 @@ curve_request! {
         pub variable: Variable,
         #[serde(default)]
         pub basis: Basis,
+        /// The extrapolation the pieces are to be read with, as /v1/sample's
+        /// (default clamp). It decides animation_curve's end handles; with
+        /// extend, a curve that extends linearly rather than by its end
+        /// pieces (animation_curve) reports its `end_slopes`.
+        #[serde(default)]
+        pub extrapolate: Extrapolate,
     }
 }
 

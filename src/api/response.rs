@@ -76,6 +76,16 @@ pub struct SegmentOut {
     pub digits_lost: f64,
 }
 
+/// An instant where a curve's value is not its piece's: a piece of degree 0
+/// holds its value over `[start, end)`, and the curve may take another at a
+/// break itself (`step`'s last key, every key but the last under `hold:
+/// next`, an `animation_curve` key after a constant segment).
+#[derive(Debug, Clone, Serialize)]
+pub struct Jump {
+    pub t: f64,
+    pub value: Vec<f64>,
+}
+
 /// Something an answer should be read with.
 #[derive(Debug, Clone, Serialize)]
 pub struct Warning {
@@ -101,6 +111,18 @@ pub struct CoefficientsResponse {
     /// for instead.
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub warnings: Vec<Warning>,
+    /// The request's `extrapolate`, when it is not the default (clamp).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub extrapolate: Option<crate::curve::sampling::Extrapolate>,
+    /// Where the curve's value at a break is not its piece's.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub jumps: Vec<Jump>,
+    /// With `extrapolate: "extend"`, for a curve that extends linearly from
+    /// its end values rather than by its end pieces (animation_curve,
+    /// Blender's linear extrapolation): dP/dt before the start and after
+    /// the end.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub end_slopes: Option<[Vec<f64>; 2]>,
 }
 
 /// One camera frame, ready for three.js `camera.position` / `camera.quaternion`.

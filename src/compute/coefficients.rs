@@ -2,7 +2,7 @@
 //! Bernstein basis, as `/v1/sample` draws the curve by default.
 
 use super::build;
-use crate::api::{Basis, CoefficientsRequest, SegmentOut, Warning};
+use crate::api::{Basis, CoefficientsRequest, Jump, SegmentOut, Warning};
 use crate::curve::sampling::Extrapolate;
 use crate::curve::{Curve, Order, SegmentForm, Variable};
 use crate::error::Error;
@@ -19,6 +19,9 @@ pub struct Coefficients {
     pub segments: Vec<SegmentOut>,
     pub continuity: Option<Vec<&'static str>>,
     pub warnings: Vec<Warning>,
+    pub extrapolate: Extrapolate,
+    pub jumps: Vec<Jump>,
+    pub end_slopes: Option<[Vec<f64>; 2]>,
 }
 
 /// Digits beyond which a segment's coefficients are reported as
@@ -91,6 +94,37 @@ fn log10_terms(c: &[f64], x: f64) -> f64 {
         .log10()
 }
 
+/// The [`Jump`]s at the breaks the interval rule gives segment `segment`
+/// (its start, and the end for the last): where the curve's value is not
+/// the piece's. Only a constant piece can differ, and its value is exact, so
+/// the comparison is exact. `coefficients` are lowest power first, or
+/// control values.
+fn jumps_of(curve: &dyn Curve, segment: usize, coefficients: &[Vec<f64>], out: &mut Vec<Jump>) {
+    let constant = coefficients
+        .iter()
+        .all(|c| c[1..].iter().all(|&x| x == 0.0) || c.iter().all(|&x| x == c[0]));
+    if !constant {
+        return;
+    }
+    let breaks = curve.breaks();
+    let last = segment + 1 == curve.segment_count();
+    let ends = if last {
+        &breaks[segment..]
+    } else {
+        &breaks[segment..=segment]
+    };
+    let dim = curve.dimension();
+    for &t in ends {
+        let value = curve.evaluate(segment, t, Order::Value).value;
+        if (0..dim).any(|d| value[d] != coefficients[d][0]) {
+            out.push(Jump {
+                t,
+                value: value[..dim].to_vec(),
+            });
+        }
+    }
+}
+
 /// The warning for the segments that lose more than [`DIGITS_WARNED`].
 fn ill_conditioned(segments: &[SegmentOut], variable: Variable) -> Vec<Warning> {
     let lossy: Vec<usize> = (0..segments.len())
@@ -132,7 +166,7 @@ pub fn coefficients(req: CoefficientsRequest, limits: &Limits) -> Result<Coeffic
         ));
     }
     // Coefficients describe the curve as `/v1/sample` draws it by default.
-    let (method, built, _) = build(req.curve(), limits, None, Extrapolate::default())?;
+    let (method, built, _) = build(req.curve(), limits, None, req.extrapolate)?;
     let Built {
         curve,
         continuity,
@@ -148,6 +182,7 @@ pub fn coefficients(req: CoefficientsRequest, limits: &Limits) -> Result<Coeffic
     let breaks = curve.breaks();
     let scale = value_scale(curve.as_ref());
     let mut segments = Vec::with_capacity(curve.segment_count());
+    let mut jumps = Vec::new();
     for i in 0..curve.segment_count() {
         let mut times = None;
         match curve.form(i) {
@@ -184,6 +219,7 @@ pub fn coefficients(req: CoefficientsRequest, limits: &Limits) -> Result<Coeffic
                 ),
             ));
         }
+        jumps_of(curve.as_ref(), i, &coefficients, &mut jumps);
         let interval = [breaks[i], breaks[i + 1]];
         let digits_lost = digits_lost(&coefficients, bernstein, variable, interval, &scale);
         if !bernstein {
@@ -211,6 +247,14 @@ pub fn coefficients(req: CoefficientsRequest, limits: &Limits) -> Result<Coeffic
         },
         segments,
         continuity,
+        extrapolate: req.extrapolate,
+        jumps,
+        end_slopes: match req.extrapolate {
+            Extrapolate::Extend => curve
+                .linear_ends()
+                .map(|ends| ends.map(|s| s[..curve.dimension()].to_vec())),
+            _ => None,
+        },
     })
 }
 

@@ -469,6 +469,10 @@ impl Curve for AnimationCurve {
         AnimationCurve::form(self, segment)
     }
 
+    fn linear_ends(&self) -> Option<[Point; 2]> {
+        Some(self.slopes)
+    }
+
     fn held_before_start(&self) -> Option<Point> {
         let jumps = matches!(
             self.segments.first(),

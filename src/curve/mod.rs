@@ -277,6 +277,13 @@ pub trait Curve: Send + Sync {
         None
     }
 
+    /// dP/dt before the start and after the end, for a curve that
+    /// `extrapolate: "extend"` continues linearly from its end values rather
+    /// than by its end pieces. None by default (the pieces continue).
+    fn linear_ends(&self) -> Option<[Point; 2]> {
+        None
+    }
+
     /// Where segment `segment`'s speed is not smooth, by increasing offset:
     /// arc length integrates between them. None by default (polynomials).
     fn rough_points(&self, segment: usize) -> Vec<RoughPoint> {

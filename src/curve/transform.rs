@@ -192,6 +192,12 @@ impl Curve for Transformed {
         self.inner.held_before_start().map(|p| self.map.point(&p))
     }
 
+    fn linear_ends(&self) -> Option<[Point; 2]> {
+        self.inner
+            .linear_ends()
+            .map(|[a, b]| [self.map.vector(&a), self.map.vector(&b)])
+    }
+
     fn cost(&self) -> f64 {
         let dim = self.inner.dimension() as f64;
         self.inner.cost() + 3.0 * dim * dim

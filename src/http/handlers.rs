@@ -27,6 +27,7 @@ use crate::compute::gltf;
 use crate::compute::sample::Cursors;
 use crate::compute::{self, Coefficients, SamplePlan, Sampled};
 use crate::curve::Order;
+use crate::curve::sampling::Extrapolate;
 use crate::error::Error;
 use crate::limits::{Deadline, Limits};
 
@@ -462,6 +463,9 @@ pub async fn coefficients(
                 segments,
                 continuity,
                 warnings,
+                extrapolate,
+                jumps,
+                end_slopes,
             } = compute::coefficients(req, &limits)?;
             let response = CoefficientsResponse {
                 method,
@@ -475,6 +479,9 @@ pub async fn coefficients(
                 segments,
                 continuity,
                 warnings,
+                extrapolate: (extrapolate != Extrapolate::Clamp).then_some(extrapolate),
+                jumps,
+                end_slopes,
             };
             let bytes = json_bytes(&response, 256 + response.segments.len() * 128)?;
             Ok(written_whole("application/json", bytes))

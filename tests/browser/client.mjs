@@ -9,7 +9,7 @@
 
 import { readFile } from "node:fs/promises";
 import { createServer } from "node:http";
-import { resolve } from "node:path";
+import { dirname, resolve } from "node:path";
 import { pathToFileURL } from "node:url";
 import { chromium } from "playwright-core";
 import { limit, startServer, stopServer } from "./server.mjs";
@@ -138,27 +138,154 @@ async function checks(client, base) {
   return log;
 }
 
+// The client's local evaluator (`pieces`) against /v1/sample: every method,
+// in every variable and basis the service writes, under clamp, extend and
+// periodic, at 1000 times each (the breaks, the ends, and times spread
+// over the domain and a quarter of it either side): values, first and
+// second derivatives within 1e-12 of the curve's scale.
+async function localChecks(client, base) {
+  const { Inbetween, Pieces } = client;
+  const api = new Inbetween(base);
+  const log = [];
+  const keys2 = [[0, [0, 0]], [0.7, [1, 2]], [1.5, [3, 1]], [2.25, [2.5, -1]], [4, [4, 0.5]], [5, [6, 2]]];
+  const keys1 = [[0, 0], [1, 2], [1.5, 1.5], [3, 4], [3.5, -1], [5, 0]];
+  const timed = (keys) => keys.map(([t, value]) => ({ t, value }));
+  const curves = [
+    { method: "step", keyframes: timed(keys1) },
+    { method: "step", params: { hold: "next" }, keyframes: timed(keys2) },
+    { method: "linear", keyframes: timed(keys2) },
+    { method: "lagrange", keyframes: timed(keys1) },
+    { method: "hermite", keyframes: keys1.map(([t, value], i) => i === 2 ? { t, value, in_tangent: 1, out_tangent: -2 } : { t, value, tangent: i - 2 }) },
+    { method: "quadratic_spline", keyframes: timed(keys2) },
+    { method: "cubic_spline", keyframes: timed(keys2) },
+    { method: "cubic_spline", params: { bc: { clamped: [0, 0] } }, keyframes: timed(keys1) },
+    { method: "cubic_spline", keyframes: timed(keys2), transform: { translate: [1, -2], scale: [2, 0.5] } },
+    { method: "monotone_cubic", keyframes: timed(keys1) },
+    { method: "catmull_rom", keyframes: timed(keys2) },
+    { method: "catmull_rom", params: { alpha: 0.5, timing: "smooth" }, keyframes: timed(keys2) },
+    { method: "kochanek_bartels", params: { tension: 0.3, bias: -0.2, continuity: 0.1 }, keyframes: timed(keys1) },
+    { method: "bezier", keyframes: [[0, 0], [1, 3], [3, 3.5], [4, -1], [6, 2]].map(value => ({ value })) },
+    { method: "composite_bezier", keyframes: timed(keys2) },
+    { method: "bspline", params: { degree: 3 }, keyframes: [[0, 0], [1, 3], [3, 3.5], [4, -1], [6, 2], [7, 0], [9, 1]].map(value => ({ value })) },
+    { method: "animation_curve", keyframes: [
+      { t: 0, value: 0 }, { t: 1, value: 2, interpolation: "linear" }, { t: 2, value: 5, interpolation: "constant" },
+      { t: 3, value: 1, handle_type: "vector" }, { t: 4.5, value: 3 }, { t: 6, value: 2, interpolation: "constant" }, { t: 7, value: -1 }] },
+    { method: "animation_curve", keyframes: [
+      { t: 0, value: [0, 1] }, { t: 1, value: [2, 0] }, { t: 2.5, value: [1, 3], left_handle_type: "free", left_handle: { t: 2.1, value: [1.5, 3.5] } }, { t: 4, value: [4, 2] }] },
+  ];
+  // /v1/sample's Lagrange second derivative (barycentric) is off by 1.4e-12
+  // of its scale near t = 5: at t = 4.999933242797852 mpmath (50 digits)
+  // gives 154.98370520806369, the pieces 154.98370520806372, the service
+  // 154.98370520827692.
+  const bound = (curve, name) => (curve.method === "lagrange" && name === "d2" ? 2e-12 : 1e-12);
+  let seed = 12345;
+  const random = () => (seed = (seed * 1103515245 + 12345) % 2147483648) / 2147483648;
+  let worst = 0;
+  let compared = 0;
+  for (const curve of curves) {
+    const forms = curve.method === "animation_curve" ? [{ basis: "bernstein" }]
+      : [{ variable: "local" }, { variable: "shifted" }, { variable: "global" }, { basis: "bernstein" }];
+    for (const extrapolate of ["clamp", "extend", "periodic"]) {
+      for (const form of forms) {
+        const pieces = await api.pieces({ ...curve, ...form, extrapolate });
+        const [a, b] = pieces.domain;
+        const span = b - a;
+        const times = [a, b];
+        const coefficients = await api.coefficients({ ...curve, ...form, extrapolate });
+        for (const s of coefficients.segments) times.push(s.interval[0], s.interval[1]);
+        while (times.length < 1000) times.push(a - 0.25 * span + 1.5 * span * random());
+        const ts = times;
+        const sampled = await api.sample({ ...curve, samples: { t: ts }, derivatives: 2, extrapolate });
+        // The bound 1e-12 of the curve's scale where evaluating the pieces
+        // is that well conditioned; times the conditioning the answer
+        // reports (Horner's error is within 2 n eps 10^digits_lost of the
+        // curve's size), and past the ends under extend by max(1, |u|)^n,
+        // which a degree-n piece continued to local u amplifies its
+        // coefficients' rounding by.
+        const lost = Math.max(...coefficients.segments.map(s => s.digits_lost));
+        const ends = [coefficients.segments[0], coefficients.segments.at(-1)];
+        const factor = t => {
+          let f = 10 ** lost;
+          if (extrapolate === "extend" && (t < a || t > b)) {
+            const s = t < a ? ends[0] : ends[1];
+            const u = (t - s.interval[0]) / (s.interval[1] - s.interval[0]);
+            f *= Math.max(1, Math.abs(u), Math.abs(1 - u)) ** s.degree;
+          }
+          return f;
+        };
+        const dim = pieces.dimension;
+        const out = new Float64Array(dim);
+        const quantities = [["value", sampled.values, t => pieces.value(t, out)],
+          ["d1", sampled.derivatives, t => pieces.derivative(t, 1, out)],
+          ["d2", sampled.second_derivatives, t => pieces.derivative(t, 2, out)]];
+        for (const [name, rows, local] of quantities) {
+          const scale = Math.max(1e-300, ...rows.flat().map(Math.abs));
+          ts.forEach((t, i) => {
+            const got = local(t);
+            for (let d = 0; d < dim; d++) {
+              const error = Math.abs(got[d] - rows[i][d]) / scale / factor(t);
+              compared += 1;
+              if (!(error <= bound(curve, name))) throw new Error(`${curve.method} ${JSON.stringify(curve.params ?? {})} ${JSON.stringify(form)} ${extrapolate}: ${name} at t = ${t}: ${got[d]} locally, ${rows[i][d]} sampled (scale ${scale})`);
+              worst = Math.max(worst, error);
+            }
+          });
+        }
+      }
+    }
+  }
+  // extrapolate "error": inside as the curve, outside a RangeError.
+  const strict = await api.pieces({ method: "linear", keyframes: timed(keys1), extrapolate: "error" });
+  let outside = null;
+  try { strict.value(5.5); } catch (e) { outside = e; }
+  if (!(outside instanceof RangeError) || strict.value(2.25)[0] !== 2.75) throw new Error(`extrapolate error: ${outside}, ${strict.value(2.25)}`);
+  log.push(`pieces: ${compared} numbers of ${curves.length} curves agree with /v1/sample within ${worst.toExponential(1)} of their scale`);
+  return log;
+}
+
 async function inNode(base) {
   const client = await import(pathToFileURL(modulePath).href);
-  return checks(client, base);
+  return [...await checks(client, base), ...await localChecks(client, base)];
 }
 
 // The page comes from a server of its own on 127.0.0.1 (another port), a
 // different origin from the API's: every call is a cross-origin fetch, as from
 // a front-end's dev server, so CORS and the exposed x-columns / x-count count.
-async function servePage() {
-  const source = await readFile(modulePath, "utf8");
+// The client README's page snippet (the ```js block after "A page that
+// fetches the pieces once"), as written but for the server's URL, in a page
+// whose import map resolves "inbetween-client" to the built module.
+async function readmePage(base) {
+  const lines = (await readFile(resolve(dirname(modulePath), "../README.md"), "utf8")).split("\n");
+  const mention = lines.findIndex(l => l.startsWith("A page that fetches the pieces once"));
+  const open = lines.findIndex((l, i) => i > mention && l === "```js");
+  const close = lines.findIndex((l, i) => i > open && l === "```");
+  if (mention < 0 || open < 0 || close < 0) throw new Error("the client README has no page snippet after 'A page that fetches the pieces once'");
+  const snippet = lines.slice(open + 1, close).join("\n");
+  if (!snippet.includes("http://127.0.0.1:8080")) throw new Error("the page snippet does not use http://127.0.0.1:8080");
+  return `<!doctype html><title>play</title><link rel="icon" href="data:,">
+    <script type="importmap">{"imports": {"inbetween-client": "/client/index.js"}}</script>
+    <div id="box" style="width: 10px; height: 10px; background: red"></div>
+    <script type="module">${snippet.replaceAll("http://127.0.0.1:8080", base)}</script>`;
+}
+
+async function servePage(base) {
+  const play = await readmePage(base);
+  const modules = new Map();
+  for (const name of ["index.js", "pieces.js"]) {
+    modules.set(`/client/${name}`, await readFile(resolve(dirname(modulePath), name), "utf8"));
+  }
   const html = `<!doctype html><title>client</title><link rel="icon" href="data:,"><script type="module">
-    import * as inbetween from "./inbetween.js";
+    import * as inbetween from "./index.js";
     window.inbetween = inbetween;
     document.title = "ready";
   </script>`;
   const server = createServer((req, res) => {
     const path = new URL(req.url, "http://x").pathname;
-    if (path === "/client/") {
+    if (path === "/client/play/") {
+      res.writeHead(200, { "content-type": "text/html; charset=utf-8" }).end(play);
+    } else if (path === "/client/") {
       res.writeHead(200, { "content-type": "text/html; charset=utf-8" }).end(html);
-    } else if (path === "/client/inbetween.js") {
-      res.writeHead(200, { "content-type": "text/javascript; charset=utf-8" }).end(source);
+    } else if (modules.has(path)) {
+      res.writeHead(200, { "content-type": "text/javascript; charset=utf-8" }).end(modules.get(path));
     } else {
       res.writeHead(404).end();
     }
@@ -168,7 +295,7 @@ async function servePage() {
 }
 
 async function inBrowser(browser, base) {
-  const { server, origin } = await servePage();
+  const { server, origin } = await servePage(base);
   const page = await browser.newPage();
   page.setDefaultTimeout(30000);
   const errors = [];
@@ -186,7 +313,12 @@ async function inBrowser(browser, base) {
   try {
     await page.goto(`${origin}/client/`);
     await page.waitForFunction(() => document.title === "ready");
-    const lines = await page.evaluate(`(${checks.toString()})(window.inbetween, ${JSON.stringify(base)})`);
+    const lines = [
+      ...await page.evaluate(`(${checks.toString()})(window.inbetween, ${JSON.stringify(base)})`),
+      ...await page.evaluate(`(${localChecks.toString()})(window.inbetween, ${JSON.stringify(base)})`),
+    ];
+    if (errors.length) throw new Error(errors.join("; "));
+    lines.push(await playsTheReadmePage(page, origin));
     if (errors.length) throw new Error(errors.join("; "));
     return [`page at ${origin}, API at ${base}`, ...lines];
   } catch (e) {
@@ -195,6 +327,28 @@ async function inBrowser(browser, base) {
     await page.close();
     server.close();
   }
+}
+
+// The README's page moves its box along the curve, frame after frame: the
+// translations it sets change, and stay within the keys' reach (x in
+// [0, 400]; a centripetal Catmull-Rom does not overshoot these keys far).
+async function playsTheReadmePage(page, origin) {
+  await page.goto(`${origin}/client/play/`);
+  const read = () => page.evaluate(() => document.querySelector("#box").style.transform);
+  await page.waitForFunction(() => document.querySelector("#box").style.transform !== "");
+  const seen = new Set();
+  for (let k = 0; k < 10; k++) {
+    seen.add(await read());
+    await page.waitForTimeout(50);
+  }
+  for (const transform of seen) {
+    const m = /^translate\((-?[\d.e+-]+)px, (-?[\d.e+-]+)px\)$/.exec(transform);
+    if (!m || !(Number(m[1]) >= -1 && Number(m[1]) <= 401) || !(Math.abs(Number(m[2])) <= 120)) {
+      throw new Error(`README page: box at ${transform}`);
+    }
+  }
+  if (seen.size < 3) throw new Error(`README page: the box sat at ${[...seen].join(" | ")}`);
+  return `README page: the box moved through ${seen.size} positions in 0.5 s`;
 }
 
 async function run() {

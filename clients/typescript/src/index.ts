@@ -8,6 +8,9 @@
 //   const { t, values } = await api.sample({ method: "linear", keyframes: [{ t: 0, value: 0 }, { t: 1, value: 1 }] });
 
 import type { components, operations } from "./schema.js";
+import { Pieces } from "./pieces.js";
+
+export { Pieces, type Extrapolate } from "./pieces.js";
 
 /** Every schema of the OpenAPI document, by name. */
 export type Schemas = components["schemas"];
@@ -137,6 +140,16 @@ export class Inbetween {
   /** `POST /v1/coefficients`: the piecewise polynomial. */
   coefficients(request: CoefficientsRequest, options?: CallOptions): Promise<CoefficientsResponse> {
     return this.#json("/v1/coefficients", request, options);
+  }
+
+  /**
+   * `POST /v1/coefficients`, for evaluating here: the curve's pieces once,
+   * then `value(t)` and `derivative(t, order)` as `/v1/sample` would answer
+   * them, with the request's `extrapolate` (default clamp), without a
+   * request per frame.
+   */
+  async pieces(request: CoefficientsRequest, options?: CallOptions): Promise<Pieces> {
+    return new Pieces(await this.coefficients(request, options));
   }
 
   /** `POST /v1/query`: bounds, extrema, nearest point, distances and hull, one answer per query. */

@@ -381,6 +381,18 @@ export interface components {
             /** @enum {string} */
             order: "descending" | "control_points";
             continuity?: components["schemas"]["Continuity"];
+            /**
+             * @description The request's `extrapolate`, when it is not the default (clamp).
+             * @enum {string}
+             */
+            extrapolate?: "extend" | "periodic" | "error";
+            /** @description Where the curve's value at a break is not its piece's (present only then): a piece holds its value over [start, end) (the last over [start, end]), and a constant piece's curve may take another value at a break itself: step's last key (hold previous), every key but the last (hold next), an animation_curve key after a constant segment. The curve at t is the piece whose interval starts at or before t (the last one at the end), except at a jump's t. */
+            jumps?: {
+                t: number;
+                value: number[];
+            }[];
+            /** @description With extrapolate extend, for a curve that extends linearly from its end values rather than by its end pieces (animation_curve, Blender's linear extrapolation): dP/dt before the start and after the end, per dimension. Other curves under extend continue their end pieces. */
+            end_slopes?: number[][];
             /** @description Present when some segment's coefficients lose more than 8 of f64's 16 digits in the variable asked for (code ill_conditioned_variable: far from t = 0 in global, say); the detail names the variable (or basis) to ask for instead. Local answers carry one only where the coefficients themselves near f64's limits; Bernstein answers never (no form does better). */
             warnings?: {
                 /** @enum {string} */
@@ -629,6 +641,14 @@ export interface components {
         AnimationCurveCoefficientsRequest: {
             /** @default monomial */
             basis?: components["schemas"]["Basis"];
+            /**
+             * @description The extrapolation the pieces are to be read with, as /v1/sample's
+             *     (default clamp). It decides animation_curve's end handles; with
+             *     extend, a curve that extends linearly rather than by its end
+             *     pieces (animation_curve) reports its `end_slopes`.
+             * @default clamp
+             */
+            extrapolate?: components["schemas"]["Extrapolate"];
             keyframes: components["schemas"]["AnimationCurveKeyframe"][];
             /**
              * @description discriminator enum property added by openapi-typescript
@@ -854,6 +874,14 @@ export interface components {
         BezierCoefficientsRequest: {
             /** @default monomial */
             basis?: components["schemas"]["Basis"];
+            /**
+             * @description The extrapolation the pieces are to be read with, as /v1/sample's
+             *     (default clamp). It decides animation_curve's end handles; with
+             *     extend, a curve that extends linearly rather than by its end
+             *     pieces (animation_curve) reports its `end_slopes`.
+             * @default clamp
+             */
+            extrapolate?: components["schemas"]["Extrapolate"];
             keyframes: components["schemas"]["BezierKeyframe"][];
             /**
              * @description discriminator enum property added by openapi-typescript
@@ -1058,6 +1086,14 @@ export interface components {
         BsplineCoefficientsRequest: {
             /** @default monomial */
             basis?: components["schemas"]["Basis"];
+            /**
+             * @description The extrapolation the pieces are to be read with, as /v1/sample's
+             *     (default clamp). It decides animation_curve's end handles; with
+             *     extend, a curve that extends linearly rather than by its end
+             *     pieces (animation_curve) reports its `end_slopes`.
+             * @default clamp
+             */
+            extrapolate?: components["schemas"]["Extrapolate"];
             keyframes: components["schemas"]["BsplineKeyframe"][];
             /**
              * @description discriminator enum property added by openapi-typescript
@@ -1268,6 +1304,14 @@ export interface components {
         CatmullRomCoefficientsRequest: {
             /** @default monomial */
             basis?: components["schemas"]["Basis"];
+            /**
+             * @description The extrapolation the pieces are to be read with, as /v1/sample's
+             *     (default clamp). It decides animation_curve's end handles; with
+             *     extend, a curve that extends linearly rather than by its end
+             *     pieces (animation_curve) reports its `end_slopes`.
+             * @default clamp
+             */
+            extrapolate?: components["schemas"]["Extrapolate"];
             keyframes: components["schemas"]["CatmullRomKeyframe"][];
             /**
              * @description discriminator enum property added by openapi-typescript
@@ -1499,6 +1543,14 @@ export interface components {
         CompositeBezierCoefficientsRequest: {
             /** @default monomial */
             basis?: components["schemas"]["Basis"];
+            /**
+             * @description The extrapolation the pieces are to be read with, as /v1/sample's
+             *     (default clamp). It decides animation_curve's end handles; with
+             *     extend, a curve that extends linearly rather than by its end
+             *     pieces (animation_curve) reports its `end_slopes`.
+             * @default clamp
+             */
+            extrapolate?: components["schemas"]["Extrapolate"];
             keyframes: components["schemas"]["CompositeBezierKeyframe"][];
             /**
              * @description discriminator enum property added by openapi-typescript
@@ -1701,6 +1753,14 @@ export interface components {
         CubicSplineCoefficientsRequest: {
             /** @default monomial */
             basis?: components["schemas"]["Basis"];
+            /**
+             * @description The extrapolation the pieces are to be read with, as /v1/sample's
+             *     (default clamp). It decides animation_curve's end handles; with
+             *     extend, a curve that extends linearly rather than by its end
+             *     pieces (animation_curve) reports its `end_slopes`.
+             * @default clamp
+             */
+            extrapolate?: components["schemas"]["Extrapolate"];
             keyframes: components["schemas"]["CubicSplineKeyframe"][];
             /**
              * @description discriminator enum property added by openapi-typescript
@@ -1959,6 +2019,14 @@ export interface components {
         HermiteCoefficientsRequest: {
             /** @default monomial */
             basis?: components["schemas"]["Basis"];
+            /**
+             * @description The extrapolation the pieces are to be read with, as /v1/sample's
+             *     (default clamp). It decides animation_curve's end handles; with
+             *     extend, a curve that extends linearly rather than by its end
+             *     pieces (animation_curve) reports its `end_slopes`.
+             * @default clamp
+             */
+            extrapolate?: components["schemas"]["Extrapolate"];
             keyframes: components["schemas"]["HermiteKeyframe"][];
             /**
              * @description discriminator enum property added by openapi-typescript
@@ -2190,6 +2258,14 @@ export interface components {
         KochanekBartelsCoefficientsRequest: {
             /** @default monomial */
             basis?: components["schemas"]["Basis"];
+            /**
+             * @description The extrapolation the pieces are to be read with, as /v1/sample's
+             *     (default clamp). It decides animation_curve's end handles; with
+             *     extend, a curve that extends linearly rather than by its end
+             *     pieces (animation_curve) reports its `end_slopes`.
+             * @default clamp
+             */
+            extrapolate?: components["schemas"]["Extrapolate"];
             keyframes: components["schemas"]["KochanekBartelsKeyframe"][];
             /**
              * @description discriminator enum property added by openapi-typescript
@@ -2396,6 +2472,14 @@ export interface components {
         LagrangeCoefficientsRequest: {
             /** @default monomial */
             basis?: components["schemas"]["Basis"];
+            /**
+             * @description The extrapolation the pieces are to be read with, as /v1/sample's
+             *     (default clamp). It decides animation_curve's end handles; with
+             *     extend, a curve that extends linearly rather than by its end
+             *     pieces (animation_curve) reports its `end_slopes`.
+             * @default clamp
+             */
+            extrapolate?: components["schemas"]["Extrapolate"];
             keyframes: components["schemas"]["LagrangeKeyframe"][];
             /**
              * @description discriminator enum property added by openapi-typescript
@@ -2585,6 +2669,14 @@ export interface components {
         LinearCoefficientsRequest: {
             /** @default monomial */
             basis?: components["schemas"]["Basis"];
+            /**
+             * @description The extrapolation the pieces are to be read with, as /v1/sample's
+             *     (default clamp). It decides animation_curve's end handles; with
+             *     extend, a curve that extends linearly rather than by its end
+             *     pieces (animation_curve) reports its `end_slopes`.
+             * @default clamp
+             */
+            extrapolate?: components["schemas"]["Extrapolate"];
             keyframes: components["schemas"]["LinearKeyframe"][];
             /**
              * @description discriminator enum property added by openapi-typescript
@@ -2774,6 +2866,14 @@ export interface components {
         MonotoneCubicCoefficientsRequest: {
             /** @default monomial */
             basis?: components["schemas"]["Basis"];
+            /**
+             * @description The extrapolation the pieces are to be read with, as /v1/sample's
+             *     (default clamp). It decides animation_curve's end handles; with
+             *     extend, a curve that extends linearly rather than by its end
+             *     pieces (animation_curve) reports its `end_slopes`.
+             * @default clamp
+             */
+            extrapolate?: components["schemas"]["Extrapolate"];
             keyframes: components["schemas"]["MonotoneCubicKeyframe"][];
             /**
              * @description discriminator enum property added by openapi-typescript
@@ -2977,6 +3077,14 @@ export interface components {
         QuadraticSplineCoefficientsRequest: {
             /** @default monomial */
             basis?: components["schemas"]["Basis"];
+            /**
+             * @description The extrapolation the pieces are to be read with, as /v1/sample's
+             *     (default clamp). It decides animation_curve's end handles; with
+             *     extend, a curve that extends linearly rather than by its end
+             *     pieces (animation_curve) reports its `end_slopes`.
+             * @default clamp
+             */
+            extrapolate?: components["schemas"]["Extrapolate"];
             keyframes: components["schemas"]["QuadraticSplineKeyframe"][];
             /**
              * @description discriminator enum property added by openapi-typescript
@@ -3222,6 +3330,14 @@ export interface components {
         StepCoefficientsRequest: {
             /** @default monomial */
             basis?: components["schemas"]["Basis"];
+            /**
+             * @description The extrapolation the pieces are to be read with, as /v1/sample's
+             *     (default clamp). It decides animation_curve's end handles; with
+             *     extend, a curve that extends linearly rather than by its end
+             *     pieces (animation_curve) reports its `end_slopes`.
+             * @default clamp
+             */
+            extrapolate?: components["schemas"]["Extrapolate"];
             keyframes: components["schemas"]["StepKeyframe"][];
             /**
              * @description discriminator enum property added by openapi-typescript
