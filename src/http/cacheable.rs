@@ -12,10 +12,9 @@
 use std::hash::{Hash, Hasher};
 
 use axum::body::{Body, Bytes};
-use axum::extract::{Query, State};
+use axum::extract::State;
 use axum::http::{HeaderMap, HeaderValue, StatusCode, Uri, header};
 use axum::response::Response;
-use serde::Deserialize;
 
 use super::AppState;
 use super::extract::JsonBytes;
@@ -25,13 +24,88 @@ use super::validators::{if_none_match, tag_of};
 use crate::error::Error;
 
 /// The query of a GET answer.
-#[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct GetForm {
-    /// The request's JSON, as its POST body would be.
-    request: Option<String>,
+#[derive(Debug, Default)]
+struct GetForm {
+    /// The request's JSON, as its POST body would be (percent-decoded bytes:
+    /// the JSON parser checks them as it checks a body).
+    request: Option<Vec<u8>>,
     /// A representation by name, over `Accept`.
     format: Option<String>,
+}
+
+impl GetForm {
+    /// `request=...&format=...` (either order, `format` optional), each
+    /// value percent-decoded with `+` as a space, as forms encode them.
+    /// Measured: serde_urlencoded's decoding (three passes and a lossy UTF-8
+    /// copy) was a sixth of a 304's cost; this is one pass.
+    fn parse(query: &str) -> Result<Self, String> {
+        let mut form = GetForm::default();
+        for pair in query.split('&').filter(|p| !p.is_empty()) {
+            let (name, value) = pair.split_once('=').unwrap_or((pair, ""));
+            let name = percent_decoded(name.as_bytes());
+            let value = percent_decoded(value.as_bytes());
+            let slot = match name.as_slice() {
+                b"request" => &mut form.request,
+                b"format" => {
+                    if form.format.is_some() {
+                        return Err("duplicate parameter `format`".into());
+                    }
+                    form.format = Some(String::from_utf8_lossy(&value).into_owned());
+                    continue;
+                }
+                other => {
+                    let shown: String = String::from_utf8_lossy(other).chars().take(32).collect();
+                    return Err(format!(
+                        "unknown parameter `{shown}`, expected `request` or `format`"
+                    ));
+                }
+            };
+            if slot.replace(value).is_some() {
+                return Err("duplicate parameter `request`".into());
+            }
+        }
+        Ok(form)
+    }
+}
+
+/// The value of each hex digit, 0xFF for any other byte.
+const HEX: [u8; 256] = {
+    let mut table = [0xFF; 256];
+    let mut b = 0;
+    while b < 256 {
+        table[b] = match b as u8 {
+            d @ b'0'..=b'9' => d - b'0',
+            d @ b'a'..=b'f' => d - b'a' + 10,
+            d @ b'A'..=b'F' => d - b'A' + 10,
+            _ => 0xFF,
+        };
+        b += 1;
+    }
+    table
+};
+
+/// `bytes` with each `%XY` (two hex digits) replaced by its byte and `+` by a
+/// space; a `%` without two hex digits after it stays as it is. One pass,
+/// by a table (a branch-free pass measured five times slower: its stride
+/// makes every load wait for the one before).
+fn percent_decoded(bytes: &[u8]) -> Vec<u8> {
+    let mut out = Vec::with_capacity(bytes.len());
+    let mut i = 0;
+    while i < bytes.len() {
+        let b = bytes[i];
+        if b == b'%' && i + 2 < bytes.len() {
+            let (high, low) = (HEX[bytes[i + 1] as usize], HEX[bytes[i + 2] as usize]);
+            // Both are digits exactly when neither has 0xFF's high bits.
+            if high | low < 16 {
+                out.push(high << 4 | low);
+                i += 3;
+                continue;
+            }
+        }
+        out.push(if b == b'+' { b' ' } else { b });
+        i += 1;
+    }
+    out
 }
 
 /// The media type a `format` names.
@@ -113,19 +187,18 @@ pub async fn post(
 }
 
 /// `GET` on a computing endpoint: the POST answer of `request`, cacheable.
-pub async fn get(
-    State(state): State<AppState>,
-    uri: Uri,
-    mut headers: HeaderMap,
-    form: Result<Query<GetForm>, axum::extract::rejection::QueryRejection>,
-) -> Response {
+pub async fn get(State(state): State<AppState>, request: axum::extract::Request) -> Response {
+    // The request's parts taken, not copied (the `Uri` and `HeaderMap`
+    // extractors clone them).
+    let (parts, _) = request.into_parts();
+    let (uri, mut headers) = (parts.uri, parts.headers);
     let path = uri.path().to_string();
     let max_age = state.config.cache_max_age_s;
-    let form = match form {
-        Ok(Query(form)) => form,
-        Err(e) => {
+    let form = match GetForm::parse(uri.query().unwrap_or("")) {
+        Ok(form) => form,
+        Err(detail) => {
             return refused(Error::BadRequest {
-                detail: e.body_text(),
+                detail: format!("Failed to deserialize query string: {detail}"),
             });
         }
     };
@@ -147,7 +220,7 @@ pub async fn get(
         };
         headers.insert(header::ACCEPT, HeaderValue::from_static(media));
     }
-    let body = Bytes::from(request.into_bytes());
+    let body = Bytes::from(request);
     let tag = tag(&path, &headers, &body);
     if if_none_match(&headers, &tag) {
         let mut response = Response::new(Body::empty());
@@ -181,6 +254,26 @@ fn refused(error: Error) -> Response {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn forms_decode_as_browsers_and_curl_encode_them() {
+        assert_eq!(percent_decoded(b"%7B%22a%22%3A1%7D"), b"{\"a\":1}");
+        assert_eq!(percent_decoded(b"a+b%20c"), b"a b c");
+        // A stray or short escape stays as written.
+        assert_eq!(percent_decoded(b"100%"), b"100%");
+        assert_eq!(percent_decoded(b"%zz%4"), b"%zz%4");
+        assert_eq!(percent_decoded(b"%e2%82%ac"), "\u{20ac}".as_bytes());
+        let form = GetForm::parse("format=csv&request=%7B%7D").unwrap();
+        assert_eq!(form.request.as_deref(), Some(&b"{}"[..]));
+        assert_eq!(form.format.as_deref(), Some("csv"));
+        assert!(GetForm::parse("").unwrap().request.is_none());
+        assert!(
+            GetForm::parse("request=1&request=2")
+                .unwrap_err()
+                .contains("duplicate")
+        );
+        assert!(GetForm::parse("request=1&x=2").unwrap_err().contains("`x`"));
+    }
 
     #[test]
     fn tags_name_what_decides_the_answer() {
