@@ -520,3 +520,52 @@ async fn details_name_no_rust_types() {
         );
     }
 }
+
+/// A param of the wrong kind says what the param takes, from the schema
+/// `/v1/methods` lists (issue 39): a boolean where a name goes is not a
+/// JSON syntax error, and a choice that takes values written alone says
+/// how to write it.
+#[tokio::test]
+async fn params_of_the_wrong_kind_name_their_choices() {
+    let s = start().await;
+    let keys = json!([{"t": 0, "value": 0}, {"t": 1, "value": 1}]);
+    let auto = s
+        .post(
+            "/v1/sample",
+            &json!({"method": "composite_bezier", "params": {"auto": true}, "keyframes": keys}),
+        )
+        .await;
+    let p = auto.assert_problem(400, Some("/params/auto"));
+    assert_eq!(p["type"], "tag:inbetween,2026:problem/schema");
+    assert_eq!(
+        p["detail"],
+        "`auto` is one of \"smooth\", \"clamped\"; it is a boolean"
+    );
+    let clamped = s
+        .post(
+            "/v1/sample",
+            &json!({"method": "cubic_spline", "params": {"bc": "clamped"}, "keyframes": keys}),
+        )
+        .await;
+    let p = clamped.assert_problem(400, Some("/params/bc"));
+    assert_eq!(
+        p["detail"],
+        "\"clamped\" is not a choice of `bc` on its own: it takes 2 values, written {\"clamped\": [.., ..]} (Given first derivatives (dP/dt) at the start and at the end)"
+    );
+    // A param without choices keeps serde's words.
+    let degree = s
+        .post(
+            "/v1/sample",
+            &json!({"method": "bspline", "params": {"degree": "three"},
+                "keyframes": [{"value": 0}, {"value": 1}, {"value": 0}, {"value": 1}]}),
+        )
+        .await;
+    let p = degree.assert_problem(400, Some("/params/degree"));
+    assert!(
+        p["detail"]
+            .as_str()
+            .unwrap()
+            .starts_with("invalid type: string \"three\""),
+        "{p}"
+    );
+}

@@ -13,6 +13,7 @@
 //! there.
 
 pub mod keys;
+mod param_errors;
 pub mod registry;
 
 mod animation_curve;
@@ -276,14 +277,15 @@ pub trait Entry: Sync {
 
 /// Parses `method`'s `params` (absent: the defaults), reporting under
 /// `/params`.
-fn params<T: DeserializeOwned + Default>(
+fn params<T: DeserializeOwned + Default + JsonSchema>(
     raw: Option<&RawParams>,
     method: &str,
 ) -> Result<T, Error> {
     let Some(raw) = raw else {
         return Ok(T::default());
     };
-    parse::from_raw(raw.0.get(), "/params").map_err(|e| match e {
+    let text = raw.0.get();
+    parse::from_raw(text, "/params").map_err(|e| match e {
         // serde's words for a field of a struct without fields.
         Error::Schema { detail, pointer } if detail.contains(", there are no fields") => {
             Error::Schema {
@@ -291,7 +293,7 @@ fn params<T: DeserializeOwned + Default>(
                 pointer,
             }
         }
-        other => other,
+        other => param_errors::explained(other, text, &crate::schema::inline::<T>()),
     })
 }
 
