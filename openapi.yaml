@@ -923,6 +923,71 @@ components:
           schema:
             $ref: "#/components/schemas/Problem"
   schemas:
+    JsonSchema:
+      description: A JSON Schema (2020-12) as the catalogue writes them; the keywords it uses are typed, any other is allowed.
+      type: object
+      additionalProperties: true
+      properties:
+        type:
+          oneOf:
+            - type: string
+            - type: array
+              items:
+                type: string
+        title:
+          type: string
+        description:
+          type: string
+        default: {}
+        const: {}
+        enum:
+          type: array
+          items: {}
+        properties:
+          type: object
+          additionalProperties:
+            $ref: "#/components/schemas/JsonSchemaOrBoolean"
+        required:
+          type: array
+          items:
+            type: string
+        additionalProperties:
+          $ref: "#/components/schemas/JsonSchemaOrBoolean"
+        items:
+          $ref: "#/components/schemas/JsonSchemaOrBoolean"
+        prefixItems:
+          type: array
+          items:
+            $ref: "#/components/schemas/JsonSchemaOrBoolean"
+        oneOf:
+          type: array
+          items:
+            $ref: "#/components/schemas/JsonSchemaOrBoolean"
+        anyOf:
+          type: array
+          items:
+            $ref: "#/components/schemas/JsonSchemaOrBoolean"
+        not:
+          $ref: "#/components/schemas/JsonSchemaOrBoolean"
+        minimum:
+          type: number
+        maximum:
+          type: number
+        exclusiveMinimum:
+          type: number
+        exclusiveMaximum:
+          type: number
+        minItems:
+          type: integer
+        maxItems:
+          type: integer
+        minProperties:
+          type: integer
+    JsonSchemaOrBoolean:
+      description: "A subschema: an object, or true (anything) or false (nothing: a property that must be absent)."
+      oneOf:
+        - type: boolean
+        - $ref: "#/components/schemas/JsonSchema"
     Problem:
       description: RFC 9457 problem details. Every error body is one, also 404 and 405.
       type: object
@@ -1227,14 +1292,64 @@ components:
                 items:
                   type: string
               params:
-                description: The JSON Schema (2020-12) of the method's params, derived from the same type the server parses; the same schema as the document's <Method>Params.
-                type: object
+                description: "The JSON Schema (2020-12) of the method's params, derived from the same type the server parses; the same schema as the document's <Method>Params, with `properties` always present (`{}` for a method without params)."
+                allOf:
+                  - $ref: "#/components/schemas/JsonSchema"
+                  - type: object
+                    required: [type, properties]
+                    properties:
+                      type:
+                        const: object
+                      properties:
+                        type: object
+                        additionalProperties:
+                          $ref: "#/components/schemas/JsonSchema"
         sample_options:
           type: object
           description: The request-level options of /v1/sample, as JSON Schemas (samples, extrapolate, parameterization) and the easing names.
+          required: [default_samples, easing_names, extrapolate, max_derivatives, parameterization, samples]
+          properties:
+            default_samples:
+              type: object
+              additionalProperties: true
+            easing_names:
+              type: array
+              items:
+                type: string
+            extrapolate:
+              $ref: "#/components/schemas/JsonSchema"
+            max_derivatives:
+              type: integer
+            parameterization:
+              $ref: "#/components/schemas/JsonSchema"
+            samples:
+              $ref: "#/components/schemas/JsonSchema"
         camera_path_options:
           type: object
           description: The options of /v1/camera-path (position methods, their default, orientation and fov interpolation schemas, default fps and fov).
+          required: [approximating_methods_span_the_key_times, default_fov, default_fps, default_position_method, default_position_params, fov_interpolation, orientation, position_methods]
+          properties:
+            approximating_methods_span_the_key_times:
+              type: array
+              items:
+                $ref: "#/components/schemas/Method"
+            default_fov:
+              type: number
+            default_fps:
+              type: number
+            default_position_method:
+              $ref: "#/components/schemas/Method"
+            default_position_params:
+              type: object
+              additionalProperties: true
+            fov_interpolation:
+              $ref: "#/components/schemas/JsonSchema"
+            orientation:
+              $ref: "#/components/schemas/JsonSchema"
+            position_methods:
+              type: array
+              items:
+                $ref: "#/components/schemas/Method"
     QueryResponse:
       type: object
       required: [method, dimension, domain, answers]
@@ -1430,17 +1545,24 @@ components:
         look_at:
           type: array
           description: A point to look at (right-handed, forward -Z).
-          items:
-            type: number
+          items: false
           maxItems: 3
           minItems: 3
+          prefixItems:
+            - type: number
+            - type: number
+            - type: number
         orientation:
           type: array
           description: "Unit quaternion `[x, y, z, w]` (normalised on input)."
-          items:
-            type: number
+          items: false
           maxItems: 4
           minItems: 4
+          prefixItems:
+            - type: number
+            - type: number
+            - type: number
+            - type: number
         period:
           type: number
           description: "`animation_curve`, `elastic`: the period in time units, >= 0\n(default 4.1; 0 is 0.3 of the segment, 0.45 in-out)."
@@ -1448,10 +1570,13 @@ components:
         position:
           type: array
           description: "`[x, y, z]`."
-          items:
-            type: number
+          items: false
           maxItems: 3
           minItems: 3
+          prefixItems:
+            - type: number
+            - type: number
+            - type: number
         right_handle:
           $ref: "#/components/schemas/KeyHandle"
           description: "`animation_curve`: the handle after the key, `{t, value}`."
@@ -1524,7 +1649,7 @@ components:
         position_method:
           const: animation_curve
         target_method:
-          type: string
+          $ref: "#/components/schemas/Method"
           description: "`target`: the method of the look-at curve through the keys' `look_at`\n(default the position method, with its params)."
         target_params:
           type: object
@@ -1533,10 +1658,13 @@ components:
         up:
           type: array
           description: "The world's up, `[x, y, z]` (default +Y)."
-          items:
-            type: number
+          items: false
           maxItems: 3
           minItems: 3
+          prefixItems:
+            - type: number
+            - type: number
+            - type: number
       additionalProperties: false
     AnimationCurveCoefficientsRequest:
       title: CoefficientsRequest with method animation_curve
@@ -1640,9 +1768,10 @@ components:
       properties:
         derivatives:
           type: integer
+          enum: [0, 1, 2]
           description: "0, 1 (first) or 2 (first and second), with respect to t."
           default: 0
-          maximum: 2
+          maximum: 255
           minimum: 0
         easing:
           $ref: "#/components/schemas/Easing"
@@ -1718,24 +1847,34 @@ components:
         look_at:
           type: array
           description: A point to look at (right-handed, forward -Z).
-          items:
-            type: number
+          items: false
           maxItems: 3
           minItems: 3
+          prefixItems:
+            - type: number
+            - type: number
+            - type: number
         orientation:
           type: array
           description: "Unit quaternion `[x, y, z, w]` (normalised on input)."
-          items:
-            type: number
+          items: false
           maxItems: 4
           minItems: 4
+          prefixItems:
+            - type: number
+            - type: number
+            - type: number
+            - type: number
         position:
           type: array
           description: "`[x, y, z]`."
-          items:
-            type: number
+          items: false
           maxItems: 3
           minItems: 3
+          prefixItems:
+            - type: number
+            - type: number
+            - type: number
         roll:
           type: number
           description: "Radians about the camera's local z (view) axis."
@@ -1802,7 +1941,7 @@ components:
         position_method:
           const: bezier
         target_method:
-          type: string
+          $ref: "#/components/schemas/Method"
           description: "`target`: the method of the look-at curve through the keys' `look_at`\n(default the position method, with its params)."
         target_params:
           type: object
@@ -1811,10 +1950,13 @@ components:
         up:
           type: array
           description: "The world's up, `[x, y, z]` (default +Y)."
-          items:
-            type: number
+          items: false
           maxItems: 3
           minItems: 3
+          prefixItems:
+            - type: number
+            - type: number
+            - type: number
       additionalProperties: false
     BezierCoefficientsRequest:
       title: CoefficientsRequest with method bezier
@@ -1860,10 +2002,12 @@ components:
         domain:
           type: array
           description: "The parameter range the curve is drawn over (default [0, 1])."
-          items:
-            type: number
+          items: false
           maxItems: 2
           minItems: 2
+          prefixItems:
+            - type: number
+            - type: number
         split_at:
           type: number
           description: "Split the curve at this local parameter into two segments (their\ncontrol points from /v1/coefficients with basis bernstein)."
@@ -1902,9 +2046,10 @@ components:
       properties:
         derivatives:
           type: integer
+          enum: [0, 1, 2]
           description: "0, 1 (first) or 2 (first and second), with respect to t."
           default: 0
-          maximum: 2
+          maximum: 255
           minimum: 0
         easing:
           $ref: "#/components/schemas/Easing"
@@ -1971,10 +2116,12 @@ components:
         t:
           type: array
           description: "`[t0, t1]` inside the domain, `t0 <= t1` (default: the whole domain)."
-          items:
-            type: number
+          items: false
           maxItems: 2
           minItems: 2
+          prefixItems:
+            - type: number
+            - type: number
       additionalProperties: false
     BsplineCameraKeyframe:
       type: object
@@ -1987,24 +2134,34 @@ components:
         look_at:
           type: array
           description: A point to look at (right-handed, forward -Z).
-          items:
-            type: number
+          items: false
           maxItems: 3
           minItems: 3
+          prefixItems:
+            - type: number
+            - type: number
+            - type: number
         orientation:
           type: array
           description: "Unit quaternion `[x, y, z, w]` (normalised on input)."
-          items:
-            type: number
+          items: false
           maxItems: 4
           minItems: 4
+          prefixItems:
+            - type: number
+            - type: number
+            - type: number
+            - type: number
         position:
           type: array
           description: "`[x, y, z]`."
-          items:
-            type: number
+          items: false
           maxItems: 3
           minItems: 3
+          prefixItems:
+            - type: number
+            - type: number
+            - type: number
         roll:
           type: number
           description: "Radians about the camera's local z (view) axis."
@@ -2071,7 +2228,7 @@ components:
         position_method:
           const: bspline
         target_method:
-          type: string
+          $ref: "#/components/schemas/Method"
           description: "`target`: the method of the look-at curve through the keys' `look_at`\n(default the position method, with its params)."
         target_params:
           type: object
@@ -2080,10 +2237,13 @@ components:
         up:
           type: array
           description: "The world's up, `[x, y, z]` (default +Y)."
-          items:
-            type: number
+          items: false
           maxItems: 3
           minItems: 3
+          prefixItems:
+            - type: number
+            - type: number
+            - type: number
       additionalProperties: false
     BsplineCoefficientsRequest:
       title: CoefficientsRequest with method bspline
@@ -2138,10 +2298,12 @@ components:
         domain:
           type: array
           description: "The parameter range the knot domain maps onto (default [0, 1]; with\nexplicit knots, their own [knots[degree], knots[n]])."
-          items:
-            type: number
+          items: false
           maxItems: 2
           minItems: 2
+          prefixItems:
+            - type: number
+            - type: number
         knots:
           $ref: "#/components/schemas/Knots"
           description: "The knot vector (default \"clamped\"; not with closed)."
@@ -2184,9 +2346,10 @@ components:
       properties:
         derivatives:
           type: integer
+          enum: [0, 1, 2]
           description: "0, 1 (first) or 2 (first and second), with respect to t."
           default: 0
-          maximum: 2
+          maximum: 255
           minimum: 0
         easing:
           $ref: "#/components/schemas/Easing"
@@ -2263,24 +2426,34 @@ components:
         look_at:
           type: array
           description: A point to look at (right-handed, forward -Z).
-          items:
-            type: number
+          items: false
           maxItems: 3
           minItems: 3
+          prefixItems:
+            - type: number
+            - type: number
+            - type: number
         orientation:
           type: array
           description: "Unit quaternion `[x, y, z, w]` (normalised on input)."
-          items:
-            type: number
+          items: false
           maxItems: 4
           minItems: 4
+          prefixItems:
+            - type: number
+            - type: number
+            - type: number
+            - type: number
         position:
           type: array
           description: "`[x, y, z]`."
-          items:
-            type: number
+          items: false
           maxItems: 3
           minItems: 3
+          prefixItems:
+            - type: number
+            - type: number
+            - type: number
         roll:
           type: number
           description: "Radians about the camera's local z (view) axis."
@@ -2347,7 +2520,7 @@ components:
         position_method:
           const: catmull_rom
         target_method:
-          type: string
+          $ref: "#/components/schemas/Method"
           description: "`target`: the method of the look-at curve through the keys' `look_at`\n(default the position method, with its params)."
         target_params:
           type: object
@@ -2356,10 +2529,13 @@ components:
         up:
           type: array
           description: "The world's up, `[x, y, z]` (default +Y)."
-          items:
-            type: number
+          items: false
           maxItems: 3
           minItems: 3
+          prefixItems:
+            - type: number
+            - type: number
+            - type: number
       additionalProperties: false
     CatmullRomCoefficientsRequest:
       title: CoefficientsRequest with method catmull_rom
@@ -2467,9 +2643,10 @@ components:
       properties:
         derivatives:
           type: integer
+          enum: [0, 1, 2]
           description: "0, 1 (first) or 2 (first and second), with respect to t."
           default: 0
-          maximum: 2
+          maximum: 255
           minimum: 0
         easing:
           $ref: "#/components/schemas/Easing"
@@ -2553,17 +2730,24 @@ components:
         look_at:
           type: array
           description: A point to look at (right-handed, forward -Z).
-          items:
-            type: number
+          items: false
           maxItems: 3
           minItems: 3
+          prefixItems:
+            - type: number
+            - type: number
+            - type: number
         orientation:
           type: array
           description: "Unit quaternion `[x, y, z, w]` (normalised on input)."
-          items:
-            type: number
+          items: false
           maxItems: 4
           minItems: 4
+          prefixItems:
+            - type: number
+            - type: number
+            - type: number
+            - type: number
         out_handle:
           $ref: "#/components/schemas/Vector"
           description: The absolute position of the handle after the key.
@@ -2573,10 +2757,13 @@ components:
         position:
           type: array
           description: "`[x, y, z]`."
-          items:
-            type: number
+          items: false
           maxItems: 3
           minItems: 3
+          prefixItems:
+            - type: number
+            - type: number
+            - type: number
         roll:
           type: number
           description: "Radians about the camera's local z (view) axis."
@@ -2646,7 +2833,7 @@ components:
         position_method:
           const: composite_bezier
         target_method:
-          type: string
+          $ref: "#/components/schemas/Method"
           description: "`target`: the method of the look-at curve through the keys' `look_at`\n(default the position method, with its params)."
         target_params:
           type: object
@@ -2655,10 +2842,13 @@ components:
         up:
           type: array
           description: "The world's up, `[x, y, z]` (default +Y)."
-          items:
-            type: number
+          items: false
           maxItems: 3
           minItems: 3
+          prefixItems:
+            - type: number
+            - type: number
+            - type: number
       additionalProperties: false
     CompositeBezierCoefficientsRequest:
       title: CoefficientsRequest with method composite_bezier
@@ -2754,9 +2944,10 @@ components:
       properties:
         derivatives:
           type: integer
+          enum: [0, 1, 2]
           description: "0, 1 (first) or 2 (first and second), with respect to t."
           default: 0
-          maximum: 2
+          maximum: 255
           minimum: 0
         easing:
           $ref: "#/components/schemas/Easing"
@@ -2802,24 +2993,34 @@ components:
         look_at:
           type: array
           description: A point to look at (right-handed, forward -Z).
-          items:
-            type: number
+          items: false
           maxItems: 3
           minItems: 3
+          prefixItems:
+            - type: number
+            - type: number
+            - type: number
         orientation:
           type: array
           description: "Unit quaternion `[x, y, z, w]` (normalised on input)."
-          items:
-            type: number
+          items: false
           maxItems: 4
           minItems: 4
+          prefixItems:
+            - type: number
+            - type: number
+            - type: number
+            - type: number
         position:
           type: array
           description: "`[x, y, z]`."
-          items:
-            type: number
+          items: false
           maxItems: 3
           minItems: 3
+          prefixItems:
+            - type: number
+            - type: number
+            - type: number
         roll:
           type: number
           description: "Radians about the camera's local z (view) axis."
@@ -2886,7 +3087,7 @@ components:
         position_method:
           const: cubic_spline
         target_method:
-          type: string
+          $ref: "#/components/schemas/Method"
           description: "`target`: the method of the look-at curve through the keys' `look_at`\n(default the position method, with its params)."
         target_params:
           type: object
@@ -2895,10 +3096,13 @@ components:
         up:
           type: array
           description: "The world's up, `[x, y, z]` (default +Y)."
-          items:
-            type: number
+          items: false
           maxItems: 3
           minItems: 3
+          prefixItems:
+            - type: number
+            - type: number
+            - type: number
       additionalProperties: false
     CubicSplineCoefficientsRequest:
       title: CoefficientsRequest with method cubic_spline
@@ -2979,9 +3183,10 @@ components:
       properties:
         derivatives:
           type: integer
+          enum: [0, 1, 2]
           description: "0, 1 (first) or 2 (first and second), with respect to t."
           default: 0
-          maximum: 2
+          maximum: 255
           minimum: 0
         easing:
           $ref: "#/components/schemas/Easing"
@@ -3140,27 +3345,37 @@ components:
         look_at:
           type: array
           description: A point to look at (right-handed, forward -Z).
-          items:
-            type: number
+          items: false
           maxItems: 3
           minItems: 3
+          prefixItems:
+            - type: number
+            - type: number
+            - type: number
         orientation:
           type: array
           description: "Unit quaternion `[x, y, z, w]` (normalised on input)."
-          items:
-            type: number
+          items: false
           maxItems: 4
           minItems: 4
+          prefixItems:
+            - type: number
+            - type: number
+            - type: number
+            - type: number
         out_tangent:
           $ref: "#/components/schemas/Vector"
           description: dP/dt leaving the key, where the tangent breaks.
         position:
           type: array
           description: "`[x, y, z]`."
-          items:
-            type: number
+          items: false
           maxItems: 3
           minItems: 3
+          prefixItems:
+            - type: number
+            - type: number
+            - type: number
         roll:
           type: number
           description: "Radians about the camera's local z (view) axis."
@@ -3171,6 +3386,30 @@ components:
           $ref: "#/components/schemas/Vector"
           description: dP/dt at the key, arriving and leaving (a number applies to every dimension).
       additionalProperties: false
+      oneOf:
+        - type: object
+          required: [tangent]
+          properties:
+            in_tangent: false
+            out_tangent: false
+            tangent:
+              $ref: "#/components/schemas/Vector"
+              description: dP/dt at the key, arriving and leaving (a number applies to every dimension).
+        - type: object
+          required: [out_tangent]
+          properties:
+            out_tangent:
+              $ref: "#/components/schemas/Vector"
+              description: dP/dt leaving the key, where the tangent breaks.
+            tangent: false
+        - type: object
+          required: [in_tangent]
+          properties:
+            in_tangent:
+              $ref: "#/components/schemas/Vector"
+              description: dP/dt arriving at the key, where the tangent breaks.
+            out_tangent: false
+            tangent: false
     HermiteCameraRequest:
       title: CameraRequest with position_method hermite
       type: object
@@ -3230,7 +3469,7 @@ components:
         position_method:
           const: hermite
         target_method:
-          type: string
+          $ref: "#/components/schemas/Method"
           description: "`target`: the method of the look-at curve through the keys' `look_at`\n(default the position method, with its params)."
         target_params:
           type: object
@@ -3239,10 +3478,13 @@ components:
         up:
           type: array
           description: "The world's up, `[x, y, z]` (default +Y)."
-          items:
-            type: number
+          items: false
           maxItems: 3
           minItems: 3
+          prefixItems:
+            - type: number
+            - type: number
+            - type: number
       additionalProperties: false
     HermiteCoefficientsRequest:
       title: CoefficientsRequest with method hermite
@@ -3292,6 +3534,30 @@ components:
         value:
           $ref: "#/components/schemas/Vector"
       additionalProperties: false
+      oneOf:
+        - type: object
+          required: [tangent]
+          properties:
+            in_tangent: false
+            out_tangent: false
+            tangent:
+              $ref: "#/components/schemas/Vector"
+              description: dP/dt at the key, arriving and leaving (a number applies to every dimension).
+        - type: object
+          required: [out_tangent]
+          properties:
+            out_tangent:
+              $ref: "#/components/schemas/Vector"
+              description: dP/dt leaving the key, where the tangent breaks.
+            tangent: false
+        - type: object
+          required: [in_tangent]
+          properties:
+            in_tangent:
+              $ref: "#/components/schemas/Vector"
+              description: dP/dt arriving at the key, where the tangent breaks.
+            out_tangent: false
+            tangent: false
     HermiteQueryRequest:
       title: QueryRequest with method hermite
       type: object
@@ -3323,9 +3589,10 @@ components:
       properties:
         derivatives:
           type: integer
+          enum: [0, 1, 2]
           description: "0, 1 (first) or 2 (first and second), with respect to t."
           default: 0
-          maximum: 2
+          maximum: 255
           minimum: 0
         easing:
           $ref: "#/components/schemas/Easing"
@@ -3477,24 +3744,34 @@ components:
         look_at:
           type: array
           description: A point to look at (right-handed, forward -Z).
-          items:
-            type: number
+          items: false
           maxItems: 3
           minItems: 3
+          prefixItems:
+            - type: number
+            - type: number
+            - type: number
         orientation:
           type: array
           description: "Unit quaternion `[x, y, z, w]` (normalised on input)."
-          items:
-            type: number
+          items: false
           maxItems: 4
           minItems: 4
+          prefixItems:
+            - type: number
+            - type: number
+            - type: number
+            - type: number
         position:
           type: array
           description: "`[x, y, z]`."
-          items:
-            type: number
+          items: false
           maxItems: 3
           minItems: 3
+          prefixItems:
+            - type: number
+            - type: number
+            - type: number
         roll:
           type: number
           description: "Radians about the camera's local z (view) axis."
@@ -3504,10 +3781,13 @@ components:
         tcb:
           type: array
           description: "This key's `[tension, continuity, bias]`, each in [-1, 1]."
-          items:
-            type: number
+          items: false
           maxItems: 3
           minItems: 3
+          prefixItems:
+            - type: number
+            - type: number
+            - type: number
       additionalProperties: false
     KochanekBartelsCameraRequest:
       title: CameraRequest with position_method kochanek_bartels
@@ -3568,7 +3848,7 @@ components:
         position_method:
           const: kochanek_bartels
         target_method:
-          type: string
+          $ref: "#/components/schemas/Method"
           description: "`target`: the method of the look-at curve through the keys' `look_at`\n(default the position method, with its params)."
         target_params:
           type: object
@@ -3577,10 +3857,13 @@ components:
         up:
           type: array
           description: "The world's up, `[x, y, z]` (default +Y)."
-          items:
-            type: number
+          items: false
           maxItems: 3
           minItems: 3
+          prefixItems:
+            - type: number
+            - type: number
+            - type: number
       additionalProperties: false
     KochanekBartelsCoefficientsRequest:
       title: CoefficientsRequest with method kochanek_bartels
@@ -3621,10 +3904,13 @@ components:
         tcb:
           type: array
           description: "This key's `[tension, continuity, bias]`, each in [-1, 1]."
-          items:
-            type: number
+          items: false
           maxItems: 3
           minItems: 3
+          prefixItems:
+            - type: number
+            - type: number
+            - type: number
         value:
           $ref: "#/components/schemas/Vector"
       additionalProperties: false
@@ -3682,9 +3968,10 @@ components:
       properties:
         derivatives:
           type: integer
+          enum: [0, 1, 2]
           description: "0, 1 (first) or 2 (first and second), with respect to t."
           default: 0
-          maximum: 2
+          maximum: 255
           minimum: 0
         easing:
           $ref: "#/components/schemas/Easing"
@@ -3730,24 +4017,34 @@ components:
         look_at:
           type: array
           description: A point to look at (right-handed, forward -Z).
-          items:
-            type: number
+          items: false
           maxItems: 3
           minItems: 3
+          prefixItems:
+            - type: number
+            - type: number
+            - type: number
         orientation:
           type: array
           description: "Unit quaternion `[x, y, z, w]` (normalised on input)."
-          items:
-            type: number
+          items: false
           maxItems: 4
           minItems: 4
+          prefixItems:
+            - type: number
+            - type: number
+            - type: number
+            - type: number
         position:
           type: array
           description: "`[x, y, z]`."
-          items:
-            type: number
+          items: false
           maxItems: 3
           minItems: 3
+          prefixItems:
+            - type: number
+            - type: number
+            - type: number
         roll:
           type: number
           description: "Radians about the camera's local z (view) axis."
@@ -3814,7 +4111,7 @@ components:
         position_method:
           const: lagrange
         target_method:
-          type: string
+          $ref: "#/components/schemas/Method"
           description: "`target`: the method of the look-at curve through the keys' `look_at`\n(default the position method, with its params)."
         target_params:
           type: object
@@ -3823,10 +4120,13 @@ components:
         up:
           type: array
           description: "The world's up, `[x, y, z]` (default +Y)."
-          items:
-            type: number
+          items: false
           maxItems: 3
           minItems: 3
+          prefixItems:
+            - type: number
+            - type: number
+            - type: number
       additionalProperties: false
     LagrangeCoefficientsRequest:
       title: CoefficientsRequest with method lagrange
@@ -3900,9 +4200,10 @@ components:
       properties:
         derivatives:
           type: integer
+          enum: [0, 1, 2]
           description: "0, 1 (first) or 2 (first and second), with respect to t."
           default: 0
-          maximum: 2
+          maximum: 255
           minimum: 0
         easing:
           $ref: "#/components/schemas/Easing"
@@ -3945,10 +4246,12 @@ components:
         t:
           type: array
           description: "`[t0, t1]` inside the domain, `t0 <= t1` (default: the whole domain)."
-          items:
-            type: number
+          items: false
           maxItems: 2
           minItems: 2
+          prefixItems:
+            - type: number
+            - type: number
       additionalProperties: false
     LinearCameraKeyframe:
       type: object
@@ -3961,24 +4264,34 @@ components:
         look_at:
           type: array
           description: A point to look at (right-handed, forward -Z).
-          items:
-            type: number
+          items: false
           maxItems: 3
           minItems: 3
+          prefixItems:
+            - type: number
+            - type: number
+            - type: number
         orientation:
           type: array
           description: "Unit quaternion `[x, y, z, w]` (normalised on input)."
-          items:
-            type: number
+          items: false
           maxItems: 4
           minItems: 4
+          prefixItems:
+            - type: number
+            - type: number
+            - type: number
+            - type: number
         position:
           type: array
           description: "`[x, y, z]`."
-          items:
-            type: number
+          items: false
           maxItems: 3
           minItems: 3
+          prefixItems:
+            - type: number
+            - type: number
+            - type: number
         roll:
           type: number
           description: "Radians about the camera's local z (view) axis."
@@ -4045,7 +4358,7 @@ components:
         position_method:
           const: linear
         target_method:
-          type: string
+          $ref: "#/components/schemas/Method"
           description: "`target`: the method of the look-at curve through the keys' `look_at`\n(default the position method, with its params)."
         target_params:
           type: object
@@ -4054,10 +4367,13 @@ components:
         up:
           type: array
           description: "The world's up, `[x, y, z]` (default +Y)."
-          items:
-            type: number
+          items: false
           maxItems: 3
           minItems: 3
+          prefixItems:
+            - type: number
+            - type: number
+            - type: number
       additionalProperties: false
     LinearCoefficientsRequest:
       title: CoefficientsRequest with method linear
@@ -4129,9 +4445,10 @@ components:
       properties:
         derivatives:
           type: integer
+          enum: [0, 1, 2]
           description: "0, 1 (first) or 2 (first and second), with respect to t."
           default: 0
-          maximum: 2
+          maximum: 255
           minimum: 0
         easing:
           $ref: "#/components/schemas/Easing"
@@ -4181,24 +4498,34 @@ components:
         look_at:
           type: array
           description: A point to look at (right-handed, forward -Z).
-          items:
-            type: number
+          items: false
           maxItems: 3
           minItems: 3
+          prefixItems:
+            - type: number
+            - type: number
+            - type: number
         orientation:
           type: array
           description: "Unit quaternion `[x, y, z, w]` (normalised on input)."
-          items:
-            type: number
+          items: false
           maxItems: 4
           minItems: 4
+          prefixItems:
+            - type: number
+            - type: number
+            - type: number
+            - type: number
         position:
           type: array
           description: "`[x, y, z]`."
-          items:
-            type: number
+          items: false
           maxItems: 3
           minItems: 3
+          prefixItems:
+            - type: number
+            - type: number
+            - type: number
         roll:
           type: number
           description: "Radians about the camera's local z (view) axis."
@@ -4265,7 +4592,7 @@ components:
         position_method:
           const: monotone_cubic
         target_method:
-          type: string
+          $ref: "#/components/schemas/Method"
           description: "`target`: the method of the look-at curve through the keys' `look_at`\n(default the position method, with its params)."
         target_params:
           type: object
@@ -4274,10 +4601,13 @@ components:
         up:
           type: array
           description: "The world's up, `[x, y, z]` (default +Y)."
-          items:
-            type: number
+          items: false
           maxItems: 3
           minItems: 3
+          prefixItems:
+            - type: number
+            - type: number
+            - type: number
       additionalProperties: false
     MonotoneCubicCoefficientsRequest:
       title: CoefficientsRequest with method monotone_cubic
@@ -4358,9 +4688,10 @@ components:
       properties:
         derivatives:
           type: integer
+          enum: [0, 1, 2]
           description: "0, 1 (first) or 2 (first and second), with respect to t."
           default: 0
-          maximum: 2
+          maximum: 255
           minimum: 0
         easing:
           $ref: "#/components/schemas/Easing"
@@ -4425,6 +4756,7 @@ components:
     NoParams:
       type: object
       description: "Params of a method that takes none: only `{}` is accepted."
+      properties: {}
       additionalProperties: false
     Parameterization:
       description: "`parameterization` of `/v1/sample` and `/v1/camera-path`."
@@ -4446,24 +4778,34 @@ components:
         look_at:
           type: array
           description: A point to look at (right-handed, forward -Z).
-          items:
-            type: number
+          items: false
           maxItems: 3
           minItems: 3
+          prefixItems:
+            - type: number
+            - type: number
+            - type: number
         orientation:
           type: array
           description: "Unit quaternion `[x, y, z, w]` (normalised on input)."
-          items:
-            type: number
+          items: false
           maxItems: 4
           minItems: 4
+          prefixItems:
+            - type: number
+            - type: number
+            - type: number
+            - type: number
         position:
           type: array
           description: "`[x, y, z]`."
-          items:
-            type: number
+          items: false
           maxItems: 3
           minItems: 3
+          prefixItems:
+            - type: number
+            - type: number
+            - type: number
         roll:
           type: number
           description: "Radians about the camera's local z (view) axis."
@@ -4530,7 +4872,7 @@ components:
         position_method:
           const: quadratic_spline
         target_method:
-          type: string
+          $ref: "#/components/schemas/Method"
           description: "`target`: the method of the look-at curve through the keys' `look_at`\n(default the position method, with its params)."
         target_params:
           type: object
@@ -4539,10 +4881,13 @@ components:
         up:
           type: array
           description: "The world's up, `[x, y, z]` (default +Y)."
-          items:
-            type: number
+          items: false
           maxItems: 3
           minItems: 3
+          prefixItems:
+            - type: number
+            - type: number
+            - type: number
       additionalProperties: false
     QuadraticSplineCoefficientsRequest:
       title: CoefficientsRequest with method quadratic_spline
@@ -4623,9 +4968,10 @@ components:
       properties:
         derivatives:
           type: integer
+          enum: [0, 1, 2]
           description: "0, 1 (first) or 2 (first and second), with respect to t."
           default: 0
-          maximum: 2
+          maximum: 255
           minimum: 0
         easing:
           $ref: "#/components/schemas/Easing"
@@ -4810,17 +5156,44 @@ components:
           minItems: 1
       additionalProperties: false
       minProperties: 1
-      not:
-        anyOf:
-          - required: [count, fps]
-          - required: [count, duration]
-          - required: [count, step]
-          - required: [count, t]
-          - required: [fps, step]
-          - required: [fps, t]
-          - required: [duration, step]
-          - required: [duration, t]
-          - required: [step, t]
+      oneOf:
+        - type: object
+          required: [count]
+          properties:
+            count:
+              type: integer
+              minimum: 2
+            duration: false
+            fps: false
+            step: false
+            t: false
+        - type: object
+          properties:
+            count: false
+            step: false
+            t: false
+        - type: object
+          required: [step]
+          properties:
+            count: false
+            duration: false
+            fps: false
+            step:
+              type: number
+              exclusiveMinimum: 0
+            t: false
+        - type: object
+          required: [t]
+          properties:
+            count: false
+            duration: false
+            fps: false
+            step: false
+            t:
+              type: array
+              items:
+                type: number
+              minItems: 1
     StepCameraKeyframe:
       type: object
       description: "One camera keyframe: a position, an orientation (quaternion or\ntarget), and the position's tangents and handles for the methods that\nread them."
@@ -4832,24 +5205,34 @@ components:
         look_at:
           type: array
           description: A point to look at (right-handed, forward -Z).
-          items:
-            type: number
+          items: false
           maxItems: 3
           minItems: 3
+          prefixItems:
+            - type: number
+            - type: number
+            - type: number
         orientation:
           type: array
           description: "Unit quaternion `[x, y, z, w]` (normalised on input)."
-          items:
-            type: number
+          items: false
           maxItems: 4
           minItems: 4
+          prefixItems:
+            - type: number
+            - type: number
+            - type: number
+            - type: number
         position:
           type: array
           description: "`[x, y, z]`."
-          items:
-            type: number
+          items: false
           maxItems: 3
           minItems: 3
+          prefixItems:
+            - type: number
+            - type: number
+            - type: number
         roll:
           type: number
           description: "Radians about the camera's local z (view) axis."
@@ -4916,7 +5299,7 @@ components:
         position_method:
           const: step
         target_method:
-          type: string
+          $ref: "#/components/schemas/Method"
           description: "`target`: the method of the look-at curve through the keys' `look_at`\n(default the position method, with its params)."
         target_params:
           type: object
@@ -4925,10 +5308,13 @@ components:
         up:
           type: array
           description: "The world's up, `[x, y, z]` (default +Y)."
-          items:
-            type: number
+          items: false
           maxItems: 3
           minItems: 3
+          prefixItems:
+            - type: number
+            - type: number
+            - type: number
       additionalProperties: false
     StepCoefficientsRequest:
       title: CoefficientsRequest with method step
@@ -5022,9 +5408,10 @@ components:
       properties:
         derivatives:
           type: integer
+          enum: [0, 1, 2]
           description: "0, 1 (first) or 2 (first and second), with respect to t."
           default: 0
-          maximum: 2
+          maximum: 255
           minimum: 0
         easing:
           $ref: "#/components/schemas/Easing"
@@ -5104,7 +5491,32 @@ components:
       oneOf:
         - type: number
         - type: array
-          items:
-            type: number
-          maxItems: 4
+          items: false
+          maxItems: 1
           minItems: 1
+          prefixItems:
+            - type: number
+        - type: array
+          items: false
+          maxItems: 2
+          minItems: 2
+          prefixItems:
+            - type: number
+            - type: number
+        - type: array
+          items: false
+          maxItems: 3
+          minItems: 3
+          prefixItems:
+            - type: number
+            - type: number
+            - type: number
+        - type: array
+          items: false
+          maxItems: 4
+          minItems: 4
+          prefixItems:
+            - type: number
+            - type: number
+            - type: number
+            - type: number

@@ -239,6 +239,18 @@ pub struct Config {
     #[arg(long, env = "INBETWEEN_FRAME_ANCESTORS", default_value = "'self'")]
     pub frame_ancestors: String,
 
+    /// Request headers a page on another origin may send besides
+    /// content-type, accept and x-request-id (comma-separated names, an API
+    /// key's header for a gateway, say); a header not allowed fails the
+    /// browser's CORS preflight.
+    #[arg(
+        long,
+        env = "INBETWEEN_CORS_ALLOW_HEADERS",
+        value_delimiter = ',',
+        value_parser = header_name
+    )]
+    pub cors_allow_headers: Vec<String>,
+
     /// How long a browser may keep a CORS preflight's answer, in seconds
     /// (`Access-Control-Max-Age`; 0 sends none).
     #[arg(long, env = "INBETWEEN_CORS_MAX_AGE_S", default_value_t = 86_400)]
@@ -306,6 +318,14 @@ impl Config {
         let room = open_file_limit().map_or(usize::MAX, |n| n.saturating_sub(64).max(16));
         self.max_connections.min(room).max(1)
     }
+}
+
+/// A header name, lower-cased (RFC 9110 field names are case-insensitive).
+fn header_name(text: &str) -> Result<String, String> {
+    let name = text.trim().to_ascii_lowercase();
+    axum::http::HeaderName::from_bytes(name.as_bytes())
+        .map(|_| name)
+        .map_err(|_| format!("{text:?} is not a header name"))
 }
 
 /// The soft limit on open files (`ulimit -n`), from /proc on Linux.

@@ -64,7 +64,38 @@ fn method_keyframe(base: &Value, rule: &KeyRule, timed_field: Option<&str>) -> V
         required.insert(0, json!(t));
     }
     obj.insert("required".into(), Value::Array(required));
+    if let Some(forms) = tangent_forms(obj.get("properties")).filter(|_| rule.needs_tangents) {
+        obj.insert("oneOf".into(), forms);
+    }
     out
+}
+
+/// A hermite key's tangent, in exactly one of its forms: `tangent`, or
+/// `out_tangent` (with or without `in_tangent`), or `in_tangent` alone (the
+/// last key); each form's property restated where it is required, so that a
+/// typed client requires it too.
+fn tangent_forms(properties: Option<&Value>) -> Option<Value> {
+    let properties = properties?;
+    properties.get("tangent")?;
+    let form = |required: &str, refused: &[&str]| {
+        let mut props = Map::new();
+        props.insert(
+            required.into(),
+            properties
+                .get(required)
+                .cloned()
+                .unwrap_or(Value::Bool(true)),
+        );
+        for r in refused {
+            props.insert((*r).into(), Value::Bool(false));
+        }
+        json!({"type": "object", "required": [required], "properties": props})
+    };
+    Some(json!([
+        form("tangent", &["in_tangent", "out_tangent"]),
+        form("out_tangent", &["tangent"]),
+        form("in_tangent", &["tangent", "out_tangent"]),
+    ]))
 }
 
 /// A request schema specialised to one method.
@@ -133,7 +164,13 @@ pub fn components() -> Map<String, Value> {
     let sample = take(&mut defs, "SampleRequest");
     let coefficients = take(&mut defs, "CoefficientsRequest");
     let query = take(&mut defs, "QueryRequest");
-    let camera = take(&mut defs, "CameraRequest");
+    let mut camera = take(&mut defs, "CameraRequest");
+    // The look-at method is a method's name (the wire type holds a string,
+    // which the registry checks).
+    if let Some(Value::Object(target)) = camera.pointer_mut("/properties/target_method") {
+        target.remove("type");
+        target.extend(reference("Method").as_object().cloned().unwrap_or_default());
+    }
     let keyframe = take(&mut defs, "Keyframe");
     let camera_keyframe = take(&mut defs, "CameraKeyframe");
     defs.remove("Params");

@@ -25,7 +25,27 @@ pub fn generator(inline: bool) -> SchemaGenerator {
             s.meta_schema = None;
         })
         .with_transform(no_null)
+        .with_transform(fixed_arrays)
         .into_generator()
+}
+
+/// An array of exactly n items of one schema (`[f64; 3]`: minItems =
+/// maxItems = n) also as `prefixItems` with `items: false`, the form from
+/// which typed clients (openapi-typescript) make a tuple, so that a
+/// 2-number position or a 3-number quaternion does not type-check.
+fn fixed_arrays(schema: &mut Schema) {
+    if let Some(obj) = schema.as_object_mut() {
+        let exact = match (obj.get("minItems"), obj.get("maxItems")) {
+            (Some(min), Some(max)) if min == max => min.as_u64().filter(|&n| (1..=16).contains(&n)),
+            _ => None,
+        };
+        if let (Some(n), Some(Value::Object(item))) = (exact, obj.get("items")) {
+            let item = Value::Object(item.clone());
+            obj.insert("prefixItems".into(), Value::Array(vec![item; n as usize]));
+            obj.insert("items".into(), Value::Bool(false));
+        }
+    }
+    transform_subschemas(&mut fixed_arrays, schema);
 }
 
 /// Removes `null` from a schema and its subschemas (from `type` lists,

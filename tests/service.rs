@@ -277,6 +277,51 @@ async fn cors_for_browsers() {
     assert!(r.headers.get("access-control-allow-origin").is_none());
 }
 
+/// A page's own header (a gateway's API key) is allowed once the server is
+/// told so (`--cors-allow-headers`), and only then (issue 39).
+#[tokio::test]
+async fn extra_request_headers_are_allowed_by_the_flag() {
+    let preflight = |s: &common::Server| {
+        s.client
+            .request(reqwest::Method::OPTIONS, s.url("/v1/sample"))
+            .header("origin", "http://example.test")
+            .header("access-control-request-method", "POST")
+            .header("access-control-request-headers", "content-type,x-api-key")
+    };
+    let allowed = |r: &common::Reply| {
+        r.headers
+            .get("access-control-allow-headers")
+            .and_then(|v| v.to_str().ok())
+            .unwrap_or("")
+            .split(',')
+            .map(|h| h.trim().to_string())
+            .collect::<Vec<_>>()
+    };
+    let s = start().await;
+    let r = s.reply(preflight(&s)).await;
+    assert!(
+        !allowed(&r).contains(&"x-api-key".to_string()),
+        "{:?}",
+        allowed(&r)
+    );
+    let mut config = Config::defaults();
+    config.cors_allow_headers = vec!["x-api-key".into()];
+    let s = start_with(config).await;
+    let r = s.reply(preflight(&s)).await;
+    assert!(r.status.is_success());
+    assert!(
+        allowed(&r).contains(&"x-api-key".to_string()),
+        "{:?}",
+        allowed(&r)
+    );
+    assert!(allowed(&r).contains(&"content-type".to_string()));
+    // A name that is no header name is refused at start, under its flag.
+    let e =
+        <Config as clap::Parser>::try_parse_from(["inbetween", "--cors-allow-headers", "x key"])
+            .unwrap_err();
+    assert!(e.to_string().contains("is not a header name"), "{e}");
+}
+
 fn big_request() -> serde_json::Value {
     let keys: Vec<_> = (0..1000)
         .map(|i| json!({"t": i, "value": [i, i * 2, 3]}))

@@ -272,13 +272,15 @@ pub struct CurveSpec<'a> {
 #[derive(Debug, Clone, Default, PartialEq, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields, expecting = "a samples object")]
 #[schemars(extend("minProperties" = 1))]
-#[schemars(extend("not" = {"anyOf": [
-    {"required": ["count", "fps"]}, {"required": ["count", "duration"]},
-    {"required": ["count", "step"]}, {"required": ["count", "t"]},
-    {"required": ["fps", "step"]}, {"required": ["fps", "t"]},
-    {"required": ["duration", "step"]}, {"required": ["duration", "t"]},
-    {"required": ["step", "t"]}
-]}))]
+#[schemars(extend("oneOf" = [
+    {"type": "object", "required": ["count"], "properties": {"count": {"type": "integer", "minimum": 2},
+        "fps": false, "duration": false, "step": false, "t": false}},
+    {"type": "object", "properties": {"count": false, "step": false, "t": false}},
+    {"type": "object", "required": ["step"], "properties": {"step": {"type": "number", "exclusiveMinimum": 0},
+        "count": false, "fps": false, "duration": false, "t": false}},
+    {"type": "object", "required": ["t"], "properties": {"t": {"type": "array", "items": {"type": "number"}, "minItems": 1},
+        "count": false, "fps": false, "duration": false, "step": false}}
+]))]
 pub struct Samples {
     /// N points evenly spaced over the domain, both ends included.
     #[serde(default, deserialize_with = "present_integer")]
@@ -353,7 +355,7 @@ curve_request! {
         pub samples: Option<Samples>,
         /// 0, 1 (first) or 2 (first and second), with respect to t.
         #[serde(default, deserialize_with = "integer")]
-        #[schemars(range(max = 2))]
+        #[schemars(extend("enum" = [0, 1, 2]))]
         pub derivatives: u8,
         /// For t outside the domain: clamp holds the end value with zero
         /// derivatives; extend continues the end polynomial pieces (step

@@ -59,7 +59,10 @@ impl JsonSchema for Vector {
             "description": "A number (dimension 1, or the same number for every dimension) or an array of 1 to 4 numbers.",
             "oneOf": [
                 {"type": "number"},
-                {"type": "array", "items": {"type": "number"}, "minItems": 1, "maxItems": 4}
+                {"type": "array", "prefixItems": [{"type": "number"}], "items": false, "minItems": 1, "maxItems": 1},
+                {"type": "array", "prefixItems": [{"type": "number"}, {"type": "number"}], "items": false, "minItems": 2, "maxItems": 2},
+                {"type": "array", "prefixItems": [{"type": "number"}, {"type": "number"}, {"type": "number"}], "items": false, "minItems": 3, "maxItems": 3},
+                {"type": "array", "prefixItems": [{"type": "number"}, {"type": "number"}, {"type": "number"}, {"type": "number"}], "items": false, "minItems": 4, "maxItems": 4}
             ]
         })
     }

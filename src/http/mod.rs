@@ -311,11 +311,21 @@ fn cors(config: &Config) -> CorsLayer {
     layer
         .allow_origin(origins)
         .allow_methods([Method::GET, Method::POST, Method::OPTIONS])
-        .allow_headers([
-            header::CONTENT_TYPE,
-            header::ACCEPT,
-            HeaderName::from_static("x-request-id"),
-        ])
+        .allow_headers(
+            [
+                header::CONTENT_TYPE,
+                header::ACCEPT,
+                HeaderName::from_static("x-request-id"),
+            ]
+            .into_iter()
+            .chain(
+                config
+                    .cors_allow_headers
+                    .iter()
+                    .filter_map(|h| HeaderName::from_bytes(h.as_bytes()).ok()),
+            )
+            .collect::<Vec<_>>(),
+        )
         .expose_headers([
             HeaderName::from_static("x-dimension"),
             HeaderName::from_static("x-count"),

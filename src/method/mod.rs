@@ -224,6 +224,9 @@ impl Built {
 /// Params of a method that takes none: only `{}` is accepted.
 #[derive(Debug, Clone, Copy, Default, serde::Deserialize, Serialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
+// `properties` written out, empty, so that a client reads
+// `params.properties` of every method alike.
+#[schemars(extend("properties" = {}))]
 pub struct NoParams {}
 
 /// One interpolation method.

@@ -132,8 +132,49 @@ async function checks(client, base) {
     `400: ${error && JSON.stringify(error.problem ?? String(error))}`);
   log.push(`error: ${error.message}`);
 
+  // Every representation by its format (sampleAs, cameraPathAs), and the
+  // f32 row decoder on bytes fetched another way.
+  const path3 = {
+    method: "catmull_rom",
+    params: { alpha: 0.5 },
+    keyframes: [{ t: 0, value: [0, 0, 0] }, { t: 1, value: [1, 2, 0] }, { t: 2, value: [3, 1, 1] }],
+    samples: { count: 5 },
+  };
+  const csv = await api.sampleAs(path3, "csv");
+  check(csv.startsWith("t,x,y,z\r\n0.0,0.0,0.0,0.0\r\n") && csv.trim().split("\r\n").length === 6, `csv ${JSON.stringify(csv)}`);
+  const ndjson = (await api.sampleAs(path3, "ndjson")).trim().split("\n").map(l => JSON.parse(l));
+  check(ndjson.length === 5 && same(ndjson[4].value, [3, 1, 1]), `ndjson ${JSON.stringify(ndjson)}`);
+  const svg = await api.sampleAs({ ...path3, keyframes: path3.keyframes.map(k => ({ t: k.t, value: k.value.slice(0, 2) })) }, "svg");
+  check(svg.includes("<svg") && svg.includes("</svg>"), `svg ${svg.slice(0, 80)}`);
+  const gltf = await api.sampleAs(path3, "gltf");
+  check(gltf.asset.version === "2.0" && Array.isArray(gltf.animations), `gltf ${JSON.stringify(gltf).slice(0, 120)}`);
+  const glb = await api.sampleAs(path3, "glb");
+  const magic = String.fromCharCode(...glb.subarray(0, 4));
+  check(glb instanceof Uint8Array && magic === "glTF" && new DataView(glb.buffer, glb.byteOffset).getUint32(8, true) === glb.byteLength, `glb ${magic} ${glb.byteLength}`);
+  const f32 = await api.sampleAs(path3, "f32");
+  check(same(f32.columns, ["t", "x", "y", "z"]) && f32.count === 5, `f32 ${f32.columns} ${f32.count}`);
+  const sampledJson = await api.sampleAs(path3, "json");
+  check(same(sampledJson.values[4], [3, 1, 1]), `json ${JSON.stringify(sampledJson.values)}`);
+  const short = { keyframes: [{ t: 0, position: [0, 2, 10], look_at: [0, 0, 0] }, { t: 1, position: [8, 3, 6], look_at: [0, 0, 0] }], fps: 4 };
+  const cameraCsv = await api.cameraPathAs(short, "csv");
+  check(cameraCsv.split("\r\n")[0] === "t,x,y,z,qx,qy,qz,qw,fx,fy,fz,ux,uy,uz,fov", `camera csv ${cameraCsv.slice(0, 60)}`);
+  const cameraGltf = await api.cameraPathAs(short, "gltf");
+  check(cameraGltf.asset.version === "2.0" && cameraGltf.cameras.length === 1, `camera gltf ${JSON.stringify(cameraGltf).slice(0, 120)}`);
+  const cameraGlb = await api.cameraPathAs(short, "glb");
+  check(String.fromCharCode(...cameraGlb.subarray(0, 4)) === "glTF", "camera glb magic");
+  const cameraNdjson = (await api.cameraPathAs(short, "ndjson")).trim().split("\n");
+  check(cameraNdjson.length === 5, `camera ndjson ${cameraNdjson.length} lines`);
+  const raw = await fetch(`${base}/v1/sample`, { method: "POST", headers: { "content-type": "application/json", accept: "application/octet-stream" }, body: JSON.stringify(path3) });
+  const decoded = client.decodeRows(await raw.arrayBuffer(), raw.headers.get("x-columns"), Number(raw.headers.get("x-count")));
+  check(same(Array.from(decoded.row(4)), Array.from(f32.row(4))), `decodeRows ${decoded.row(4)}`);
+  let refusedHeader = null;
+  try { new Inbetween(base, { headers: { Accept: "text/csv" } }); } catch (e) { refusedHeader = e; }
+  check(refusedHeader instanceof TypeError && refusedHeader.message.includes("sampleAs"), `accept header: ${refusedHeader}`);
+  log.push(`representations: csv, ndjson, svg, gltf, glb, f32 and json of a curve; csv, ndjson, gltf and glb of a camera path; decodeRows of fetched bytes`);
+
   const catalogue = await api.methods();
   check(catalogue.methods.some(m => m.name === "catmull_rom"), "methods: no catmull_rom");
+  check(catalogue.methods.every(m => typeof m.params.properties === "object"), "methods: a params schema without properties");
   log.push(`methods: ${catalogue.methods.length}`);
   return log;
 }

@@ -41,6 +41,38 @@ export type EasingResponse = JsonAnswer<"easing">;
 export type CameraPathRequest = JsonBody<"cameraPath">;
 export type CameraPathResponse = JsonAnswer<"cameraPath">;
 export type MethodsResponse = JsonAnswer<"methods">;
+/**
+ * What a request may be given as: the generated type, or the same read-only
+ * (`as const` literals, frozen objects). The client only reads it.
+ */
+export type Input<T> = T extends object ? { readonly [K in keyof T]: Input<T[K]> } : T;
+
+/** The representations an answer can be asked in, by name (`format` of a GET). */
+export type Format = "json" | "csv" | "ndjson" | "f32" | "svg" | "gltf" | "glb";
+/** A glTF 2.0 document (`model/gltf+json`), parsed. */
+export type GltfDocument = { asset: { version: string; generator?: string }; [key: string]: unknown };
+/** What each representation is read into. */
+export type Answer<F extends Format, Json> = F extends "json"
+  ? Json
+  : F extends "f32"
+    ? Rows
+    : F extends "gltf"
+      ? GltfDocument
+      : F extends "glb"
+        ? Uint8Array
+        : string;
+
+/** The media type of each representation. */
+const MEDIA: Record<Format, string> = {
+  json: "application/json",
+  csv: "text/csv",
+  ndjson: "application/x-ndjson",
+  f32: "application/octet-stream",
+  svg: "image/svg+xml",
+  gltf: "model/gltf+json",
+  glb: "model/gltf-binary",
+};
+
 /** An RFC 9457 problem document: the body of every error. */
 export type Problem = Schemas["Problem"];
 export type Method = Schemas["Method"];
@@ -100,7 +132,13 @@ export interface Rows {
 export interface ClientOptions {
   /** The fetch to use (default: the global one). */
   fetch?: typeof globalThis.fetch;
-  /** Headers sent with every request (an API key for a gateway, say). */
+  /**
+   * Headers sent with every request (an API key for a gateway, say). Not
+   * `accept` (each method asks for its own representation; a TypeError
+   * says so) or `content-type`. Across origins, a header the server does
+   * not allow fails the CORS preflight: the server's `--cors-allow-headers`
+   * lists the extra ones it allows.
+   */
   headers?: Record<string, string>;
 }
 
@@ -125,20 +163,45 @@ export class Inbetween {
     const f = options.fetch;
     this.#fetch = f ?? ((input, init) => globalThis.fetch(input, init));
     this.#headers = { ...options.headers };
+    for (const name of Object.keys(this.#headers)) {
+      if (["accept", "content-type"].includes(name.toLowerCase())) {
+        throw new TypeError(
+          `the ${name} header is the client's to choose: ask for a representation with sampleAs(request, format) or cameraPathAs(request, format)`,
+        );
+      }
+    }
   }
 
   /** `POST /v1/sample`: the sampled trajectory, as JSON. */
-  sample(request: SampleRequest, options?: CallOptions): Promise<SampleResponse> {
+  sample(request: Input<SampleRequest>, options?: CallOptions): Promise<SampleResponse> {
     return this.#json("/v1/sample", request, options);
   }
 
+  /**
+   * `POST /v1/sample` in another representation: `csv`, `ndjson` and `svg`
+   * as text, `f32` as {@link Rows}, `gltf` as the parsed document, `glb` as
+   * bytes, `json` as {@link sample} gives it.
+   */
+  sampleAs<F extends Format>(request: Input<SampleRequest>, format: F, options?: CallOptions): Promise<Answer<F, SampleResponse>> {
+    return this.#as("/v1/sample", request, format, options);
+  }
+
+  /** `POST /v1/camera-path` in another representation, as {@link sampleAs} (no `svg`). */
+  cameraPathAs<F extends Exclude<Format, "svg">>(
+    request: Input<CameraPathRequest>,
+    format: F,
+    options?: CallOptions,
+  ): Promise<Answer<F, CameraPathResponse>> {
+    return this.#as("/v1/camera-path", request, format, options);
+  }
+
   /** `POST /v1/sample` as f32 rows: `t`, the values, derivatives and `s` as asked. */
-  sampleRows(request: SampleRequest, options?: CallOptions): Promise<Rows> {
+  sampleRows(request: Input<SampleRequest>, options?: CallOptions): Promise<Rows> {
     return this.#rows("/v1/sample", request, options);
   }
 
   /** `POST /v1/coefficients`: the piecewise polynomial. */
-  coefficients(request: CoefficientsRequest, options?: CallOptions): Promise<CoefficientsResponse> {
+  coefficients(request: Input<CoefficientsRequest>, options?: CallOptions): Promise<CoefficientsResponse> {
     return this.#json("/v1/coefficients", request, options);
   }
 
@@ -148,27 +211,27 @@ export class Inbetween {
    * them, with the request's `extrapolate` (default clamp), without a
    * request per frame.
    */
-  async pieces(request: CoefficientsRequest, options?: CallOptions): Promise<Pieces> {
+  async pieces(request: Input<CoefficientsRequest>, options?: CallOptions): Promise<Pieces> {
     return new Pieces(await this.coefficients(request, options));
   }
 
   /** `POST /v1/query`: bounds, extrema, nearest point, distances and hull, one answer per query. */
-  query(request: QueryRequest, options?: CallOptions): Promise<QueryResponse> {
+  query(request: Input<QueryRequest>, options?: CallOptions): Promise<QueryResponse> {
     return this.#json("/v1/query", request, options);
   }
 
   /** `POST /v1/easing`: one easing function sampled on [0, 1]. */
-  easing(request: EasingRequest, options?: CallOptions): Promise<EasingResponse> {
+  easing(request: Input<EasingRequest>, options?: CallOptions): Promise<EasingResponse> {
     return this.#json("/v1/easing", request, options);
   }
 
   /** `POST /v1/camera-path`: camera frames, ready for three.js. */
-  cameraPath(request: CameraPathRequest, options?: CallOptions): Promise<CameraPathResponse> {
+  cameraPath(request: Input<CameraPathRequest>, options?: CallOptions): Promise<CameraPathResponse> {
     return this.#json("/v1/camera-path", request, options);
   }
 
   /** `POST /v1/camera-path` as f32 rows `t,x,y,z,qx,qy,qz,qw,fov`. */
-  cameraPathRows(request: CameraPathRequest, options?: CallOptions): Promise<Rows> {
+  cameraPathRows(request: Input<CameraPathRequest>, options?: CallOptions): Promise<Rows> {
     return this.#rows("/v1/camera-path", request, options);
   }
 
@@ -176,6 +239,22 @@ export class Inbetween {
   async methods(options?: CallOptions): Promise<MethodsResponse> {
     const res = await this.#send("GET", "/v1/methods", undefined, "application/json", options);
     return (await res.json()) as MethodsResponse;
+  }
+
+  async #as<F extends Format, Json>(path: string, body: unknown, format: F, options: CallOptions | undefined): Promise<Answer<F, Json>> {
+    const media = MEDIA[format];
+    if (media === undefined) throw new TypeError(`unknown format ${JSON.stringify(format)}; the formats are ${Object.keys(MEDIA).join(", ")}`);
+    if (format === "f32") return (await this.#rows(path, body, options)) as Answer<F, Json>;
+    const res = await this.#send("POST", path, body, media, options);
+    switch (format) {
+      case "json":
+      case "gltf":
+        return (await res.json()) as Answer<F, Json>;
+      case "glb":
+        return new Uint8Array(await res.arrayBuffer()) as Answer<F, Json>;
+      default:
+        return (await res.text()) as Answer<F, Json>;
+    }
   }
 
   async #json<T>(path: string, body: unknown, options: CallOptions | undefined): Promise<T> {
@@ -192,14 +271,8 @@ export class Inbetween {
       throw new Error(`${path}: f32 rows without x-columns / x-count headers (across origins, the server must expose them)`);
     }
     const dimension = res.headers.get("x-dimension");
-    const columns = header.split(",");
     const bytes = new Uint8Array(await res.arrayBuffer());
-    const expected = count * columns.length * 4;
-    if (bytes.byteLength !== expected) {
-      // A stream that an error cut short after the status was sent.
-      throw new Error(`${path}: ${bytes.byteLength} bytes of f32 rows, ${expected} announced (the answer was cut short)`);
-    }
-    return makeRows(columns, count, dimension === null ? undefined : Number(dimension), decodeF32(bytes));
+    return decodeRows(bytes, header, count, dimension === null ? undefined : Number(dimension));
   }
 
   async #send(
@@ -220,6 +293,29 @@ export class Inbetween {
     if (!res.ok) throw await problemOf(res);
     return res;
   }
+}
+
+/**
+ * f32 rows fetched another way (a GET a cache keeps, a file): `bytes` as
+ * the body came, `columns` as the `x-columns` header names them (a
+ * comma-separated string or a list), `count` rows (`x-count`; default: as
+ * many as the bytes hold). An Error when the bytes do not hold `count` rows
+ * of the columns (an answer cut short).
+ */
+export function decodeRows(
+  bytes: ArrayBuffer | Uint8Array,
+  columns: string | readonly string[],
+  count?: number,
+  dimension?: number,
+): Rows {
+  const names = typeof columns === "string" ? columns.split(",") : [...columns];
+  const view = bytes instanceof Uint8Array ? bytes : new Uint8Array(bytes);
+  const rows = count ?? Math.floor(view.byteLength / (4 * names.length));
+  const expected = rows * names.length * 4;
+  if (view.byteLength !== expected) {
+    throw new Error(`${view.byteLength} bytes of f32 rows, ${expected} announced (the answer was cut short)`);
+  }
+  return makeRows(names, rows, dimension, decodeF32(view));
 }
 
 /** The InbetweenError of an error answer; a body that is no problem document gets one made up. */

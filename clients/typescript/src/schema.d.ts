@@ -171,7 +171,20 @@ export interface paths {
          */
         get: operations["coefficientsGet"];
         put?: never;
-        /** Piecewise polynomial coefficients of one curve */
+        /**
+         * Piecewise polynomial coefficients of one curve
+         * @description The curve's pieces, as /v1/sample draws it, and what it takes to
+         *     evaluate them as /v1/sample does (the TypeScript client's `pieces`
+         *     does): at t, the piece whose interval starts at or before t (the
+         *     last one at the end), except at a `jumps` entry's t; a t within 4
+         *     ulp of a domain end counts as that end. Outside the domain, the
+         *     request's `extrapolate` (default clamp, echoed when it is not):
+         *     clamp holds the end value (a jump's, where the end has one) with
+         *     zero derivatives; periodic wraps t into the domain as
+         *     `a + (t - a) mod (b - a)`; extend continues the end pieces, holds an
+         *     end's jump value, or with `end_slopes` (animation_curve) continues
+         *     the end value linearly; error refuses.
+         */
         post: operations["coefficients"];
         delete?: never;
         options?: never;
@@ -326,6 +339,36 @@ export interface paths {
 export type webhooks = Record<string, never>;
 export interface components {
     schemas: {
+        /** @description A JSON Schema (2020-12) as the catalogue writes them; the keywords it uses are typed, any other is allowed. */
+        JsonSchema: {
+            type?: string | string[];
+            title?: string;
+            description?: string;
+            default?: unknown;
+            const?: unknown;
+            enum?: unknown[];
+            properties?: {
+                [key: string]: components["schemas"]["JsonSchemaOrBoolean"];
+            };
+            required?: string[];
+            additionalProperties?: components["schemas"]["JsonSchemaOrBoolean"];
+            items?: components["schemas"]["JsonSchemaOrBoolean"];
+            prefixItems?: components["schemas"]["JsonSchemaOrBoolean"][];
+            oneOf?: components["schemas"]["JsonSchemaOrBoolean"][];
+            anyOf?: components["schemas"]["JsonSchemaOrBoolean"][];
+            not?: components["schemas"]["JsonSchemaOrBoolean"];
+            minimum?: number;
+            maximum?: number;
+            exclusiveMinimum?: number;
+            exclusiveMaximum?: number;
+            minItems?: number;
+            maxItems?: number;
+            minProperties?: number;
+        } & {
+            [key: string]: unknown;
+        };
+        /** @description A subschema: an object, or true (anything) or false (nothing: a property that must be absent). */
+        JsonSchemaOrBoolean: boolean | components["schemas"]["JsonSchema"];
         /** @description RFC 9457 problem details. Every error body is one, also 404 and 405. */
         Problem: {
             /**
@@ -460,13 +503,39 @@ export interface components {
                 needs_t: boolean;
                 /** @description The keyframe fields the method reads; any other is a 422. */
                 keyframe_fields: string[];
-                /** @description The JSON Schema (2020-12) of the method's params, derived from the same type the server parses; the same schema as the document's <Method>Params. */
-                params: Record<string, never>;
+                /** @description The JSON Schema (2020-12) of the method's params, derived from the same type the server parses; the same schema as the document's <Method>Params, with `properties` always present (`{}` for a method without params). */
+                params: components["schemas"]["JsonSchema"] & {
+                    /** @constant */
+                    type: "object";
+                    properties: {
+                        [key: string]: components["schemas"]["JsonSchema"];
+                    };
+                };
             }[];
             /** @description The request-level options of /v1/sample, as JSON Schemas (samples, extrapolate, parameterization) and the easing names. */
-            sample_options: Record<string, never>;
+            sample_options: {
+                default_samples: {
+                    [key: string]: unknown;
+                };
+                easing_names: string[];
+                extrapolate: components["schemas"]["JsonSchema"];
+                max_derivatives: number;
+                parameterization: components["schemas"]["JsonSchema"];
+                samples: components["schemas"]["JsonSchema"];
+            };
             /** @description The options of /v1/camera-path (position methods, their default, orientation and fov interpolation schemas, default fps and fov). */
-            camera_path_options: Record<string, never>;
+            camera_path_options: {
+                approximating_methods_span_the_key_times: components["schemas"]["Method"][];
+                default_fov: number;
+                default_fps: number;
+                default_position_method: components["schemas"]["Method"];
+                default_position_params: {
+                    [key: string]: unknown;
+                };
+                fov_interpolation: components["schemas"]["JsonSchema"];
+                orientation: components["schemas"]["JsonSchema"];
+                position_methods: components["schemas"]["Method"][];
+            };
         };
         QueryResponse: {
             method: components["schemas"]["Method"];
@@ -556,16 +625,29 @@ export interface components {
             /** @description `animation_curve`: the left handle's type (over handle_type). */
             left_handle_type?: components["schemas"]["KeyHandleType"];
             /** @description A point to look at (right-handed, forward -Z). */
-            look_at?: number[];
+            look_at?: [
+                number,
+                number,
+                number
+            ];
             /** @description Unit quaternion `[x, y, z, w]` (normalised on input). */
-            orientation?: number[];
+            orientation?: [
+                number,
+                number,
+                number,
+                number
+            ];
             /**
              * @description `animation_curve`, `elastic`: the period in time units, >= 0
              *     (default 4.1; 0 is 0.3 of the segment, 0.45 in-out).
              */
             period?: number;
             /** @description `[x, y, z]`. */
-            position: number[];
+            position: [
+                number,
+                number,
+                number
+            ];
             /** @description `animation_curve`: the handle after the key, `{t, value}`. */
             right_handle?: components["schemas"]["KeyHandle"];
             /** @description `animation_curve`: the right handle's type (over handle_type). */
@@ -626,7 +708,7 @@ export interface components {
              * @description `target`: the method of the look-at curve through the keys' `look_at`
              *     (default the position method, with its params).
              */
-            target_method?: string;
+            target_method?: components["schemas"]["Method"];
             /**
              * @description `target`: the look-at method's params (as that method's `params`
              *     in `/v1/methods`).
@@ -635,7 +717,11 @@ export interface components {
                 [key: string]: unknown;
             };
             /** @description The world's up, `[x, y, z]` (default +Y). */
-            up?: number[];
+            up?: [
+                number,
+                number,
+                number
+            ];
         };
         /** CoefficientsRequest with method animation_curve */
         AnimationCurveCoefficientsRequest: {
@@ -722,8 +808,9 @@ export interface components {
             /**
              * @description 0, 1 (first) or 2 (first and second), with respect to t.
              * @default 0
+             * @enum {integer}
              */
-            derivatives?: number;
+            derivatives?: 0 | 1 | 2;
             /**
              * @description A timing curve applied to the normalised position p of each grid
              *     point (its offset over the grid's span: the domain for count and
@@ -798,11 +885,24 @@ export interface components {
             /** @description Vertical field of view, degrees. */
             fov?: number;
             /** @description A point to look at (right-handed, forward -Z). */
-            look_at?: number[];
+            look_at?: [
+                number,
+                number,
+                number
+            ];
             /** @description Unit quaternion `[x, y, z, w]` (normalised on input). */
-            orientation?: number[];
+            orientation?: [
+                number,
+                number,
+                number,
+                number
+            ];
             /** @description `[x, y, z]`. */
-            position: number[];
+            position: [
+                number,
+                number,
+                number
+            ];
             /** @description Radians about the camera's local z (view) axis. */
             roll?: number;
             /** @description Time of the key, strictly increasing (missing: 422 with its pointer). */
@@ -859,7 +959,7 @@ export interface components {
              * @description `target`: the method of the look-at curve through the keys' `look_at`
              *     (default the position method, with its params).
              */
-            target_method?: string;
+            target_method?: components["schemas"]["Method"];
             /**
              * @description `target`: the look-at method's params (as that method's `params`
              *     in `/v1/methods`).
@@ -868,7 +968,11 @@ export interface components {
                 [key: string]: unknown;
             };
             /** @description The world's up, `[x, y, z]` (default +Y). */
-            up?: number[];
+            up?: [
+                number,
+                number,
+                number
+            ];
         };
         /** CoefficientsRequest with method bezier */
         BezierCoefficientsRequest: {
@@ -901,7 +1005,10 @@ export interface components {
         /** @description Params of `bezier`. */
         BezierParams: {
             /** @description The parameter range the curve is drawn over (default [0, 1]). */
-            domain?: number[];
+            domain?: [
+                number,
+                number
+            ];
             /**
              * @description Split the curve at this local parameter into two segments (their
              *     control points from /v1/coefficients with basis bernstein).
@@ -931,8 +1038,9 @@ export interface components {
             /**
              * @description 0, 1 (first) or 2 (first and second), with respect to t.
              * @default 0
+             * @enum {integer}
              */
-            derivatives?: number;
+            derivatives?: 0 | 1 | 2;
             /**
              * @description A timing curve applied to the normalised position p of each grid
              *     point (its offset over the grid's span: the domain for count and
@@ -999,7 +1107,10 @@ export interface components {
         /** @description `bounds`: over the domain, or over `t`. */
         BoundsQuery: {
             /** @description `[t0, t1]` inside the domain, `t0 <= t1` (default: the whole domain). */
-            t?: number[];
+            t?: [
+                number,
+                number
+            ];
         };
         /**
          * @description One camera keyframe: a position, an orientation (quaternion or
@@ -1010,11 +1121,24 @@ export interface components {
             /** @description Vertical field of view, degrees. */
             fov?: number;
             /** @description A point to look at (right-handed, forward -Z). */
-            look_at?: number[];
+            look_at?: [
+                number,
+                number,
+                number
+            ];
             /** @description Unit quaternion `[x, y, z, w]` (normalised on input). */
-            orientation?: number[];
+            orientation?: [
+                number,
+                number,
+                number,
+                number
+            ];
             /** @description `[x, y, z]`. */
-            position: number[];
+            position: [
+                number,
+                number,
+                number
+            ];
             /** @description Radians about the camera's local z (view) axis. */
             roll?: number;
             /** @description Time of the key, strictly increasing (missing: 422 with its pointer). */
@@ -1071,7 +1195,7 @@ export interface components {
              * @description `target`: the method of the look-at curve through the keys' `look_at`
              *     (default the position method, with its params).
              */
-            target_method?: string;
+            target_method?: components["schemas"]["Method"];
             /**
              * @description `target`: the look-at method's params (as that method's `params`
              *     in `/v1/methods`).
@@ -1080,7 +1204,11 @@ export interface components {
                 [key: string]: unknown;
             };
             /** @description The world's up, `[x, y, z]` (default +Y). */
-            up?: number[];
+            up?: [
+                number,
+                number,
+                number
+            ];
         };
         /** CoefficientsRequest with method bspline */
         BsplineCoefficientsRequest: {
@@ -1128,7 +1256,10 @@ export interface components {
              * @description The parameter range the knot domain maps onto (default [0, 1]; with
              *     explicit knots, their own [knots[degree], knots[n]]).
              */
-            domain?: number[];
+            domain?: [
+                number,
+                number
+            ];
             /**
              * @description The knot vector (default "clamped"; not with closed).
              * @default clamped
@@ -1160,8 +1291,9 @@ export interface components {
             /**
              * @description 0, 1 (first) or 2 (first and second), with respect to t.
              * @default 0
+             * @enum {integer}
              */
-            derivatives?: number;
+            derivatives?: 0 | 1 | 2;
             /**
              * @description A timing curve applied to the normalised position p of each grid
              *     point (its offset over the grid's span: the domain for count and
@@ -1228,11 +1360,24 @@ export interface components {
             /** @description Vertical field of view, degrees. */
             fov?: number;
             /** @description A point to look at (right-handed, forward -Z). */
-            look_at?: number[];
+            look_at?: [
+                number,
+                number,
+                number
+            ];
             /** @description Unit quaternion `[x, y, z, w]` (normalised on input). */
-            orientation?: number[];
+            orientation?: [
+                number,
+                number,
+                number,
+                number
+            ];
             /** @description `[x, y, z]`. */
-            position: number[];
+            position: [
+                number,
+                number,
+                number
+            ];
             /** @description Radians about the camera's local z (view) axis. */
             roll?: number;
             /** @description Time of the key, strictly increasing (missing: 422 with its pointer). */
@@ -1289,7 +1434,7 @@ export interface components {
              * @description `target`: the method of the look-at curve through the keys' `look_at`
              *     (default the position method, with its params).
              */
-            target_method?: string;
+            target_method?: components["schemas"]["Method"];
             /**
              * @description `target`: the look-at method's params (as that method's `params`
              *     in `/v1/methods`).
@@ -1298,7 +1443,11 @@ export interface components {
                 [key: string]: unknown;
             };
             /** @description The world's up, `[x, y, z]` (default +Y). */
-            up?: number[];
+            up?: [
+                number,
+                number,
+                number
+            ];
         };
         /** CoefficientsRequest with method catmull_rom */
         CatmullRomCoefficientsRequest: {
@@ -1391,8 +1540,9 @@ export interface components {
             /**
              * @description 0, 1 (first) or 2 (first and second), with respect to t.
              * @default 0
+             * @enum {integer}
              */
-            derivatives?: number;
+            derivatives?: 0 | 1 | 2;
             /**
              * @description A timing curve applied to the normalised position p of each grid
              *     point (its offset over the grid's span: the domain for count and
@@ -1461,15 +1611,28 @@ export interface components {
             /** @description dP/dt arriving at the key, where the tangent breaks. */
             in_tangent?: components["schemas"]["Vector"];
             /** @description A point to look at (right-handed, forward -Z). */
-            look_at?: number[];
+            look_at?: [
+                number,
+                number,
+                number
+            ];
             /** @description Unit quaternion `[x, y, z, w]` (normalised on input). */
-            orientation?: number[];
+            orientation?: [
+                number,
+                number,
+                number,
+                number
+            ];
             /** @description The absolute position of the handle after the key. */
             out_handle?: components["schemas"]["Vector"];
             /** @description dP/dt leaving the key, where the tangent breaks. */
             out_tangent?: components["schemas"]["Vector"];
             /** @description `[x, y, z]`. */
-            position: number[];
+            position: [
+                number,
+                number,
+                number
+            ];
             /** @description Radians about the camera's local z (view) axis. */
             roll?: number;
             /** @description Time of the key, strictly increasing (missing: 422 with its pointer). */
@@ -1528,7 +1691,7 @@ export interface components {
              * @description `target`: the method of the look-at curve through the keys' `look_at`
              *     (default the position method, with its params).
              */
-            target_method?: string;
+            target_method?: components["schemas"]["Method"];
             /**
              * @description `target`: the look-at method's params (as that method's `params`
              *     in `/v1/methods`).
@@ -1537,7 +1700,11 @@ export interface components {
                 [key: string]: unknown;
             };
             /** @description The world's up, `[x, y, z]` (default +Y). */
-            up?: number[];
+            up?: [
+                number,
+                number,
+                number
+            ];
         };
         /** CoefficientsRequest with method composite_bezier */
         CompositeBezierCoefficientsRequest: {
@@ -1613,8 +1780,9 @@ export interface components {
             /**
              * @description 0, 1 (first) or 2 (first and second), with respect to t.
              * @default 0
+             * @enum {integer}
              */
-            derivatives?: number;
+            derivatives?: 0 | 1 | 2;
             /**
              * @description A timing curve applied to the normalised position p of each grid
              *     point (its offset over the grid's span: the domain for count and
@@ -1677,11 +1845,24 @@ export interface components {
             /** @description Vertical field of view, degrees. */
             fov?: number;
             /** @description A point to look at (right-handed, forward -Z). */
-            look_at?: number[];
+            look_at?: [
+                number,
+                number,
+                number
+            ];
             /** @description Unit quaternion `[x, y, z, w]` (normalised on input). */
-            orientation?: number[];
+            orientation?: [
+                number,
+                number,
+                number,
+                number
+            ];
             /** @description `[x, y, z]`. */
-            position: number[];
+            position: [
+                number,
+                number,
+                number
+            ];
             /** @description Radians about the camera's local z (view) axis. */
             roll?: number;
             /** @description Time of the key, strictly increasing (missing: 422 with its pointer). */
@@ -1738,7 +1919,7 @@ export interface components {
              * @description `target`: the method of the look-at curve through the keys' `look_at`
              *     (default the position method, with its params).
              */
-            target_method?: string;
+            target_method?: components["schemas"]["Method"];
             /**
              * @description `target`: the look-at method's params (as that method's `params`
              *     in `/v1/methods`).
@@ -1747,7 +1928,11 @@ export interface components {
                 [key: string]: unknown;
             };
             /** @description The world's up, `[x, y, z]` (default +Y). */
-            up?: number[];
+            up?: [
+                number,
+                number,
+                number
+            ];
         };
         /** CoefficientsRequest with method cubic_spline */
         CubicSplineCoefficientsRequest: {
@@ -1814,8 +1999,9 @@ export interface components {
             /**
              * @description 0, 1 (first) or 2 (first and second), with respect to t.
              * @default 0
+             * @enum {integer}
              */
-            derivatives?: number;
+            derivatives?: 0 | 1 | 2;
             /**
              * @description A timing curve applied to the normalised position p of each grid
              *     point (its offset over the grid's span: the domain for count and
@@ -1939,20 +2125,47 @@ export interface components {
             /** @description dP/dt arriving at the key, where the tangent breaks. */
             in_tangent?: components["schemas"]["Vector"];
             /** @description A point to look at (right-handed, forward -Z). */
-            look_at?: number[];
+            look_at?: [
+                number,
+                number,
+                number
+            ];
             /** @description Unit quaternion `[x, y, z, w]` (normalised on input). */
-            orientation?: number[];
+            orientation?: [
+                number,
+                number,
+                number,
+                number
+            ];
             /** @description dP/dt leaving the key, where the tangent breaks. */
             out_tangent?: components["schemas"]["Vector"];
             /** @description `[x, y, z]`. */
-            position: number[];
+            position: [
+                number,
+                number,
+                number
+            ];
             /** @description Radians about the camera's local z (view) axis. */
             roll?: number;
             /** @description Time of the key, strictly increasing (missing: 422 with its pointer). */
             t: number;
             /** @description dP/dt at the key, arriving and leaving (a number applies to every dimension). */
             tangent?: components["schemas"]["Vector"];
-        };
+        } & ({
+            in_tangent?: never;
+            out_tangent?: never;
+            /** @description dP/dt at the key, arriving and leaving (a number applies to every dimension). */
+            tangent: components["schemas"]["Vector"];
+        } | {
+            /** @description dP/dt leaving the key, where the tangent breaks. */
+            out_tangent: components["schemas"]["Vector"];
+            tangent?: never;
+        } | {
+            /** @description dP/dt arriving at the key, where the tangent breaks. */
+            in_tangent: components["schemas"]["Vector"];
+            out_tangent?: never;
+            tangent?: never;
+        });
         /** CameraRequest with position_method hermite */
         HermiteCameraRequest: {
             /**
@@ -2004,7 +2217,7 @@ export interface components {
              * @description `target`: the method of the look-at curve through the keys' `look_at`
              *     (default the position method, with its params).
              */
-            target_method?: string;
+            target_method?: components["schemas"]["Method"];
             /**
              * @description `target`: the look-at method's params (as that method's `params`
              *     in `/v1/methods`).
@@ -2013,7 +2226,11 @@ export interface components {
                 [key: string]: unknown;
             };
             /** @description The world's up, `[x, y, z]` (default +Y). */
-            up?: number[];
+            up?: [
+                number,
+                number,
+                number
+            ];
         };
         /** CoefficientsRequest with method hermite */
         HermiteCoefficientsRequest: {
@@ -2053,7 +2270,21 @@ export interface components {
             /** @description dP/dt at the key, arriving and leaving (a number applies to every dimension). */
             tangent?: components["schemas"]["Vector"];
             value: components["schemas"]["Vector"];
-        };
+        } & ({
+            in_tangent?: never;
+            out_tangent?: never;
+            /** @description dP/dt at the key, arriving and leaving (a number applies to every dimension). */
+            tangent: components["schemas"]["Vector"];
+        } | {
+            /** @description dP/dt leaving the key, where the tangent breaks. */
+            out_tangent: components["schemas"]["Vector"];
+            tangent?: never;
+        } | {
+            /** @description dP/dt arriving at the key, where the tangent breaks. */
+            in_tangent: components["schemas"]["Vector"];
+            out_tangent?: never;
+            tangent?: never;
+        });
         /** QueryRequest with method hermite */
         HermiteQueryRequest: {
             keyframes: components["schemas"]["HermiteKeyframe"][];
@@ -2077,8 +2308,9 @@ export interface components {
             /**
              * @description 0, 1 (first) or 2 (first and second), with respect to t.
              * @default 0
+             * @enum {integer}
              */
-            derivatives?: number;
+            derivatives?: 0 | 1 | 2;
             /**
              * @description A timing curve applied to the normalised position p of each grid
              *     point (its offset over the grid's span: the domain for count and
@@ -2180,17 +2412,34 @@ export interface components {
             /** @description Vertical field of view, degrees. */
             fov?: number;
             /** @description A point to look at (right-handed, forward -Z). */
-            look_at?: number[];
+            look_at?: [
+                number,
+                number,
+                number
+            ];
             /** @description Unit quaternion `[x, y, z, w]` (normalised on input). */
-            orientation?: number[];
+            orientation?: [
+                number,
+                number,
+                number,
+                number
+            ];
             /** @description `[x, y, z]`. */
-            position: number[];
+            position: [
+                number,
+                number,
+                number
+            ];
             /** @description Radians about the camera's local z (view) axis. */
             roll?: number;
             /** @description Time of the key, strictly increasing (missing: 422 with its pointer). */
             t: number;
             /** @description This key's `[tension, continuity, bias]`, each in [-1, 1]. */
-            tcb?: number[];
+            tcb?: [
+                number,
+                number,
+                number
+            ];
         };
         /** CameraRequest with position_method kochanek_bartels */
         KochanekBartelsCameraRequest: {
@@ -2243,7 +2492,7 @@ export interface components {
              * @description `target`: the method of the look-at curve through the keys' `look_at`
              *     (default the position method, with its params).
              */
-            target_method?: string;
+            target_method?: components["schemas"]["Method"];
             /**
              * @description `target`: the look-at method's params (as that method's `params`
              *     in `/v1/methods`).
@@ -2252,7 +2501,11 @@ export interface components {
                 [key: string]: unknown;
             };
             /** @description The world's up, `[x, y, z]` (default +Y). */
-            up?: number[];
+            up?: [
+                number,
+                number,
+                number
+            ];
         };
         /** CoefficientsRequest with method kochanek_bartels */
         KochanekBartelsCoefficientsRequest: {
@@ -2286,7 +2539,11 @@ export interface components {
              */
             t: number;
             /** @description This key's `[tension, continuity, bias]`, each in [-1, 1]. */
-            tcb?: number[];
+            tcb?: [
+                number,
+                number,
+                number
+            ];
             value: components["schemas"]["Vector"];
         };
         /** @description Params of `kochanek_bartels` (a key's `tcb` overrides them). */
@@ -2332,8 +2589,9 @@ export interface components {
             /**
              * @description 0, 1 (first) or 2 (first and second), with respect to t.
              * @default 0
+             * @enum {integer}
              */
-            derivatives?: number;
+            derivatives?: 0 | 1 | 2;
             /**
              * @description A timing curve applied to the normalised position p of each grid
              *     point (its offset over the grid's span: the domain for count and
@@ -2396,11 +2654,24 @@ export interface components {
             /** @description Vertical field of view, degrees. */
             fov?: number;
             /** @description A point to look at (right-handed, forward -Z). */
-            look_at?: number[];
+            look_at?: [
+                number,
+                number,
+                number
+            ];
             /** @description Unit quaternion `[x, y, z, w]` (normalised on input). */
-            orientation?: number[];
+            orientation?: [
+                number,
+                number,
+                number,
+                number
+            ];
             /** @description `[x, y, z]`. */
-            position: number[];
+            position: [
+                number,
+                number,
+                number
+            ];
             /** @description Radians about the camera's local z (view) axis. */
             roll?: number;
             /** @description Time of the key, strictly increasing (missing: 422 with its pointer). */
@@ -2457,7 +2728,7 @@ export interface components {
              * @description `target`: the method of the look-at curve through the keys' `look_at`
              *     (default the position method, with its params).
              */
-            target_method?: string;
+            target_method?: components["schemas"]["Method"];
             /**
              * @description `target`: the look-at method's params (as that method's `params`
              *     in `/v1/methods`).
@@ -2466,7 +2737,11 @@ export interface components {
                 [key: string]: unknown;
             };
             /** @description The world's up, `[x, y, z]` (default +Y). */
-            up?: number[];
+            up?: [
+                number,
+                number,
+                number
+            ];
         };
         /** CoefficientsRequest with method lagrange */
         LagrangeCoefficientsRequest: {
@@ -2524,8 +2799,9 @@ export interface components {
             /**
              * @description 0, 1 (first) or 2 (first and second), with respect to t.
              * @default 0
+             * @enum {integer}
              */
-            derivatives?: number;
+            derivatives?: 0 | 1 | 2;
             /**
              * @description A timing curve applied to the normalised position p of each grid
              *     point (its offset over the grid's span: the domain for count and
@@ -2582,7 +2858,10 @@ export interface components {
         /** @description `length`: over the domain, or between two times. */
         LengthQuery: {
             /** @description `[t0, t1]` inside the domain, `t0 <= t1` (default: the whole domain). */
-            t?: number[];
+            t?: [
+                number,
+                number
+            ];
         };
         /**
          * @description One camera keyframe: a position, an orientation (quaternion or
@@ -2593,11 +2872,24 @@ export interface components {
             /** @description Vertical field of view, degrees. */
             fov?: number;
             /** @description A point to look at (right-handed, forward -Z). */
-            look_at?: number[];
+            look_at?: [
+                number,
+                number,
+                number
+            ];
             /** @description Unit quaternion `[x, y, z, w]` (normalised on input). */
-            orientation?: number[];
+            orientation?: [
+                number,
+                number,
+                number,
+                number
+            ];
             /** @description `[x, y, z]`. */
-            position: number[];
+            position: [
+                number,
+                number,
+                number
+            ];
             /** @description Radians about the camera's local z (view) axis. */
             roll?: number;
             /** @description Time of the key, strictly increasing (missing: 422 with its pointer). */
@@ -2654,7 +2946,7 @@ export interface components {
              * @description `target`: the method of the look-at curve through the keys' `look_at`
              *     (default the position method, with its params).
              */
-            target_method?: string;
+            target_method?: components["schemas"]["Method"];
             /**
              * @description `target`: the look-at method's params (as that method's `params`
              *     in `/v1/methods`).
@@ -2663,7 +2955,11 @@ export interface components {
                 [key: string]: unknown;
             };
             /** @description The world's up, `[x, y, z]` (default +Y). */
-            up?: number[];
+            up?: [
+                number,
+                number,
+                number
+            ];
         };
         /** CoefficientsRequest with method linear */
         LinearCoefficientsRequest: {
@@ -2721,8 +3017,9 @@ export interface components {
             /**
              * @description 0, 1 (first) or 2 (first and second), with respect to t.
              * @default 0
+             * @enum {integer}
              */
-            derivatives?: number;
+            derivatives?: 0 | 1 | 2;
             /**
              * @description A timing curve applied to the normalised position p of each grid
              *     point (its offset over the grid's span: the domain for count and
@@ -2790,11 +3087,24 @@ export interface components {
             /** @description Vertical field of view, degrees. */
             fov?: number;
             /** @description A point to look at (right-handed, forward -Z). */
-            look_at?: number[];
+            look_at?: [
+                number,
+                number,
+                number
+            ];
             /** @description Unit quaternion `[x, y, z, w]` (normalised on input). */
-            orientation?: number[];
+            orientation?: [
+                number,
+                number,
+                number,
+                number
+            ];
             /** @description `[x, y, z]`. */
-            position: number[];
+            position: [
+                number,
+                number,
+                number
+            ];
             /** @description Radians about the camera's local z (view) axis. */
             roll?: number;
             /** @description Time of the key, strictly increasing (missing: 422 with its pointer). */
@@ -2851,7 +3161,7 @@ export interface components {
              * @description `target`: the method of the look-at curve through the keys' `look_at`
              *     (default the position method, with its params).
              */
-            target_method?: string;
+            target_method?: components["schemas"]["Method"];
             /**
              * @description `target`: the look-at method's params (as that method's `params`
              *     in `/v1/methods`).
@@ -2860,7 +3170,11 @@ export interface components {
                 [key: string]: unknown;
             };
             /** @description The world's up, `[x, y, z]` (default +Y). */
-            up?: number[];
+            up?: [
+                number,
+                number,
+                number
+            ];
         };
         /** CoefficientsRequest with method monotone_cubic */
         MonotoneCubicCoefficientsRequest: {
@@ -2926,8 +3240,9 @@ export interface components {
             /**
              * @description 0, 1 (first) or 2 (first and second), with respect to t.
              * @default 0
+             * @enum {integer}
              */
-            derivatives?: number;
+            derivatives?: 0 | 1 | 2;
             /**
              * @description A timing curve applied to the normalised position p of each grid
              *     point (its offset over the grid's span: the domain for count and
@@ -3001,11 +3316,24 @@ export interface components {
             /** @description Vertical field of view, degrees. */
             fov?: number;
             /** @description A point to look at (right-handed, forward -Z). */
-            look_at?: number[];
+            look_at?: [
+                number,
+                number,
+                number
+            ];
             /** @description Unit quaternion `[x, y, z, w]` (normalised on input). */
-            orientation?: number[];
+            orientation?: [
+                number,
+                number,
+                number,
+                number
+            ];
             /** @description `[x, y, z]`. */
-            position: number[];
+            position: [
+                number,
+                number,
+                number
+            ];
             /** @description Radians about the camera's local z (view) axis. */
             roll?: number;
             /** @description Time of the key, strictly increasing (missing: 422 with its pointer). */
@@ -3062,7 +3390,7 @@ export interface components {
              * @description `target`: the method of the look-at curve through the keys' `look_at`
              *     (default the position method, with its params).
              */
-            target_method?: string;
+            target_method?: components["schemas"]["Method"];
             /**
              * @description `target`: the look-at method's params (as that method's `params`
              *     in `/v1/methods`).
@@ -3071,7 +3399,11 @@ export interface components {
                 [key: string]: unknown;
             };
             /** @description The world's up, `[x, y, z]` (default +Y). */
-            up?: number[];
+            up?: [
+                number,
+                number,
+                number
+            ];
         };
         /** CoefficientsRequest with method quadratic_spline */
         QuadraticSplineCoefficientsRequest: {
@@ -3138,8 +3470,9 @@ export interface components {
             /**
              * @description 0, 1 (first) or 2 (first and second), with respect to t.
              * @default 0
+             * @enum {integer}
              */
-            derivatives?: number;
+            derivatives?: 0 | 1 | 2;
             /**
              * @description A timing curve applied to the normalised position p of each grid
              *     point (its offset over the grid's span: the domain for count and
@@ -3244,7 +3577,29 @@ export interface components {
             step?: number;
             /** @description Exactly these parameter values, in this order. */
             t?: number[];
-        };
+        } & ({
+            count: number;
+            duration?: never;
+            fps?: never;
+            step?: never;
+            t?: never;
+        } | {
+            count?: never;
+            step?: never;
+            t?: never;
+        } | {
+            count?: never;
+            duration?: never;
+            fps?: never;
+            step: number;
+            t?: never;
+        } | {
+            count?: never;
+            duration?: never;
+            fps?: never;
+            step?: never;
+            t: number[];
+        });
         /**
          * @description One camera keyframe: a position, an orientation (quaternion or
          *     target), and the position's tangents and handles for the methods that
@@ -3254,11 +3609,24 @@ export interface components {
             /** @description Vertical field of view, degrees. */
             fov?: number;
             /** @description A point to look at (right-handed, forward -Z). */
-            look_at?: number[];
+            look_at?: [
+                number,
+                number,
+                number
+            ];
             /** @description Unit quaternion `[x, y, z, w]` (normalised on input). */
-            orientation?: number[];
+            orientation?: [
+                number,
+                number,
+                number,
+                number
+            ];
             /** @description `[x, y, z]`. */
-            position: number[];
+            position: [
+                number,
+                number,
+                number
+            ];
             /** @description Radians about the camera's local z (view) axis. */
             roll?: number;
             /** @description Time of the key, strictly increasing (missing: 422 with its pointer). */
@@ -3315,7 +3683,7 @@ export interface components {
              * @description `target`: the method of the look-at curve through the keys' `look_at`
              *     (default the position method, with its params).
              */
-            target_method?: string;
+            target_method?: components["schemas"]["Method"];
             /**
              * @description `target`: the look-at method's params (as that method's `params`
              *     in `/v1/methods`).
@@ -3324,7 +3692,11 @@ export interface components {
                 [key: string]: unknown;
             };
             /** @description The world's up, `[x, y, z]` (default +Y). */
-            up?: number[];
+            up?: [
+                number,
+                number,
+                number
+            ];
         };
         /** CoefficientsRequest with method step */
         StepCoefficientsRequest: {
@@ -3397,8 +3769,9 @@ export interface components {
             /**
              * @description 0, 1 (first) or 2 (first and second), with respect to t.
              * @default 0
+             * @enum {integer}
              */
-            derivatives?: number;
+            derivatives?: 0 | 1 | 2;
             /**
              * @description A timing curve applied to the normalised position p of each grid
              *     point (its offset over the grid's span: the domain for count and
@@ -3477,7 +3850,21 @@ export interface components {
         /** @description The variable in which a segment's polynomial is written. */
         Variable: "local" | "shifted" | "global";
         /** @description A number (dimension 1, or the same number for every dimension) or an array of 1 to 4 numbers. */
-        Vector: number | number[];
+        Vector: number | [
+            number
+        ] | [
+            number,
+            number
+        ] | [
+            number,
+            number,
+            number
+        ] | [
+            number,
+            number,
+            number,
+            number
+        ];
     };
     responses: {
         /** @description Not valid JSON, or not of the request schema (unknown field or param, wrong type, a number that overflows f64). */
