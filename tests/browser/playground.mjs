@@ -77,9 +77,9 @@ function canvasDigest(page, selector) {
   }, selector);
 }
 
-// The request of a curl line as the page shows it: `curl -s URL -H '...' -d '<json>'`.
+// The request of a curl line as the page shows it: `curl -s -w '\n' URL -H '...' -d '<json>'`.
 function parseCurl(line) {
-  const m = /^curl -s (\S+) -H 'content-type: application\/json' -d '(.*)'$/.exec(line);
+  const m = /^curl -s -w '\\n' (\S+) -H 'content-type: application\/json' -d '(.*)'$/.exec(line);
   check(m, `curl line not of the expected form: ${line}`);
   return { url: m[1], body: m[2].replaceAll("'\\''", "'") };
 }
@@ -100,7 +100,10 @@ async function testPlayground(browser, addr, log) {
   const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
   page.setDefaultTimeout(30000);
   const errors = [];
-  page.on("console", m => { if (m.type() === "error") errors.push(`console error: ${m.text()}`); });
+  // Chromium logs every refused request; the 400s and the 502 are testFrontEndItems' own (it checks what
+  // the page says of them).
+  const asked = /^Failed to load resource: the server responded with a status of (400|502) /;
+  page.on("console", m => { if (m.type() === "error" && !asked.test(m.text())) errors.push(`console error: ${m.text()}`); });
   page.on("pageerror", e => errors.push(`page error: ${e.message}`));
   page.on("request", r => {
     if (!r.url().startsWith(origin + "/")) errors.push(`request outside the service: ${r.url()}`);
@@ -218,6 +221,84 @@ async function exercise(page, origin, log) {
 
   await testEditing(page, log);
   await testAnimationCurve(page, origin, log);
+  await testFrontEndItems(page, log);
+}
+
+// What a front-end developer tripped over (issue 39): the slider pauses playback, params are kept per
+// method (and compare uses the compared method's), a refusal is said on the canvas and once in the status,
+// the fps box holds to its range, a proxy's HTML error shows its status, Copy curl says what it did, and a
+// small window shows the path and the message first.
+async function testFrontEndItems(page, log) {
+  await page.click("#example");
+  await settled(page);
+  await page.click("#play");
+  check((await page.locator("#play").getAttribute("aria-pressed")) === "true", "play did not start");
+  await page.locator("#time").fill("3");
+  check((await page.locator("#play").getAttribute("aria-pressed")) === "false", "dragging the frame slider did not pause");
+
+  const status = () => page.locator("#status").textContent();
+  await page.selectOption("#method", "cubic_spline");
+  const natural = waitForSample(page, b => b.method === "cubic_spline" && b.params?.bc === "natural");
+  await page.locator("#params").fill('{"bc": "natural"}');
+  await natural;
+  await page.selectOption("#method", "linear");
+  check((await page.locator("#params").inputValue()) === "{}", "linear did not start from its own params");
+  const compared = waitForSample(page, b => b.method === "cubic_spline" && b.params?.bc === "natural");
+  await page.selectOption("#compare", "cubic_spline");
+  await compared;
+  await page.selectOption("#compare", "none");
+  await page.selectOption("#method", "cubic_spline");
+  check((await page.locator("#params").inputValue()) === '{"bc": "natural"}', "cubic_spline's params were not kept");
+  log("params: kept per method, and compare sends the compared method's");
+
+  await page.locator("#params").fill('{"nope": 1}');
+  await page.waitForFunction(() => document.querySelector("#canvas").dataset.message.startsWith("Not drawn: 400"));
+  const refused = await status();
+  check(refused.split("unknown field").length === 2, `the refusal is not said once: ${refused}`);
+  log(`refusal: on the canvas and once in the status (${refused.split("\n")[0].slice(0, 60)}...)`);
+  await page.locator("#params").fill('{"bc": "natural"}');
+  await settled(page);
+
+  await page.locator("#fps").fill("0.5");
+  await page.waitForFunction(() => document.querySelector("#status").textContent.includes("from 1 to 240"));
+  await page.locator("#fps").fill("24");
+  await settled(page);
+
+  await page.route("**/v1/sample", route => route.fulfill({ status: 502, contentType: "text/html", body: "<html><body>Bad gateway</body></html>" }));
+  await page.locator("#fps").fill("25");
+  await page.waitForFunction(() => document.querySelector("#status").textContent.includes("502"));
+  const proxied = await status();
+  check(!proxied.includes("Unexpected token"), `a proxy's page: ${proxied}`);
+  await page.unroute("**/v1/sample");
+  await page.locator("#fps").fill("24");
+  await settled(page);
+  log(`a proxy's HTML 502: ${proxied.split("\n")[0].slice(0, 70)}`);
+
+  await page.click("#copy");
+  await page.waitForFunction(() => document.querySelector("#copied").textContent !== "");
+  const copied = await page.locator("#copied").textContent();
+  const lines = (await page.locator("#curl").textContent()).split("\n").filter(l => l.startsWith("curl "));
+  check(lines.length >= 2 && lines.every(l => l.startsWith("curl -s -w '\\n' ")), `curl lines: ${lines.join(" | ")}`);
+  log(`copy curl: "${copied}", ${lines.length} requests one per line, each answer ending its line`);
+
+  // step: held values (a ring per value held, the jumps dotted), and what its length means.
+  await page.click("#example");
+  await settled(page);
+  await page.selectOption("#method", "step");
+  await page.waitForFunction(() => state.primary && state.primary.name === "step");
+  const held = Number(await page.locator("#canvas").getAttribute("data-held"));
+  check(held === 5, `step: ${held} held values drawn for the example's 5 keys`);
+  log(`step: drawn as ${held} held values with dotted jumps`);
+  check((await page.locator("label:has(#key-period)").textContent()).includes("keys' time unit"), "the period's unit is not said");
+
+  await page.setViewportSize({ width: 800, height: 600 });
+  await page.waitForFunction(() => document.querySelector("#canvas").getBoundingClientRect().top < 50);
+  const [canvasBox, statusBox] = [await page.locator("#canvas").boundingBox(), await page.locator("#status").boundingBox()];
+  check(canvasBox.y < 50 && statusBox.y < 600, `800 x 600: path view at ${canvasBox.y} px, status at ${statusBox.y} px`);
+  await page.setViewportSize({ width: 1280, height: 800 });
+  log(`800 x 600: the path view at ${Math.round(canvasBox.y)} px, the message at ${Math.round(statusBox.y)} px, in the first screen`);
+  await page.click("#example");
+  await settled(page);
 }
 
 // In the page: the extent of the pixels near an RGB colour (CSS pixels of the canvas), or null.
@@ -369,7 +450,7 @@ async function testEditing(page, log) {
   await page.keyboard.up("Shift");
   await removed;
   const curl = await page.locator("#curl").textContent();
-  check(curl.startsWith(`curl -s http://`) && curl.includes('"keyframes"'), `curl line: ${curl}`);
+  check(curl.startsWith("curl -s -w '\\n' http://") && curl.includes('"keyframes"'), `curl line: ${curl}`);
   log(`keys: 3 clicked (49 frames), middle dragged to [${moved}], one shift-clicked away`);
 }
 
