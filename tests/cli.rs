@@ -44,6 +44,21 @@ fn scratch(name: &str) -> PathBuf {
     path
 }
 
+/// The bytes of the HTTP answer to `text` at `path` in `format` (a 200).
+async fn http_answer(s: &common::Server, path: &str, text: &str, format: &str) -> Vec<u8> {
+    let http = s
+        .client
+        .post(s.url(path))
+        .header("content-type", "application/json")
+        .header("accept", media_of(format))
+        .body(text.to_string())
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(http.status(), 200, "{path} {format}");
+    http.bytes().await.unwrap().to_vec()
+}
+
 /// A problem's JSON without its `instance` (each request's own id).
 fn without_instance(text: &[u8]) -> Value {
     let mut problem: Value = serde_json::from_slice(text)
@@ -62,17 +77,7 @@ async fn every_command_answers_the_http_bytes_in_every_representation() {
         std::fs::write(&file, &text).unwrap();
         let file = file.to_str().unwrap();
         for format in formats {
-            let http = s
-                .client
-                .post(s.url(path))
-                .header("content-type", "application/json")
-                .header("accept", media_of(format))
-                .body(text.clone())
-                .send()
-                .await
-                .unwrap();
-            assert_eq!(http.status(), 200, "{path} {format}");
-            let expected = http.bytes().await.unwrap();
+            let expected = http_answer(&s, path, &text, format).await;
             let command = command_of(path);
             let piped = inbetween(&[command, "--format", format], text.as_bytes());
             assert!(piped.status.success(), "{path} {format}: {piped:?}");
@@ -255,16 +260,7 @@ async fn a_streamed_answer_is_written_whole() {
     let text = body.to_string();
     let s = start().await;
     for format in ["json", "ndjson", "f32"] {
-        let http = s
-            .client
-            .post(s.url("/v1/sample"))
-            .header("content-type", "application/json")
-            .header("accept", media_of(format))
-            .body(text.clone())
-            .send()
-            .await
-            .unwrap();
-        let expected = http.bytes().await.unwrap();
+        let expected = http_answer(&s, "/v1/sample", &text, format).await;
         assert!(
             expected.len() > 1 << 20,
             "{format}: {} bytes",

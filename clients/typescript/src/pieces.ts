@@ -242,27 +242,14 @@ export class Pieces {
   #locate(t: number): number {
     const starts = this.#starts;
     const last = starts.length - 1;
-    let i = Math.min(this.#cursor, last);
+    const i = Math.min(this.#cursor, last);
     if (starts[i]! <= t) {
+      // Time moves forward: the same segment or the next, else a search of those after.
       if (i === last || starts[i + 1]! > t) return i;
       if (i + 1 === last || starts[i + 2]! > t) return (this.#cursor = i + 1);
-      let lo = i + 1;
-      let hi = last;
-      while (lo < hi) {
-        const mid = (lo + hi + 1) >>> 1;
-        if (starts[mid]! <= t) lo = mid;
-        else hi = mid - 1;
-      }
-      return (this.#cursor = lo);
+      return (this.#cursor = lastAtOrBelow(starts, t, i + 1, last));
     }
-    let lo = 0;
-    let hi = i;
-    while (lo < hi) {
-      const mid = (lo + hi + 1) >>> 1;
-      if (starts[mid]! <= t) lo = mid;
-      else hi = mid - 1;
-    }
-    return (this.#cursor = lo);
+    return (this.#cursor = lastAtOrBelow(starts, t, 0, i));
   }
 
   /**
@@ -337,6 +324,16 @@ export class Pieces {
     const ddy = bezier3Second(y0, y1, y2, y3, u);
     out[d] = order === 0 ? bezier3(y0, y1, y2, y3, u) : order === 1 ? dy / dx : (ddy * dx - dy * ddx) / (dx * dx * dx);
   }
+}
+
+/** The last index in [lo, hi] whose start is at or below t (lo when none is): a binary search of sorted starts. */
+function lastAtOrBelow(starts: Float64Array, t: number, lo: number, hi: number): number {
+  while (lo < hi) {
+    const mid = (lo + hi + 1) >>> 1;
+    if (starts[mid]! <= t) lo = mid;
+    else hi = mid - 1;
+  }
+  return lo;
 }
 
 /** n (n - 1) ... (n - k + 1). */
