@@ -206,7 +206,7 @@ pub fn coefficients(req: CoefficientsRequest, limits: &Limits) -> Result<Coeffic
             }
         }
         let mut coefficients = if bernstein {
-            curve.bernstein(i)
+            curve.reported_bernstein(i)
         } else {
             curve.polynomial(i, variable)
         };

@@ -184,6 +184,13 @@ impl LagrangeCurve {
         out
     }
 
+    /// The values, one vector per dimension.
+    fn columns(&self) -> Vec<Vec<f64>> {
+        (0..self.dim)
+            .map(|d| self.values.iter().map(|v| v[d]).collect())
+            .collect()
+    }
+
     /// Coefficients (lowest power first) of `sum_j y_j L_j` on the given nodes.
     fn expand(&self, nodes: &[f64]) -> Vec<Vec<f64>> {
         let n = nodes.len();
@@ -287,6 +294,13 @@ impl Curve for LagrangeCurve {
         self.bernstein_between(0.0, 1.0)
     }
 
+    /// Each control value the f64 nearest to the exact one
+    /// ([`super::exact`]); queries keep [`Self::bernstein_between`], whose
+    /// rounding their polishing absorbs.
+    fn reported_bernstein(&self, _segment: usize) -> Vec<Vec<f64>> {
+        super::exact::lagrange_bernstein(&self.times, &self.columns())
+    }
+
     fn bernstein_on(&self, _segment: usize, [a, b]: [f64; 2]) -> Vec<Vec<f64>> {
         self.bernstein_between(a, b)
     }
@@ -303,16 +317,11 @@ impl Curve for LagrangeCurve {
         self.nodes[1..n - 1].to_vec()
     }
 
-    /// Expands the basis polynomials directly in the requested variable, so
-    /// that global coefficients carry no error from a change of variable.
+    /// Each coefficient the f64 nearest to the exact one, in the requested
+    /// variable ([`super::exact`]: the f64 expansion lost up to 30 digits
+    /// at 64 keys).
     fn polynomial(&self, _segment: usize, variable: Variable) -> Vec<Vec<f64>> {
-        let t0 = self.breaks[0];
-        let nodes: Vec<f64> = match variable {
-            Variable::Local => self.nodes.clone(),
-            Variable::Shifted => self.times.iter().map(|&t| t - t0).collect(),
-            Variable::Global => self.times.clone(),
-        };
-        self.expand(&nodes)
+        super::exact::lagrange_monomial(&self.times, &self.columns(), variable)
     }
 }
 

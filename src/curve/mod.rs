@@ -20,6 +20,7 @@ pub mod composite_bezier;
 pub mod cubic_spline;
 pub mod dual;
 pub mod easing;
+pub mod exact;
 pub mod extrema;
 pub mod hermite;
 pub mod hull;
@@ -228,6 +229,13 @@ pub trait Curve: Send + Sync {
             .iter()
             .map(|c| poly::monomial_to_bernstein(c))
             .collect()
+    }
+
+    /// The control values `/v1/coefficients` reports: [`Curve::bernstein`],
+    /// or what a method computes more exactly than its queries need
+    /// (Lagrange: each the f64 nearest to the exact value).
+    fn reported_bernstein(&self, segment: usize) -> Vec<Vec<f64>> {
+        self.bernstein(segment)
     }
 
     /// The control values of the segment on the part `[a, b]` of its local

@@ -212,6 +212,11 @@ impl Curve for Transformed {
         self.map.coefficients(self.inner.bernstein(segment), true)
     }
 
+    fn reported_bernstein(&self, segment: usize) -> Vec<Vec<f64>> {
+        self.map
+            .coefficients(self.inner.reported_bernstein(segment), true)
+    }
+
     /// The inner curve's control values on the part (computed there as
     /// accurately as it can), then the map, as for the whole segment.
     fn bernstein_on(&self, segment: usize, part: [f64; 2]) -> Vec<Vec<f64>> {
