@@ -184,6 +184,11 @@ export interface paths {
          *     `a + (t - a) mod (b - a)`; extend continues the end pieces, holds an
          *     end's jump value, or with `end_slopes` (animation_curve) continues
          *     the end value linearly; error refuses.
+         *     Lagrange's coefficients, in every variable and as control values,
+         *     are each the f64 nearest to the exact coefficient of the polynomial
+         *     through the keys as given (every f64 is an exact rational; they are
+         *     computed in big integers and rounded once), not an f64 expansion,
+         *     which lost up to 30 digits at 64 keys.
          */
         post: operations["coefficients"];
         delete?: never;
