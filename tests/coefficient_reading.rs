@@ -106,3 +106,41 @@ async fn an_animation_curve_under_extend_reports_its_linear_ends() {
         .await;
     assert!(clamped.get("end_slopes").is_none() && clamped.get("extrapolate").is_none());
 }
+
+/// Pieces that only look constant are no jumps (the review's cases): a
+/// monomial 1 + u (coefficients equal but not constant) and a Bernstein
+/// 1 - u (control values 1, 0).
+#[tokio::test]
+async fn pieces_that_only_look_constant_have_no_jumps() {
+    let s = start().await;
+    for (keys, basis) in [
+        (
+            json!([{"t": 0, "value": 1}, {"t": 1, "value": 2}]),
+            "monomial",
+        ),
+        (
+            json!([{"t": 0, "value": 1}, {"t": 1, "value": 0}]),
+            "bernstein",
+        ),
+        (
+            json!([{"t": 0, "value": 1}, {"t": 1, "value": 0}]),
+            "monomial",
+        ),
+    ] {
+        for variable in ["local", "shifted", "global"] {
+            if basis == "bernstein" && variable != "local" {
+                continue;
+            }
+            let answer = s
+                .coefficients(
+                    &json!({"method": "linear", "keyframes": keys, "basis": basis,
+                    "variable": variable, "extrapolate": "extend"}),
+                )
+                .await;
+            assert!(
+                answer.get("jumps").is_none(),
+                "{keys} {basis} {variable}: {answer}"
+            );
+        }
+    }
+}

@@ -87,3 +87,27 @@ async fn a_line_through_64_keys_is_a_line() {
             .collect::<Vec<_>>()
     );
 }
+
+/// Keys whose times span beyond 2^192 of their finest spacing would make
+/// the exact terms cost seconds: refused, never guessed (the review's case:
+/// 5e-324 beside 1e300).
+#[tokio::test]
+async fn keys_too_far_apart_in_scale_are_refused() {
+    let s = start().await;
+    let keyframes =
+        json!([{"t": 0.0, "value": 1}, {"t": 5e-324, "value": 2}, {"t": 1e300, "value": 3}]);
+    let r = s
+        .post(
+            "/v1/coefficients",
+            &json!({"method": "lagrange", "keyframes": keyframes, "basis": "bernstein"}),
+        )
+        .await;
+    let p = r.assert_problem(422, Some("/keyframes"));
+    assert!(
+        p["detail"]
+            .as_str()
+            .unwrap()
+            .contains("orders of magnitude"),
+        "{p}"
+    );
+}

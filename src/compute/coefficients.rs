@@ -97,12 +97,23 @@ fn log10_terms(c: &[f64], x: f64) -> f64 {
 /// The [`Jump`]s at the breaks the interval rule gives segment `segment`
 /// (its start, and the end for the last): where the curve's value is not
 /// the piece's. Only a constant piece can differ, and its value is exact, so
-/// the comparison is exact. `coefficients` are lowest power first, or
-/// control values.
-fn jumps_of(curve: &dyn Curve, segment: usize, coefficients: &[Vec<f64>], out: &mut Vec<Jump>) {
-    let constant = coefficients
-        .iter()
-        .all(|c| c[1..].iter().all(|&x| x == 0.0) || c.iter().all(|&x| x == c[0]));
+/// the comparison is exact. `coefficients` are lowest power first (a
+/// constant: all but the first 0), or control values (`bernstein`: all
+/// equal).
+fn jumps_of(
+    curve: &dyn Curve,
+    segment: usize,
+    coefficients: &[Vec<f64>],
+    bernstein: bool,
+    out: &mut Vec<Jump>,
+) {
+    let constant = coefficients.iter().all(|c| {
+        if bernstein {
+            c.iter().all(|&x| x == c[0])
+        } else {
+            c[1..].iter().all(|&x| x == 0.0)
+        }
+    });
     if !constant {
         return;
     }
@@ -215,11 +226,11 @@ pub fn coefficients(req: CoefficientsRequest, limits: &Limits) -> Result<Coeffic
             return Err(Error::unprocessable(
                 "/keyframes",
                 format!(
-                    "the coefficients of segment {i} are not finite in f64: the inputs are too large"
+                    "the coefficients of segment {i} cannot be written in f64: they pass its range (the inputs are too large), or, for lagrange, the keys' times span too many orders of magnitude (beyond 2^192 of their finest spacing) to be computed exactly"
                 ),
             ));
         }
-        jumps_of(curve.as_ref(), i, &coefficients, &mut jumps);
+        jumps_of(curve.as_ref(), i, &coefficients, bernstein, &mut jumps);
         let interval = [breaks[i], breaks[i + 1]];
         let digits_lost = digits_lost(&coefficients, bernstein, variable, interval, &scale);
         if !bernstein {

@@ -20,10 +20,14 @@ use super::Variable;
 
 /// The first precision tried, in bits.
 const FIRST_BITS: u64 = 128;
-/// The most precision tried, in bits: by then the error bound is below
-/// 2^-4000 of the terms, so only an exact tie between two f64 remains
-/// unsettled.
+/// The most precision tried, in bits; a coefficient whose terms cancel
+/// beyond it is NaN (refused), never a guess.
 const MAX_BITS: u64 = 8192;
+
+/// The widest node integer accepted, in bits: keys whose times span more
+/// than 2^192 of their finest spacing (5e-324 beside 1e300) would make the
+/// exact terms cost seconds; their coefficients are NaN (refused).
+const MAX_NODE_BITS: u64 = 192;
 
 /// `x` (finite) as `(m, e)` with `x = m 2^e`.
 fn dyadic(x: f64) -> (BigInt, i64) {
@@ -92,16 +96,17 @@ fn horner(p: &[BigInt], x: &BigInt) -> BigInt {
     p.iter().rev().fold(BigInt::zero(), |acc, c| acc * x + c)
 }
 
-/// `a / b` to at least `bits` significant bits, truncated: `(q, e)` with
-/// `a / b = (q + f) 2^e`, `0 <= |f| < 1`.
-fn quotient(a: &BigInt, b: &BigInt, bits: u64) -> (BigInt, i64) {
+/// `a / b` to at least `bits` significant bits, truncated: `(q, e, exact)`
+/// with `a / b = (q + f) 2^e`, `0 <= |f| < 1`, `f = 0` when `exact`.
+fn quotient(a: &BigInt, b: &BigInt, bits: u64) -> (BigInt, i64, bool) {
     let shift = bits as i64 + b.bits() as i64 - a.bits() as i64;
     let (a, b) = if shift >= 0 {
         (a << shift as usize, b.clone())
     } else {
         (a.clone(), b << (-shift) as usize)
     };
-    (a / b, -shift)
+    let (q, r) = a.div_rem(&b);
+    (q, -shift, r.is_zero())
 }
 
 /// A sum of dyadic numbers `(m, e)`, exactly: `(m, e)`.
@@ -135,8 +140,7 @@ fn nearest(m: &BigInt, e: i64) -> f64 {
     }
     if keep < 0 {
         // Below half the smallest subnormal: +0, whatever the sign (a
-        // coefficient that is exactly 0 comes here at the last precision,
-        // its sum a remainder of the quotients' truncation).
+        // coefficient that is exactly 0 rounds here from its error bound).
         return 0.0;
     }
     let drop = drop as usize;
@@ -146,6 +150,9 @@ fn nearest(m: &BigInt, e: i64) -> f64 {
     let odd = kept.bit(0);
     let up = rest > half || (rest == half && odd);
     let kept = if up { kept + 1u32 } else { kept };
+    if kept.is_zero() {
+        return 0.0;
+    }
     sign * ldexp(magnitude_to_f64(&kept), e + drop as i64)
 }
 
@@ -178,16 +185,31 @@ fn nearest_sum(terms: &[(BigInt, BigInt)], exp2: i64) -> f64 {
     }
     let mut bits = FIRST_BITS;
     loop {
-        let parts: Vec<(BigInt, i64)> = terms.iter().map(|(n, d)| quotient(n, d, bits)).collect();
+        let quotients: Vec<(BigInt, i64, bool)> =
+            terms.iter().map(|(n, d)| quotient(n, d, bits)).collect();
+        let parts: Vec<(BigInt, i64)> = quotients.iter().map(|(q, e, _)| (q.clone(), *e)).collect();
         let (sum, e) = exact_sum(&parts);
-        // Each quotient is off by less than one unit of its last place:
-        // the sum by less than the sum of those units.
-        let error: Vec<(BigInt, i64)> = parts.iter().map(|&(_, e)| (BigInt::one(), e)).collect();
+        // Each inexact quotient is off by less than one unit of its last
+        // place: the sum by less than the sum of those units.
+        let error: Vec<(BigInt, i64)> = quotients
+            .iter()
+            .filter(|(_, _, exact)| !exact)
+            .map(|&(_, e, _)| (BigInt::one(), e))
+            .collect();
+        if error.is_empty() {
+            return nearest(&sum, e + exp2);
+        }
         let (bound, be) = exact_sum(&error);
         let low = nearest(&(&sum - (&bound << ((be - e) as usize))), e + exp2);
         let high = nearest(&(&sum + (&bound << ((be - e) as usize))), e + exp2);
-        if low == high || bits >= MAX_BITS {
-            return nearest(&sum, e + exp2);
+        if low == high {
+            return low;
+        }
+        if bits >= MAX_BITS {
+            // Cancellation beyond the last precision: no answer rather than
+            // a wrong one (the endpoint refuses a coefficient that is not
+            // finite).
+            return f64::NAN;
         }
         bits *= 2;
     }
@@ -231,11 +253,24 @@ fn nodes_of(times: &[f64], variable: Variable) -> (Vec<BigInt>, i64, BigInt) {
     }
 }
 
+/// Whether a node integer passes [`MAX_NODE_BITS`].
+fn too_wide(nodes: &[BigInt]) -> bool {
+    nodes.iter().any(|x| x.bits() > MAX_NODE_BITS)
+}
+
+/// NaN for every coefficient: the endpoint refuses what is not finite.
+fn refused(values: &[Vec<f64>]) -> Vec<Vec<f64>> {
+    values.iter().map(|c| vec![f64::NAN; c.len()]).collect()
+}
+
 /// The coefficients (lowest power first) of the polynomial through
 /// `(times[i], values[d][i])` in `variable`, each the f64 nearest to the
 /// exact one, per dimension.
 pub fn lagrange_monomial(times: &[f64], values: &[Vec<f64>], variable: Variable) -> Vec<Vec<f64>> {
     let (nodes, e, span) = nodes_of(times, variable);
+    if too_wide(&nodes) {
+        return refused(values);
+    }
     let basis = Basis::new(&nodes);
     let n = times.len();
     values
@@ -270,6 +305,9 @@ pub fn lagrange_monomial(times: &[f64], values: &[Vec<f64>], variable: Variable)
 /// `P_j = sum_k C(j, k) / C(n - 1, k) a_k` of its coefficients `a_k` in u.
 pub fn lagrange_bernstein(times: &[f64], values: &[Vec<f64>]) -> Vec<Vec<f64>> {
     let (nodes, _, span) = nodes_of(times, Variable::Local);
+    if too_wide(&nodes) {
+        return refused(values);
+    }
     let basis = Basis::new(&nodes);
     let n = times.len();
     // C(a, b) for a < 64 fits a u64; its partial products need a u128.

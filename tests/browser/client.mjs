@@ -274,6 +274,14 @@ async function localChecks(client, base) {
       }
     }
   }
+  // A one-key curve (h = 0): derivatives 0, not 0 / 0.
+  const one = await api.pieces({ method: "step", keyframes: [{ t: 0, value: 1 }] });
+  if (one.derivative(0, 1)[0] !== 0 || one.value(3)[0] !== 1) throw new Error(`one key: ${one.derivative(0, 1)} ${one.value(3)}`);
+  // An animation_curve answer read with another extrapolation than it was computed for is refused.
+  const clampedAnswer = await api.coefficients({ method: "animation_curve", keyframes: [{ t: 0, value: 0 }, { t: 1, value: 1 }], basis: "bernstein" });
+  let mismatch = null;
+  try { new Pieces(clampedAnswer, "extend"); } catch (e) { mismatch = e; }
+  if (!(mismatch instanceof RangeError)) throw new Error(`extrapolate mismatch: ${mismatch}`);
   // extrapolate "error": inside as the curve, outside a RangeError.
   const strict = await api.pieces({ method: "linear", keyframes: timed(keys1), extrapolate: "error" });
   let outside = null;

@@ -96,6 +96,13 @@ export class Pieces {
   constructor(answer: CoefficientsResponse, extrapolate: Extrapolate = answer.extrapolate ?? "clamp") {
     const segments = answer.segments;
     if (segments.length === 0) throw new RangeError("a coefficients answer without segments");
+    const answered = answer.extrapolate ?? "clamp";
+    if (answer.method === "animation_curve" && extrapolate !== answered) {
+      // Its end handles and slopes depend on the extrapolation it was asked with.
+      throw new RangeError(
+        `this animation_curve answer was computed for extrapolate ${JSON.stringify(answered)}: ask /v1/coefficients with extrapolate ${JSON.stringify(extrapolate)}`,
+      );
+    }
     this.method = answer.method;
     this.dimension = answer.dimension;
     this.extrapolate = extrapolate;
@@ -269,6 +276,8 @@ export class Pieces {
   /** A monomial piece: Horner's rule in its variable, with the chain rule's 1/h^order in the local one. */
   #monomial(i: number, t: number, order: number, out: Float64Array): Float64Array {
     const degree = this.#degree[i]!;
+    // (Also for a one-key curve's piece, whose h = 0 would make 0 / 0.)
+    if (order > degree) return out.fill(0);
     const base = this.#at[i]!;
     const t0 = this.#starts[i]!;
     const h = this.#ends[i]! - t0;
