@@ -80,9 +80,8 @@ fn accepted(args: &RequestArgs) -> Result<HeaderValue, String> {
 fn read_request(file: Option<&Path>, limit: usize) -> Result<Vec<u8>, String> {
     let cap = u64::try_from(limit).unwrap_or(u64::MAX).saturating_add(1);
     let mut body = Vec::new();
-    let read = match file {
+    let read = match file.filter(|p| *p != Path::new("-")) {
         None => std::io::stdin().lock().take(cap).read_to_end(&mut body),
-        Some(p) if p == Path::new("-") => std::io::stdin().lock().take(cap).read_to_end(&mut body),
         Some(p) => std::fs::File::open(p).and_then(|f| f.take(cap).read_to_end(&mut body)),
     };
     let shown = file.map_or("standard input".into(), |p| p.display().to_string());

@@ -63,6 +63,20 @@ async fn get_answers_the_posts_bytes_with_one_tag() {
     }
 }
 
+/// `GET path?request=<text>`, with `If-None-Match: tag` when given.
+async fn get_request(
+    s: &common::Server,
+    path: &str,
+    text: &str,
+    tag: Option<&reqwest::header::HeaderValue>,
+) -> reqwest::Response {
+    let mut request = s.client.get(s.url(path)).query(&[("request", text)]);
+    if let Some(tag) = tag {
+        request = request.header("if-none-match", tag.clone());
+    }
+    request.send().await.unwrap()
+}
+
 #[tokio::test]
 async fn a_matching_tag_is_304_without_a_compute_slot() {
     // One slot and no queue: any request that needed a slot while it is
@@ -70,13 +84,7 @@ async fn a_matching_tag_is_304_without_a_compute_slot() {
     let s = start_with(config(&["--concurrency-limit", "1", "--queue-length", "0"])).await;
     let (path, body, _) = bodies().remove(0);
     let text = body.to_string();
-    let first = s
-        .client
-        .get(s.url(path))
-        .query(&[("request", text.as_str())])
-        .send()
-        .await
-        .unwrap();
+    let first = get_request(&s, path, &text, None).await;
     let tag = first.headers()["etag"].clone();
     // Hold the slot: a streamed answer its client does not read.
     let held = {
@@ -98,25 +106,12 @@ async fn a_matching_tag_is_304_without_a_compute_slot() {
         c
     };
     s.wait_for_busy_slots(1.0).await;
-    let again = s
-        .client
-        .get(s.url(path))
-        .query(&[("request", text.as_str())])
-        .header("if-none-match", tag.clone())
-        .send()
-        .await
-        .unwrap();
+    let again = get_request(&s, path, &text, Some(&tag)).await;
     assert_eq!(again.status(), 304);
     assert_eq!(again.headers()["etag"], tag);
     assert!(again.bytes().await.unwrap().is_empty());
     // The same request without the tag needs the slot: shed.
-    let shed = s
-        .client
-        .get(s.url(path))
-        .query(&[("request", text.as_str())])
-        .send()
-        .await
-        .unwrap();
+    let shed = get_request(&s, path, &text, None).await;
     assert_eq!(shed.status(), 503);
     assert_eq!(shed.headers()["cache-control"], "no-store");
     drop(held);

@@ -273,27 +273,31 @@ pub fn lagrange_monomial(times: &[f64], values: &[Vec<f64>], variable: Variable)
     }
     let basis = Basis::new(&nodes);
     let n = times.len();
+    // In z = x 2^-E the coefficient of z^k: x^k takes 2^(-E k), u^k (z = S u)
+    // takes S^k; the same for every dimension.
+    let scales: Vec<(BigInt, i64)> = (0..n)
+        .map(|k| match variable {
+            Variable::Local => (num_traits::pow(span.clone(), k), 0),
+            _ => (BigInt::one(), -e * k as i64),
+        })
+        .collect();
     values
         .iter()
         .map(|column| {
             let (ys, g) = scaled(column);
-            (0..n)
-                .map(|k| {
-                    // In z = x 2^-E the coefficient of z^k; x^k takes 2^(-E k),
-                    // u^k (z = S u) takes S^k.
-                    let (scale, exp2) = match variable {
-                        Variable::Local => (num_traits::pow(span.clone(), k), g),
-                        _ => (BigInt::one(), g - e * k as i64),
-                    };
+            scales
+                .iter()
+                .enumerate()
+                .map(|(k, (scale, exp2))| {
                     let terms: Vec<(BigInt, BigInt)> = (0..n)
                         .map(|i| {
                             (
-                                &ys[i] * &basis.polynomials[i][k] * &scale,
+                                &ys[i] * &basis.polynomials[i][k] * scale,
                                 basis.at_node[i].clone(),
                             )
                         })
                         .collect();
-                    nearest_sum(&terms, exp2)
+                    nearest_sum(&terms, g + exp2)
                 })
                 .collect()
         })
