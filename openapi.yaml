@@ -865,6 +865,126 @@ paths:
           $ref: "#/components/responses/Unprocessable"
         "503":
           $ref: "#/components/responses/Unavailable"
+  /v1/fit:
+    post:
+      summary: "The fewest keys of a method within a tolerance of recorded points"
+      description: |
+        The inverse of sampling: dense or noisy points (a recorded camera
+        move, a motion-capture channel, a stroke drawn with a mouse, a baked
+        animation) in; the fewest keys of `method` whose curve stays within
+        `tolerance` of every point out, ready to post to /v1/sample as
+        `{method, params, keyframes}`. The methods that fit are those
+        GET /v1/methods marks `fits`: linear, cubic_spline, catmull_rom,
+        hermite and composite_bezier. The keys are points of the recording
+        (their t and values): linear's are the fewest such keys (a shortest
+        path over the segments within the tolerance, up to 10000 points;
+        by distance, never more than Ramer–Douglas–Peucker's); the others'
+        the worst point of each interval still over, made a key until none
+        is, then each key removed whose removal keeps every point within.
+        hermite and composite_bezier keys carry the C1 `tangent` that fits
+        the points best in least squares.
+        - `points`: 2 up to the keyframe limit, of one dimension (1 to 4).
+          Every point has `t` (strictly increasing) or none has: then
+          `parameterize` (chord, the default; centripetal; uniform) gives
+          them t over [0, 1].
+        - `tolerance` (> 0) and / or `max_keys` (>= 2): with tolerance, the
+          keys whose curve is within it at every point (`tolerance_met:
+          true`), unless that needs more than `max_keys`: then `max_keys`
+          keys and `tolerance_met: false`. With max_keys alone, the keys
+          found within that many (no `tolerance_met`). Neither: 422.
+        - `error`: `at_time` (default with t) measures |C(t_i) - P_i|;
+          `distance` (default without t) the distance from P_i to the
+          nearest point of the curve (as /v1/query `nearest` finds it).
+        The errors reported (`max_error`, the point where it is,
+        `rms_error`) are those of the answer's own curve, evaluated as
+        /v1/sample evaluates it from the keys as written, at every point.
+        Bad points (t not increasing, mixed dimensions, some with t and
+        some without, a point that repeats the one before it without t) are
+        422 with the point's pointer; more points than the keyframe limit
+        413 at `/points`; a fit that passes the time limit 503.
+      operationId: fit
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              $ref: "#/components/schemas/FitRequest"
+            example:
+              method: composite_bezier
+              points:
+                - { t: 0, value: [0, 0] }
+                - { t: 0.5, value: [0.4, 0.3] }
+                - { t: 1, value: [1, 0.2] }
+                - { t: 1.5, value: [1.4, 0.9] }
+              tolerance: 0.01
+      responses:
+        "200":
+          description: The keys, and that curve's errors at the points.
+          content:
+            application/json:
+              schema:
+                $ref: "#/components/schemas/FitResponse"
+        "400":
+          $ref: "#/components/responses/BadRequest"
+        "406":
+          $ref: "#/components/responses/NotAcceptable"
+        "408":
+          $ref: "#/components/responses/BodyTimeout"
+        "413":
+          $ref: "#/components/responses/TooLarge"
+        "415":
+          $ref: "#/components/responses/UnsupportedMediaType"
+        "422":
+          $ref: "#/components/responses/Unprocessable"
+        "503":
+          $ref: "#/components/responses/Unavailable"
+    get:
+      summary: "The fewest keys of a method within a tolerance of recorded points, as a cacheable GET"
+      description: >-
+        The answer of the POST of `request`, byte for byte, for links and caches:
+        a strong ETag from what decides the answer (computed without computing it),
+        `Cache-Control: public, max-age` (`--cache-max-age-s`), and 304 to a matching
+        If-None-Match, before any compute slot is taken. Errors are `no-store`.
+      operationId: fitGet
+      parameters:
+        - name: request
+          in: query
+          required: true
+          description: The request's JSON, URL-encoded (`curl -G --data-urlencode request@body.json`).
+          content:
+            application/json:
+              schema:
+                $ref: "#/components/schemas/FitRequest"
+        - name: format
+          in: query
+          required: false
+          description: The representation, over Accept.
+          schema:
+            type: string
+            enum: [json]
+      responses:
+        "200":
+          description: The keys, and that curve's errors at the points.
+          content:
+            application/json:
+              schema:
+                $ref: "#/components/schemas/FitResponse"
+        "304":
+          description: Not modified (If-None-Match names this answer's ETag); no body, nothing computed.
+        "414":
+          $ref: "#/components/responses/UriTooLong"
+        "400":
+          $ref: "#/components/responses/BadRequest"
+        "406":
+          $ref: "#/components/responses/NotAcceptable"
+        "408":
+          $ref: "#/components/responses/BodyTimeout"
+        "413":
+          $ref: "#/components/responses/TooLarge"
+        "422":
+          $ref: "#/components/responses/Unprocessable"
+        "503":
+          $ref: "#/components/responses/Unavailable"
 components:
   responses:
     BadRequest:
@@ -1244,7 +1364,7 @@ components:
           type: array
           items:
             type: object
-            required: [name, kind, continuity, degree, description, min_keys, min_keys_rule, needs_t, keyframe_fields, params]
+            required: [name, kind, continuity, degree, description, min_keys, min_keys_rule, needs_t, keyframe_fields, fits, params]
             properties:
               name:
                 $ref: "#/components/schemas/Method"
@@ -1291,6 +1411,9 @@ components:
                 type: integer
               needs_t:
                 type: boolean
+              fits:
+                type: boolean
+                description: Whether /v1/fit fits this method's keys to points.
               keyframe_fields:
                 type: array
                 description: The keyframe fields the method reads; any other is a 422.
@@ -1355,6 +1478,55 @@ components:
               type: array
               items:
                 $ref: "#/components/schemas/Method"
+    FitResponse:
+      type: object
+      required: [method, params, dimension, keyframes, keys, points, error, max_error, max_error_index, rms_error]
+      additionalProperties: false
+      properties:
+        method:
+          $ref: "#/components/schemas/FitMethod"
+        params:
+          type: object
+          description: The request's params (what /v1/sample is to be given with the keys).
+        dimension:
+          type: integer
+        keyframes:
+          type: array
+          description: The keys, as /v1/sample reads them; each is a point of the recording.
+          items:
+            type: object
+            required: [t, value]
+            additionalProperties: false
+            properties:
+              t:
+                type: number
+              value:
+                $ref: "#/components/schemas/Vector"
+              tangent:
+                description: dP/dt at the key (hermite, composite_bezier).
+                $ref: "#/components/schemas/Vector"
+        keys:
+          type: integer
+          description: How many keyframes.
+        points:
+          type: integer
+          description: How many points were fitted.
+        error:
+          type: string
+          enum: [at_time, distance]
+          description: How each point's error was measured.
+        max_error:
+          type: number
+          description: The largest error of the curve at a point.
+        max_error_index:
+          type: integer
+          description: The point where it is (the first, on a tie).
+        rms_error:
+          type: number
+          description: The root mean square of the points' errors.
+        tolerance_met:
+          type: boolean
+          description: Whether every point is within the tolerance (absent without one).
     QueryResponse:
       type: object
       required: [method, dimension, domain, answers]
@@ -3279,6 +3451,15 @@ components:
         easing:
           $ref: "#/components/schemas/Easing"
       additionalProperties: false
+    ErrorMeasure:
+      description: "How one point's error is measured."
+      oneOf:
+        - type: string
+          const: at_time
+          description: "`|C(t_i) - P_i|`: the curve is where the recording was when it was\nthere (the default when the points have t)."
+        - type: string
+          const: distance
+          description: "The distance from `P_i` to the nearest point of the curve, the shape\nalone (the default without t)."
     Extrapolate:
       description: "What to do with a parameter outside the curve's domain."
       oneOf:
@@ -3297,6 +3478,53 @@ components:
     ExtremaQuery:
       type: object
       description: "`extrema`: no options."
+      additionalProperties: false
+    FitMethod:
+      type: string
+      enum: [linear, hermite, cubic_spline, catmull_rom, composite_bezier]
+      description: "A method whose keys /v1/fit fits (GET /v1/methods marks them `fits`)."
+    FitPoint:
+      type: object
+      description: "One recorded point: a value, and its time when the recording has times."
+      required: [value]
+      properties:
+        t:
+          type: number
+          description: "When the point was recorded: on every point (strictly increasing) or\non none (then `parameterize` assigns t over [0, 1])."
+        value:
+          $ref: "#/components/schemas/Vector"
+      additionalProperties: false
+    FitRequest:
+      type: object
+      description: "Body of `POST /v1/fit`."
+      required: [method, points]
+      properties:
+        error:
+          $ref: "#/components/schemas/ErrorMeasure"
+          description: "How a point's error is measured (default at_time with t, distance\nwithout)."
+        max_keys:
+          type: integer
+          description: "The most keys the answer may have, >= 2 (with tolerance: a fit that\nneeds more answers with these many and `tolerance_met: false`)."
+          minimum: 2
+        method:
+          $ref: "#/components/schemas/FitMethod"
+          description: "The method whose keys are fitted (`GET /v1/methods` says which fit)."
+        parameterize:
+          $ref: "#/components/schemas/Parameterize"
+          description: "Points without t: how t is assigned over [0, 1] (not with t)."
+        params:
+          type: object
+          description: "The method's params, as /v1/sample takes them (GET /v1/methods has each method's schema)."
+        points:
+          type: array
+          description: "2 or more points of one dimension (1 to 4), at most the keyframe limit."
+          items:
+            $ref: "#/components/schemas/FitPoint"
+          minItems: 2
+        tolerance:
+          type: number
+          description: "The largest error allowed at any point, > 0, in the values' units."
+          exclusiveMinimum: 0
       additionalProperties: false
     FovInterpolation:
       description: "`fov_interpolation` of `/v1/camera-path`."
@@ -4772,6 +5000,18 @@ components:
         - type: string
           const: arc_length
           description: The grid is in distance along the curve (constant speed).
+    Parameterize:
+      description: "How points without t are given t over [0, 1]."
+      oneOf:
+        - type: string
+          const: chord
+          description: In proportion to the distance between consecutive points.
+        - type: string
+          const: centripetal
+          description: In proportion to the square root of that distance.
+        - type: string
+          const: uniform
+          description: Evenly, whatever the distances.
     QuadraticSplineCameraKeyframe:
       type: object
       description: "One camera keyframe: a position, an orientation (quaternion or\ntarget), and the position's tangents and handles for the methods that\nread them."

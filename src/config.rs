@@ -40,6 +40,8 @@ pub enum Command {
     Easing(RequestArgs),
     /// Answer one `/v1/camera-path` request without a server.
     CameraPath(RequestArgs),
+    /// Answer one `/v1/fit` request without a server.
+    Fit(RequestArgs),
 }
 
 impl Command {
@@ -52,6 +54,7 @@ impl Command {
             Command::Query(args) => ("/v1/query", args),
             Command::Easing(args) => ("/v1/easing", args),
             Command::CameraPath(args) => ("/v1/camera-path", args),
+            Command::Fit(args) => ("/v1/fit", args),
         })
     }
 }

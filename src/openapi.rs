@@ -11,8 +11,8 @@ use schemars::SchemaGenerator;
 use serde_json::{Map, Value, json};
 
 use crate::api::{
-    CameraKeyframe, CameraRequest, CoefficientsRequest, EasingRequest, Keyframe, QueryRequest,
-    SampleRequest,
+    CameraKeyframe, CameraRequest, CoefficientsRequest, EasingRequest, FitRequest, Keyframe,
+    QueryRequest, SampleRequest,
 };
 use crate::method::{Entry, KeyRule, METHODS};
 use crate::schema;
@@ -154,6 +154,7 @@ pub fn components() -> Map<String, Value> {
     generator.subschema_for::<QueryRequest>();
     generator.subschema_for::<EasingRequest>();
     generator.subschema_for::<CameraRequest>();
+    generator.subschema_for::<FitRequest>();
     generator.subschema_for::<Keyframe>();
     generator.subschema_for::<CameraKeyframe>();
     let params: Vec<Value> = METHODS
@@ -171,6 +172,38 @@ pub fn components() -> Map<String, Value> {
         target.remove("type");
         target.extend(reference("Method").as_object().cloned().unwrap_or_default());
     }
+    // A fit's method is one of those that fit.
+    if let Some(Value::Object(method)) = defs
+        .get_mut("FitRequest")
+        .and_then(|f| f.pointer_mut("/properties/method"))
+    {
+        method.remove("type");
+        method.extend(
+            reference("FitMethod")
+                .as_object()
+                .cloned()
+                .unwrap_or_default(),
+        );
+    }
+    // Its params are the method's, as /v1/sample's are; the schema of
+    // each is in /v1/methods (a fit's request is not split by method).
+    if let Some(params) = defs
+        .get_mut("FitRequest")
+        .and_then(|f| f.pointer_mut("/properties/params"))
+    {
+        *params = json!({
+            "type": "object",
+            "description": "The method's params, as /v1/sample takes them (GET /v1/methods has each method's schema).",
+        });
+    }
+    defs.insert(
+        "FitMethod".into(),
+        json!({
+            "type": "string",
+            "description": "A method whose keys /v1/fit fits (GET /v1/methods marks them `fits`).",
+            "enum": METHODS.iter().filter(|m| m.fitting().is_some()).map(|m| m.name()).collect::<Vec<_>>(),
+        }),
+    );
     let keyframe = take(&mut defs, "Keyframe");
     let camera_keyframe = take(&mut defs, "CameraKeyframe");
     defs.remove("Params");

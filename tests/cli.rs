@@ -125,6 +125,11 @@ async fn a_refused_request_prints_its_problem_and_exits_2() {
             "/v1/camera-path",
             json!({"keyframes": [{"t": 0, "position": [0, 0]}]}).to_string(),
         ),
+        (
+            "/v1/fit",
+            json!({"method": "linear", "points": [{"t": 0, "value": 0}, {"t": 1, "value": 1}]})
+                .to_string(),
+        ),
     ];
     for (path, text) in cases {
         let http = s

@@ -2,6 +2,7 @@
 
 pub mod animation;
 pub mod easing;
+pub mod fit;
 pub mod gltf;
 pub mod parse;
 pub mod position;
@@ -10,6 +11,7 @@ pub mod response;
 pub mod vector;
 
 pub use easing::EasingSpec;
+pub use fit::{ErrorMeasure, FitPoint, FitRequest, FitResponse, FittedKey, Parameterize};
 pub use gltf::GltfOptions;
 pub use parse::{integer, present, present_integer};
 pub use request::*;

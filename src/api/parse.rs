@@ -216,44 +216,57 @@ pub fn from_slice<T: DeserializeOwned>(body: &[u8]) -> Result<T, Error> {
     Ok(parsed)
 }
 
-/// [`from_slice`], refusing (413 at `/keyframes`) a body whose `keyframes`
-/// list is longer than `max_keyframes` before anything of it is kept. A
-/// body too short to hold more (a keyframe takes three bytes at the least,
-/// `{},`) is parsed at once; a longer one is first scanned for the list's
-/// length, up to the limit, keeping nothing. (serde's derived readers take
-/// no context, so the limit cannot reach the list's own reader.)
+/// [`from_slice`], refusing (413 at `/keyframes`, or `/points` for a fit)
+/// a body whose `keyframes` or `points` list is longer than
+/// `max_keyframes` before anything of it is kept. A body too short to hold
+/// more (a keyframe takes three bytes at the least, `{},`) is parsed at
+/// once; a longer one is first scanned for the list's length, up to the
+/// limit, keeping nothing. (serde's derived readers take no context, so the
+/// limit cannot reach the list's own reader.)
 pub fn from_slice_limited<T: DeserializeOwned>(
     body: &[u8],
     max_keyframes: usize,
 ) -> Result<T, Error> {
     let body = body.strip_prefix(BOM).unwrap_or(body);
-    if body.len() / 3 > max_keyframes && keyframes_over(body, max_keyframes) {
+    if body.len() / 3 > max_keyframes
+        && let Some(list) = list_over(body, max_keyframes)
+    {
         return Err(Error::TooLarge {
-            detail: format!("keyframe limit exceeded: more than {max_keyframes} keyframes"),
-            pointer: Some("/keyframes".into()),
+            detail: format!("keyframe limit exceeded: more than {max_keyframes} {list}"),
+            pointer: Some(format!("/{list}")),
         });
     }
     from_slice(body)
 }
 
-/// Whether the top-level `keyframes` array of `body` has more than `limit`
-/// elements (`body` without its byte order mark), by a scan that stops
-/// there. A body that is no such JSON is not over: its parse says what is
-/// wrong with it.
-fn keyframes_over(body: &[u8], limit: usize) -> bool {
-    let over = Cell::new(false);
+/// The top-level list of `body` (`keyframes` or `points`; `body` without
+/// its byte order mark) that has more than `limit` elements, by a scan
+/// that stops there. A body that is no such JSON is not over: its parse
+/// says what is wrong with it.
+fn list_over(body: &[u8], limit: usize) -> Option<&'static str> {
+    let over = Cell::new(None);
     let mut de = serde_json::Deserializer::from_slice(body);
-    let _ = de.deserialize_map(KeyframeCount { limit, over: &over });
+    let _ = de.deserialize_map(KeyframeCount {
+        limit,
+        over: &over,
+        list: "keyframes",
+    });
     over.get()
 }
 
-/// Counts the elements of a request's `keyframes` (see [`keyframes_over`]):
-/// as a map visitor it finds the field, as a seed and a sequence visitor it
-/// counts, setting `over` and stopping once the count passes `limit`.
+/// The lists a request's size is held to by the keyframe limit.
+const COUNTED_LISTS: [&str; 2] = ["keyframes", "points"];
+
+/// Counts the elements of a request's `keyframes` or `points` (see
+/// [`list_over`]): as a map visitor it finds the field, as a seed and a
+/// sequence visitor it counts, setting `over` to the list's name and
+/// stopping once the count passes `limit`.
 #[derive(Clone, Copy)]
 struct KeyframeCount<'a> {
     limit: usize,
-    over: &'a Cell<bool>,
+    over: &'a Cell<Option<&'static str>>,
+    /// The list being counted.
+    list: &'static str,
 }
 
 impl<'de> Visitor<'de> for KeyframeCount<'_> {
@@ -265,10 +278,11 @@ impl<'de> Visitor<'de> for KeyframeCount<'_> {
 
     fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<(), A::Error> {
         while let Some(key) = map.next_key::<String>()? {
-            if key == "keyframes" {
-                map.next_value_seed(self)?;
-            } else {
-                map.next_value::<IgnoredAny>()?;
+            match COUNTED_LISTS.iter().find(|&&l| l == key) {
+                Some(&list) => map.next_value_seed(KeyframeCount { list, ..self })?,
+                None => {
+                    map.next_value::<IgnoredAny>()?;
+                }
             }
         }
         Ok(())
@@ -279,7 +293,7 @@ impl<'de> Visitor<'de> for KeyframeCount<'_> {
         while seq.next_element::<IgnoredAny>()?.is_some() {
             n += 1;
             if n > self.limit {
-                self.over.set(true);
+                self.over.set(Some(self.list));
                 return Err(de::Error::custom("over the keyframe limit"));
             }
         }

@@ -31,6 +31,7 @@ pub fn describe(method: &dyn Entry) -> Value {
         "min_keys_rule": about.min_keys_rule,
         "needs_t": rule.timed,
         "keyframe_fields": fields,
+        "fits": method.fitting().is_some(),
         "params": method.params_schema(),
     });
     if let Some(max) = rule.max {

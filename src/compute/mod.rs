@@ -8,6 +8,7 @@ pub mod camera;
 pub mod catalogue;
 pub mod coefficients;
 pub mod easing;
+pub mod fit;
 pub mod gltf;
 pub mod query;
 pub mod sample;

@@ -22,6 +22,7 @@ pub mod dual;
 pub mod easing;
 pub mod exact;
 pub mod extrema;
+pub mod fit;
 pub mod hermite;
 pub mod hull;
 pub mod keyed;

@@ -42,7 +42,7 @@ pub struct Nearest {
 
 /// The Euclidean norm of the first `dim` coordinates of `a - b`, scaled so
 /// that large finite coordinates do not overflow.
-fn distance(a: &Point, b: &Point, dim: usize) -> f64 {
+pub fn distance(a: &Point, b: &Point, dim: usize) -> f64 {
     let m = (0..dim).fold(0.0f64, |m, d| m.max((a[d] - b[d]).abs()));
     if m == 0.0 || !m.is_finite() {
         return m;

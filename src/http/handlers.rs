@@ -518,6 +518,48 @@ pub async fn query(
     .await
 }
 
+/// `POST /v1/fit`: the keys found, measured, then written whole (and
+/// charged to the memory budget: the points' work arrays first, the
+/// answer's bytes after).
+pub async fn fit(
+    State(state): State<AppState>,
+    headers: HeaderMap,
+    body: JsonBytes,
+) -> Result<Response, Error> {
+    negotiate(&headers, &[Representation::Json])?;
+    serve(
+        &state,
+        body,
+        Keyframes::Other,
+        |req: crate::api::FitRequest, limits, deadline, memory| {
+            // Times, values, errors and a curve's samples per point.
+            memory.charge(req.points.len().saturating_mul(FIT_BYTES_PER_POINT))?;
+            let fitted = compute::fit::fit(&req, &limits, deadline)?;
+            let response = crate::api::FitResponse {
+                method: fitted.method,
+                params: &fitted.params,
+                dimension: fitted.dimension,
+                keyframes: &fitted.keyframes,
+                keys: fitted.keyframes.len(),
+                points: fitted.points,
+                error: fitted.error,
+                max_error: fitted.max_error,
+                max_error_index: fitted.max_error_index,
+                rms_error: fitted.rms_error,
+                tolerance_met: fitted.tolerance_met,
+            };
+            let bytes = json_bytes(&response, 256 + fitted.keyframes.len() * 96)?;
+            memory.charge(bytes.len())?;
+            Ok(written_whole("application/json", bytes))
+        },
+    )
+    .await
+}
+
+/// What a fit holds per point while it works: the point's time and value,
+/// its error, a candidate curve's sample, and a key's keyframe at most.
+const FIT_BYTES_PER_POINT: usize = 8 + 32 + 8 + 64 + 200;
+
 /// `POST /v1/easing`.
 pub async fn easing(
     State(state): State<AppState>,

@@ -52,11 +52,13 @@ pub const ROUTES: &[(&str, &str)] = &[
     ("POST", "/v1/query"),
     ("POST", "/v1/easing"),
     ("POST", "/v1/camera-path"),
+    ("POST", "/v1/fit"),
     ("GET", "/v1/sample"),
     ("GET", "/v1/coefficients"),
     ("GET", "/v1/query"),
     ("GET", "/v1/easing"),
     ("GET", "/v1/camera-path"),
+    ("GET", "/v1/fit"),
 ];
 
 /// The methods `path` answers (its routes' verbs, HEAD with GET, and
@@ -361,6 +363,7 @@ pub fn router(state: AppState) -> App {
         .route("/v1/query", post(cacheable::post).get(cacheable::get))
         .route("/v1/easing", post(cacheable::post).get(cacheable::get))
         .route("/v1/camera-path", post(cacheable::post).get(cacheable::get))
+        .route("/v1/fit", post(cacheable::post).get(cacheable::get))
         .route("/v1/methods", get(handlers::methods));
     let routes = Router::new()
         .route("/", get(handlers::playground))

@@ -6,7 +6,7 @@ use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
 use super::keys::check_closed_loop;
-use super::{About, Built, Degree, Input, KeyRule, Kind, Method, unit_interval};
+use super::{About, Built, Degree, Fitting, Input, KeyRule, Kind, Method, unit_interval};
 use crate::api::present;
 use crate::curve::catmull_rom::{CatmullRomEnds, CatmullRomOptions, Timing, catmull_rom};
 use crate::error::Error;
@@ -61,6 +61,7 @@ impl Method for CatmullRom {
         min_keys_rule: "2 (closed: 3)",
     };
     type Params = CatmullRomParams;
+    const FITTING: Option<Fitting> = Some(Fitting::Through);
 
     fn keys(p: &CatmullRomParams) -> Result<KeyRule, Error> {
         Ok(if p.closed {

@@ -7,7 +7,7 @@ use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
 use super::keys::per_dimension;
-use super::{About, Built, Degree, Input, KeyRule, Kind, Method};
+use super::{About, Built, Degree, Fitting, Input, KeyRule, Kind, Method};
 use crate::api::{Keyframe, Vector};
 use crate::curve::composite_bezier::{AutoHandles, Handle, KeyHandles, composite_bezier};
 use crate::error::Error;
@@ -33,6 +33,7 @@ impl Method for CompositeBezier {
         min_keys_rule: "2",
     };
     type Params = CompositeBezierParams;
+    const FITTING: Option<Fitting> = Some(Fitting::Tangents);
 
     fn keys(_: &CompositeBezierParams) -> Result<KeyRule, Error> {
         Ok(KeyRule::timed(2).reading(&[

@@ -5,7 +5,7 @@ use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
 use super::keys::{check_closed, per_dimension};
-use super::{About, Built, Degree, Input, KeyRule, Kind, Method};
+use super::{About, Built, Degree, Fitting, Input, KeyRule, Kind, Method};
 use crate::api::Vector;
 use crate::curve::cubic_spline::{BoundaryCondition, cubic_spline};
 use crate::error::Error;
@@ -32,6 +32,7 @@ impl Method for CubicSpline {
         min_keys_rule: "2",
     };
     type Params = CubicSplineParams;
+    const FITTING: Option<Fitting> = Some(Fitting::Through);
 
     fn keys(_: &CubicSplineParams) -> Result<KeyRule, Error> {
         Ok(KeyRule::timed(2))

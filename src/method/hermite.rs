@@ -4,7 +4,7 @@
 //! needs only the leaving one, the last only the arriving one).
 
 use super::keys::per_dimension;
-use super::{About, Built, Degree, Input, KeyRule, Kind, Method, NoParams};
+use super::{About, Built, Degree, Fitting, Input, KeyRule, Kind, Method, NoParams};
 use crate::api::{Keyframe, Vector};
 use crate::curve::{MAX_DIM, Point, hermite};
 use crate::error::Error;
@@ -24,6 +24,7 @@ impl Method for Hermite {
         min_keys_rule: "2",
     };
     type Params = NoParams;
+    const FITTING: Option<Fitting> = Some(Fitting::Tangents);
 
     fn keys(_: &NoParams) -> Result<KeyRule, Error> {
         Ok(KeyRule {

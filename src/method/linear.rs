@@ -1,7 +1,7 @@
 //! `linear`: straight segments between consecutive keys (maths:
 //! [`crate::curve::linear`]).
 
-use super::{About, Built, Degree, Input, KeyRule, Kind, Method, NoParams};
+use super::{About, Built, Degree, Fitting, Input, KeyRule, Kind, Method, NoParams};
 use crate::curve::linear::linear;
 use crate::error::Error;
 
@@ -17,6 +17,7 @@ impl Method for Linear {
         min_keys_rule: "2",
     };
     type Params = NoParams;
+    const FITTING: Option<Fitting> = Some(Fitting::Polyline);
 
     fn keys(_: &NoParams) -> Result<KeyRule, Error> {
         Ok(KeyRule::timed(2))

@@ -244,6 +244,24 @@ pub trait Method: Sync + 'static {
 
     /// Checks the rest of the params against the keys and builds the curve.
     fn build(params: Self::Params, input: &Input) -> Result<Built, Error>;
+
+    /// How `/v1/fit` fits its keys; `None`: it does not.
+    const FITTING: Option<Fitting> = None;
+}
+
+/// How `/v1/fit` chooses a method's keys among the points
+/// ([`crate::curve::fit`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Fitting {
+    /// Straight segments between chosen points: the fewest, by a shortest
+    /// path where that is affordable (`linear`).
+    Polyline,
+    /// The method's own curve through chosen points (`cubic_spline`,
+    /// `catmull_rom`).
+    Through,
+    /// A cubic Hermite through chosen points with the least-squares C1
+    /// tangents (`hermite`, `composite_bezier`).
+    Tangents,
 }
 
 /// What the request gives a method to build from.
@@ -262,6 +280,8 @@ pub trait Entry: Sync {
     fn about(&self) -> About;
     /// The key rule with the default params.
     fn default_rule(&self) -> KeyRule;
+    /// How `/v1/fit` fits its keys, if it does.
+    fn fitting(&self) -> Option<Fitting>;
     /// The key rule with these params.
     fn rule(&self, params: Option<&RawParams>) -> Result<KeyRule, Error>;
     /// The JSON Schema of its params, every subschema inline.
@@ -307,6 +327,10 @@ impl<M: Method> Entry for M {
 
     fn about(&self) -> About {
         M::ABOUT
+    }
+
+    fn fitting(&self) -> Option<Fitting> {
+        M::FITTING
     }
 
     fn default_rule(&self) -> KeyRule {

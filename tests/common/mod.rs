@@ -245,6 +245,13 @@ pub fn requests_of_every_endpoint() -> Vec<(&'static str, Value, Vec<&'static st
             camera,
             vec!["json", "csv", "ndjson", "f32", "glb"],
         ),
+        (
+            "/v1/fit",
+            json!({"method": "hermite", "tolerance": 0.01, "points": [
+                {"t": 0, "value": [0, 0]}, {"t": 0.5, "value": [0.4, 0.3]}, {"t": 1, "value": [1, 0.2]},
+                {"t": 1.5, "value": [1.4, 0.9]}, {"t": 2, "value": [2, 1]}]}),
+            vec!["json"],
+        ),
     ]
 }
 

@@ -41,6 +41,9 @@ export type EasingResponse = JsonAnswer<"easing">;
 export type CameraPathRequest = JsonBody<"cameraPath">;
 export type CameraPathResponse = JsonAnswer<"cameraPath">;
 export type MethodsResponse = JsonAnswer<"methods">;
+/** Body of `POST /v1/fit`: recorded points, a method that fits, a tolerance and / or `max_keys`. */
+export type FitRequest = JsonBody<"fit">;
+export type FitResponse = JsonAnswer<"fit">;
 /**
  * What a request may be given as: the generated type, or the same read-only
  * (`as const` literals, frozen objects). The client only reads it.
@@ -218,6 +221,15 @@ export class Inbetween {
   /** `POST /v1/query`: bounds, extrema, nearest point, distances and hull, one answer per query. */
   query(request: Input<QueryRequest>, options?: CallOptions): Promise<QueryResponse> {
     return this.#json("/v1/query", request, options);
+  }
+
+  /**
+   * `POST /v1/fit`: the fewest keys of a method within a tolerance of
+   * recorded points, with that curve's errors at the points. The answer's
+   * `{method, params, keyframes}` is a request for `sample()` as it is.
+   */
+  fit(request: Input<FitRequest>, options?: CallOptions): Promise<FitResponse> {
+    return this.#json("/v1/fit", request, options);
   }
 
   /** `POST /v1/easing`: one easing function sampled on [0, 1]. */

@@ -340,6 +340,62 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/v1/fit": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * The fewest keys of a method within a tolerance of recorded points, as a cacheable GET
+         * @description The answer of the POST of `request`, byte for byte, for links and caches: a strong ETag from what decides the answer (computed without computing it), `Cache-Control: public, max-age` (`--cache-max-age-s`), and 304 to a matching If-None-Match, before any compute slot is taken. Errors are `no-store`.
+         */
+        get: operations["fitGet"];
+        put?: never;
+        /**
+         * The fewest keys of a method within a tolerance of recorded points
+         * @description The inverse of sampling: dense or noisy points (a recorded camera
+         *     move, a motion-capture channel, a stroke drawn with a mouse, a baked
+         *     animation) in; the fewest keys of `method` whose curve stays within
+         *     `tolerance` of every point out, ready to post to /v1/sample as
+         *     `{method, params, keyframes}`. The methods that fit are those
+         *     GET /v1/methods marks `fits`: linear, cubic_spline, catmull_rom,
+         *     hermite and composite_bezier. The keys are points of the recording
+         *     (their t and values): linear's are the fewest such keys (a shortest
+         *     path over the segments within the tolerance, up to 10000 points;
+         *     by distance, never more than Ramer–Douglas–Peucker's); the others'
+         *     the worst point of each interval still over, made a key until none
+         *     is, then each key removed whose removal keeps every point within.
+         *     hermite and composite_bezier keys carry the C1 `tangent` that fits
+         *     the points best in least squares.
+         *     - `points`: 2 up to the keyframe limit, of one dimension (1 to 4).
+         *       Every point has `t` (strictly increasing) or none has: then
+         *       `parameterize` (chord, the default; centripetal; uniform) gives
+         *       them t over [0, 1].
+         *     - `tolerance` (> 0) and / or `max_keys` (>= 2): with tolerance, the
+         *       keys whose curve is within it at every point (`tolerance_met:
+         *       true`), unless that needs more than `max_keys`: then `max_keys`
+         *       keys and `tolerance_met: false`. With max_keys alone, the keys
+         *       found within that many (no `tolerance_met`). Neither: 422.
+         *     - `error`: `at_time` (default with t) measures |C(t_i) - P_i|;
+         *       `distance` (default without t) the distance from P_i to the
+         *       nearest point of the curve (as /v1/query `nearest` finds it).
+         *     The errors reported (`max_error`, the point where it is,
+         *     `rms_error`) are those of the answer's own curve, evaluated as
+         *     /v1/sample evaluates it from the keys as written, at every point.
+         *     Bad points (t not increasing, mixed dimensions, some with t and
+         *     some without, a point that repeats the one before it without t) are
+         *     422 with the point's pointer; more points than the keyframe limit
+         *     413 at `/points`; a fit that passes the time limit 503.
+         */
+        post: operations["fit"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
 }
 export type webhooks = Record<string, never>;
 export interface components {
@@ -506,6 +562,8 @@ export interface components {
                 min_keys_rule: string;
                 max_keys?: number;
                 needs_t: boolean;
+                /** @description Whether /v1/fit fits this method's keys to points. */
+                fits: boolean;
                 /** @description The keyframe fields the method reads; any other is a 422. */
                 keyframe_fields: string[];
                 /** @description The JSON Schema (2020-12) of the method's params, derived from the same type the server parses; the same schema as the document's <Method>Params, with `properties` always present (`{}` for a method without params). */
@@ -541,6 +599,36 @@ export interface components {
                 orientation: components["schemas"]["JsonSchema"];
                 position_methods: components["schemas"]["Method"][];
             };
+        };
+        FitResponse: {
+            method: components["schemas"]["FitMethod"];
+            /** @description The request's params (what /v1/sample is to be given with the keys). */
+            params: Record<string, never>;
+            dimension: number;
+            /** @description The keys, as /v1/sample reads them; each is a point of the recording. */
+            keyframes: {
+                t: number;
+                value: components["schemas"]["Vector"];
+                /** @description dP/dt at the key (hermite, composite_bezier). */
+                tangent?: components["schemas"]["Vector"];
+            }[];
+            /** @description How many keyframes. */
+            keys: number;
+            /** @description How many points were fitted. */
+            points: number;
+            /**
+             * @description How each point's error was measured.
+             * @enum {string}
+             */
+            error: "at_time" | "distance";
+            /** @description The largest error of the curve at a point. */
+            max_error: number;
+            /** @description The point where it is (the first, on a tie). */
+            max_error_index: number;
+            /** @description The root mean square of the points' errors. */
+            rms_error: number;
+            /** @description Whether every point is within the tolerance (absent without one). */
+            tolerance_met?: boolean;
         };
         QueryResponse: {
             method: components["schemas"]["Method"];
@@ -2085,10 +2173,49 @@ export interface components {
             count?: number;
             easing: components["schemas"]["Easing"];
         };
+        /** @description How one point's error is measured. */
+        ErrorMeasure: "at_time" | "distance";
         /** @description What to do with a parameter outside the curve's domain. */
         Extrapolate: "clamp" | "extend" | "periodic" | "error";
         /** @description `extrema`: no options. */
         ExtremaQuery: Record<string, never>;
+        /**
+         * @description A method whose keys /v1/fit fits (GET /v1/methods marks them `fits`).
+         * @enum {string}
+         */
+        FitMethod: "linear" | "hermite" | "cubic_spline" | "catmull_rom" | "composite_bezier";
+        /** @description One recorded point: a value, and its time when the recording has times. */
+        FitPoint: {
+            /**
+             * @description When the point was recorded: on every point (strictly increasing) or
+             *     on none (then `parameterize` assigns t over [0, 1]).
+             */
+            t?: number;
+            value: components["schemas"]["Vector"];
+        };
+        /** @description Body of `POST /v1/fit`. */
+        FitRequest: {
+            /**
+             * @description How a point's error is measured (default at_time with t, distance
+             *     without).
+             */
+            error?: components["schemas"]["ErrorMeasure"];
+            /**
+             * @description The most keys the answer may have, >= 2 (with tolerance: a fit that
+             *     needs more answers with these many and `tolerance_met: false`).
+             */
+            max_keys?: number;
+            /** @description The method whose keys are fitted (`GET /v1/methods` says which fit). */
+            method: components["schemas"]["FitMethod"];
+            /** @description Points without t: how t is assigned over [0, 1] (not with t). */
+            parameterize?: components["schemas"]["Parameterize"];
+            /** @description The method's params, as /v1/sample takes them (GET /v1/methods has each method's schema). */
+            params?: Record<string, never>;
+            /** @description 2 or more points of one dimension (1 to 4), at most the keyframe limit. */
+            points: components["schemas"]["FitPoint"][];
+            /** @description The largest error allowed at any point, > 0, in the values' units. */
+            tolerance?: number;
+        };
         /** @description `fov_interpolation` of `/v1/camera-path`. */
         FovInterpolation: "linear" | "position";
         /**
@@ -3312,6 +3439,8 @@ export interface components {
         NoParams: Record<string, never>;
         /** @description `parameterization` of `/v1/sample` and `/v1/camera-path`. */
         Parameterization: "time" | "arc_length";
+        /** @description How points without t are given t over [0, 1]. */
+        Parameterize: "chord" | "centripetal" | "uniform";
         /**
          * @description One camera keyframe: a position, an orientation (quaternion or
          *     target), and the position's tangents and handles for the methods that
@@ -4663,6 +4792,112 @@ export interface operations {
                     "application/octet-stream": string;
                     "model/gltf+json": Record<string, never>;
                     "model/gltf-binary": string;
+                };
+            };
+            400: components["responses"]["BadRequest"];
+            406: components["responses"]["NotAcceptable"];
+            408: components["responses"]["BodyTimeout"];
+            413: components["responses"]["TooLarge"];
+            415: components["responses"]["UnsupportedMediaType"];
+            422: components["responses"]["Unprocessable"];
+            503: components["responses"]["Unavailable"];
+        };
+    };
+    fitGet: {
+        parameters: {
+            query: {
+                /** @description The request's JSON, URL-encoded (`curl -G --data-urlencode request@body.json`). */
+                request: string;
+                /** @description The representation, over Accept. */
+                format?: "json";
+            };
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description The keys, and that curve's errors at the points. */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["FitResponse"];
+                };
+            };
+            /** @description Not modified (If-None-Match names this answer's ETag); no body, nothing computed. */
+            304: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content?: never;
+            };
+            400: components["responses"]["BadRequest"];
+            406: components["responses"]["NotAcceptable"];
+            408: components["responses"]["BodyTimeout"];
+            413: components["responses"]["TooLarge"];
+            414: components["responses"]["UriTooLong"];
+            422: components["responses"]["Unprocessable"];
+            503: components["responses"]["Unavailable"];
+        };
+    };
+    fit: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                /**
+                 * @example {
+                 *       "method": "composite_bezier",
+                 *       "points": [
+                 *         {
+                 *           "t": 0,
+                 *           "value": [
+                 *             0,
+                 *             0
+                 *           ]
+                 *         },
+                 *         {
+                 *           "t": 0.5,
+                 *           "value": [
+                 *             0.4,
+                 *             0.3
+                 *           ]
+                 *         },
+                 *         {
+                 *           "t": 1,
+                 *           "value": [
+                 *             1,
+                 *             0.2
+                 *           ]
+                 *         },
+                 *         {
+                 *           "t": 1.5,
+                 *           "value": [
+                 *             1.4,
+                 *             0.9
+                 *           ]
+                 *         }
+                 *       ],
+                 *       "tolerance": 0.01
+                 *     }
+                 */
+                "application/json": components["schemas"]["FitRequest"];
+            };
+        };
+        responses: {
+            /** @description The keys, and that curve's errors at the points. */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["FitResponse"];
                 };
             };
             400: components["responses"]["BadRequest"];

@@ -1,0 +1,500 @@
+//! `/v1/fit`: the fewest keys of a method whose curve stays within a
+//! tolerance of recorded points (`../shared/API-v1.md`, "/v1/fit").
+//!
+//! The keys are chosen among the points ([`crate::curve::fit`]). Every
+//! candidate curve is built by its method from the keyframes the answer
+//! will hold, as `/v1/sample` builds it, and measured at every point as
+//! `/v1/sample` (at_time) or `/v1/query` `nearest` (distance) measures it,
+//! so the errors reported are the answer's own curve's, not an estimate.
+
+use std::time::Instant;
+
+use serde_json::Value;
+
+use super::build;
+use crate::api::{
+    CurveSpec, ErrorMeasure, FitRequest, FittedKey, Keyframe, Parameterize, RawParams, Vector,
+};
+use crate::curve::fit::{self, FitStop, PolylineTest};
+use crate::curve::nearest::{distance, nearest};
+use crate::curve::roots::{Stop, Work};
+use crate::curve::sampling::{self, EvaluateError, Extrapolate};
+use crate::curve::{Curve, Order, Point, WORK_BUDGET};
+use crate::error::Error;
+use crate::limits::{Deadline, Limits};
+use crate::method::{self, Entry, Fitting};
+
+/// Most points the optimal polyline search is given: past this its work
+/// (the scans from each point) is left to refinement (the issue's "about
+/// 10^4 points").
+const OPTIMAL_POLYLINE_POINTS: usize = 10_000;
+/// The optimal polyline search's inner steps before it gives up for
+/// refinement (about a quarter of a second).
+const OPTIMAL_POLYLINE_WORK: usize = 300_000_000;
+
+/// Point evaluations the pruning of refined keys may spend (each trial
+/// measures every point: about 0.3 s of one core).
+const PRUNE_WORK: usize = 20_000_000;
+
+/// A fit, ready to be written.
+#[derive(Debug)]
+pub struct Fitted {
+    pub method: &'static str,
+    pub params: Value,
+    pub dimension: usize,
+    pub keyframes: Vec<FittedKey>,
+    pub points: usize,
+    pub error: ErrorMeasure,
+    pub max_error: f64,
+    pub max_error_index: usize,
+    pub rms_error: f64,
+    /// Whether the tolerance is met (none asked: none said).
+    pub tolerance_met: Option<bool>,
+}
+
+/// The points as the fit reads them.
+struct Points {
+    ts: Vec<f64>,
+    values: Vec<Point>,
+    dim: usize,
+    /// The values were bare numbers: the keys' are too.
+    scalar: bool,
+}
+
+/// What is asked of the keys.
+#[derive(Clone, Copy)]
+struct Goal {
+    /// The error allowed (0 when only `max_keys` is given).
+    tolerance: f64,
+    max_keys: usize,
+    measure: ErrorMeasure,
+}
+
+/// Serves `/v1/fit`.
+pub fn fit(req: &FitRequest, limits: &Limits, deadline: Deadline) -> Result<Fitted, Error> {
+    let method = fitting_method(&req.method)?;
+    let points = read_points(req, limits)?;
+    let goal = goal(req, &points)?;
+    // The params are checked before any work.
+    method.rule(req.params.as_ref())?;
+    let fitter = Fitter {
+        method,
+        params: req.params.as_ref(),
+        points: &points,
+        limits,
+        deadline,
+    };
+    let keys = fitter.keys(goal)?;
+    let (keyframes, curve) = fitter.curve(&keys)?;
+    let errors = fitter.errors(curve.as_ref(), goal.measure, None)?;
+    let (max_error, max_error_index) = errors.iter().enumerate().fold(
+        (0.0, 0),
+        |(m, i), (k, &e)| if e > m { (e, k) } else { (m, i) },
+    );
+    let rms_error = (errors.iter().map(|e| e * e).sum::<f64>() / errors.len() as f64).sqrt();
+    Ok(Fitted {
+        method: method.name(),
+        params: match &req.params {
+            Some(raw) => serde_json::from_str(raw.0.get()).unwrap_or(Value::Null),
+            None => Value::Object(Default::default()),
+        },
+        dimension: points.dim,
+        keyframes,
+        points: points.values.len(),
+        error: goal.measure,
+        max_error,
+        max_error_index,
+        rms_error,
+        tolerance_met: req.tolerance.map(|t| max_error <= t),
+    })
+}
+
+/// The method called `name`, if it fits (422 at `/method` if not).
+fn fitting_method(name: &str) -> Result<&'static dyn Entry, Error> {
+    let method = method::find(name, "/method")?;
+    if method.fitting().is_none() {
+        let fitting: Vec<&str> = method::METHODS
+            .iter()
+            .filter(|m| m.fitting().is_some())
+            .map(|m| m.name())
+            .collect();
+        return Err(Error::unprocessable(
+            "/method",
+            format!(
+                "{} does not fit keys to points; the methods that do are {}",
+                method.name(),
+                fitting.join(", ")
+            ),
+        ));
+    }
+    Ok(method)
+}
+
+/// The points' times and values, checked: 2 or more within the keyframe
+/// limit, of one dimension, t on all or none (strictly increasing), and
+/// `parameterize` only for points without t.
+fn read_points(req: &FitRequest, limits: &Limits) -> Result<Points, Error> {
+    let n = req.points.len();
+    if n > limits.max_keyframes {
+        return Err(Error::too_large(
+            "/points",
+            format!(
+                "{n} points exceed the keyframe limit of {}",
+                limits.max_keyframes
+            ),
+        ));
+    }
+    if n < 2 {
+        return Err(Error::unprocessable(
+            "/points",
+            format!("a fit needs at least 2 points, got {n}"),
+        ));
+    }
+    let first = &req.points[0];
+    let dim = first.value.len;
+    let timed = first.t.is_some();
+    let mut ts = Vec::with_capacity(if timed { n } else { 0 });
+    let mut values = Vec::with_capacity(n);
+    for (i, p) in req.points.iter().enumerate() {
+        if p.value.len != dim {
+            return Err(Error::unprocessable(
+                format!("/points/{i}/value"),
+                format!(
+                    "every point has the first point's dimension {dim}, this one has {}",
+                    p.value.len
+                ),
+            ));
+        }
+        values.push(p.value.data);
+        match (p.t, timed) {
+            (Some(t), true) => {
+                if let Some(&before) = ts.last().filter(|&&b| t <= b) {
+                    return Err(Error::unprocessable(
+                        format!("/points/{i}/t"),
+                        format!("t must increase strictly: {t:?} follows {before:?}"),
+                    ));
+                }
+                ts.push(t);
+            }
+            (None, false) => {}
+            (_, true) => {
+                return Err(Error::unprocessable(
+                    format!("/points/{i}"),
+                    "the first point has t, so every point needs one",
+                ));
+            }
+            (Some(_), false) => {
+                return Err(Error::unprocessable(
+                    format!("/points/{i}/t"),
+                    "the first point has no t, so no point may have one (parameterize assigns them)",
+                ));
+            }
+        }
+    }
+    if timed {
+        if req.parameterize.is_some() {
+            return Err(Error::unprocessable(
+                "/parameterize",
+                "the points have t; parameterize is for points without",
+            ));
+        }
+    } else {
+        let exponent = match req.parameterize.unwrap_or_default() {
+            Parameterize::Chord => 1.0,
+            Parameterize::Centripetal => 0.5,
+            Parameterize::Uniform => 0.0,
+        };
+        ts = fit::parameterize(&values, dim, exponent).map_err(|i| {
+            Error::unprocessable(
+                format!("/points/{i}/value"),
+                "this point repeats the one before it, so the chord parameterization gives it no t of its own; remove it, give t, or use parameterize \"uniform\"",
+            )
+        })?;
+    }
+    Ok(Points {
+        ts,
+        values,
+        dim,
+        scalar: first.value.scalar,
+    })
+}
+
+/// The tolerance, the key budget and the error measure, checked.
+fn goal(req: &FitRequest, points: &Points) -> Result<Goal, Error> {
+    if let Some(t) = req.tolerance.filter(|t| !(t.is_finite() && *t > 0.0)) {
+        return Err(Error::unprocessable(
+            "/tolerance",
+            format!("tolerance must be a number > 0, got {t:?}"),
+        ));
+    }
+    if let Some(m) = req.max_keys.filter(|&m| m < 2) {
+        return Err(Error::unprocessable(
+            "/max_keys",
+            format!("max_keys must be at least 2, got {m}"),
+        ));
+    }
+    if req.tolerance.is_none() && req.max_keys.is_none() {
+        return Err(Error::unprocessable(
+            "/tolerance",
+            "give tolerance (the largest error allowed), max_keys (the most keys), or both",
+        ));
+    }
+    let n = points.values.len();
+    Ok(Goal {
+        tolerance: req.tolerance.unwrap_or(0.0),
+        max_keys: req.max_keys.map_or(n, |m| m.min(n as u64) as usize),
+        measure: req.error.unwrap_or(if req.points[0].t.is_some() {
+            ErrorMeasure::AtTime
+        } else {
+            ErrorMeasure::Distance
+        }),
+    })
+}
+
+/// One fit's method and points, and what building and measuring a curve of
+/// chosen keys needs.
+struct Fitter<'a> {
+    method: &'static dyn Entry,
+    params: Option<&'a RawParams>,
+    points: &'a Points,
+    limits: &'a Limits,
+    deadline: Deadline,
+}
+
+impl Fitter<'_> {
+    /// The keys (indices of points) of the fit.
+    fn keys(&self, goal: Goal) -> Result<Vec<usize>, Error> {
+        let n = self.points.values.len();
+        let shortest = match self.method.fitting() {
+            Some(Fitting::Polyline) if goal.tolerance > 0.0 => self.polyline(goal)?,
+            _ => None,
+        };
+        if let Some(keys) = shortest.filter(|k| k.len() <= goal.max_keys) {
+            // Checked on the curve itself (the search's own arithmetic may
+            // differ from the curve's in the last bit).
+            return self.refined(keys, goal);
+        }
+        let keys = self.refined(vec![0, n - 1], goal)?;
+        if goal.tolerance > 0.0 {
+            self.pruned(keys, goal)
+        } else {
+            Ok(keys)
+        }
+    }
+
+    /// `keys` without each interior key, in turn, whose removal keeps every
+    /// point within the tolerance: refinement inserts a key in every
+    /// interval that is over at once, and a key that a later one made
+    /// unneeded is taken out here. Each trial measures the whole curve, so
+    /// the trials are held to [`PRUNE_WORK`] point evaluations.
+    fn pruned(&self, mut keys: Vec<usize>, goal: Goal) -> Result<Vec<usize>, Error> {
+        let n = self.points.values.len();
+        let mut trials = PRUNE_WORK / n;
+        let mut s = 1;
+        while s + 1 < keys.len() && trials > 0 {
+            if Instant::now() > self.deadline.at {
+                return Err(self.timed_out());
+            }
+            trials -= 1;
+            let mut fewer = keys.clone();
+            fewer.remove(s);
+            let (_, curve) = self.curve(&fewer)?;
+            let errors = self.errors(curve.as_ref(), goal.measure, Some(goal.tolerance))?;
+            if errors.iter().all(|&e| e <= goal.tolerance) {
+                keys = fewer;
+            } else {
+                s += 1;
+            }
+        }
+        Ok(keys)
+    }
+
+    /// The fewest keys of a polyline within the tolerance, when the search
+    /// is affordable: at time, the shortest path; by distance, the fewer
+    /// of the shortest path over segments and Douglas–Peucker's.
+    fn polyline(&self, goal: Goal) -> Result<Option<Vec<usize>>, Error> {
+        let Points {
+            ts, values, dim, ..
+        } = self.points;
+        let at = self.deadline.at;
+        let test = match goal.measure {
+            ErrorMeasure::AtTime => PolylineTest::AtTime,
+            ErrorMeasure::Distance => PolylineTest::Distance,
+        };
+        let tol = goal.tolerance;
+        let shortest = if values.len() <= OPTIMAL_POLYLINE_POINTS {
+            fit::fewest_polyline_keys(ts, values, *dim, tol, test, OPTIMAL_POLYLINE_WORK, at)
+                .map_err(|e| self.stopped(e))?
+        } else {
+            None
+        };
+        if test == PolylineTest::AtTime {
+            return Ok(shortest);
+        }
+        let peucker = fit::douglas_peucker(values, *dim, tol, at).map_err(|e| self.stopped(e))?;
+        Ok(Some(match shortest {
+            Some(keys) if keys.len() <= peucker.len() => keys,
+            _ => peucker,
+        }))
+    }
+
+    /// `keys`, with the worst point of every interval over the tolerance
+    /// made a key until none is over (or `max_keys` is reached).
+    fn refined(&self, mut keys: Vec<usize>, goal: Goal) -> Result<Vec<usize>, Error> {
+        loop {
+            if Instant::now() > self.deadline.at {
+                return Err(self.timed_out());
+            }
+            let (_, curve) = self.curve(&keys)?;
+            let errors = self.errors(curve.as_ref(), goal.measure, Some(goal.tolerance))?;
+            match fit::refine(&keys, &errors, goal.tolerance, goal.max_keys) {
+                Some(more) => keys = more,
+                None => return Ok(keys),
+            }
+        }
+    }
+
+    /// The keyframes at `keys` and the curve their method builds from them,
+    /// as `/v1/sample` would.
+    fn curve(&self, keys: &[usize]) -> Result<(Vec<FittedKey>, Box<dyn Curve>), Error> {
+        let Points {
+            ts,
+            values,
+            dim,
+            scalar,
+        } = self.points;
+        let vector = |data: Point| Vector {
+            len: *dim,
+            data,
+            scalar: *scalar,
+        };
+        let tangents = match self.method.fitting() {
+            Some(Fitting::Tangents) => Some(fit::hermite_tangents(ts, values, *dim, keys)),
+            _ => None,
+        };
+        let fitted: Vec<FittedKey> = keys
+            .iter()
+            .enumerate()
+            .map(|(s, &k)| FittedKey {
+                t: ts[k],
+                value: vector(values[k]),
+                tangent: tangents.as_ref().map(|m| vector(m[s])),
+            })
+            .collect();
+        let keyframes: Vec<Keyframe> = fitted
+            .iter()
+            .map(|key| Keyframe {
+                t: Some(key.t),
+                value: key.value,
+                tangent: key.tangent,
+                ..Default::default()
+            })
+            .collect();
+        if let Some(bad) = fitted.iter().find_map(|k| {
+            k.tangent
+                .filter(|m| !m.as_slice().iter().all(|x| x.is_finite()))
+        }) {
+            return Err(Error::unprocessable(
+                "/points",
+                format!(
+                    "a fitted tangent is not finite in f64 ({:?}): the points are too large or too close together in t",
+                    bad.as_slice()
+                ),
+            ));
+        }
+        let spec = CurveSpec {
+            method: self.method.name(),
+            params: self.params,
+            keyframes: &keyframes,
+            transform: None,
+        };
+        let (_, built, _) =
+            build(spec, self.limits, None, Extrapolate::Clamp).map_err(in_points)?;
+        Ok((fitted, built.curve))
+    }
+
+    /// Each point's error from `curve` by `measure`. Screening with
+    /// `Some(tolerance)`: a distance is looked for only where the error at
+    /// the point's time is over it (the distance is never larger).
+    fn errors(
+        &self,
+        curve: &dyn Curve,
+        measure: ErrorMeasure,
+        screen: Option<f64>,
+    ) -> Result<Vec<f64>, Error> {
+        let Points {
+            ts, values, dim, ..
+        } = self.points;
+        let set = sampling::evaluate(
+            curve,
+            ts.clone(),
+            Order::Value,
+            Extrapolate::Clamp,
+            self.deadline.at,
+        )
+        .map_err(|e| match e {
+            EvaluateError::TimedOut | EvaluateError::Outside(_) => self.timed_out(),
+        })?;
+        let mut errors = Vec::with_capacity(values.len());
+        for (k, row) in set.values.chunks_exact(*dim).enumerate() {
+            let mut at = [0.0; crate::curve::MAX_DIM];
+            at[..*dim].copy_from_slice(row);
+            let e = distance(&at, &values[k], *dim);
+            if !e.is_finite() {
+                return Err(Error::unprocessable(
+                    "/points",
+                    format!(
+                        "the fitted curve is not finite in f64 at t = {:?} (point {k}): the points are too large or too close together in t",
+                        ts[k]
+                    ),
+                ));
+            }
+            errors.push(e);
+        }
+        if measure == ErrorMeasure::Distance {
+            for (k, e) in errors.iter_mut().enumerate() {
+                if screen.is_some_and(|tol| *e <= tol) {
+                    continue;
+                }
+                let mut work = Work::new(WORK_BUDGET, self.deadline.at);
+                *e = match nearest(curve, &values[k], &mut work) {
+                    Ok(found) => found.distance,
+                    Err(Stop::Deadline) => return Err(self.timed_out()),
+                    Err(Stop::Budget | Stop::NotFinite) => {
+                        return Err(Error::unprocessable(
+                            "/points",
+                            format!(
+                                "the distance from point {k} to the fitted curve cannot be settled in f64 within one request's work; use error \"at_time\""
+                            ),
+                        ));
+                    }
+                };
+            }
+        }
+        Ok(errors)
+    }
+
+    fn timed_out(&self) -> Error {
+        Error::Timeout {
+            limit_ms: self.deadline.limit_ms,
+        }
+    }
+
+    fn stopped(&self, stop: FitStop) -> Error {
+        match stop {
+            FitStop::Deadline => self.timed_out(),
+        }
+    }
+}
+
+/// A method's complaint about the keyframes the fit gave it, at `/points`
+/// (the request has no keyframes).
+fn in_points(error: Error) -> Error {
+    match error {
+        Error::Unprocessable {
+            detail,
+            pointer: Some(p),
+        } if p.starts_with("/keyframes") => Error::unprocessable("/points", detail),
+        other => other,
+    }
+}

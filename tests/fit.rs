@@ -1,0 +1,521 @@
+//! `/v1/fit` through HTTP. Every answer is posted back: its keyframes to
+//! `/v1/sample` at the points' t (or to `/v1/query` `nearest` for the
+//! distance measure), and the errors the fit reported are checked against
+//! that curve's to 1e-12. The point sets are `tests/fixtures/fit/points.json`
+//! (made by `make_points.py` beside it): a recorded 3-D path, a noisy one,
+//! strokes with and without corners, a baked F-curve and a 1-D channel.
+
+mod common;
+
+use clap::Parser;
+use common::{start, start_with};
+use inbetween::Config;
+use serde_json::{Value, json};
+
+const FITTING: [&str; 5] = [
+    "linear",
+    "cubic_spline",
+    "catmull_rom",
+    "hermite",
+    "composite_bezier",
+];
+
+fn sets() -> Value {
+    let fixture: Value = serde_json::from_str(include_str!("fixtures/fit/points.json")).unwrap();
+    fixture["sets"].clone()
+}
+
+fn row(v: &Value) -> Vec<f64> {
+    match v {
+        Value::Array(xs) => xs.iter().map(|x| x.as_f64().unwrap()).collect(),
+        x => vec![x.as_f64().unwrap()],
+    }
+}
+
+fn euclid(a: &[f64], b: &[f64]) -> f64 {
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (x - y) * (x - y))
+        .sum::<f64>()
+        .sqrt()
+}
+
+/// Each point's error from the fitted curve, measured by the service's
+/// other endpoints: `/v1/sample` at the points' t, or `/v1/query` nearest.
+async fn measured(s: &common::Server, fit: &Value, points: &[Value]) -> Vec<f64> {
+    let curve =
+        json!({"method": fit["method"], "params": fit["params"], "keyframes": fit["keyframes"]});
+    let values: Vec<Vec<f64>> = points.iter().map(|p| row(&p["value"])).collect();
+    if fit["error"] == "at_time" {
+        let mut body = curve.clone();
+        body["samples"] = json!({"t": points.iter().map(|p| p["t"].clone()).collect::<Vec<_>>()});
+        let sampled = s.sample(&body).await;
+        let rows = sampled["values"].as_array().unwrap();
+        return rows
+            .iter()
+            .zip(&values)
+            .map(|(r, p)| euclid(&row(r), p))
+            .collect();
+    }
+    let mut errors = Vec::new();
+    for chunk in values.chunks(1000) {
+        let mut body = curve.clone();
+        body["queries"] = chunk
+            .iter()
+            .map(|p| json!({"nearest": {"point": p}}))
+            .collect();
+        let r = s.post("/v1/query", &body).await;
+        assert_eq!(r.status, 200, "{}", r.text);
+        errors.extend(
+            r.json()["answers"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|a| a["nearest"]["distance"].as_f64().unwrap()),
+        );
+    }
+    errors
+}
+
+/// Fits, and checks the answer's own figures against the curve it gives.
+async fn fit_and_check(s: &common::Server, body: &Value) -> Value {
+    let r = s.post("/v1/fit", body).await;
+    assert_eq!(r.status, 200, "{}: {}", body["method"], r.text);
+    let fit = r.json();
+    let points = body["points"].as_array().unwrap();
+    let errors = measured(s, &fit, points).await;
+    let max = errors.iter().cloned().fold(0.0, f64::max);
+    let rms = (errors.iter().map(|e| e * e).sum::<f64>() / errors.len() as f64).sqrt();
+    let scale = max.max(1e-300);
+    let what = format!("{} tolerance {}", fit["method"], body["tolerance"]);
+    let reported = fit["max_error"].as_f64().unwrap();
+    // The service's norm scales before it squares: the same number to an ulp or two.
+    assert!(
+        (reported - max).abs() <= 1e-12 * scale,
+        "{what}: max_error {reported} measured {max}"
+    );
+    let index = fit["max_error_index"].as_u64().unwrap() as usize;
+    assert!(
+        (errors[index] - max).abs() <= 1e-12 * scale,
+        "{what}: max_error_index {index}"
+    );
+    let reported_rms = fit["rms_error"].as_f64().unwrap();
+    assert!(
+        (reported_rms - rms).abs() <= 1e-12 * scale,
+        "{what}: rms {reported_rms} measured {rms}"
+    );
+    assert_eq!(fit["points"], points.len());
+    assert_eq!(fit["keys"], fit["keyframes"].as_array().unwrap().len());
+    assert!(fit["keys"].as_u64().unwrap() <= points.len() as u64);
+    if let Some(tol) = body["tolerance"].as_f64() {
+        assert_eq!(fit["tolerance_met"], max <= tol, "{what}");
+    }
+    fit
+}
+
+#[tokio::test]
+async fn every_fit_is_within_its_tolerance_as_the_service_measures_it() {
+    let s = start().await;
+    let sets = sets();
+    // Tolerances of each set, in its values' units: coarse and fine.
+    let cases: [(&str, &[f64]); 7] = [
+        ("recorded_path", &[0.05, 0.005]),
+        ("noisy", &[0.08]),
+        ("stroke", &[1.0]),
+        ("square", &[2.0]),
+        ("zigzag", &[0.5]),
+        ("baked_fcurve", &[1e-3]),
+        ("channel", &[0.1, 0.01]),
+    ];
+    for (name, tolerances) in cases {
+        let points = &sets[name];
+        for &tolerance in tolerances {
+            for method in FITTING {
+                let body = json!({"method": method, "points": points, "tolerance": tolerance});
+                let fit = fit_and_check(&s, &body).await;
+                assert_eq!(fit["tolerance_met"], true, "{name} {method} {tolerance}");
+                let timed = points[0].get("t").is_some();
+                assert_eq!(fit["error"], if timed { "at_time" } else { "distance" });
+            }
+        }
+    }
+    // The distance measure asked for on points with t, and params passed on.
+    for method in ["catmull_rom", "cubic_spline"] {
+        let params = if method == "catmull_rom" {
+            json!({"alpha": 0.5})
+        } else {
+            json!({"bc": "not_a_knot"})
+        };
+        let body = json!({"method": method, "params": params, "points": sets["recorded_path"],
+                          "tolerance": 0.05, "error": "distance"});
+        let fit = fit_and_check(&s, &body).await;
+        assert_eq!(
+            (fit["error"].as_str(), &fit["params"]),
+            (Some("distance"), &params)
+        );
+        assert_eq!(fit["tolerance_met"], true);
+    }
+}
+
+#[tokio::test]
+async fn points_on_a_line_need_two_keys_and_keys_keep_the_points_values() {
+    let s = start().await;
+    let points: Vec<Value> = (0..40)
+        .map(|i| {
+            let t = i as f64 * 0.25 + if i % 3 == 0 { 0.01 } else { 0.0 };
+            json!({"t": t, "value": [1.0 + 2.0 * t, 4.0 - 0.5 * t]})
+        })
+        .collect();
+    for method in FITTING {
+        let fit = fit_and_check(
+            &s,
+            &json!({"method": method, "points": points, "tolerance": 1e-9}),
+        )
+        .await;
+        assert_eq!(fit["keys"], 2, "{method}: {fit}");
+        let keys = fit["keyframes"].as_array().unwrap();
+        assert_eq!(
+            (&keys[0]["t"], &keys[0]["value"]),
+            (&points[0]["t"], &points[0]["value"])
+        );
+        assert_eq!(
+            (&keys[1]["t"], &keys[1]["value"]),
+            (&points[39]["t"], &points[39]["value"])
+        );
+    }
+    // Two points: two keys, whatever is asked.
+    let two = json!([{"value": 1.5}, {"value": -2.0}]);
+    let fit = fit_and_check(
+        &s,
+        &json!({"method": "hermite", "points": two, "max_keys": 5}),
+    )
+    .await;
+    assert_eq!(
+        (fit["keys"].as_u64(), fit["max_error"].as_f64()),
+        (Some(2), Some(0.0))
+    );
+    // Bare numbers in, bare numbers out; t assigned over [0, 1].
+    assert_eq!(fit["keyframes"][0]["value"], 1.5);
+    assert_eq!(
+        (
+            fit["keyframes"][0]["t"].as_f64(),
+            fit["keyframes"][1]["t"].as_f64()
+        ),
+        (Some(0.0), Some(1.0))
+    );
+}
+
+/// Ramer–Douglas–Peucker as simplify-js writes it (the distance to each
+/// part's chord), for the count the fit must not exceed.
+fn douglas_peucker(points: &[Vec<f64>], tol: f64) -> usize {
+    fn to_segment(p: &[f64], a: &[f64], b: &[f64]) -> f64 {
+        let ab: Vec<f64> = a.iter().zip(b).map(|(x, y)| y - x).collect();
+        let len2: f64 = ab.iter().map(|x| x * x).sum();
+        let s = if len2 > 0.0 {
+            (p.iter()
+                .zip(a)
+                .zip(&ab)
+                .map(|((p, a), d)| (p - a) * d)
+                .sum::<f64>()
+                / len2)
+                .clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        let foot: Vec<f64> = a.iter().zip(&ab).map(|(a, d)| a + s * d).collect();
+        euclid(p, &foot)
+    }
+    let mut keep = vec![false; points.len()];
+    let last = points.len() - 1;
+    keep[0] = true;
+    keep[last] = true;
+    let mut stack = vec![(0, last)];
+    while let Some((a, b)) = stack.pop() {
+        let far = (a + 1..b)
+            .map(|k| (to_segment(&points[k], &points[a], &points[b]), k))
+            .fold((0.0, 0), |m, x| if x.0 > m.0 { x } else { m });
+        if far.0 > tol {
+            keep[far.1] = true;
+            stack.push((a, far.1));
+            stack.push((far.1, b));
+        }
+    }
+    keep.iter().filter(|&&k| k).count()
+}
+
+#[tokio::test]
+async fn linear_needs_no_more_keys_than_douglas_peucker() {
+    let s = start().await;
+    let sets = sets();
+    for (name, tolerances) in [
+        ("stroke", [0.2, 1.0, 4.0]),
+        ("square", [0.5, 2.0, 6.0]),
+        ("zigzag", [0.1, 0.5, 3.0]),
+    ] {
+        let points = sets[name].as_array().unwrap();
+        let values: Vec<Vec<f64>> = points.iter().map(|p| row(&p["value"])).collect();
+        for tol in tolerances {
+            let fit = fit_and_check(
+                &s,
+                &json!({"method": "linear", "points": points, "tolerance": tol}),
+            )
+            .await;
+            let rdp = douglas_peucker(&values, tol);
+            assert!(
+                fit["keys"].as_u64().unwrap() as usize <= rdp,
+                "{name} {tol}: {} keys, RDP {rdp}",
+                fit["keys"]
+            );
+        }
+    }
+}
+
+/// The fewest keys that keeping every n-th point (and the last) needs to
+/// be within `tol` at the points' times, by the service's own sampling.
+async fn every_nth_keys(s: &common::Server, method: &str, points: &[Value], tol: f64) -> usize {
+    let ts: Vec<Value> = points.iter().map(|p| p["t"].clone()).collect();
+    let values: Vec<Vec<f64>> = points.iter().map(|p| row(&p["value"])).collect();
+    let mut best = points.len();
+    for n in 2..points.len() / 2 {
+        let mut keys: Vec<Value> = points.iter().step_by(n).cloned().collect();
+        if !(points.len() - 1).is_multiple_of(n) {
+            keys.push(points[points.len() - 1].clone());
+        }
+        let sampled = s
+            .sample(&json!({"method": method, "keyframes": keys, "samples": {"t": ts}}))
+            .await;
+        let rows = sampled["values"].as_array().unwrap();
+        if rows
+            .iter()
+            .zip(&values)
+            .all(|(r, p)| euclid(&row(r), p) <= tol)
+        {
+            best = best.min(keys.len());
+        }
+    }
+    best
+}
+
+#[tokio::test]
+async fn splines_need_fewer_keys_than_every_nth_point() {
+    let s = start().await;
+    let sets = sets();
+    for (name, tolerances) in [("channel", [0.5, 0.05]), ("baked_fcurve", [1e-2, 1e-4])] {
+        let points = sets[name].as_array().unwrap();
+        for tol in tolerances {
+            for method in ["cubic_spline", "catmull_rom"] {
+                let fit = fit_and_check(
+                    &s,
+                    &json!({"method": method, "points": points, "tolerance": tol}),
+                )
+                .await;
+                let nth = every_nth_keys(&s, method, points, tol).await;
+                assert!(
+                    fit["keys"].as_u64().unwrap() < nth as u64,
+                    "{name} {method} {tol}: {} keys, every n-th {nth}",
+                    fit["keys"]
+                );
+            }
+        }
+    }
+}
+
+#[tokio::test]
+async fn max_keys_bounds_the_answer() {
+    let s = start().await;
+    let points = &sets()["channel"];
+    // The tolerance cannot be met with 6 keys: the best found with 6.
+    let fit = fit_and_check(
+        &s,
+        &json!({"method": "cubic_spline", "points": points, "tolerance": 0.01, "max_keys": 6}),
+    )
+    .await;
+    assert_eq!(
+        (fit["keys"].as_u64(), &fit["tolerance_met"]),
+        (Some(6), &json!(false))
+    );
+    // max_keys alone: no tolerance to meet, none said.
+    for method in FITTING {
+        let fit = fit_and_check(
+            &s,
+            &json!({"method": method, "points": points, "max_keys": 12}),
+        )
+        .await;
+        assert!(fit["keys"].as_u64().unwrap() <= 12, "{method}");
+        assert!(fit.get("tolerance_met").is_none());
+    }
+    // More keys allowed than needed: the tolerance decides.
+    let few = fit_and_check(
+        &s,
+        &json!({"method": "linear", "points": points, "tolerance": 1.0}),
+    )
+    .await;
+    let capped = fit_and_check(
+        &s,
+        &json!({"method": "linear", "points": points, "tolerance": 1.0, "max_keys": 200}),
+    )
+    .await;
+    assert_eq!(few["keyframes"], capped["keyframes"]);
+}
+
+#[tokio::test]
+async fn bad_points_and_goals_are_refused_with_their_pointer() {
+    let s = start().await;
+    let good =
+        json!([{"t": 0, "value": [0, 0]}, {"t": 1, "value": [1, 0]}, {"t": 2, "value": [1, 1]}]);
+    let cases = [
+        (
+            json!({"method": "linear", "points": [{"t": 0, "value": 0}, {"t": 0, "value": 1}], "tolerance": 1}),
+            422,
+            "/points/1/t",
+        ),
+        (
+            json!({"method": "linear", "points": [{"t": 0, "value": 0}, {"t": 2, "value": 1}, {"t": 1, "value": 1}], "tolerance": 1}),
+            422,
+            "/points/2/t",
+        ),
+        (
+            json!({"method": "linear", "points": [{"t": 0, "value": [0, 0]}, {"t": 1, "value": [1, 0, 0]}], "tolerance": 1}),
+            422,
+            "/points/1/value",
+        ),
+        (
+            json!({"method": "linear", "points": [{"t": 0, "value": 0}, {"value": 1}], "tolerance": 1}),
+            422,
+            "/points/1",
+        ),
+        (
+            json!({"method": "linear", "points": [{"value": 0}, {"t": 1, "value": 1}], "tolerance": 1}),
+            422,
+            "/points/1/t",
+        ),
+        (
+            json!({"method": "linear", "points": [{"value": 0}, {"value": 0}, {"value": 1}], "tolerance": 1}),
+            422,
+            "/points/1/value",
+        ),
+        (
+            json!({"method": "linear", "points": [{"t": 0, "value": 0}], "tolerance": 1}),
+            422,
+            "/points",
+        ),
+        (
+            json!({"method": "linear", "points": good, "tolerance": 0}),
+            422,
+            "/tolerance",
+        ),
+        (
+            json!({"method": "linear", "points": good, "tolerance": -1}),
+            422,
+            "/tolerance",
+        ),
+        (
+            json!({"method": "linear", "points": good, "max_keys": 1}),
+            422,
+            "/max_keys",
+        ),
+        (
+            json!({"method": "linear", "points": good}),
+            422,
+            "/tolerance",
+        ),
+        (
+            json!({"method": "linear", "points": good, "tolerance": 1, "parameterize": "chord"}),
+            422,
+            "/parameterize",
+        ),
+        (
+            json!({"method": "lagrange", "points": good, "tolerance": 1}),
+            422,
+            "/method",
+        ),
+        (
+            json!({"method": "spline9", "points": good, "tolerance": 1}),
+            400,
+            "/method",
+        ),
+        (
+            json!({"method": "catmull_rom", "params": {"alpha": 7}, "points": good, "tolerance": 1}),
+            422,
+            "/params/alpha",
+        ),
+        (
+            json!({"method": "linear", "points": good, "tolerance": 1, "error": "nearest"}),
+            400,
+            "/error",
+        ),
+        (
+            json!({"method": "linear", "points": [{"t": 0, "value": 0, "tangent": 1}], "tolerance": 1}),
+            400,
+            "/points/0/tangent",
+        ),
+    ];
+    for (body, status, pointer) in cases {
+        let r = s.post("/v1/fit", &body).await;
+        r.assert_problem(status, Some(pointer));
+    }
+    // A number beyond f64 is refused as it is in keyframes.
+    let r = s.post_raw("/v1/fit", "application/json", r#"{"method":"linear","tolerance":1,"points":[{"t":0,"value":1e400},{"t":1,"value":0}]}"#).await;
+    r.assert_problem(400, Some("/points/0/value"));
+    let lagrange = s
+        .post(
+            "/v1/fit",
+            &json!({"method": "lagrange", "points": good, "tolerance": 1}),
+        )
+        .await;
+    assert!(
+        lagrange.json()["detail"]
+            .as_str()
+            .unwrap()
+            .contains("linear, "),
+        "{}",
+        lagrange.text
+    );
+}
+
+#[tokio::test]
+async fn points_count_against_the_keyframe_limit_and_fits_against_the_time_limit() {
+    let config = |args: &[&str]| {
+        Config::parse_from(std::iter::once("inbetween").chain(args.iter().copied()))
+    };
+    let s = start_with(config(&["--max-keyframes", "50"])).await;
+    let points: Vec<Value> = (0..51)
+        .map(|i| json!({"t": i, "value": (i as f64).sin()}))
+        .collect();
+    let r = s
+        .post(
+            "/v1/fit",
+            &json!({"method": "linear", "points": points, "tolerance": 0.1}),
+        )
+        .await;
+    r.assert_problem(413, Some("/points"));
+    let r = s
+        .post(
+            "/v1/fit",
+            &json!({"method": "linear", "points": &points[..50], "tolerance": 0.1}),
+        )
+        .await;
+    assert_eq!(r.status, 200, "{}", r.text);
+    // 90000 points cannot be fitted in 1 ms: a 503, not a late answer.
+    let s = start_with(config(&["--request-timeout-ms", "1"])).await;
+    let points: Vec<Value> = (0..90_000)
+        .map(|i| json!({"t": i, "value": [(i as f64 * 0.01).sin(), 0.5]}))
+        .collect();
+    let r = s
+        .post(
+            "/v1/fit",
+            &json!({"method": "cubic_spline", "points": points, "tolerance": 1e-9}),
+        )
+        .await;
+    r.assert_problem(503, None);
+}
+
+#[tokio::test]
+async fn the_catalogue_says_which_methods_fit() {
+    let s = start().await;
+    let methods = s.get("/v1/methods").await.json();
+    for m in methods["methods"].as_array().unwrap() {
+        let name = m["name"].as_str().unwrap();
+        assert_eq!(m["fits"], FITTING.contains(&name), "{name}");
+    }
+}
