@@ -519,3 +519,38 @@ async fn the_catalogue_says_which_methods_fit() {
         assert_eq!(m["fits"], FITTING.contains(&name), "{name}");
     }
 }
+
+#[tokio::test]
+async fn no_more_keys_than_fit_curve_and_simplify_js_on_strokes() {
+    // tests/fixtures/fit/anchor_counts.json: fit-curve (Schneider's
+    // algorithm) and simplify-js (Douglas–Peucker) on the same strokes at
+    // the same tolerances, by make_anchor_counts.mjs.
+    let anchors: Value =
+        serde_json::from_str(include_str!("fixtures/fit/anchor_counts.json")).unwrap();
+    let s = start().await;
+    let sets = sets();
+    for anchor in anchors["counts"].as_array().unwrap() {
+        let (name, tol) = (
+            anchor["set"].as_str().unwrap(),
+            anchor["tolerance"].as_f64().unwrap(),
+        );
+        let points = &sets[name];
+        for (method, most) in [
+            ("linear", &anchor["simplify_js"]),
+            ("composite_bezier", &anchor["fit_curve"]),
+            ("hermite", &anchor["fit_curve"]),
+        ] {
+            let fit = fit_and_check(
+                &s,
+                &json!({"method": method, "points": points, "tolerance": tol}),
+            )
+            .await;
+            assert_eq!(fit["tolerance_met"], true);
+            assert!(
+                fit["keys"].as_u64() <= most.as_u64(),
+                "{name} {tol} {method}: {} keys, the anchor {most}",
+                fit["keys"]
+            );
+        }
+    }
+}

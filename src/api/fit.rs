@@ -82,9 +82,16 @@ pub struct FitRequest {
 pub struct FittedKey {
     pub t: f64,
     pub value: Vector,
-    /// dP/dt at the key (hermite, composite_bezier).
+    /// dP/dt at the key (hermite, composite_bezier), fitting in time.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub tangent: Option<Vector>,
+    /// dP/dt arriving at the key, fitting the shape alone (the same
+    /// direction as `out_tangent`, its own length).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub in_tangent: Option<Vector>,
+    /// dP/dt leaving the key, fitting the shape alone.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub out_tangent: Option<Vector>,
 }
 
 /// Body of a `/v1/fit` answer: `{method, params, keyframes}` posted to

@@ -7,6 +7,7 @@
 //! `/v1/sample` (at_time) or `/v1/query` `nearest` (distance) measures it,
 //! so the errors reported are the answer's own curve's, not an estimate.
 
+use std::cell::OnceCell;
 use std::time::Instant;
 
 use serde_json::Value;
@@ -16,9 +17,9 @@ use crate::api::{
     CurveSpec, ErrorMeasure, FitRequest, FittedKey, Keyframe, Parameterize, RawParams, Vector,
 };
 use crate::curve::fit::{self, FitStop, PolylineTest};
-use crate::curve::nearest::{distance, nearest};
+use crate::curve::nearest::{Prepared, distance};
 use crate::curve::roots::{Stop, Work};
-use crate::curve::sampling::{self, EvaluateError, Extrapolate};
+use crate::curve::sampling::{self, EvaluateError, Extrapolate, SegmentCursor};
 use crate::curve::{Curve, Order, Point, WORK_BUDGET};
 use crate::error::Error;
 use crate::limits::{Deadline, Limits};
@@ -31,6 +32,11 @@ const OPTIMAL_POLYLINE_POINTS: usize = 10_000;
 /// The optimal polyline search's inner steps before it gives up for
 /// refinement (about a quarter of a second).
 const OPTIMAL_POLYLINE_WORK: usize = 300_000_000;
+
+/// Points the segments tried by the fewest-segments search may span in
+/// all (each is fitted in a few rounds over them) before the farthest
+/// reach is kept instead: about a tenth of a second.
+const FEWEST_SEGMENTS_WORK: usize = 4_000_000;
 
 /// Point evaluations the pruning of refined keys may spend (each trial
 /// measures every point: about 0.3 s of one core).
@@ -83,10 +89,13 @@ pub fn fit(req: &FitRequest, limits: &Limits, deadline: Deadline) -> Result<Fitt
         points: &points,
         limits,
         deadline,
+        measure: goal.measure,
+        tolerance: req.tolerance,
+        directions: OnceCell::new(),
     };
     let keys = fitter.keys(goal)?;
     let (keyframes, curve) = fitter.curve(&keys)?;
-    let errors = fitter.errors(curve.as_ref(), goal.measure, None)?;
+    let errors = fitter.errors(curve.as_ref(), goal.measure, Exactness::Exact)?;
     let (max_error, max_error_index) = errors.iter().enumerate().fold(
         (0.0, 0),
         |(m, i), (k, &e)| if e > m { (e, k) } else { (m, i) },
@@ -251,6 +260,21 @@ fn goal(req: &FitRequest, points: &Points) -> Result<Goal, Error> {
     })
 }
 
+/// How exactly [`Fitter::errors`] measures a distance.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Exactness {
+    /// The distance to the nearest point of the whole curve, at every point.
+    Exact,
+    /// Exact where no upper bound within this tolerance is found: what
+    /// deciding whether every point is within it needs.
+    Within(f64),
+    /// An upper bound at every point: the error at the point's time, or
+    /// where that is over this tolerance, nearer by a local search (what
+    /// choosing where a key goes needs: where the bounds are all within the
+    /// tolerance, so are the distances).
+    Bound(f64),
+}
+
 /// One fit's method and points, and what building and measuring a curve of
 /// chosen keys needs.
 struct Fitter<'a> {
@@ -259,6 +283,11 @@ struct Fitter<'a> {
     points: &'a Points,
     limits: &'a Limits,
     deadline: Deadline,
+    measure: ErrorMeasure,
+    /// The tolerance, when one is asked for.
+    tolerance: Option<f64>,
+    /// The points' tangent directions, once a fit of the shape needs them.
+    directions: OnceCell<Vec<Point>>,
 }
 
 impl Fitter<'_> {
@@ -273,6 +302,41 @@ impl Fitter<'_> {
             // Checked on the curve itself (the search's own arithmetic may
             // differ from the curve's in the last bit).
             return self.refined(keys, goal);
+        }
+        let shape_alone = self.method.fitting() == Some(Fitting::Tangents)
+            && goal.measure == ErrorMeasure::Distance
+            && goal.tolerance > 0.0;
+        if shape_alone {
+            // Each segment is fitted alone: as far as each reaches.
+            let Points {
+                ts, values, dim, ..
+            } = self.points;
+            let directions = self
+                .directions
+                .get_or_init(|| fit::point_directions(values, *dim));
+            let tol = self.tolerance;
+            let error =
+                |a, b| fit::aligned_segment_error(ts, values, *dim, [a, b], directions, tol);
+            let at = self.deadline.at;
+            let far =
+                fit::farthest_reach(n, goal.tolerance, error, at).map_err(|e| self.stopped(e))?;
+            // The shortest path tries about n * reach^2 / 2 point-segments
+            // (each point's scan runs past the reach), so it is tried where
+            // the farthest reach's keys say it is affordable.
+            let reach = n / (far.len() - 1);
+            let keys = if n.saturating_mul(reach).saturating_mul(reach) <= FEWEST_SEGMENTS_WORK {
+                match fit::fewest_segments(n, goal.tolerance, error, FEWEST_SEGMENTS_WORK, at)
+                    .map_err(|e| self.stopped(e))?
+                {
+                    Some(fewest) if fewest.len() < far.len() => fewest,
+                    _ => far,
+                }
+            } else {
+                far
+            };
+            if keys.len() <= goal.max_keys {
+                return self.refined(keys, goal);
+            }
         }
         let keys = self.refined(vec![0, n - 1], goal)?;
         if goal.tolerance > 0.0 {
@@ -299,7 +363,11 @@ impl Fitter<'_> {
             let mut fewer = keys.clone();
             fewer.remove(s);
             let (_, curve) = self.curve(&fewer)?;
-            let errors = self.errors(curve.as_ref(), goal.measure, Some(goal.tolerance))?;
+            let errors = self.errors(
+                curve.as_ref(),
+                goal.measure,
+                Exactness::Within(goal.tolerance),
+            )?;
             if errors.iter().all(|&e| e <= goal.tolerance) {
                 keys = fewer;
             } else {
@@ -346,7 +414,11 @@ impl Fitter<'_> {
                 return Err(self.timed_out());
             }
             let (_, curve) = self.curve(&keys)?;
-            let errors = self.errors(curve.as_ref(), goal.measure, Some(goal.tolerance))?;
+            let errors = self.errors(
+                curve.as_ref(),
+                goal.measure,
+                Exactness::Bound(goal.tolerance),
+            )?;
             match fit::refine(&keys, &errors, goal.tolerance, goal.max_keys) {
                 Some(more) => keys = more,
                 None => return Ok(keys),
@@ -368,38 +440,57 @@ impl Fitter<'_> {
             data,
             scalar: *scalar,
         };
-        let tangents = match self.method.fitting() {
-            Some(Fitting::Tangents) => Some(fit::hermite_tangents(ts, values, *dim, keys)),
-            _ => None,
-        };
-        let fitted: Vec<FittedKey> = keys
+        let fitting = self.method.fitting();
+        let mut fitted: Vec<FittedKey> = keys
             .iter()
-            .enumerate()
-            .map(|(s, &k)| FittedKey {
+            .map(|&k| FittedKey {
                 t: ts[k],
                 value: vector(values[k]),
-                tangent: tangents.as_ref().map(|m| vector(m[s])),
+                tangent: None,
+                in_tangent: None,
+                out_tangent: None,
             })
             .collect();
+        match (fitting, self.measure) {
+            (Some(Fitting::Tangents), ErrorMeasure::AtTime) => {
+                let tangents = fit::hermite_tangents(ts, values, *dim, keys);
+                for (key, m) in fitted.iter_mut().zip(tangents) {
+                    key.tangent = Some(vector(m));
+                }
+            }
+            (Some(Fitting::Tangents), ErrorMeasure::Distance) => {
+                let directions = self
+                    .directions
+                    .get_or_init(|| fit::point_directions(values, *dim));
+                let sides =
+                    fit::aligned_tangents(ts, values, *dim, keys, directions, self.tolerance);
+                for (s, (out, into)) in sides.into_iter().enumerate() {
+                    fitted[s].out_tangent = Some(vector(out));
+                    fitted[s + 1].in_tangent = Some(vector(into));
+                }
+            }
+            _ => {}
+        }
         let keyframes: Vec<Keyframe> = fitted
             .iter()
             .map(|key| Keyframe {
                 t: Some(key.t),
                 value: key.value,
                 tangent: key.tangent,
+                in_tangent: key.in_tangent,
+                out_tangent: key.out_tangent,
                 ..Default::default()
             })
             .collect();
-        if let Some(bad) = fitted.iter().find_map(|k| {
-            k.tangent
-                .filter(|m| !m.as_slice().iter().all(|x| x.is_finite()))
-        }) {
+        let finite =
+            |m: &Option<Vector>| m.is_none_or(|m| m.as_slice().iter().all(|x| x.is_finite()));
+        if fitted
+            .iter()
+            .any(|k| !(finite(&k.tangent) && finite(&k.in_tangent) && finite(&k.out_tangent)))
+        {
             return Err(Error::unprocessable(
                 "/points",
-                format!(
-                    "a fitted tangent is not finite in f64 ({:?}): the points are too large or too close together in t",
-                    bad.as_slice()
-                ),
+                "a fitted tangent is not finite in f64: the points are too large or too close together in t",
             ));
         }
         let spec = CurveSpec {
@@ -413,14 +504,15 @@ impl Fitter<'_> {
         Ok((fitted, built.curve))
     }
 
-    /// Each point's error from `curve` by `measure`. Screening with
-    /// `Some(tolerance)`: a distance is looked for only where the error at
-    /// the point's time is over it (the distance is never larger).
+    /// Each point's error from `curve` by `measure`, a distance as exactly
+    /// as `exactness` asks: an upper bound is the error at the point's
+    /// time, then a local search near it, and the search over the whole
+    /// curve is made only where the bounds do not settle it.
     fn errors(
         &self,
         curve: &dyn Curve,
         measure: ErrorMeasure,
-        screen: Option<f64>,
+        exactness: Exactness,
     ) -> Result<Vec<f64>, Error> {
         let Points {
             ts, values, dim, ..
@@ -452,12 +544,22 @@ impl Fitter<'_> {
             errors.push(e);
         }
         if measure == ErrorMeasure::Distance {
+            let mut segments = SegmentCursor::new(curve.breaks());
+            let prepared = OnceCell::new();
             for (k, e) in errors.iter_mut().enumerate() {
-                if screen.is_some_and(|tol| *e <= tol) {
-                    continue;
+                if let Exactness::Within(tol) | Exactness::Bound(tol) = exactness {
+                    if *e <= tol {
+                        continue;
+                    }
+                    let segment = segments.locate(ts[k]);
+                    *e = e.min(fit::local_distance(curve, segment, ts[k], &values[k]));
+                    if *e <= tol || matches!(exactness, Exactness::Bound(_)) {
+                        continue;
+                    }
                 }
                 let mut work = Work::new(WORK_BUDGET, self.deadline.at);
-                *e = match nearest(curve, &values[k], &mut work) {
+                let search = prepared.get_or_init(|| Prepared::new(curve));
+                *e = match search.nearest(&values[k], &mut work) {
                     Ok(found) => found.distance,
                     Err(Stop::Deadline) => return Err(self.timed_out()),
                     Err(Stop::Budget | Stop::NotFinite) => {

@@ -16,10 +16,11 @@
 
 use std::time::Instant;
 
-use super::Point;
 use super::hermite::hermite_cubic;
 use super::nearest::distance;
+use super::solve::Bracket;
 use super::tridiagonal::Tridiagonal;
+use super::{Curve, Order, Point};
 
 /// Why a fit stopped short.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -323,6 +324,308 @@ pub fn hermite_tangents(ts: &[f64], values: &[Point], dim: usize, keys: &[usize]
     tangents
 }
 
+/// Unit tangent directions at every point: the chord from the point before
+/// to the point after (Schneider 1990's centre tangent), the end chords at
+/// the ends; a zero chord gives a zero direction.
+pub fn point_directions(values: &[Point], dim: usize) -> Vec<Point> {
+    let n = values.len();
+    (0..n)
+        .map(|k| {
+            let (a, b) = (&values[k.saturating_sub(1)], &values[(k + 1).min(n - 1)]);
+            let length = distance(a, b, dim);
+            let mut d = [0.0; super::MAX_DIM];
+            if length > 0.0 {
+                for i in 0..dim {
+                    d[i] = (b[i] - a[i]) / length;
+                }
+            }
+            d
+        })
+        .collect()
+}
+
+/// Rounds of least squares and reparameterization [`aligned_tangents`]
+/// makes on each segment.
+const ALIGNED_ROUNDS: usize = 12;
+
+/// G1 tangents (dP/dt) at the keys `keys` for a fit of the shape alone:
+/// for each segment, from key a to key b, the lengths along the points'
+/// directions at a (leaving) and at b (arriving) that bring the cubic
+/// nearest the points between in least squares, each point's parameter
+/// first in proportion to its t and then moved towards its nearest by a
+/// Newton step, for some rounds (Schneider 1990, "An algorithm for
+/// automatically fitting digitized curves", Graphics Gems). A length that
+/// comes out not positive is the chord's third as a handle (Schneider's
+/// fallback). The rounds stop once the lengths settle, or with `tol` once
+/// the points are within it (or, from the third round, [`HOPELESS`] times
+/// over it): the fit [`aligned_segment_error`] measured with the same
+/// `tol`. Each segment is fitted alone: `(out of a, into b)` per segment.
+pub fn aligned_tangents(
+    ts: &[f64],
+    values: &[Point],
+    dim: usize,
+    keys: &[usize],
+    directions: &[Point],
+    tol: Option<f64>,
+) -> Vec<(Point, Point)> {
+    keys.windows(2)
+        .map(|w| {
+            let ends = (&directions[w[0]], &directions[w[1]]);
+            let fitted = aligned_segment(ts, values, dim, [w[0], w[1]], ends, tol);
+            (fitted.out, fitted.into)
+        })
+        .collect()
+}
+
+/// One segment of [`aligned_tangents`]: its tangents, and the largest
+/// distance from a point between its keys to the point of the segment at
+/// its last parameter (a bound of its distance to the curve).
+struct AlignedSegment {
+    out: Point,
+    into: Point,
+    error: f64,
+}
+
+/// The largest distance from the points between `a` and `b` to the
+/// segment [`aligned_tangents`] fits between them with `tol`: an upper
+/// bound (each is measured to one point of the segment).
+pub fn aligned_segment_error(
+    ts: &[f64],
+    values: &[Point],
+    dim: usize,
+    [a, b]: [usize; 2],
+    directions: &[Point],
+    tol: Option<f64>,
+) -> f64 {
+    aligned_segment(
+        ts,
+        values,
+        dim,
+        [a, b],
+        (&directions[a], &directions[b]),
+        tol,
+    )
+    .error
+}
+
+/// One segment of [`aligned_tangents`].
+fn aligned_segment(
+    ts: &[f64],
+    values: &[Point],
+    dim: usize,
+    [a, b]: [usize; 2],
+    (da, db): (&Point, &Point),
+    tol: Option<f64>,
+) -> AlignedSegment {
+    let h = ts[b] - ts[a];
+    let (pa, pb) = (&values[a], &values[b]);
+    // The fallback length, in u: a handle a third of the chord away.
+    let chord = distance(pa, pb, dim);
+    let mut us: Vec<f64> = (a + 1..b).map(|k| (ts[k] - ts[a]) / h).collect();
+    let mut lengths = [chord, chord];
+    let mut error = f64::INFINITY;
+    for round in 0..ALIGNED_ROUNDS {
+        let (mut c00, mut c01, mut c11, mut x0, mut x1) = (0.0, 0.0, 0.0, 0.0, 0.0);
+        for (k, &u) in (a + 1..b).zip(&us) {
+            let [h00, h10, h01, h11] = basis(u);
+            for d in 0..dim {
+                let (g0, g1) = (h10 * da[d], h11 * db[d]);
+                let r = values[k][d] - h00 * pa[d] - h01 * pb[d];
+                c00 += g0 * g0;
+                c01 += g0 * g1;
+                c11 += g1 * g1;
+                x0 += g0 * r;
+                x1 += g1 * r;
+            }
+        }
+        let det = c00 * c11 - c01 * c01;
+        let solved = [(x0 * c11 - x1 * c01) / det, (c00 * x1 - c01 * x0) / det];
+        let floor = 1e-6 * chord;
+        let next = if det.abs() > f64::EPSILON * c00 * c11
+            && solved.iter().all(|&l| l > floor && l.is_finite())
+        {
+            solved
+        } else {
+            [chord, chord]
+        };
+        let settled = (0..2).all(|i| (next[i] - lengths[i]).abs() <= 1e-9 * chord);
+        lengths = next;
+        // The distance from each point to the segment at its parameter
+        // (a bound of its distance to the curve), and the parameter
+        // moved by a Newton step for the next round.
+        error = 0.0;
+        for (k, u) in (a + 1..b).zip(us.iter_mut()) {
+            let (next, off) = newton_parameter(pa, pb, da, db, lengths, dim, &values[k], *u);
+            error = error.max(off);
+            *u = next;
+        }
+        let hopeless = round >= 2 && tol.is_some_and(|tol| error > HOPELESS * tol);
+        if settled || tol.is_some_and(|tol| error <= tol) || hopeless {
+            break;
+        }
+    }
+    let mut out = [0.0; super::MAX_DIM];
+    let mut into = [0.0; super::MAX_DIM];
+    for d in 0..dim {
+        out[d] = lengths[0] * da[d] / h;
+        into[d] = lengths[1] * db[d] / h;
+    }
+    AlignedSegment { out, into, error }
+}
+
+/// How far over the tolerance a segment may be before no farther end is
+/// tried ([`fewest_segments`]).
+const HOPELESS: f64 = 4.0;
+
+/// The fewest keys (first and last point among them) of a fit whose
+/// segments are each fitted alone, `segment_error(a, b)` bounding the error
+/// of the one from point a to point b: a breadth-first shortest path from
+/// the first point over the segments within `tol`, each point's scan
+/// ending at the first segment over [`HOPELESS`] times `tol` (one that far
+/// off is taken to be the end of the reach: Schneider's test for when
+/// reparameterizing is worth it). `None` once the points the segments span
+/// pass `budget`.
+pub fn fewest_segments(
+    n: usize,
+    tol: f64,
+    mut segment_error: impl FnMut(usize, usize) -> f64,
+    budget: usize,
+    deadline: Instant,
+) -> Result<Option<Vec<usize>>, FitStop> {
+    let mut before = vec![usize::MAX; n];
+    before[0] = 0;
+    let mut layer = vec![0usize];
+    let mut work = 0usize;
+    while before[n - 1] == usize::MAX {
+        if Instant::now() > deadline {
+            return Err(FitStop::Deadline);
+        }
+        let mut next = Vec::new();
+        for &a in &layer {
+            for b in a + 1..n {
+                work += b - a;
+                if work > budget {
+                    return Ok(None);
+                }
+                let error = if b > a + 1 { segment_error(a, b) } else { 0.0 };
+                if error > HOPELESS * tol {
+                    break;
+                }
+                if error <= tol && before[b] == usize::MAX {
+                    before[b] = a;
+                    next.push(b);
+                }
+            }
+        }
+        next.sort_unstable();
+        layer = next;
+    }
+    let mut keys = vec![n - 1];
+    while let Some(&k) = keys.last().filter(|&&k| k != 0) {
+        keys.push(before[k]);
+    }
+    keys.reverse();
+    Ok(Some(keys))
+}
+
+/// The keys (first and last point among them) of a fit whose segments are
+/// each fitted alone, `segment_error(a, b)` bounding the error of the one
+/// from point a to point b: from each key, the farthest point a segment
+/// reaches within `tol`, by doubling the reach, then bisecting between the
+/// last that passed and the first that failed. (A segment that reaches a
+/// point is taken to reach the ones before it; where it does not, a key
+/// falls short of the farthest, never over the tolerance.)
+pub fn farthest_reach(
+    n: usize,
+    tol: f64,
+    mut segment_error: impl FnMut(usize, usize) -> f64,
+    deadline: Instant,
+) -> Result<Vec<usize>, FitStop> {
+    let mut keys = vec![0];
+    let mut a = 0;
+    while a < n - 1 {
+        if Instant::now() > deadline {
+            return Err(FitStop::Deadline);
+        }
+        let (mut good, mut step) = (a + 1, 1);
+        let mut bad = None;
+        while bad.is_none() && good < n - 1 {
+            let b = (a + 2 * step).min(n - 1);
+            if segment_error(a, b) <= tol {
+                good = b;
+                step *= 2;
+            } else {
+                bad = Some(b);
+            }
+        }
+        if let Some(mut bad) = bad {
+            while bad - good > 1 {
+                let mid = good + (bad - good) / 2;
+                if segment_error(a, mid) <= tol {
+                    good = mid;
+                } else {
+                    bad = mid;
+                }
+            }
+        }
+        keys.push(good);
+        a = good;
+    }
+    Ok(keys)
+}
+
+/// One Newton step from `u` towards the parameter of the Hermite cubic
+/// (ends `pa`, `pb`, u-tangents `lengths` along `da`, `db`) nearest `p`, on
+/// `g = (C - p) . C'`, kept in [0, 1]; and the distance from `p` to `C(u)`.
+#[allow(clippy::too_many_arguments)]
+fn newton_parameter(
+    pa: &Point,
+    pb: &Point,
+    da: &Point,
+    db: &Point,
+    lengths: [f64; 2],
+    dim: usize,
+    p: &Point,
+    u: f64,
+) -> (f64, f64) {
+    let (u2, u3) = (u * u, u * u * u);
+    let w = [
+        2.0 * u3 - 3.0 * u2 + 1.0,
+        u3 - 2.0 * u2 + u,
+        -2.0 * u3 + 3.0 * u2,
+        u3 - u2,
+    ];
+    let w1 = [
+        6.0 * u2 - 6.0 * u,
+        3.0 * u2 - 4.0 * u + 1.0,
+        -6.0 * u2 + 6.0 * u,
+        3.0 * u2 - 2.0 * u,
+    ];
+    let w2 = [
+        12.0 * u - 6.0,
+        6.0 * u - 4.0,
+        -12.0 * u + 6.0,
+        6.0 * u - 2.0,
+    ];
+    let (mut g, mut slope) = (0.0, 0.0);
+    let mut on = [0.0; super::MAX_DIM];
+    for d in 0..dim {
+        let m = [pa[d], lengths[0] * da[d], pb[d], lengths[1] * db[d]];
+        let dot = |w: &[f64; 4]| w.iter().zip(&m).map(|(w, m)| w * m).sum::<f64>();
+        let (c, c1, c2) = (dot(&w), dot(&w1), dot(&w2));
+        on[d] = c;
+        g += (c - p[d]) * c1;
+        slope += c1 * c1 + (c - p[d]) * c2;
+    }
+    let next = if slope > 0.0 { u - g / slope } else { u };
+    let next = if next.is_finite() {
+        next.clamp(0.0, 1.0)
+    } else {
+        u
+    };
+    (next, distance(&on, p, dim))
+}
+
 /// The Hermite basis `[H00, H10, H01, H11]` at `u` (course notes, "Cubic
 /// Hermite Interpolation"), with `H10`, `H11` weighing derivatives in u.
 fn basis(u: f64) -> [f64; 4] {
@@ -356,6 +659,39 @@ fn key_slopes(ts: &[f64], values: &[Point], dim: usize, keys: &[usize]) -> Vec<P
             slope
         })
         .collect()
+}
+
+/// Newton steps [`local_distance`] takes at most.
+const LOCAL_STEPS: usize = 8;
+
+/// An upper bound of the distance from `p` to `curve`, found near `t` (on
+/// its segment `segment`): the nearest of `C(t)` and the points a few
+/// safeguarded Newton steps on `g = (C - p) . C'` (half the derivative of
+/// the squared distance) reach within the segment. Not the global nearest
+/// point (`super::nearest`), but never nearer than it: a point whose bound
+/// is within a tolerance needs no global search.
+pub fn local_distance(curve: &dyn Curve, segment: usize, t: f64, p: &Point) -> f64 {
+    let dim = curve.dimension();
+    let breaks = curve.breaks();
+    let (lo, hi) = (breaks[segment], breaks[segment + 1]);
+    let mut bracket = Bracket::new((lo, hi));
+    let mut x = t.clamp(lo, hi);
+    let mut best = f64::INFINITY;
+    for _ in 0..LOCAL_STEPS {
+        let jet = curve.evaluate(segment, x, Order::Second);
+        best = best.min(distance(&jet.value, p, dim));
+        let (mut g, mut slope) = (0.0, 0.0);
+        for d in 0..dim {
+            let e = jet.value[d] - p[d];
+            g += e * jet.d1[d];
+            slope += jet.d1[d] * jet.d1[d] + e * jet.d2[d];
+        }
+        x = bracket.step(x, g, slope, 0.0);
+        if bracket.done || !x.is_finite() {
+            break;
+        }
+    }
+    best
 }
 
 /// The keys after one round of refinement: in each interval between
@@ -498,6 +834,73 @@ mod tests {
         assert!(
             (m[0][0] + 1.0).abs() < 1e-6 && (m[1][0] - 11.0).abs() < 1e-6,
             "{m:?}"
+        );
+    }
+
+    #[test]
+    fn aligned_tangents_recover_a_cubic_beziers_shape() {
+        // A cubic Bezier (0,0) (1,2) (3,2) (4,0) sampled at uneven u, the
+        // points given chord-length times (as points without t are): the
+        // fit finds the handles along the end directions, a handle
+        // sqrt(5) long is a u-tangent 3 sqrt(5) (dP/dt = 3 (1, 2) on t in
+        // [0, 1]): to 2%, the points to 3e-3 of a chord of 4 (alternating
+        // least squares and reparameterization converges slowly).
+        let bez = |u: f64| {
+            let v = 1.0 - u;
+            let c = [v * v * v, 3.0 * v * v * u, 3.0 * v * u * u, u * u * u];
+            [
+                c[1] * 1.0 + c[2] * 3.0 + c[3] * 4.0,
+                c[1] * 2.0 + c[2] * 2.0,
+                0.0,
+                0.0,
+            ]
+        };
+        let us: Vec<f64> = (0..=60).map(|i| (i as f64 / 60.0).powf(1.3)).collect();
+        let values: Vec<Point> = us.iter().map(|&u| bez(u)).collect();
+        let ts = parameterize(&values, 2, 1.0).unwrap();
+        let mut dirs = point_directions(&values, 2);
+        let s = 5f64.sqrt();
+        dirs[0] = [1.0 / s, 2.0 / s, 0.0, 0.0];
+        dirs[60] = [1.0 / s, -2.0 / s, 0.0, 0.0];
+        let (out, into) = aligned_tangents(&ts, &values, 2, &[0, 60], &dirs, None)[0];
+        let error = aligned_segment_error(&ts, &values, 2, [0, 60], &dirs, None);
+        assert!(error < 3e-3, "{error} {out:?} {into:?}");
+        assert!(
+            (out[0] - 3.0).abs() < 0.05 && (out[1] - 6.0).abs() < 0.1,
+            "{out:?}"
+        );
+        assert!(
+            (into[0] - 3.0).abs() < 0.05 && (into[1] + 6.0).abs() < 0.1,
+            "{into:?}"
+        );
+    }
+
+    #[test]
+    fn the_farthest_reach_of_segments_within_a_tolerance() {
+        // Segments may span at most 5 points: keys every 5.
+        let keys =
+            farthest_reach(23, 1.0, |a, b| if b - a <= 5 { 0.0 } else { 2.0 }, far()).unwrap();
+        assert_eq!(keys, vec![0, 5, 10, 15, 20, 22]);
+        assert_eq!(
+            farthest_reach(2, 1.0, |_, _| 5.0, far()).unwrap(),
+            vec![0, 1]
+        );
+        // The farthest first step is not the fewest: 0 -> 6 leaves 6 -> 12 too
+        // far, 0 -> 4 -> 12 is two segments.
+        let error = |a: usize, b: usize| match (a, b) {
+            (0, b) if b <= 6 => 0.0,
+            (4, _) => 0.0,
+            (6, b) if b <= 9 => 0.0,
+            (9, _) => 0.0,
+            _ => 2.0,
+        };
+        assert_eq!(
+            farthest_reach(13, 1.0, error, far()).unwrap(),
+            vec![0, 6, 9, 12]
+        );
+        assert_eq!(
+            fewest_segments(13, 1.0, error, usize::MAX, far()).unwrap(),
+            Some(vec![0, 4, 12])
         );
     }
 

@@ -64,11 +64,16 @@ fn power_of_two_near(x: f64) -> f64 {
 
 /// The distance from `p` to the bounding box of a piece's control points.
 fn box_distance(piece: &Piece, p: &Point) -> f64 {
+    distance_to_box(&piece.bounding_box(), p)
+}
+
+/// The distance from `p` to a box, `[lo, hi]` per dimension.
+fn distance_to_box(bounds: &[[f64; 2]], p: &Point) -> f64 {
     let mut gap = [0.0; super::MAX_DIM];
-    for (d, [lo, hi]) in piece.bounding_box().into_iter().enumerate() {
+    for (d, [lo, hi]) in bounds.iter().enumerate() {
         gap[d] = (lo - p[d]).max(p[d] - hi).max(0.0);
     }
-    distance(&gap, &[0.0; super::MAX_DIM], piece.control.len())
+    distance(&gap, &[0.0; super::MAX_DIM], bounds.len())
 }
 
 /// The control values of `g` on a piece, and the rounding they carry: each
@@ -265,58 +270,103 @@ impl Best {
 
 /// The point of `curve` nearest to `p` over its whole domain.
 pub fn nearest(curve: &dyn Curve, p: &Point, work: &mut Work) -> Result<Nearest, Stop> {
-    let breaks = curve.breaks();
-    let segments = curve.segment_count();
-    let mut search = Search {
-        best: Best {
-            dim: curve.dimension(),
-            p: *p,
-            found: None,
-        },
-        queue: BinaryHeap::new(),
-        work,
-    };
-    // The curve at every break: the upper bound to start with, and all the
-    // values a step curve takes.
-    for (j, &t) in breaks.iter().enumerate() {
-        search.work.charge(curve.cost())?;
-        search.best.offer(curve, j.min(segments - 1), t);
+    Prepared::new(curve).nearest(p, work)
+}
+
+/// What every search on one curve starts from, made once for many points
+/// (`/v1/fit` measures every recorded point): the curve's values at its
+/// breaks, and each segment's piece and clock. [`Prepared::nearest`] does
+/// what [`nearest`] does, the same operations in the same order.
+pub struct Prepared<'c> {
+    curve: &'c dyn Curve,
+    break_values: Vec<Point>,
+    /// The piece of each segment of positive width (none for a step), and
+    /// its bounding box.
+    pieces: Vec<Option<(Piece, Vec<[f64; 2]>)>>,
+    clocks: Vec<Clock>,
+}
+
+impl<'c> Prepared<'c> {
+    pub fn new(curve: &'c dyn Curve) -> Self {
+        let breaks = curve.breaks();
+        let segments = curve.segment_count();
+        let break_values = breaks
+            .iter()
+            .enumerate()
+            .map(|(j, &t)| curve.evaluate(j.min(segments - 1), t, Order::Value).value)
+            .collect();
+        let pieces = (0..segments)
+            .map(|s| {
+                (curve.degree() > 0 && breaks[s + 1] > breaks[s]).then(|| {
+                    let piece = Piece::of(curve, s);
+                    let bounds = piece.bounding_box();
+                    (piece, bounds)
+                })
+            })
+            .collect();
+        let clocks = (0..segments).map(|s| Clock::of(curve, s)).collect();
+        Self {
+            curve,
+            break_values,
+            pieces,
+            clocks,
+        }
     }
-    let n = (curve.degree() + 1) as f64;
-    let rows = (curve.dimension() + usize::from(curve.bernstein_weights(0).is_some())) as f64;
-    let clocks: Vec<Clock> = (0..segments).map(|s| Clock::of(curve, s)).collect();
-    if curve.degree() > 0 {
-        for segment in (0..segments).filter(|&s| breaks[s + 1] > breaks[s]) {
+
+    /// The point of the curve nearest to `p` over its whole domain.
+    pub fn nearest(&self, p: &Point, work: &mut Work) -> Result<Nearest, Stop> {
+        let curve = self.curve;
+        let breaks = curve.breaks();
+        let mut search = Search {
+            best: Best {
+                dim: curve.dimension(),
+                p: *p,
+                found: None,
+            },
+            queue: BinaryHeap::new(),
+            work,
+        };
+        // The curve at every break: the upper bound to start with, and all
+        // the values a step curve takes.
+        for (&t, &value) in breaks.iter().zip(&self.break_values) {
+            search.work.charge(curve.cost())?;
+            search.best.offer_value(t, value);
+        }
+        let n = (curve.degree() + 1) as f64;
+        let rows = (curve.dimension() + usize::from(curve.bernstein_weights(0).is_some())) as f64;
+        for (segment, piece) in self.pieces.iter().enumerate() {
+            let Some((piece, bounds)) = piece else {
+                continue;
+            };
             search.work.charge(rows * n * n)?;
-            let piece = Piece::of(curve, segment);
             if !piece.is_finite() {
                 return Err(Stop::NotFinite);
             }
-            search.push(&piece, segment, [0.0, 1.0]);
+            search.push_bounded(distance_to_box(bounds, p), segment, [0.0, 1.0]);
         }
+        // Clipping, g (a product per dimension, twice for a rational piece),
+        // halving, and two evaluations of the curve.
+        let per_piece = 8.0 * rows * n * n + 2.0 * curve.cost();
+        while let Some(next) = search.queue.pop() {
+            // A part whose box is within a tie of the best may hold a tie
+            // at a smaller t.
+            if next.bound > search.best.distance() * (1.0 + TIE) {
+                break;
+            }
+            search.work.charge(per_piece)?;
+            let clock = &self.clocks[next.segment];
+            if clock.shared() {
+                search.clip(curve, clock, next)?;
+            } else {
+                search.in_time(curve, clock, next)?;
+            }
+        }
+        Ok(search.best.found.unwrap_or(Nearest {
+            t: breaks[0],
+            value: curve.evaluate(0, breaks[0], Order::Value).value,
+            distance: f64::NAN,
+        }))
     }
-    // Clipping, g (a product per dimension, twice for a rational piece),
-    // halving, and two evaluations of the curve.
-    let per_piece = 8.0 * rows * n * n + 2.0 * curve.cost();
-    while let Some(next) = search.queue.pop() {
-        // A part whose box is within a tie of the best may hold a tie at a
-        // smaller t.
-        if next.bound > search.best.distance() * (1.0 + TIE) {
-            break;
-        }
-        search.work.charge(per_piece)?;
-        let clock = &clocks[next.segment];
-        if clock.shared() {
-            search.clip(curve, clock, next)?;
-        } else {
-            search.in_time(curve, clock, next)?;
-        }
-    }
-    Ok(search.best.found.unwrap_or(Nearest {
-        t: breaks[0],
-        value: curve.evaluate(0, breaks[0], Order::Value).value,
-        distance: f64::NAN,
-    }))
 }
 
 /// A best-first search: the nearest point so far, and the parts of
@@ -331,7 +381,12 @@ impl Search<'_> {
     /// Queues `part` of `segment` (drawn as `piece`) while its box may hold
     /// a point nearer than the best so far.
     fn push(&mut self, piece: &Piece, segment: usize, part: [f64; 2]) {
-        let bound = box_distance(piece, &self.best.p);
+        self.push_bounded(box_distance(piece, &self.best.p), segment, part);
+    }
+
+    /// Queues `part` of `segment` whose box is `bound` from the point,
+    /// while that may hold a point nearer than the best so far.
+    fn push_bounded(&mut self, bound: f64, segment: usize, part: [f64; 2]) {
         if bound <= self.best.distance() * (1.0 + TIE) {
             self.queue.push(Pending {
                 bound,
