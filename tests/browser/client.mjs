@@ -176,6 +176,16 @@ async function checks(client, base) {
   check(catalogue.methods.some(m => m.name === "catmull_rom"), "methods: no catmull_rom");
   check(catalogue.methods.every(m => typeof m.params.properties === "object"), "methods: a params schema without properties");
   log.push(`methods: ${catalogue.methods.length}`);
+
+  // fit(): a parabola's 9 points need 3 cubic spline keys (the README's
+  // example), and the answer posted back to sample() meets them there.
+  const points = Array.from({ length: 9 }, (_, i) => ({ t: i / 10, value: [i / 10, (i / 10) ** 2] }));
+  const fitted = await api.fit({ method: "cubic_spline", points, tolerance: 1e-3 });
+  check(fitted.keys === 3 && fitted.tolerance_met === true && fitted.max_error <= 1e-3, `fit: ${JSON.stringify(fitted)}`);
+  const back = await api.sample({ method: fitted.method, params: fitted.params, keyframes: fitted.keyframes, samples: { t: points.map(p => p.t) } });
+  const worst = Math.max(...back.values.map((v, i) => Math.hypot(v[0] - points[i].value[0], v[1] - points[i].value[1])));
+  check(Math.abs(worst - fitted.max_error) <= 1e-15, `fit: max_error ${fitted.max_error}, measured ${worst}`);
+  log.push(`fit: ${fitted.keys} keys for ${fitted.points} points, max error ${fitted.max_error}`);
   return log;
 }
 

@@ -364,11 +364,18 @@ export interface paths {
          *     hermite and composite_bezier. The keys are points of the recording
          *     (their t and values): linear's are the fewest such keys (a shortest
          *     path over the segments within the tolerance, up to 10000 points;
-         *     by distance, never more than Ramer–Douglas–Peucker's); the others'
-         *     the worst point of each interval still over, made a key until none
-         *     is, then each key removed whose removal keeps every point within.
-         *     hermite and composite_bezier keys carry the C1 `tangent` that fits
-         *     the points best in least squares.
+         *     by distance, never more than Ramer–Douglas–Peucker's). Fitted by
+         *     distance (the shape alone), hermite and composite_bezier keys are
+         *     G1, as Schneider's algorithm fits a stroke: each segment's handle
+         *     lengths along the points' directions by least squares with the
+         *     points' parameters moved to their nearest, each segment alone, the
+         *     keys a shortest path over the segments within the tolerance (where
+         *     affordable; else each reaching as far as it can); they carry
+         *     `in_tangent` / `out_tangent`, one direction, two lengths. The others,
+         *     and hermite and composite_bezier fitted at time (C1 `tangent`s by
+         *     least squares over all the points): the worst point of each
+         *     interval still over made a key until none is, then each key removed
+         *     whose removal keeps every point within.
          *     - `points`: 2 up to the keyframe limit, of one dimension (1 to 4).
          *       Every point has `t` (strictly increasing) or none has: then
          *       `parameterize` (chord, the default; centripetal; uniform) gives
@@ -609,8 +616,12 @@ export interface components {
             keyframes: {
                 t: number;
                 value: components["schemas"]["Vector"];
-                /** @description dP/dt at the key (hermite, composite_bezier). */
+                /** @description dP/dt at the key (hermite, composite_bezier fitted at time). */
                 tangent?: components["schemas"]["Vector"];
+                /** @description dP/dt arriving at the key (hermite, composite_bezier fitted by distance; the direction of out_tangent). */
+                in_tangent?: components["schemas"]["Vector"];
+                /** @description dP/dt leaving the key (hermite, composite_bezier fitted by distance). */
+                out_tangent?: components["schemas"]["Vector"];
             }[];
             /** @description How many keyframes. */
             keys: number;
