@@ -382,7 +382,12 @@ async fn bad_points_and_goals_are_refused_with_their_pointer() {
         (
             json!({"method": "linear", "points": [{"t": 0, "value": 0}, {"value": 1}], "tolerance": 1}),
             422,
-            "/points/1",
+            "/points/1/t",
+        ),
+        (
+            json!({"method": "linear", "points": [{"value": 0}, {"value": 1}], "tolerance": 1, "error": "at_time"}),
+            422,
+            "/error",
         ),
         (
             json!({"method": "linear", "points": [{"value": 0}, {"t": 1, "value": 1}], "tolerance": 1}),
@@ -508,6 +513,38 @@ async fn points_count_against_the_keyframe_limit_and_fits_against_the_time_limit
         )
         .await;
     r.assert_problem(503, None);
+}
+
+#[tokio::test]
+async fn a_closed_loop_and_errors_near_the_end_of_f64() {
+    let s = start().await;
+    // A closed catmull_rom needs 3 keys: the fit starts from 3, and its
+    // loop returns to the first point.
+    let points: Vec<Value> = (0..=40)
+        .map(|i| {
+            let a = i as f64 / 40.0 * std::f64::consts::TAU;
+            // The last point is the first, as a closed curve's keys end.
+            let (x, y) = if i == 40 {
+                (1.0, 0.0)
+            } else {
+                (a.cos(), a.sin())
+            };
+            json!({"t": i as f64 * 0.1, "value": [x, y]})
+        })
+        .collect();
+    let body = json!({"method": "catmull_rom", "params": {"closed": true}, "points": points, "tolerance": 0.01});
+    let fit = fit_and_check(&s, &body).await;
+    assert_eq!(fit["tolerance_met"], true);
+    assert!(fit["keys"].as_u64().unwrap() >= 3);
+    // Errors of 1e200: their squares pass f64, their root mean square does not.
+    let body = json!({"method": "linear", "points": [{"t": 0, "value": 0}, {"t": 1, "value": 1e200}, {"t": 2, "value": 0}], "max_keys": 2});
+    let fit = s.post("/v1/fit", &body).await.json();
+    assert_eq!(
+        (fit["max_error"].as_f64(), fit["max_error_index"].as_u64()),
+        (Some(1e200), Some(1))
+    );
+    let rms = fit["rms_error"].as_f64().unwrap();
+    assert!((rms - 1e200 / 3f64.sqrt()).abs() <= 1e-15 * rms, "{fit}");
 }
 
 #[tokio::test]

@@ -99,7 +99,7 @@ pub struct FittedKey {
 #[derive(Debug, Serialize)]
 pub struct FitResponse<'a> {
     pub method: &'static str,
-    pub params: &'a serde_json::Value,
+    pub params: &'a serde_json::value::RawValue,
     pub dimension: usize,
     pub keyframes: &'a [FittedKey],
     pub keys: usize,

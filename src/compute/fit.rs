@@ -10,7 +10,7 @@
 use std::cell::OnceCell;
 use std::time::Instant;
 
-use serde_json::Value;
+use serde_json::value::RawValue;
 
 use super::build;
 use crate::api::{
@@ -46,7 +46,8 @@ const PRUNE_WORK: usize = 20_000_000;
 #[derive(Debug)]
 pub struct Fitted {
     pub method: &'static str,
-    pub params: Value,
+    /// The request's params as they came (`{}` when absent).
+    pub params: Box<RawValue>,
     pub dimension: usize,
     pub keyframes: Vec<FittedKey>,
     pub points: usize,
@@ -82,7 +83,21 @@ pub fn fit(req: &FitRequest, limits: &Limits, deadline: Deadline) -> Result<Fitt
     let points = read_points(req, limits)?;
     let goal = goal(req, &points)?;
     // The params are checked before any work.
-    method.rule(req.params.as_ref())?;
+    let least = method.rule(req.params.as_ref())?.min.max(2);
+    let n = points.values.len();
+    if n < least {
+        return Err(Error::unprocessable(
+            "/points",
+            format!(
+                "{} with these params needs at least {least} keys, so as many points; got {n}",
+                method.name()
+            ),
+        ));
+    }
+    let goal = Goal {
+        max_keys: goal.max_keys.max(least),
+        ..goal
+    };
     let fitter = Fitter {
         method,
         params: req.params.as_ref(),
@@ -91,31 +106,56 @@ pub fn fit(req: &FitRequest, limits: &Limits, deadline: Deadline) -> Result<Fitt
         deadline,
         measure: goal.measure,
         tolerance: req.tolerance,
+        least,
         directions: OnceCell::new(),
     };
-    let keys = fitter.keys(goal)?;
-    let (keyframes, curve) = fitter.curve(&keys)?;
-    let errors = fitter.errors(curve.as_ref(), goal.measure, Exactness::Exact)?;
+    let mut keys = fitter.keys(goal)?;
+    // Measured exactly: a point the bounds passed may lie a few ulps over
+    // (a nearest point's tie goes to the smaller t), and is made a key.
+    let (keyframes, errors) = loop {
+        let (keyframes, curve) = fitter.curve(&keys)?;
+        let errors = fitter.errors(curve.as_ref(), goal.measure, Exactness::Exact)?;
+        match req
+            .tolerance
+            .and_then(|tol| fit::refine(&keys, &errors, tol, goal.max_keys))
+        {
+            Some(more) => keys = more,
+            None => break (keyframes, errors),
+        }
+    };
     let (max_error, max_error_index) = errors.iter().enumerate().fold(
         (0.0, 0),
         |(m, i), (k, &e)| if e > m { (e, k) } else { (m, i) },
     );
-    let rms_error = (errors.iter().map(|e| e * e).sum::<f64>() / errors.len() as f64).sqrt();
     Ok(Fitted {
         method: method.name(),
-        params: match &req.params {
-            Some(raw) => serde_json::from_str(raw.0.get()).unwrap_or(Value::Null),
-            None => Value::Object(Default::default()),
-        },
+        params: req.params.as_ref().map_or_else(
+            || {
+                RawValue::from_string("{}".into()).map_err(|e| Error::Internal {
+                    detail: e.to_string(),
+                })
+            },
+            |raw| Ok(raw.0.clone()),
+        )?,
         dimension: points.dim,
         keyframes,
-        points: points.values.len(),
+        points: n,
         error: goal.measure,
         max_error,
         max_error_index,
-        rms_error,
+        rms_error: root_mean_square(&errors, max_error),
         tolerance_met: req.tolerance.map(|t| max_error <= t),
     })
+}
+
+/// `sqrt(sum(e^2) / n)` of `errors`, whose largest is `largest`, scaled by
+/// it so that errors past 1e154 do not overflow the squares.
+fn root_mean_square(errors: &[f64], largest: f64) -> f64 {
+    if largest == 0.0 {
+        return 0.0;
+    }
+    let mean = errors.iter().map(|e| (e / largest).powi(2)).sum::<f64>() / errors.len() as f64;
+    largest * mean.sqrt()
 }
 
 /// The method called `name`, if it fits (422 at `/method` if not).
@@ -188,7 +228,7 @@ fn read_points(req: &FitRequest, limits: &Limits) -> Result<Points, Error> {
             (None, false) => {}
             (_, true) => {
                 return Err(Error::unprocessable(
-                    format!("/points/{i}"),
+                    format!("/points/{i}/t"),
                     "the first point has t, so every point needs one",
                 ));
             }
@@ -216,7 +256,7 @@ fn read_points(req: &FitRequest, limits: &Limits) -> Result<Points, Error> {
         ts = fit::parameterize(&values, dim, exponent).map_err(|i| {
             Error::unprocessable(
                 format!("/points/{i}/value"),
-                "this point repeats the one before it, so the chord parameterization gives it no t of its own; remove it, give t, or use parameterize \"uniform\"",
+                "the distances between the points give this one no t of its own: it repeats the one before it (or the points' path is too long for f64); remove it, give t, or use parameterize \"uniform\"",
             )
         })?;
     }
@@ -249,10 +289,17 @@ fn goal(req: &FitRequest, points: &Points) -> Result<Goal, Error> {
         ));
     }
     let n = points.values.len();
+    let timed = req.points[0].t.is_some();
+    if req.error == Some(ErrorMeasure::AtTime) && !timed {
+        return Err(Error::unprocessable(
+            "/error",
+            "at_time measures the curve at the points' times, and these points have none; give each point t, or measure by distance",
+        ));
+    }
     Ok(Goal {
         tolerance: req.tolerance.unwrap_or(0.0),
         max_keys: req.max_keys.map_or(n, |m| m.min(n as u64) as usize),
-        measure: req.error.unwrap_or(if req.points[0].t.is_some() {
+        measure: req.error.unwrap_or(if timed {
             ErrorMeasure::AtTime
         } else {
             ErrorMeasure::Distance
@@ -286,6 +333,8 @@ struct Fitter<'a> {
     measure: ErrorMeasure,
     /// The tolerance, when one is asked for.
     tolerance: Option<f64>,
+    /// The fewest keys the method takes with these params.
+    least: usize,
     /// The points' tangent directions, once a fit of the shape needs them.
     directions: OnceCell<Vec<Point>>,
 }
@@ -335,10 +384,11 @@ impl Fitter<'_> {
                 far
             };
             if keys.len() <= goal.max_keys {
-                return self.refined(keys, goal);
+                // Measured exactly, and mended where over, by the caller.
+                return Ok(keys);
             }
         }
-        let keys = self.refined(vec![0, n - 1], goal)?;
+        let keys = self.refined(self.first_keys(), goal)?;
         if goal.tolerance > 0.0 {
             self.pruned(keys, goal)
         } else {
@@ -375,6 +425,14 @@ impl Fitter<'_> {
             }
         }
         Ok(keys)
+    }
+
+    /// The keys refinement starts from: the first and last points, and
+    /// points evenly between where the method needs more keys.
+    fn first_keys(&self) -> Vec<usize> {
+        let n = self.points.values.len();
+        let m = self.least.max(2);
+        (0..m).map(|i| i * (n - 1) / (m - 1)).collect()
     }
 
     /// The fewest keys of a polyline within the tolerance, when the search
@@ -525,14 +583,18 @@ impl Fitter<'_> {
             self.deadline.at,
         )
         .map_err(|e| match e {
-            EvaluateError::TimedOut | EvaluateError::Outside(_) => self.timed_out(),
+            EvaluateError::TimedOut => self.timed_out(),
+            EvaluateError::Outside(i) => Error::Internal {
+                detail: format!("point {i} fell outside the fitted curve's domain"),
+            },
         })?;
         let mut errors = Vec::with_capacity(values.len());
         for (k, row) in set.values.chunks_exact(*dim).enumerate() {
             let mut at = [0.0; crate::curve::MAX_DIM];
             at[..*dim].copy_from_slice(row);
             let e = distance(&at, &values[k], *dim);
-            if !e.is_finite() {
+            // (A NaN coordinate would measure as 0: the values are looked at.)
+            if !(e.is_finite() && row.iter().all(|x| x.is_finite())) {
                 return Err(Error::unprocessable(
                     "/points",
                     format!(

@@ -11,12 +11,17 @@
 //!   a tolerance, a shortest path over the segments that do (Imai & Iri 1986).
 //! - [`douglas_peucker`]: Ramer–Douglas–Peucker, the common tool's answer.
 //! - [`hermite_tangents`]: the C1 tangents at chosen keys that fit the points
-//!   best in least squares.
+//!   best in least squares (a fit in time).
+//! - [`point_directions`], [`aligned_tangents`]: G1 tangents fitted segment
+//!   by segment, as Schneider fits a stroke (a fit of the shape alone);
+//!   [`fewest_segments`] and [`farthest_reach`] choose keys for them.
 //! - [`refine`]: inserts the worst point of each interval that is over.
+//! - [`local_distance`]: a bound of a point's distance to a curve, near a
+//!   parameter (the global nearest point is `super::nearest`).
 
 use std::time::Instant;
 
-use super::hermite::hermite_cubic;
+use super::hermite::basis;
 use super::nearest::distance;
 use super::solve::Bracket;
 use super::tridiagonal::Tridiagonal;
@@ -30,9 +35,9 @@ pub enum FitStop {
 }
 
 /// How many inner steps pass between two looks at the clock.
-const CLOCK_STRIDE: usize = 1 << 14;
+const CLOCK_STRIDE: usize = 1 << 16;
 
-/// Looks at the clock every [`CLOCK_STRIDE`] calls.
+/// Looks at the clock once every [`CLOCK_STRIDE`] inner steps.
 struct Clock {
     deadline: Instant,
     ticks: usize,
@@ -43,9 +48,12 @@ impl Clock {
         Self { deadline, ticks: 0 }
     }
 
-    fn tick(&mut self) -> Result<(), FitStop> {
-        self.ticks += 1;
-        if self.ticks.is_multiple_of(CLOCK_STRIDE) && Instant::now() > self.deadline {
+    /// Counts `steps` inner steps, and looks at the clock when they pass
+    /// another stride.
+    fn tick(&mut self, steps: usize) -> Result<(), FitStop> {
+        let before = self.ticks / CLOCK_STRIDE;
+        self.ticks += steps;
+        if self.ticks / CLOCK_STRIDE != before && Instant::now() > self.deadline {
             return Err(FitStop::Deadline);
         }
         Ok(())
@@ -200,7 +208,7 @@ pub fn fewest_polyline_keys(
         for &a in &layer {
             let mut slopes = SlopeBox::new();
             for b in a + 1..n {
-                clock.tick()?;
+                clock.tick(b - a)?;
                 work += b - a;
                 if work > budget {
                     return Ok(None);
@@ -255,7 +263,7 @@ pub fn douglas_peucker(
     while let Some((a, b)) = parts.pop() {
         let mut worst = (0.0, a);
         for k in a + 1..b {
-            clock.tick()?;
+            clock.tick(1)?;
             let e = segment_distance(values, dim, a, b, k);
             if e > worst.0 {
                 worst = (e, k);
@@ -287,13 +295,13 @@ pub fn hermite_tangents(ts: &[f64], values: &[Point], dim: usize, keys: &[usize]
         let h = ts[b] - ts[a];
         for k in a + 1..b {
             let u = (ts[k] - ts[a]) / h;
-            let [_, h10, _, h11] = basis(u);
+            let [[h00, h01, h10, h11], _, _] = basis(u);
             let (ga, gb) = (h * h10, h * h11);
             diag[s] += ga * ga;
             upper[s] += ga * gb;
             diag[s + 1] += gb * gb;
             for d in 0..dim {
-                let fixed = hermite_value(values[a][d], values[b][d], 0.0, 0.0, u);
+                let fixed = h00 * values[a][d] + h01 * values[b][d];
                 let r = values[k][d] - fixed;
                 rhs[s][d] += ga * r;
                 rhs[s + 1][d] += gb * r;
@@ -302,6 +310,9 @@ pub fn hermite_tangents(ts: &[f64], values: &[Point], dim: usize, keys: &[usize]
     }
     let guesses = key_slopes(ts, values, dim, keys);
     let scale = diag.iter().sum::<f64>() / m as f64;
+    // 1e-9 of the mean diagonal: too small to move a tangent that points
+    // decide (by 1e-9 of itself), enough to give one with no point beside
+    // it the finite-difference slope.
     let pull = if scale > 0.0 { 1e-9 * scale } else { 1.0 };
     for s in 0..m {
         diag[s] += pull;
@@ -357,7 +368,7 @@ const ALIGNED_ROUNDS: usize = 12;
 /// automatically fitting digitized curves", Graphics Gems). A length that
 /// comes out not positive is the chord's third as a handle (Schneider's
 /// fallback). The rounds stop once the lengths settle, or with `tol` once
-/// the points are within it (or, from the third round, [`HOPELESS`] times
+/// the points are within it (or, from the sixth round, [`HOPELESS`] times
 /// over it): the fit [`aligned_segment_error`] measured with the same
 /// `tol`. Each segment is fitted alone: `(out of a, into b)` per segment.
 pub fn aligned_tangents(
@@ -427,7 +438,7 @@ fn aligned_segment(
     for round in 0..ALIGNED_ROUNDS {
         let (mut c00, mut c01, mut c11, mut x0, mut x1) = (0.0, 0.0, 0.0, 0.0, 0.0);
         for (k, &u) in (a + 1..b).zip(&us) {
-            let [h00, h10, h01, h11] = basis(u);
+            let [[h00, h01, h10, h11], _, _] = basis(u);
             for d in 0..dim {
                 let (g0, g1) = (h10 * da[d], h11 * db[d]);
                 let r = values[k][d] - h00 * pa[d] - h01 * pb[d];
@@ -459,7 +470,7 @@ fn aligned_segment(
             error = error.max(off);
             *u = next;
         }
-        let hopeless = round >= 2 && tol.is_some_and(|tol| error > HOPELESS * tol);
+        let hopeless = round >= 5 && tol.is_some_and(|tol| error > HOPELESS * tol);
         if settled || tol.is_some_and(|tol| error <= tol) || hopeless {
             break;
         }
@@ -496,13 +507,12 @@ pub fn fewest_segments(
     before[0] = 0;
     let mut layer = vec![0usize];
     let mut work = 0usize;
+    let mut clock = Clock::new(deadline);
     while before[n - 1] == usize::MAX {
-        if Instant::now() > deadline {
-            return Err(FitStop::Deadline);
-        }
         let mut next = Vec::new();
         for &a in &layer {
             for b in a + 1..n {
+                clock.tick(b - a)?;
                 work += b - a;
                 if work > budget {
                     return Ok(None);
@@ -543,15 +553,17 @@ pub fn farthest_reach(
 ) -> Result<Vec<usize>, FitStop> {
     let mut keys = vec![0];
     let mut a = 0;
+    let mut clock = Clock::new(deadline);
+    let mut segment_error = |a: usize, b: usize| -> Result<f64, FitStop> {
+        clock.tick(b - a)?;
+        Ok(segment_error(a, b))
+    };
     while a < n - 1 {
-        if Instant::now() > deadline {
-            return Err(FitStop::Deadline);
-        }
         let (mut good, mut step) = (a + 1, 1);
         let mut bad = None;
         while bad.is_none() && good < n - 1 {
             let b = (a + 2 * step).min(n - 1);
-            if segment_error(a, b) <= tol {
+            if segment_error(a, b)? <= tol {
                 good = b;
                 step *= 2;
             } else {
@@ -561,7 +573,7 @@ pub fn farthest_reach(
         if let Some(mut bad) = bad {
             while bad - good > 1 {
                 let mid = good + (bad - good) / 2;
-                if segment_error(a, mid) <= tol {
+                if segment_error(a, mid)? <= tol {
                     good = mid;
                 } else {
                     bad = mid;
@@ -588,29 +600,11 @@ fn newton_parameter(
     p: &Point,
     u: f64,
 ) -> (f64, f64) {
-    let (u2, u3) = (u * u, u * u * u);
-    let w = [
-        2.0 * u3 - 3.0 * u2 + 1.0,
-        u3 - 2.0 * u2 + u,
-        -2.0 * u3 + 3.0 * u2,
-        u3 - u2,
-    ];
-    let w1 = [
-        6.0 * u2 - 6.0 * u,
-        3.0 * u2 - 4.0 * u + 1.0,
-        -6.0 * u2 + 6.0 * u,
-        3.0 * u2 - 2.0 * u,
-    ];
-    let w2 = [
-        12.0 * u - 6.0,
-        6.0 * u - 4.0,
-        -12.0 * u + 6.0,
-        6.0 * u - 2.0,
-    ];
+    let [w, w1, w2] = basis(u);
     let (mut g, mut slope) = (0.0, 0.0);
     let mut on = [0.0; super::MAX_DIM];
     for d in 0..dim {
-        let m = [pa[d], lengths[0] * da[d], pb[d], lengths[1] * db[d]];
+        let m = [pa[d], pb[d], lengths[0] * da[d], lengths[1] * db[d]];
         let dot = |w: &[f64; 4]| w.iter().zip(&m).map(|(w, m)| w * m).sum::<f64>();
         let (c, c1, c2) = (dot(&w), dot(&w1), dot(&w2));
         on[d] = c;
@@ -624,25 +618,6 @@ fn newton_parameter(
         u
     };
     (next, distance(&on, p, dim))
-}
-
-/// The Hermite basis `[H00, H10, H01, H11]` at `u` (course notes, "Cubic
-/// Hermite Interpolation"), with `H10`, `H11` weighing derivatives in u.
-fn basis(u: f64) -> [f64; 4] {
-    let (u2, u3) = (u * u, u * u * u);
-    [
-        2.0 * u3 - 3.0 * u2 + 1.0,
-        u3 - 2.0 * u2 + u,
-        -2.0 * u3 + 3.0 * u2,
-        u3 - u2,
-    ]
-}
-
-/// The Hermite cubic with end values `p0`, `p1` and end derivatives (in u)
-/// `m0`, `m1`, at `u`.
-fn hermite_value(p0: f64, p1: f64, m0: f64, m1: f64, u: f64) -> f64 {
-    let c = hermite_cubic(p0, p1, m0, m1);
-    ((c[3] * u + c[2]) * u + c[1]) * u + c[0]
 }
 
 /// Finite-difference slopes at the keys: the secant at an end, the

@@ -22,6 +22,34 @@ pub fn hermite_cubic(h0: f64, h1: f64, h2: f64, h3: f64) -> [f64; 4] {
     ]
 }
 
+/// The Hermite basis at `u` and its first two derivatives in u:
+/// `[value, d/du, d2/du2]`, each `[H0, H1, H2, H3]` (end values, then end
+/// derivatives, as in the module's formula).
+#[inline]
+pub fn basis(u: f64) -> [[f64; 4]; 3] {
+    let (u2, u3) = (u * u, u * u * u);
+    [
+        [
+            2.0 * u3 - 3.0 * u2 + 1.0,
+            -2.0 * u3 + 3.0 * u2,
+            u3 - 2.0 * u2 + u,
+            u3 - u2,
+        ],
+        [
+            6.0 * u2 - 6.0 * u,
+            -6.0 * u2 + 6.0 * u,
+            3.0 * u2 - 4.0 * u + 1.0,
+            3.0 * u2 - 2.0 * u,
+        ],
+        [
+            12.0 * u - 6.0,
+            -12.0 * u + 6.0,
+            6.0 * u - 4.0,
+            6.0 * u - 2.0,
+        ],
+    ]
+}
+
 /// The C1 piecewise cubic through `(times[i], values[i])` whose derivative
 /// with respect to t leaves key i with `out_tangents[i]` and arrives at key
 /// i + 1 with `in_tangents[i + 1]` (so `out_tangents` last and

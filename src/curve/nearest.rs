@@ -280,9 +280,9 @@ pub fn nearest(curve: &dyn Curve, p: &Point, work: &mut Work) -> Result<Nearest,
 pub struct Prepared<'c> {
     curve: &'c dyn Curve,
     break_values: Vec<Point>,
-    /// The piece of each segment of positive width (none for a step), and
-    /// its bounding box.
-    pieces: Vec<Option<(Piece, Vec<[f64; 2]>)>>,
+    /// Whether the piece of each segment of positive width (none for a
+    /// step) is finite, and its bounding box.
+    pieces: Vec<Option<(bool, Vec<[f64; 2]>)>>,
     clocks: Vec<Clock>,
 }
 
@@ -299,8 +299,7 @@ impl<'c> Prepared<'c> {
             .map(|s| {
                 (curve.degree() > 0 && breaks[s + 1] > breaks[s]).then(|| {
                     let piece = Piece::of(curve, s);
-                    let bounds = piece.bounding_box();
-                    (piece, bounds)
+                    (piece.is_finite(), piece.bounding_box())
                 })
             })
             .collect();
@@ -335,11 +334,11 @@ impl<'c> Prepared<'c> {
         let n = (curve.degree() + 1) as f64;
         let rows = (curve.dimension() + usize::from(curve.bernstein_weights(0).is_some())) as f64;
         for (segment, piece) in self.pieces.iter().enumerate() {
-            let Some((piece, bounds)) = piece else {
+            let Some((finite, bounds)) = piece else {
                 continue;
             };
             search.work.charge(rows * n * n)?;
-            if !piece.is_finite() {
+            if !finite {
                 return Err(Stop::NotFinite);
             }
             search.push_bounded(distance_to_box(bounds, p), segment, [0.0, 1.0]);
