@@ -875,7 +875,7 @@ paths:
         `tolerance` of every point out, ready to post to /v1/sample as
         `{method, params, keyframes}`. The methods that fit are those
         GET /v1/methods marks `fits`: linear, cubic_spline, catmull_rom,
-        hermite and composite_bezier. The keys are points of the recording
+        hermite, composite_bezier and bspline. The keys are points of the recording
         (their t and values): linear's are the fewest such keys (a shortest
         path over the segments within the tolerance, up to 10000 points;
         by distance, never more than Ramer–Douglas–Peucker's). Fitted by
@@ -889,7 +889,19 @@ paths:
         and hermite and composite_bezier fitted at time (C1 `tangent`s by
         least squares over all the points): the worst point of each
         interval still over made a key until none is, then each key removed
-        whose removal keeps every point within.
+        whose removal keeps every point within. bspline's keys are its
+        control points, by least squares on clamped knots at points' times,
+        each interval still over halved by a knot; `params` then holds the
+        `degree` and the `knots` (in t, so `/v1/sample` evaluates the curve
+        at the points' times); a bspline fit takes `degree` alone.
+        - `smoothing` (5 or more points): `"auto"` or `{"lambda": x}`; each
+          coordinate's cubic smoothing spline in t, as scipy's
+          `make_smoothing_spline` makes it (lambda by generalised
+          cross-validation, on scipy's scale), and the keys fitted to its
+          values at the points within `tolerance`. The errors are then
+          against the smoothed values, and `smoothing` in the answer gives
+          each coordinate's lambda and the errors against the points as
+          recorded.
         - `points`: 2 up to the keyframe limit, of one dimension (1 to 4).
           Every point has `t` (strictly increasing) or none has: then
           `parameterize` (chord, the default; centripetal; uniform) gives
@@ -1502,11 +1514,12 @@ components:
           description: The keys, as /v1/sample reads them; each is a point of the recording.
           items:
             type: object
-            required: [t, value]
+            required: [value]
             additionalProperties: false
             properties:
               t:
                 type: number
+                description: The key's time (absent on a bspline's control points).
               value:
                 $ref: "#/components/schemas/Vector"
               tangent:
@@ -1540,6 +1553,22 @@ components:
         tolerance_met:
           type: boolean
           description: Whether every point is within the tolerance (absent without one).
+        smoothing:
+          type: object
+          description: With smoothing, each coordinate's lambda and the errors against the points as recorded (the others are against the smoothed values).
+          required: [lambda, max_error, max_error_index, rms_error]
+          additionalProperties: false
+          properties:
+            lambda:
+              type: array
+              items:
+                type: number
+            max_error:
+              type: number
+            max_error_index:
+              type: integer
+            rms_error:
+              type: number
     QueryResponse:
       type: object
       required: [method, dimension, domain, answers]
@@ -3494,7 +3523,7 @@ components:
       additionalProperties: false
     FitMethod:
       type: string
-      enum: [linear, hermite, cubic_spline, catmull_rom, composite_bezier]
+      enum: [linear, hermite, cubic_spline, catmull_rom, composite_bezier, bspline]
       description: "A method whose keys /v1/fit fits (GET /v1/methods marks them `fits`)."
     FitPoint:
       type: object
@@ -3534,6 +3563,9 @@ components:
           items:
             $ref: "#/components/schemas/FitPoint"
           minItems: 2
+        smoothing:
+          $ref: "#/components/schemas/Smoothing"
+          description: "For noisy points (5 or more): the keys are fitted to the cubic\nsmoothing spline of the points (each coordinate in t), within\n`tolerance` of it; the errors are reported against both."
         tolerance:
           type: number
           description: "The largest error allowed at any point, > 0, in the values' units."
@@ -5452,6 +5484,27 @@ components:
               items:
                 type: number
               minItems: 1
+    Smoothing:
+      description: "`smoothing`: lambda chosen by generalised cross-validation, or given."
+      anyOf:
+        - $ref: "#/components/schemas/SmoothingAuto"
+          description: "`\"auto\"`: each coordinate's lambda by GCV, as scipy's\n`make_smoothing_spline(x, y)` chooses it."
+        - $ref: "#/components/schemas/SmoothingLambda"
+          description: "`{\"lambda\": x}`: this lambda (scipy's scale) for every coordinate."
+    SmoothingAuto:
+      type: string
+      enum: [auto]
+      description: "The word `\"auto\"`."
+    SmoothingLambda:
+      type: object
+      description: A given lambda.
+      required: [lambda]
+      properties:
+        lambda:
+          type: number
+          description: ">= 0; 0 interpolates the points."
+          minimum: 0
+      additionalProperties: false
     StepCameraKeyframe:
       type: object
       description: "One camera keyframe: a position, an orientation (quaternion or\ntarget), and the position's tangents and handles for the methods that\nread them."

@@ -12,12 +12,13 @@ use common::{start, start_with};
 use inbetween::Config;
 use serde_json::{Value, json};
 
-const FITTING: [&str; 5] = [
+const FITTING: [&str; 6] = [
     "linear",
     "cubic_spline",
     "catmull_rom",
     "hermite",
     "composite_bezier",
+    "bspline",
 ];
 
 fn sets() -> Value {
@@ -166,7 +167,7 @@ async fn points_on_a_line_need_two_keys_and_keys_keep_the_points_values() {
             json!({"t": t, "value": [1.0 + 2.0 * t, 4.0 - 0.5 * t]})
         })
         .collect();
-    for method in FITTING {
+    for method in FITTING.into_iter().filter(|&m| m != "bspline") {
         let fit = fit_and_check(
             &s,
             &json!({"method": method, "points": points, "tolerance": 1e-9}),
@@ -181,6 +182,19 @@ async fn points_on_a_line_need_two_keys_and_keys_keep_the_points_values() {
         assert_eq!(
             (&keys[1]["t"], &keys[1]["value"]),
             (&points[39]["t"], &points[39]["value"])
+        );
+    }
+    // A B-spline needs degree + 1 control points: two for a line of degree
+    // 1 (its ends), four of degree 3 (on the line, a third apart in t).
+    for (degree, keys) in [(1, 2), (3, 4)] {
+        let body = json!({"method": "bspline", "params": {"degree": degree}, "points": points, "tolerance": 1e-9});
+        let fit = fit_and_check(&s, &body).await;
+        assert_eq!(fit["keys"], keys, "{fit}");
+        assert_eq!(fit["params"]["degree"], degree);
+        let knots = fit["params"]["knots"].as_array().unwrap();
+        assert_eq!(
+            (knots.len(), &knots[0], &knots[knots.len() - 1]),
+            (2 * degree + 2, &points[0]["t"], &points[39]["t"])
         );
     }
     // Two points: two keys, whatever is asked.
@@ -430,6 +444,16 @@ async fn bad_points_and_goals_are_refused_with_their_pointer() {
             "/parameterize",
         ),
         (
+            json!({"method": "bspline", "params": {"knots": "uniform"}, "points": good, "tolerance": 1}),
+            422,
+            "/params/knots",
+        ),
+        (
+            json!({"method": "bspline", "params": {"degree": 3}, "points": good, "tolerance": 1}),
+            422,
+            "/points",
+        ),
+        (
             json!({"method": "lagrange", "points": good, "tolerance": 1}),
             422,
             "/method",
@@ -589,5 +613,179 @@ async fn no_more_keys_than_fit_curve_and_simplify_js_on_strokes() {
                 fit["keys"]
             );
         }
+    }
+}
+
+/// The noisy set's path without its jitter (make_points.py's `noisy`).
+fn noiseless(t: f64) -> [f64; 2] {
+    let r = 2.0 + 0.5 * (1.7 * t).sin();
+    [(0.6 * t).cos() * r, (0.6 * t).sin() * r]
+}
+
+#[tokio::test]
+async fn smoothing_auto_is_scipys_smoothing_spline() {
+    // tests/fixtures/fit/smoothing.json: scipy's make_smoothing_spline
+    // (lam=None) of each coordinate, by make_smoothing_fixture.py. A fit
+    // within 1e-9 of the smoothed points is that curve at them.
+    let fixture: Value = serde_json::from_str(include_str!("fixtures/fit/smoothing.json")).unwrap();
+    let s = start().await;
+    let sets = sets();
+    for name in ["noisy", "channel"] {
+        let points = sets[name].as_array().unwrap();
+        let body =
+            json!({"method": "linear", "points": points, "tolerance": 1e-9, "smoothing": "auto"});
+        let r = s.post("/v1/fit", &body).await;
+        assert_eq!(r.status, 200, "{}", r.text);
+        let fit = r.json();
+        let scipy = &fixture["sets"][name];
+        for (ours, theirs) in fit["smoothing"]["lambda"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .zip(scipy["lambda"].as_array().unwrap())
+        {
+            let (ours, theirs) = (ours.as_f64().unwrap(), theirs.as_f64().unwrap());
+            // GCV is flat at its minimum: lambdas to 1e-5, the curves far closer.
+            assert!(
+                (ours - theirs).abs() <= 1e-5 * theirs,
+                "{name}: lambda {ours}, scipy {theirs}"
+            );
+        }
+        let ts: Vec<Value> = points.iter().map(|p| p["t"].clone()).collect();
+        let sampled = s
+            .sample(
+                &json!({"method": "linear", "keyframes": fit["keyframes"], "samples": {"t": ts}}),
+            )
+            .await;
+        let smoothed: Vec<Vec<f64>> = scipy["smoothed"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(row)
+            .collect();
+        for d in 0..smoothed[0].len() {
+            let column: Vec<f64> = smoothed.iter().map(|r| r[d]).collect();
+            let range = column.iter().cloned().fold(f64::MIN, f64::max)
+                - column.iter().cloned().fold(f64::MAX, f64::min);
+            for (k, (v, want)) in sampled["values"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .zip(&column)
+                .enumerate()
+            {
+                let got = row(v)[d];
+                assert!(
+                    (got - want).abs() <= 1e-6 * range + 1e-9,
+                    "{name} point {k} dim {d}: {got} scipy {want}"
+                );
+            }
+        }
+        // The errors against the points as recorded are the curve's own.
+        let measured: Vec<f64> = sampled["values"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .zip(points)
+            .map(|(v, p)| euclid(&row(v), &row(&p["value"])))
+            .collect();
+        let max = measured.iter().cloned().fold(0.0, f64::max);
+        let reported = fit["smoothing"]["max_error"].as_f64().unwrap();
+        assert!(
+            (reported - max).abs() <= 1e-12 * max,
+            "{name}: {reported} measured {max}"
+        );
+    }
+}
+
+#[tokio::test]
+async fn a_smoothed_fit_keeps_the_shape_with_few_keys() {
+    let s = start().await;
+    let points = sets()["noisy"].clone();
+    // Unsmoothed, within the noise's 3 sigma (0.06): the jitter is fitted.
+    let raw = fit_and_check(
+        &s,
+        &json!({"method": "cubic_spline", "points": points, "tolerance": 0.06}),
+    )
+    .await;
+    // Smoothed, within 0.01 of the smoothing spline.
+    let body =
+        json!({"method": "cubic_spline", "points": points, "tolerance": 0.01, "smoothing": "auto"});
+    let r = s.post("/v1/fit", &body).await;
+    assert_eq!(r.status, 200, "{}", r.text);
+    let smooth = r.json();
+    let (few, many) = (
+        smooth["keys"].as_u64().unwrap(),
+        raw["keys"].as_u64().unwrap(),
+    );
+    assert!(few * 5 < many, "smoothed {few} keys, unsmoothed {many}");
+    assert_eq!(smooth["tolerance_met"], true);
+    // Its curve keeps the path the jitter was added to: within 0.03 (the
+    // jitter's sigma is 0.02) of it at every point.
+    let ts: Vec<Value> = points
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|p| p["t"].clone())
+        .collect();
+    let sampled = s.sample(&json!({"method": "cubic_spline", "keyframes": smooth["keyframes"], "samples": {"t": ts}})).await;
+    for (v, t) in sampled["values"].as_array().unwrap().iter().zip(&ts) {
+        let truth = noiseless(t.as_f64().unwrap());
+        assert!(
+            euclid(&row(v), &truth) < 0.03,
+            "at t = {t}: {v} against {truth:?}"
+        );
+    }
+    // A given lambda is used as given.
+    let body =
+        json!({"method": "linear", "points": points, "max_keys": 20, "smoothing": {"lambda": 0.5}});
+    let given = s.post("/v1/fit", &body).await.json();
+    assert_eq!(given["smoothing"]["lambda"], json!([0.5, 0.5]));
+    for (body, status, pointer) in [
+        (
+            json!({"method": "linear", "points": &points.as_array().unwrap()[..4], "tolerance": 1, "smoothing": "auto"}),
+            422,
+            "/smoothing",
+        ),
+        (
+            json!({"method": "linear", "points": points, "tolerance": 1, "smoothing": {"lambda": -1}}),
+            422,
+            "/smoothing/lambda",
+        ),
+        (
+            json!({"method": "linear", "points": points, "tolerance": 1, "smoothing": "manual"}),
+            400,
+            "/smoothing",
+        ),
+    ] {
+        s.post("/v1/fit", &body)
+            .await
+            .assert_problem(status, Some(pointer));
+    }
+}
+
+#[tokio::test]
+async fn bspline_needs_no_more_control_points_than_fitpack() {
+    // tests/fixtures/fit/fitpack_counts.json: FITPACK's smoothing spline
+    // (scipy's make_splrep / make_splprep) with the smoothing factor that
+    // keeps the same largest error, by make_fitpack_counts.py.
+    let anchors: Value =
+        serde_json::from_str(include_str!("fixtures/fit/fitpack_counts.json")).unwrap();
+    let s = start().await;
+    let sets = sets();
+    for anchor in anchors["counts"].as_array().unwrap() {
+        let (name, tol) = (
+            anchor["set"].as_str().unwrap(),
+            anchor["tolerance"].as_f64().unwrap(),
+        );
+        let body = json!({"method": "bspline", "points": sets[name], "tolerance": tol});
+        let fit = fit_and_check(&s, &body).await;
+        assert_eq!(fit["tolerance_met"], true);
+        let most = anchor["fitpack"].as_u64().unwrap();
+        assert!(
+            fit["keys"].as_u64().unwrap() <= most,
+            "{name} {tol}: {} control points, FITPACK {most}",
+            fit["keys"]
+        );
     }
 }

@@ -46,6 +46,36 @@ pub enum ErrorMeasure {
     Distance,
 }
 
+/// `smoothing`: lambda chosen by generalised cross-validation, or given.
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize, JsonSchema)]
+#[serde(
+    untagged,
+    expecting = "smoothing is \"auto\" or {\"lambda\": a number >= 0}"
+)]
+pub enum Smoothing {
+    /// `"auto"`: each coordinate's lambda by GCV, as scipy's
+    /// `make_smoothing_spline(x, y)` chooses it.
+    Auto(SmoothingAuto),
+    /// `{"lambda": x}`: this lambda (scipy's scale) for every coordinate.
+    Lambda(SmoothingLambda),
+}
+
+/// The word `"auto"`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum SmoothingAuto {
+    Auto,
+}
+
+/// A given lambda.
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct SmoothingLambda {
+    /// >= 0; 0 interpolates the points.
+    #[schemars(range(min = 0))]
+    pub lambda: f64,
+}
+
 /// Body of `POST /v1/fit`.
 #[derive(Debug, Clone, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields, expecting = "a request object")]
@@ -75,12 +105,19 @@ pub struct FitRequest {
     /// Points without t: how t is assigned over [0, 1] (not with t).
     #[serde(default, deserialize_with = "present")]
     pub parameterize: Option<Parameterize>,
+    /// For noisy points (5 or more): the keys are fitted to the cubic
+    /// smoothing spline of the points (each coordinate in t), within
+    /// `tolerance` of it; the errors are reported against both.
+    #[serde(default, deserialize_with = "present")]
+    pub smoothing: Option<Smoothing>,
 }
 
 /// A fitted key, as `/v1/sample` reads it.
 #[derive(Debug, Clone, Serialize)]
 pub struct FittedKey {
-    pub t: f64,
+    /// The key's time (none for a B-spline's control points).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub t: Option<f64>,
     pub value: Vector,
     /// dP/dt at the key (hermite, composite_bezier), fitting in time.
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -111,4 +148,19 @@ pub struct FitResponse<'a> {
     /// Whether every point is within the tolerance (absent without one).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub tolerance_met: Option<bool>,
+    /// With `smoothing`: the lambdas, and the errors against the points as
+    /// recorded (the others are against their smoothed values).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub smoothing: Option<&'a SmoothingReport>,
+}
+
+/// What smoothing did.
+#[derive(Debug, Clone, Serialize)]
+pub struct SmoothingReport {
+    /// The lambda of each coordinate.
+    pub lambda: Vec<f64>,
+    /// The fitted curve's errors against the points as recorded.
+    pub max_error: f64,
+    pub max_error_index: usize,
+    pub rms_error: f64,
 }

@@ -11,7 +11,10 @@ pub mod response;
 pub mod vector;
 
 pub use easing::EasingSpec;
-pub use fit::{ErrorMeasure, FitPoint, FitRequest, FitResponse, FittedKey, Parameterize};
+pub use fit::{
+    ErrorMeasure, FitPoint, FitRequest, FitResponse, FittedKey, Parameterize, Smoothing,
+    SmoothingReport,
+};
 pub use gltf::GltfOptions;
 pub use parse::{integer, present, present_integer};
 pub use request::*;

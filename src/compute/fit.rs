@@ -13,13 +13,16 @@ use std::time::Instant;
 use serde_json::value::RawValue;
 
 use super::build;
+use crate::api::fit::SmoothingLambda;
 use crate::api::{
-    CurveSpec, ErrorMeasure, FitRequest, FittedKey, Keyframe, Parameterize, RawParams, Vector,
+    CurveSpec, ErrorMeasure, FitRequest, FittedKey, Keyframe, Parameterize, RawParams, Smoothing,
+    SmoothingReport, Vector,
 };
 use crate::curve::fit::{self, FitStop, PolylineTest};
 use crate::curve::nearest::{Prepared, distance};
 use crate::curve::roots::{Stop, Work};
 use crate::curve::sampling::{self, EvaluateError, Extrapolate, SegmentCursor};
+use crate::curve::smoothing;
 use crate::curve::{Curve, Order, Point, WORK_BUDGET};
 use crate::error::Error;
 use crate::limits::{Deadline, Limits};
@@ -57,6 +60,9 @@ pub struct Fitted {
     pub rms_error: f64,
     /// Whether the tolerance is met (none asked: none said).
     pub tolerance_met: Option<bool>,
+    /// With smoothing: its lambdas and the errors against the points as
+    /// recorded.
+    pub smoothing: Option<SmoothingReport>,
 }
 
 /// The points as the fit reads them.
@@ -80,10 +86,19 @@ struct Goal {
 /// Serves `/v1/fit`.
 pub fn fit(req: &FitRequest, limits: &Limits, deadline: Deadline) -> Result<Fitted, Error> {
     let method = fitting_method(&req.method)?;
-    let points = read_points(req, limits)?;
-    let goal = goal(req, &points)?;
+    let recorded = read_points(req, limits)?;
+    let goal = goal(req, &recorded)?;
+    let smoothed = match req.smoothing {
+        Some(smoothing) => Some(smooth(&recorded, smoothing)?),
+        None => None,
+    };
+    let points = smoothed.as_ref().map_or(&recorded, |(p, _)| p);
     // The params are checked before any work.
     let least = method.rule(req.params.as_ref())?.min.max(2);
+    let degree = match method.fitting() {
+        Some(Fitting::ControlPoints) => control_point_degree(req.params.as_ref())?,
+        _ => 0,
+    };
     let n = points.values.len();
     if n < least {
         return Err(Error::unprocessable(
@@ -94,58 +109,165 @@ pub fn fit(req: &FitRequest, limits: &Limits, deadline: Deadline) -> Result<Fitt
             ),
         ));
     }
-    let goal = Goal {
-        max_keys: goal.max_keys.max(least),
-        ..goal
+    // The keys are points: a B-spline's are its knots' points, and it has
+    // degree - 1 control points more than them.
+    let (max_keys, least_keys) = match method.fitting() {
+        Some(Fitting::ControlPoints) => ((goal.max_keys.max(least) + 1 - degree).max(2), 2),
+        _ => (goal.max_keys.max(least), least),
     };
+    let goal = Goal { max_keys, ..goal };
     let fitter = Fitter {
         method,
         params: req.params.as_ref(),
-        points: &points,
+        points,
         limits,
         deadline,
         measure: goal.measure,
         tolerance: req.tolerance,
-        least,
+        least: least_keys,
+        degree,
         directions: OnceCell::new(),
     };
     let mut keys = fitter.keys(goal)?;
     // Measured exactly: a point the bounds passed may lie a few ulps over
     // (a nearest point's tie goes to the smaller t), and is made a key.
-    let (keyframes, errors) = loop {
-        let (keyframes, curve) = fitter.curve(&keys)?;
-        let errors = fitter.errors(curve.as_ref(), goal.measure, Exactness::Exact)?;
+    let (candidate, errors) = loop {
+        let candidate = fitter.curve(&keys)?;
+        let errors = fitter.errors(candidate.curve.as_ref(), goal.measure, Exactness::Exact)?;
         match req
             .tolerance
-            .and_then(|tol| fit::refine(&keys, &errors, tol, goal.max_keys))
+            .and_then(|tol| fit::refine(&keys, &errors, tol, goal.max_keys, fitter.keys_held()))
         {
             Some(more) => keys = more,
-            None => break (keyframes, errors),
+            None => break (candidate, errors),
         }
     };
-    let (max_error, max_error_index) = errors.iter().enumerate().fold(
-        (0.0, 0),
-        |(m, i), (k, &e)| if e > m { (e, k) } else { (m, i) },
-    );
+    let (max_error, max_error_index) = largest(&errors);
+    let internal = |e: serde_json::Error| Error::Internal {
+        detail: e.to_string(),
+    };
+    let smoothing = match &smoothed {
+        Some((_, lambda)) => {
+            let against = Fitter {
+                points: &recorded,
+                directions: OnceCell::new(),
+                ..fitter
+            };
+            let raw = against.errors(candidate.curve.as_ref(), goal.measure, Exactness::Exact)?;
+            let (max_error, max_error_index) = largest(&raw);
+            Some(SmoothingReport {
+                lambda: lambda.clone(),
+                max_error,
+                max_error_index,
+                rms_error: root_mean_square(&raw, max_error),
+            })
+        }
+        None => None,
+    };
     Ok(Fitted {
         method: method.name(),
-        params: req.params.as_ref().map_or_else(
-            || {
-                RawValue::from_string("{}".into()).map_err(|e| Error::Internal {
-                    detail: e.to_string(),
-                })
-            },
-            |raw| Ok(raw.0.clone()),
-        )?,
+        params: match (candidate.params, req.params.as_ref()) {
+            (Some(chosen), _) => chosen,
+            (None, Some(raw)) => raw.0.clone(),
+            (None, None) => RawValue::from_string("{}".into()).map_err(internal)?,
+        },
         dimension: points.dim,
-        keyframes,
+        keyframes: candidate.keyframes,
         points: n,
         error: goal.measure,
         max_error,
         max_error_index,
         rms_error: root_mean_square(&errors, max_error),
         tolerance_met: req.tolerance.map(|t| max_error <= t),
+        smoothing,
     })
+}
+
+/// The largest error and where it is (the first, on a tie).
+fn largest(errors: &[f64]) -> (f64, usize) {
+    errors.iter().enumerate().fold(
+        (0.0, 0),
+        |(m, i), (k, &e)| if e > m { (e, k) } else { (m, i) },
+    )
+}
+
+/// The points' smoothed values: each coordinate's cubic smoothing spline
+/// in t ([`crate::curve::smoothing`]) at the points' t, and each lambda.
+fn smooth(points: &Points, smoothing: Smoothing) -> Result<(Points, Vec<f64>), Error> {
+    let n = points.values.len();
+    if n < smoothing::MIN_POINTS {
+        return Err(Error::unprocessable(
+            "/smoothing",
+            format!(
+                "smoothing needs at least {} points, got {n}",
+                smoothing::MIN_POINTS
+            ),
+        ));
+    }
+    let lambda = match smoothing {
+        Smoothing::Auto(_) => None,
+        Smoothing::Lambda(SmoothingLambda { lambda }) if lambda >= 0.0 && lambda.is_finite() => {
+            Some(lambda)
+        }
+        Smoothing::Lambda(SmoothingLambda { lambda }) => {
+            return Err(Error::unprocessable(
+                "/smoothing/lambda",
+                format!("lambda must be a number >= 0, got {lambda:?}"),
+            ));
+        }
+    };
+    let mut values = points.values.clone();
+    let mut lambdas = Vec::with_capacity(points.dim);
+    for d in 0..points.dim {
+        let y: Vec<f64> = points.values.iter().map(|v| v[d]).collect();
+        let spline = smoothing::smoothing_spline(&points.ts, &y, lambda).ok_or_else(|| {
+            Error::unprocessable(
+                "/smoothing",
+                "the smoothing spline's system is not positive definite in f64: the points are too close together in t or too large",
+            )
+        })?;
+        for (v, &t) in values.iter_mut().zip(&points.ts) {
+            v[d] = spline.value(t);
+        }
+        lambdas.push(spline.lambda);
+    }
+    if values
+        .iter()
+        .any(|v| v[..points.dim].iter().any(|x| !x.is_finite()))
+    {
+        return Err(Error::unprocessable(
+            "/smoothing",
+            "the smoothed values are not finite in f64",
+        ));
+    }
+    Ok((
+        Points {
+            ts: points.ts.clone(),
+            values,
+            dim: points.dim,
+            scalar: points.scalar,
+        },
+        lambdas,
+    ))
+}
+
+/// The degree of a B-spline fit (default 3; already checked by the method's
+/// key rule). The fit chooses the knots (clamped, at points' times), so a
+/// param that would choose them, or weights, is refused.
+fn control_point_degree(params: Option<&RawParams>) -> Result<usize, Error> {
+    let Some(raw) = params else { return Ok(3) };
+    let map: serde_json::Map<String, serde_json::Value> =
+        serde_json::from_str(raw.0.get()).unwrap_or_default();
+    if let Some(other) = map.keys().find(|k| k.as_str() != "degree") {
+        return Err(Error::unprocessable(
+            format!("/params/{other}"),
+            "a bspline fit chooses the knots (clamped, at points' times) without weights or a domain of its own; give degree only",
+        ));
+    }
+    Ok(map
+        .get("degree")
+        .and_then(serde_json::Value::as_f64)
+        .map_or(3, |d| d as usize))
 }
 
 /// `sqrt(sum(e^2) / n)` of `errors`, whose largest is `largest`, scaled by
@@ -322,6 +444,14 @@ enum Exactness {
     Bound(f64),
 }
 
+/// A curve of chosen keys: its keyframes, the curve their method builds,
+/// and the params the fit chose (a B-spline's knots), if any.
+struct Candidate {
+    keyframes: Vec<FittedKey>,
+    curve: Box<dyn Curve>,
+    params: Option<Box<RawValue>>,
+}
+
 /// One fit's method and points, and what building and measuring a curve of
 /// chosen keys needs.
 struct Fitter<'a> {
@@ -335,6 +465,8 @@ struct Fitter<'a> {
     tolerance: Option<f64>,
     /// The fewest keys the method takes with these params.
     least: usize,
+    /// A B-spline fit's degree.
+    degree: usize,
     /// The points' tangent directions, once a fit of the shape needs them.
     directions: OnceCell<Vec<Point>>,
 }
@@ -412,7 +544,7 @@ impl Fitter<'_> {
             trials -= 1;
             let mut fewer = keys.clone();
             fewer.remove(s);
-            let (_, curve) = self.curve(&fewer)?;
+            let curve = self.curve(&fewer)?.curve;
             let errors = self.errors(
                 curve.as_ref(),
                 goal.measure,
@@ -425,6 +557,12 @@ impl Fitter<'_> {
             }
         }
         Ok(keys)
+    }
+
+    /// Whether the curve passes through its keys' points (a B-spline's
+    /// knots it does not).
+    fn keys_held(&self) -> bool {
+        self.method.fitting() != Some(Fitting::ControlPoints)
     }
 
     /// The keys refinement starts from: the first and last points, and
@@ -471,13 +609,19 @@ impl Fitter<'_> {
             if Instant::now() > self.deadline.at {
                 return Err(self.timed_out());
             }
-            let (_, curve) = self.curve(&keys)?;
+            let curve = self.curve(&keys)?.curve;
             let errors = self.errors(
                 curve.as_ref(),
                 goal.measure,
                 Exactness::Bound(goal.tolerance),
             )?;
-            match fit::refine(&keys, &errors, goal.tolerance, goal.max_keys) {
+            match fit::refine(
+                &keys,
+                &errors,
+                goal.tolerance,
+                goal.max_keys,
+                self.keys_held(),
+            ) {
                 Some(more) => keys = more,
                 None => return Ok(keys),
             }
@@ -486,7 +630,7 @@ impl Fitter<'_> {
 
     /// The keyframes at `keys` and the curve their method builds from them,
     /// as `/v1/sample` would.
-    fn curve(&self, keys: &[usize]) -> Result<(Vec<FittedKey>, Box<dyn Curve>), Error> {
+    fn curve(&self, keys: &[usize]) -> Result<Candidate, Error> {
         let Points {
             ts,
             values,
@@ -502,7 +646,7 @@ impl Fitter<'_> {
         let mut fitted: Vec<FittedKey> = keys
             .iter()
             .map(|&k| FittedKey {
-                t: ts[k],
+                t: Some(ts[k]),
                 value: vector(values[k]),
                 tangent: None,
                 in_tangent: None,
@@ -529,10 +673,42 @@ impl Fitter<'_> {
             }
             _ => {}
         }
+        let mut params = None;
+        if fitting == Some(Fitting::ControlPoints) {
+            let p = self.degree;
+            let knots = fit::clamped_knots(ts, keys, p);
+            let control = fit::bspline_control_points(ts, values, *dim, p, &knots)
+                .filter(|c| c.iter().all(|x| x[..*dim].iter().all(|v| v.is_finite())))
+                .ok_or_else(|| {
+                    Error::unprocessable(
+                        "/points",
+                        "the least-squares control points are not finite in f64: the points are too large or too close together in t",
+                    )
+                })?;
+            fitted = control
+                .into_iter()
+                .map(|c| FittedKey {
+                    t: None,
+                    value: vector(c),
+                    tangent: None,
+                    in_tangent: None,
+                    out_tangent: None,
+                })
+                .collect();
+            let text = serde_json::to_string(&serde_json::json!({"degree": p, "knots": knots}))
+                .map_err(|e| Error::Internal {
+                    detail: e.to_string(),
+                })?;
+            params = Some(RawParams(RawValue::from_string(text).map_err(|e| {
+                Error::Internal {
+                    detail: e.to_string(),
+                }
+            })?));
+        }
         let keyframes: Vec<Keyframe> = fitted
             .iter()
             .map(|key| Keyframe {
-                t: Some(key.t),
+                t: key.t,
                 value: key.value,
                 tangent: key.tangent,
                 in_tangent: key.in_tangent,
@@ -553,13 +729,17 @@ impl Fitter<'_> {
         }
         let spec = CurveSpec {
             method: self.method.name(),
-            params: self.params,
+            params: params.as_ref().or(self.params),
             keyframes: &keyframes,
             transform: None,
         };
         let (_, built, _) =
             build(spec, self.limits, None, Extrapolate::Clamp).map_err(in_points)?;
-        Ok((fitted, built.curve))
+        Ok(Candidate {
+            keyframes: fitted,
+            curve: built.curve,
+            params: params.map(|p| p.0),
+        })
     }
 
     /// Each point's error from `curve` by `measure`, a distance as exactly

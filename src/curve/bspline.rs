@@ -339,6 +339,17 @@ fn basis_triangle<const N: usize>(knots: &[f64], p: usize, k: usize, x: f64) -> 
     n
 }
 
+/// The most degree [`nonzero_basis`] serves.
+pub const MAX_BASIS_DEGREE: usize = 10;
+
+/// The p + 1 nonzero basis functions `N_{k-p+r, p}(x)`, r = 0..=p, on span
+/// k (`u_k <= x < u_{k+1}`), by Cox–de Boor's recurrence (The NURBS Book,
+/// A2.2); p at most [`MAX_BASIS_DEGREE`].
+pub fn nonzero_basis(knots: &[f64], p: usize, k: usize, x: f64) -> [f64; MAX_BASIS_DEGREE + 1] {
+    let triangle = basis_triangle::<{ MAX_BASIS_DEGREE + 1 }>(knots, p, k, x);
+    std::array::from_fn(|r| if r <= p { triangle[r][p] } else { 0.0 })
+}
+
 impl Curve for BSplineCurve {
     fn dimension(&self) -> usize {
         self.dim

@@ -21,8 +21,11 @@
 
 use std::time::Instant;
 
+use super::banded::BandCholesky;
+use super::bspline::nonzero_basis;
 use super::hermite::basis;
 use super::nearest::distance;
+use super::search;
 use super::solve::Bracket;
 use super::tridiagonal::Tridiagonal;
 use super::{Curve, Order, Point};
@@ -620,6 +623,76 @@ fn newton_parameter(
     (next, distance(&on, p, dim))
 }
 
+/// A clamped knot vector of degree `p` in t: the first point's t `p + 1`
+/// times, the t of each of `keys` between the first and the last, and the
+/// last point's t `p + 1` times.
+pub fn clamped_knots(ts: &[f64], keys: &[usize], p: usize) -> Vec<f64> {
+    let (first, last) = (ts[keys[0]], ts[keys[keys.len() - 1]]);
+    let inner = keys[1..keys.len() - 1].iter().map(|&k| ts[k]);
+    std::iter::repeat_n(first, p + 1)
+        .chain(inner)
+        .chain(std::iter::repeat_n(last, p + 1))
+        .collect()
+}
+
+/// The control points of the degree-p B-spline on `knots` (in t) nearest
+/// the points in least squares at their times: the normal equations
+/// `B^T B c = B^T P` are a band of half-width p (each point is under p + 1
+/// basis functions), solved by Cholesky once for every coordinate (FITPACK's
+/// fpcurf solves the same least squares by Givens rotations). Where that
+/// fails (a control point with no point under its support), a
+/// first-difference penalty of 1e-10 of the mean diagonal defines it.
+/// `None` if even that system is not positive definite in f64.
+pub fn bspline_control_points(
+    ts: &[f64],
+    values: &[Point],
+    dim: usize,
+    p: usize,
+    knots: &[f64],
+) -> Option<Vec<Point>> {
+    let m = knots.len() - p - 1;
+    let mut band = vec![vec![0.0; p + 1]; m];
+    let mut rhs = vec![[0.0; super::MAX_DIM]; m];
+    let starts = &knots[p..m];
+    for (&t, value) in ts.iter().zip(values) {
+        let k = p + search::interval(starts, t);
+        let b = nonzero_basis(knots, p, k, t);
+        for r in 0..=p {
+            let row = k - p + r;
+            for c in 0..=r {
+                band[row][p - (r - c)] += b[r] * b[c];
+            }
+            for d in 0..dim {
+                rhs[row][d] += b[r] * value[d];
+            }
+        }
+    }
+    let system = match BandCholesky::new(band.clone(), p) {
+        Some(system) => system,
+        None => {
+            let mean = band.iter().map(|r| r[p]).sum::<f64>() / m as f64;
+            let pull = if mean > 0.0 { 1e-10 * mean } else { 1.0 };
+            for j in 0..m - 1 {
+                band[j][p] += pull;
+                band[j + 1][p] += pull;
+                if p > 0 {
+                    band[j + 1][p - 1] -= pull;
+                }
+            }
+            BandCholesky::new(band, p)?
+        }
+    };
+    let mut points = vec![[0.0; super::MAX_DIM]; m];
+    for d in 0..dim {
+        let mut column: Vec<f64> = rhs.iter().map(|r| r[d]).collect();
+        system.solve(&mut column);
+        for (point, x) in points.iter_mut().zip(column) {
+            point[d] = x;
+        }
+    }
+    Some(points)
+}
+
 /// Finite-difference slopes at the keys: the secant at an end, the
 /// mean of the two secants' rise over the run elsewhere.
 fn key_slopes(ts: &[f64], values: &[Point], dim: usize, keys: &[usize]) -> Vec<Point> {
@@ -672,14 +745,33 @@ pub fn local_distance(curve: &dyn Curve, segment: usize, t: f64, p: &Point) -> f
 /// The keys after one round of refinement: in each interval between
 /// consecutive keys whose worst point's error is over `tol`, that point
 /// becomes a key. When that would pass `max_keys`, only the worst of those
-/// intervals get one, up to it. `None` when nothing is inserted.
-pub fn refine(keys: &[usize], errors: &[f64], tol: f64, max_keys: usize) -> Option<Vec<usize>> {
+/// intervals get one, up to it. `None` when nothing is inserted. With
+/// `keys_held` false (a B-spline's knots, which its curve does not pass
+/// through) the keys' own points count too, and the interval's middle
+/// point is made a key.
+pub fn refine(
+    keys: &[usize],
+    errors: &[f64],
+    tol: f64,
+    max_keys: usize,
+    keys_held: bool,
+) -> Option<Vec<usize>> {
     let mut worst: Vec<(f64, usize)> = keys
         .windows(2)
         .filter_map(|w| {
-            let (e, k) = (w[0] + 1..w[1])
+            let (a, b) = (w[0], w[1]);
+            let span = if keys_held { a + 1..b } else { a..b + 1 };
+            let (e, k) = span
                 .map(|k| (errors[k], k))
                 .fold((f64::NEG_INFINITY, 0), |m, x| if x.0 > m.0 { x } else { m });
+            // A least-squares curve's error spreads over its interval: the
+            // interval is halved (at its middle point), as adaptive knot
+            // placement does.
+            let k = match k {
+                _ if b - a < 2 => return None,
+                _ if !keys_held => a + (b - a) / 2,
+                k => k,
+            };
             (e > tol).then_some((e, k))
         })
         .collect();
@@ -687,16 +779,16 @@ pub fn refine(keys: &[usize], errors: &[f64], tol: f64, max_keys: usize) -> Opti
     if worst.is_empty() || room == 0 {
         return None;
     }
-    if worst.len() > room {
-        worst.sort_unstable_by(|x, y| y.0.total_cmp(&x.0));
-        worst.truncate(room);
-    }
+    worst.sort_unstable_by(|x, y| y.0.total_cmp(&x.0));
+    worst.dedup_by_key(|w| w.1);
+    worst.truncate(room);
     let mut out: Vec<usize> = keys
         .iter()
         .copied()
         .chain(worst.into_iter().map(|(_, k)| k))
         .collect();
     out.sort_unstable();
+    out.dedup();
     Some(out)
 }
 
@@ -880,17 +972,60 @@ mod tests {
     }
 
     #[test]
+    fn least_squares_control_points_recover_a_b_spline() {
+        // A cubic B-spline on knots [0^4, 1, 2.5, 4^4] sampled at 80 times:
+        // its own control points come back.
+        let knots = [0.0, 0.0, 0.0, 0.0, 1.0, 2.5, 4.0, 4.0, 4.0, 4.0];
+        let control = [1.0, -2.0, 3.0, 0.5, 2.0, -1.0];
+        let ts: Vec<f64> = (0..80).map(|i| i as f64 * 4.0 / 79.0).collect();
+        let values: Vec<Point> = ts
+            .iter()
+            .map(|&t| {
+                let k = 3 + search::interval(&knots[3..6], t);
+                let b = nonzero_basis(&knots, 3, k, t);
+                [
+                    (0..4).map(|r| b[r] * control[k - 3 + r]).sum(),
+                    0.0,
+                    0.0,
+                    0.0,
+                ]
+            })
+            .collect();
+        let fitted = bspline_control_points(&ts, &values, 1, 3, &knots).unwrap();
+        for (got, want) in fitted.iter().zip(control) {
+            assert!((got[0] - want).abs() < 1e-8, "{fitted:?}");
+        }
+        assert_eq!(
+            clamped_knots(&[0.0, 1.0, 2.5, 3.0, 4.0], &[0, 1, 2, 4], 3),
+            knots.to_vec()
+        );
+    }
+
+    #[test]
     fn refinement_inserts_the_worst_point_of_each_interval_over() {
         let errors = [0.0, 0.3, 0.5, 0.0, 0.2, 0.1, 0.0];
+        let r =
+            |keys: &[usize], errors: &[f64], tol, max, held| refine(keys, errors, tol, max, held);
         assert_eq!(
-            refine(&[0, 3, 6], &errors, 0.25, 10),
+            r(&[0, 3, 6], &errors, 0.25, 10, true),
             Some(vec![0, 2, 3, 6])
         );
         assert_eq!(
-            refine(&[0, 3, 6], &errors, 0.15, 10),
+            r(&[0, 3, 6], &errors, 0.15, 10, true),
             Some(vec![0, 2, 3, 4, 6])
         );
-        assert_eq!(refine(&[0, 3, 6], &errors, 0.15, 4), Some(vec![0, 2, 3, 6]));
-        assert_eq!(refine(&[0, 3, 6], &errors, 0.6, 10), None);
+        assert_eq!(
+            r(&[0, 3, 6], &errors, 0.15, 4, true),
+            Some(vec![0, 2, 3, 6])
+        );
+        assert_eq!(r(&[0, 3, 6], &errors, 0.6, 10, true), None);
+        // Knots a curve does not pass through: an interval over, its ends
+        // counted, is halved.
+        let errors = [0.0, 0.1, 0.0, 0.9, 0.0, 0.2, 0.0];
+        assert_eq!(
+            r(&[0, 3, 6], &errors, 0.5, 10, false),
+            Some(vec![0, 1, 3, 4, 6])
+        );
+        assert_eq!(r(&[0, 3, 6], &errors, 0.5, 10, true), None);
     }
 }

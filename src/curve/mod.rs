@@ -12,6 +12,7 @@
 
 pub mod animation;
 pub mod arc_length;
+pub mod banded;
 pub mod bernstein;
 pub mod bezier;
 pub mod bspline;
@@ -39,6 +40,7 @@ pub mod roots;
 pub mod rotation;
 pub mod sampling;
 pub mod search;
+pub mod smoothing;
 pub mod solve;
 pub mod step;
 pub mod transform;

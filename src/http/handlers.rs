@@ -547,6 +547,7 @@ pub async fn fit(
                 max_error_index: fitted.max_error_index,
                 rms_error: fitted.rms_error,
                 tolerance_met: fitted.tolerance_met,
+                smoothing: fitted.smoothing.as_ref(),
             };
             let bytes = json_bytes(&response, 256 + fitted.keyframes.len() * 96)?;
             memory.charge(bytes.len())?;

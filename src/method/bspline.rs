@@ -6,7 +6,7 @@ use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
 use super::keys::check_closed;
-use super::{About, Built, Degree, Input, KeyRule, Kind, Method};
+use super::{About, Built, Degree, Fitting, Input, KeyRule, Kind, Method};
 use crate::api::{integer, present};
 use crate::curve::bspline::{BSplineCurve, KnotRule, KnotVector};
 use crate::error::Error;
@@ -93,6 +93,7 @@ impl Method for Bspline {
         min_keys_rule: "degree + 1 (closed: degree + 2, the first point repeated at the end)",
     };
     type Params = BsplineParams;
+    const FITTING: Option<Fitting> = Some(Fitting::ControlPoints);
 
     fn keys(p: &BsplineParams) -> Result<KeyRule, Error> {
         let degree = p.degree;

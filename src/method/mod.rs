@@ -262,6 +262,9 @@ pub enum Fitting {
     /// A cubic Hermite through chosen points with the least-squares C1
     /// tangents (`hermite`, `composite_bezier`).
     Tangents,
+    /// Control points by least squares on knots at chosen points'
+    /// times (`bspline`).
+    ControlPoints,
 }
 
 /// What the request gives a method to build from.

@@ -361,7 +361,7 @@ export interface paths {
          *     `tolerance` of every point out, ready to post to /v1/sample as
          *     `{method, params, keyframes}`. The methods that fit are those
          *     GET /v1/methods marks `fits`: linear, cubic_spline, catmull_rom,
-         *     hermite and composite_bezier. The keys are points of the recording
+         *     hermite, composite_bezier and bspline. The keys are points of the recording
          *     (their t and values): linear's are the fewest such keys (a shortest
          *     path over the segments within the tolerance, up to 10000 points;
          *     by distance, never more than Ramer–Douglas–Peucker's). Fitted by
@@ -375,7 +375,19 @@ export interface paths {
          *     and hermite and composite_bezier fitted at time (C1 `tangent`s by
          *     least squares over all the points): the worst point of each
          *     interval still over made a key until none is, then each key removed
-         *     whose removal keeps every point within.
+         *     whose removal keeps every point within. bspline's keys are its
+         *     control points, by least squares on clamped knots at points' times,
+         *     each interval still over halved by a knot; `params` then holds the
+         *     `degree` and the `knots` (in t, so `/v1/sample` evaluates the curve
+         *     at the points' times); a bspline fit takes `degree` alone.
+         *     - `smoothing` (5 or more points): `"auto"` or `{"lambda": x}`; each
+         *       coordinate's cubic smoothing spline in t, as scipy's
+         *       `make_smoothing_spline` makes it (lambda by generalised
+         *       cross-validation, on scipy's scale), and the keys fitted to its
+         *       values at the points within `tolerance`. The errors are then
+         *       against the smoothed values, and `smoothing` in the answer gives
+         *       each coordinate's lambda and the errors against the points as
+         *       recorded.
          *     - `points`: 2 up to the keyframe limit, of one dimension (1 to 4).
          *       Every point has `t` (strictly increasing) or none has: then
          *       `parameterize` (chord, the default; centripetal; uniform) gives
@@ -614,7 +626,8 @@ export interface components {
             dimension: number;
             /** @description The keys, as /v1/sample reads them; each is a point of the recording. */
             keyframes: {
-                t: number;
+                /** @description The key's time (absent on a bspline's control points). */
+                t?: number;
                 value: components["schemas"]["Vector"];
                 /** @description dP/dt at the key (hermite, composite_bezier fitted at time). */
                 tangent?: components["schemas"]["Vector"];
@@ -640,6 +653,13 @@ export interface components {
             rms_error: number;
             /** @description Whether every point is within the tolerance (absent without one). */
             tolerance_met?: boolean;
+            /** @description With smoothing, each coordinate's lambda and the errors against the points as recorded (the others are against the smoothed values). */
+            smoothing?: {
+                lambda: number[];
+                max_error: number;
+                max_error_index: number;
+                rms_error: number;
+            };
         };
         QueryResponse: {
             method: components["schemas"]["Method"];
@@ -2194,7 +2214,7 @@ export interface components {
          * @description A method whose keys /v1/fit fits (GET /v1/methods marks them `fits`).
          * @enum {string}
          */
-        FitMethod: "linear" | "hermite" | "cubic_spline" | "catmull_rom" | "composite_bezier";
+        FitMethod: "linear" | "hermite" | "cubic_spline" | "catmull_rom" | "composite_bezier" | "bspline";
         /** @description One recorded point: a value, and its time when the recording has times. */
         FitPoint: {
             /**
@@ -2224,6 +2244,12 @@ export interface components {
             params?: Record<string, never>;
             /** @description 2 or more points of one dimension (1 to 4), at most the keyframe limit. */
             points: components["schemas"]["FitPoint"][];
+            /**
+             * @description For noisy points (5 or more): the keys are fitted to the cubic
+             *     smoothing spline of the points (each coordinate in t), within
+             *     `tolerance` of it; the errors are reported against both.
+             */
+            smoothing?: components["schemas"]["Smoothing"];
             /** @description The largest error allowed at any point, > 0, in the values' units. */
             tolerance?: number;
         };
@@ -3745,6 +3771,18 @@ export interface components {
             step?: never;
             t: number[];
         });
+        /** @description `smoothing`: lambda chosen by generalised cross-validation, or given. */
+        Smoothing: components["schemas"]["SmoothingAuto"] | components["schemas"]["SmoothingLambda"];
+        /**
+         * @description The word `"auto"`.
+         * @enum {string}
+         */
+        SmoothingAuto: "auto";
+        /** @description A given lambda. */
+        SmoothingLambda: {
+            /** @description >= 0; 0 interpolates the points. */
+            lambda: number;
+        };
         /**
          * @description One camera keyframe: a position, an orientation (quaternion or
          *     target), and the position's tangents and handles for the methods that
