@@ -535,7 +535,12 @@ impl Fitter<'_> {
     /// the trials are held to [`PRUNE_WORK`] point evaluations.
     fn pruned(&self, mut keys: Vec<usize>, goal: Goal) -> Result<Vec<usize>, Error> {
         let n = self.points.values.len();
-        let mut trials = PRUNE_WORK / n;
+        // A B-spline's trial also solves its least squares over every point.
+        let work = match self.method.fitting() {
+            Some(Fitting::ControlPoints) => PRUNE_WORK / 8,
+            _ => PRUNE_WORK,
+        };
+        let mut trials = work / n;
         let mut s = 1;
         while s + 1 < keys.len() && trials > 0 {
             if Instant::now() > self.deadline.at {

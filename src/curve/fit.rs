@@ -21,7 +21,7 @@
 
 use std::time::Instant;
 
-use super::banded::BandCholesky;
+use super::banded::{Band, BandCholesky};
 use super::bspline::nonzero_basis;
 use super::hermite::basis;
 use super::nearest::distance;
@@ -651,7 +651,7 @@ pub fn bspline_control_points(
     knots: &[f64],
 ) -> Option<Vec<Point>> {
     let m = knots.len() - p - 1;
-    let mut band = vec![vec![0.0; p + 1]; m];
+    let mut band = Band::zeros(m, p);
     let mut rhs = vec![[0.0; super::MAX_DIM]; m];
     let starts = &knots[p..m];
     for (&t, value) in ts.iter().zip(values) {
@@ -660,26 +660,26 @@ pub fn bspline_control_points(
         for r in 0..=p {
             let row = k - p + r;
             for c in 0..=r {
-                band[row][p - (r - c)] += b[r] * b[c];
+                *band.at_mut(row, k - p + c) += b[r] * b[c];
             }
             for d in 0..dim {
                 rhs[row][d] += b[r] * value[d];
             }
         }
     }
-    let system = match BandCholesky::new(band.clone(), p) {
+    let system = match BandCholesky::new(band.clone()) {
         Some(system) => system,
         None => {
-            let mean = band.iter().map(|r| r[p]).sum::<f64>() / m as f64;
+            let mean = (0..m).map(|i| band.at(i, i)).sum::<f64>() / m as f64;
             let pull = if mean > 0.0 { 1e-10 * mean } else { 1.0 };
             for j in 0..m - 1 {
-                band[j][p] += pull;
-                band[j + 1][p] += pull;
+                *band.at_mut(j, j) += pull;
+                *band.at_mut(j + 1, j + 1) += pull;
                 if p > 0 {
-                    band[j + 1][p - 1] -= pull;
+                    *band.at_mut(j + 1, j) -= pull;
                 }
             }
-            BandCholesky::new(band, p)?
+            BandCholesky::new(band)?
         }
     };
     let mut points = vec![[0.0; super::MAX_DIM]; m];

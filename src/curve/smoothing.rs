@@ -17,7 +17,7 @@
 //! gives; tr(A) is `sum (M^{-1})_ij (X^T X)_ij` over the band, M's inverse
 //! band by Hutchinson & de Hoog's recurrence on its Cholesky factor.
 
-use super::banded::BandCholesky;
+use super::banded::{Band, BandCholesky};
 use super::bspline::nonzero_basis;
 use super::search;
 
@@ -25,8 +25,9 @@ use super::search;
 pub const MIN_POINTS: usize = 5;
 
 /// Half-bandwidth of the normal equations: X has 3 nonzero B-splines per
-/// row at the knots (4 at the ends' ties), E is 5-banded.
-const BAND: usize = 4;
+/// row (a cubic B-spline is 0 at its first knot: X is tridiagonal after
+/// the ties), E is 5-banded, so `X^T E` reaches 3 off the diagonal.
+const BAND: usize = 3;
 
 /// A cubic smoothing spline, as the clamped B-spline it is.
 #[derive(Debug, Clone, PartialEq)]
@@ -57,10 +58,9 @@ struct Problem {
     knots: Vec<f64>,
     /// `X[i][j]` for `j` in `i - 2..=i + 2`, at `j + 2 - i`.
     x: Vec<[f64; 5]>,
-    /// `X^T X` and the symmetric part of `X^T E`: row i, columns
-    /// `i - BAND..=i` at `j + BAND - i`.
-    xtx: Vec<Vec<f64>>,
-    xte: Vec<Vec<f64>>,
+    /// `X^T X` and the symmetric part of `X^T E`, in their bands.
+    xtx: Band,
+    xte: Band,
     /// The ties: `c_[0] = alpha c_0 + c_1`, `c_[1] = beta c_0 + c_1`, and at
     /// the end `gamma`, `delta` likewise.
     ties: [f64; 4],
@@ -141,13 +141,13 @@ impl Problem {
 
     /// The coefficients `c` at `lambda`, and the factor of M.
     fn solve(&self, lambda: f64, y: &[f64]) -> Option<(Vec<f64>, BandCholesky)> {
-        let band: Vec<Vec<f64>> = self
-            .xtx
-            .iter()
-            .zip(&self.xte)
-            .map(|(a, b)| a.iter().zip(b).map(|(a, b)| a + lambda * b).collect())
-            .collect();
-        let factor = BandCholesky::new(band, BAND)?;
+        let band = Band {
+            entries: (self.xtx.entries.iter().zip(&self.xte.entries))
+                .map(|(a, b)| a + lambda * b)
+                .collect(),
+            ..self.xtx.clone()
+        };
+        let factor = BandCholesky::new(band)?;
         // X^T y: row i of X gives y_i to each column it holds.
         let mut c = vec![0.0; self.n];
         for (i, row) in self.x.iter().enumerate() {
@@ -196,11 +196,8 @@ impl Problem {
         let inverse = factor.inverse_band();
         let mut trace = 0.0;
         for i in 0..self.n {
-            for at in 0..=BAND {
-                let Some(j) = (i + at).checked_sub(BAND) else {
-                    continue;
-                };
-                let product = inverse[i][at] * self.xtx[i][at];
+            for j in i.saturating_sub(BAND)..=i {
+                let product = inverse.at(i, j) * self.xtx.at(i, j);
                 trace += if j == i { product } else { 2.0 * product };
             }
         }
@@ -235,11 +232,13 @@ fn tied(column: usize, n: usize, ties: &[f64; 4]) -> Vec<(usize, f64)> {
     }
 }
 
-/// `A^T B` of two 5-banded n x n matrices (rows as [`Problem::x`]), its
-/// lower band of half-width [`BAND`], symmetrized (`A^T B` is symmetric
-/// here: the penalty's Gram matrix).
-fn transposed_product(a: &[[f64; 5]], b: &[[f64; 5]], n: usize) -> Vec<Vec<f64>> {
-    let mut full = vec![vec![0.0; 2 * BAND + 1]; n];
+/// `A^T B` of two 5-banded n x n matrices (rows as [`Problem::x`]), in a
+/// band of half-width [`BAND`], symmetrized (`A^T B` is symmetric here:
+/// the penalty's Gram matrix). Products farther off the diagonal are 0
+/// (see [`BAND`]) and are not kept.
+fn transposed_product(a: &[[f64; 5]], b: &[[f64; 5]], n: usize) -> Band {
+    let mut upper = Band::zeros(n, BAND);
+    let mut lower = Band::zeros(n, BAND);
     for k in 0..n {
         for (ai, &av) in a[k].iter().enumerate() {
             let Some(i) = (k + ai).checked_sub(2).filter(|&i| i < n) else {
@@ -250,20 +249,24 @@ fn transposed_product(a: &[[f64; 5]], b: &[[f64; 5]], n: usize) -> Vec<Vec<f64>>
                     continue;
                 };
                 // (A^T B)[i][j] += A[k][i] B[k][j].
-                full[i][j + BAND - i] += av * bv;
+                if i.abs_diff(j) > BAND {
+                    continue;
+                }
+                if j <= i {
+                    *lower.at_mut(i, j) += av * bv;
+                } else {
+                    *upper.at_mut(j, i) += av * bv;
+                }
             }
         }
     }
-    (0..n)
-        .map(|i| {
-            (0..=BAND)
-                .map(|at| match (i + at).checked_sub(BAND) {
-                    Some(j) => 0.5 * (full[i][at] + full[j][i + BAND - j]),
-                    None => 0.0,
-                })
-                .collect()
-        })
-        .collect()
+    for i in 0..n {
+        for j in i.saturating_sub(BAND)..i {
+            let mean = 0.5 * (lower.at(i, j) + upper.at(i, j));
+            *lower.at_mut(i, j) = mean;
+        }
+    }
+    lower
 }
 
 /// Brent's bounded minimization of `f` on `(a, b)` to `xatol`, as scipy's
