@@ -902,6 +902,11 @@ paths:
           against the smoothed values, and `smoothing` in the answer gives
           each coordinate's lambda and the errors against the points as
           recorded.
+        - `corners` (`{"angle": degrees}`, hermite and composite_bezier
+          fitted by distance): where the points turn by more than the angle
+          within a stretch of twice the tolerance, the point is a key whose
+          `in_tangent` and `out_tangent` follow the stroke in and out (a
+          broken tangent); the stretches between are fitted each alone.
         - `points`: 2 up to the keyframe limit, of one dimension (1 to 4).
           Every point has `t` (strictly increasing) or none has: then
           `parameterize` (chord, the default; centripetal; uniform) gives
@@ -3201,6 +3206,17 @@ components:
           $ref: "#/components/schemas/Transform"
           description: An affine map of the resulting curve.
       additionalProperties: false
+    Corners:
+      type: object
+      description: "`corners`: the turn that makes a corner."
+      required: [angle]
+      properties:
+        angle:
+          type: number
+          description: "Degrees, in (0, 180): a turn sharper than this within the stretch\nof twice the tolerance (1% of the points' extent without one)."
+          exclusiveMaximum: 180
+          exclusiveMinimum: 0
+      additionalProperties: false
     CubicSplineCameraKeyframe:
       type: object
       description: "One camera keyframe: a position, an orientation (quaternion or\ntarget), and the position's tangents and handles for the methods that\nread them."
@@ -3541,6 +3557,9 @@ components:
       description: "Body of `POST /v1/fit`."
       required: [method, points]
       properties:
+        corners:
+          $ref: "#/components/schemas/Corners"
+          description: "hermite and composite_bezier fitted by distance (the shape of a\nstroke): where the points turn by more than this within a short\nstretch, a key breaks its tangent. Absent: no broken tangents."
         error:
           $ref: "#/components/schemas/ErrorMeasure"
           description: "How a point's error is measured (default at_time with t, distance\nwithout)."

@@ -7,8 +7,14 @@
 #
 #   benches/fit.sh target/release/inbetween [rounds]
 #
+# And scipy on its methods, pinned to CPU 0, the call alone, median of R:
+# make_splprep (FITPACK) on the 10^5-point path at a smoothing factor whose
+# largest error is near bspline's tolerance (its count and error printed), and
+# make_smoothing_spline (GCV) per coordinate on the first 10^4 points.
+#
 # Needs curl, python3 and node; fit-curve@0.2.0 and simplify-js@1.2.4 are
-# installed in a scratch directory (npm) when NODE_TOOLS is not given.
+# installed in a scratch directory (npm) when NODE_TOOLS is not given;
+# scipy is used where `python3 -c "import scipy"` works (else skipped).
 # Port 18290.
 set -u
 here=$(cd "$(dirname "$0")" && pwd)
@@ -46,7 +52,10 @@ cases = {
     "path_linear": {"method": "linear", "points": path, "tolerance": 0.01},
     "path_cubic_spline": {"method": "cubic_spline", "points": path, "tolerance": 0.01},
     "path_hermite": {"method": "hermite", "points": path, "tolerance": 0.01},
+    "path_bspline": {"method": "bspline", "points": path, "tolerance": 0.01},
+    "path_10k_smoothed_cubic_spline": {"method": "cubic_spline", "points": path[:10_000], "tolerance": 0.01, "smoothing": "auto"},
 }
+json.dump(path, open(f"{out}/path.json", "w"))
 for name, body in cases.items():
     json.dump(body, open(f"{out}/{name}.json", "w"))
 PY
@@ -83,3 +92,36 @@ console.log(`${"stroke fit-curve".padEnd(26)} ${String(beziers.length + 1).padSt
 console.log(`${"stroke simplify-js".padEnd(26)} ${String(kept.length).padStart(6)} ${"(0.5)".padStart(12)} ${simplifyMs.toFixed(1).padStart(10)}`);
 JS
 taskset -c 0 node "$work/anchors.mjs" "$tools" "$work/stroke.json" "$rounds"
+
+if python3 -c "import scipy" 2>/dev/null; then
+  cat >"$work/scipy_times.py" <<'PY'
+import json, statistics, sys, time
+import numpy as np
+from scipy.interpolate import make_smoothing_spline, make_splprep
+work, rounds = sys.argv[1], int(sys.argv[2])
+path = json.load(open(f"{work}/path.json"))
+x = np.array([p["t"] for p in path])
+values = np.array([p["value"] for p in path])
+def timed(f):
+    ms = []
+    for _ in range(rounds):
+        t = time.perf_counter(); r = f(); ms.append(1000 * (time.perf_counter() - t))
+    return r, statistics.median(ms)
+def splprep(s):
+    spline, _ = make_splprep(list(values.T), u=x, s=s, k=3)
+    return spline
+def largest(spline):
+    return np.linalg.norm(np.asarray(spline(x)).T - values, axis=1).max()
+# One call at the smoothing factor (the sum of squared residuals FITPACK
+# is held to) whose largest error is near bspline's 0.01: its bisection
+# (tests/fixtures/fit/make_fitpack_counts.py) costs minutes at 10^5 points.
+spline, ms = timed(lambda: splprep(len(x) * 0.0025 ** 2))
+print("%-26s %6d %12.6g %10.1f" % ("path scipy make_splprep", spline.c.shape[0], largest(spline), ms))
+x10, v10 = x[:10_000], values[:10_000]
+_, ms = timed(lambda: [make_smoothing_spline(x10, v10[:, d]) for d in range(3)])
+print("%-26s %6s %12s %10.1f" % ("path10k scipy smoothing", "-", "(GCV)", ms))
+PY
+  taskset -c 0 python3 "$work/scipy_times.py" "$work" "$rounds"
+else
+  echo "(scipy not importable: its rows skipped)"
+fi

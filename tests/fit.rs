@@ -789,3 +789,89 @@ async fn bspline_needs_no_more_control_points_than_fitpack() {
         );
     }
 }
+
+/// The distance from `p` to the polyline through `points`.
+fn to_polyline(p: &[f64], points: &[Vec<f64>]) -> f64 {
+    points
+        .windows(2)
+        .map(|w| {
+            let d: Vec<f64> = w[1].iter().zip(&w[0]).map(|(b, a)| b - a).collect();
+            let len2: f64 = d.iter().map(|x| x * x).sum();
+            let s = if len2 > 0.0 {
+                (p.iter()
+                    .zip(&w[0])
+                    .zip(&d)
+                    .map(|((p, a), d)| (p - a) * d)
+                    .sum::<f64>()
+                    / len2)
+                    .clamp(0.0, 1.0)
+            } else {
+                0.0
+            };
+            let foot: Vec<f64> = w[0].iter().zip(&d).map(|(a, d)| a + s * d).collect();
+            euclid(p, &foot)
+        })
+        .fold(f64::INFINITY, f64::min)
+}
+
+#[tokio::test]
+async fn corners_break_the_tangents_and_nothing_rings_beside_them() {
+    let s = start().await;
+    let sets = sets();
+    // The freehand square's corners are points 100, 200 and 300 (and its
+    // ends at the fourth); the zig-zag turns every 30 points.
+    for (name, tol, corners) in [
+        ("square", 2.0, vec![100, 200, 300]),
+        ("zigzag", 0.5, vec![30, 60, 90, 120, 150, 180]),
+    ] {
+        let points = sets[name].as_array().unwrap();
+        let values: Vec<Vec<f64>> = points.iter().map(|p| row(&p["value"])).collect();
+        for method in ["composite_bezier", "hermite"] {
+            let body = json!({"method": method, "points": points, "tolerance": tol, "corners": {"angle": 60}});
+            let fit = fit_and_check(&s, &body).await;
+            assert_eq!(fit["tolerance_met"], true);
+            let keys = fit["keyframes"].as_array().unwrap();
+            for &k in &corners {
+                // A key at the corner, whose tangent breaks by more than 60 degrees.
+                let key = keys
+                    .iter()
+                    .find(|key| row(&key["value"]) == values[k])
+                    .unwrap_or_else(|| panic!("{name} {method}: no key at point {k}: {fit}"));
+                let (a, b) = (row(&key["in_tangent"]), row(&key["out_tangent"]));
+                let cos = a.iter().zip(&b).map(|(a, b)| a * b).sum::<f64>()
+                    / (euclid(&a, &[0.0, 0.0]) * euclid(&b, &[0.0, 0.0]));
+                assert!(
+                    cos < 0.5,
+                    "{name} {method}: the tangent at point {k} turns by {} degrees",
+                    cos.acos().to_degrees()
+                );
+            }
+            // No ringing: the whole curve stays within the tolerance of the
+            // stroke as drawn, not only at its points.
+            let sampled = s.sample(&json!({"method": method, "keyframes": fit["keyframes"], "samples": {"count": 4000}})).await;
+            let far = sampled["values"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|v| to_polyline(&row(v), &values))
+                .fold(0.0, f64::max);
+            assert!(
+                far <= tol,
+                "{name} {method}: the curve passes {far} from the stroke"
+            );
+        }
+    }
+    // Corners are for fits of the shape with per-key tangents.
+    let timed = json!({"method": "hermite", "points": sets["channel"], "tolerance": 0.1, "corners": {"angle": 60}});
+    s.post("/v1/fit", &timed)
+        .await
+        .assert_problem(422, Some("/corners"));
+    let linear = json!({"method": "linear", "points": sets["square"], "tolerance": 1, "corners": {"angle": 60}});
+    s.post("/v1/fit", &linear)
+        .await
+        .assert_problem(422, Some("/corners"));
+    let flat = json!({"method": "hermite", "points": sets["square"], "tolerance": 1, "corners": {"angle": 180}});
+    s.post("/v1/fit", &flat)
+        .await
+        .assert_problem(422, Some("/corners/angle"));
+}

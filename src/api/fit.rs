@@ -110,6 +110,21 @@ pub struct FitRequest {
     /// `tolerance` of it; the errors are reported against both.
     #[serde(default, deserialize_with = "present")]
     pub smoothing: Option<Smoothing>,
+    /// hermite and composite_bezier fitted by distance (the shape of a
+    /// stroke): where the points turn by more than this within a short
+    /// stretch, a key breaks its tangent. Absent: no broken tangents.
+    #[serde(default, deserialize_with = "present")]
+    pub corners: Option<Corners>,
+}
+
+/// `corners`: the turn that makes a corner.
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields, expecting = "corners is {\"angle\": degrees}")]
+pub struct Corners {
+    /// Degrees, in (0, 180): a turn sharper than this within the stretch
+    /// of twice the tolerance (1% of the points' extent without one).
+    #[schemars(extend("exclusiveMinimum" = 0, "exclusiveMaximum" = 180))]
+    pub angle: f64,
 }
 
 /// A fitted key, as `/v1/sample` reads it.

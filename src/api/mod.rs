@@ -12,7 +12,7 @@ pub mod vector;
 
 pub use easing::EasingSpec;
 pub use fit::{
-    ErrorMeasure, FitPoint, FitRequest, FitResponse, FittedKey, Parameterize, Smoothing,
+    Corners, ErrorMeasure, FitPoint, FitRequest, FitResponse, FittedKey, Parameterize, Smoothing,
     SmoothingReport,
 };
 pub use gltf::GltfOptions;

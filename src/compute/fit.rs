@@ -15,8 +15,8 @@ use serde_json::value::RawValue;
 use super::build;
 use crate::api::fit::SmoothingLambda;
 use crate::api::{
-    CurveSpec, ErrorMeasure, FitRequest, FittedKey, Keyframe, Parameterize, RawParams, Smoothing,
-    SmoothingReport, Vector,
+    Corners, CurveSpec, ErrorMeasure, FitRequest, FittedKey, Keyframe, Parameterize, RawParams,
+    Smoothing, SmoothingReport, Vector,
 };
 use crate::curve::fit::{self, FitStop, PolylineTest};
 use crate::curve::nearest::{Prepared, distance};
@@ -126,6 +126,10 @@ pub fn fit(req: &FitRequest, limits: &Limits, deadline: Deadline) -> Result<Fitt
         tolerance: req.tolerance,
         least: least_keys,
         degree,
+        corners: match req.corners {
+            Some(c) => corners_of(points, c, &goal, method)?,
+            None => Vec::new(),
+        },
         directions: OnceCell::new(),
     };
     let mut keys = fitter.keys(goal)?;
@@ -181,6 +185,51 @@ pub fn fit(req: &FitRequest, limits: &Limits, deadline: Deadline) -> Result<Fitt
         tolerance_met: req.tolerance.map(|t| max_error <= t),
         smoothing,
     })
+}
+
+/// The corners of the points, for a fit that breaks tangents there: the
+/// shape fits of hermite and composite_bezier (422 at `/corners` else).
+fn corners_of(
+    points: &Points,
+    corners: Corners,
+    goal: &Goal,
+    method: &dyn Entry,
+) -> Result<Vec<usize>, Error> {
+    let shape =
+        method.fitting() == Some(Fitting::Tangents) && goal.measure == ErrorMeasure::Distance;
+    if !shape {
+        return Err(Error::unprocessable(
+            "/corners",
+            "corners break the tangents of hermite and composite_bezier keys fitted by distance (a stroke's shape: points without t, or error \"distance\")",
+        ));
+    }
+    if !(corners.angle > 0.0 && corners.angle < 180.0) {
+        return Err(Error::unprocessable(
+            "/corners/angle",
+            format!("angle is in degrees, in (0, 180), got {:?}", corners.angle),
+        ));
+    }
+    let Points { values, dim, .. } = points;
+    // A short stretch: twice the tolerance, or 1% of the points' extent.
+    let reach = if goal.tolerance > 0.0 {
+        2.0 * goal.tolerance
+    } else {
+        let mut lo = values[0];
+        let mut hi = values[0];
+        for v in values {
+            for d in 0..*dim {
+                lo[d] = lo[d].min(v[d]);
+                hi[d] = hi[d].max(v[d]);
+            }
+        }
+        0.01 * distance(&lo, &hi, *dim)
+    };
+    Ok(fit::corners(
+        values,
+        *dim,
+        corners.angle.to_radians(),
+        reach,
+    ))
 }
 
 /// The largest error and where it is (the first, on a tie).
@@ -467,8 +516,11 @@ struct Fitter<'a> {
     least: usize,
     /// A B-spline fit's degree.
     degree: usize,
-    /// The points' tangent directions, once a fit of the shape needs them.
-    directions: OnceCell<Vec<Point>>,
+    /// The corners (indices of points), where keys break their tangents.
+    corners: Vec<usize>,
+    /// The points' tangent directions arriving and leaving (the same but
+    /// at corners), once a fit of the shape needs them.
+    directions: OnceCell<(Vec<Point>, Vec<Point>)>,
 }
 
 impl Fitter<'_> {
@@ -492,29 +544,23 @@ impl Fitter<'_> {
             let Points {
                 ts, values, dim, ..
             } = self.points;
-            let directions = self
-                .directions
-                .get_or_init(|| fit::point_directions(values, *dim));
+            let (arriving, leaving) = self.directions();
             let tol = self.tolerance;
-            let error =
-                |a, b| fit::aligned_segment_error(ts, values, *dim, [a, b], directions, tol);
-            let at = self.deadline.at;
-            let far =
-                fit::farthest_reach(n, goal.tolerance, error, at).map_err(|e| self.stopped(e))?;
-            // The shortest path tries about n * reach^2 / 2 point-segments
-            // (each point's scan runs past the reach), so it is tried where
-            // the farthest reach's keys say it is affordable.
-            let reach = n / (far.len() - 1);
-            let keys = if n.saturating_mul(reach).saturating_mul(reach) <= FEWEST_SEGMENTS_WORK {
-                match fit::fewest_segments(n, goal.tolerance, error, FEWEST_SEGMENTS_WORK, at)
-                    .map_err(|e| self.stopped(e))?
-                {
-                    Some(fewest) if fewest.len() < far.len() => fewest,
-                    _ => far,
-                }
-            } else {
-                far
-            };
+            // Corners are keys: the stretches between them are fitted
+            // each alone.
+            let mut ends = vec![0];
+            ends.extend(&self.corners);
+            ends.push(n - 1);
+            let mut keys = vec![0];
+            for w in ends.windows(2) {
+                let (start, stretch) = (w[0], w[1] - w[0] + 1);
+                let error = |a: usize, b: usize| {
+                    let ends = [start + a, start + b];
+                    fit::aligned_segment_error(ts, values, *dim, ends, (arriving, leaving), tol)
+                };
+                let part = self.stretch_keys(stretch, goal.tolerance, error)?;
+                keys.extend(part[1..].iter().map(|k| start + k));
+            }
             if keys.len() <= goal.max_keys {
                 // Measured exactly, and mended where over, by the caller.
                 return Ok(keys);
@@ -526,6 +572,43 @@ impl Fitter<'_> {
         } else {
             Ok(keys)
         }
+    }
+
+    /// The keys of one stretch of `n` points fitted segment by segment
+    /// (`error` bounding a segment's), as indices into it: the shortest
+    /// path where the farthest reach's keys say it is affordable.
+    fn stretch_keys(
+        &self,
+        n: usize,
+        tol: f64,
+        error: impl Fn(usize, usize) -> f64,
+    ) -> Result<Vec<usize>, Error> {
+        let at = self.deadline.at;
+        let far = fit::farthest_reach(n, tol, &error, at).map_err(|e| self.stopped(e))?;
+        // The shortest path tries about n * reach^2 / 2 point-segments (each
+        // point's scan runs past the reach).
+        let reach = n / (far.len() - 1);
+        if n.saturating_mul(reach).saturating_mul(reach) > FEWEST_SEGMENTS_WORK {
+            return Ok(far);
+        }
+        Ok(
+            match fit::fewest_segments(n, tol, &error, FEWEST_SEGMENTS_WORK, at)
+                .map_err(|e| self.stopped(e))?
+            {
+                Some(fewest) if fewest.len() < far.len() => fewest,
+                _ => far,
+            },
+        )
+    }
+
+    /// The points' directions arriving and leaving each (broken at the
+    /// corners), made once.
+    fn directions(&self) -> (&[Point], &[Point]) {
+        let Points { values, dim, .. } = self.points;
+        let (arriving, leaving) = self
+            .directions
+            .get_or_init(|| fit::broken_directions(values, *dim, &self.corners));
+        (arriving, leaving)
     }
 
     /// `keys` without each interior key, in turn, whose removal keeps every
@@ -666,11 +749,15 @@ impl Fitter<'_> {
                 }
             }
             (Some(Fitting::Tangents), ErrorMeasure::Distance) => {
-                let directions = self
-                    .directions
-                    .get_or_init(|| fit::point_directions(values, *dim));
-                let sides =
-                    fit::aligned_tangents(ts, values, *dim, keys, directions, self.tolerance);
+                let (arriving, leaving) = self.directions();
+                let sides = fit::aligned_tangents(
+                    ts,
+                    values,
+                    *dim,
+                    keys,
+                    (arriving, leaving),
+                    self.tolerance,
+                );
                 for (s, (out, into)) in sides.into_iter().enumerate() {
                     fitted[s].out_tangent = Some(vector(out));
                     fitted[s + 1].in_tangent = Some(vector(into));

@@ -358,6 +358,76 @@ pub fn point_directions(values: &[Point], dim: usize) -> Vec<Point> {
         .collect()
 }
 
+/// The points where a stroke turns by more than `angle` (radians) within
+/// `reach` of distance: at each point, the direction it arrives from (the
+/// chord from the last point at least `reach` before it) against the one
+/// it leaves by (to the first at least `reach` after it); of each run of
+/// points over the angle, the sharpest. First and last points are not
+/// corners.
+pub fn corners(values: &[Point], dim: usize, angle: f64, reach: f64) -> Vec<usize> {
+    let n = values.len();
+    let turn = |k: usize| -> f64 {
+        let before = (0..k)
+            .rev()
+            .find(|&a| distance(&values[a], &values[k], dim) >= reach);
+        let after = (k + 1..n).find(|&b| distance(&values[b], &values[k], dim) >= reach);
+        let (Some(a), Some(b)) = (before, after) else {
+            return 0.0;
+        };
+        let (mut dot, mut la, mut lb) = (0.0, 0.0, 0.0);
+        for d in 0..dim {
+            let (u, v) = (values[k][d] - values[a][d], values[b][d] - values[k][d]);
+            dot += u * v;
+            la += u * u;
+            lb += v * v;
+        }
+        (dot / (la.sqrt() * lb.sqrt())).clamp(-1.0, 1.0).acos()
+    };
+    let turns: Vec<f64> = (0..n)
+        .map(|k| if k == 0 || k == n - 1 { 0.0 } else { turn(k) })
+        .collect();
+    let mut out = Vec::new();
+    let mut k = 1;
+    while k + 1 < n {
+        if turns[k] > angle {
+            let end = (k..n - 1).find(|&j| turns[j] <= angle).unwrap_or(n - 1);
+            let sharpest = (k..end).fold(k, |m, j| if turns[j] > turns[m] { j } else { m });
+            out.push(sharpest);
+            k = end;
+        } else {
+            k += 1;
+        }
+    }
+    out
+}
+
+/// [`point_directions`] with the corners' own: at a corner, the direction
+/// it arrives by (from the point before) and the one it leaves by (to the
+/// point after), so that the tangent breaks there. `(arriving, leaving)`.
+pub fn broken_directions(
+    values: &[Point],
+    dim: usize,
+    corners: &[usize],
+) -> (Vec<Point>, Vec<Point>) {
+    let centre = point_directions(values, dim);
+    let (mut arriving, mut leaving) = (centre.clone(), centre);
+    let unit = |a: &Point, b: &Point| {
+        let length = distance(a, b, dim);
+        let mut d = [0.0; super::MAX_DIM];
+        if length > 0.0 {
+            for i in 0..dim {
+                d[i] = (b[i] - a[i]) / length;
+            }
+        }
+        d
+    };
+    for &k in corners {
+        arriving[k] = unit(&values[k - 1], &values[k]);
+        leaving[k] = unit(&values[k], &values[k + 1]);
+    }
+    (arriving, leaving)
+}
+
 /// Rounds of least squares and reparameterization [`aligned_tangents`]
 /// makes on each segment.
 const ALIGNED_ROUNDS: usize = 12;
@@ -379,12 +449,12 @@ pub fn aligned_tangents(
     values: &[Point],
     dim: usize,
     keys: &[usize],
-    directions: &[Point],
+    (arriving, leaving): (&[Point], &[Point]),
     tol: Option<f64>,
 ) -> Vec<(Point, Point)> {
     keys.windows(2)
         .map(|w| {
-            let ends = (&directions[w[0]], &directions[w[1]]);
+            let ends = (&leaving[w[0]], &arriving[w[1]]);
             let fitted = aligned_segment(ts, values, dim, [w[0], w[1]], ends, tol);
             (fitted.out, fitted.into)
         })
@@ -408,18 +478,10 @@ pub fn aligned_segment_error(
     values: &[Point],
     dim: usize,
     [a, b]: [usize; 2],
-    directions: &[Point],
+    (arriving, leaving): (&[Point], &[Point]),
     tol: Option<f64>,
 ) -> f64 {
-    aligned_segment(
-        ts,
-        values,
-        dim,
-        [a, b],
-        (&directions[a], &directions[b]),
-        tol,
-    )
-    .error
+    aligned_segment(ts, values, dim, [a, b], (&leaving[a], &arriving[b]), tol).error
 }
 
 /// One segment of [`aligned_tangents`].
@@ -929,8 +991,8 @@ mod tests {
         let s = 5f64.sqrt();
         dirs[0] = [1.0 / s, 2.0 / s, 0.0, 0.0];
         dirs[60] = [1.0 / s, -2.0 / s, 0.0, 0.0];
-        let (out, into) = aligned_tangents(&ts, &values, 2, &[0, 60], &dirs, None)[0];
-        let error = aligned_segment_error(&ts, &values, 2, [0, 60], &dirs, None);
+        let (out, into) = aligned_tangents(&ts, &values, 2, &[0, 60], (&dirs, &dirs), None)[0];
+        let error = aligned_segment_error(&ts, &values, 2, [0, 60], (&dirs, &dirs), None);
         assert!(error < 3e-3, "{error} {out:?} {into:?}");
         assert!(
             (out[0] - 3.0).abs() < 0.05 && (out[1] - 6.0).abs() < 0.1,
@@ -999,6 +1061,27 @@ mod tests {
             clamped_knots(&[0.0, 1.0, 2.5, 3.0, 4.0], &[0, 1, 2, 4], 3),
             knots.to_vec()
         );
+    }
+
+    #[test]
+    fn the_corners_of_an_l_and_a_zigzag() {
+        let at = |x: f64, y: f64| [x, y, 0.0, 0.0];
+        // An L of 21 points, the corner at (10, 0): one corner, there.
+        let l: Vec<Point> = (0..=10)
+            .map(|i| at(i as f64, 0.0))
+            .chain((1..=10).map(|i| at(10.0, i as f64)))
+            .collect();
+        assert_eq!(corners(&l, 2, 45f64.to_radians(), 2.0), vec![10]);
+        // A gentle arc turns 1 degree per point: no corner at 45.
+        let arc: Vec<Point> = (0..=90)
+            .map(|i| {
+                let a = (i as f64).to_radians();
+                at(50.0 * a.cos(), 50.0 * a.sin())
+            })
+            .collect();
+        assert!(corners(&arc, 2, 45f64.to_radians(), 2.0).is_empty());
+        let (arriving, leaving) = broken_directions(&l, 2, &[10]);
+        assert_eq!((arriving[10], leaving[10]), (at(1.0, 0.0), at(0.0, 1.0)));
     }
 
     #[test]

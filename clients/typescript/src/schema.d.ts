@@ -388,6 +388,11 @@ export interface paths {
          *       against the smoothed values, and `smoothing` in the answer gives
          *       each coordinate's lambda and the errors against the points as
          *       recorded.
+         *     - `corners` (`{"angle": degrees}`, hermite and composite_bezier
+         *       fitted by distance): where the points turn by more than the angle
+         *       within a stretch of twice the tolerance, the point is a key whose
+         *       `in_tangent` and `out_tangent` follow the stroke in and out (a
+         *       broken tangent); the stretches between are fitted each alone.
          *     - `points`: 2 up to the keyframe limit, of one dimension (1 to 4).
          *       Every point has `t` (strictly increasing) or none has: then
          *       `parameterize` (chord, the default; centripetal; uniform) gives
@@ -1960,6 +1965,14 @@ export interface components {
             /** @description An affine map of the resulting curve. */
             transform?: components["schemas"]["Transform"];
         };
+        /** @description `corners`: the turn that makes a corner. */
+        Corners: {
+            /**
+             * @description Degrees, in (0, 180): a turn sharper than this within the stretch
+             *     of twice the tolerance (1% of the points' extent without one).
+             */
+            angle: number;
+        };
         /**
          * @description One camera keyframe: a position, an orientation (quaternion or
          *     target), and the position's tangents and handles for the methods that
@@ -2226,6 +2239,12 @@ export interface components {
         };
         /** @description Body of `POST /v1/fit`. */
         FitRequest: {
+            /**
+             * @description hermite and composite_bezier fitted by distance (the shape of a
+             *     stroke): where the points turn by more than this within a short
+             *     stretch, a key breaks its tangent. Absent: no broken tangents.
+             */
+            corners?: components["schemas"]["Corners"];
             /**
              * @description How a point's error is measured (default at_time with t, distance
              *     without).
