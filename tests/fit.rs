@@ -525,6 +525,23 @@ async fn points_count_against_the_keyframe_limit_and_fits_against_the_time_limit
         )
         .await;
     assert_eq!(r.status, 200, "{}", r.text);
+    // A body larger than the memory budget can hold is a 413 that says so
+    // (not one about samples).
+    let s = start_with(config(&["--memory-budget-bytes", "100000"])).await;
+    let points: Vec<Value> = (0..1000)
+        .map(|i| json!({"t": i, "value": [(i as f64).sin(), 0.5]}))
+        .collect();
+    let r = s
+        .post(
+            "/v1/fit",
+            &json!({"method": "linear", "points": points, "tolerance": 0.1}),
+        )
+        .await;
+    let problem = r.assert_problem(413, None);
+    assert!(
+        problem["detail"].as_str().unwrap().contains("a body of"),
+        "{problem}"
+    );
     // 90000 points cannot be fitted in 1 ms: a 503, not a late answer.
     let s = start_with(config(&["--request-timeout-ms", "1"])).await;
     let points: Vec<Value> = (0..90_000)

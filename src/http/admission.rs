@@ -136,6 +136,11 @@ impl MemoryBudget {
         }
     }
 
+    /// The budget, in bytes.
+    pub fn limit(&self) -> usize {
+        self.limit
+    }
+
     /// Charges `bytes`, or 503 when that would pass the budget. A request
     /// larger than the whole budget is a 413: it can never be served.
     pub fn charge(self: &Arc<Self>, bytes: usize) -> Result<Charge, Error> {

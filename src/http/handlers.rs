@@ -97,12 +97,22 @@ async fn admit(
     deadline: Deadline,
 ) -> Result<Hold, Error> {
     let slot = state.admission.slot(deadline.at).await?;
-    charges.push(
-        state
-            .admission
-            .memory()
-            .charge(body.len().saturating_mul(MEMORY_PER_BODY_BYTE))?,
-    );
+    let needs = body.len().saturating_mul(MEMORY_PER_BODY_BYTE);
+    let memory = state.admission.memory();
+    // The budget's own refusal speaks of an answer's samples; this is the
+    // request's own size.
+    charges.push(memory.charge(needs).map_err(|e| match e {
+        Error::TooLarge { .. } => Error::TooLarge {
+            detail: format!(
+                "a body of {} MiB needs about {} MiB of the server's memory budget of {} MiB to be read and computed; send less, or raise --memory-budget-bytes",
+                body.len() >> 20,
+                needs >> 20,
+                memory.limit() >> 20
+            ),
+            pointer: None,
+        },
+        other => other,
+    })?);
     Ok(Hold { slot, charges })
 }
 
