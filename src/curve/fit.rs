@@ -240,12 +240,18 @@ pub fn fewest_polyline_keys(
         next.sort_unstable();
         layer = next;
     }
-    let mut keys = vec![n - 1];
+    Ok(Some(path_to_last(&before)))
+}
+
+/// The path a breadth-first search found from the first point to the last,
+/// `before[k]` the point it reached point k from.
+fn path_to_last(before: &[usize]) -> Vec<usize> {
+    let mut keys = vec![before.len() - 1];
     while let Some(&k) = keys.last().filter(|&&k| k != 0) {
         keys.push(before[k]);
     }
     keys.reverse();
-    Ok(Some(keys))
+    keys
 }
 
 /// Ramer–Douglas–Peucker: the first and last points, and recursively the
@@ -595,12 +601,7 @@ pub fn fewest_segments(
         next.sort_unstable();
         layer = next;
     }
-    let mut keys = vec![n - 1];
-    while let Some(&k) = keys.last().filter(|&&k| k != 0) {
-        keys.push(before[k]);
-    }
-    keys.reverse();
-    Ok(Some(keys))
+    Ok(Some(path_to_last(&before)))
 }
 
 /// The keys (first and last point among them) of a fit whose segments are
