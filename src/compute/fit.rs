@@ -22,7 +22,7 @@ use crate::curve::fit::{self, FitStop, PolylineTest};
 use crate::curve::nearest::{Prepared, distance};
 use crate::curve::roots::{Stop, Work};
 use crate::curve::sampling::{self, EvaluateError, Extrapolate, SegmentCursor};
-use crate::curve::smoothing;
+use crate::curve::smoothing::{self, SmoothingStop};
 use crate::curve::{Curve, Order, Point, WORK_BUDGET};
 use crate::error::Error;
 use crate::limits::{Deadline, Limits};
@@ -88,18 +88,13 @@ pub fn fit(req: &FitRequest, limits: &Limits, deadline: Deadline) -> Result<Fitt
     let method = fitting_method(&req.method)?;
     let recorded = read_points(req, limits)?;
     let goal = goal(req, &recorded)?;
-    let smoothed = match req.smoothing {
-        Some(smoothing) => Some(smooth(&recorded, smoothing)?),
-        None => None,
-    };
-    let points = smoothed.as_ref().map_or(&recorded, |(p, _)| p);
     // The params are checked before any work.
     let least = method.rule(req.params.as_ref())?.min.max(2);
     let degree = match method.fitting() {
         Some(Fitting::ControlPoints) => control_point_degree(req.params.as_ref())?,
         _ => 0,
     };
-    let n = points.values.len();
+    let n = recorded.values.len();
     if n < least {
         return Err(Error::unprocessable(
             "/points",
@@ -116,6 +111,26 @@ pub fn fit(req: &FitRequest, limits: &Limits, deadline: Deadline) -> Result<Fitt
         _ => (goal.max_keys.max(least), least),
     };
     let goal = Goal { max_keys, ..goal };
+    let corners = match req.corners {
+        Some(c) => corners_of(&recorded, c, &goal, method)?,
+        None => Vec::new(),
+    };
+    if corners.len() + 2 > goal.max_keys {
+        return Err(Error::unprocessable(
+            "/max_keys",
+            format!(
+                "the points have {} corners, each a key with the two ends: max_keys must be at least {}",
+                corners.len(),
+                corners.len() + 2
+            ),
+        ));
+    }
+    // Then the work: smoothing, then the fit.
+    let smoothed = match req.smoothing {
+        Some(smoothing) => Some(smooth(&recorded, smoothing, deadline)?),
+        None => None,
+    };
+    let points = smoothed.as_ref().map_or(&recorded, |(p, _)| p);
     let fitter = Fitter {
         method,
         params: req.params.as_ref(),
@@ -126,10 +141,7 @@ pub fn fit(req: &FitRequest, limits: &Limits, deadline: Deadline) -> Result<Fitt
         tolerance: req.tolerance,
         least: least_keys,
         degree,
-        corners: match req.corners {
-            Some(c) => corners_of(points, c, &goal, method)?,
-            None => Vec::new(),
-        },
+        corners,
         directions: OnceCell::new(),
     };
     let mut keys = fitter.keys(goal)?;
@@ -194,7 +206,7 @@ fn corners_of(
     corners: Corners,
     goal: &Goal,
     method: &dyn Entry,
-) -> Result<Vec<usize>, Error> {
+) -> Result<Vec<fit::Corner>, Error> {
     let shape =
         method.fitting() == Some(Fitting::Tangents) && goal.measure == ErrorMeasure::Distance;
     if !shape {
@@ -203,30 +215,23 @@ fn corners_of(
             "corners break the tangents of hermite and composite_bezier keys fitted by distance (a stroke's shape: points without t, or error \"distance\")",
         ));
     }
+    if goal.tolerance == 0.0 {
+        return Err(Error::unprocessable(
+            "/corners",
+            "corners are kept as keys of a fit within a tolerance; give tolerance",
+        ));
+    }
     if !(corners.angle > 0.0 && corners.angle < 180.0) {
         return Err(Error::unprocessable(
             "/corners/angle",
             format!("angle is in degrees, in (0, 180), got {:?}", corners.angle),
         ));
     }
-    let Points { values, dim, .. } = points;
-    // A short stretch: twice the tolerance, or 1% of the points' extent.
-    let reach = if goal.tolerance > 0.0 {
-        2.0 * goal.tolerance
-    } else {
-        let mut lo = values[0];
-        let mut hi = values[0];
-        for v in values {
-            for d in 0..*dim {
-                lo[d] = lo[d].min(v[d]);
-                hi[d] = hi[d].max(v[d]);
-            }
-        }
-        0.01 * distance(&lo, &hi, *dim)
-    };
+    // A short stretch: twice the tolerance.
+    let reach = 2.0 * goal.tolerance;
     Ok(fit::corners(
-        values,
-        *dim,
+        &points.values,
+        points.dim,
         corners.angle.to_radians(),
         reach,
     ))
@@ -242,7 +247,11 @@ fn largest(errors: &[f64]) -> (f64, usize) {
 
 /// The points' smoothed values: each coordinate's cubic smoothing spline
 /// in t ([`crate::curve::smoothing`]) at the points' t, and each lambda.
-fn smooth(points: &Points, smoothing: Smoothing) -> Result<(Points, Vec<f64>), Error> {
+fn smooth(
+    points: &Points,
+    smoothing: Smoothing,
+    deadline: Deadline,
+) -> Result<(Points, Vec<f64>), Error> {
     let n = points.values.len();
     if n < smoothing::MIN_POINTS {
         return Err(Error::unprocessable(
@@ -269,11 +278,14 @@ fn smooth(points: &Points, smoothing: Smoothing) -> Result<(Points, Vec<f64>), E
     let mut lambdas = Vec::with_capacity(points.dim);
     for d in 0..points.dim {
         let y: Vec<f64> = points.values.iter().map(|v| v[d]).collect();
-        let spline = smoothing::smoothing_spline(&points.ts, &y, lambda).ok_or_else(|| {
-            Error::unprocessable(
+        let spline = smoothing::smoothing_spline(&points.ts, &y, lambda, deadline.at).map_err(|stop| match stop {
+            SmoothingStop::Deadline => Error::Timeout {
+                limit_ms: deadline.limit_ms,
+            },
+            SmoothingStop::Singular => Error::unprocessable(
                 "/smoothing",
                 "the smoothing spline's system is not positive definite in f64: the points are too close together in t or too large",
-            )
+            ),
         })?;
         for (v, &t) in values.iter_mut().zip(&points.ts) {
             v[d] = spline.value(t);
@@ -310,7 +322,9 @@ fn control_point_degree(params: Option<&RawParams>) -> Result<usize, Error> {
     if let Some(other) = map.keys().find(|k| k.as_str() != "degree") {
         return Err(Error::unprocessable(
             format!("/params/{other}"),
-            "a bspline fit chooses the knots (clamped, at points' times) without weights or a domain of its own; give degree only",
+            format!(
+                "a bspline fit chooses its own clamped knots at points' times, unweighted and open: give degree only, not {other}"
+            ),
         ));
     }
     Ok(map
@@ -516,8 +530,8 @@ struct Fitter<'a> {
     least: usize,
     /// A B-spline fit's degree.
     degree: usize,
-    /// The corners (indices of points), where keys break their tangents.
-    corners: Vec<usize>,
+    /// The corners, where keys break their tangents.
+    corners: Vec<fit::Corner>,
     /// The points' tangent directions arriving and leaving (the same but
     /// at corners), once a fit of the shape needs them.
     directions: OnceCell<(Vec<Point>, Vec<Point>)>,
@@ -549,7 +563,7 @@ impl Fitter<'_> {
             // Corners are keys: the stretches between them are fitted
             // each alone.
             let mut ends = vec![0];
-            ends.extend(&self.corners);
+            ends.extend(self.corners.iter().map(|c| c.at));
             ends.push(n - 1);
             let mut keys = vec![0];
             for w in ends.windows(2) {
@@ -629,6 +643,10 @@ impl Fitter<'_> {
             if Instant::now() > self.deadline.at {
                 return Err(self.timed_out());
             }
+            if self.corners.iter().any(|c| c.at == keys[s]) {
+                s += 1;
+                continue;
+            }
             trials -= 1;
             let mut fewer = keys.clone();
             fewer.remove(s);
@@ -658,7 +676,11 @@ impl Fitter<'_> {
     fn first_keys(&self) -> Vec<usize> {
         let n = self.points.values.len();
         let m = self.least.max(2);
-        (0..m).map(|i| i * (n - 1) / (m - 1)).collect()
+        let mut keys: Vec<usize> = (0..m).map(|i| i * (n - 1) / (m - 1)).collect();
+        keys.extend(self.corners.iter().map(|c| c.at));
+        keys.sort_unstable();
+        keys.dedup();
+        keys
     }
 
     /// The fewest keys of a polyline within the tolerance, when the search

@@ -364,22 +364,42 @@ pub fn point_directions(values: &[Point], dim: usize) -> Vec<Point> {
         .collect()
 }
 
+/// A corner of a stroke: the point, and the points at a short stretch
+/// before and after it whose chords give the directions it is arrived at
+/// and left by.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Corner {
+    pub at: usize,
+    pub from: usize,
+    pub to: usize,
+}
+
+/// How many points [`corners`] looks back and ahead of each point for one
+/// `reach` away (at most): a stretch is short.
+const CORNER_SCAN: usize = 64;
+
 /// The points where a stroke turns by more than `angle` (radians) within
 /// `reach` of distance: at each point, the direction it arrives from (the
-/// chord from the last point at least `reach` before it) against the one
-/// it leaves by (to the first at least `reach` after it); of each run of
-/// points over the angle, the sharpest. First and last points are not
-/// corners.
-pub fn corners(values: &[Point], dim: usize, angle: f64, reach: f64) -> Vec<usize> {
+/// chord from the last point at least `reach` before it, or the one
+/// [`CORNER_SCAN`] points before) against the one it leaves by (likewise
+/// after it); of each run of points over the angle, the sharpest. First
+/// and last points are not corners.
+pub fn corners(values: &[Point], dim: usize, angle: f64, reach: f64) -> Vec<Corner> {
     let n = values.len();
-    let turn = |k: usize| -> f64 {
-        let before = (0..k)
+    let ends = |k: usize| {
+        let first = k.saturating_sub(CORNER_SCAN);
+        let last = (k + CORNER_SCAN).min(n - 1);
+        let from = (first..k)
             .rev()
-            .find(|&a| distance(&values[a], &values[k], dim) >= reach);
-        let after = (k + 1..n).find(|&b| distance(&values[b], &values[k], dim) >= reach);
-        let (Some(a), Some(b)) = (before, after) else {
-            return 0.0;
-        };
+            .find(|&a| distance(&values[a], &values[k], dim) >= reach)
+            .unwrap_or(first);
+        let to = (k + 1..=last)
+            .find(|&b| distance(&values[b], &values[k], dim) >= reach)
+            .unwrap_or(last);
+        (from, to)
+    };
+    let turn = |k: usize| -> f64 {
+        let (a, b) = ends(k);
         let (mut dot, mut la, mut lb) = (0.0, 0.0, 0.0);
         for d in 0..dim {
             let (u, v) = (values[k][d] - values[a][d], values[b][d] - values[k][d]);
@@ -387,7 +407,12 @@ pub fn corners(values: &[Point], dim: usize, angle: f64, reach: f64) -> Vec<usiz
             la += u * u;
             lb += v * v;
         }
-        (dot / (la.sqrt() * lb.sqrt())).clamp(-1.0, 1.0).acos()
+        let cos = dot / (la.sqrt() * lb.sqrt());
+        if cos.is_finite() {
+            cos.clamp(-1.0, 1.0).acos()
+        } else {
+            0.0
+        }
     };
     let turns: Vec<f64> = (0..n)
         .map(|k| if k == 0 || k == n - 1 { 0.0 } else { turn(k) })
@@ -397,8 +422,9 @@ pub fn corners(values: &[Point], dim: usize, angle: f64, reach: f64) -> Vec<usiz
     while k + 1 < n {
         if turns[k] > angle {
             let end = (k..n - 1).find(|&j| turns[j] <= angle).unwrap_or(n - 1);
-            let sharpest = (k..end).fold(k, |m, j| if turns[j] > turns[m] { j } else { m });
-            out.push(sharpest);
+            let at = (k..end).fold(k, |m, j| if turns[j] > turns[m] { j } else { m });
+            let (from, to) = ends(at);
+            out.push(Corner { at, from, to });
             k = end;
         } else {
             k += 1;
@@ -408,12 +434,13 @@ pub fn corners(values: &[Point], dim: usize, angle: f64, reach: f64) -> Vec<usiz
 }
 
 /// [`point_directions`] with the corners' own: at a corner, the direction
-/// it arrives by (from the point before) and the one it leaves by (to the
-/// point after), so that the tangent breaks there. `(arriving, leaving)`.
+/// of the chord it is arrived at by and of the one it is left by (over the
+/// corner's stretch), so that the tangent breaks there. `(arriving,
+/// leaving)`.
 pub fn broken_directions(
     values: &[Point],
     dim: usize,
-    corners: &[usize],
+    corners: &[Corner],
 ) -> (Vec<Point>, Vec<Point>) {
     let centre = point_directions(values, dim);
     let (mut arriving, mut leaving) = (centre.clone(), centre);
@@ -427,9 +454,9 @@ pub fn broken_directions(
         }
         d
     };
-    for &k in corners {
-        arriving[k] = unit(&values[k - 1], &values[k]);
-        leaving[k] = unit(&values[k], &values[k + 1]);
+    for c in corners {
+        arriving[c.at] = unit(&values[c.from], &values[c.at]);
+        leaving[c.at] = unit(&values[c.at], &values[c.to]);
     }
     (arriving, leaving)
 }
@@ -1072,7 +1099,15 @@ mod tests {
             .map(|i| at(i as f64, 0.0))
             .chain((1..=10).map(|i| at(10.0, i as f64)))
             .collect();
-        assert_eq!(corners(&l, 2, 45f64.to_radians(), 2.0), vec![10]);
+        let found = corners(&l, 2, 45f64.to_radians(), 2.0);
+        assert_eq!(
+            found,
+            vec![Corner {
+                at: 10,
+                from: 8,
+                to: 12
+            }]
+        );
         // A gentle arc turns 1 degree per point: no corner at 45.
         let arc: Vec<Point> = (0..=90)
             .map(|i| {
@@ -1081,7 +1116,7 @@ mod tests {
             })
             .collect();
         assert!(corners(&arc, 2, 45f64.to_radians(), 2.0).is_empty());
-        let (arriving, leaving) = broken_directions(&l, 2, &[10]);
+        let (arriving, leaving) = broken_directions(&l, 2, &found);
         assert_eq!((arriving[10], leaving[10]), (at(1.0, 0.0), at(0.0, 1.0)));
     }
 

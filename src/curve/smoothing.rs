@@ -366,26 +366,54 @@ pub fn bounded_minimum(
 /// scipy's tolerance on lambda (`minimize_scalar`'s default `xatol`).
 const LAMBDA_ATOL: f64 = 1e-5;
 
+/// Why [`smoothing_spline`] gave no spline.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SmoothingStop {
+    /// Its system is not positive definite in f64, or its numbers are not
+    /// finite.
+    Singular,
+    /// The deadline passed (looked at before each GCV evaluation).
+    Deadline,
+}
+
 /// The smoothing spline of `(x_i, y_i)` (x strictly increasing, at least
-/// [`MIN_POINTS`]), with `lambda`, or with GCV's when `None`. `None` when
-/// its system is not positive definite in f64.
-pub fn smoothing_spline(x: &[f64], y: &[f64], lambda: Option<f64>) -> Option<Smoothed> {
+/// [`MIN_POINTS`]), with `lambda`, or with GCV's when `None`, given up at
+/// `deadline`.
+pub fn smoothing_spline(
+    x: &[f64],
+    y: &[f64],
+    lambda: Option<f64>,
+    deadline: std::time::Instant,
+) -> Result<Smoothed, SmoothingStop> {
     let problem = Problem::new(x);
     let n = x.len() as f64;
     let lambda = match lambda {
         Some(l) => l,
-        None => bounded_minimum(|l| problem.gcv(l, y), (0.0, n), LAMBDA_ATOL),
+        None => {
+            let mut late = false;
+            let gcv = |l: f64| {
+                late = late || std::time::Instant::now() > deadline;
+                // Past the deadline the search is let run out on a
+                // constant (cheaply), and its answer thrown away.
+                if late { 0.0 } else { problem.gcv(l, y) }
+            };
+            let lambda = bounded_minimum(gcv, (0.0, n), LAMBDA_ATOL);
+            if late {
+                return Err(SmoothingStop::Deadline);
+            }
+            lambda
+        }
     };
-    let (c, _) = problem.solve(lambda, y)?;
+    let (c, _) = problem.solve(lambda, y).ok_or(SmoothingStop::Singular)?;
     let coefficients = problem.untie(&c);
-    coefficients
-        .iter()
-        .all(|c| c.is_finite())
-        .then(|| Smoothed {
-            lambda,
-            knots: problem.knots.clone(),
-            coefficients,
-        })
+    if !(lambda.is_finite() && coefficients.iter().all(|c| c.is_finite())) {
+        return Err(SmoothingStop::Singular);
+    }
+    Ok(Smoothed {
+        lambda,
+        knots: problem.knots.clone(),
+        coefficients,
+    })
 }
 
 #[cfg(test)]
@@ -404,13 +432,14 @@ mod tests {
             .map(|i| i as f64 * 0.5 + if i % 2 == 0 { 0.1 } else { 0.0 })
             .collect();
         let y: Vec<f64> = x.iter().map(|x| (1.3 * x).sin()).collect();
-        let s = smoothing_spline(&x, &y, Some(0.0)).unwrap();
+        let far = std::time::Instant::now() + std::time::Duration::from_secs(60);
+        let s = smoothing_spline(&x, &y, Some(0.0), far).unwrap();
         for (xi, yi) in x.iter().zip(&y) {
             assert!((s.value(*xi) - yi).abs() < 1e-12, "{} {}", s.value(*xi), yi);
         }
         // A line has no curvature to penalize: any lambda keeps it.
         let line: Vec<f64> = x.iter().map(|x| 2.0 - 0.7 * x).collect();
-        let s = smoothing_spline(&x, &line, Some(10.0)).unwrap();
+        let s = smoothing_spline(&x, &line, Some(10.0), far).unwrap();
         for (xi, yi) in x.iter().zip(&line) {
             assert!((s.value(*xi) - yi).abs() < 1e-12);
         }

@@ -105,9 +105,9 @@ async fn admit(
         Error::TooLarge { .. } => Error::TooLarge {
             detail: format!(
                 "a body of {} MiB needs about {} MiB of the server's memory budget of {} MiB to be read and computed; send less, or raise --memory-budget-bytes",
-                body.len() >> 20,
-                needs >> 20,
-                memory.limit() >> 20
+                mib(body.len()),
+                mib(needs),
+                mib(memory.limit())
             ),
             pointer: None,
         },
@@ -542,8 +542,22 @@ pub async fn fit(
         body,
         Keyframes::Other,
         |req: crate::api::FitRequest, limits, deadline, memory| {
-            // Times, values, errors and a curve's samples per point.
-            memory.charge(req.points.len().saturating_mul(FIT_BYTES_PER_POINT))?;
+            // Times, values, errors and a curve's samples per point, and
+            // the smoothing spline's bands.
+            let per_point = FIT_BYTES_PER_POINT
+                + if req.smoothing.is_some() { SMOOTHING_BYTES_PER_POINT } else { 0 };
+            let needs = req.points.len().saturating_mul(per_point);
+            memory.charge(needs).map_err(|e| match e {
+                Error::TooLarge { .. } => Error::TooLarge {
+                    detail: format!(
+                        "fitting {} points needs about {} MiB, more than the server's memory budget allows; send fewer points",
+                        req.points.len(),
+                        mib(needs)
+                    ),
+                    pointer: Some("/points".into()),
+                },
+                other => other,
+            })?;
             let fitted = compute::fit::fit(&req, &limits, deadline)?;
             let response = crate::api::FitResponse {
                 method: fitted.method,
@@ -570,6 +584,14 @@ pub async fn fit(
 /// What a fit holds per point while it works: the point's time and value,
 /// its error, a candidate curve's sample, and a key's keyframe at most.
 const FIT_BYTES_PER_POINT: usize = 8 + 32 + 8 + 64 + 200;
+/// What smoothing adds per point: its collocation and penalty rows, two
+/// bands and a factor, the inverse band, and the smoothed points.
+const SMOOTHING_BYTES_PER_POINT: usize = 5 * 8 * 2 + 4 * 8 * 4 + 8 * 4 + 48;
+
+/// `bytes` in MiB, to a tenth.
+fn mib(bytes: usize) -> String {
+    format!("{:.1}", bytes as f64 / (1u64 << 20) as f64)
+}
 
 /// `POST /v1/easing`.
 pub async fn easing(
