@@ -144,20 +144,10 @@ pub fn fit(req: &FitRequest, limits: &Limits, deadline: Deadline) -> Result<Fitt
         corners,
         directions: OnceCell::new(),
     };
-    let mut keys = fitter.keys(goal)?;
+    let keys = fitter.keys(goal)?;
     // Measured exactly: a point the bounds passed may lie a few ulps over
     // (a nearest point's tie goes to the smaller t), and is made a key.
-    let (candidate, errors) = loop {
-        let candidate = fitter.curve(&keys)?;
-        let errors = fitter.errors(candidate.curve.as_ref(), goal.measure, Exactness::Exact)?;
-        match req
-            .tolerance
-            .and_then(|tol| fit::refine(&keys, &errors, tol, goal.max_keys, fitter.keys_held()))
-        {
-            Some(more) => keys = more,
-            None => break (candidate, errors),
-        }
-    };
+    let (_, candidate, errors) = fitter.refined(keys, goal, Exactness::Exact)?;
     let (max_error, max_error_index) = largest(&errors);
     let internal = |e: serde_json::Error| Error::Internal {
         detail: e.to_string(),
@@ -274,11 +264,10 @@ fn smooth(
             ));
         }
     };
-    let mut values = points.values.clone();
-    let mut lambdas = Vec::with_capacity(points.dim);
-    for d in 0..points.dim {
-        let y: Vec<f64> = points.values.iter().map(|v| v[d]).collect();
-        let spline = smoothing::smoothing_spline(&points.ts, &y, lambda, deadline.at).map_err(|stop| match stop {
+    let columns: Vec<Vec<f64>> = (0..points.dim)
+        .map(|d| points.values.iter().map(|v| v[d]).collect())
+        .collect();
+    let splines = smoothing::smoothing_splines(&points.ts, &columns, lambda, deadline.at).map_err(|stop| match stop {
             SmoothingStop::Deadline => Error::Timeout {
                 limit_ms: deadline.limit_ms,
             },
@@ -287,11 +276,13 @@ fn smooth(
                 "the smoothing spline's system is not positive definite in f64: the points are too close together in t or too large",
             ),
         })?;
+    let mut values = points.values.clone();
+    for (d, spline) in splines.iter().enumerate() {
         for (v, &t) in values.iter_mut().zip(&points.ts) {
             v[d] = spline.value(t);
         }
-        lambdas.push(spline.lambda);
     }
+    let lambdas = splines.iter().map(|s| s.lambda).collect();
     if values
         .iter()
         .any(|v| v[..points.dim].iter().any(|x| !x.is_finite()))
@@ -548,7 +539,9 @@ impl Fitter<'_> {
         if let Some(keys) = shortest.filter(|k| k.len() <= goal.max_keys) {
             // Checked on the curve itself (the search's own arithmetic may
             // differ from the curve's in the last bit).
-            return self.refined(keys, goal);
+            return Ok(self
+                .refined(keys, goal, Exactness::Bound(goal.tolerance))?
+                .0);
         }
         let shape_alone = self.method.fitting() == Some(Fitting::Tangents)
             && goal.measure == ErrorMeasure::Distance
@@ -580,7 +573,9 @@ impl Fitter<'_> {
                 return Ok(keys);
             }
         }
-        let keys = self.refined(self.first_keys(), goal)?;
+        let keys = self
+            .refined(self.first_keys(), goal, Exactness::Bound(goal.tolerance))?
+            .0;
         if goal.tolerance > 0.0 {
             self.pruned(keys, goal)
         } else {
@@ -713,18 +708,20 @@ impl Fitter<'_> {
     }
 
     /// `keys`, with the worst point of every interval over the tolerance
-    /// made a key until none is over (or `max_keys` is reached).
-    fn refined(&self, mut keys: Vec<usize>, goal: Goal) -> Result<Vec<usize>, Error> {
+    /// (its errors measured as `exactness` says) made a key until none is
+    /// over (or `max_keys` is reached); the last curve and its errors.
+    fn refined(
+        &self,
+        mut keys: Vec<usize>,
+        goal: Goal,
+        exactness: Exactness,
+    ) -> Result<(Vec<usize>, Candidate, Vec<f64>), Error> {
         loop {
             if Instant::now() > self.deadline.at {
                 return Err(self.timed_out());
             }
-            let curve = self.curve(&keys)?.curve;
-            let errors = self.errors(
-                curve.as_ref(),
-                goal.measure,
-                Exactness::Bound(goal.tolerance),
-            )?;
+            let candidate = self.curve(&keys)?;
+            let errors = self.errors(candidate.curve.as_ref(), goal.measure, exactness)?;
             match fit::refine(
                 &keys,
                 &errors,
@@ -733,7 +730,7 @@ impl Fitter<'_> {
                 self.keys_held(),
             ) {
                 Some(more) => keys = more,
-                None => return Ok(keys),
+                None => return Ok((keys, candidate, errors)),
             }
         }
     }

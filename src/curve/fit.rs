@@ -351,17 +351,25 @@ pub fn point_directions(values: &[Point], dim: usize) -> Vec<Point> {
     let n = values.len();
     (0..n)
         .map(|k| {
-            let (a, b) = (&values[k.saturating_sub(1)], &values[(k + 1).min(n - 1)]);
-            let length = distance(a, b, dim);
-            let mut d = [0.0; super::MAX_DIM];
-            if length > 0.0 {
-                for i in 0..dim {
-                    d[i] = (b[i] - a[i]) / length;
-                }
-            }
-            d
+            unit_chord(
+                &values[k.saturating_sub(1)],
+                &values[(k + 1).min(n - 1)],
+                dim,
+            )
         })
         .collect()
+}
+
+/// The unit vector from `a` to `b` (zero where they coincide).
+fn unit_chord(a: &Point, b: &Point, dim: usize) -> Point {
+    let length = distance(a, b, dim);
+    let mut d = [0.0; super::MAX_DIM];
+    if length > 0.0 {
+        for i in 0..dim {
+            d[i] = (b[i] - a[i]) / length;
+        }
+    }
+    d
 }
 
 /// A corner of a stroke: the point, and the points at a short stretch
@@ -444,19 +452,9 @@ pub fn broken_directions(
 ) -> (Vec<Point>, Vec<Point>) {
     let centre = point_directions(values, dim);
     let (mut arriving, mut leaving) = (centre.clone(), centre);
-    let unit = |a: &Point, b: &Point| {
-        let length = distance(a, b, dim);
-        let mut d = [0.0; super::MAX_DIM];
-        if length > 0.0 {
-            for i in 0..dim {
-                d[i] = (b[i] - a[i]) / length;
-            }
-        }
-        d
-    };
     for c in corners {
-        arriving[c.at] = unit(&values[c.from], &values[c.at]);
-        leaving[c.at] = unit(&values[c.at], &values[c.to]);
+        arriving[c.at] = unit_chord(&values[c.from], &values[c.at], dim);
+        leaving[c.at] = unit_chord(&values[c.at], &values[c.to], dim);
     }
     (arriving, leaving)
 }

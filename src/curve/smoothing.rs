@@ -366,7 +366,7 @@ pub fn bounded_minimum(
 /// scipy's tolerance on lambda (`minimize_scalar`'s default `xatol`).
 const LAMBDA_ATOL: f64 = 1e-5;
 
-/// Why [`smoothing_spline`] gave no spline.
+/// Why [`smoothing_splines`] gave no spline.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum SmoothingStop {
     /// Its system is not positive definite in f64, or its numbers are not
@@ -376,44 +376,60 @@ pub enum SmoothingStop {
     Deadline,
 }
 
-/// The smoothing spline of `(x_i, y_i)` (x strictly increasing, at least
-/// [`MIN_POINTS`]), with `lambda`, or with GCV's when `None`, given up at
-/// `deadline`.
-pub fn smoothing_spline(
+/// The smoothing spline of `(x_i, y_i)` for each column `y` of `columns`
+/// (x strictly increasing, at least [`MIN_POINTS`]; the basis and its
+/// products made once for all), with `lambda`, or with each column's GCV
+/// lambda when `None`, given up at `deadline`.
+pub fn smoothing_splines(
     x: &[f64],
-    y: &[f64],
+    columns: &[Vec<f64>],
     lambda: Option<f64>,
     deadline: std::time::Instant,
-) -> Result<Smoothed, SmoothingStop> {
+) -> Result<Vec<Smoothed>, SmoothingStop> {
     let problem = Problem::new(x);
-    let n = x.len() as f64;
-    let lambda = match lambda {
-        Some(l) => l,
-        None => {
-            let mut late = false;
-            let gcv = |l: f64| {
-                late = late || std::time::Instant::now() > deadline;
-                // Past the deadline the search is let run out on a
-                // constant (cheaply), and its answer thrown away.
-                if late { 0.0 } else { problem.gcv(l, y) }
-            };
-            let lambda = bounded_minimum(gcv, (0.0, n), LAMBDA_ATOL);
-            if late {
-                return Err(SmoothingStop::Deadline);
+    columns
+        .iter()
+        .map(|y| problem.smoothed(y, lambda, deadline))
+        .collect()
+}
+
+impl Problem {
+    /// The smoothing spline of `y`: see [`smoothing_splines`].
+    fn smoothed(
+        &self,
+        y: &[f64],
+        lambda: Option<f64>,
+        deadline: std::time::Instant,
+    ) -> Result<Smoothed, SmoothingStop> {
+        let n = self.n as f64;
+        let lambda = match lambda {
+            Some(l) => l,
+            None => {
+                let mut late = false;
+                let gcv = |l: f64| {
+                    late = late || std::time::Instant::now() > deadline;
+                    // Past the deadline the search is let run out on a
+                    // constant (cheaply), and its answer thrown away.
+                    if late { 0.0 } else { self.gcv(l, y) }
+                };
+                let lambda = bounded_minimum(gcv, (0.0, n), LAMBDA_ATOL);
+                if late {
+                    return Err(SmoothingStop::Deadline);
+                }
+                lambda
             }
-            lambda
+        };
+        let (c, _) = self.solve(lambda, y).ok_or(SmoothingStop::Singular)?;
+        let coefficients = self.untie(&c);
+        if !(lambda.is_finite() && coefficients.iter().all(|c| c.is_finite())) {
+            return Err(SmoothingStop::Singular);
         }
-    };
-    let (c, _) = problem.solve(lambda, y).ok_or(SmoothingStop::Singular)?;
-    let coefficients = problem.untie(&c);
-    if !(lambda.is_finite() && coefficients.iter().all(|c| c.is_finite())) {
-        return Err(SmoothingStop::Singular);
+        Ok(Smoothed {
+            lambda,
+            knots: self.knots.clone(),
+            coefficients,
+        })
     }
-    Ok(Smoothed {
-        lambda,
-        knots: problem.knots.clone(),
-        coefficients,
-    })
 }
 
 #[cfg(test)]
@@ -433,13 +449,17 @@ mod tests {
             .collect();
         let y: Vec<f64> = x.iter().map(|x| (1.3 * x).sin()).collect();
         let far = std::time::Instant::now() + std::time::Duration::from_secs(60);
-        let s = smoothing_spline(&x, &y, Some(0.0), far).unwrap();
+        let s = smoothing_splines(&x, std::slice::from_ref(&y), Some(0.0), far)
+            .unwrap()
+            .remove(0);
         for (xi, yi) in x.iter().zip(&y) {
             assert!((s.value(*xi) - yi).abs() < 1e-12, "{} {}", s.value(*xi), yi);
         }
         // A line has no curvature to penalize: any lambda keeps it.
         let line: Vec<f64> = x.iter().map(|x| 2.0 - 0.7 * x).collect();
-        let s = smoothing_spline(&x, &line, Some(10.0), far).unwrap();
+        let s = smoothing_splines(&x, std::slice::from_ref(&line), Some(10.0), far)
+            .unwrap()
+            .remove(0);
         for (xi, yi) in x.iter().zip(&line) {
             assert!((s.value(*xi) - yi).abs() < 1e-12);
         }
