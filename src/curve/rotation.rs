@@ -15,6 +15,8 @@
 
 use glam::{DQuat, DVec3};
 
+use super::dual::{Dual2, Real};
+use super::rotation_spline::RotationSpline;
 use super::search::interval;
 
 /// How orientations are interpolated.
@@ -27,6 +29,9 @@ pub enum RotationMethod {
     /// Shoemake's squad with tangents for uneven key spacing (C1 in t).
     #[default]
     Squad,
+    /// A C2 cubic in the rotation vector, as scipy's `RotationSpline`
+    /// ([`super::rotation_spline`]).
+    Spline,
 }
 
 /// The unit quaternion in the direction of `[x, y, z, w]`, whatever its
@@ -83,7 +88,18 @@ pub struct OrientationTrack {
     /// Squad controls leaving (a) and arriving at (b) each key.
     out_controls: Vec<DQuat>,
     in_controls: Vec<DQuat>,
+    /// The C2 spline, for [`RotationMethod::Spline`] on two keys or more.
+    spline: Option<RotationSpline>,
     method: RotationMethod,
+}
+
+/// An orientation with its world-frame angular velocity and acceleration
+/// (radians per unit t, and per unit t squared).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RotationJet {
+    pub rotation: DQuat,
+    pub velocity: DVec3,
+    pub acceleration: DVec3,
 }
 
 impl OrientationTrack {
@@ -110,11 +126,14 @@ impl OrientationTrack {
             out_controls[i] = (q * exp((h1 * w - plus) * 0.5)).normalize();
             in_controls[i] = (q * exp((-minus - h0 * w) * 0.5)).normalize();
         }
+        let spline = (method == RotationMethod::Spline && n >= 2)
+            .then(|| RotationSpline::new(times, &aligned));
         Self {
             times: times.to_vec(),
             keys: aligned,
             out_controls,
             in_controls,
+            spline,
             method,
         }
     }
@@ -138,12 +157,15 @@ impl OrientationTrack {
         if t >= self.times[n - 1] {
             return self.keys[n - 1];
         }
+        if let Some(spline) = &self.spline {
+            return spline.jet(t).0;
+        }
         let i = interval(&self.times[..n - 1], t);
         let u = (t - self.times[i]) / (self.times[i + 1] - self.times[i]);
         let (p, q) = (self.keys[i], self.keys[i + 1]);
         let r = match self.method {
             RotationMethod::Slerp => slerp(p, q, u),
-            RotationMethod::Squad => slerp(
+            RotationMethod::Squad | RotationMethod::Spline => slerp(
                 slerp(p, q, u),
                 slerp(self.out_controls[i], self.in_controls[i + 1], u),
                 2.0 * u * (1.0 - u),
@@ -151,11 +173,215 @@ impl OrientationTrack {
         };
         r.normalize()
     }
+
+    /// The orientation at t ([`OrientationTrack::at`]) with its world-frame
+    /// angular velocity `w = 2 q' q*` and acceleration `w' = 2 q'' q*` (the
+    /// vector parts; `q' q'*` is real), exact by the chain rule
+    /// ([`super::dual`]) or, for the spline, by scipy's closed forms turned
+    /// into the world frame. Outside the keys the orientation is held: both
+    /// are 0. At a key the segment that leaves it gives them.
+    pub fn jet(&self, t: f64) -> RotationJet {
+        let rotation = self.at(t);
+        let n = self.keys.len();
+        let held = RotationJet {
+            rotation,
+            velocity: DVec3::ZERO,
+            acceleration: DVec3::ZERO,
+        };
+        if n == 1 || !(self.times[0]..=self.times[n - 1]).contains(&t) {
+            return held;
+        }
+        if let Some(spline) = &self.spline {
+            let (q, rate, acceleration) = spline.jet(t);
+            return RotationJet {
+                rotation,
+                velocity: q * rate,
+                acceleration: q * acceleration,
+            };
+        }
+        let i = interval(&self.times[..n - 1], t);
+        let h = self.times[i + 1] - self.times[i];
+        let u = (Dual2::variable(t) - Dual2::of(self.times[i])) / Dual2::of(h);
+        let (p, q) = (Jq::of(self.keys[i]), Jq::of(self.keys[i + 1]));
+        let r = match self.method {
+            RotationMethod::Slerp => jet_slerp(p, q, u),
+            RotationMethod::Squad | RotationMethod::Spline => {
+                let (a, b) = (
+                    Jq::of(self.out_controls[i]),
+                    Jq::of(self.in_controls[i + 1]),
+                );
+                let s = Dual2::of(2.0) * u * (Dual2::of(1.0) - u);
+                jet_slerp(jet_slerp(p, q, u), jet_slerp(a, b, u), s)
+            }
+        };
+        let (value, d1, d2) = r.parts();
+        let conjugate = value.conjugate();
+        let vector = |q: DQuat| 2.0 * DVec3::new(q.x, q.y, q.z);
+        RotationJet {
+            rotation,
+            velocity: vector(d1 * conjugate),
+            acceleration: vector(d2 * conjugate),
+        }
+    }
+}
+
+/// A quaternion whose components carry their first and second derivatives.
+#[derive(Debug, Clone, Copy)]
+struct Jq([Dual2; 4]);
+
+impl Jq {
+    fn of(q: DQuat) -> Self {
+        Self(q.to_array().map(Dual2::of))
+    }
+
+    fn dot(self, o: Self) -> Dual2 {
+        (0..4).fold(Dual2::of(0.0), |acc, k| acc + self.0[k] * o.0[k])
+    }
+
+    fn scaled(self, s: Dual2) -> Self {
+        Self(self.0.map(|c| c * s))
+    }
+
+    fn plus(self, o: Self) -> Self {
+        Self(std::array::from_fn(|k| self.0[k] + o.0[k]))
+    }
+
+    /// The value, the first and the second derivative, as quaternions.
+    fn parts(self) -> (DQuat, DQuat, DQuat) {
+        let part = |f: fn(&Dual2) -> f64| DQuat::from_array(self.0.each_ref().map(f));
+        (part(|c| c.v), part(|c| c.d), part(|c| c.dd))
+    }
+}
+
+/// [`slerp`] on quaternions with derivatives, the same branches: the chord
+/// (normalised) where the arc is below rounding, else the sines of the arc.
+fn jet_slerp(p: Jq, q: Jq, u: Dual2) -> Jq {
+    let d = p.dot(q);
+    let one = Dual2::of(1.0);
+    if d.v > 1.0 - 1e-12 {
+        let chord = p.scaled(one - u).plus(q.scaled(u));
+        return chord.scaled(one / chord.dot(chord).sqrt());
+    }
+    let c = d.v.clamp(-1.0, 1.0);
+    let root = (1.0 - c * c).sqrt();
+    // acos, with acos' = -1/sqrt(1 - c^2) and acos'' = -c/(1 - c^2)^(3/2).
+    let theta = d.map(c.acos(), -1.0 / root, -c / (root * root * root));
+    let s = theta.sin();
+    p.scaled(((one - u) * theta).sin() / s)
+        .plus(q.scaled((u * theta).sin() / s))
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// scipy's `RotationSpline` and `Slerp` on the fixture's key sets
+    /// (`tests/fixtures/animation/make_rotation_fixture.py`): rotations
+    /// (up to sign), world-frame angular velocities and accelerations to
+    /// 1e-9 (scipy stops iterating its rates at 1e-9 of them, as the
+    /// spline does here); slerp to 1e-12.
+    #[test]
+    fn spline_and_slerp_agree_with_scipy() {
+        let fixture: serde_json::Value = serde_json::from_str(include_str!(
+            "../../tests/fixtures/animation/rotations.json"
+        ))
+        .expect("fixture");
+        let floats = |v: &serde_json::Value| -> Vec<f64> {
+            v.as_array()
+                .expect("array")
+                .iter()
+                .map(|x| x.as_f64().expect("number"))
+                .collect()
+        };
+        let rows = |v: &serde_json::Value| -> Vec<Vec<f64>> {
+            v.as_array().expect("rows").iter().map(floats).collect()
+        };
+        for case in fixture["cases"].as_array().expect("cases") {
+            let name = case["name"].as_str().expect("name");
+            let times = floats(&case["times"]);
+            let keys: Vec<DQuat> = rows(&case["keys"])
+                .iter()
+                .map(|q| unit_quaternion([q[0], q[1], q[2], q[3]]).expect("unit"))
+                .collect();
+            let spline = OrientationTrack::new(&times, &keys, RotationMethod::Spline);
+            let slerp = OrientationTrack::new(&times, &keys, RotationMethod::Slerp);
+            let want = &case["spline"];
+            let (rotations, rates, accelerations) = (
+                rows(&want["rotations"]),
+                rows(&want["world_rate"]),
+                rows(&want["world_acceleration"]),
+            );
+            let slerps = rows(&case["slerp"]);
+            for (i, &t) in floats(&case["at"]).iter().enumerate() {
+                let jet = spline.jet(t);
+                let q = DQuat::from_slice(&rotations[i]);
+                assert!(
+                    (jet.rotation.dot(q).abs() - 1.0).abs() < 1e-12
+                        && (jet.rotation - q * jet.rotation.dot(q).signum()).length() < 1e-9,
+                    "{name} t = {t}: {} != {q}",
+                    jet.rotation
+                );
+                let near = |got: DVec3, want: &[f64], what: &str| {
+                    let want = DVec3::from_slice(want);
+                    assert!(
+                        (got - want).length() <= 1e-9 * want.length().max(1.0),
+                        "{name} t = {t}: {what} {got} != {want}"
+                    );
+                };
+                near(jet.velocity, &rates[i], "velocity");
+                near(jet.acceleration, &accelerations[i], "acceleration");
+                let s = slerp.at(t);
+                let q = DQuat::from_slice(&slerps[i]);
+                let q = q * s.dot(q).signum();
+                assert!((s - q).length() < 1e-12, "{name} slerp t = {t}: {s} != {q}");
+            }
+        }
+    }
+
+    /// Each method's angular velocity is the rate of its rotations, and its
+    /// acceleration the rate of its velocity, inside the segments: central
+    /// differences at h = 1e-4 (error h^2 times the third derivative, about
+    /// 1e-8 here) to 1e-6.
+    #[test]
+    fn jets_are_the_rates_of_the_rotations() {
+        let times = [0.0, 0.4, 1.5, 1.9, 3.0];
+        let keys: Vec<DQuat> = [
+            ([0.0, 1.0, 0.0], 0.2),
+            ([1.0, 0.5, 0.0], 1.9),
+            ([0.3, -1.0, 0.4], -1.4),
+            ([0.0, 0.2, 1.0], 2.6),
+            ([1.0, 1.0, 1.0], -0.7),
+        ]
+        .iter()
+        .map(|&([x, y, z], a)| DQuat::from_axis_angle(DVec3::new(x, y, z).normalize(), a))
+        .collect();
+        let h = 1e-4;
+        for method in [
+            RotationMethod::Slerp,
+            RotationMethod::Squad,
+            RotationMethod::Spline,
+        ] {
+            let track = OrientationTrack::new(&times, &keys, method);
+            for t in [0.1, 0.7, 1.2, 1.7, 2.2, 2.9] {
+                let jet = track.jet(t);
+                let (before, after) = (track.at(t - h), track.at(t + h));
+                let dq = (after - before * before.dot(after).signum()) / (2.0 * h);
+                let rate = dq * jet.rotation.conjugate();
+                let rate = 2.0 * DVec3::new(rate.x, rate.y, rate.z);
+                assert!(
+                    (rate - jet.velocity).length() < 1e-6 * jet.velocity.length().max(1.0),
+                    "{method:?} t = {t}: {} != {rate}",
+                    jet.velocity
+                );
+                let dw = (track.jet(t + h).velocity - track.jet(t - h).velocity) / (2.0 * h);
+                assert!(
+                    (dw - jet.acceleration).length() < 1e-6 * jet.acceleration.length().max(1.0),
+                    "{method:?} t = {t}: {} != {dw}",
+                    jet.acceleration
+                );
+            }
+        }
+    }
 
     #[test]
     fn log_and_exp_invert() {
