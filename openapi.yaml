@@ -1009,6 +1009,143 @@ paths:
           $ref: "#/components/responses/Unprocessable"
         "503":
           $ref: "#/components/responses/Unavailable"
+  /v1/animation:
+    post:
+      summary: "Many named tracks (curves, rotations, cameras) on one clock"
+      description: |
+        A scene's tracks in one request, their samples on one clock in one
+        answer, in the shape `THREE.AnimationClip.parse` reads (flat `times`
+        and `values` per track, three.js's track `type`).
+        - `tracks` (1 to `--max-tracks`, default 1000; more: 413), each with a
+          unique `name`, told apart by their fields:
+          - a curve track (`method`) is a /v1/sample curve without samples
+            (`method`, `params`, `keyframes`, `transform`, `extrapolate`,
+            `parameterization`, `easing`); its values are /v1/sample's for
+            the same curve at the clock's times, bit for bit. A track
+            retimed by `arc_length` or an `easing` maps each clock time as
+            its own /v1/sample grid over its domain would, held at its ends;
+          - a rotation track (`rotation`: `slerp`, piecewise shortest arc;
+            `squad`, C1, the camera path's; `spline`, C2, scipy's
+            `RotationSpline` construction) has keys with `rotation`
+            `[x, y, z, w]` (normalised; zero is a 422) or `euler`
+            `{"angles": [x, y, z], "order": "XYZ"}` (radians, three.js's
+            `Euler`, any of its six orders); its values are unit quaternions,
+            each on the side of the sphere of the frame before;
+          - a camera track (`camera`: a /v1/camera-path request without
+            `fps`, `duration`, `gltf`, `easing` or `arc_length`; `name`
+            without a `.`) gives `NAME.position`, `NAME.quaternion` and
+            `NAME.fov`, /v1/camera-path's frames at the clock's times.
+          Curve and rotation track names are `object.property`.
+        - `samples`: the clock, `{"fps": F}` (default 24, optional `duration`)
+          from the earliest track start to the latest track end, `{"count": N}`
+          or `{"step": h}` over that span, or `{"t": [..]}` (non-decreasing).
+          Outside its domain a curve track follows its `extrapolate` (default
+          clamp); rotations and cameras hold their end keys. The sample
+          limit counts every track's samples (413 at `/samples`).
+        - `derivatives`: 0, 1 or 2: a curve track's, as /v1/sample's; a
+          rotation track's are its angular velocity and acceleration in the
+          world frame (3 numbers a sample); camera tracks carry none.
+        A bad track is a 422 (or 400) whose pointer names the track and its
+        field (`/tracks/3/keyframes/2/rotation`).
+      operationId: animation
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              $ref: "#/components/schemas/AnimationRequest"
+            example:
+              name: flyby
+              samples: { fps: 30 }
+              tracks:
+                - name: ship.position
+                  method: catmull_rom
+                  params: { alpha: 0.5 }
+                  keyframes:
+                    - { t: 0, value: [0, 0, 0] }
+                    - { t: 2, value: [4, 1, 0] }
+                    - { t: 4, value: [6, 0, 3] }
+                - name: ship.quaternion
+                  rotation: squad
+                  keyframes:
+                    - { t: 0, rotation: [0, 0, 0, 1] }
+                    - { t: 4, euler: { angles: [0, 1.5708, 0], order: XYZ } }
+      responses:
+        "200":
+          description: Every track on the clock (three.js's AnimationClip JSON, or CSV).
+          content:
+            application/json:
+              schema:
+                $ref: "#/components/schemas/AnimationResponse"
+            text/csv:
+              schema:
+                type: string
+                description: "One `t` column, then each track's: `object.property.x` .. `.w` (a number's, the track name alone), then `.dx` .. and `.ddx` .. with derivatives (a number's `.dvalue`)."
+        "400":
+          $ref: "#/components/responses/BadRequest"
+        "415":
+          $ref: "#/components/responses/UnsupportedMediaType"
+        "406":
+          $ref: "#/components/responses/NotAcceptable"
+        "408":
+          $ref: "#/components/responses/BodyTimeout"
+        "413":
+          $ref: "#/components/responses/TooLarge"
+        "422":
+          $ref: "#/components/responses/Unprocessable"
+        "503":
+          $ref: "#/components/responses/Unavailable"
+    get:
+      summary: "Many named tracks on one clock, as a cacheable GET"
+      description: >-
+        The answer of the POST of `request`, byte for byte, for links and caches:
+        a strong ETag from what decides the answer (computed without computing it),
+        `Cache-Control: public, max-age` (`--cache-max-age-s`), and 304 to a matching
+        If-None-Match, before any compute slot is taken. Errors are `no-store`.
+      operationId: animationGet
+      parameters:
+        - name: request
+          in: query
+          required: true
+          description: The request's JSON, URL-encoded (`curl -G --data-urlencode request@body.json`).
+          content:
+            application/json:
+              schema:
+                $ref: "#/components/schemas/AnimationRequest"
+        - name: format
+          in: query
+          required: false
+          description: The representation, over Accept.
+          schema:
+            type: string
+            enum: [json, csv]
+      responses:
+        "200":
+          description: Every track on the clock (three.js's AnimationClip JSON, or CSV).
+          content:
+            application/json:
+              schema:
+                $ref: "#/components/schemas/AnimationResponse"
+            text/csv:
+              schema:
+                type: string
+                description: "One `t` column, then each track's: `object.property.x` .. `.w` (a number's, the track name alone), then `.dx` .. and `.ddx` .. with derivatives (a number's `.dvalue`)."
+        "304":
+          description: Not modified (If-None-Match names this answer's ETag); no body, nothing computed.
+        "414":
+          $ref: "#/components/responses/UriTooLong"
+        "400":
+          $ref: "#/components/responses/BadRequest"
+        "406":
+          $ref: "#/components/responses/NotAcceptable"
+        "408":
+          $ref: "#/components/responses/BodyTimeout"
+        "413":
+          $ref: "#/components/responses/TooLarge"
+        "422":
+          $ref: "#/components/responses/Unprocessable"
+        "503":
+          $ref: "#/components/responses/Unavailable"
 components:
   responses:
     BadRequest:
@@ -1382,7 +1519,7 @@ components:
                 type: number
     MethodsResponse:
       type: object
-      required: [methods, sample_options, camera_path_options]
+      required: [methods, sample_options, camera_path_options, animation_options]
       properties:
         methods:
           type: array
@@ -1502,6 +1639,24 @@ components:
               type: array
               items:
                 $ref: "#/components/schemas/Method"
+        animation_options:
+          type: object
+          description: The options of /v1/animation (its track kinds, the rotation interpolations' schema, the Euler orders, the clock's default fps).
+          required: [track_kinds, rotation_interpolations, euler_orders, default_fps]
+          properties:
+            track_kinds:
+              type: array
+              items:
+                type: string
+                enum: [curve, rotation, camera]
+            rotation_interpolations:
+              $ref: "#/components/schemas/JsonSchema"
+            euler_orders:
+              type: array
+              items:
+                type: string
+            default_fps:
+              type: number
     FitResponse:
       type: object
       required: [method, params, dimension, keyframes, keys, points, error, max_error, max_error_index, rms_error]
@@ -1918,6 +2073,38 @@ components:
           $ref: "#/components/schemas/Variable"
           default: local
       additionalProperties: false
+    AnimationCurveCurveTrack:
+      title: CurveTrack with method animation_curve
+      type: object
+      required: [method, keyframes, name]
+      properties:
+        easing:
+          $ref: "#/components/schemas/Easing"
+          description: "A timing curve over the track's domain (with arc_length, over\nits length), as `/v1/sample`'s; held at its ends."
+        extrapolate:
+          $ref: "#/components/schemas/Extrapolate"
+          description: "Beyond the track's own domain, as `/v1/sample`'s (default clamp)."
+          default: clamp
+        keyframes:
+          type: array
+          items:
+            $ref: "#/components/schemas/AnimationCurveKeyframe"
+          minItems: 1
+        method:
+          const: animation_curve
+        name:
+          type: string
+          description: "`object.property`, as three.js names tracks (`ship.position`)."
+        parameterization:
+          $ref: "#/components/schemas/Parameterization"
+          description: "arc_length: the track travels its path at constant speed over\nits domain's time (each clock time mapped to the parameter at\nthat share of the length); held at its ends."
+          default: time
+        params:
+          $ref: "#/components/schemas/NoParams"
+        transform:
+          $ref: "#/components/schemas/Transform"
+          description: An affine map of the resulting curve.
+      additionalProperties: false
     AnimationCurveKeyframe:
       type: object
       description: One keyframe (or control point) of a curve.
@@ -2030,6 +2217,50 @@ components:
           $ref: "#/components/schemas/Transform"
           description: An affine map of the resulting curve.
       additionalProperties: false
+    AnimationRequest:
+      type: object
+      description: "Body of `POST /v1/animation`."
+      required: [tracks]
+      properties:
+        derivatives:
+          type: integer
+          enum: [0, 1, 2]
+          description: "0, 1 or 2, as `/v1/sample`'s, per curve track; a rotation track's\nare its world-frame angular velocity and acceleration (radians per\nsecond, and per second squared). Camera tracks carry none."
+          default: 0
+          maximum: 255
+          minimum: 0
+        name:
+          type: string
+          description: "The clip's name (default `animation`)."
+          maxLength: 256
+        samples:
+          $ref: "#/components/schemas/Samples"
+          description: "The one clock of every track: `{\"fps\": F}` (default 24, with an\noptional duration) from the earliest track start to the latest track\nend, `{\"count\": N}` or `{\"step\": h}` over that span, or `{\"t\": [..]}`\n(non-decreasing). The sample limit counts every track's samples."
+        tracks:
+          type: array
+          description: "1 to 1000 tracks (a configurable limit), names unique."
+          items:
+            $ref: "#/components/schemas/Track"
+          minItems: 1
+      additionalProperties: false
+    AnimationResponse:
+      type: object
+      description: "The answer of `POST /v1/animation` (`application/json`):\n`THREE.AnimationClip.parse` plays it as it is."
+      required: [name, duration, count, tracks]
+      properties:
+        count:
+          type: integer
+          description: Samples per track.
+          minimum: 0
+        duration:
+          type: number
+          description: "The clock's last time (three.js's clip duration)."
+        name:
+          type: string
+        tracks:
+          type: array
+          items:
+            $ref: "#/components/schemas/ClipTrackResponse"
     AtLengthQuery:
       type: object
       description: "`at_length`: at these distances from the start."
@@ -2210,6 +2441,39 @@ components:
         variable:
           $ref: "#/components/schemas/Variable"
           default: local
+      additionalProperties: false
+    BezierCurveTrack:
+      title: CurveTrack with method bezier
+      type: object
+      required: [method, keyframes, name]
+      properties:
+        easing:
+          $ref: "#/components/schemas/Easing"
+          description: "A timing curve over the track's domain (with arc_length, over\nits length), as `/v1/sample`'s; held at its ends."
+        extrapolate:
+          $ref: "#/components/schemas/Extrapolate"
+          description: "Beyond the track's own domain, as `/v1/sample`'s (default clamp)."
+          default: clamp
+        keyframes:
+          type: array
+          items:
+            $ref: "#/components/schemas/BezierKeyframe"
+          maxItems: 1024
+          minItems: 2
+        method:
+          const: bezier
+        name:
+          type: string
+          description: "`object.property`, as three.js names tracks (`ship.position`)."
+        parameterization:
+          $ref: "#/components/schemas/Parameterization"
+          description: "arc_length: the track travels its path at constant speed over\nits domain's time (each clock time mapped to the parameter at\nthat share of the length); held at its ends."
+          default: time
+        params:
+          $ref: "#/components/schemas/BezierParams"
+        transform:
+          $ref: "#/components/schemas/Transform"
+          description: An affine map of the resulting curve.
       additionalProperties: false
     BezierKeyframe:
       type: object
@@ -2497,6 +2761,38 @@ components:
           $ref: "#/components/schemas/Variable"
           default: local
       additionalProperties: false
+    BsplineCurveTrack:
+      title: CurveTrack with method bspline
+      type: object
+      required: [method, keyframes, name]
+      properties:
+        easing:
+          $ref: "#/components/schemas/Easing"
+          description: "A timing curve over the track's domain (with arc_length, over\nits length), as `/v1/sample`'s; held at its ends."
+        extrapolate:
+          $ref: "#/components/schemas/Extrapolate"
+          description: "Beyond the track's own domain, as `/v1/sample`'s (default clamp)."
+          default: clamp
+        keyframes:
+          type: array
+          items:
+            $ref: "#/components/schemas/BsplineKeyframe"
+          minItems: 4
+        method:
+          const: bspline
+        name:
+          type: string
+          description: "`object.property`, as three.js names tracks (`ship.position`)."
+        parameterization:
+          $ref: "#/components/schemas/Parameterization"
+          description: "arc_length: the track travels its path at constant speed over\nits domain's time (each clock time mapped to the parameter at\nthat share of the length); held at its ends."
+          default: time
+        params:
+          $ref: "#/components/schemas/BsplineParams"
+        transform:
+          $ref: "#/components/schemas/Transform"
+          description: An affine map of the resulting curve.
+      additionalProperties: false
     BsplineKeyframe:
       type: object
       description: One keyframe (or control point) of a curve.
@@ -2639,6 +2935,21 @@ components:
         - $ref: "#/components/schemas/CompositeBezierCameraRequest"
         - $ref: "#/components/schemas/BsplineCameraRequest"
         - $ref: "#/components/schemas/AnimationCurveCameraRequest"
+    CameraTrack:
+      type: object
+      description: "A camera track: a `/v1/camera-path` request without `fps` or\n`duration`, sampled on the animation's clock; it gives the tracks\n`NAME.position`, `NAME.quaternion` and `NAME.fov`."
+      required: [name, camera]
+      properties:
+        camera:
+          $ref: "#/components/schemas/CameraTrackCamera"
+        name:
+          type: string
+          description: "The camera object's name (no `.`)."
+      additionalProperties: false
+    CameraTrackCamera:
+      description: "A /v1/camera-path request without fps, duration, gltf, easing or arc_length: its frames fall on the animation's clock."
+      allOf:
+        - $ref: "#/components/schemas/CameraRequest"
     CatmullRomCameraKeyframe:
       type: object
       description: "One camera keyframe: a position, an orientation (quaternion or\ntarget), and the position's tangents and handles for the methods that\nread them."
@@ -2789,6 +3100,38 @@ components:
           $ref: "#/components/schemas/Variable"
           default: local
       additionalProperties: false
+    CatmullRomCurveTrack:
+      title: CurveTrack with method catmull_rom
+      type: object
+      required: [method, keyframes, name]
+      properties:
+        easing:
+          $ref: "#/components/schemas/Easing"
+          description: "A timing curve over the track's domain (with arc_length, over\nits length), as `/v1/sample`'s; held at its ends."
+        extrapolate:
+          $ref: "#/components/schemas/Extrapolate"
+          description: "Beyond the track's own domain, as `/v1/sample`'s (default clamp)."
+          default: clamp
+        keyframes:
+          type: array
+          items:
+            $ref: "#/components/schemas/CatmullRomKeyframe"
+          minItems: 2
+        method:
+          const: catmull_rom
+        name:
+          type: string
+          description: "`object.property`, as three.js names tracks (`ship.position`)."
+        parameterization:
+          $ref: "#/components/schemas/Parameterization"
+          description: "arc_length: the track travels its path at constant speed over\nits domain's time (each clock time mapped to the parameter at\nthat share of the length); held at its ends."
+          default: time
+        params:
+          $ref: "#/components/schemas/CatmullRomParams"
+        transform:
+          $ref: "#/components/schemas/Transform"
+          description: An affine map of the resulting curve.
+      additionalProperties: false
     CatmullRomEnds:
       description: How the open ends get their outer neighbours.
       oneOf:
@@ -2905,6 +3248,38 @@ components:
           $ref: "#/components/schemas/Transform"
           description: An affine map of the resulting curve.
       additionalProperties: false
+    ClipTrackResponse:
+      type: object
+      description: "One track of the answer (documentation of the JSON written by hand in\nthe HTTP face, for the OpenAPI document)."
+      required: [name, type, dimension, times, values]
+      properties:
+        type:
+          $ref: "#/components/schemas/TrackType"
+        derivatives:
+          type: array
+          description: "With `derivatives` >= 1 (not on camera tracks): `count * dimension`\nnumbers (a rotation's: 3 per sample, its angular velocity)."
+          items:
+            type: number
+        dimension:
+          type: integer
+          minimum: 0
+        name:
+          type: string
+        second_derivatives:
+          type: array
+          description: "With `derivatives` 2, likewise."
+          items:
+            type: number
+        times:
+          type: array
+          description: "The clock's times."
+          items:
+            type: number
+        values:
+          type: array
+          description: "`count * dimension` numbers, sample after sample."
+          items:
+            type: number
     CoefficientsRequest:
       description: "Body of `POST /v1/coefficients`."
       discriminator:
@@ -3101,6 +3476,38 @@ components:
         variable:
           $ref: "#/components/schemas/Variable"
           default: local
+      additionalProperties: false
+    CompositeBezierCurveTrack:
+      title: CurveTrack with method composite_bezier
+      type: object
+      required: [method, keyframes, name]
+      properties:
+        easing:
+          $ref: "#/components/schemas/Easing"
+          description: "A timing curve over the track's domain (with arc_length, over\nits length), as `/v1/sample`'s; held at its ends."
+        extrapolate:
+          $ref: "#/components/schemas/Extrapolate"
+          description: "Beyond the track's own domain, as `/v1/sample`'s (default clamp)."
+          default: clamp
+        keyframes:
+          type: array
+          items:
+            $ref: "#/components/schemas/CompositeBezierKeyframe"
+          minItems: 2
+        method:
+          const: composite_bezier
+        name:
+          type: string
+          description: "`object.property`, as three.js names tracks (`ship.position`)."
+        parameterization:
+          $ref: "#/components/schemas/Parameterization"
+          description: "arc_length: the track travels its path at constant speed over\nits domain's time (each clock time mapped to the parameter at\nthat share of the length); held at its ends."
+          default: time
+        params:
+          $ref: "#/components/schemas/CompositeBezierParams"
+        transform:
+          $ref: "#/components/schemas/Transform"
+          description: An affine map of the resulting curve.
       additionalProperties: false
     CompositeBezierKeyframe:
       type: object
@@ -3367,6 +3774,38 @@ components:
           $ref: "#/components/schemas/Variable"
           default: local
       additionalProperties: false
+    CubicSplineCurveTrack:
+      title: CurveTrack with method cubic_spline
+      type: object
+      required: [method, keyframes, name]
+      properties:
+        easing:
+          $ref: "#/components/schemas/Easing"
+          description: "A timing curve over the track's domain (with arc_length, over\nits length), as `/v1/sample`'s; held at its ends."
+        extrapolate:
+          $ref: "#/components/schemas/Extrapolate"
+          description: "Beyond the track's own domain, as `/v1/sample`'s (default clamp)."
+          default: clamp
+        keyframes:
+          type: array
+          items:
+            $ref: "#/components/schemas/CubicSplineKeyframe"
+          minItems: 2
+        method:
+          const: cubic_spline
+        name:
+          type: string
+          description: "`object.property`, as three.js names tracks (`ship.position`)."
+        parameterization:
+          $ref: "#/components/schemas/Parameterization"
+          description: "arc_length: the track travels its path at constant speed over\nits domain's time (each clock time mapped to the parameter at\nthat share of the length); held at its ends."
+          default: time
+        params:
+          $ref: "#/components/schemas/CubicSplineParams"
+        transform:
+          $ref: "#/components/schemas/Transform"
+          description: An affine map of the resulting curve.
+      additionalProperties: false
     CubicSplineKeyframe:
       type: object
       description: One keyframe (or control point) of a curve.
@@ -3456,6 +3895,38 @@ components:
           $ref: "#/components/schemas/Transform"
           description: An affine map of the resulting curve.
       additionalProperties: false
+    CurveTrack:
+      description: "A curve track of `POST /v1/animation`: a `/v1/sample` curve without\nsamples, sampled on the animation's clock."
+      discriminator:
+        mapping:
+          animation_curve: "#/components/schemas/AnimationCurveCurveTrack"
+          bezier: "#/components/schemas/BezierCurveTrack"
+          bspline: "#/components/schemas/BsplineCurveTrack"
+          catmull_rom: "#/components/schemas/CatmullRomCurveTrack"
+          composite_bezier: "#/components/schemas/CompositeBezierCurveTrack"
+          cubic_spline: "#/components/schemas/CubicSplineCurveTrack"
+          hermite: "#/components/schemas/HermiteCurveTrack"
+          kochanek_bartels: "#/components/schemas/KochanekBartelsCurveTrack"
+          lagrange: "#/components/schemas/LagrangeCurveTrack"
+          linear: "#/components/schemas/LinearCurveTrack"
+          monotone_cubic: "#/components/schemas/MonotoneCubicCurveTrack"
+          quadratic_spline: "#/components/schemas/QuadraticSplineCurveTrack"
+          step: "#/components/schemas/StepCurveTrack"
+        propertyName: method
+      oneOf:
+        - $ref: "#/components/schemas/StepCurveTrack"
+        - $ref: "#/components/schemas/LinearCurveTrack"
+        - $ref: "#/components/schemas/LagrangeCurveTrack"
+        - $ref: "#/components/schemas/HermiteCurveTrack"
+        - $ref: "#/components/schemas/QuadraticSplineCurveTrack"
+        - $ref: "#/components/schemas/CubicSplineCurveTrack"
+        - $ref: "#/components/schemas/MonotoneCubicCurveTrack"
+        - $ref: "#/components/schemas/CatmullRomCurveTrack"
+        - $ref: "#/components/schemas/KochanekBartelsCurveTrack"
+        - $ref: "#/components/schemas/BezierCurveTrack"
+        - $ref: "#/components/schemas/CompositeBezierCurveTrack"
+        - $ref: "#/components/schemas/BsplineCurveTrack"
+        - $ref: "#/components/schemas/AnimationCurveCurveTrack"
     Easing:
       description: "A timing curve on [0, 1]: a Penner name (Penner: back s = 1.70158, x1.525 in-out; bounce 7.5625 / 2.75; elastic period 0.3), CSS cubic-bezier(x1, y1, x2, y2) with x1, x2 in [0, 1] (x is time, solved for y), or CSS steps() with each jump position. An unknown name or shape is a 400."
       oneOf:
@@ -3518,6 +3989,26 @@ components:
         - type: string
           const: distance
           description: "The distance from `P_i` to the nearest point of the curve, the shape\nalone (the default without t)."
+    Euler:
+      type: object
+      description: "Euler angles in radians about intrinsic axes, three.js's `Euler`."
+      required: [angles]
+      properties:
+        angles:
+          type: array
+          description: "`[x, y, z]`, radians."
+          items: false
+          maxItems: 3
+          minItems: 3
+          prefixItems:
+            - type: number
+            - type: number
+            - type: number
+        order:
+          type: string
+          enum: [XYZ, YXZ, ZXY, ZYX, YZX, XZY]
+          description: "`XYZ` (default), `YXZ`, `ZXY`, `ZYX`, `YZX` or `XZY`."
+      additionalProperties: false
     Extrapolate:
       description: "What to do with a parameter outside the curve's domain."
       oneOf:
@@ -3810,6 +4301,38 @@ components:
         variable:
           $ref: "#/components/schemas/Variable"
           default: local
+      additionalProperties: false
+    HermiteCurveTrack:
+      title: CurveTrack with method hermite
+      type: object
+      required: [method, keyframes, name]
+      properties:
+        easing:
+          $ref: "#/components/schemas/Easing"
+          description: "A timing curve over the track's domain (with arc_length, over\nits length), as `/v1/sample`'s; held at its ends."
+        extrapolate:
+          $ref: "#/components/schemas/Extrapolate"
+          description: "Beyond the track's own domain, as `/v1/sample`'s (default clamp)."
+          default: clamp
+        keyframes:
+          type: array
+          items:
+            $ref: "#/components/schemas/HermiteKeyframe"
+          minItems: 2
+        method:
+          const: hermite
+        name:
+          type: string
+          description: "`object.property`, as three.js names tracks (`ship.position`)."
+        parameterization:
+          $ref: "#/components/schemas/Parameterization"
+          description: "arc_length: the track travels its path at constant speed over\nits domain's time (each clock time mapped to the parameter at\nthat share of the length); held at its ends."
+          default: time
+        params:
+          $ref: "#/components/schemas/NoParams"
+        transform:
+          $ref: "#/components/schemas/Transform"
+          description: An affine map of the resulting curve.
       additionalProperties: false
     HermiteKeyframe:
       type: object
@@ -4190,6 +4713,38 @@ components:
           $ref: "#/components/schemas/Variable"
           default: local
       additionalProperties: false
+    KochanekBartelsCurveTrack:
+      title: CurveTrack with method kochanek_bartels
+      type: object
+      required: [method, keyframes, name]
+      properties:
+        easing:
+          $ref: "#/components/schemas/Easing"
+          description: "A timing curve over the track's domain (with arc_length, over\nits length), as `/v1/sample`'s; held at its ends."
+        extrapolate:
+          $ref: "#/components/schemas/Extrapolate"
+          description: "Beyond the track's own domain, as `/v1/sample`'s (default clamp)."
+          default: clamp
+        keyframes:
+          type: array
+          items:
+            $ref: "#/components/schemas/KochanekBartelsKeyframe"
+          minItems: 2
+        method:
+          const: kochanek_bartels
+        name:
+          type: string
+          description: "`object.property`, as three.js names tracks (`ship.position`)."
+        parameterization:
+          $ref: "#/components/schemas/Parameterization"
+          description: "arc_length: the track travels its path at constant speed over\nits domain's time (each clock time mapped to the parameter at\nthat share of the length); held at its ends."
+          default: time
+        params:
+          $ref: "#/components/schemas/KochanekBartelsParams"
+        transform:
+          $ref: "#/components/schemas/Transform"
+          description: An affine map of the resulting curve.
+      additionalProperties: false
     KochanekBartelsKeyframe:
       type: object
       description: One keyframe (or control point) of a curve.
@@ -4454,6 +5009,39 @@ components:
           $ref: "#/components/schemas/Variable"
           default: local
       additionalProperties: false
+    LagrangeCurveTrack:
+      title: CurveTrack with method lagrange
+      type: object
+      required: [method, keyframes, name]
+      properties:
+        easing:
+          $ref: "#/components/schemas/Easing"
+          description: "A timing curve over the track's domain (with arc_length, over\nits length), as `/v1/sample`'s; held at its ends."
+        extrapolate:
+          $ref: "#/components/schemas/Extrapolate"
+          description: "Beyond the track's own domain, as `/v1/sample`'s (default clamp)."
+          default: clamp
+        keyframes:
+          type: array
+          items:
+            $ref: "#/components/schemas/LagrangeKeyframe"
+          maxItems: 64
+          minItems: 1
+        method:
+          const: lagrange
+        name:
+          type: string
+          description: "`object.property`, as three.js names tracks (`ship.position`)."
+        parameterization:
+          $ref: "#/components/schemas/Parameterization"
+          description: "arc_length: the track travels its path at constant speed over\nits domain's time (each clock time mapped to the parameter at\nthat share of the length); held at its ends."
+          default: time
+        params:
+          $ref: "#/components/schemas/NoParams"
+        transform:
+          $ref: "#/components/schemas/Transform"
+          description: An affine map of the resulting curve.
+      additionalProperties: false
     LagrangeKeyframe:
       type: object
       description: One keyframe (or control point) of a curve.
@@ -4700,6 +5288,38 @@ components:
           $ref: "#/components/schemas/Variable"
           default: local
       additionalProperties: false
+    LinearCurveTrack:
+      title: CurveTrack with method linear
+      type: object
+      required: [method, keyframes, name]
+      properties:
+        easing:
+          $ref: "#/components/schemas/Easing"
+          description: "A timing curve over the track's domain (with arc_length, over\nits length), as `/v1/sample`'s; held at its ends."
+        extrapolate:
+          $ref: "#/components/schemas/Extrapolate"
+          description: "Beyond the track's own domain, as `/v1/sample`'s (default clamp)."
+          default: clamp
+        keyframes:
+          type: array
+          items:
+            $ref: "#/components/schemas/LinearKeyframe"
+          minItems: 2
+        method:
+          const: linear
+        name:
+          type: string
+          description: "`object.property`, as three.js names tracks (`ship.position`)."
+        parameterization:
+          $ref: "#/components/schemas/Parameterization"
+          description: "arc_length: the track travels its path at constant speed over\nits domain's time (each clock time mapped to the parameter at\nthat share of the length); held at its ends."
+          default: time
+        params:
+          $ref: "#/components/schemas/NoParams"
+        transform:
+          $ref: "#/components/schemas/Transform"
+          description: An affine map of the resulting curve.
+      additionalProperties: false
     LinearKeyframe:
       type: object
       description: One keyframe (or control point) of a curve.
@@ -4933,6 +5553,38 @@ components:
         variable:
           $ref: "#/components/schemas/Variable"
           default: local
+      additionalProperties: false
+    MonotoneCubicCurveTrack:
+      title: CurveTrack with method monotone_cubic
+      type: object
+      required: [method, keyframes, name]
+      properties:
+        easing:
+          $ref: "#/components/schemas/Easing"
+          description: "A timing curve over the track's domain (with arc_length, over\nits length), as `/v1/sample`'s; held at its ends."
+        extrapolate:
+          $ref: "#/components/schemas/Extrapolate"
+          description: "Beyond the track's own domain, as `/v1/sample`'s (default clamp)."
+          default: clamp
+        keyframes:
+          type: array
+          items:
+            $ref: "#/components/schemas/MonotoneCubicKeyframe"
+          minItems: 2
+        method:
+          const: monotone_cubic
+        name:
+          type: string
+          description: "`object.property`, as three.js names tracks (`ship.position`)."
+        parameterization:
+          $ref: "#/components/schemas/Parameterization"
+          description: "arc_length: the track travels its path at constant speed over\nits domain's time (each clock time mapped to the parameter at\nthat share of the length); held at its ends."
+          default: time
+        params:
+          $ref: "#/components/schemas/MonotoneCubicParams"
+        transform:
+          $ref: "#/components/schemas/Transform"
+          description: An affine map of the resulting curve.
       additionalProperties: false
     MonotoneCubicKeyframe:
       type: object
@@ -5226,6 +5878,38 @@ components:
           $ref: "#/components/schemas/Variable"
           default: local
       additionalProperties: false
+    QuadraticSplineCurveTrack:
+      title: CurveTrack with method quadratic_spline
+      type: object
+      required: [method, keyframes, name]
+      properties:
+        easing:
+          $ref: "#/components/schemas/Easing"
+          description: "A timing curve over the track's domain (with arc_length, over\nits length), as `/v1/sample`'s; held at its ends."
+        extrapolate:
+          $ref: "#/components/schemas/Extrapolate"
+          description: "Beyond the track's own domain, as `/v1/sample`'s (default clamp)."
+          default: clamp
+        keyframes:
+          type: array
+          items:
+            $ref: "#/components/schemas/QuadraticSplineKeyframe"
+          minItems: 2
+        method:
+          const: quadratic_spline
+        name:
+          type: string
+          description: "`object.property`, as three.js names tracks (`ship.position`)."
+        parameterization:
+          $ref: "#/components/schemas/Parameterization"
+          description: "arc_length: the track travels its path at constant speed over\nits domain's time (each clock time mapped to the parameter at\nthat share of the length); held at its ends."
+          default: time
+        params:
+          $ref: "#/components/schemas/QuadraticSplineParams"
+        transform:
+          $ref: "#/components/schemas/Transform"
+          description: An affine map of the resulting curve.
+      additionalProperties: false
     QuadraticSplineKeyframe:
       type: object
       description: One keyframe (or control point) of a curve.
@@ -5405,6 +6089,58 @@ components:
         - $ref: "#/components/schemas/CompositeBezierQueryRequest"
         - $ref: "#/components/schemas/BsplineQueryRequest"
         - $ref: "#/components/schemas/AnimationCurveQueryRequest"
+    RotationKey:
+      type: object
+      description: "One orientation key: a quaternion or Euler angles."
+      required: [t]
+      properties:
+        euler:
+          $ref: "#/components/schemas/Euler"
+          description: "Euler angles, converted as three.js's `Quaternion.setFromEuler`."
+        rotation:
+          type: array
+          description: "A quaternion `[x, y, z, w]` (normalised on input; zero is a 422)."
+          items: false
+          maxItems: 4
+          minItems: 4
+          prefixItems:
+            - type: number
+            - type: number
+            - type: number
+            - type: number
+        t:
+          type: number
+      additionalProperties: false
+    RotationMethod:
+      description: How orientations are interpolated.
+      oneOf:
+        - type: string
+          const: slerp
+          description: Spherical linear interpolation between consecutive keys (C0).
+        - type: string
+          const: squad
+          description: "Shoemake's squad with tangents for uneven key spacing (C1 in t)."
+        - type: string
+          const: spline
+          description: "A C2 cubic in the rotation vector, as scipy's `RotationSpline`\n([`super::rotation_spline`])."
+    RotationTrack:
+      type: object
+      description: "A rotation track: orientation keys blended by `rotation`."
+      required: [name, rotation, keyframes]
+      properties:
+        keyframes:
+          type: array
+          description: At least one key, times strictly increasing.
+          items:
+            $ref: "#/components/schemas/RotationKey"
+          minItems: 1
+        name:
+          type: string
+          description: "`object.property`, usually `object.quaternion`."
+        rotation:
+          $ref: "#/components/schemas/RotationMethod"
+          description: "`slerp` (piecewise shortest arc, C0), `squad` (C1, as\n`/v1/camera-path`) or `spline` (C2, as scipy's `RotationSpline`)."
+      additionalProperties: false
     SampleRequest:
       description: "Body of `POST /v1/sample`."
       discriminator:
@@ -5674,6 +6410,38 @@ components:
           $ref: "#/components/schemas/Variable"
           default: local
       additionalProperties: false
+    StepCurveTrack:
+      title: CurveTrack with method step
+      type: object
+      required: [method, keyframes, name]
+      properties:
+        easing:
+          $ref: "#/components/schemas/Easing"
+          description: "A timing curve over the track's domain (with arc_length, over\nits length), as `/v1/sample`'s; held at its ends."
+        extrapolate:
+          $ref: "#/components/schemas/Extrapolate"
+          description: "Beyond the track's own domain, as `/v1/sample`'s (default clamp)."
+          default: clamp
+        keyframes:
+          type: array
+          items:
+            $ref: "#/components/schemas/StepKeyframe"
+          minItems: 1
+        method:
+          const: step
+        name:
+          type: string
+          description: "`object.property`, as three.js names tracks (`ship.position`)."
+        parameterization:
+          $ref: "#/components/schemas/Parameterization"
+          description: "arc_length: the track travels its path at constant speed over\nits domain's time (each clock time mapped to the parameter at\nthat share of the length); held at its ends."
+          default: time
+        params:
+          $ref: "#/components/schemas/StepParams"
+        transform:
+          $ref: "#/components/schemas/Transform"
+          description: An affine map of the resulting curve.
+      additionalProperties: false
     StepHold:
       description: "Which key's value a segment holds between two keys."
       oneOf:
@@ -5785,6 +6553,24 @@ components:
         - type: string
           const: smooth
           description: "Warped by a monotone cubic per segment: the velocity is continuous\nat every key (pieces of degree 9)."
+    Track:
+      description: "A curve track (`method`), a rotation track (`rotation`) or a camera track (`camera`)."
+      oneOf:
+        - $ref: "#/components/schemas/CurveTrack"
+        - $ref: "#/components/schemas/RotationTrack"
+        - $ref: "#/components/schemas/CameraTrack"
+    TrackType:
+      description: "three.js's track types (`KeyframeTrack.ValueTypeName`)."
+      oneOf:
+        - type: string
+          const: number
+          description: One number per sample.
+        - type: string
+          const: vector
+          description: "2 to 4 numbers per sample, interpolated component by component."
+        - type: string
+          const: quaternion
+          description: "A unit quaternion `[x, y, z, w]` per sample, slerped."
     Transform:
       type: object
       description: "An affine map of the resulting curve: the samples (and coefficients)\nequal the mapped samples of the untransformed curve. Either translate /\nrotate / scale, applied as T R S (scale first), or a homogeneous matrix.\nArc length is measured after it; derivatives are mapped by its linear part."

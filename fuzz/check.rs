@@ -7,7 +7,9 @@
 use std::time::{Duration, Instant};
 
 use inbetween::api::{CameraRequest, CoefficientsRequest, EasingRequest, SampleRequest, parse};
+use inbetween::api::clip::AnimationRequest;
 use inbetween::compute;
+use inbetween::compute::clip::ClipPlan;
 use inbetween::limits::{Deadline, Limits};
 
 fn finite(xs: &[f64]) {
@@ -24,6 +26,7 @@ pub fn check(body: &[u8]) {
         max_keyframes: 2_000,
         max_samples: 20_000,
         max_queries: 100,
+        max_tracks: 20,
     };
     let deadline = Deadline {
         at: Instant::now() + Duration::from_secs(2),
@@ -53,6 +56,16 @@ pub fn check(body: &[u8]) {
                 finite(&f.position);
                 finite(&f.orientation);
                 finite(&[f.fov, f.t, f.time.unwrap_or(0.0)]);
+            }
+        }
+    }
+    if let Ok(req) = parse::from_slice_limited::<AnimationRequest>(body, most)
+        && let Ok(clip) = ClipPlan::new(req, &limits, deadline).and_then(ClipPlan::run)
+    {
+        finite(&clip.times);
+        for track in &clip.tracks {
+            for column in [&track.values, &track.d1, &track.d2] {
+                finite(column);
             }
         }
     }

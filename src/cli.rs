@@ -1,5 +1,5 @@
 //! The service's engine on the command line: `inbetween sample [FILE]`
-//! (and `coefficients`, `query`, `easing`, `camera-path`, `fit`) reads the request
+//! (and `coefficients`, `query`, `easing`, `camera-path`, `fit`, `animation`) reads the request
 //! from FILE or standard input and writes the answer to standard output.
 //!
 //! The request is not served by a copy of the endpoints: it goes, in

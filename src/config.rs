@@ -42,6 +42,8 @@ pub enum Command {
     CameraPath(RequestArgs),
     /// Answer one `/v1/fit` request without a server.
     Fit(RequestArgs),
+    /// Answer one `/v1/animation` request without a server.
+    Animation(RequestArgs),
 }
 
 impl Command {
@@ -55,6 +57,7 @@ impl Command {
             Command::Easing(args) => ("/v1/easing", args),
             Command::CameraPath(args) => ("/v1/camera-path", args),
             Command::Fit(args) => ("/v1/fit", args),
+            Command::Animation(args) => ("/v1/animation", args),
         })
     }
 }
@@ -137,6 +140,15 @@ pub struct Config {
         default_value_t = 1000
     )]
     pub max_queries: usize,
+
+    /// Most tracks in one `/v1/animation` request (more: 413).
+    #[arg(
+        long,
+        global = true,
+        env = "INBETWEEN_MAX_TRACKS",
+        default_value_t = 1000
+    )]
+    pub max_tracks: usize,
 
     /// Longest time one API request may take, in milliseconds (then: 503).
     #[arg(
@@ -299,6 +311,7 @@ impl Config {
             max_keyframes: self.max_keyframes,
             max_samples: self.max_samples,
             max_queries: self.max_queries,
+            max_tracks: self.max_tracks,
         }
     }
 

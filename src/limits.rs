@@ -13,6 +13,8 @@ pub struct Limits {
     pub max_samples: usize,
     /// Most queries one `/v1/query` request may ask.
     pub max_queries: usize,
+    /// Most tracks one `/v1/animation` request may carry.
+    pub max_tracks: usize,
 }
 
 impl Default for Limits {
@@ -21,6 +23,7 @@ impl Default for Limits {
             max_keyframes: 100_000,
             max_samples: 1_000_000,
             max_queries: 1000,
+            max_tracks: 1000,
         }
     }
 }
@@ -35,6 +38,18 @@ impl Limits {
             return Err(Error::too_large(
                 "/keyframes",
                 format!("{n} keyframes exceed the limit of {}", self.max_keyframes),
+            ));
+        }
+        Ok(())
+    }
+
+    /// Refuses (413 at `/tracks`) `n` tracks over the limit (the list is
+    /// bounded by the body's size, as queries are).
+    pub fn check_tracks(&self, n: usize) -> Result<(), Error> {
+        if n > self.max_tracks {
+            return Err(Error::too_large(
+                "/tracks",
+                format!("{n} tracks exceed the limit of {}", self.max_tracks),
             ));
         }
         Ok(())

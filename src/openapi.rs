@@ -10,6 +10,7 @@
 use schemars::SchemaGenerator;
 use serde_json::{Map, Value, json};
 
+use crate::api::clip::{AnimationRequest, AnimationResponse};
 use crate::api::{
     CameraKeyframe, CameraRequest, CoefficientsRequest, EasingRequest, FitRequest, Keyframe,
     QueryRequest, SampleRequest,
@@ -155,6 +156,8 @@ pub fn components() -> Map<String, Value> {
     generator.subschema_for::<EasingRequest>();
     generator.subschema_for::<CameraRequest>();
     generator.subschema_for::<FitRequest>();
+    generator.subschema_for::<AnimationRequest>();
+    generator.subschema_for::<AnimationResponse>();
     generator.subschema_for::<Keyframe>();
     generator.subschema_for::<CameraKeyframe>();
     let params: Vec<Value> = METHODS
@@ -217,10 +220,12 @@ pub fn components() -> Map<String, Value> {
         }),
     );
     let mut alternatives: Map<String, Value> = Map::new();
+    let curve_track = take(&mut defs, "CurveTrack");
     for (kind, base) in [
         ("SampleRequest", &sample),
         ("CoefficientsRequest", &coefficients),
         ("QueryRequest", &query),
+        ("CurveTrack", &curve_track),
     ] {
         let union = curve_request_union(kind, base, &params, &mut alternatives);
         defs.insert(kind.into(), union);

@@ -1,6 +1,7 @@
 //! Wire types: what requests and responses look like in JSON. Serde only.
 
 pub mod animation;
+pub mod clip;
 pub mod easing;
 pub mod fit;
 pub mod gltf;

@@ -6,7 +6,8 @@
 use crate::error::Error;
 
 /// `error` with serde's position, when it was counted inside a `params`
-/// object (the last `…params` token of its pointer), counted in `body`.
+/// object (the last `…params` token of its pointer) or an animation's
+/// track, counted in `body`.
 pub fn in_body(error: Error, body: &[u8]) -> Error {
     match error {
         Error::Schema { detail, pointer } => {
@@ -40,7 +41,10 @@ fn line_and_column(detail: &str) -> Option<(usize, usize)> {
 fn rebased(detail: String, pointer: Option<&str>, body: &[u8]) -> String {
     let moved = || {
         let tokens = tokens(pointer?);
-        let root = tokens.iter().rposition(|t| t.ends_with("params"))?;
+        let root = tokens
+            .iter()
+            .rposition(|t| t.ends_with("params"))
+            .or_else(|| track_root(&tokens))?;
         let (line, column) = line_and_column(&detail)?;
         let (message, _) = detail.rsplit_once(" at line ")?;
         let start = value_at(body, &tokens[..=root])?;
@@ -49,6 +53,17 @@ fn rebased(detail: String, pointer: Option<&str>, body: &[u8]) -> String {
         Some(format!("{message} at line {line} column {column}"))
     };
     moved().unwrap_or(detail)
+}
+
+/// The token that an animation track's text starts at (each track, and a
+/// camera track's camera, is read from its own text): `camera` in
+/// `/tracks/N/camera/...`, else `N` in `/tracks/N/...`.
+fn track_root(tokens: &[String]) -> Option<usize> {
+    match tokens {
+        [first, _, camera, _, ..] if first == "tracks" && camera == "camera" => Some(2),
+        [first, _, ..] if first == "tracks" => Some(1),
+        _ => None,
+    }
 }
 
 /// A JSON Pointer's tokens, unescaped (RFC 6901).

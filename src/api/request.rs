@@ -395,6 +395,27 @@ curve_request! {
 }
 
 curve_request! {
+    /// A curve track of `POST /v1/animation`: a `/v1/sample` curve without
+    /// samples, sampled on the animation's clock.
+    pub struct CurveTrack {
+        /// `object.property`, as three.js names tracks (`ship.position`).
+        pub name: String,
+        /// Beyond the track's own domain, as `/v1/sample`'s (default clamp).
+        #[serde(default)]
+        pub extrapolate: Extrapolate,
+        /// arc_length: the track travels its path at constant speed over
+        /// its domain's time (each clock time mapped to the parameter at
+        /// that share of the length); held at its ends.
+        #[serde(default)]
+        pub parameterization: Parameterization,
+        /// A timing curve over the track's domain (with arc_length, over
+        /// its length), as `/v1/sample`'s; held at its ends.
+        #[serde(default, deserialize_with = "present")]
+        pub easing: Option<EasingSpec>,
+    }
+}
+
+curve_request! {
     /// Body of `POST /v1/coefficients`.
     pub struct CoefficientsRequest {
         #[serde(default)]

@@ -63,5 +63,11 @@ pub fn catalogue() -> Value {
             "default_fps": super::camera::DEFAULT_FPS,
             "default_fov": super::camera::DEFAULT_FOV,
         },
+        "animation_options": {
+            "track_kinds": ["curve", "rotation", "camera"],
+            "rotation_interpolations": schema::inline::<crate::curve::rotation::RotationMethod>(),
+            "euler_orders": crate::curve::euler::EulerOrder::ALL.iter().map(|(name, _)| *name).collect::<Vec<_>>(),
+            "default_fps": super::clip::DEFAULT_FPS,
+        },
     })
 }

@@ -6,6 +6,7 @@
 
 pub mod camera;
 pub mod catalogue;
+pub mod clip;
 pub mod coefficients;
 pub mod easing;
 pub mod fit;

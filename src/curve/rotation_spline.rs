@@ -89,7 +89,12 @@ fn acceleration_term(v: DVec3, dv: DVec3) -> DVec3 {
 /// [0, pi] (scipy's `as_rotvec`).
 pub fn rotvec(q: DQuat) -> DVec3 {
     let q = if q.w < 0.0 { -q } else { q };
-    2.0 * super::rotation::log(q)
+    let v = DVec3::new(q.x, q.y, q.z);
+    let s = v.length();
+    if s < 1e-300 {
+        return DVec3::ZERO;
+    }
+    v * (2.0 * s.atan2(q.w) / s)
 }
 
 /// The unit quaternion of a rotation vector.

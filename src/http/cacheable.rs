@@ -145,6 +145,7 @@ async fn answer(
         "/v1/easing" => handlers::easing(state, headers, body).await,
         "/v1/camera-path" => handlers::camera_path(state, headers, body).await,
         "/v1/fit" => handlers::fit(state, headers, body).await,
+        "/v1/animation" => handlers::animation(state, headers, body).await,
         other => Err(Error::NotFound {
             path: other.to_string(),
         }),

@@ -703,6 +703,46 @@ pub async fn camera_path(
     .await
 }
 
+/// `POST /v1/animation`, as JSON (three.js's clip) or CSV: every track on
+/// the clock, written whole once the answer's size is charged (the
+/// numbers, held as f64 and as text).
+pub async fn animation(
+    State(state): State<AppState>,
+    headers: HeaderMap,
+    body: JsonBytes,
+) -> Result<Response, Error> {
+    use Representation::*;
+    let representation = negotiate(&headers, &[Json, Csv])?;
+    serve(
+        &state,
+        body,
+        Keyframes::Other,
+        move |req: crate::api::clip::AnimationRequest, limits, deadline, memory| {
+            let plan = compute::clip::ClipPlan::new(req, &limits, deadline)?;
+            let needs = plan.numbers().saturating_mul(8 + encode::NUMBER_BYTES);
+            memory.charge(needs).map_err(|e| match e {
+                Error::TooLarge { .. } => Error::TooLarge {
+                    detail: format!(
+                        "{} samples on each of {} tracks need about {} MiB, more than the server's memory budget allows; ask for fewer samples or tracks",
+                        plan.len(),
+                        plan.output_tracks(),
+                        mib(needs)
+                    ),
+                    pointer: Some("/samples".into()),
+                },
+                other => other,
+            })?;
+            let clip = plan.run()?;
+            let bytes = match representation {
+                Csv => encode::clip_csv(&clip),
+                _ => encode::clip_json(&clip)?,
+            };
+            Ok(written_whole(representation.content_type(), bytes))
+        },
+    )
+    .await
+}
+
 /// `GET /`: the playground page, self-contained.
 pub async fn playground(State(state): State<AppState>, headers: HeaderMap) -> Response {
     static PAGE: OnceLock<Fixed> = OnceLock::new();

@@ -53,12 +53,14 @@ pub const ROUTES: &[(&str, &str)] = &[
     ("POST", "/v1/easing"),
     ("POST", "/v1/camera-path"),
     ("POST", "/v1/fit"),
+    ("POST", "/v1/animation"),
     ("GET", "/v1/sample"),
     ("GET", "/v1/coefficients"),
     ("GET", "/v1/query"),
     ("GET", "/v1/easing"),
     ("GET", "/v1/camera-path"),
     ("GET", "/v1/fit"),
+    ("GET", "/v1/animation"),
 ];
 
 /// The methods `path` answers (its routes' verbs, HEAD with GET, and
@@ -364,6 +366,7 @@ pub fn router(state: AppState) -> App {
         .route("/v1/easing", post(cacheable::post).get(cacheable::get))
         .route("/v1/camera-path", post(cacheable::post).get(cacheable::get))
         .route("/v1/fit", post(cacheable::post).get(cacheable::get))
+        .route("/v1/animation", post(cacheable::post).get(cacheable::get))
         .route("/v1/methods", get(handlers::methods));
     let routes = Router::new()
         .route("/", get(handlers::playground))

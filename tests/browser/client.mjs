@@ -186,6 +186,24 @@ async function checks(client, base) {
   const worst = Math.max(...back.values.map((v, i) => Math.hypot(v[0] - points[i].value[0], v[1] - points[i].value[1])));
   check(Math.abs(worst - fitted.max_error) <= 1e-15, `fit: max_error ${fitted.max_error}, measured ${worst}`);
   log.push(`fit: ${fitted.keys} keys for ${fitted.points} points, max error ${fitted.max_error}`);
+
+  // animation(): a curve track is /v1/sample's curve at the clock's times,
+  // and a slerp track's midpoint between two keys a quarter turn apart is
+  // the eighth turn (about y: [0, sin(pi/8), 0, cos(pi/8)]).
+  const clip = await api.animation({
+    samples: { t: [0, 0.5, 1] },
+    tracks: [
+      { name: "ship.position", method: "linear", keyframes: [{ t: 0, value: [0, 0, 0] }, { t: 1, value: [2, 4, 6] }] },
+      { name: "ship.quaternion", rotation: "slerp", keyframes: [{ t: 0, rotation: [0, 0, 0, 1] }, { t: 1, euler: { angles: [0, Math.PI / 2, 0] } }] },
+    ],
+  });
+  const [position, turn] = clip.tracks;
+  check(clip.count === 3 && position.type === "vector" && position.values.join() === "0,0,0,1,2,3,2,4,6", `animation: ${JSON.stringify(clip)}`);
+  const eighth = [0, Math.sin(Math.PI / 8), 0, Math.cos(Math.PI / 8)];
+  check(turn.type === "quaternion" && turn.values.slice(4, 8).every((q, k) => Math.abs(q - eighth[k]) <= 1e-15), `animation: ${JSON.stringify(turn)}`);
+  const clipCsv = await api.animationAs({ samples: { t: [0] }, tracks: [{ name: "lamp.intensity", method: "step", keyframes: [{ t: 0, value: 3 }] }] }, "csv");
+  check(clipCsv === "t,lamp.intensity\r\n0.0,3.0\r\n", `animation csv: ${JSON.stringify(clipCsv)}`);
+  log.push(`animation: ${clip.tracks.length} tracks of ${clip.count} samples`);
   return log;
 }
 

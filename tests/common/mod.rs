@@ -252,6 +252,14 @@ pub fn requests_of_every_endpoint() -> Vec<(&'static str, Value, Vec<&'static st
                 {"t": 1.5, "value": [1.4, 0.9]}, {"t": 2, "value": [2, 1]}]}),
             vec!["json"],
         ),
+        (
+            "/v1/animation",
+            json!({"samples": {"fps": 4}, "tracks": [
+                {"name": "ship.position", "method": "catmull_rom", "keyframes": curve2["keyframes"]},
+                {"name": "ship.quaternion", "rotation": "slerp", "keyframes": [
+                    {"t": 0, "rotation": [0, 0, 0, 1]}, {"t": 2, "euler": {"angles": [0, 1, 0]}}]}]}),
+            vec!["json", "csv"],
+        ),
     ]
 }
 

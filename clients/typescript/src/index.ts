@@ -44,6 +44,10 @@ export type MethodsResponse = JsonAnswer<"methods">;
 /** Body of `POST /v1/fit`: recorded points, a method that fits, a tolerance and / or `max_keys`. */
 export type FitRequest = JsonBody<"fit">;
 export type FitResponse = JsonAnswer<"fit">;
+/** Body of `POST /v1/animation`: named tracks (curves, rotations, cameras) on one clock. */
+export type AnimationRequest = JsonBody<"animation">;
+/** three.js's `AnimationClip` JSON: `THREE.AnimationClip.parse(answer)` plays it. */
+export type AnimationResponse = JsonAnswer<"animation">;
 /**
  * What a request may be given as: the generated type, or the same read-only
  * (`as const` literals, frozen objects). The client only reads it.
@@ -230,6 +234,23 @@ export class Inbetween {
    */
   fit(request: Input<FitRequest>, options?: CallOptions): Promise<FitResponse> {
     return this.#json("/v1/fit", request, options);
+  }
+
+  /**
+   * `POST /v1/animation`: every track sampled on one clock, as three.js's
+   * `AnimationClip` JSON (`THREE.AnimationClip.parse(answer)` plays it).
+   */
+  animation(request: Input<AnimationRequest>, options?: CallOptions): Promise<AnimationResponse> {
+    return this.#json("/v1/animation", request, options);
+  }
+
+  /** `POST /v1/animation` as CSV text (`csv`) or as {@link animation} gives it (`json`). */
+  animationAs<F extends "json" | "csv">(
+    request: Input<AnimationRequest>,
+    format: F,
+    options?: CallOptions,
+  ): Promise<Answer<F, AnimationResponse>> {
+    return this.#as("/v1/animation", request, format, options);
   }
 
   /** `POST /v1/easing`: one easing function sampled on [0, 1]. */

@@ -420,6 +420,63 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/v1/animation": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Many named tracks on one clock, as a cacheable GET
+         * @description The answer of the POST of `request`, byte for byte, for links and caches: a strong ETag from what decides the answer (computed without computing it), `Cache-Control: public, max-age` (`--cache-max-age-s`), and 304 to a matching If-None-Match, before any compute slot is taken. Errors are `no-store`.
+         */
+        get: operations["animationGet"];
+        put?: never;
+        /**
+         * Many named tracks (curves, rotations, cameras) on one clock
+         * @description A scene's tracks in one request, their samples on one clock in one
+         *     answer, in the shape `THREE.AnimationClip.parse` reads (flat `times`
+         *     and `values` per track, three.js's track `type`).
+         *     - `tracks` (1 to `--max-tracks`, default 1000; more: 413), each with a
+         *       unique `name`, told apart by their fields:
+         *       - a curve track (`method`) is a /v1/sample curve without samples
+         *         (`method`, `params`, `keyframes`, `transform`, `extrapolate`,
+         *         `parameterization`, `easing`); its values are /v1/sample's for
+         *         the same curve at the clock's times, bit for bit. A track
+         *         retimed by `arc_length` or an `easing` maps each clock time as
+         *         its own /v1/sample grid over its domain would, held at its ends;
+         *       - a rotation track (`rotation`: `slerp`, piecewise shortest arc;
+         *         `squad`, C1, the camera path's; `spline`, C2, scipy's
+         *         `RotationSpline` construction) has keys with `rotation`
+         *         `[x, y, z, w]` (normalised; zero is a 422) or `euler`
+         *         `{"angles": [x, y, z], "order": "XYZ"}` (radians, three.js's
+         *         `Euler`, any of its six orders); its values are unit quaternions,
+         *         each on the side of the sphere of the frame before;
+         *       - a camera track (`camera`: a /v1/camera-path request without
+         *         `fps`, `duration`, `gltf`, `easing` or `arc_length`; `name`
+         *         without a `.`) gives `NAME.position`, `NAME.quaternion` and
+         *         `NAME.fov`, /v1/camera-path's frames at the clock's times.
+         *       Curve and rotation track names are `object.property`.
+         *     - `samples`: the clock, `{"fps": F}` (default 24, optional `duration`)
+         *       from the earliest track start to the latest track end, `{"count": N}`
+         *       or `{"step": h}` over that span, or `{"t": [..]}` (non-decreasing).
+         *       Outside its domain a curve track follows its `extrapolate` (default
+         *       clamp); rotations and cameras hold their end keys. The sample
+         *       limit counts every track's samples (413 at `/samples`).
+         *     - `derivatives`: 0, 1 or 2: a curve track's, as /v1/sample's; a
+         *       rotation track's are its angular velocity and acceleration in the
+         *       world frame (3 numbers a sample); camera tracks carry none.
+         *     A bad track is a 422 (or 400) whose pointer names the track and its
+         *     field (`/tracks/3/keyframes/2/rotation`).
+         */
+        post: operations["animation"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
 }
 export type webhooks = Record<string, never>;
 export interface components {
@@ -622,6 +679,13 @@ export interface components {
                 fov_interpolation: components["schemas"]["JsonSchema"];
                 orientation: components["schemas"]["JsonSchema"];
                 position_methods: components["schemas"]["Method"][];
+            };
+            /** @description The options of /v1/animation (its track kinds, the rotation interpolations' schema, the Euler orders, the clock's default fps). */
+            animation_options: {
+                track_kinds: ("curve" | "rotation" | "camera")[];
+                rotation_interpolations: components["schemas"]["JsonSchema"];
+                euler_orders: string[];
+                default_fps: number;
             };
         };
         FitResponse: {
@@ -876,6 +940,37 @@ export interface components {
             /** @default local */
             variable?: components["schemas"]["Variable"];
         };
+        /** CurveTrack with method animation_curve */
+        AnimationCurveCurveTrack: {
+            /**
+             * @description A timing curve over the track's domain (with arc_length, over
+             *     its length), as `/v1/sample`'s; held at its ends.
+             */
+            easing?: components["schemas"]["Easing"];
+            /**
+             * @description Beyond the track's own domain, as `/v1/sample`'s (default clamp).
+             * @default clamp
+             */
+            extrapolate?: components["schemas"]["Extrapolate"];
+            keyframes: components["schemas"]["AnimationCurveKeyframe"][];
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            method: "animation_curve";
+            /** @description `object.property`, as three.js names tracks (`ship.position`). */
+            name: string;
+            /**
+             * @description arc_length: the track travels its path at constant speed over
+             *     its domain's time (each clock time mapped to the parameter at
+             *     that share of the length); held at its ends.
+             * @default time
+             */
+            parameterization?: components["schemas"]["Parameterization"];
+            params?: components["schemas"]["NoParams"];
+            /** @description An affine map of the resulting curve. */
+            transform?: components["schemas"]["Transform"];
+        };
         /** @description One keyframe (or control point) of a curve. */
         AnimationCurveKeyframe: {
             /**
@@ -992,6 +1087,40 @@ export interface components {
             samples?: components["schemas"]["Samples"];
             /** @description An affine map of the resulting curve. */
             transform?: components["schemas"]["Transform"];
+        };
+        /** @description Body of `POST /v1/animation`. */
+        AnimationRequest: {
+            /**
+             * @description 0, 1 or 2, as `/v1/sample`'s, per curve track; a rotation track's
+             *     are its world-frame angular velocity and acceleration (radians per
+             *     second, and per second squared). Camera tracks carry none.
+             * @default 0
+             * @enum {integer}
+             */
+            derivatives?: 0 | 1 | 2;
+            /** @description The clip's name (default `animation`). */
+            name?: string;
+            /**
+             * @description The one clock of every track: `{"fps": F}` (default 24, with an
+             *     optional duration) from the earliest track start to the latest track
+             *     end, `{"count": N}` or `{"step": h}` over that span, or `{"t": [..]}`
+             *     (non-decreasing). The sample limit counts every track's samples.
+             */
+            samples?: components["schemas"]["Samples"];
+            /** @description 1 to 1000 tracks (a configurable limit), names unique. */
+            tracks: components["schemas"]["Track"][];
+        };
+        /**
+         * @description The answer of `POST /v1/animation` (`application/json`):
+         *     `THREE.AnimationClip.parse` plays it as it is.
+         */
+        AnimationResponse: {
+            /** @description Samples per track. */
+            count: number;
+            /** @description The clock's last time (three.js's clip duration). */
+            duration: number;
+            name: string;
+            tracks: components["schemas"]["ClipTrackResponse"][];
         };
         /** @description `at_length`: at these distances from the start. */
         AtLengthQuery: {
@@ -1126,6 +1255,37 @@ export interface components {
             transform?: components["schemas"]["Transform"];
             /** @default local */
             variable?: components["schemas"]["Variable"];
+        };
+        /** CurveTrack with method bezier */
+        BezierCurveTrack: {
+            /**
+             * @description A timing curve over the track's domain (with arc_length, over
+             *     its length), as `/v1/sample`'s; held at its ends.
+             */
+            easing?: components["schemas"]["Easing"];
+            /**
+             * @description Beyond the track's own domain, as `/v1/sample`'s (default clamp).
+             * @default clamp
+             */
+            extrapolate?: components["schemas"]["Extrapolate"];
+            keyframes: components["schemas"]["BezierKeyframe"][];
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            method: "bezier";
+            /** @description `object.property`, as three.js names tracks (`ship.position`). */
+            name: string;
+            /**
+             * @description arc_length: the track travels its path at constant speed over
+             *     its domain's time (each clock time mapped to the parameter at
+             *     that share of the length); held at its ends.
+             * @default time
+             */
+            parameterization?: components["schemas"]["Parameterization"];
+            params?: components["schemas"]["BezierParams"];
+            /** @description An affine map of the resulting curve. */
+            transform?: components["schemas"]["Transform"];
         };
         /** @description One keyframe (or control point) of a curve. */
         BezierKeyframe: {
@@ -1363,6 +1523,37 @@ export interface components {
             /** @default local */
             variable?: components["schemas"]["Variable"];
         };
+        /** CurveTrack with method bspline */
+        BsplineCurveTrack: {
+            /**
+             * @description A timing curve over the track's domain (with arc_length, over
+             *     its length), as `/v1/sample`'s; held at its ends.
+             */
+            easing?: components["schemas"]["Easing"];
+            /**
+             * @description Beyond the track's own domain, as `/v1/sample`'s (default clamp).
+             * @default clamp
+             */
+            extrapolate?: components["schemas"]["Extrapolate"];
+            keyframes: components["schemas"]["BsplineKeyframe"][];
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            method: "bspline";
+            /** @description `object.property`, as three.js names tracks (`ship.position`). */
+            name: string;
+            /**
+             * @description arc_length: the track travels its path at constant speed over
+             *     its domain's time (each clock time mapped to the parameter at
+             *     that share of the length); held at its ends.
+             * @default time
+             */
+            parameterization?: components["schemas"]["Parameterization"];
+            params?: components["schemas"]["BsplineParams"];
+            /** @description An affine map of the resulting curve. */
+            transform?: components["schemas"]["Transform"];
+        };
         /** @description One keyframe (or control point) of a curve. */
         BsplineKeyframe: {
             value: components["schemas"]["Vector"];
@@ -1480,6 +1671,18 @@ export interface components {
         CameraOrientation: "slerp" | "squad" | "follow" | "target";
         /** @description Body of `POST /v1/camera-path`. */
         CameraRequest: components["schemas"]["StepCameraRequest"] | components["schemas"]["LinearCameraRequest"] | components["schemas"]["LagrangeCameraRequest"] | components["schemas"]["HermiteCameraRequest"] | components["schemas"]["QuadraticSplineCameraRequest"] | components["schemas"]["CubicSplineCameraRequest"] | components["schemas"]["MonotoneCubicCameraRequest"] | components["schemas"]["CatmullRomCameraRequest"] | components["schemas"]["KochanekBartelsCameraRequest"] | components["schemas"]["BezierCameraRequest"] | components["schemas"]["CompositeBezierCameraRequest"] | components["schemas"]["BsplineCameraRequest"] | components["schemas"]["AnimationCurveCameraRequest"];
+        /**
+         * @description A camera track: a `/v1/camera-path` request without `fps` or
+         *     `duration`, sampled on the animation's clock; it gives the tracks
+         *     `NAME.position`, `NAME.quaternion` and `NAME.fov`.
+         */
+        CameraTrack: {
+            camera: components["schemas"]["CameraTrackCamera"];
+            /** @description The camera object's name (no `.`). */
+            name: string;
+        };
+        /** @description A /v1/camera-path request without fps, duration, gltf, easing or arc_length: its frames fall on the animation's clock. */
+        CameraTrackCamera: components["schemas"]["CameraRequest"];
         /**
          * @description One camera keyframe: a position, an orientation (quaternion or
          *     target), and the position's tangents and handles for the methods that
@@ -1601,6 +1804,37 @@ export interface components {
             transform?: components["schemas"]["Transform"];
             /** @default local */
             variable?: components["schemas"]["Variable"];
+        };
+        /** CurveTrack with method catmull_rom */
+        CatmullRomCurveTrack: {
+            /**
+             * @description A timing curve over the track's domain (with arc_length, over
+             *     its length), as `/v1/sample`'s; held at its ends.
+             */
+            easing?: components["schemas"]["Easing"];
+            /**
+             * @description Beyond the track's own domain, as `/v1/sample`'s (default clamp).
+             * @default clamp
+             */
+            extrapolate?: components["schemas"]["Extrapolate"];
+            keyframes: components["schemas"]["CatmullRomKeyframe"][];
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            method: "catmull_rom";
+            /** @description `object.property`, as three.js names tracks (`ship.position`). */
+            name: string;
+            /**
+             * @description arc_length: the track travels its path at constant speed over
+             *     its domain's time (each clock time mapped to the parameter at
+             *     that share of the length); held at its ends.
+             * @default time
+             */
+            parameterization?: components["schemas"]["Parameterization"];
+            params?: components["schemas"]["CatmullRomParams"];
+            /** @description An affine map of the resulting curve. */
+            transform?: components["schemas"]["Transform"];
         };
         /** @description How the open ends get their outer neighbours. */
         CatmullRomEnds: "reflect" | "clamp";
@@ -1724,6 +1958,26 @@ export interface components {
             samples?: components["schemas"]["Samples"];
             /** @description An affine map of the resulting curve. */
             transform?: components["schemas"]["Transform"];
+        };
+        /**
+         * @description One track of the answer (documentation of the JSON written by hand in
+         *     the HTTP face, for the OpenAPI document).
+         */
+        ClipTrackResponse: {
+            type: components["schemas"]["TrackType"];
+            /**
+             * @description With `derivatives` >= 1 (not on camera tracks): `count * dimension`
+             *     numbers (a rotation's: 3 per sample, its angular velocity).
+             */
+            derivatives?: number[];
+            dimension: number;
+            name: string;
+            /** @description With `derivatives` 2, likewise. */
+            second_derivatives?: number[];
+            /** @description The clock's times. */
+            times: number[];
+            /** @description `count * dimension` numbers, sample after sample. */
+            values: number[];
         };
         /** @description Body of `POST /v1/coefficients`. */
         CoefficientsRequest: components["schemas"]["StepCoefficientsRequest"] | components["schemas"]["LinearCoefficientsRequest"] | components["schemas"]["LagrangeCoefficientsRequest"] | components["schemas"]["HermiteCoefficientsRequest"] | components["schemas"]["QuadraticSplineCoefficientsRequest"] | components["schemas"]["CubicSplineCoefficientsRequest"] | components["schemas"]["MonotoneCubicCoefficientsRequest"] | components["schemas"]["CatmullRomCoefficientsRequest"] | components["schemas"]["KochanekBartelsCoefficientsRequest"] | components["schemas"]["BezierCoefficientsRequest"] | components["schemas"]["CompositeBezierCoefficientsRequest"] | components["schemas"]["BsplineCoefficientsRequest"] | components["schemas"]["AnimationCurveCoefficientsRequest"];
@@ -1858,6 +2112,37 @@ export interface components {
             transform?: components["schemas"]["Transform"];
             /** @default local */
             variable?: components["schemas"]["Variable"];
+        };
+        /** CurveTrack with method composite_bezier */
+        CompositeBezierCurveTrack: {
+            /**
+             * @description A timing curve over the track's domain (with arc_length, over
+             *     its length), as `/v1/sample`'s; held at its ends.
+             */
+            easing?: components["schemas"]["Easing"];
+            /**
+             * @description Beyond the track's own domain, as `/v1/sample`'s (default clamp).
+             * @default clamp
+             */
+            extrapolate?: components["schemas"]["Extrapolate"];
+            keyframes: components["schemas"]["CompositeBezierKeyframe"][];
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            method: "composite_bezier";
+            /** @description `object.property`, as three.js names tracks (`ship.position`). */
+            name: string;
+            /**
+             * @description arc_length: the track travels its path at constant speed over
+             *     its domain's time (each clock time mapped to the parameter at
+             *     that share of the length); held at its ends.
+             * @default time
+             */
+            parameterization?: components["schemas"]["Parameterization"];
+            params?: components["schemas"]["CompositeBezierParams"];
+            /** @description An affine map of the resulting curve. */
+            transform?: components["schemas"]["Transform"];
         };
         /** @description One keyframe (or control point) of a curve. */
         CompositeBezierKeyframe: {
@@ -2095,6 +2380,37 @@ export interface components {
             /** @default local */
             variable?: components["schemas"]["Variable"];
         };
+        /** CurveTrack with method cubic_spline */
+        CubicSplineCurveTrack: {
+            /**
+             * @description A timing curve over the track's domain (with arc_length, over
+             *     its length), as `/v1/sample`'s; held at its ends.
+             */
+            easing?: components["schemas"]["Easing"];
+            /**
+             * @description Beyond the track's own domain, as `/v1/sample`'s (default clamp).
+             * @default clamp
+             */
+            extrapolate?: components["schemas"]["Extrapolate"];
+            keyframes: components["schemas"]["CubicSplineKeyframe"][];
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            method: "cubic_spline";
+            /** @description `object.property`, as three.js names tracks (`ship.position`). */
+            name: string;
+            /**
+             * @description arc_length: the track travels its path at constant speed over
+             *     its domain's time (each clock time mapped to the parameter at
+             *     that share of the length); held at its ends.
+             * @default time
+             */
+            parameterization?: components["schemas"]["Parameterization"];
+            params?: components["schemas"]["CubicSplineParams"];
+            /** @description An affine map of the resulting curve. */
+            transform?: components["schemas"]["Transform"];
+        };
         /** @description One keyframe (or control point) of a curve. */
         CubicSplineKeyframe: {
             /**
@@ -2192,6 +2508,11 @@ export interface components {
             /** @description An affine map of the resulting curve. */
             transform?: components["schemas"]["Transform"];
         };
+        /**
+         * @description A curve track of `POST /v1/animation`: a `/v1/sample` curve without
+         *     samples, sampled on the animation's clock.
+         */
+        CurveTrack: components["schemas"]["StepCurveTrack"] | components["schemas"]["LinearCurveTrack"] | components["schemas"]["LagrangeCurveTrack"] | components["schemas"]["HermiteCurveTrack"] | components["schemas"]["QuadraticSplineCurveTrack"] | components["schemas"]["CubicSplineCurveTrack"] | components["schemas"]["MonotoneCubicCurveTrack"] | components["schemas"]["CatmullRomCurveTrack"] | components["schemas"]["KochanekBartelsCurveTrack"] | components["schemas"]["BezierCurveTrack"] | components["schemas"]["CompositeBezierCurveTrack"] | components["schemas"]["BsplineCurveTrack"] | components["schemas"]["AnimationCurveCurveTrack"];
         /** @description A timing curve on [0, 1]: a Penner name (Penner: back s = 1.70158, x1.525 in-out; bounce 7.5625 / 2.75; elastic period 0.3), CSS cubic-bezier(x1, y1, x2, y2) with x1, x2 in [0, 1] (x is time, solved for y), or CSS steps() with each jump position. An unknown name or shape is a 400. */
         Easing: ("linear" | "ease_in_quad" | "ease_out_quad" | "ease_in_out_quad" | "ease_in_cubic" | "ease_out_cubic" | "ease_in_out_cubic" | "ease_in_quart" | "ease_out_quart" | "ease_in_out_quart" | "ease_in_quint" | "ease_out_quint" | "ease_in_out_quint" | "ease_in_sine" | "ease_out_sine" | "ease_in_out_sine" | "ease_in_expo" | "ease_out_expo" | "ease_in_out_expo" | "ease_in_circ" | "ease_out_circ" | "ease_in_out_circ" | "ease_in_back" | "ease_out_back" | "ease_in_out_back" | "ease_in_elastic" | "ease_out_elastic" | "ease_in_out_elastic" | "ease_in_bounce" | "ease_out_bounce" | "ease_in_out_bounce" | "ease" | "ease-in" | "ease-out" | "ease-in-out" | "step-start" | "step-end") | {
             cubic_bezier: [
@@ -2219,6 +2540,20 @@ export interface components {
         };
         /** @description How one point's error is measured. */
         ErrorMeasure: "at_time" | "distance";
+        /** @description Euler angles in radians about intrinsic axes, three.js's `Euler`. */
+        Euler: {
+            /** @description `[x, y, z]`, radians. */
+            angles: [
+                number,
+                number,
+                number
+            ];
+            /**
+             * @description `XYZ` (default), `YXZ`, `ZXY`, `ZYX`, `YZX` or `XZY`.
+             * @enum {string}
+             */
+            order?: "XYZ" | "YXZ" | "ZXY" | "ZYX" | "YZX" | "XZY";
+        };
         /** @description What to do with a parameter outside the curve's domain. */
         Extrapolate: "clamp" | "extend" | "periodic" | "error";
         /** @description `extrema`: no options. */
@@ -2443,6 +2778,37 @@ export interface components {
             transform?: components["schemas"]["Transform"];
             /** @default local */
             variable?: components["schemas"]["Variable"];
+        };
+        /** CurveTrack with method hermite */
+        HermiteCurveTrack: {
+            /**
+             * @description A timing curve over the track's domain (with arc_length, over
+             *     its length), as `/v1/sample`'s; held at its ends.
+             */
+            easing?: components["schemas"]["Easing"];
+            /**
+             * @description Beyond the track's own domain, as `/v1/sample`'s (default clamp).
+             * @default clamp
+             */
+            extrapolate?: components["schemas"]["Extrapolate"];
+            keyframes: components["schemas"]["HermiteKeyframe"][];
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            method: "hermite";
+            /** @description `object.property`, as three.js names tracks (`ship.position`). */
+            name: string;
+            /**
+             * @description arc_length: the track travels its path at constant speed over
+             *     its domain's time (each clock time mapped to the parameter at
+             *     that share of the length); held at its ends.
+             * @default time
+             */
+            parameterization?: components["schemas"]["Parameterization"];
+            params?: components["schemas"]["NoParams"];
+            /** @description An affine map of the resulting curve. */
+            transform?: components["schemas"]["Transform"];
         };
         /** @description One keyframe (or control point) of a curve. */
         HermiteKeyframe: {
@@ -2719,6 +3085,37 @@ export interface components {
             /** @default local */
             variable?: components["schemas"]["Variable"];
         };
+        /** CurveTrack with method kochanek_bartels */
+        KochanekBartelsCurveTrack: {
+            /**
+             * @description A timing curve over the track's domain (with arc_length, over
+             *     its length), as `/v1/sample`'s; held at its ends.
+             */
+            easing?: components["schemas"]["Easing"];
+            /**
+             * @description Beyond the track's own domain, as `/v1/sample`'s (default clamp).
+             * @default clamp
+             */
+            extrapolate?: components["schemas"]["Extrapolate"];
+            keyframes: components["schemas"]["KochanekBartelsKeyframe"][];
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            method: "kochanek_bartels";
+            /** @description `object.property`, as three.js names tracks (`ship.position`). */
+            name: string;
+            /**
+             * @description arc_length: the track travels its path at constant speed over
+             *     its domain's time (each clock time mapped to the parameter at
+             *     that share of the length); held at its ends.
+             * @default time
+             */
+            parameterization?: components["schemas"]["Parameterization"];
+            params?: components["schemas"]["KochanekBartelsParams"];
+            /** @description An affine map of the resulting curve. */
+            transform?: components["schemas"]["Transform"];
+        };
         /** @description One keyframe (or control point) of a curve. */
         KochanekBartelsKeyframe: {
             /**
@@ -2955,6 +3352,37 @@ export interface components {
             /** @default local */
             variable?: components["schemas"]["Variable"];
         };
+        /** CurveTrack with method lagrange */
+        LagrangeCurveTrack: {
+            /**
+             * @description A timing curve over the track's domain (with arc_length, over
+             *     its length), as `/v1/sample`'s; held at its ends.
+             */
+            easing?: components["schemas"]["Easing"];
+            /**
+             * @description Beyond the track's own domain, as `/v1/sample`'s (default clamp).
+             * @default clamp
+             */
+            extrapolate?: components["schemas"]["Extrapolate"];
+            keyframes: components["schemas"]["LagrangeKeyframe"][];
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            method: "lagrange";
+            /** @description `object.property`, as three.js names tracks (`ship.position`). */
+            name: string;
+            /**
+             * @description arc_length: the track travels its path at constant speed over
+             *     its domain's time (each clock time mapped to the parameter at
+             *     that share of the length); held at its ends.
+             * @default time
+             */
+            parameterization?: components["schemas"]["Parameterization"];
+            params?: components["schemas"]["NoParams"];
+            /** @description An affine map of the resulting curve. */
+            transform?: components["schemas"]["Transform"];
+        };
         /** @description One keyframe (or control point) of a curve. */
         LagrangeKeyframe: {
             /**
@@ -3173,6 +3601,37 @@ export interface components {
             /** @default local */
             variable?: components["schemas"]["Variable"];
         };
+        /** CurveTrack with method linear */
+        LinearCurveTrack: {
+            /**
+             * @description A timing curve over the track's domain (with arc_length, over
+             *     its length), as `/v1/sample`'s; held at its ends.
+             */
+            easing?: components["schemas"]["Easing"];
+            /**
+             * @description Beyond the track's own domain, as `/v1/sample`'s (default clamp).
+             * @default clamp
+             */
+            extrapolate?: components["schemas"]["Extrapolate"];
+            keyframes: components["schemas"]["LinearKeyframe"][];
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            method: "linear";
+            /** @description `object.property`, as three.js names tracks (`ship.position`). */
+            name: string;
+            /**
+             * @description arc_length: the track travels its path at constant speed over
+             *     its domain's time (each clock time mapped to the parameter at
+             *     that share of the length); held at its ends.
+             * @default time
+             */
+            parameterization?: components["schemas"]["Parameterization"];
+            params?: components["schemas"]["NoParams"];
+            /** @description An affine map of the resulting curve. */
+            transform?: components["schemas"]["Transform"];
+        };
         /** @description One keyframe (or control point) of a curve. */
         LinearKeyframe: {
             /**
@@ -3387,6 +3846,37 @@ export interface components {
             transform?: components["schemas"]["Transform"];
             /** @default local */
             variable?: components["schemas"]["Variable"];
+        };
+        /** CurveTrack with method monotone_cubic */
+        MonotoneCubicCurveTrack: {
+            /**
+             * @description A timing curve over the track's domain (with arc_length, over
+             *     its length), as `/v1/sample`'s; held at its ends.
+             */
+            easing?: components["schemas"]["Easing"];
+            /**
+             * @description Beyond the track's own domain, as `/v1/sample`'s (default clamp).
+             * @default clamp
+             */
+            extrapolate?: components["schemas"]["Extrapolate"];
+            keyframes: components["schemas"]["MonotoneCubicKeyframe"][];
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            method: "monotone_cubic";
+            /** @description `object.property`, as three.js names tracks (`ship.position`). */
+            name: string;
+            /**
+             * @description arc_length: the track travels its path at constant speed over
+             *     its domain's time (each clock time mapped to the parameter at
+             *     that share of the length); held at its ends.
+             * @default time
+             */
+            parameterization?: components["schemas"]["Parameterization"];
+            params?: components["schemas"]["MonotoneCubicParams"];
+            /** @description An affine map of the resulting curve. */
+            transform?: components["schemas"]["Transform"];
         };
         /** @description One keyframe (or control point) of a curve. */
         MonotoneCubicKeyframe: {
@@ -3619,6 +4109,37 @@ export interface components {
             /** @default local */
             variable?: components["schemas"]["Variable"];
         };
+        /** CurveTrack with method quadratic_spline */
+        QuadraticSplineCurveTrack: {
+            /**
+             * @description A timing curve over the track's domain (with arc_length, over
+             *     its length), as `/v1/sample`'s; held at its ends.
+             */
+            easing?: components["schemas"]["Easing"];
+            /**
+             * @description Beyond the track's own domain, as `/v1/sample`'s (default clamp).
+             * @default clamp
+             */
+            extrapolate?: components["schemas"]["Extrapolate"];
+            keyframes: components["schemas"]["QuadraticSplineKeyframe"][];
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            method: "quadratic_spline";
+            /** @description `object.property`, as three.js names tracks (`ship.position`). */
+            name: string;
+            /**
+             * @description arc_length: the track travels its path at constant speed over
+             *     its domain's time (each clock time mapped to the parameter at
+             *     that share of the length); held at its ends.
+             * @default time
+             */
+            parameterization?: components["schemas"]["Parameterization"];
+            params?: components["schemas"]["QuadraticSplineParams"];
+            /** @description An affine map of the resulting curve. */
+            transform?: components["schemas"]["Transform"];
+        };
         /** @description One keyframe (or control point) of a curve. */
         QuadraticSplineKeyframe: {
             /**
@@ -3742,6 +4263,33 @@ export interface components {
          *     order.
          */
         QueryRequest: components["schemas"]["StepQueryRequest"] | components["schemas"]["LinearQueryRequest"] | components["schemas"]["LagrangeQueryRequest"] | components["schemas"]["HermiteQueryRequest"] | components["schemas"]["QuadraticSplineQueryRequest"] | components["schemas"]["CubicSplineQueryRequest"] | components["schemas"]["MonotoneCubicQueryRequest"] | components["schemas"]["CatmullRomQueryRequest"] | components["schemas"]["KochanekBartelsQueryRequest"] | components["schemas"]["BezierQueryRequest"] | components["schemas"]["CompositeBezierQueryRequest"] | components["schemas"]["BsplineQueryRequest"] | components["schemas"]["AnimationCurveQueryRequest"];
+        /** @description One orientation key: a quaternion or Euler angles. */
+        RotationKey: {
+            /** @description Euler angles, converted as three.js's `Quaternion.setFromEuler`. */
+            euler?: components["schemas"]["Euler"];
+            /** @description A quaternion `[x, y, z, w]` (normalised on input; zero is a 422). */
+            rotation?: [
+                number,
+                number,
+                number,
+                number
+            ];
+            t: number;
+        };
+        /** @description How orientations are interpolated. */
+        RotationMethod: "slerp" | "squad" | "spline";
+        /** @description A rotation track: orientation keys blended by `rotation`. */
+        RotationTrack: {
+            /** @description At least one key, times strictly increasing. */
+            keyframes: components["schemas"]["RotationKey"][];
+            /** @description `object.property`, usually `object.quaternion`. */
+            name: string;
+            /**
+             * @description `slerp` (piecewise shortest arc, C0), `squad` (C1, as
+             *     `/v1/camera-path`) or `spline` (C2, as scipy's `RotationSpline`).
+             */
+            rotation: components["schemas"]["RotationMethod"];
+        };
         /** @description Body of `POST /v1/sample`. */
         SampleRequest: components["schemas"]["StepSampleRequest"] | components["schemas"]["LinearSampleRequest"] | components["schemas"]["LagrangeSampleRequest"] | components["schemas"]["HermiteSampleRequest"] | components["schemas"]["QuadraticSplineSampleRequest"] | components["schemas"]["CubicSplineSampleRequest"] | components["schemas"]["MonotoneCubicSampleRequest"] | components["schemas"]["CatmullRomSampleRequest"] | components["schemas"]["KochanekBartelsSampleRequest"] | components["schemas"]["BezierSampleRequest"] | components["schemas"]["CompositeBezierSampleRequest"] | components["schemas"]["BsplineSampleRequest"] | components["schemas"]["AnimationCurveSampleRequest"];
         /**
@@ -3924,6 +4472,37 @@ export interface components {
             /** @default local */
             variable?: components["schemas"]["Variable"];
         };
+        /** CurveTrack with method step */
+        StepCurveTrack: {
+            /**
+             * @description A timing curve over the track's domain (with arc_length, over
+             *     its length), as `/v1/sample`'s; held at its ends.
+             */
+            easing?: components["schemas"]["Easing"];
+            /**
+             * @description Beyond the track's own domain, as `/v1/sample`'s (default clamp).
+             * @default clamp
+             */
+            extrapolate?: components["schemas"]["Extrapolate"];
+            keyframes: components["schemas"]["StepKeyframe"][];
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            method: "step";
+            /** @description `object.property`, as three.js names tracks (`ship.position`). */
+            name: string;
+            /**
+             * @description arc_length: the track travels its path at constant speed over
+             *     its domain's time (each clock time mapped to the parameter at
+             *     that share of the length); held at its ends.
+             * @default time
+             */
+            parameterization?: components["schemas"]["Parameterization"];
+            params?: components["schemas"]["StepParams"];
+            /** @description An affine map of the resulting curve. */
+            transform?: components["schemas"]["Transform"];
+        };
         /** @description Which key's value a segment holds between two keys. */
         StepHold: "previous" | "next";
         /** @description One keyframe (or control point) of a curve. */
@@ -4032,6 +4611,10 @@ export interface components {
          *     distance (`alpha`); knots at the key times are already C1 in time.
          */
         Timing: "keys" | "smooth";
+        /** @description A curve track (`method`), a rotation track (`rotation`) or a camera track (`camera`). */
+        Track: components["schemas"]["CurveTrack"] | components["schemas"]["RotationTrack"] | components["schemas"]["CameraTrack"];
+        /** @description three.js's track types (`KeyframeTrack.ValueTypeName`). */
+        TrackType: "number" | "vector" | "quaternion";
         /**
          * @description An affine map of the resulting curve: the samples (and coefficients)
          *     equal the mapped samples of the untransformed curve. Either translate /
@@ -4966,6 +5549,147 @@ export interface operations {
                 };
                 content: {
                     "application/json": components["schemas"]["FitResponse"];
+                };
+            };
+            400: components["responses"]["BadRequest"];
+            406: components["responses"]["NotAcceptable"];
+            408: components["responses"]["BodyTimeout"];
+            413: components["responses"]["TooLarge"];
+            415: components["responses"]["UnsupportedMediaType"];
+            422: components["responses"]["Unprocessable"];
+            503: components["responses"]["Unavailable"];
+        };
+    };
+    animationGet: {
+        parameters: {
+            query: {
+                /** @description The request's JSON, URL-encoded (`curl -G --data-urlencode request@body.json`). */
+                request: string;
+                /** @description The representation, over Accept. */
+                format?: "json" | "csv";
+            };
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Every track on the clock (three.js's AnimationClip JSON, or CSV). */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["AnimationResponse"];
+                    "text/csv": string;
+                };
+            };
+            /** @description Not modified (If-None-Match names this answer's ETag); no body, nothing computed. */
+            304: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content?: never;
+            };
+            400: components["responses"]["BadRequest"];
+            406: components["responses"]["NotAcceptable"];
+            408: components["responses"]["BodyTimeout"];
+            413: components["responses"]["TooLarge"];
+            414: components["responses"]["UriTooLong"];
+            422: components["responses"]["Unprocessable"];
+            503: components["responses"]["Unavailable"];
+        };
+    };
+    animation: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                /**
+                 * @example {
+                 *       "name": "flyby",
+                 *       "samples": {
+                 *         "fps": 30
+                 *       },
+                 *       "tracks": [
+                 *         {
+                 *           "name": "ship.position",
+                 *           "method": "catmull_rom",
+                 *           "params": {
+                 *             "alpha": 0.5
+                 *           },
+                 *           "keyframes": [
+                 *             {
+                 *               "t": 0,
+                 *               "value": [
+                 *                 0,
+                 *                 0,
+                 *                 0
+                 *               ]
+                 *             },
+                 *             {
+                 *               "t": 2,
+                 *               "value": [
+                 *                 4,
+                 *                 1,
+                 *                 0
+                 *               ]
+                 *             },
+                 *             {
+                 *               "t": 4,
+                 *               "value": [
+                 *                 6,
+                 *                 0,
+                 *                 3
+                 *               ]
+                 *             }
+                 *           ]
+                 *         },
+                 *         {
+                 *           "name": "ship.quaternion",
+                 *           "rotation": "squad",
+                 *           "keyframes": [
+                 *             {
+                 *               "t": 0,
+                 *               "rotation": [
+                 *                 0,
+                 *                 0,
+                 *                 0,
+                 *                 1
+                 *               ]
+                 *             },
+                 *             {
+                 *               "t": 4,
+                 *               "euler": {
+                 *                 "angles": [
+                 *                   0,
+                 *                   1.5708,
+                 *                   0
+                 *                 ],
+                 *                 "order": "XYZ"
+                 *               }
+                 *             }
+                 *           ]
+                 *         }
+                 *       ]
+                 *     }
+                 */
+                "application/json": components["schemas"]["AnimationRequest"];
+            };
+        };
+        responses: {
+            /** @description Every track on the clock (three.js's AnimationClip JSON, or CSV). */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["AnimationResponse"];
+                    "text/csv": string;
                 };
             };
             400: components["responses"]["BadRequest"];

@@ -178,6 +178,38 @@ impl Channel<'_> {
 impl CameraPlan {
     /// Validates a camera request and plans its frames.
     pub fn new(req: CameraRequest, limits: &Limits, deadline: Deadline) -> Result<Self, Error> {
+        let fps = req.fps.unwrap_or(DEFAULT_FPS);
+        let frames = Samples {
+            fps: Some(fps),
+            duration: req.duration,
+            ..Default::default()
+        };
+        Self::with_frames(req, frames, fps, limits, deadline)
+    }
+
+    /// A camera request's frames at the given clock times (`/v1/animation`'s
+    /// clock; the request's own fps and duration are not read): its
+    /// position curve sampled as `/v1/sample` samples `samples.t`.
+    pub fn on_clock(
+        req: CameraRequest,
+        times: Vec<f64>,
+        limits: &Limits,
+        deadline: Deadline,
+    ) -> Result<Self, Error> {
+        let frames = Samples {
+            t: Some(times),
+            ..Default::default()
+        };
+        Self::with_frames(req, frames, DEFAULT_FPS, limits, deadline)
+    }
+
+    fn with_frames(
+        req: CameraRequest,
+        frames: Samples,
+        fps: f64,
+        limits: &Limits,
+        deadline: Deadline,
+    ) -> Result<Self, Error> {
         let n = req.keyframes.len();
         if n == 0 {
             return Err(Error::unprocessable(
@@ -193,8 +225,7 @@ impl CameraPlan {
         let (times, quats) = key_times_and_orientations(&req, up)?;
         let fov_keys = fov_keys(&req.keyframes)?;
         let position = position_channel(&req, &times)?;
-        let fps = req.fps.unwrap_or(DEFAULT_FPS);
-        let position_plan = position_plan(&req, &position, fps, limits, deadline)?;
+        let position_plan = position_plan(&req, &position, frames, limits, deadline)?;
         let fov = fov_curve(&req, &fov_keys, &position, limits)?;
         let roll = roll_curve(&req, &times, limits)?;
         let aim = match req.orientation.rotation_method() {
@@ -386,20 +417,16 @@ fn position_channel<'a>(req: &CameraRequest, times: &'a [f64]) -> Result<Channel
     })
 }
 
-/// The frames' positions, planned as `/v1/sample` plans a curve at `fps`.
-/// Position keys carry the camera keys' tangents, handles and tcb through.
+/// The frames' positions, planned as `/v1/sample` plans a curve at
+/// `samples`. Position keys carry the camera keys' tangents, handles and
+/// tcb through.
 fn position_plan(
     req: &CameraRequest,
     position: &Channel,
-    fps: f64,
+    samples: Samples,
     limits: &Limits,
     deadline: Deadline,
 ) -> Result<SamplePlan, Error> {
-    let samples = Samples {
-        fps: Some(fps),
-        duration: req.duration,
-        ..Default::default()
-    };
     let position_keys = req
         .keyframes
         .iter()

@@ -59,7 +59,7 @@ impl Offsets {
 
 /// Work that grows with the samples and the cost of one evaluation (de
 /// Casteljau's is quadratic in the degree) is held to the budget up front.
-fn affordable(samples: usize, curve: &dyn Curve) -> Result<(), Error> {
+pub(crate) fn affordable(samples: usize, curve: &dyn Curve) -> Result<(), Error> {
     let cost = curve.cost().max(1.0);
     if samples as f64 * cost <= crate::curve::WORK_BUDGET {
         return Ok(());
@@ -102,7 +102,7 @@ pub struct SamplePlan {
 }
 
 /// The derivatives asked for, as an [`Order`].
-fn order_of(derivatives: u8) -> Result<Order, Error> {
+pub(crate) fn order_of(derivatives: u8) -> Result<Order, Error> {
     match derivatives {
         0 => Ok(Order::Value),
         1 => Ok(Order::First),
@@ -701,6 +701,24 @@ pub(crate) fn arc_error(e: ArcLengthError, deadline: Deadline) -> Error {
             "the curve is too large to measure in f64 (speeds beyond about 1e154); scale it down",
         ),
     }
+}
+
+/// The times a `samples` spec asks for over `[a, b]`, as a time grid of
+/// `/v1/sample` places them (each `a` plus its offset, the span's end
+/// exactly `b`), within the limits: `/v1/animation`'s clock.
+pub fn clock_times(spec: &Samples, [a, b]: [f64; 2], limits: &Limits) -> Result<Vec<f64>, Error> {
+    let (offsets, span, _) = grid(spec, b - a, None, a, limits)?;
+    Ok(match offsets {
+        Offsets::Explicit(t) => t,
+        Offsets::Grid(grid) => {
+            let exact_end = span == b - a;
+            let mut times = Vec::with_capacity(grid.len());
+            grid.extend(0..grid.len(), &mut times, |o| {
+                if exact_end && o == span { b } else { a + o }
+            });
+            times
+        }
+    })
 }
 
 /// A grid: its offsets, its span, and where a sample outside the domain is

@@ -3,6 +3,7 @@
 
 mod binary;
 mod camera;
+mod clip;
 mod csv;
 mod ndjson;
 mod number;
@@ -10,6 +11,7 @@ mod svg;
 
 pub use binary::binary_rows;
 pub use camera::{camera_binary_columns, camera_binary_dimension, camera_csv_columns, camera_row};
+pub use clip::{clip_csv, clip_json};
 pub use csv::csv_rows;
 pub use ndjson::ndjson_rows;
 pub use number::{NUMBER_BYTES, number, number_array, reserve_numbers, separated};
