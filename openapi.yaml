@@ -1036,6 +1036,8 @@ paths:
             without a `.`) gives `NAME.position`, `NAME.quaternion` and
             `NAME.fov`, /v1/camera-path's frames at the clock's times.
           Curve and rotation track names are `object.property`.
+        - `gltf` (for the glTF answers): `animation` (default the clip's
+          name), the cameras' `znear`, `zfar`, `aspect_ratio`, and `bake`.
         - `samples`: the clock, `{"fps": F}` (default 24, optional `duration`)
           from the earliest track start to the latest track end, `{"count": N}`
           or `{"step": h}` over that span, or `{"t": [..]}` (non-decreasing).
@@ -1081,6 +1083,14 @@ paths:
               schema:
                 type: string
                 description: "One `t` column, then each track's: `object.property.x` .. `.w` (a number's, the track name alone), then `.dx` .. and `.ddx` .. with derivatives (a number's `.dvalue`)."
+            model/gltf+json:
+              schema:
+                type: object
+                description: "One animation; one node per object name (a camera track's node has a perspective camera); position, quaternion (rotation tracks) and scale tracks as translation, rotation and scale channels, exact (CUBICSPLINE, LINEAR, STEP; slerp keys as LINEAR rotation) where the track allows, baked at the clock otherwise; a camera's fov on /cameras/N/perspective/yfov (KHR_animation_pointer); every other track named and sampled in animations[0].extras.inbetween.properties. Times start at 0 (a negative clock time is a 422); 3-D positions and scales only (else 422); a clip without such a track is a 422."
+            model/gltf-binary:
+              schema:
+                type: string
+                format: binary
         "400":
           $ref: "#/components/responses/BadRequest"
         "415":
@@ -1118,7 +1128,7 @@ paths:
           description: The representation, over Accept.
           schema:
             type: string
-            enum: [json, csv]
+            enum: [json, csv, gltf, glb]
       responses:
         "200":
           description: Every track on the clock (three.js's AnimationClip JSON, or CSV).
@@ -1130,6 +1140,14 @@ paths:
               schema:
                 type: string
                 description: "One `t` column, then each track's: `object.property.x` .. `.w` (a number's, the track name alone), then `.dx` .. and `.ddx` .. with derivatives (a number's `.dvalue`)."
+            model/gltf+json:
+              schema:
+                type: object
+                description: "One animation; one node per object name (a camera track's node has a perspective camera); position, quaternion (rotation tracks) and scale tracks as translation, rotation and scale channels, exact (CUBICSPLINE, LINEAR, STEP; slerp keys as LINEAR rotation) where the track allows, baked at the clock otherwise; a camera's fov on /cameras/N/perspective/yfov (KHR_animation_pointer); every other track named and sampled in animations[0].extras.inbetween.properties. Times start at 0 (a negative clock time is a 422); 3-D positions and scales only (else 422); a clip without such a track is a 422."
+            model/gltf-binary:
+              schema:
+                type: string
+                format: binary
         "304":
           description: Not modified (If-None-Match names this answer's ETag); no body, nothing computed.
         "414":
@@ -2229,6 +2247,9 @@ components:
           default: 0
           maximum: 255
           minimum: 0
+        gltf:
+          $ref: "#/components/schemas/GltfOptions"
+          description: "The glTF answer's animation name (default the clip's), its cameras'\n`znear`, `zfar` and `aspect_ratio`, and `bake` (every channel\nsampled at the clock); the nodes are named by the tracks (`node` is\nrefused)."
         name:
           type: string
           description: "The clip's name (default `animation`)."

@@ -6,8 +6,8 @@
 
 use std::time::{Duration, Instant};
 
-use inbetween::api::{CameraRequest, CoefficientsRequest, EasingRequest, SampleRequest, parse};
 use inbetween::api::clip::AnimationRequest;
+use inbetween::api::{CameraRequest, CoefficientsRequest, EasingRequest, SampleRequest, parse};
 use inbetween::compute;
 use inbetween::compute::clip::ClipPlan;
 use inbetween::limits::{Deadline, Limits};
@@ -60,7 +60,7 @@ pub fn check(body: &[u8]) {
         }
     }
     if let Ok(req) = parse::from_slice_limited::<AnimationRequest>(body, most)
-        && let Ok(clip) = ClipPlan::new(req, &limits, deadline).and_then(ClipPlan::run)
+        && let Ok(clip) = ClipPlan::new(req, &limits, deadline).and_then(|plan| plan.run())
     {
         finite(&clip.times);
         for track in &clip.tracks {

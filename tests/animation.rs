@@ -29,11 +29,7 @@ fn track<'a>(clip: &'a Value, name: &str) -> &'a Value {
 
 /// A `/v1/sample` answer's rows, flat.
 fn flat(rows: &Value) -> Vec<f64> {
-    rows.as_array()
-        .unwrap()
-        .iter()
-        .flat_map(floats)
-        .collect()
+    rows.as_array().unwrap().iter().flat_map(floats).collect()
 }
 
 /// The curve tracks of one clip: methods with their params, a transform,

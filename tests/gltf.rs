@@ -79,13 +79,19 @@ impl Asset {
     /// The channel whose target is `path` (`translation`, `rotation`) or
     /// the `KHR_animation_pointer` pointer.
     fn channel(&self, path: &str) -> Track {
+        self.channel_of(None, path)
+    }
+
+    /// The channel of node `node` (any, when none) whose target is `path`.
+    fn channel_of(&self, node: Option<usize>, path: &str) -> Track {
         let animation = &self.json["animations"][0];
         let channel = animation["channels"]
             .as_array()
             .unwrap()
             .iter()
             .find(|c| {
-                c["target"]["path"] == path
+                let on_node = node.is_none_or(|n| c["target"]["node"] == n);
+                (on_node && c["target"]["path"] == path)
                     || c["target"]["extensions"]["KHR_animation_pointer"]["pointer"] == path
             })
             .unwrap_or_else(|| panic!("no {path} channel"));
@@ -625,4 +631,137 @@ async fn what_gltf_cannot_hold_is_refused_clearly() {
     let r = ask(&s, "/v1/sample", "model/gltf+json", &huge).await;
     let p = r.assert_problem(422, Some("/keyframes"));
     assert!(p["detail"].as_str().unwrap().contains("f32"), "{}", r.text);
+}
+
+/// `/v1/animation` as glTF: a node per object (a camera node for a camera
+/// track), each position, quaternion and scale track a channel, exact where
+/// the track allows and baked at the clock otherwise, the camera's fov on
+/// its `yfov`; played here by the spec's formulas at the clock's times, each
+/// is the JSON answer's track. Other tracks ride in the extras, sampled.
+#[tokio::test]
+async fn an_animation_is_a_node_per_object() {
+    let s = start().await;
+    let camera = json!({"orientation": "slerp", "position_method": "catmull_rom",
+        "params": {"alpha": 0.5, "timing": "keys"}, "fov_interpolation": "linear", "keyframes": [
+        {"t": 0, "position": [0, 2, 10], "orientation": axis_angle([0.0, 1.0, 0.0], 0.0), "fov": 50},
+        {"t": 1.5, "position": [8, 3, 6], "orientation": axis_angle([0.0, 1.0, 0.0], 0.8), "fov": 40},
+        {"t": 3, "position": [6, 1, -4], "orientation": axis_angle([1.0, 1.0, 0.0], 2.0), "fov": 60}]});
+    let body = json!({"name": "scene", "samples": {"fps": 10}, "tracks": [
+        {"name": "ship.position", "method": "cubic_spline", "keyframes": keys()},
+        {"name": "ship.quaternion", "rotation": "slerp", "keyframes": [
+            {"t": 0.5, "rotation": axis_angle([0.0, 0.0, 1.0], 0.3)},
+            {"t": 2, "euler": {"angles": [0.4, 1.0, 0.2], "order": "ZXY"}},
+            {"t": 3.5, "rotation": axis_angle([1.0, 0.0, 0.0], -1.0)}]},
+        {"name": "ship.scale", "method": "linear", "keyframes": [{"t": 0, "value": [1, 1, 1]}, {"t": 4, "value": [2, 3, 1]}]},
+        {"name": "ship.weight", "method": "linear", "keyframes": [{"t": 0, "value": 0}, {"t": 4, "value": 8}]},
+        {"name": "drone.quaternion", "rotation": "squad", "keyframes": [
+            {"t": 0, "rotation": [0, 0, 0, 1]}, {"t": 1, "euler": {"angles": [0, 2.5, 0]}},
+            {"t": 2, "euler": {"angles": [1, 0, 2]}}, {"t": 4, "rotation": [0, 0, 1, 0]}]},
+        {"name": "cam", "camera": camera}]});
+    let answer = {
+        let r = s.post("/v1/animation", &body).await;
+        assert_eq!(r.status, 200, "{}", r.text);
+        r.json()
+    };
+    let asset = gltf(&s, "/v1/animation", &body).await;
+    let doc = &asset.json;
+    let names: Vec<&str> = doc["nodes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|n| n["name"].as_str().unwrap())
+        .collect();
+    assert_eq!(names, ["ship", "drone", "cam"]);
+    assert_eq!(doc["scenes"][0]["nodes"], json!([0, 1, 2]));
+    assert_eq!(doc["nodes"][2]["camera"], 0);
+    assert_eq!(doc["animations"][0]["name"], "scene");
+    let extras = &doc["animations"][0]["extras"]["inbetween"];
+    let interpolations: Vec<(String, String)> = extras["channels"]
+        .as_object()
+        .unwrap()
+        .iter()
+        .map(|(k, v)| (k.clone(), v["interpolation"].as_str().unwrap().into()))
+        .collect();
+    let want = [
+        ("cam.fov", "LINEAR"),
+        ("cam.position", "CUBICSPLINE"),
+        ("cam.quaternion", "LINEAR"),
+        ("drone.quaternion", "LINEAR"),
+        ("ship.position", "CUBICSPLINE"),
+        ("ship.quaternion", "LINEAR"),
+        ("ship.scale", "LINEAR"),
+    ];
+    let want: Vec<(String, String)> = want
+        .iter()
+        .map(|(a, b)| (a.to_string(), b.to_string()))
+        .collect();
+    assert_eq!(interpolations, want);
+    assert_eq!(extras["channels"]["drone.quaternion"]["exact"], false);
+    assert_eq!(extras["channels"]["ship.quaternion"]["keys"], 3);
+    let track = |name: &str| -> Value {
+        answer["tracks"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|t| t["name"] == name)
+            .unwrap()
+            .clone()
+    };
+    // The extras hold the other track, as the JSON has it.
+    assert_eq!(extras["properties"][0]["name"], "ship.weight");
+    assert_eq!(
+        extras["properties"][0]["values"],
+        track("ship.weight")["values"]
+    );
+    let times = floats(&answer["tracks"][0]["times"]);
+    let channels = [
+        ("ship.position", 0, "translation"),
+        ("ship.quaternion", 0, "rotation"),
+        ("ship.scale", 0, "scale"),
+        ("drone.quaternion", 1, "rotation"),
+        ("cam.position", 2, "translation"),
+        ("cam.quaternion", 2, "rotation"),
+        ("cam.fov", 2, "/cameras/0/perspective/yfov"),
+    ];
+    for (name, node, path) in channels {
+        let mut channel = asset.channel_of(Some(node), path);
+        channel.rotation = path == "rotation";
+        let values = floats(&track(name)["values"]);
+        let d = values.len() / times.len();
+        for (k, &t) in times.iter().enumerate() {
+            let want = &values[d * k..d * (k + 1)];
+            let what = format!("{name} at {t}");
+            if d == 4 {
+                same_rotation(&channel.at(t), want, &what);
+            } else if d == 1 {
+                assert_near(&channel.at(t), &[want[0].to_radians()], 1.0, &what);
+            } else {
+                assert_near(&channel.at(t), want, 10.0 * 4.0, &what);
+            }
+        }
+    }
+    // What glTF cannot hold is refused, naming the field.
+    let cases = [
+        (
+            json!({"tracks": [{"name": "a.position", "method": "linear", "keyframes": [{"t": 0, "value": [0, 0]}, {"t": 1, "value": [1, 1]}]}]}),
+            "/tracks/0/name",
+        ),
+        (
+            json!({"tracks": [{"name": "a.weight", "method": "linear", "keyframes": [{"t": 0, "value": 0}, {"t": 1, "value": 1}]}]}),
+            "/tracks",
+        ),
+        (
+            json!({"samples": {"t": [-1, 0, 1]}, "tracks": [{"name": "a.scale", "method": "linear", "keyframes": [{"t": 0, "value": [0, 0, 0]}, {"t": 1, "value": [1, 1, 1]}]}], "gltf": {"bake": true}}),
+            "/samples",
+        ),
+        (
+            json!({"gltf": {"node": "x"}, "tracks": [{"name": "a.weight", "method": "linear", "keyframes": [{"t": 0, "value": 0}, {"t": 1, "value": 1}]}]}),
+            "/gltf/node",
+        ),
+    ];
+    for (body, pointer) in cases {
+        ask(&s, "/v1/animation", "model/gltf-binary", &body)
+            .await
+            .assert_problem(422, Some(pointer));
+    }
 }

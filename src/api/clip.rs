@@ -10,6 +10,7 @@ use schemars::JsonSchema;
 use serde::{Deserialize, Deserializer, Serialize};
 use serde_json::value::RawValue;
 
+use super::gltf::GltfOptions;
 use super::parse::{integer, present, present_object};
 use super::request::{CameraRequest, CurveTrack, Samples};
 use super::vector::Vector;
@@ -38,6 +39,12 @@ pub struct AnimationRequest {
     /// 1 to 1000 tracks (a configurable limit), names unique.
     #[schemars(length(min = 1))]
     pub tracks: Vec<Track>,
+    /// The glTF answer's animation name (default the clip's), its cameras'
+    /// `znear`, `zfar` and `aspect_ratio`, and `bake` (every channel
+    /// sampled at the clock); the nodes are named by the tracks (`node` is
+    /// refused).
+    #[serde(default, deserialize_with = "present_object")]
+    pub gltf: Option<GltfOptions>,
 }
 
 /// One track as it arrived: a curve, a rotation or a camera, told apart by

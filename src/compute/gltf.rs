@@ -86,11 +86,11 @@ pub(crate) struct Channel {
 
 pub(crate) enum Target {
     Node(&'static str),
-    Pointer(&'static str),
+    Pointer(String),
 }
 
 impl Target {
-    fn name(&self) -> &'static str {
+    fn name(&self) -> &str {
         match self {
             Target::Node(path) => path,
             Target::Pointer(pointer) => pointer,
@@ -194,7 +194,8 @@ fn interpolation_name(i: TrackInterpolation) -> &'static str {
     }
 }
 
-/// Writes the document around `channels`.
+/// Writes the document of one node around `channels`, each reported under
+/// its target's name.
 pub(crate) fn document(
     channels: Vec<Channel>,
     node: Value,
@@ -202,17 +203,48 @@ pub(crate) fn document(
     animation: &str,
     fps: Option<f64>,
 ) -> GltfAsset {
+    let channels = channels
+        .into_iter()
+        .map(|c| (0, c.target.name().to_string(), c))
+        .collect();
+    scene_document(Scene {
+        nodes: vec![node],
+        cameras: camera.into_iter().collect(),
+        channels,
+        animation: animation.to_string(),
+        fps,
+        extras: serde_json::Map::new(),
+    })
+}
+
+/// A document of several nodes (each a root of the scene) and one
+/// animation.
+pub(crate) struct Scene {
+    pub nodes: Vec<Value>,
+    pub cameras: Vec<Value>,
+    /// Each channel with the index of its node and the name the
+    /// animation's `extras.inbetween.channels` reports it under.
+    pub channels: Vec<(usize, String, Channel)>,
+    pub animation: String,
+    /// The frame rate baked channels were sampled at, when they were.
+    pub fps: Option<f64>,
+    /// More of `extras.inbetween`.
+    pub extras: serde_json::Map<String, Value>,
+}
+
+/// Writes `scene`'s document.
+pub(crate) fn scene_document(scene: Scene) -> GltfAsset {
     let mut b = Builder::default();
     let mut samplers = Vec::new();
     let mut out_channels = Vec::new();
     let mut report = serde_json::Map::new();
     let mut uses_pointer = false;
-    for c in &channels {
+    for (node, reported, c) in &scene.channels {
         let input = b.accessor(&c.times, 1, true);
         let output = b.accessor(&c.output, c.components, false);
         samplers.push(json!({"input": input, "output": output, "interpolation": interpolation_name(c.interpolation)}));
-        let target = match c.target {
-            Target::Node(path) => json!({"node": 0, "path": path}),
+        let target = match &c.target {
+            Target::Node(path) => json!({"node": node, "path": path}),
             Target::Pointer(pointer) => {
                 uses_pointer = true;
                 json!({"path": "pointer", "extensions": {"KHR_animation_pointer": {"pointer": pointer}}})
@@ -220,27 +252,31 @@ pub(crate) fn document(
         };
         out_channels.push(json!({"sampler": samplers.len() - 1, "target": target}));
         report.insert(
-            c.target.name().to_string(),
+            reported.clone(),
             json!({"interpolation": interpolation_name(c.interpolation), "exact": c.exact, "keys": c.times.len()}),
         );
     }
-    let exact = channels.iter().all(|c| c.exact);
+    let exact = scene.channels.iter().all(|(_, _, c)| c.exact);
     let mut extras = json!({"exact": exact, "channels": report});
-    if let Some(fps) = fps.filter(|_| !exact) {
+    if let Some(fps) = scene.fps.filter(|_| !exact) {
         extras["fps"] = json!(fps);
     }
+    if let Value::Object(map) = &mut extras {
+        map.extend(scene.extras);
+    }
+    let roots: Vec<usize> = (0..scene.nodes.len()).collect();
     let mut doc = json!({
         "asset": {"version": "2.0", "generator": concat!("inbetween ", env!("CARGO_PKG_VERSION"))},
         "scene": 0,
-        "scenes": [{"nodes": [0]}],
-        "nodes": [node],
-        "animations": [{"name": animation, "channels": out_channels, "samplers": samplers, "extras": {"inbetween": extras}}],
+        "scenes": [{"nodes": roots}],
+        "nodes": scene.nodes,
+        "animations": [{"name": scene.animation, "channels": out_channels, "samplers": samplers, "extras": {"inbetween": extras}}],
         "accessors": b.accessors,
         "bufferViews": b.views,
         "buffers": [{"byteLength": b.bin.len()}],
     });
-    if let Some(camera) = camera {
-        doc["cameras"] = json!([camera]);
+    if !scene.cameras.is_empty() {
+        doc["cameras"] = json!(scene.cameras);
     }
     if uses_pointer {
         doc["extensionsUsed"] = json!(["KHR_animation_pointer"]);

@@ -703,16 +703,16 @@ pub async fn camera_path(
     .await
 }
 
-/// `POST /v1/animation`, as JSON (three.js's clip) or CSV: every track on
-/// the clock, written whole once the answer's size is charged (the
-/// numbers, held as f64 and as text).
+/// `POST /v1/animation`, as JSON (three.js's clip), CSV or glTF: every
+/// track on the clock, written whole once the answer's size is charged
+/// (the numbers, held as f64 and as text).
 pub async fn animation(
     State(state): State<AppState>,
     headers: HeaderMap,
     body: JsonBytes,
 ) -> Result<Response, Error> {
     use Representation::*;
-    let representation = negotiate(&headers, &[Json, Csv])?;
+    let representation = negotiate(&headers, &[Json, Csv, Gltf, Glb])?;
     serve(
         &state,
         body,
@@ -733,6 +733,12 @@ pub async fn animation(
                 other => other,
             })?;
             let clip = plan.run()?;
+            if matches!(representation, Gltf | Glb) {
+                // Its f32 copy, base64 and the extras' numbers besides.
+                memory.charge(plan.numbers().saturating_mul(16))?;
+                let asset = compute::clip::gltf::clip_asset(&plan, &clip)?;
+                return Ok(gltf_answer(asset, representation));
+            }
             let bytes = match representation {
                 Csv => encode::clip_csv(&clip),
                 _ => encode::clip_json(&clip)?,

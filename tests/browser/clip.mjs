@@ -5,7 +5,12 @@
 // scene of named objects, and at 20 of the clip's times the objects'
 // positions, quaternions, scales and custom properties (a light's
 // intensity, a camera's fov, a number of an object's own) are the JSON's.
-// Run by .ci/run.
+// Then the same clip as glTF (.gltf and .glb): the Khronos glTF-Validator
+// finds no error and no warning, and three.js's GLTFLoader and
+// AnimationMixer play its nodes' translations, rotations and scales to
+// within 1e-5 of the JSON at those times (exact CUBICSPLINE and baked
+// channels alike, in f32; three.js does not play KHR_animation_pointer, so
+// the camera's yfov is checked by tests/animation.rs). Run by .ci/run.
 //
 //   node tests/browser/clip.mjs [path/to/inbetween]
 //
@@ -22,11 +27,13 @@ import { fileURLToPath } from "node:url";
 import path from "node:path";
 import { chromium } from "playwright-core";
 import { limit, startServer, stopServer } from "./server.mjs";
+import validator from "gltf-validator";
 
 const binary = process.argv[2] ?? "target/debug/inbetween";
 const browserPath = process.env.CHROMIUM ?? "/usr/bin/chromium";
 const here = path.dirname(fileURLToPath(import.meta.url));
 const TOLERANCE = 1e-6;
+const GLTF_TOLERANCE = 1e-5;
 
 const REQUEST = {
   name: "flyby",
@@ -50,7 +57,7 @@ const REQUEST = {
 // three.js from node_modules, on a server of its own on 127.0.0.1.
 async function servePage() {
   const root = path.join(here, "node_modules");
-  const importmap = { imports: { three: "/three/build/three.module.js" } };
+  const importmap = { imports: { three: "/three/build/three.module.js", "three/addons/": "/three/examples/jsm/" } };
   const html = `<!doctype html><title>three</title><link rel="icon" href="data:,"><script type="importmap">${JSON.stringify(importmap)}</script>`;
   const server = createServer(async (req, res) => {
     const pathname = new URL(req.url, "http://x").pathname;
@@ -115,9 +122,47 @@ async function playInThree(page, url, body) {
   );
 }
 
-function compare({ answer, duration, tracks, played }) {
-  if (duration !== answer.duration) throw new Error(`clip duration ${duration}, answer ${answer.duration}`);
-  if (tracks !== answer.tracks.length) throw new Error(`${tracks} tracks parsed of ${answer.tracks.length}`);
+// In the page: the clip as a glTF asset (`accept`), loaded by GLTFLoader
+// and played at the JSON's times `times`; per time, each animated node's
+// translation, rotation and scale by the names of the JSON's tracks.
+async function playGltfInThree(page, url, body, accept, times) {
+  return page.evaluate(
+    async ({ url, body, accept, times }) => {
+      const THREE = await import("three");
+      const { GLTFLoader } = await import("three/addons/loaders/GLTFLoader.js");
+      const r = await fetch(url, { method: "POST", headers: { "content-type": "application/json", accept }, body: JSON.stringify(body) });
+      if (r.status !== 200 || r.headers.get("content-type") !== accept) throw new Error(`page fetch: ${r.status} ${r.headers.get("content-type")}`);
+      const input = accept === "model/gltf-binary" ? await r.arrayBuffer() : await r.text();
+      const gltf = await new Promise((resolve, reject) => new GLTFLoader().parse(input, "", resolve, reject));
+      if (gltf.animations.length !== 1) throw new Error(`${gltf.animations.length} animations`);
+      const mixer = new THREE.AnimationMixer(gltf.scene);
+      const action = mixer.clipAction(gltf.animations[0]);
+      action.setLoop(THREE.LoopOnce);
+      action.clampWhenFinished = true;
+      action.play();
+      const ship = gltf.scene.getObjectByName("ship");
+      const cam = gltf.scene.getObjectByName("cam");
+      if (!ship || !cam || !gltf.cameras.includes(cam)) throw new Error("the nodes ship and cam (a camera) are not in the scene");
+      return times.map(({ k, t }) => {
+        mixer.setTime(t);
+        return {
+          k,
+          t,
+          "ship.position": ship.position.toArray(),
+          "ship.quaternion": ship.quaternion.toArray(),
+          "ship.scale": ship.scale.toArray(),
+          "cam.position": cam.position.toArray(),
+          "cam.quaternion": cam.quaternion.toArray(),
+        };
+      });
+    },
+    { url, body, accept, times },
+  );
+}
+
+// The played values against the JSON's, relative to max(1, |value|);
+// `gltf`: only the tracks glTF plays (no custom properties, no fov).
+function compare(answer, played, tolerance, gltf = false) {
   let worst = 0;
   const bad = [];
   for (const frame of played) {
@@ -125,7 +170,10 @@ function compare({ answer, duration, tracks, played }) {
       const d = track.dimension;
       let want = track.values.slice(frame.k * d, (frame.k + 1) * d);
       const got = frame[track.name];
-      if (!got) throw new Error(`no played value for ${track.name}`);
+      if (!got) {
+        if (gltf) continue;
+        throw new Error(`no played value for ${track.name}`);
+      }
       if (track.type === "quaternion") {
         const dot = got.reduce((s, x, i) => s + x * want[i], 0);
         want = want.map(x => x * Math.sign(dot || 1));
@@ -133,7 +181,7 @@ function compare({ answer, duration, tracks, played }) {
       want.forEach((w, i) => {
         const err = Math.abs(got[i] - w) / Math.max(1, Math.abs(w));
         worst = Math.max(worst, err);
-        if (!(err <= TOLERANCE)) bad.push(`t = ${frame.t}: ${track.name} ${JSON.stringify(got)} vs ${JSON.stringify(want)}`);
+        if (!(err <= tolerance)) bad.push(`t = ${frame.t}: ${track.name} ${JSON.stringify(got)} vs ${JSON.stringify(want)}`);
       });
     }
   }
@@ -155,10 +203,27 @@ async function run() {
     pageServer = await servePage();
     await page.goto(`${pageServer.origin}/`);
     const result = await playInThree(page, `${base}/v1/animation`, REQUEST);
-    const worst = compare(result);
+    const { answer } = result;
+    if (result.duration !== answer.duration) throw new Error(`clip duration ${result.duration}, answer ${answer.duration}`);
+    if (result.tracks !== answer.tracks.length) throw new Error(`${result.tracks} tracks parsed of ${answer.tracks.length}`);
+    const worst = compare(answer, result.played, TOLERANCE);
     console.log(
-      `clip: AnimationClip.parse read ${result.tracks} tracks of ${result.answer.count} samples; the mixer agrees with the JSON at ${result.played.length} times, worst ${worst.toExponential(2)} of the value`,
+      `clip: AnimationClip.parse read ${result.tracks} tracks of ${answer.count} samples; the mixer agrees with the JSON at ${result.played.length} times, worst ${worst.toExponential(2)} of the value`,
     );
+    const times = result.played.map(({ k, t }) => ({ k, t }));
+    for (const accept of ["model/gltf+json", "model/gltf-binary"]) {
+      const r = await fetch(`${base}/v1/animation`, { method: "POST", headers: { "content-type": "application/json", accept }, body: JSON.stringify(REQUEST) });
+      const asset = new Uint8Array(await r.arrayBuffer());
+      if (r.status !== 200) throw new Error(`${accept}: ${r.status} ${new TextDecoder().decode(asset)}`);
+      const report = await validator.validateBytes(asset, { maxIssues: 100 });
+      const { numErrors, numWarnings } = report.issues;
+      if (numErrors || numWarnings) {
+        throw new Error(`${accept}: glTF-Validator: ${numErrors} errors, ${numWarnings} warnings: ${JSON.stringify(report.issues.messages.slice(0, 4))}`);
+      }
+      const played = await playGltfInThree(page, `${base}/v1/animation`, REQUEST, accept, times);
+      const worstGltf = compare(answer, played, GLTF_TOLERANCE, true);
+      console.log(`clip (${accept}): valid, GLTFLoader plays its nodes to the JSON at ${played.length} times, worst ${worstGltf.toExponential(2)}`);
+    }
   } finally {
     if (browser) await browser.close();
     if (pageServer) pageServer.server.close();

@@ -224,7 +224,7 @@ pub fn requests_of_every_endpoint() -> Vec<(&'static str, Value, Vec<&'static st
             curve2.clone(),
             vec!["json", "csv", "ndjson", "f32", "svg"],
         ),
-        ("/v1/sample", curve3, vec!["gltf", "glb"]),
+        ("/v1/sample", curve3.clone(), vec!["gltf", "glb"]),
         (
             "/v1/coefficients",
             json!({"method": "linear", "keyframes": curve2["keyframes"]}),
@@ -255,10 +255,10 @@ pub fn requests_of_every_endpoint() -> Vec<(&'static str, Value, Vec<&'static st
         (
             "/v1/animation",
             json!({"samples": {"fps": 4}, "tracks": [
-                {"name": "ship.position", "method": "catmull_rom", "keyframes": curve2["keyframes"]},
+                {"name": "ship.position", "method": "catmull_rom", "keyframes": curve3["keyframes"]},
                 {"name": "ship.quaternion", "rotation": "slerp", "keyframes": [
                     {"t": 0, "rotation": [0, 0, 0, 1]}, {"t": 2, "euler": {"angles": [0, 1, 0]}}]}]}),
-            vec!["json", "csv"],
+            vec!["json", "csv", "gltf", "glb"],
         ),
     ]
 }

@@ -244,8 +244,11 @@ export class Inbetween {
     return this.#json("/v1/animation", request, options);
   }
 
-  /** `POST /v1/animation` as CSV text (`csv`) or as {@link animation} gives it (`json`). */
-  animationAs<F extends "json" | "csv">(
+  /**
+   * `POST /v1/animation` in another representation: `csv` as text, `gltf`
+   * as the parsed document, `glb` as bytes, `json` as {@link animation}.
+   */
+  animationAs<F extends "json" | "csv" | "gltf" | "glb">(
     request: Input<AnimationRequest>,
     format: F,
     options?: CallOptions,

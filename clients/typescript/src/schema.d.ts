@@ -458,6 +458,8 @@ export interface paths {
          *         without a `.`) gives `NAME.position`, `NAME.quaternion` and
          *         `NAME.fov`, /v1/camera-path's frames at the clock's times.
          *       Curve and rotation track names are `object.property`.
+         *     - `gltf` (for the glTF answers): `animation` (default the clip's
+         *       name), the cameras' `znear`, `zfar`, `aspect_ratio`, and `bake`.
          *     - `samples`: the clock, `{"fps": F}` (default 24, optional `duration`)
          *       from the earliest track start to the latest track end, `{"count": N}`
          *       or `{"step": h}` over that span, or `{"t": [..]}` (non-decreasing).
@@ -1098,6 +1100,13 @@ export interface components {
              * @enum {integer}
              */
             derivatives?: 0 | 1 | 2;
+            /**
+             * @description The glTF answer's animation name (default the clip's), its cameras'
+             *     `znear`, `zfar` and `aspect_ratio`, and `bake` (every channel
+             *     sampled at the clock); the nodes are named by the tracks (`node` is
+             *     refused).
+             */
+            gltf?: components["schemas"]["GltfOptions"];
             /** @description The clip's name (default `animation`). */
             name?: string;
             /**
@@ -5566,7 +5575,7 @@ export interface operations {
                 /** @description The request's JSON, URL-encoded (`curl -G --data-urlencode request@body.json`). */
                 request: string;
                 /** @description The representation, over Accept. */
-                format?: "json" | "csv";
+                format?: "json" | "csv" | "gltf" | "glb";
             };
             header?: never;
             path?: never;
@@ -5582,6 +5591,8 @@ export interface operations {
                 content: {
                     "application/json": components["schemas"]["AnimationResponse"];
                     "text/csv": string;
+                    "model/gltf+json": Record<string, never>;
+                    "model/gltf-binary": string;
                 };
             };
             /** @description Not modified (If-None-Match names this answer's ETag); no body, nothing computed. */
@@ -5690,6 +5701,8 @@ export interface operations {
                 content: {
                     "application/json": components["schemas"]["AnimationResponse"];
                     "text/csv": string;
+                    "model/gltf+json": Record<string, never>;
+                    "model/gltf-binary": string;
                 };
             };
             400: components["responses"]["BadRequest"];

@@ -26,10 +26,10 @@ pub fn camera_asset(plan: &CameraPlan, deadline: std::time::Instant) -> Result<G
     // The camera's clock is its keys' times.
     let clock = sample_clock(position, KEY_TIMES)?;
     let mut channels = vec![
-        translation(plan, &frames, &clock)?,
+        translation(plan, &frames, &clock, options.bake)?,
         rotation(plan, &frames, &clock, in_time)?,
     ];
-    channels.extend(fov(plan, &frames, clock, in_time)?);
+    channels.extend(fov(plan, &frames, clock, in_time, 0)?);
     let first = frames.first();
     let mut node = json!({"name": name(options.node.as_ref(), "camera"), "camera": 0});
     if let Some(f) = first {
@@ -48,10 +48,16 @@ pub fn camera_asset(plan: &CameraPlan, deadline: std::time::Instant) -> Result<G
 
 const RADIANS: f64 = std::f64::consts::PI / 180.0;
 
-/// The position: the curve's exact track where it has one, else the frames.
-fn translation(plan: &CameraPlan, frames: &[CameraFrame], clock: &[f32]) -> Result<Channel, Error> {
+/// The position: the curve's exact track where it has one (and `bake` is
+/// not asked), else the frames.
+pub(crate) fn translation(
+    plan: &CameraPlan,
+    frames: &[CameraFrame],
+    clock: &[f32],
+    bake: bool,
+) -> Result<Channel, Error> {
     let position = plan.position();
-    if let Some(track) = exact_track(position.curve.as_ref(), position, plan.gltf().bake) {
+    if let Some(track) = exact_track(position.curve.as_ref(), position, bake) {
         return keyed_channel(Target::Node("translation"), &track, 3, 1.0);
     }
     Ok(Channel {
@@ -70,7 +76,7 @@ fn translation(plan: &CameraPlan, frames: &[CameraFrame], clock: &[f32]) -> Resu
 
 /// The orientation: slerp keys as glTF's LINEAR rotation keys (which is
 /// slerp), else the frames.
-fn rotation(
+pub(crate) fn rotation(
     plan: &CameraPlan,
     frames: &[CameraFrame],
     clock: &[f32],
@@ -112,19 +118,21 @@ fn rotation(
     })
 }
 
-/// The fov channel (radians), when the keys carry fov: their exact track
-/// where the curve has one, else the frames. Without fov keys the camera's
-/// fov does not move, and there is no channel.
-fn fov(
+/// The fov channel (radians) of the document's camera `index`, when the
+/// keys carry fov: their exact track where the curve has one, else the
+/// frames. Without fov keys the camera's fov does not move, and there is no
+/// channel.
+pub(crate) fn fov(
     plan: &CameraPlan,
     frames: &[CameraFrame],
     clock: Vec<f32>,
     in_time: bool,
+    index: usize,
 ) -> Result<Option<Channel>, Error> {
     let Some(curve) = plan.fov_curve() else {
         return Ok(None);
     };
-    let yfov = Target::Pointer("/cameras/0/perspective/yfov");
+    let yfov = Target::Pointer(format!("/cameras/{index}/perspective/yfov"));
     let channel = match Some(curve).filter(|_| in_time).and_then(keyed) {
         Some(track) => keyed_channel(yfov, &track, 1, RADIANS)?,
         None => Channel {
@@ -140,7 +148,7 @@ fn fov(
 }
 
 /// The perspective camera, its yfov the first frame's.
-fn camera(options: &GltfOptions, fov: f64) -> Value {
+pub(crate) fn camera(options: &GltfOptions, fov: f64) -> Value {
     let mut perspective = json!({
         "yfov": fov * RADIANS,
         "znear": options.znear.unwrap_or(DEFAULT_ZNEAR),

@@ -8,12 +8,16 @@
 //! latest end; outside its own domain a curve track follows its
 //! `extrapolate`, a rotation or a camera holds its end keys.
 
+pub mod gltf;
+
 use glam::DQuat;
 use serde::Deserialize;
 use serde::de::IgnoredAny;
 
 use crate::api::clip::{AnimationRequest, CameraTrack, RotationKey, RotationTrack, TrackType};
-use crate::api::{CameraRequest, CurveTrack, Parameterization, SampleRequest, Samples, parse};
+use crate::api::{
+    CameraRequest, CurveTrack, GltfOptions, Parameterization, SampleRequest, Samples, parse,
+};
 use crate::curve::euler::{EulerOrder, quaternion_of_euler};
 use crate::curve::rotation::{OrientationTrack, unit_quaternion};
 use crate::curve::{Order, WORK_BUDGET};
@@ -100,6 +104,8 @@ pub struct ClipPlan {
     order: Order,
     tracks: Vec<Planned>,
     deadline: Deadline,
+    /// The request's glTF options, checked.
+    gltf: GltfOptions,
 }
 
 impl ClipPlan {
@@ -112,6 +118,14 @@ impl ClipPlan {
         }
         limits.check_tracks(req.tracks.len())?;
         let order = order_of(req.derivatives)?;
+        let gltf = req.gltf.unwrap_or_default();
+        gltf.check()?;
+        if gltf.node.is_some() {
+            return Err(Error::unprocessable(
+                "/gltf/node",
+                "an animation's glTF nodes are named by its tracks' objects: it takes no node name",
+            ));
+        }
         let read = req
             .tracks
             .iter()
@@ -138,6 +152,7 @@ impl ClipPlan {
             order,
             tracks,
             deadline,
+            gltf,
         })
     }
 
@@ -179,7 +194,7 @@ impl ClipPlan {
     }
 
     /// Every track sampled on the clock.
-    pub fn run(self) -> Result<Clip, Error> {
+    pub fn run(&self) -> Result<Clip, Error> {
         let mut tracks = Vec::with_capacity(self.output_tracks());
         for (i, track) in self.tracks.iter().enumerate() {
             let at = |e: Error| e.map_pointer(|p| in_track(i, p));
@@ -199,8 +214,8 @@ impl ClipPlan {
             }
         }
         Ok(Clip {
-            name: self.name,
-            times: self.times,
+            name: self.name.clone(),
+            times: self.times.clone(),
             tracks,
         })
     }
