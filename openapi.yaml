@@ -66,6 +66,24 @@ info:
       `If-None-Match` with 304. Answers under 512 bytes go out
       uncompressed. CORS preflights carry `Access-Control-Max-Age`; OPTIONS
       on a path that is no route is a 404.
+    - /v1/animation: the clock spans every track (earliest start to latest
+      end); given clock times (`samples.t`) must not decrease (a player's
+      times go forward: 422 at the first that does), and a clock whose times
+      are not finite in f64 (tracks at -1e308 and 1e308) is a 422. A curve
+      track retimed by `arc_length` or an `easing` maps each clock time as
+      its own /v1/sample grid over its domain would, holds its ends, and
+      carries `t` (the curve parameter of each time, which its derivatives
+      are with respect to). Rotation tracks hold their end keys outside
+      them (no `extrapolate`); a clock time within 4 ulp of an end key is
+      that key. Camera tracks take no `fps`, `duration` or `gltf` (the clock
+      and the animation's `gltf` decide them) and, for now, no `easing` or
+      `arc_length` (422; /v1/camera-path retimes a camera). Curve and
+      rotation track names are `object.property` (the object without
+      three.js's reserved `[ ] : /`); a camera track's name has no `.`.
+      The clip's `duration` is the clock's last time. In glTF a channel is
+      exact only when its keys lie within the clock's span (else it is
+      baked at the clock), positions and scales are 3-D (else 422), and a
+      clip with no channel is a 422.
     - Request time limit and load shedding answer 503 with `Retry-After: 1`.
     - Problem `type`s are `tag:inbetween,2026:problem/<slug>` URIs; the slugs are
       listed in the Problem schema.
@@ -3291,6 +3309,11 @@ components:
           description: "With `derivatives` 2, likewise."
           items:
             type: number
+        t:
+          type: array
+          description: "A curve track retimed by arc length or an easing: the curve\nparameter each clock time maps to (its derivatives are with respect\nto it, as `/v1/sample`'s are)."
+          items:
+            type: number
         times:
           type: array
           description: "The clock's times."
@@ -6113,7 +6136,6 @@ components:
     RotationKey:
       type: object
       description: "One orientation key: a quaternion or Euler angles."
-      required: [t]
       properties:
         euler:
           $ref: "#/components/schemas/Euler"
@@ -6131,6 +6153,7 @@ components:
             - type: number
         t:
           type: number
+          description: "Time of the key, strictly increasing (missing: 422 with its pointer)."
       additionalProperties: false
     RotationMethod:
       description: How orientations are interpolated.
@@ -6143,7 +6166,7 @@ components:
           description: "Shoemake's squad with tangents for uneven key spacing (C1 in t)."
         - type: string
           const: spline
-          description: "A C2 cubic in the rotation vector, as scipy's `RotationSpline`\n([`super::rotation_spline`])."
+          description: "A C2 cubic in the rotation vector, as scipy's `RotationSpline`."
     RotationTrack:
       type: object
       description: "A rotation track: orientation keys blended by `rotation`."

@@ -15,7 +15,8 @@
 //! distance or by time, as `benches/arc_length.rs` does. `router` sends the
 //! yardstick's body through the whole application (`http::router`: its
 //! middleware, extractor and handler) without sockets, and reads the
-//! answer's body. Each prints the
+//! answer's body (`ROUTE=/v1/animation` for another endpoint, with
+//! `BODY_FILE`). Each prints the
 //! time per repetition; `benches/alternate.sh` runs two builds in turn.
 
 #[path = "../benches/common/mod.rs"]
@@ -121,12 +122,14 @@ fn through_the_router(body: &[u8], reps: usize) {
     let state = inbetween::http::AppState::new(inbetween::config::Config::defaults());
     let app = inbetween::http::router(state);
     let body = axum::body::Bytes::copy_from_slice(body);
+    let route = std::env::var("ROUTE").unwrap_or_else(|_| "/v1/sample".into());
     runtime.block_on(async {
         let started = Instant::now();
         let mut total = 0;
         for _ in 0..reps {
-            let request = axum::http::Request::post("/v1/sample")
+            let request = axum::http::Request::post(route.as_str())
                 .header("content-type", "application/json")
+                .header("host", "localhost")
                 .body(axum::body::Body::from(body.clone()))
                 .expect("a request");
             let response = app.clone().oneshot(request).await.expect("an answer");

@@ -163,9 +163,15 @@ async fn retimed_tracks_follow_their_own_grid() {
         let mut named = curve.clone();
         named["name"] = json!("p.position");
         let clip = animation(&s, &json!({"samples": {"count": 31}, "tracks": [named]})).await;
-        let got = floats(&track(&clip, "p.position")["values"]);
+        let got = track(&clip, "p.position");
         curve["samples"] = json!({"count": 31});
-        let want = flat(&s.sample(&curve).await["values"]);
+        let want = s.sample(&curve).await;
+        // The parameter each clock time maps to, as /v1/sample's t.
+        let (t, want_t) = (floats(&got["t"]), floats(&want["t"]));
+        for (g, w) in t.iter().zip(&want_t) {
+            assert!((g - w).abs() <= tolerance, "{extra}: t {g} != {w}");
+        }
+        let (got, want) = (floats(&got["values"]), flat(&want["values"]));
         assert_eq!(got.len(), want.len());
         for (g, w) in got.iter().zip(&want) {
             assert!((g - w).abs() <= tolerance, "{extra}: {g} != {w}");
@@ -414,6 +420,17 @@ async fn rotations_are_unit_and_continuous() {
     assert_eq!(q[..4], q[4..]);
     assert_eq!(floats(&spline["derivatives"])[3..], [0.0; 3]);
     assert_eq!(floats(&spline["second_derivatives"])[3..], [0.0; 3]);
+    // A clock time an ulp past the last key (another track's grid can land
+    // there) is the last key, its rates the arriving ones, as for curves.
+    let past = f64::from_bits(3f64.to_bits() + 1);
+    let clip = animation(
+        &s,
+        &json!({"samples": {"t": [3, past]}, "derivatives": 1, "tracks": [tracks[1].clone()]}),
+    )
+    .await;
+    let rates = floats(&clip["tracks"][0]["derivatives"]);
+    assert!(rates[..3].iter().any(|w| w.abs() > 0.1), "{rates:?}");
+    assert_eq!(rates[..3], rates[3..]);
 }
 
 /// CSV: one `t` column, then each track's, named `object.property.x` (a
@@ -576,6 +593,18 @@ async fn bad_tracks_name_the_track_and_field() {
             ),
             422,
             "/tracks/2/extrapolate",
+        ),
+        (
+            with(2, rotation(json!([{"rotation": [0, 0, 0, 1]}]))),
+            422,
+            "/tracks/2/keyframes/0/t",
+        ),
+        (
+            json!({"samples": {"count": 3}, "tracks": [
+            {"name": "a.quaternion", "rotation": "slerp", "keyframes": [{"t": -1e308, "rotation": [0, 0, 0, 1]}]},
+            {"name": "b.quaternion", "rotation": "slerp", "keyframes": [{"t": 1e308, "rotation": [0, 0, 0, 1]}]}]}),
+            422,
+            "/samples",
         ),
         (json!({"tracks": []}), 422, "/tracks"),
         (

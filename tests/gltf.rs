@@ -697,6 +697,16 @@ async fn an_animation_is_a_node_per_object() {
         .collect();
     assert_eq!(interpolations, want);
     assert_eq!(extras["channels"]["drone.quaternion"]["exact"], false);
+    for exact in [
+        "ship.position",
+        "ship.quaternion",
+        "ship.scale",
+        "cam.position",
+        "cam.quaternion",
+        "cam.fov",
+    ] {
+        assert_eq!(extras["channels"][exact]["exact"], true, "{exact}");
+    }
     assert_eq!(extras["channels"]["ship.quaternion"]["keys"], 3);
     let track = |name: &str| -> Value {
         answer["tracks"]
@@ -740,6 +750,32 @@ async fn an_animation_is_a_node_per_object() {
             }
         }
     }
+    // Keys past the clock's span, or a curve extended past its keys, are
+    // baked at the clock: the glTF clip holds what the JSON one does.
+    let slerp = json!({"name": "a.quaternion", "rotation": "slerp", "keyframes": [
+        {"t": 0, "rotation": [0, 0, 0, 1]}, {"t": 10, "rotation": [0, 1, 0, 0]}]});
+    let extended = json!({"name": "b.position", "method": "linear", "extrapolate": "extend", "keyframes": [
+        {"t": 0, "value": [0, 0, 0]}, {"t": 1, "value": [1, 2, 3]}]});
+    let clock = json!({"t": [0, 1, 2]});
+    let asset = gltf(
+        &s,
+        "/v1/animation",
+        &json!({"samples": clock, "tracks": [slerp, extended]}),
+    )
+    .await;
+    let channels = &asset.json["animations"][0]["extras"]["inbetween"]["channels"];
+    for name in ["a.quaternion", "b.position"] {
+        assert_eq!(channels[name]["exact"], false, "{name}: {channels}");
+        assert_eq!(channels[name]["keys"], 3, "{name}: {channels}");
+    }
+    let translation = asset.channel_of(Some(1), "translation");
+    assert_near(
+        &translation.at(2.0),
+        &[2.0, 4.0, 6.0],
+        6.0,
+        "extended to t = 2",
+    );
+
     // What glTF cannot hold is refused, naming the field.
     let cases = [
         (

@@ -101,7 +101,9 @@ pub struct RotationTrack {
 #[derive(Debug, Clone, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields, expecting = "a rotation key object")]
 pub struct RotationKey {
-    pub t: f64,
+    /// Time of the key, strictly increasing (missing: 422 with its pointer).
+    #[serde(default, deserialize_with = "present")]
+    pub t: Option<f64>,
     /// A quaternion `[x, y, z, w]` (normalised on input; zero is a 422).
     #[serde(default, deserialize_with = "present")]
     #[schemars(with = "Option<[f64; 4]>")]
@@ -202,6 +204,11 @@ pub struct ClipTrackResponse {
     pub times: Vec<f64>,
     /// `count * dimension` numbers, sample after sample.
     pub values: Vec<f64>,
+    /// A curve track retimed by arc length or an easing: the curve
+    /// parameter each clock time maps to (its derivatives are with respect
+    /// to it, as `/v1/sample`'s are).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub t: Option<Vec<f64>>,
     /// With `derivatives` >= 1 (not on camera tracks): `count * dimension`
     /// numbers (a rotation's: 3 per sample, its angular velocity).
     #[serde(skip_serializing_if = "Option::is_none")]

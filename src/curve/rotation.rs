@@ -17,6 +17,7 @@ use glam::{DQuat, DVec3};
 
 use super::dual::{Dual2, Real};
 use super::rotation_spline::RotationSpline;
+use super::sampling::snap_to_ends;
 use super::search::interval;
 
 /// How orientations are interpolated.
@@ -29,8 +30,7 @@ pub enum RotationMethod {
     /// Shoemake's squad with tangents for uneven key spacing (C1 in t).
     #[default]
     Squad,
-    /// A C2 cubic in the rotation vector, as scipy's `RotationSpline`
-    /// ([`super::rotation_spline`]).
+    /// A C2 cubic in the rotation vector, as scipy's `RotationSpline`.
     Spline,
 }
 
@@ -148,9 +148,12 @@ impl OrientationTrack {
         self.method
     }
 
-    /// The orientation at time t (held at the ends outside the keys), unit length.
+    /// The orientation at time t (held at the ends outside the keys), unit
+    /// length. A t within 4 ulp of the first or last key counts as it, as
+    /// it does for curves ([`super::sampling::snap_to_ends`]).
     pub fn at(&self, t: f64) -> DQuat {
         let n = self.keys.len();
+        let t = snap_to_ends(t, self.times[0], self.times[n - 1]);
         if n == 1 || t <= self.times[0] {
             return self.keys[0];
         }
@@ -183,6 +186,7 @@ impl OrientationTrack {
     pub fn jet(&self, t: f64) -> RotationJet {
         let rotation = self.at(t);
         let n = self.keys.len();
+        let t = snap_to_ends(t, self.times[0], self.times[n - 1]);
         let held = RotationJet {
             rotation,
             velocity: DVec3::ZERO,

@@ -175,6 +175,9 @@ enum Keyframes {
     Curve,
     /// Of another kind (camera keys), or none.
     Other,
+    /// Inside other objects (an animation's tracks), each list held to the
+    /// limit where it is read: the body has no list of its own to count.
+    Nested,
 }
 
 /// Parses a request body; a curve's unknown keyframe field is named
@@ -184,10 +187,12 @@ fn parse_request<T: serde::de::DeserializeOwned>(
     max_keyframes: usize,
     keyframes: Keyframes,
 ) -> Result<T, Error> {
-    parse::from_slice_limited(body, max_keyframes).map_err(|e| match keyframes {
-        Keyframes::Curve => compute::in_the_methods_terms(e, body),
-        Keyframes::Other => e,
-    })
+    match keyframes {
+        Keyframes::Curve => parse::from_slice_limited(body, max_keyframes)
+            .map_err(|e| compute::in_the_methods_terms(e, body)),
+        Keyframes::Other => parse::from_slice_limited(body, max_keyframes),
+        Keyframes::Nested => parse::from_slice(body),
+    }
 }
 
 /// The memory budget as a build sees it: charges it makes live as long as
@@ -253,7 +258,13 @@ fn gltf_answer(asset: gltf::GltfAsset, representation: Representation) -> (Head,
 impl Pieces for Whole {
     fn next(&mut self, _: Instant, out: &mut Vec<u8>) -> Result<bool, Error> {
         if let Some(mut bytes) = self.0.take() {
-            out.append(&mut bytes);
+            // Handed over, not copied, into an empty buffer (a large answer's
+            // copy measured 7% of /v1/animation's clip of 100 tracks).
+            if out.is_empty() {
+                *out = bytes;
+            } else {
+                out.append(&mut bytes);
+            }
         }
         Ok(false)
     }
@@ -716,7 +727,7 @@ pub async fn animation(
     serve(
         &state,
         body,
-        Keyframes::Other,
+        Keyframes::Nested,
         move |req: crate::api::clip::AnimationRequest, limits, deadline, memory| {
             let plan = compute::clip::ClipPlan::new(req, &limits, deadline)?;
             let needs = plan.numbers().saturating_mul(8 + encode::NUMBER_BYTES);
@@ -733,17 +744,18 @@ pub async fn animation(
                 other => other,
             })?;
             let clip = plan.run()?;
-            if matches!(representation, Gltf | Glb) {
-                // Its f32 copy, base64 and the extras' numbers besides.
-                memory.charge(plan.numbers().saturating_mul(16))?;
-                let asset = compute::clip::gltf::clip_asset(&plan, &clip)?;
-                return Ok(gltf_answer(asset, representation));
+            let boxed = |(head, body): (Head, Whole)| (head, Box::new(body) as Box<dyn Pieces>);
+            match representation {
+                Gltf | Glb => {
+                    // Its f32 copy and base64, and the extras' numbers as a
+                    // JSON value tree and as text.
+                    memory.charge(plan.numbers().saturating_mul(4 + 6 + 32 + encode::NUMBER_BYTES))?;
+                    let asset = compute::clip::gltf::clip_asset(&plan, &clip)?;
+                    Ok(boxed(gltf_answer(asset, representation)))
+                }
+                Csv => Ok(boxed(written_whole(representation.content_type(), encode::clip_csv(&clip)))),
+                _ => Ok(boxed(written_whole("application/json", encode::clip_json(&clip)?))),
             }
-            let bytes = match representation {
-                Csv => encode::clip_csv(&clip),
-                _ => encode::clip_json(&clip)?,
-            };
-            Ok(written_whole(representation.content_type(), bytes))
         },
     )
     .await

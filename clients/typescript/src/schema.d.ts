@@ -1983,6 +1983,12 @@ export interface components {
             name: string;
             /** @description With `derivatives` 2, likewise. */
             second_derivatives?: number[];
+            /**
+             * @description A curve track retimed by arc length or an easing: the curve
+             *     parameter each clock time maps to (its derivatives are with respect
+             *     to it, as `/v1/sample`'s are).
+             */
+            t?: number[];
             /** @description The clock's times. */
             times: number[];
             /** @description `count * dimension` numbers, sample after sample. */
@@ -4283,7 +4289,8 @@ export interface components {
                 number,
                 number
             ];
-            t: number;
+            /** @description Time of the key, strictly increasing (missing: 422 with its pointer). */
+            t?: number;
         };
         /** @description How orientations are interpolated. */
         RotationMethod: "slerp" | "squad" | "spline";

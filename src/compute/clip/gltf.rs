@@ -120,8 +120,7 @@ pub fn clip_asset(plan: &ClipPlan, clip: &Clip) -> Result<GltfAsset, Error> {
                 let node = nodes.of(object);
                 match node_path(property, track.kind) {
                     Some(path) => {
-                        let channel =
-                            rotation_channel(keys, track, &clock, plan.gltf.bake).map_err(at)?;
+                        let channel = rotation_channel(keys, track, &clock, plan).map_err(at)?;
                         rest_pose(&mut nodes.nodes[node], path, track);
                         channels.push((node, name.clone(), channel));
                     }
@@ -182,6 +181,16 @@ fn property_of(track: &ClipTrack, clip: &Clip) -> Value {
     })
 }
 
+/// Whether keys at `times` play within the clock's span: a channel whose
+/// keys run past it would play motion the JSON answer does not hold (and
+/// last longer than its clip), so it is baked at the clock instead.
+fn within_clock(times: &[f64], clock: &[f64]) -> bool {
+    match (clock.first(), clock.last()) {
+        (Some(&first), Some(&last)) => times.iter().all(|t| (first..=last).contains(t)),
+        _ => false,
+    }
+}
+
 /// Whether the clock only reads the curve where glTF's held ends show it:
 /// under clamp, or with every time inside the domain.
 fn held_ends_suffice(curve_plan: &SamplePlan, clock: &[f64]) -> bool {
@@ -210,9 +219,11 @@ fn curve_channel(
     let exact =
         (!plan.gltf.bake && curve_plan.in_time() && held_ends_suffice(curve_plan, &plan.times))
             .then(|| keyed(curve_plan.curve.as_ref()))
-            .flatten();
-    if let Some(keys) = exact {
-        return keyed_channel(Target::Node(path), &keys, 3, 1.0);
+            .flatten()
+            .filter(|keys| within_clock(&keys.times, &plan.times))
+            .and_then(|keys| keyed_channel(Target::Node(path), &keys, 3, 1.0).ok());
+    if let Some(channel) = exact {
+        return Ok(channel);
     }
     Ok(Channel {
         target: Target::Node(path),
@@ -235,14 +246,18 @@ fn rotation_channel(
     keys: &OrientationTrack,
     track: &ClipTrack,
     clock: &[f32],
-    bake: bool,
+    plan: &ClipPlan,
 ) -> Result<Channel, Error> {
-    if keys.method() == RotationMethod::Slerp && !bake {
-        let (times, quats) = keys.keys();
+    let (times, quats) = keys.keys();
+    let slerp = keys.method() == RotationMethod::Slerp && !plan.gltf.bake;
+    let exact = (slerp && within_clock(times, &plan.times))
+        .then(|| times_of(times, KEY_TIMES).ok())
+        .flatten();
+    if let Some(times) = exact {
         return Ok(Channel {
             target: Target::Node("rotation"),
             interpolation: TrackInterpolation::Linear,
-            times: times_of(times, KEY_TIMES)?,
+            times,
             output: quats.iter().flat_map(|q| quat(*q)).collect(),
             components: 4,
             exact: true,
@@ -277,6 +292,8 @@ fn camera_node(
         &mut CameraCursors::default(),
         plan.deadline.at,
     )?;
+    // Keys past the clock's span are baked, as a curve's are.
+    let bake = bake || !within_clock(&camera_plan.position().domain(), &plan.times);
     let in_time = !bake && camera_plan.position().in_time();
     let mut channels = vec![
         (

@@ -40,6 +40,8 @@ pub struct ClipTrack {
     pub name: String,
     pub kind: TrackType,
     pub dimension: usize,
+    /// A retimed curve track's parameter at each clock time (else empty).
+    pub parameters: Vec<f64>,
     /// `count * dimension` numbers.
     pub values: Vec<f64>,
     /// First and second derivatives when asked for (`count * 3` for a
@@ -136,6 +138,7 @@ impl ClipPlan {
         let domain = clock_domain(&read);
         let spec = clock_spec(req.samples)?;
         let times = clock_times(&spec, domain, limits)?;
+        finite_clock(&times, domain)?;
         if let Some(times) = &spec.t {
             non_decreasing(times)?;
         }
@@ -175,7 +178,7 @@ impl ClipPlan {
             .map(|t| match t {
                 Planned::Curve { plan, .. } => plan.curve.dimension() * (1 + self.order as usize),
                 Planned::Rotation { .. } => 4 + 3 * self.order as usize,
-                Planned::Camera { .. } => 3 * (3 + 4 + 1),
+                Planned::Camera { .. } => 3 + 4 + 1,
             })
             .sum::<usize>()
             + self.output_tracks();
@@ -244,6 +247,7 @@ impl ClipPlan {
             )
             .map_err(outside_is_extrapolate)?;
         let dimension = set.dim;
+        let parameters = if plan.in_time() { Vec::new() } else { set.t };
         Ok(ClipTrack {
             name: name.to_string(),
             kind: if dimension == 1 {
@@ -252,6 +256,7 @@ impl ClipPlan {
                 TrackType::Vector
             },
             dimension,
+            parameters,
             values: set.values,
             d1: set.d1,
             d2: set.d2,
@@ -285,9 +290,17 @@ impl ClipPlan {
                 }
             }
         }
-        let numbers = values.iter().chain(&d1).chain(&d2);
-        if let Some(k) = numbers.clone().position(|x| !x.is_finite()) {
-            let t = self.times[(k / 4).min(n - 1)];
+        let first_bad = [(&values, 4), (&d1, 3), (&d2, 3)]
+            .iter()
+            .filter_map(|(column, width)| {
+                column
+                    .iter()
+                    .position(|x| !x.is_finite())
+                    .map(|i| i / width)
+            })
+            .min();
+        if let Some(k) = first_bad {
+            let t = self.times[k.min(n - 1)];
             return Err(Error::unprocessable(
                 "/keyframes",
                 format!(
@@ -299,6 +312,7 @@ impl ClipPlan {
             name: name.to_string(),
             kind: TrackType::Quaternion,
             dimension: 4,
+            parameters: Vec::new(),
             values,
             d1,
             d2,
@@ -329,6 +343,7 @@ impl ClipPlan {
             name: format!("{name}.{property}"),
             kind,
             dimension,
+            parameters: Vec::new(),
             values,
             d1: Vec::new(),
             d2: Vec::new(),
@@ -385,6 +400,18 @@ fn read_track(
     deadline: Deadline,
 ) -> Result<Read, Error> {
     let at = |e: Error| e.map_pointer(|p| in_track(i, p));
+    // The kind its fields suggest, read at once: a track that reads as a
+    // curve, a rotation or a camera is one (each refuses the others'
+    // fields). Only a track that fails is read for its fields, for the
+    // error that fits it (each pass over a track measured 4% of a clip).
+    let guessed = match () {
+        _ if text.contains("\"camera\"") => read_camera(text, limits),
+        _ if text.contains("\"rotation\"") => read_rotation(text, limits),
+        _ => read_curve(text, derivatives, limits, deadline),
+    };
+    if let Ok(read) = guessed {
+        return Ok(read);
+    }
     let kind: Kind = parse::from_raw(text, "").map_err(at)?;
     let kinds = [
         kind.camera.is_some(),
@@ -453,16 +480,19 @@ fn read_rotation(text: &str, limits: &Limits) -> Result<Read, Error> {
     let mut times = Vec::with_capacity(track.keyframes.len());
     let mut keys = Vec::with_capacity(track.keyframes.len());
     for (k, key) in track.keyframes.iter().enumerate() {
-        if let Some(&prev) = times.last().filter(|&&p| key.t <= p) {
+        let t = key.t.ok_or_else(|| {
+            Error::unprocessable(
+                format!("/keyframes/{k}/t"),
+                "every rotation key needs a time t",
+            )
+        })?;
+        if let Some(&prev) = times.last().filter(|&&p| t <= p) {
             return Err(Error::unprocessable(
                 format!("/keyframes/{k}/t"),
-                format!(
-                    "times must be strictly increasing: {:?} follows {prev:?}",
-                    key.t
-                ),
+                format!("times must be strictly increasing: {t:?} follows {prev:?}"),
             ));
         }
-        times.push(key.t);
+        times.push(t);
         keys.push(rotation_of(key, k)?);
     }
     Ok(Read::Rotation(
@@ -644,6 +674,20 @@ fn clock_spec(samples: Option<Samples>) -> Result<Samples, Error> {
             ..Default::default()
         }),
     }
+}
+
+/// A clock whose every time is finite: the tracks' span may be too wide
+/// for f64 (keys at -1e308 and 1e308), and then so are its grid's times.
+fn finite_clock(times: &[f64], [a, b]: [f64; 2]) -> Result<(), Error> {
+    if times.iter().all(|t| t.is_finite()) {
+        return Ok(());
+    }
+    Err(Error::unprocessable(
+        "/samples",
+        format!(
+            "the tracks span [{a:?}, {b:?}], too wide for the clock's times in f64; give the clock's times (samples.t) or bring the tracks' times closer"
+        ),
+    ))
 }
 
 /// Given clock times must not go back: a player's times only go forward.

@@ -24,13 +24,16 @@ fn string(out: &mut Vec<u8>, s: &str) -> Result<(), Error> {
 fn numbers(clip: &Clip) -> usize {
     clip.tracks
         .iter()
-        .map(|t| clip.times.len() + t.values.len() + t.d1.len() + t.d2.len())
+        .map(|t| clip.times.len() + t.parameters.len() + t.values.len() + t.d1.len() + t.d2.len())
         .sum()
 }
 
 /// The JSON answer: `{"name", "duration", "count", "tracks": [{"name",
-/// "type", "dimension", "times", "values", ["derivatives",
-/// "second_derivatives"]}]}`, every number shortest round trip.
+/// "type", "dimension", "times", ["t",] "values", ["derivatives",
+/// "second_derivatives"]}]}`, every number shortest round trip. Written
+/// whole: streamed in 64 KiB pieces through the server's channel, a clip of
+/// 100 tracks (1.8 MB) measured 10-25% slower, each piece a hop between
+/// threads.
 pub fn clip_json(clip: &Clip) -> Result<Vec<u8>, Error> {
     let mut out = Vec::new();
     reserve_numbers(&mut out, numbers(clip), 128 * (1 + clip.tracks.len()));
@@ -38,24 +41,33 @@ pub fn clip_json(clip: &Clip) -> Result<Vec<u8>, Error> {
     string(&mut out, &clip.name)?;
     out.extend_from_slice(b",\"duration\":");
     number(&mut out, clip.duration());
-    out.extend_from_slice(format!(",\"count\":{},\"tracks\":[", clip.times.len()).as_bytes());
+    let count = clip.times.len();
+    out.extend_from_slice(format!(",\"count\":{count},\"tracks\":[").as_bytes());
+    // Every track has the clock's times: written once, copied into each.
+    let mut times = Vec::new();
+    number_array(&mut times, &clip.times);
     for (i, track) in clip.tracks.iter().enumerate() {
         if i > 0 {
             out.push(b',');
         }
-        track_json(&mut out, track, &clip.times)?;
+        track_json(&mut out, track, &times)?;
     }
     out.extend_from_slice(b"]}");
     Ok(out)
 }
 
-fn track_json(out: &mut Vec<u8>, track: &ClipTrack, times: &[f64]) -> Result<(), Error> {
+/// One track's object; `times` is the clock's JSON array, written.
+fn track_json(out: &mut Vec<u8>, track: &ClipTrack, times: &[u8]) -> Result<(), Error> {
     out.extend_from_slice(b"{\"name\":");
     string(out, &track.name)?;
     out.extend_from_slice(b",\"type\":\"");
     out.extend_from_slice(track.kind.name().as_bytes());
     out.extend_from_slice(format!("\",\"dimension\":{},\"times\":", track.dimension).as_bytes());
-    number_array(out, times);
+    out.extend_from_slice(times);
+    if !track.parameters.is_empty() {
+        out.extend_from_slice(b",\"t\":");
+        number_array(out, &track.parameters);
+    }
     out.extend_from_slice(b",\"values\":");
     number_array(out, &track.values);
     for (field, column) in [
@@ -83,17 +95,17 @@ fn csv_field(out: &mut Vec<u8>, field: &str) {
     }
 }
 
-/// The column names of a track: `name` for a number, else `name.x`, ...;
+/// The column names of a track: a retimed curve track's parameter
+/// `name.t`, then `name` for a number, else `name.x`, ...;
 /// its derivatives' `name.dx`, ... (`name.dvalue` for a number's), and
 /// `name.ddx`, ....
 fn track_columns(track: &ClipTrack) -> Vec<String> {
-    let mut columns: Vec<String> = coordinates(track.dimension)
-        .iter()
-        .map(|c| match *c {
-            "" => track.name.clone(),
-            c => format!("{}.{c}", track.name),
-        })
-        .collect();
+    let retimed = (!track.parameters.is_empty()).then(|| format!("{}.t", track.name));
+    let mut columns: Vec<String> = retimed.into_iter().collect();
+    columns.extend(coordinates(track.dimension).iter().map(|c| match *c {
+        "" => track.name.clone(),
+        c => format!("{}.{c}", track.name),
+    }));
     for (prefix, column) in [("d", &track.d1), ("dd", &track.d2)] {
         if column.is_empty() {
             continue;
@@ -124,6 +136,7 @@ pub fn clip_csv(clip: &Clip) -> Vec<u8> {
         row.clear();
         row.push(t);
         for track in &clip.tracks {
+            row.extend(track.parameters.get(k));
             let (d, dd) = (track.dimension, track.derivative_dimension());
             for (column, width) in [(&track.values, d), (&track.d1, dd), (&track.d2, dd)] {
                 row.extend_from_slice(column.get(k * width..(k + 1) * width).unwrap_or(&[]));
@@ -145,6 +158,7 @@ mod tests {
             name: name.into(),
             kind,
             dimension,
+            parameters: Vec::new(),
             values: vec![0.5; 2 * dimension],
             d1,
             d2: Vec::new(),
