@@ -28,8 +28,8 @@ nodes = sorted({t["name"].split(".", 1)[0] for t in answer["tracks"]})
 if sorted(objects) != nodes:
     failures.append(f"objects {sorted(objects)}, nodes {nodes}")
 
-# Frame f of Blender's 24 fps scene is time (f - 1) / 24 of the clip (the
-# importer starts the animation at frame 1).
+# Frame f of Blender's 24 fps scene is time f / 24 of the clip (the
+# importer puts glTF time t at frame t * fps).
 fps = scene.render.fps / scene.render.fps_base
 worst = 0.0
 checked = 0
@@ -39,7 +39,7 @@ for track in answer["tracks"]:
     if obj is None or prop != "position":
         continue
     for k, t in enumerate(track["times"]):
-        frame = 1 + t * fps
+        frame = t * fps
         if abs(frame - round(frame)) > 1e-9:
             continue
         scene.frame_set(round(frame))
