@@ -125,6 +125,7 @@ async function testPlayground(browser, addr, log) {
 // The page's checks, in order; the screenshot is taken in the middle, before the keys are edited.
 async function exercise(page, origin, log) {
   const firstSample = waitForSample(page, () => true);
+  const firstScene = page.waitForResponse(r => r.url().endsWith("/v1/animation"));
   await page.goto(`${origin}/`);
 
   // The worked example is drawn without any input: path, distance and speed plots.
@@ -202,6 +203,31 @@ async function exercise(page, origin, log) {
   await page.mouse.up();
   check(await canvasDigest(page, "#camera") !== unorbited, "dragging the camera view did not orbit it");
   log(`camera: path ${cameraPath} px, frustum ${frustum} px, orbits`);
+
+  // Scene: /v1/animation flies an arrow along the same path, a position track of the chosen method at the
+  // camera's keys and a squad rotation track of Euler keys heading from each key to the next, on the frames'
+  // clock; drawn at the frame shown, its nose where the rotation track points it.
+  const sceneAnswer = await firstScene;
+  check(sceneAnswer.status() === 200, `scene: /v1/animation answered ${sceneAnswer.status()}`);
+  const sceneRequest = JSON.parse(sceneAnswer.request().postData());
+  const clip = await sceneAnswer.json();
+  const [positionTrack, rotationTrack] = sceneRequest.tracks;
+  check(positionTrack.method === "catmull_rom" && rotationTrack.rotation === "squad"
+    && rotationTrack.keyframes.every(k => k.euler && k.euler.angles[0] === 0 && k.euler.angles[2] === 0),
+    `scene request: ${JSON.stringify(sceneRequest).slice(0, 300)}`);
+  check(clip.count === example.count && clip.tracks[1].type === "quaternion", `scene: ${clip.count} frames, sample ${example.count}`);
+  await page.locator("#time").fill("0");
+  await page.waitForFunction(() => document.querySelector("#scene").dataset.forward !== "");
+  const forward = JSON.parse(await page.locator("#scene").getAttribute("data-forward"));
+  // At frame 0 (t = 0, key 0) the arrow heads from key 0 to key 1: (x, height, -y) to the next.
+  const [k0, k1] = [positionTrack.keyframes[0].value, positionTrack.keyframes[1].value];
+  const heading = [k1[0] - k0[0], 0, k1[2] - k0[2]];
+  const length = Math.hypot(...heading);
+  check(forward.every((f, i) => Math.abs(f - heading[i] / length) <= 1e-12), `scene nose ${forward} vs heading ${heading}`);
+  const scenePath = (await pixelsNear(page, "#scene", COLORS.compare)).count;
+  const arrow = (await pixelsNear(page, "#scene", COLORS.ink, 30)).count;
+  check(scenePath > 100 && arrow > 20, `scene view: path ${scenePath} px, arrow ${arrow} px`);
+  log(`scene: ${clip.count} frames of 2 tracks; the arrow heads along the path at frame 0 (${forward.map(f => f.toFixed(3))}); path ${scenePath} px, arrow ${arrow} px`);
 
   // Paused mid-path for the screenshot.
   const mid = Math.floor(example.count / 2);
