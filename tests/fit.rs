@@ -8,7 +8,20 @@
 mod common;
 
 use clap::Parser;
-use common::{start, start_with};
+use common::start_with;
+
+/// A server whose request time limit cannot fire by accident: a fit of the
+/// test sets in a debug build on 2 shared cores took up to 10 s (the
+/// default limit) while other builds ran. The time limit itself is tested
+/// below with a limit of 1 ms.
+async fn unhurried() -> common::Server {
+    start_with(config(&["--request-timeout-ms", "600000"])).await
+}
+
+/// The server's configuration with `args`.
+fn config(args: &[&str]) -> Config {
+    Config::parse_from(std::iter::once("inbetween").chain(args.iter().copied()))
+}
 use inbetween::Config;
 use serde_json::{Value, json};
 
@@ -116,7 +129,7 @@ async fn fit_and_check(s: &common::Server, body: &Value) -> Value {
 
 #[tokio::test]
 async fn every_fit_is_within_its_tolerance_as_the_service_measures_it() {
-    let s = start().await;
+    let s = unhurried().await;
     let sets = sets();
     // Tolerances of each set, in its values' units: coarse and fine.
     let cases: [(&str, &[f64]); 7] = [
@@ -160,7 +173,7 @@ async fn every_fit_is_within_its_tolerance_as_the_service_measures_it() {
 
 #[tokio::test]
 async fn points_on_a_line_need_two_keys_and_keys_keep_the_points_values() {
-    let s = start().await;
+    let s = unhurried().await;
     let points: Vec<Value> = (0..40)
         .map(|i| {
             let t = i as f64 * 0.25 + if i % 3 == 0 { 0.01 } else { 0.0 };
@@ -259,7 +272,7 @@ fn douglas_peucker(points: &[Vec<f64>], tol: f64) -> usize {
 
 #[tokio::test]
 async fn linear_needs_no_more_keys_than_douglas_peucker() {
-    let s = start().await;
+    let s = unhurried().await;
     let sets = sets();
     for (name, tolerances) in [
         ("stroke", [0.2, 1.0, 4.0]),
@@ -312,7 +325,7 @@ async fn every_nth_keys(s: &common::Server, method: &str, points: &[Value], tol:
 
 #[tokio::test]
 async fn splines_need_fewer_keys_than_every_nth_point() {
-    let s = start().await;
+    let s = unhurried().await;
     let sets = sets();
     for (name, tolerances) in [("channel", [0.5, 0.05]), ("baked_fcurve", [1e-2, 1e-4])] {
         let points = sets[name].as_array().unwrap();
@@ -336,7 +349,7 @@ async fn splines_need_fewer_keys_than_every_nth_point() {
 
 #[tokio::test]
 async fn max_keys_bounds_the_answer() {
-    let s = start().await;
+    let s = unhurried().await;
     let points = &sets()["channel"];
     // The tolerance cannot be met with 6 keys: the best found with 6.
     let fit = fit_and_check(
@@ -374,7 +387,7 @@ async fn max_keys_bounds_the_answer() {
 
 #[tokio::test]
 async fn bad_points_and_goals_are_refused_with_their_pointer() {
-    let s = start().await;
+    let s = unhurried().await;
     let good =
         json!([{"t": 0, "value": [0, 0]}, {"t": 1, "value": [1, 0]}, {"t": 2, "value": [1, 1]}]);
     let cases = [
@@ -504,9 +517,6 @@ async fn bad_points_and_goals_are_refused_with_their_pointer() {
 
 #[tokio::test]
 async fn points_count_against_the_keyframe_limit_and_fits_against_the_time_limit() {
-    let config = |args: &[&str]| {
-        Config::parse_from(std::iter::once("inbetween").chain(args.iter().copied()))
-    };
     let s = start_with(config(&["--max-keyframes", "50"])).await;
     let points: Vec<Value> = (0..51)
         .map(|i| json!({"t": i, "value": (i as f64).sin()}))
@@ -558,7 +568,7 @@ async fn points_count_against_the_keyframe_limit_and_fits_against_the_time_limit
 
 #[tokio::test]
 async fn a_closed_loop_and_errors_near_the_end_of_f64() {
-    let s = start().await;
+    let s = unhurried().await;
     // A closed catmull_rom needs 3 keys: the fit starts from 3, and its
     // loop returns to the first point.
     let points: Vec<Value> = (0..=40)
@@ -590,7 +600,7 @@ async fn a_closed_loop_and_errors_near_the_end_of_f64() {
 
 #[tokio::test]
 async fn the_catalogue_says_which_methods_fit() {
-    let s = start().await;
+    let s = unhurried().await;
     let methods = s.get("/v1/methods").await.json();
     for m in methods["methods"].as_array().unwrap() {
         let name = m["name"].as_str().unwrap();
@@ -605,7 +615,7 @@ async fn no_more_keys_than_fit_curve_and_simplify_js_on_strokes() {
     // the same tolerances, by make_anchor_counts.mjs.
     let anchors: Value =
         serde_json::from_str(include_str!("fixtures/fit/anchor_counts.json")).unwrap();
-    let s = start().await;
+    let s = unhurried().await;
     let sets = sets();
     for anchor in anchors["counts"].as_array().unwrap() {
         let (name, tol) = (
@@ -645,7 +655,7 @@ async fn smoothing_auto_is_scipys_smoothing_spline() {
     // (lam=None) of each coordinate, by make_smoothing_fixture.py. A fit
     // within 1e-9 of the smoothed points is that curve at them.
     let fixture: Value = serde_json::from_str(include_str!("fixtures/fit/smoothing.json")).unwrap();
-    let s = start().await;
+    let s = unhurried().await;
     let sets = sets();
     for name in ["noisy", "channel"] {
         let points = sets[name].as_array().unwrap();
@@ -717,7 +727,7 @@ async fn smoothing_auto_is_scipys_smoothing_spline() {
 
 #[tokio::test]
 async fn a_smoothed_fit_keeps_the_shape_with_few_keys() {
-    let s = start().await;
+    let s = unhurried().await;
     let points = sets()["noisy"].clone();
     // Unsmoothed, within the noise's 3 sigma (0.06): the jitter is fitted.
     let raw = fit_and_check(
@@ -788,7 +798,7 @@ async fn bspline_needs_no_more_control_points_than_fitpack() {
     // keeps the same largest error, by make_fitpack_counts.py.
     let anchors: Value =
         serde_json::from_str(include_str!("fixtures/fit/fitpack_counts.json")).unwrap();
-    let s = start().await;
+    let s = unhurried().await;
     let sets = sets();
     for anchor in anchors["counts"].as_array().unwrap() {
         let (name, tol) = (
@@ -833,7 +843,7 @@ fn to_polyline(p: &[f64], points: &[Vec<f64>]) -> f64 {
 
 #[tokio::test]
 async fn corners_break_the_tangents_and_nothing_rings_beside_them() {
-    let s = start().await;
+    let s = unhurried().await;
     let sets = sets();
     // The freehand square's corners are points 100, 200 and 300 (and its
     // ends at the fourth); the zig-zag turns every 30 points.

@@ -54,14 +54,8 @@ pub struct Track(pub Box<RawValue>);
 
 impl<'de> Deserialize<'de> for Track {
     fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
-        let raw = Box::<RawValue>::deserialize(deserializer)?;
-        if !raw.get().starts_with('{') {
-            return Err(serde::de::Error::custom(format!(
-                "invalid type: a track is an object (a curve, a rotation or a camera), not {}",
-                super::parse::kind_of(raw.get())
-            )));
-        }
-        Ok(Track(raw))
+        let what = "a track is an object (a curve, a rotation or a camera)";
+        super::parse::raw_object(deserializer, what).map(Track)
     }
 }
 
@@ -144,14 +138,8 @@ pub struct RawCamera(pub Box<RawValue>);
 
 impl<'de> Deserialize<'de> for RawCamera {
     fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
-        let raw = Box::<RawValue>::deserialize(deserializer)?;
-        if !raw.get().starts_with('{') {
-            return Err(serde::de::Error::custom(format!(
-                "invalid type: camera is an object (a /v1/camera-path request without fps), not {}",
-                super::parse::kind_of(raw.get())
-            )));
-        }
-        Ok(RawCamera(raw))
+        let what = "camera is an object (a /v1/camera-path request without fps)";
+        super::parse::raw_object(deserializer, what).map(RawCamera)
     }
 }
 

@@ -309,6 +309,23 @@ impl<'de> DeserializeSeed<'de> for KeyframeCount<'_> {
     }
 }
 
+/// A JSON object kept as its text, to be read later in its own terms (a
+/// method's params, an animation's track or camera): anything else is
+/// refused, `what` saying what the object is.
+pub fn raw_object<'de, D: Deserializer<'de>>(
+    deserializer: D,
+    what: &str,
+) -> Result<Box<serde_json::value::RawValue>, D::Error> {
+    let raw = Box::<serde_json::value::RawValue>::deserialize(deserializer)?;
+    if !raw.get().starts_with('{') {
+        return Err(de::Error::custom(format!(
+            "invalid type: {what}, not {}",
+            kind_of(raw.get())
+        )));
+    }
+    Ok(raw)
+}
+
 /// Parses a JSON text found at `prefix` of the body (e.g. `/params`).
 pub fn from_raw<T: DeserializeOwned>(text: &str, prefix: &str) -> Result<T, Error> {
     if let Ok(parsed) = T::deserialize(ObjectsOnly(&mut serde_json::Deserializer::from_str(text))) {

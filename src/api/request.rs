@@ -187,14 +187,11 @@ pub struct RawParams(pub Box<RawValue>);
 
 impl<'de> Deserialize<'de> for RawParams {
     fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
-        let raw = Box::<RawValue>::deserialize(deserializer)?;
-        if !raw.get().starts_with('{') {
-            return Err(de::Error::custom(format!(
-                "invalid type: params must be an object (the method's params), not {}",
-                super::parse::kind_of(raw.get())
-            )));
-        }
-        Ok(RawParams(raw))
+        super::parse::raw_object(
+            deserializer,
+            "params must be an object (the method's params)",
+        )
+        .map(RawParams)
     }
 }
 

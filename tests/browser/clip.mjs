@@ -21,12 +21,10 @@
 //
 // Environment: CHROMIUM  browser binary (default /usr/bin/chromium)
 
-import { readFile } from "node:fs/promises";
-import { createServer } from "node:http";
 import { fileURLToPath } from "node:url";
 import path from "node:path";
 import { chromium } from "playwright-core";
-import { limit, startServer, stopServer } from "./server.mjs";
+import { limit, serveThree, startServer, stopServer } from "./server.mjs";
 import validator from "gltf-validator";
 
 const binary = process.argv[2] ?? "target/debug/inbetween";
@@ -54,25 +52,6 @@ const REQUEST = {
   ],
 };
 
-// three.js from node_modules, on a server of its own on 127.0.0.1.
-async function servePage() {
-  const root = path.join(here, "node_modules");
-  const importmap = { imports: { three: "/three/build/three.module.js", "three/addons/": "/three/examples/jsm/" } };
-  const html = `<!doctype html><title>three</title><link rel="icon" href="data:,"><script type="importmap">${JSON.stringify(importmap)}</script>`;
-  const server = createServer(async (req, res) => {
-    const pathname = new URL(req.url, "http://x").pathname;
-    if (pathname === "/") return res.writeHead(200, { "content-type": "text/html; charset=utf-8" }).end(html);
-    const file = path.join(root, path.normalize(pathname));
-    if (!file.startsWith(`${root}${path.sep}three${path.sep}`) || !file.endsWith(".js")) return res.writeHead(404).end();
-    try {
-      res.writeHead(200, { "content-type": "text/javascript; charset=utf-8" }).end(await readFile(file));
-    } catch {
-      res.writeHead(404).end();
-    }
-  });
-  await new Promise((resolve, reject) => server.once("error", reject).listen(0, "127.0.0.1", resolve));
-  return { server, origin: `http://127.0.0.1:${server.address().port}` };
-}
 
 // In the page: the clip fetched and played at 20 of its times; returns the
 // answer and, per time, every animated property as three.js left it.
@@ -200,7 +179,7 @@ async function run() {
       args: ["--headless", "--no-sandbox", "--disable-gpu", "--no-first-run", "--disable-background-networking"],
     });
     const page = await browser.newPage();
-    pageServer = await servePage();
+    pageServer = await serveThree(path.join(here, "node_modules"));
     await page.goto(`${pageServer.origin}/`);
     const result = await playInThree(page, `${base}/v1/animation`, REQUEST);
     const { answer } = result;

@@ -18,12 +18,10 @@
 //
 // Environment: CHROMIUM  browser binary (default /usr/bin/chromium)
 
-import { readFile } from "node:fs/promises";
-import { createServer } from "node:http";
 import { fileURLToPath } from "node:url";
 import path from "node:path";
 import { chromium } from "playwright-core";
-import { limit, startServer, stopServer } from "./server.mjs";
+import { limit, serveThree, startServer, stopServer } from "./server.mjs";
 import validator from "gltf-validator";
 
 const binary = process.argv[2] ?? "target/debug/inbetween";
@@ -99,29 +97,6 @@ const CASES = [
   ],
 ];
 
-// three.js from node_modules, on a server of its own on 127.0.0.1 (another
-// port): the page's fetches to the service are cross-origin, as from a
-// front-end's dev server.
-async function servePage() {
-  const root = path.join(here, "node_modules");
-  const importmap = { imports: { three: "/three/build/three.module.js", "three/addons/": "/three/examples/jsm/" } };
-  const html = `<!doctype html><title>three</title><link rel="icon" href="data:,"><script type="importmap">${JSON.stringify(importmap)}</script>`;
-  const server = createServer(async (req, res) => {
-    const pathname = new URL(req.url, "http://x").pathname;
-    if (pathname === "/") return res.writeHead(200, { "content-type": "text/html; charset=utf-8" }).end(html);
-    const file = path.join(root, path.normalize(pathname));
-    if (!file.startsWith(`${root}${path.sep}three${path.sep}`) || !file.endsWith(".js")) return res.writeHead(404).end();
-    let source;
-    try {
-      source = await readFile(file);
-    } catch {
-      return res.writeHead(404).end();
-    }
-    res.writeHead(200, { "content-type": "text/javascript; charset=utf-8" }).end(source);
-  });
-  await new Promise((resolve, reject) => server.once("error", reject).listen(0, "127.0.0.1", resolve));
-  return { server, origin: `http://127.0.0.1:${server.address().port}` };
-}
 
 async function post(base, endpoint, body, accept) {
   const r = await fetch(`${base}${endpoint}`, {
@@ -215,7 +190,7 @@ async function run() {
       args: ["--headless", "--no-sandbox", "--disable-gpu", "--no-first-run", "--disable-background-networking"],
     });
     const page = await browser.newPage();
-    pageServer = await servePage();
+    pageServer = await serveThree(path.join(here, "node_modules"));
     await page.goto(`${pageServer.origin}/`);
     for (const [name, endpoint, body, channels, pick] of CASES) {
       try {

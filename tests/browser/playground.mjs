@@ -229,6 +229,52 @@ async function exercise(page, origin, log) {
   check(scenePath > 100 && arrow > 20, `scene view: path ${scenePath} px, arrow ${arrow} px`);
   log(`scene: ${clip.count} frames of 2 tracks; the arrow heads along the path at frame 0 (${forward.map(f => f.toFixed(3))}); path ${scenePath} px, arrow ${arrow} px`);
 
+  // Draw mode: a stroke drawn with the mouse (a quarter circle of radius 4 about (8, 2), 60 moves) is fitted by
+  // /v1/fit within the slider's tolerance; the keys it gets back become the page's keys and are drawn.
+  await page.check("#draw");
+  const ch = await page.evaluate(() => {
+    const c = document.querySelector("#canvas").getBoundingClientRect();
+    return { x: c.x, y: c.y, w: c.width, h: c.height };
+  });
+  const toScreen = await page.evaluate(([wx, wy]) => {
+    // pathChart's mapping, read back from the page: the pixel of world (wx, wy) and of the origin.
+    const ch = pathChart();
+    return [ch.point([wx, wy]), ch.point([0, 0])];
+  }, [1, 1]);
+  const [unitPx, originPx] = toScreen;
+  const [sx, sy] = [unitPx[0] - originPx[0], unitPx[1] - originPx[1]];
+  const screen = ([wx, wy]) => [ch.x + originPx[0] + wx * sx, ch.y + originPx[1] + wy * sy];
+  const strokeAt = k => { const a = (Math.PI / 2) * k / 60; return [8 + 4 * Math.cos(a), 2 + 4 * Math.sin(a)]; };
+  const fitted = page.waitForResponse(r => r.url().endsWith("/v1/fit"));
+  await page.mouse.move(...screen(strokeAt(0)));
+  await page.mouse.down();
+  for (let k = 1; k <= 60; k++) await page.mouse.move(...screen(strokeAt(k)));
+  await page.mouse.up();
+  const fitAnswer = await fitted;
+  check(fitAnswer.status() === 200, `draw: /v1/fit answered ${fitAnswer.status()}`);
+  const fitRequest = JSON.parse(fitAnswer.request().postData());
+  const fit = await fitAnswer.json();
+  check(fitRequest.points.length > 40 && fitRequest.tolerance === 0.1 && fitRequest.method === "catmull_rom",
+    `draw: ${fitRequest.points.length} points at tolerance ${fitRequest.tolerance} by ${fitRequest.method}`);
+  check(fit.tolerance_met && fit.max_error <= 0.1 && fit.keys >= 2 && fit.keys < fitRequest.points.length / 4,
+    `draw: ${fit.keys} keys for ${fit.points} points, max error ${fit.max_error}`);
+  // The stroke's points are where the mouse drew them (to a pixel).
+  const pixel = Math.max(Math.abs(1 / sx), Math.abs(1 / sy));
+  check(fitRequest.points.every(p => Math.abs(Math.hypot(p.value[0] - 8, p.value[1] - 2) - 4) <= 2 * pixel),
+    "draw: the stroke's points are off the quarter circle drawn");
+  await page.waitForFunction(n => document.querySelector("#canvas").dataset.samples > 0
+    && JSON.parse(document.querySelector("#canvas").dataset.fitted || "{}").keys === n, fit.keys);
+  const keysNow = await page.evaluate(() => state.keys);
+  check(JSON.stringify(keysNow) === JSON.stringify(fit.keyframes.map(k => k.value)), `draw: page keys ${JSON.stringify(keysNow)}`);
+  // A looser tolerance fits the same stroke again, with no more keys.
+  const refitted = page.waitForResponse(r => r.url().endsWith("/v1/fit"));
+  await page.locator("#tolerance").fill("0.5");
+  const refit = await (await refitted).json();
+  check(refit.points === fit.points && refit.keys <= fit.keys && refit.max_error <= 0.5, `draw: refit ${refit.keys} keys, max error ${refit.max_error}`);
+  log(`draw: a stroke of ${fit.points} points fitted in ${fit.keys} keys within 0.1 (max error ${fit.max_error.toFixed(4)}), ${refit.keys} within 0.5`);
+  await page.uncheck("#draw");
+  await page.click("#example");
+
   // Paused mid-path for the screenshot.
   const mid = Math.floor(example.count / 2);
   await page.locator("#time").fill(String(mid));

@@ -3,6 +3,9 @@
 // line), stopped with SIGTERM (at most 5 s for it to drain).
 
 import { spawn } from "node:child_process";
+import { readFile } from "node:fs/promises";
+import { createServer } from "node:http";
+import path from "node:path";
 import { createInterface } from "node:readline";
 
 // A rejection after `ms`; unref'd, so a pending limit never keeps node alive.
@@ -34,4 +37,26 @@ export async function stopServer(server) {
   const exited = new Promise(resolve => server.once("exit", resolve));
   server.kill("SIGTERM");
   await Promise.race([exited, new Promise(resolve => setTimeout(resolve, 5000).unref())]);
+}
+
+// three.js from `root` (tests/browser/node_modules), on a server of its own on 127.0.0.1 (another port):
+// a page's fetches to the service are then cross-origin, as from a front-end's dev server. `{ server, origin }`.
+export async function serveThree(root) {
+  const importmap = { imports: { three: "/three/build/three.module.js", "three/addons/": "/three/examples/jsm/" } };
+  const html = `<!doctype html><title>three</title><link rel="icon" href="data:,"><script type="importmap">${JSON.stringify(importmap)}</script>`;
+  const server = createServer(async (req, res) => {
+    const pathname = new URL(req.url, "http://x").pathname;
+    if (pathname === "/") return res.writeHead(200, { "content-type": "text/html; charset=utf-8" }).end(html);
+    const file = path.join(root, path.normalize(pathname));
+    if (!file.startsWith(`${root}${path.sep}three${path.sep}`) || !file.endsWith(".js")) return res.writeHead(404).end();
+    let source;
+    try {
+      source = await readFile(file);
+    } catch {
+      return res.writeHead(404).end();
+    }
+    res.writeHead(200, { "content-type": "text/javascript; charset=utf-8" }).end(source);
+  });
+  await new Promise((resolve, reject) => server.once("error", reject).listen(0, "127.0.0.1", resolve));
+  return { server, origin: `http://127.0.0.1:${server.address().port}` };
 }
