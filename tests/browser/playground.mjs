@@ -216,18 +216,23 @@ async function exercise(page, origin, log) {
     && rotationTrack.keyframes.every(k => k.euler && k.euler.angles[0] === 0 && k.euler.angles[2] === 0),
     `scene request: ${JSON.stringify(sceneRequest).slice(0, 300)}`);
   check(clip.count === example.count && clip.tracks[1].type === "quaternion", `scene: ${clip.count} frames, sample ${example.count}`);
-  await page.locator("#time").fill("0");
-  await page.waitForFunction(() => document.querySelector("#scene").dataset.forward !== "");
-  const forward = JSON.parse(await page.locator("#scene").getAttribute("data-forward"));
-  // At frame 0 (t = 0, key 0) the arrow heads from key 0 to key 1: (x, height, -y) to the next.
-  const [k0, k1] = [positionTrack.keyframes[0].value, positionTrack.keyframes[1].value];
-  const heading = [k1[0] - k0[0], 0, k1[2] - k0[2]];
-  const length = Math.hypot(...heading);
-  check(forward.every((f, i) => Math.abs(f - heading[i] / length) <= 1e-12), `scene nose ${forward} vs heading ${heading}`);
+  // At each key's frame (t = i: frame 24 i at 24 fps) the arrow heads from the key to the next, the last from
+  // the one before: squad passes through its keys, so to rounding.
+  const keyValues = positionTrack.keyframes.map(k => k.value);
+  let forward;
+  for (let i = 0; i < keyValues.length; i++) {
+    await page.locator("#time").fill(String(24 * i));
+    await page.waitForFunction(n => document.querySelector("#canvas").dataset.frame === String(n), 24 * i);
+    forward = JSON.parse(await page.locator("#scene").getAttribute("data-forward"));
+    const [a, b] = i + 1 < keyValues.length ? [keyValues[i], keyValues[i + 1]] : [keyValues[i - 1], keyValues[i]];
+    const heading = [b[0] - a[0], 0, b[2] - a[2]];
+    const length = Math.hypot(...heading);
+    check(forward.every((f, d) => Math.abs(f - heading[d] / length) <= 1e-12), `scene nose at key ${i}: ${forward} vs heading ${heading}`);
+  }
   const scenePath = (await pixelsNear(page, "#scene", COLORS.compare)).count;
   const arrow = (await pixelsNear(page, "#scene", COLORS.ink, 30)).count;
   check(scenePath > 100 && arrow > 20, `scene view: path ${scenePath} px, arrow ${arrow} px`);
-  log(`scene: ${clip.count} frames of 2 tracks; the arrow heads along the path at frame 0 (${forward.map(f => f.toFixed(3))}); path ${scenePath} px, arrow ${arrow} px`);
+  log(`scene: ${clip.count} frames of 2 tracks; the arrow heads along the path at every key's frame; path ${scenePath} px, arrow ${arrow} px`);
 
   // Draw mode: a stroke drawn with the mouse (a quarter circle of radius 4 about (8, 2), 60 moves) is fitted by
   // /v1/fit within the slider's tolerance; the keys it gets back become the page's keys and are drawn.
@@ -246,9 +251,17 @@ async function exercise(page, origin, log) {
   const screen = ([wx, wy]) => [ch.x + originPx[0] + wx * sx, ch.y + originPx[1] + wy * sy];
   const strokeAt = k => { const a = (Math.PI / 2) * k / 60; return [8 + 4 * Math.cos(a), 2 + 4 * Math.sin(a)]; };
   const fitted = page.waitForResponse(r => r.url().endsWith("/v1/fit"));
+  const keysBefore = await page.evaluate(() => JSON.stringify(state.keys));
+  let sampledWhileDrawing = 0;
+  const countSamples = r => { if (r.url().endsWith("/v1/sample")) sampledWhileDrawing += 1; };
+  page.on("request", countSamples);
   await page.mouse.move(...screen(strokeAt(0)));
   await page.mouse.down();
   for (let k = 1; k <= 60; k++) await page.mouse.move(...screen(strokeAt(k)));
+  // Drawing neither adds nor drags a key (the draw listeners take the pointer from the key editor).
+  check(await page.evaluate(() => JSON.stringify(state.keys)) === keysBefore && sampledWhileDrawing === 0,
+    `draw: the keys changed while drawing (${sampledWhileDrawing} samples asked)`);
+  page.off("request", countSamples);
   await page.mouse.up();
   const fitAnswer = await fitted;
   check(fitAnswer.status() === 200, `draw: /v1/fit answered ${fitAnswer.status()}`);
@@ -271,6 +284,17 @@ async function exercise(page, origin, log) {
   await page.locator("#tolerance").fill("0.5");
   const refit = await (await refitted).json();
   check(refit.points === fit.points && refit.keys <= fit.keys && refit.max_error <= 0.5, `draw: refit ${refit.keys} keys, max error ${refit.max_error}`);
+  await page.waitForFunction(() => JSON.parse(document.querySelector("#canvas").dataset.fitted || "{}").tolerance === 0.5);
+  check(await page.evaluate(() => JSON.stringify(state.keys)) === JSON.stringify(refit.keyframes.map(k => k.value)), "draw: the refit's keys are not the page's");
+  // Another method: hermite's curve depends on the keys' times, so the stroke is fitted as centripetal
+  // Catmull-Rom, which the page then shows (method and params).
+  await page.selectOption("#method", "hermite");
+  const byCatmullRom = page.waitForResponse(r => r.url().endsWith("/v1/fit"));
+  await page.locator("#tolerance").fill("0.1");
+  const fallback = JSON.parse((await byCatmullRom).request().postData());
+  check(fallback.method === "catmull_rom" && fallback.params.alpha === 0.5, `draw from hermite: ${fallback.method} ${JSON.stringify(fallback.params)}`);
+  await page.waitForFunction(() => document.querySelector("#method").value === "catmull_rom"
+    && JSON.parse(document.querySelector("#params").value).alpha === 0.5);
   log(`draw: a stroke of ${fit.points} points fitted in ${fit.keys} keys within 0.1 (max error ${fit.max_error.toFixed(4)}), ${refit.keys} within 0.5`);
   await page.uncheck("#draw");
   await page.click("#example");
