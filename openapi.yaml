@@ -73,9 +73,11 @@ info:
       track retimed by `arc_length` or an `easing` maps each clock time as
       its own /v1/sample grid over its domain would, holds its ends, and
       carries `t` (the curve parameter of each time, which its derivatives
-      are with respect to). Rotation tracks hold their end keys outside
-      them (no `extrapolate`); a clock time within 4 ulp of an end key is
-      that key. Camera tracks take no `fps`, `duration` or `gltf` (the clock
+      are with respect to). A rotation track's `extrapolate` is `clamp`
+      (default: its end keys held), `periodic` (looped) or `error`
+      (a clock past its keys is a 422); `extend` is a 422 (it continues a
+      curve's end pieces). A clock time within 4 ulp of an end key is that
+      key. Camera tracks take no `fps`, `duration` or `gltf` (the clock
       and the animation's `gltf` decide them) and, for now, no `easing` or
       `arc_length` (422; /v1/camera-path retimes a camera). Curve and
       rotation track names are `object.property` (the object without
@@ -1060,7 +1062,7 @@ paths:
           from the earliest track start to the latest track end, `{"count": N}`
           or `{"step": h}` over that span, or `{"t": [..]}` (non-decreasing).
           Outside its domain a curve track follows its `extrapolate` (default
-          clamp); rotations and cameras hold their end keys. The sample
+          clamp), as a rotation track does (clamp, periodic or error); cameras hold their end keys. The sample
           limit counts every track's samples (413 at `/samples`).
         - `derivatives`: 0, 1 or 2: a curve track's, as /v1/sample's; a
           rotation track's are its angular velocity and acceleration in the
@@ -6172,6 +6174,10 @@ components:
       description: "A rotation track: orientation keys blended by `rotation`."
       required: [name, rotation, keyframes]
       properties:
+        extrapolate:
+          $ref: "#/components/schemas/Extrapolate"
+          description: "Beyond the keys: `clamp` (default) holds the end keys, `periodic`\nloops them, `error` refuses a clock that runs past them (422);\n`extend` is a curve's (422 here)."
+          default: clamp
         keyframes:
           type: array
           description: At least one key, times strictly increasing.

@@ -433,6 +433,61 @@ async fn rotations_are_unit_and_continuous() {
     assert_eq!(rates[..3], rates[3..]);
 }
 
+/// A rotation track past its keys: held (clamp, the default), looped
+/// (periodic: the orientation at t is the one at t wrapped into the keys'
+/// span, rates too), or refused (error, 422; extend, 422).
+#[tokio::test]
+async fn rotations_hold_loop_or_refuse_past_their_keys() {
+    let s = start().await;
+    let keys = json!([{"t": 0, "rotation": [0, 0, 0, 1]}, {"t": 1, "euler": {"angles": [0, 2, 0]}},
+        {"t": 2, "euler": {"angles": [1, 0, 0.5]}}]);
+    let clock = json!({"t": [0.25, 1.5, 2.25, 3.5, 4.25]});
+    // The clock's times wrapped into [0, 2]: 0.25, 1.5, 0.25, 1.5, 0.25.
+    let wrapped = json!({"t": [0.25, 1.5]});
+    let wrapped_index = [0, 1, 0, 1, 0];
+    let track = |extrapolate: &str| json!({"name": "o.quaternion", "rotation": "spline", "extrapolate": extrapolate, "keyframes": keys});
+    let ask = |samples: &Value, extrapolate: &str| json!({"samples": samples, "derivatives": 1, "tracks": [track(extrapolate)]});
+    let looped = animation(&s, &ask(&clock, "periodic")).await;
+    let within = animation(&s, &ask(&wrapped, "clamp")).await;
+    for field in ["values", "derivatives"] {
+        let (got, want) = (
+            floats(&looped["tracks"][0][field]),
+            floats(&within["tracks"][0][field]),
+        );
+        let width = got.len() / 5;
+        for (k, &j) in wrapped_index.iter().enumerate() {
+            let (g, w) = (
+                &got[width * k..width * (k + 1)],
+                &want[width * j..width * (j + 1)],
+            );
+            // The same rotation (its sign kept continuous from the frame before), the same rates.
+            let sign = if width == 4 {
+                g.iter().zip(w).map(|(a, b)| a * b).sum::<f64>().signum()
+            } else {
+                1.0
+            };
+            for (a, b) in g.iter().zip(w) {
+                assert!(
+                    (a - sign * b).abs() <= 1e-12,
+                    "{field} at sample {k}: {g:?} vs {w:?}"
+                );
+            }
+        }
+    }
+    let held = animation(&s, &ask(&clock, "clamp")).await;
+    let q = floats(&held["tracks"][0]["values"]);
+    assert_eq!(q[8..12], q[12..16]);
+    assert_eq!(q[12..16], q[16..20]);
+    for (extrapolate, pointer) in [
+        ("error", "/tracks/0/extrapolate"),
+        ("extend", "/tracks/0/extrapolate"),
+    ] {
+        s.post("/v1/animation", &ask(&clock, extrapolate))
+            .await
+            .assert_problem(422, Some(pointer));
+    }
+}
+
 /// CSV: one `t` column, then each track's, named `object.property.x` (a
 /// quaternion's last `.w`, a number's the track name alone).
 #[tokio::test]

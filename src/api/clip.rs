@@ -15,6 +15,7 @@ use super::parse::{integer, present, present_object};
 use super::request::{CameraRequest, CurveTrack, Samples};
 use super::vector::Vector;
 use crate::curve::rotation::RotationMethod;
+use crate::curve::sampling::Extrapolate;
 
 /// Body of `POST /v1/animation`.
 #[derive(Debug, Clone, Deserialize, JsonSchema)]
@@ -89,6 +90,11 @@ pub struct RotationTrack {
     /// At least one key, times strictly increasing.
     #[schemars(length(min = 1))]
     pub keyframes: Vec<RotationKey>,
+    /// Beyond the keys: `clamp` (default) holds the end keys, `periodic`
+    /// loops them, `error` refuses a clock that runs past them (422);
+    /// `extend` is a curve's (422 here).
+    #[serde(default)]
+    pub extrapolate: Extrapolate,
 }
 
 /// One orientation key: a quaternion or Euler angles.

@@ -464,7 +464,7 @@ export interface paths {
          *       from the earliest track start to the latest track end, `{"count": N}`
          *       or `{"step": h}` over that span, or `{"t": [..]}` (non-decreasing).
          *       Outside its domain a curve track follows its `extrapolate` (default
-         *       clamp); rotations and cameras hold their end keys. The sample
+         *       clamp), as a rotation track does (clamp, periodic or error); cameras hold their end keys. The sample
          *       limit counts every track's samples (413 at `/samples`).
          *     - `derivatives`: 0, 1 or 2: a curve track's, as /v1/sample's; a
          *       rotation track's are its angular velocity and acceleration in the
@@ -4296,6 +4296,13 @@ export interface components {
         RotationMethod: "slerp" | "squad" | "spline";
         /** @description A rotation track: orientation keys blended by `rotation`. */
         RotationTrack: {
+            /**
+             * @description Beyond the keys: `clamp` (default) holds the end keys, `periodic`
+             *     loops them, `error` refuses a clock that runs past them (422);
+             *     `extend` is a curve's (422 here).
+             * @default clamp
+             */
+            extrapolate?: components["schemas"]["Extrapolate"];
             /** @description At least one key, times strictly increasing. */
             keyframes: components["schemas"]["RotationKey"][];
             /** @description `object.property`, usually `object.quaternion`. */

@@ -13,7 +13,7 @@ use std::collections::HashMap;
 
 use serde_json::{Map, Value, json};
 
-use super::{Clip, ClipPlan, ClipTrack, Planned};
+use super::{Clip, ClipPlan, ClipTrack, Planned, Rotation};
 use crate::api::clip::TrackType;
 use crate::compute::camera::gltf::{camera, fov, rotation, translation};
 use crate::compute::camera::{CameraCursors, CameraPlan, DEFAULT_FOV};
@@ -23,7 +23,7 @@ use crate::compute::gltf::{
 };
 use crate::compute::sample::SamplePlan;
 use crate::curve::keyed::{TrackInterpolation, keyed};
-use crate::curve::rotation::{OrientationTrack, RotationMethod};
+use crate::curve::rotation::RotationMethod;
 use crate::curve::sampling::Extrapolate;
 use crate::error::Error;
 
@@ -243,13 +243,16 @@ fn curve_channel(
 /// LINEAR rotation is slerp), else the samples at the clock (already each
 /// on the side of the one before).
 fn rotation_channel(
-    keys: &OrientationTrack,
+    rotation: &Rotation,
     track: &ClipTrack,
     clock: &[f32],
     plan: &ClipPlan,
 ) -> Result<Channel, Error> {
+    let keys = &rotation.keys;
     let (times, quats) = keys.keys();
-    let slerp = keys.method() == RotationMethod::Slerp && !plan.gltf.bake;
+    // A looping track past its keys is not glTF's held ends.
+    let held = rotation.extrapolate == Extrapolate::Clamp || within_clock(&plan.times, times);
+    let slerp = keys.method() == RotationMethod::Slerp && !plan.gltf.bake && held;
     let exact = (slerp && within_clock(times, &plan.times))
         .then(|| times_of(times, KEY_TIMES).ok())
         .flatten();

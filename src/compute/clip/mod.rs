@@ -6,7 +6,8 @@
 //!
 //! The clock spans every track's domain, from the earliest start to the
 //! latest end; outside its own domain a curve track follows its
-//! `extrapolate`, a rotation or a camera holds its end keys.
+//! `extrapolate`, a rotation track its own (clamp or periodic), a camera
+//! holds its end keys.
 
 pub mod gltf;
 
@@ -20,6 +21,7 @@ use crate::api::{
 };
 use crate::curve::euler::{EulerOrder, quaternion_of_euler};
 use crate::curve::rotation::{OrientationTrack, unit_quaternion};
+use crate::curve::sampling::{self, Extrapolate, snap_to_ends};
 use crate::curve::{Order, WORK_BUDGET};
 use crate::error::Error;
 use crate::limits::{Deadline, Limits};
@@ -78,24 +80,41 @@ impl Clip {
 
 /// A track read and built, waiting for the clock.
 enum Planned {
-    Curve {
-        name: String,
-        plan: Box<SamplePlan>,
-    },
-    Rotation {
-        name: String,
-        track: OrientationTrack,
-    },
-    Camera {
-        name: String,
-        plan: Box<CameraPlan>,
-    },
+    Curve { name: String, plan: Box<SamplePlan> },
+    Rotation { name: String, track: Box<Rotation> },
+    Camera { name: String, plan: Box<CameraPlan> },
+}
+
+/// A rotation track's keys and how they are read beyond their times.
+struct Rotation {
+    keys: OrientationTrack,
+    /// clamp (hold the end keys) or periodic (loop); extend is refused
+    /// when read, and error once the clock is known.
+    extrapolate: Extrapolate,
+}
+
+impl Rotation {
+    /// The keys' first and last times.
+    fn domain(&self) -> [f64; 2] {
+        let (times, _) = self.keys.keys();
+        [times[0], times[times.len() - 1]]
+    }
+
+    /// The time the keys are read at for clock time t: t itself (held past
+    /// the ends), or wrapped into the keys' span.
+    fn key_time(&self, t: f64) -> f64 {
+        let [a, b] = self.domain();
+        match self.extrapolate {
+            Extrapolate::Periodic => sampling::wrap(snap_to_ends(t, a, b), a, b),
+            _ => t,
+        }
+    }
 }
 
 /// A track as read, before the clock is known.
 enum Read {
     Curve(String, Box<SamplePlan>),
-    Rotation(String, OrientationTrack),
+    Rotation(String, Box<Rotation>),
     Camera(String, Box<CameraRequest>),
 }
 
@@ -266,7 +285,8 @@ impl ClipPlan {
     /// A rotation track: its orientations, each on the same side of the
     /// sphere as the frame before (q and -q are one rotation; a player that
     /// blends frames component-wise must not be sent the long way round).
-    fn rotation_track(&self, name: &str, track: &OrientationTrack) -> Result<ClipTrack, Error> {
+    fn rotation_track(&self, name: &str, rotation: &Rotation) -> Result<ClipTrack, Error> {
+        let track = &rotation.keys;
         let n = self.len();
         let order = self.order as usize;
         let mut values = Vec::with_capacity(4 * n);
@@ -278,6 +298,7 @@ impl ClipPlan {
                     limit_ms: self.deadline.limit_ms,
                 });
             }
+            let t = rotation.key_time(t);
             let jet = (order > 0).then(|| track.jet(t));
             let q = jet.map_or_else(|| track.at(t), |j| j.rotation);
             let q = continuous(previous, q);
@@ -495,9 +516,18 @@ fn read_rotation(text: &str, limits: &Limits) -> Result<Read, Error> {
         times.push(t);
         keys.push(rotation_of(key, k)?);
     }
+    if track.extrapolate == Extrapolate::Extend {
+        return Err(Error::unprocessable(
+            "/extrapolate",
+            "a rotation track holds its end keys (clamp), loops (periodic) or refuses the clock past them (error); extend continues a curve's end pieces and has no rotation to continue",
+        ));
+    }
     Ok(Read::Rotation(
         name,
-        OrientationTrack::new(&times, &keys, track.rotation),
+        Box::new(Rotation {
+            keys: OrientationTrack::new(&times, &keys, track.rotation),
+            extrapolate: track.extrapolate,
+        }),
     ))
 }
 
@@ -645,10 +675,7 @@ fn unique_names(read: &[Read]) -> Result<(), Error> {
 fn clock_domain(read: &[Read]) -> [f64; 2] {
     let domains = read.iter().filter_map(|track| match track {
         Read::Curve(_, plan) => Some(plan.domain()),
-        Read::Rotation(_, track) => {
-            let (times, _) = track.keys();
-            Some([times[0], times[times.len() - 1]])
-        }
+        Read::Rotation(_, rotation) => Some(rotation.domain()),
         Read::Camera(_, camera) => {
             let times: Vec<f64> = camera.keyframes.iter().filter_map(|k| k.t).collect();
             let first = times.iter().copied().fold(f64::INFINITY, f64::min);
@@ -735,7 +762,19 @@ fn plan_on_clock(
                 .map_err(|e| e.map_pointer(|_| format!("/tracks/{i}")))?;
             Planned::Curve { name, plan }
         }
-        Read::Rotation(name, track) => Planned::Rotation { name, track },
+        Read::Rotation(name, track) => {
+            let [a, b] = track.domain();
+            let outside = |&t: &f64| !(a..=b).contains(&snap_to_ends(t, a, b));
+            if track.extrapolate == Extrapolate::Error && times.iter().any(outside) {
+                return Err(Error::unprocessable(
+                    format!("/tracks/{i}/extrapolate"),
+                    format!(
+                        "the clock runs outside the track's keys [{a:?}, {b:?}] and extrapolate is \"error\""
+                    ),
+                ));
+            }
+            Planned::Rotation { name, track }
+        }
         Read::Camera(name, camera) => {
             let plan = CameraPlan::on_clock(*camera, times.to_vec(), limits, deadline)
                 .map_err(|e| e.map_pointer(|p| in_track(i, format!("/camera{p}"))))?;
