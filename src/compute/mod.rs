@@ -41,6 +41,27 @@ pub struct Sampled {
     pub arc_length: Option<f64>,
 }
 
+/// Key `k`'s time `t` appended to `times`, the keys' so far: it must be
+/// given (`whose` keys need one) and after the one before.
+pub(crate) fn push_key_time(
+    times: &mut Vec<f64>,
+    t: Option<f64>,
+    k: usize,
+    whose: &str,
+) -> Result<(), Error> {
+    let pointer = || format!("/keyframes/{k}/t");
+    let t =
+        t.ok_or_else(|| Error::unprocessable(pointer(), format!("every {whose} needs a time t")))?;
+    if let Some(&prev) = times.last().filter(|&&p| t <= p) {
+        return Err(Error::unprocessable(
+            pointer(),
+            format!("times must be strictly increasing: {t:?} follows {prev:?}"),
+        ));
+    }
+    times.push(t);
+    Ok(())
+}
+
 /// Builds the curve `spec` describes and applies its transform (returned
 /// too). `default_domain` is the parameter range of control points whose
 /// params give none (default [0, 1]); `extrapolate` is how the curve will be

@@ -271,19 +271,7 @@ fn key_times_and_orientations(
     let mut times = Vec::with_capacity(n);
     let mut quats = Vec::with_capacity(n);
     for (i, key) in req.keyframes.iter().enumerate() {
-        let t = key.t.ok_or_else(|| {
-            Error::unprocessable(
-                format!("/keyframes/{i}/t"),
-                "every camera keyframe needs a time t",
-            )
-        })?;
-        if let Some(&prev) = times.last().filter(|&&p| t <= p) {
-            return Err(Error::unprocessable(
-                format!("/keyframes/{i}/t"),
-                format!("times must be strictly increasing: {t:?} follows {prev:?}"),
-            ));
-        }
-        times.push(t);
+        super::push_key_time(&mut times, key.t, i, "camera keyframe")?;
         vec3(&key.position, format!("/keyframes/{i}/position"))?;
         match req.orientation {
             CameraOrientation::Slerp | CameraOrientation::Squad => {

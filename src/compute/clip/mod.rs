@@ -501,19 +501,7 @@ fn read_rotation(text: &str, limits: &Limits) -> Result<Read, Error> {
     let mut times = Vec::with_capacity(track.keyframes.len());
     let mut keys = Vec::with_capacity(track.keyframes.len());
     for (k, key) in track.keyframes.iter().enumerate() {
-        let t = key.t.ok_or_else(|| {
-            Error::unprocessable(
-                format!("/keyframes/{k}/t"),
-                "every rotation key needs a time t",
-            )
-        })?;
-        if let Some(&prev) = times.last().filter(|&&p| t <= p) {
-            return Err(Error::unprocessable(
-                format!("/keyframes/{k}/t"),
-                format!("times must be strictly increasing: {t:?} follows {prev:?}"),
-            ));
-        }
-        times.push(t);
+        super::push_key_time(&mut times, key.t, k, "rotation key")?;
         keys.push(rotation_of(key, k)?);
     }
     if track.extrapolate == Extrapolate::Extend {
