@@ -58,7 +58,8 @@ fn curve_tracks() -> Vec<Value> {
 }
 
 /// Every curve track's values and derivatives are `/v1/sample`'s for the
-/// same curve at the clock's times, bit for bit.
+/// same curve at the clock's times, bit for bit; read in one pass (a clip
+/// of curves only) or each from its own text (beside a rotation track).
 #[tokio::test]
 async fn curve_tracks_are_sample_answers_bit_for_bit() {
     let s = start().await;
@@ -74,9 +75,18 @@ async fn curve_tracks_are_sample_answers_bit_for_bit() {
         .await;
         let times = floats(&clip["tracks"][0]["times"]);
         assert_eq!(clip["count"], times.len());
+        let mut tracks = curve_tracks();
+        tracks.push(json!({"name": "r.quaternion", "rotation": "slerp",
+                           "keyframes": [{"t": 0, "rotation": [0, 0, 0, 1]}]}));
+        let mixed = animation(
+            &s,
+            &json!({"samples": samples, "derivatives": 2, "tracks": tracks}),
+        )
+        .await;
         for curve in curve_tracks() {
             let name = curve["name"].as_str().unwrap();
             let got = track(&clip, name);
+            assert_eq!(got, track(&mixed, name));
             assert_eq!(floats(&got["times"]), times);
             let mut request = curve.clone();
             request.as_object_mut().unwrap().remove("name");
@@ -679,6 +689,14 @@ async fn bad_tracks_name_the_track_and_field() {
         ),
         (json!({"tracks": good, "samples": {}}), 422, "/samples"),
         (with(2, json!(7)), 400, "/tracks/2"),
+        (
+            with(
+                2,
+                json!(["linear", null, [{"t": 0, "value": 1}, {"t": 1, "value": 2}]]),
+            ),
+            400,
+            "/tracks/2",
+        ),
     ];
     for (body, status, pointer) in cases {
         s.post("/v1/animation", &body)

@@ -4,23 +4,28 @@
 //!
 //! The tracks arrive as raw JSON and are told apart by their fields
 //! (`camera`, `rotation`, else a curve's `method`), then parsed each at its
-//! own pointer, so that an error in one of many names its track.
+//! own pointer, so that an error in one of many names its track. A clip of
+//! curve tracks only may instead be read whole as an
+//! `AnimationRequest<CurveTrack>` (`compute::clip::read_request`).
 
 use schemars::JsonSchema;
 use serde::{Deserialize, Deserializer, Serialize};
 use serde_json::value::RawValue;
 
 use super::gltf::GltfOptions;
-use super::parse::{integer, present, present_object};
+use super::parse::{Object, integer, present, present_object};
 use super::request::{CameraRequest, CurveTrack, Samples};
 use super::vector::Vector;
 use crate::curve::rotation::RotationMethod;
 use crate::curve::sampling::Extrapolate;
 
+// Generic over its tracks: as they arrived (`Track`), or read in one pass
+// as curves (`compute::clip::read_request`).
 /// Body of `POST /v1/animation`.
 #[derive(Debug, Clone, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields, expecting = "a request object")]
-pub struct AnimationRequest {
+#[schemars(rename = "AnimationRequest")]
+pub struct AnimationRequest<T = Track> {
     /// The clip's name (default `animation`).
     #[serde(default, deserialize_with = "present")]
     #[schemars(length(max = 256))]
@@ -39,7 +44,7 @@ pub struct AnimationRequest {
     pub derivatives: u8,
     /// 1 to 1000 tracks (a configurable limit), names unique.
     #[schemars(length(min = 1))]
-    pub tracks: Vec<Track>,
+    pub tracks: Vec<T>,
     /// The glTF answer's animation name (default the clip's), its cameras'
     /// `znear`, `zfar` and `aspect_ratio`, and `bake` (every channel
     /// sampled at the clock); the nodes are named by the tracks (`node` is
@@ -48,15 +53,35 @@ pub struct AnimationRequest {
     pub gltf: Option<GltfOptions>,
 }
 
-/// One track as it arrived: a curve, a rotation or a camera, told apart by
-/// its fields when it is read.
+/// One track: as it arrived (a curve, a rotation or a camera, told apart
+/// by its fields when it is read), or already read as a curve.
 #[derive(Debug, Clone)]
-pub struct Track(pub Box<RawValue>);
+pub enum Track {
+    Text(Box<RawValue>),
+    Curve(Box<CurveTrack>),
+}
 
 impl<'de> Deserialize<'de> for Track {
     fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
         let what = "a track is an object (a curve, a rotation or a camera)";
-        super::parse::raw_object(deserializer, what).map(Track)
+        super::parse::raw_object(deserializer, what).map(Track::Text)
+    }
+}
+
+impl AnimationRequest<Object<CurveTrack>> {
+    /// The same request, its tracks read as curves.
+    pub fn read_tracks(self) -> AnimationRequest {
+        AnimationRequest {
+            name: self.name,
+            samples: self.samples,
+            derivatives: self.derivatives,
+            tracks: self
+                .tracks
+                .into_iter()
+                .map(|t| Track::Curve(Box::new(t.0)))
+                .collect(),
+            gltf: self.gltf,
+        }
     }
 }
 

@@ -141,6 +141,17 @@ impl<'de, D: Deserializer<'de>> Deserializer<'de> for ObjectsOnly<D> {
     }
 }
 
+/// A `T` read only from an object, as [`ObjectsOnly`] reads one (for
+/// elements of a list).
+#[derive(Debug, Clone)]
+pub struct Object<T>(pub T);
+
+impl<'de, T: Deserialize<'de>> Deserialize<'de> for Object<T> {
+    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        T::deserialize(ObjectsOnly(deserializer)).map(Object)
+    }
+}
+
 /// Deserializes a `T` through [`ObjectsOnly`] (for sequence elements).
 struct ObjectSeed<T>(pub PhantomData<T>);
 
@@ -199,13 +210,10 @@ fn in_plain_words(error: Error, body: &[u8]) -> Error {
 /// with the path tracked, for the pointer (tracking the path of every
 /// value costs as much as the parse itself: docs/performance.md).
 pub fn from_slice<T: DeserializeOwned>(body: &[u8]) -> Result<T, Error> {
-    let body = body.strip_prefix(BOM).unwrap_or(body);
-    let mut de = serde_json::Deserializer::from_slice(body);
-    if let Ok(parsed) = T::deserialize(ObjectsOnly(&mut de))
-        && de.end().is_ok()
-    {
+    if let Some(parsed) = parsed(body) {
         return Ok(parsed);
     }
+    let body = body.strip_prefix(BOM).unwrap_or(body);
     let mut de = serde_json::Deserializer::from_slice(body);
     let parsed: T = serde_path_to_error::deserialize(ObjectsOnly(&mut de))
         .map_err(|e| in_plain_words(to_error(e, ""), body))?;
@@ -214,6 +222,15 @@ pub fn from_slice<T: DeserializeOwned>(body: &[u8]) -> Result<T, Error> {
         pointer: None,
     })?;
     Ok(parsed)
+}
+
+/// `body` read as a `T` in one pass, as [`from_slice`] reads it; `None`
+/// where that fails (and [`from_slice`] says why).
+pub fn parsed<T: DeserializeOwned>(body: &[u8]) -> Option<T> {
+    let body = body.strip_prefix(BOM).unwrap_or(body);
+    let mut de = serde_json::Deserializer::from_slice(body);
+    let parsed = T::deserialize(ObjectsOnly(&mut de)).ok()?;
+    de.end().ok().map(|()| parsed)
 }
 
 /// [`from_slice`], refusing (413 at `/keyframes`, or `/points` for a fit)

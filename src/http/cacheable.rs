@@ -20,7 +20,7 @@ use super::AppState;
 use super::extract::JsonBytes;
 use super::handlers;
 use super::negotiate::Representation;
-use super::validators::{if_none_match, tag_of};
+use super::validators::{TagHasher, if_none_match, tag_of};
 use crate::error::Error;
 
 /// The query of a GET answer.
@@ -117,7 +117,7 @@ fn media_type_of(format: &str) -> Option<&'static str> {
 /// input that decides its bytes, hashed (the same on every replica of a
 /// build).
 fn tag(path: &str, headers: &HeaderMap, body: &[u8]) -> HeaderValue {
-    let mut h = std::collections::hash_map::DefaultHasher::new();
+    let mut h = TagHasher::default();
     env!("CARGO_PKG_VERSION").hash(&mut h);
     path.hash(&mut h);
     for name in [header::ACCEPT, header::ACCEPT_ENCODING] {

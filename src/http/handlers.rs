@@ -148,7 +148,7 @@ async fn respond<P: Pieces>(
 /// budget: an endpoint's whole path through the HTTP face.
 async fn serve<T, P>(
     state: &AppState,
-    JsonBytes(body, body_charges): JsonBytes,
+    body: JsonBytes,
     keyframes: Keyframes,
     build: impl FnOnce(T, Limits, Deadline, &MemoryBudgetRef) -> Result<(Head, P), Error>
     + Send
@@ -158,11 +158,27 @@ where
     T: serde::de::DeserializeOwned,
     P: Pieces,
 {
+    let parse = move |body: &[u8], max_keyframes| parse_request(body, max_keyframes, keyframes);
+    serve_read(state, body, parse, build).await
+}
+
+/// [`serve`] with the body read by `read` (given the keyframe limit).
+async fn serve_read<T, P>(
+    state: &AppState,
+    JsonBytes(body, body_charges): JsonBytes,
+    read: impl FnOnce(&[u8], usize) -> Result<T, Error> + Send + 'static,
+    build: impl FnOnce(T, Limits, Deadline, &MemoryBudgetRef) -> Result<(Head, P), Error>
+    + Send
+    + 'static,
+) -> Result<Response, Error>
+where
+    P: Pieces,
+{
     let deadline = state.deadline();
     let hold = admit(state, &body, body_charges, deadline).await?;
     let limits = state.config.limits();
     respond(state, hold, deadline, move |memory| {
-        let req: T = parse_request(&body, limits.max_keyframes, keyframes)?;
+        let req = read(&body, limits.max_keyframes)?;
         build(req, limits, deadline, memory).map_err(|e| position::in_body(e, &body))
     })
     .await
@@ -175,9 +191,6 @@ enum Keyframes {
     Curve,
     /// Of another kind (camera keys), or none.
     Other,
-    /// Inside other objects (an animation's tracks), each list held to the
-    /// limit where it is read: the body has no list of its own to count.
-    Nested,
 }
 
 /// Parses a request body; a curve's unknown keyframe field is named
@@ -191,7 +204,6 @@ fn parse_request<T: serde::de::DeserializeOwned>(
         Keyframes::Curve => parse::from_slice_limited(body, max_keyframes)
             .map_err(|e| compute::in_the_methods_terms(e, body)),
         Keyframes::Other => parse::from_slice_limited(body, max_keyframes),
-        Keyframes::Nested => parse::from_slice(body),
     }
 }
 
@@ -724,11 +736,11 @@ pub async fn animation(
 ) -> Result<Response, Error> {
     use Representation::*;
     let representation = negotiate(&headers, &[Json, Csv, Gltf, Glb])?;
-    serve(
+    serve_read(
         &state,
         body,
-        Keyframes::Nested,
-        move |req: crate::api::clip::AnimationRequest, limits, deadline, memory| {
+        compute::clip::read_request,
+        move |req, limits, deadline, memory| {
             let plan = compute::clip::ClipPlan::new(req, &limits, deadline)?;
             let needs = plan.numbers().saturating_mul(8 + encode::NUMBER_BYTES);
             memory.charge(needs).map_err(|e| match e {

@@ -15,7 +15,10 @@ use glam::DQuat;
 use serde::Deserialize;
 use serde::de::IgnoredAny;
 
-use crate::api::clip::{AnimationRequest, CameraTrack, RotationKey, RotationTrack, TrackType};
+use crate::api::clip::{
+    AnimationRequest, CameraTrack, RotationKey, RotationTrack, Track, TrackType,
+};
+use crate::api::parse::Object;
 use crate::api::{
     CameraRequest, CurveTrack, GltfOptions, Parameterization, SampleRequest, Samples, parse,
 };
@@ -147,11 +150,16 @@ impl ClipPlan {
                 "an animation's glTF nodes are named by its tracks' objects: it takes no node name",
             ));
         }
+        let derivatives = req.derivatives;
         let read = req
             .tracks
-            .iter()
+            .into_iter()
             .enumerate()
-            .map(|(i, track)| read_track(i, track.0.get(), req.derivatives, limits, deadline))
+            .map(|(i, track)| match track {
+                Track::Text(text) => read_track(i, text.get(), derivatives, limits, deadline),
+                Track::Curve(track) => curve_read(track, derivatives, limits, deadline)
+                    .map_err(|e| e.map_pointer(|p| in_track(i, p))),
+            })
             .collect::<Result<Vec<_>, _>>()?;
         unique_names(&read)?;
         let domain = clock_domain(&read);
@@ -403,6 +411,25 @@ fn outside_is_extrapolate(e: Error) -> Error {
     })
 }
 
+/// An animation body, read. A clip whose text names no rotation or camera
+/// is first read in one pass with every track a curve; any other body, or
+/// one that fails so, keeps each track's text to read it for its kind
+/// ([`read_track`]), whose errors name the track and field. A track read
+/// the one way or the other is the same curve. The one pass is taken only
+/// where no track's text could be over the keyframe limit (three bytes a
+/// key), which [`read_curve`] checks before it reads a longer one. It saves
+/// the pass over every track's text that keeping it takes, a tenth of a
+/// clip of 100 tracks (docs/performance.md).
+pub fn read_request(body: &[u8], max_keyframes: usize) -> Result<AnimationRequest, Error> {
+    let curves_only = body.len() / 3 <= max_keyframes
+        && std::str::from_utf8(body)
+            .is_ok_and(|text| !text.contains("\"rotation\"") && !text.contains("\"camera\""));
+    if curves_only && let Some(req) = parse::parsed::<AnimationRequest<Object<CurveTrack>>>(body) {
+        return Ok(req.read_tracks());
+    }
+    parse::from_slice(body)
+}
+
 /// Which kind a track is, by the fields it has (the others are skipped).
 #[derive(Deserialize)]
 struct Kind {
@@ -466,6 +493,17 @@ fn read_curve(
 ) -> Result<Read, Error> {
     let track: CurveTrack = parse::from_slice_limited(text.as_bytes(), limits.max_keyframes)
         .map_err(|e| super::in_the_methods_terms(e, text.as_bytes()))?;
+    curve_read(Box::new(track), derivatives, limits, deadline)
+}
+
+/// A curve track, read: its name checked and its plan built.
+fn curve_read(
+    track: Box<CurveTrack>,
+    derivatives: u8,
+    limits: &Limits,
+    deadline: Deadline,
+) -> Result<Read, Error> {
+    let track = *track;
     let name = object_property(&track.name)?.to_string();
     let request = SampleRequest {
         method: track.method,
