@@ -895,7 +895,7 @@ paths:
         `tolerance` of every point out, ready to post to /v1/sample as
         `{method, params, keyframes}`. The methods that fit are those
         GET /v1/methods marks `fits`: linear, cubic_spline, catmull_rom,
-        hermite, composite_bezier and bspline. The keys are points of the recording
+        hermite, composite_bezier, animation_curve and bspline. The keys are points of the recording
         (their t and values): linear's are the fewest such keys (a shortest
         path over the segments within the tolerance, up to 10000 points;
         by distance, never more than Ramer–Douglas–Peucker's). Fitted by
@@ -905,7 +905,14 @@ paths:
         points' parameters moved to their nearest, each segment alone, the
         keys a shortest path over the segments within the tolerance (where
         affordable; else each reaching as far as it can); they carry
-        `in_tangent` / `out_tangent`, one direction, two lengths. The others,
+        `in_tangent` / `out_tangent`, one direction, two lengths.
+        animation_curve keys are Blender F-curve keys with free handles
+        (`handle_type: "free"`, `left_handle` / `right_handle` as `{t,
+        value}`): each segment a Bezier in (t, value) fitted alone (its
+        handle times by a search and Levenberg-Marquardt, its handle values
+        by least squares at the points' times), the keys a shortest path
+        over the segments within the tolerance; a curve baked from such keys
+        gives its keys back. The others,
         and hermite and composite_bezier fitted at time (C1 `tangent`s by
         least squares over all the points): the worst point of each
         interval still over made a key until none is, then each key removed
@@ -923,10 +930,11 @@ paths:
           each coordinate's lambda and the errors against the points as
           recorded.
         - `corners` (`{"angle": degrees}`, hermite and composite_bezier
-          fitted by distance): where the points turn by more than the angle
-          within a stretch of twice the tolerance, the point is a key whose
-          `in_tangent` and `out_tangent` follow the stroke in and out (a
-          broken tangent); the stretches between are fitted each alone.
+          fitted by distance, and animation_curve): where the points turn by
+          more than the angle within a stretch of twice the tolerance, the
+          point is a key whose `in_tangent` and `out_tangent` (an F-curve
+          key's handles) follow the stroke in and out (a broken tangent);
+          the stretches between are fitted each alone.
         - `points`: 2 up to the keyframe limit, of one dimension (1 to 4).
           Every point has `t` (strictly increasing) or none has: then
           `parameterize` (chord, the default; centripetal; uniform) gives
@@ -4076,7 +4084,7 @@ components:
       additionalProperties: false
     FitMethod:
       type: string
-      enum: [linear, hermite, cubic_spline, catmull_rom, composite_bezier, bspline]
+      enum: [linear, hermite, cubic_spline, catmull_rom, composite_bezier, bspline, animation_curve]
       description: "A method whose keys /v1/fit fits (GET /v1/methods marks them `fits`)."
     FitPoint:
       type: object

@@ -25,12 +25,13 @@ fn config(args: &[&str]) -> Config {
 use inbetween::Config;
 use serde_json::{Value, json};
 
-const FITTING: [&str; 6] = [
+const FITTING: [&str; 7] = [
     "linear",
     "cubic_spline",
     "catmull_rom",
     "hermite",
     "composite_bezier",
+    "animation_curve",
     "bspline",
 ];
 
@@ -598,6 +599,49 @@ async fn a_closed_loop_and_errors_near_the_end_of_f64() {
     assert!((rms - 1e200 / 3f64.sqrt()).abs() <= 1e-15 * rms, "{fit}");
 }
 
+/// A Blender F-curve of 5 Bezier keys with free handles on whole frames,
+/// baked at 24 fps (tests/fixtures/fit/make_points.py): animation_curve
+/// finds its keys again, at its frames, within 1e-6 of the value range.
+#[tokio::test]
+async fn animation_curve_recovers_a_baked_fcurves_keys() {
+    let s = unhurried().await;
+    let fixture: Value = serde_json::from_str(include_str!("fixtures/fit/points.json")).unwrap();
+    let points = &fixture["sets"]["baked_fcurve"];
+    let values: Vec<f64> = points
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|p| p["value"].as_f64().unwrap())
+        .collect();
+    let range = values.iter().cloned().fold(f64::MIN, f64::max)
+        - values.iter().cloned().fold(f64::MAX, f64::min);
+    for tolerance in [1e-6 * range, 1e-9 * range] {
+        let body = json!({"method": "animation_curve", "points": points, "tolerance": tolerance});
+        let fit = fit_and_check(&s, &body).await;
+        assert_eq!(fit["tolerance_met"], true);
+        assert!(
+            fit["keys"].as_u64().unwrap() <= fixture["baked_fcurve_keys"].as_u64().unwrap(),
+            "{fit}"
+        );
+        let frames: Vec<f64> = fit["keyframes"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|k| k["t"].as_f64().unwrap() * 24.0 + 1.0)
+            .collect();
+        for (got, want) in frames.iter().zip([1.0, 25.0, 49.0, 73.0, 97.0]) {
+            assert!((got - want).abs() < 1e-9, "{frames:?}");
+        }
+        assert!(
+            fit["keyframes"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .all(|k| k["handle_type"] == "free")
+        );
+    }
+}
+
 #[tokio::test]
 async fn the_catalogue_says_which_methods_fit() {
     let s = unhurried().await;
@@ -853,18 +897,31 @@ async fn corners_break_the_tangents_and_nothing_rings_beside_them() {
     ] {
         let points = sets[name].as_array().unwrap();
         let values: Vec<Vec<f64>> = points.iter().map(|p| row(&p["value"])).collect();
-        for method in ["composite_bezier", "hermite"] {
+        for method in ["composite_bezier", "hermite", "animation_curve"] {
             let body = json!({"method": method, "points": points, "tolerance": tol, "corners": {"angle": 60}});
             let fit = fit_and_check(&s, &body).await;
             assert_eq!(fit["tolerance_met"], true);
             let keys = fit["keyframes"].as_array().unwrap();
             for &k in &corners {
-                // A key at the corner, whose tangent breaks by more than 60 degrees.
+                // A key at the corner, whose tangent breaks by more than 60
+                // degrees (an F-curve key's: from its left handle to it, and
+                // from it to its right handle).
                 let key = keys
                     .iter()
                     .find(|key| row(&key["value"]) == values[k])
                     .unwrap_or_else(|| panic!("{name} {method}: no key at point {k}: {fit}"));
-                let (a, b) = (row(&key["in_tangent"]), row(&key["out_tangent"]));
+                let handle_side = |h: &Value, sign: f64| -> Vec<f64> {
+                    let (h, at) = (row(&h["value"]), row(&key["value"]));
+                    h.iter().zip(&at).map(|(h, p)| sign * (h - p)).collect()
+                };
+                let (a, b) = if method == "animation_curve" {
+                    (
+                        handle_side(&key["left_handle"], -1.0),
+                        handle_side(&key["right_handle"], 1.0),
+                    )
+                } else {
+                    (row(&key["in_tangent"]), row(&key["out_tangent"]))
+                };
                 let cos = a.iter().zip(&b).map(|(a, b)| a * b).sum::<f64>()
                     / (euclid(&a, &[0.0, 0.0]) * euclid(&b, &[0.0, 0.0]));
                 assert!(

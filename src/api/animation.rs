@@ -2,7 +2,7 @@
 //! leaves a key moves, and the key's handles (Blender's names).
 
 use schemars::JsonSchema;
-use serde::Deserialize;
+use serde::{Deserialize, Serialize};
 
 use super::easing::KeySteps;
 use super::vector::Vector;
@@ -37,7 +37,7 @@ pub enum KeyInterpolation {
 }
 
 /// A handle in (time, value) space: absolute time, one value per dimension.
-#[derive(Debug, Clone, Copy, PartialEq, Deserialize, JsonSchema)]
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize, Serialize, JsonSchema)]
 #[serde(deny_unknown_fields, expecting = "a handle object {t, value}")]
 pub struct KeyHandle {
     pub t: f64,

@@ -4,9 +4,11 @@
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
+use super::animation::KeyHandle;
 use super::parse::{bounded_keyframes, present, present_integer};
 use super::request::RawParams;
 use super::vector::Vector;
+use crate::curve::animation::HandleType;
 
 /// One recorded point: a value, and its time when the recording has times.
 #[derive(Debug, Clone, Default, Deserialize, JsonSchema)]
@@ -128,7 +130,7 @@ pub struct Corners {
 }
 
 /// A fitted key, as `/v1/sample` reads it.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Default, Serialize)]
 pub struct FittedKey {
     /// The key's time (none for a B-spline's control points).
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -144,6 +146,15 @@ pub struct FittedKey {
     /// dP/dt leaving the key, fitting the shape alone.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub out_tangent: Option<Vector>,
+    /// `free` (animation_curve): the handles are as fitted.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub handle_type: Option<HandleType>,
+    /// The handle before the key (animation_curve), `{t, value}`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub left_handle: Option<KeyHandle>,
+    /// The handle after the key.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub right_handle: Option<KeyHandle>,
 }
 
 /// Body of a `/v1/fit` answer: `{method, params, keyframes}` posted to

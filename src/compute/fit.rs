@@ -13,11 +13,13 @@ use std::time::Instant;
 use serde_json::value::RawValue;
 
 use super::build;
+use crate::api::animation::KeyHandle;
 use crate::api::fit::SmoothingLambda;
 use crate::api::{
     Corners, CurveSpec, ErrorMeasure, FitRequest, FittedKey, Keyframe, Parameterize, RawParams,
     Smoothing, SmoothingReport, Vector,
 };
+use crate::curve::animation::HandleType;
 use crate::curve::fit::{self, FitStop, PolylineTest};
 use crate::curve::nearest::{Prepared, distance};
 use crate::curve::roots::{Stop, Work};
@@ -40,6 +42,10 @@ const OPTIMAL_POLYLINE_WORK: usize = 300_000_000;
 /// all (each is fitted in a few rounds over them) before the farthest
 /// reach is kept instead: about a tenth of a second.
 const FEWEST_SEGMENTS_WORK: usize = 4_000_000;
+
+/// The same for animation_curve's free-handle segments, each of which
+/// is tried at up to hundreds of handle times.
+const FREE_SEGMENTS_WORK: usize = FEWEST_SEGMENTS_WORK / 32;
 
 /// Point evaluations the pruning of refined keys may spend (each trial
 /// measures every point: about 0.3 s of one core).
@@ -190,7 +196,8 @@ pub fn fit(req: &FitRequest, limits: &Limits, deadline: Deadline) -> Result<Fitt
 }
 
 /// The corners of the points, for a fit that breaks tangents there: the
-/// shape fits of hermite and composite_bezier (422 at `/corners` else).
+/// shape fits of hermite and composite_bezier, and animation_curve's
+/// (422 at `/corners` else).
 fn corners_of(
     points: &Points,
     corners: Corners,
@@ -199,10 +206,10 @@ fn corners_of(
 ) -> Result<Vec<fit::Corner>, Error> {
     let shape =
         method.fitting() == Some(Fitting::Tangents) && goal.measure == ErrorMeasure::Distance;
-    if !shape {
+    if !(shape || method.fitting() == Some(Fitting::FreeHandles)) {
         return Err(Error::unprocessable(
             "/corners",
-            "corners break the tangents of hermite and composite_bezier keys fitted by distance (a stroke's shape: points without t, or error \"distance\")",
+            "corners break the tangents of hermite and composite_bezier keys fitted by distance (a stroke's shape: points without t, or error \"distance\"), and of animation_curve keys",
         ));
     }
     if goal.tolerance == 0.0 {
@@ -531,7 +538,6 @@ struct Fitter<'a> {
 impl Fitter<'_> {
     /// The keys (indices of points) of the fit.
     fn keys(&self, goal: Goal) -> Result<Vec<usize>, Error> {
-        let n = self.points.values.len();
         let shortest = match self.method.fitting() {
             Some(Fitting::Polyline) if goal.tolerance > 0.0 => self.polyline(goal)?,
             _ => None,
@@ -546,32 +552,30 @@ impl Fitter<'_> {
         let shape_alone = self.method.fitting() == Some(Fitting::Tangents)
             && goal.measure == ErrorMeasure::Distance
             && goal.tolerance > 0.0;
-        if shape_alone {
-            // Each segment is fitted alone: as far as each reaches.
-            let Points {
-                ts, values, dim, ..
-            } = self.points;
+        let free_handles =
+            self.method.fitting() == Some(Fitting::FreeHandles) && goal.tolerance > 0.0;
+        let Points {
+            ts, values, dim, ..
+        } = self.points;
+        let segmented = if shape_alone {
             let (arriving, leaving) = self.directions();
             let tol = self.tolerance;
-            // Corners are keys: the stretches between them are fitted
-            // each alone.
-            let mut ends = vec![0];
-            ends.extend(self.corners.iter().map(|c| c.at));
-            ends.push(n - 1);
-            let mut keys = vec![0];
-            for w in ends.windows(2) {
-                let (start, stretch) = (w[0], w[1] - w[0] + 1);
-                let error = |a: usize, b: usize| {
-                    let ends = [start + a, start + b];
-                    fit::aligned_segment_error(ts, values, *dim, ends, (arriving, leaving), tol)
-                };
-                let part = self.stretch_keys(stretch, goal.tolerance, error)?;
-                keys.extend(part[1..].iter().map(|k| start + k));
-            }
-            if keys.len() <= goal.max_keys {
-                // Measured exactly, and mended where over, by the caller.
-                return Ok(keys);
-            }
+            let error = |ends: [usize; 2]| {
+                fit::aligned_segment_error(ts, values, *dim, ends, (arriving, leaving), tol)
+            };
+            Some(self.segment_keys(goal.tolerance, error, FEWEST_SEGMENTS_WORK)?)
+        } else if free_handles {
+            // The error at the points' times bounds their distance too.
+            let error = |ends: [usize; 2]| {
+                fit::free_handle_segment(ts, values, *dim, ends, goal.tolerance).error
+            };
+            Some(self.segment_keys(goal.tolerance, error, FREE_SEGMENTS_WORK)?)
+        } else {
+            None
+        };
+        if let Some(keys) = segmented.filter(|k| k.len() <= goal.max_keys) {
+            // Measured exactly, and mended where over, by the caller.
+            return Ok(keys);
         }
         let keys = self
             .refined(self.first_keys(), goal, Exactness::Bound(goal.tolerance))?
@@ -583,27 +587,54 @@ impl Fitter<'_> {
         }
     }
 
+    /// The keys of a fit whose segments are each fitted alone (`error`
+    /// bounding the one between two points' indices): corners are keys,
+    /// and each stretch between them is fitted by [`Self::stretch_keys`].
+    fn segment_keys(
+        &self,
+        tol: f64,
+        error: impl Fn([usize; 2]) -> f64,
+        work: usize,
+    ) -> Result<Vec<usize>, Error> {
+        let n = self.points.values.len();
+        let mut ends = vec![0];
+        ends.extend(self.corners.iter().map(|c| c.at));
+        ends.push(n - 1);
+        let mut keys = vec![0];
+        for w in ends.windows(2) {
+            let (start, stretch) = (w[0], w[1] - w[0] + 1);
+            let part = self.stretch_keys(
+                stretch,
+                tol,
+                |a: usize, b: usize| error([start + a, start + b]),
+                work,
+            )?;
+            keys.extend(part[1..].iter().map(|k| start + k));
+        }
+        Ok(keys)
+    }
+
     /// The keys of one stretch of `n` points fitted segment by segment
     /// (`error` bounding a segment's), as indices into it: the shortest
-    /// path where the farthest reach's keys say it is affordable.
+    /// path where the farthest reach's keys say it is affordable within
+    /// `work` point-segments.
     fn stretch_keys(
         &self,
         n: usize,
         tol: f64,
         error: impl Fn(usize, usize) -> f64,
+        work: usize,
     ) -> Result<Vec<usize>, Error> {
         let at = self.deadline.at;
         let far = fit::farthest_reach(n, tol, &error, at).map_err(|e| self.stopped(e))?;
         // The shortest path tries about n * reach^2 / 2 point-segments (each
         // point's scan runs past the reach).
         let reach = n / (far.len() - 1);
-        if n.saturating_mul(reach).saturating_mul(reach) > FEWEST_SEGMENTS_WORK {
+        if n.saturating_mul(reach).saturating_mul(reach) > work {
             return Ok(far);
         }
         Ok(
-            match fit::fewest_segments(n, tol, &error, FEWEST_SEGMENTS_WORK, at)
-                .map_err(|e| self.stopped(e))?
-            {
+            match fit::fewest_segments(n, tol, &error, work, at).map_err(|e| self.stopped(e))? {
                 Some(fewest) if fewest.len() < far.len() => fewest,
                 _ => far,
             },
@@ -755,9 +786,7 @@ impl Fitter<'_> {
             .map(|&k| FittedKey {
                 t: Some(ts[k]),
                 value: vector(values[k]),
-                tangent: None,
-                in_tangent: None,
-                out_tangent: None,
+                ..Default::default()
             })
             .collect();
         match (fitting, self.measure) {
@@ -782,6 +811,7 @@ impl Fitter<'_> {
                     fitted[s + 1].in_tangent = Some(vector(into));
                 }
             }
+            (Some(Fitting::FreeHandles), _) => self.free_handles(keys, &mut fitted),
             _ => {}
         }
         let mut params = None;
@@ -801,9 +831,7 @@ impl Fitter<'_> {
                 .map(|c| FittedKey {
                     t: None,
                     value: vector(c),
-                    tangent: None,
-                    in_tangent: None,
-                    out_tangent: None,
+                    ..Default::default()
                 })
                 .collect();
             let text = serde_json::to_string(&serde_json::json!({"degree": p, "knots": knots}))
@@ -824,15 +852,22 @@ impl Fitter<'_> {
                 tangent: key.tangent,
                 in_tangent: key.in_tangent,
                 out_tangent: key.out_tangent,
+                handle_type: key.handle_type,
+                left_handle: key.left_handle,
+                right_handle: key.right_handle,
                 ..Default::default()
             })
             .collect();
         let finite =
             |m: &Option<Vector>| m.is_none_or(|m| m.as_slice().iter().all(|x| x.is_finite()));
-        if fitted
-            .iter()
-            .any(|k| !(finite(&k.tangent) && finite(&k.in_tangent) && finite(&k.out_tangent)))
-        {
+        let handle = |h: &Option<KeyHandle>| finite(&h.map(|h| h.value));
+        if fitted.iter().any(|k| {
+            !(finite(&k.tangent)
+                && finite(&k.in_tangent)
+                && finite(&k.out_tangent)
+                && handle(&k.left_handle)
+                && handle(&k.right_handle))
+        }) {
             return Err(Error::unprocessable(
                 "/points",
                 "a fitted tangent is not finite in f64: the points are too large or too close together in t",
@@ -851,6 +886,51 @@ impl Fitter<'_> {
             curve: built.curve,
             params: params.map(|p| p.0),
         })
+    }
+
+    /// The free handles of the keys `keys` (animation_curve): each
+    /// segment's fitted alone ([`fit::free_handle_segment`]); the first
+    /// key's left handle and the last key's right mirror their other one,
+    /// so that an extension beyond them is straight on.
+    fn free_handles(&self, keys: &[usize], fitted: &mut [FittedKey]) {
+        let Points {
+            ts,
+            values,
+            dim,
+            scalar,
+        } = self.points;
+        let handle = |t: f64, data: Point| KeyHandle {
+            t,
+            value: Vector {
+                len: *dim,
+                data,
+                scalar: *scalar,
+            },
+        };
+        let tol = self.tolerance.unwrap_or(0.0);
+        for (s, w) in keys.windows(2).enumerate() {
+            let segment = fit::free_handle_segment(ts, values, *dim, [w[0], w[1]], tol);
+            fitted[s].right_handle = Some(handle(segment.right.0, segment.right.1));
+            fitted[s + 1].left_handle = Some(handle(segment.left.0, segment.left.1));
+        }
+        let mirror = |key: usize, other: &KeyHandle| {
+            let (t, p) = (ts[key], values[key]);
+            let mut data = [0.0; crate::curve::MAX_DIM];
+            for d in 0..*dim {
+                data[d] = 2.0 * p[d] - other.value.data[d];
+            }
+            handle(2.0 * t - other.t, data)
+        };
+        let last = fitted.len() - 1;
+        if let Some(right) = fitted[0].right_handle {
+            fitted[0].left_handle = Some(mirror(keys[0], &right));
+        }
+        if let Some(left) = fitted[last].left_handle {
+            fitted[last].right_handle = Some(mirror(keys[last], &left));
+        }
+        for key in fitted.iter_mut() {
+            key.handle_type = Some(HandleType::Free);
+        }
     }
 
     /// Each point's error from `curve` by `measure`, a distance as exactly

@@ -104,7 +104,7 @@ pub enum Interpolation {
 
 /// How a handle is made (Blender's handle types).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-#[derive(serde::Deserialize, schemars::JsonSchema)]
+#[derive(serde::Deserialize, serde::Serialize, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case")]
 #[schemars(rename = "KeyHandleType")]
 pub enum HandleType {
@@ -814,6 +814,12 @@ fn time_value_bezier(x: &[f64; 4], y: &[f64; 4], t: f64, order: Order) -> (f64, 
             .max(y[0].abs()),
     );
     (v, d1, d2)
+}
+
+/// The `u` at which the cubic Bezier with control times `x` (increasing in
+/// `u`) reaches time `t`, as a segment's evaluation finds it.
+pub(crate) fn bezier_parameter(x: &[f64; 4], t: f64) -> f64 {
+    solve_increasing(&monomial(x), x[0], x[3], t)
 }
 
 /// `[c0, c1, c2, c3]` of the cubic Bezier with controls `p`.

@@ -580,6 +580,283 @@ fn aligned_segment(
     AlignedSegment { out, into, error }
 }
 
+/// One F-curve segment of free handles in (t, value) between two points,
+/// fitted alone ([`free_handle_segment`]).
+#[derive(Debug, Clone, Copy)]
+pub struct FreeSegment {
+    /// The first key's right handle: its time and values.
+    pub right: (f64, Point),
+    /// The second key's left handle.
+    pub left: (f64, Point),
+    /// The largest distance from a point between the keys to the segment
+    /// at the point's time.
+    pub error: f64,
+}
+
+/// The shortest handle [`free_handle_segment`] tries, as a fraction of the
+/// segment's time.
+const SHORTEST_HANDLE: f64 = 1e-3;
+/// The finest step of its pattern search over the handles' times, where
+/// Gauss-Newton takes over.
+const FINEST_HANDLE_STEP: f64 = 1e-3;
+/// Its most Gauss-Newton steps.
+const MOST_NEWTON_STEPS: usize = 30;
+
+/// A segment's handle values for given handle times: the least squares
+/// of the points between (at their times), and its fit.
+struct HandleTrial {
+    alpha: f64,
+    beta: f64,
+    right: Point,
+    left: Point,
+    squares: f64,
+    error: f64,
+}
+
+/// The Bezier segment of a Blender F-curve (`animation_curve`, free
+/// handles) from point `a` to point `b`: control times `t_a`, `t_a + alpha
+/// L`, `t_b - beta L`, `t_b` (L = t_b - t_a; alpha, beta > 0, alpha + beta
+/// <= 1 so that time never folds back and Blender's handle correction
+/// leaves them), control values `P_a`, `h1`, `h2`, `P_b`. Each point's u
+/// solves x(u) = t_i as the segment's evaluation does; given alpha and
+/// beta the values are linear in h1 and h2, found by least squares (a
+/// pull of 1e-14 towards the chord's thirds keeps them defined; through
+/// one point between, the nearest to the thirds that passes through it,
+/// and none: the thirds); alpha and beta by a pattern search on the
+/// sum of squares from the best of a few starts, halving its step to
+/// [`FINEST_HANDLE_STEP`], then Levenberg-Marquardt steps on the residuals
+/// with the handle values eliminated (variable projection, Golub & Pereyra
+/// 1973; a forward-difference Jacobian), which recover a segment that is
+/// one such Bezier to rounding. Stopped once within `tol / 2` (with `tol`
+/// > 0).
+pub fn free_handle_segment(
+    ts: &[f64],
+    values: &[Point],
+    dim: usize,
+    [a, b]: [usize; 2],
+    tol: f64,
+) -> FreeSegment {
+    let trial = |alpha: f64, beta: f64| handle_trial(ts, values, dim, [a, b], alpha, beta, None);
+    let within = |t: &HandleTrial| tol > 0.0 && t.error <= tol / 2.0;
+    let third = 1.0 / 3.0;
+    let mut best = trial(third, third);
+    // Through one point between, the chord's thirds moved to it are exact.
+    if b > a + 2 {
+        for (alpha, beta) in [
+            (0.1, 0.1),
+            (0.1, 0.5),
+            (0.5, 0.1),
+            (0.25, 0.25),
+            (0.45, 0.45),
+        ] {
+            let t = trial(alpha, beta);
+            if t.squares < best.squares {
+                best = t;
+            }
+        }
+        let mut step = 0.05;
+        while step >= FINEST_HANDLE_STEP && !within(&best) {
+            let moves = [
+                (1.0, 0.0),
+                (-1.0, 0.0),
+                (0.0, 1.0),
+                (0.0, -1.0),
+                (1.0, -1.0),
+                (-1.0, 1.0),
+            ];
+            let mut moved = false;
+            for (da, db) in moves {
+                let alpha = (best.alpha + da * step).max(SHORTEST_HANDLE);
+                let beta = (best.beta + db * step).max(SHORTEST_HANDLE);
+                if !feasible(alpha, beta) || (alpha == best.alpha && beta == best.beta) {
+                    continue;
+                }
+                let t = trial(alpha, beta);
+                if t.squares < best.squares {
+                    best = t;
+                    moved = true;
+                    break;
+                }
+            }
+            if !moved {
+                step /= 2.0;
+            }
+        }
+        if !within(&best) {
+            let trial = |alpha, beta, r: Option<&mut Vec<f64>>| {
+                handle_trial(ts, values, dim, [a, b], alpha, beta, r)
+            };
+            best = projected_newton(best, trial, within);
+        }
+    }
+    let span = ts[b] - ts[a];
+    FreeSegment {
+        right: (ts[a] + best.alpha * span, best.right),
+        left: (ts[b] - best.beta * span, best.left),
+        error: best.error,
+    }
+}
+
+/// Whether handle times `alpha`, `beta` keep a segment's time increasing.
+fn feasible(alpha: f64, beta: f64) -> bool {
+    alpha >= SHORTEST_HANDLE && beta >= SHORTEST_HANDLE && alpha + beta <= 1.0
+}
+
+/// Levenberg-Marquardt on the handle times from `start`: `trial(alpha,
+/// beta, residuals)` is the least squares at those times, its residuals
+/// written when asked; stopped once `done`, or where no step improves.
+fn projected_newton(
+    start: HandleTrial,
+    trial: impl Fn(f64, f64, Option<&mut Vec<f64>>) -> HandleTrial,
+    done: impl Fn(&HandleTrial) -> bool,
+) -> HandleTrial {
+    const DELTA: f64 = 1e-7;
+    let mut best = start;
+    let mut damping = 1e-6;
+    let (mut r0, mut ra, mut rb) = (Vec::new(), Vec::new(), Vec::new());
+    for _ in 0..MOST_NEWTON_STEPS {
+        r0.clear();
+        trial(best.alpha, best.beta, Some(&mut r0));
+        // Forward differences, backward where forward leaves the triangle.
+        let da = if feasible(best.alpha + DELTA, best.beta) {
+            DELTA
+        } else {
+            -DELTA
+        };
+        let db = if feasible(best.alpha, best.beta + DELTA) {
+            DELTA
+        } else {
+            -DELTA
+        };
+        ra.clear();
+        rb.clear();
+        trial(best.alpha + da, best.beta, Some(&mut ra));
+        trial(best.alpha, best.beta + db, Some(&mut rb));
+        let (mut jaa, mut jab, mut jbb, mut ga, mut gb) = (0.0, 0.0, 0.0, 0.0, 0.0);
+        for ((&r, &x), &y) in r0.iter().zip(&ra).zip(&rb) {
+            let (ja, jb) = ((x - r) / da, (y - r) / db);
+            jaa += ja * ja;
+            jab += ja * jb;
+            jbb += jb * jb;
+            ga += ja * r;
+            gb += jb * r;
+        }
+        let mut improved = false;
+        while damping < 1e12 {
+            let (maa, mbb) = (jaa * (1.0 + damping), jbb * (1.0 + damping));
+            let det = maa * mbb - jab * jab;
+            let step_a = -(mbb * ga - jab * gb) / det;
+            let step_b = -(maa * gb - jab * ga) / det;
+            let (alpha, beta) = (best.alpha + step_a, best.beta + step_b);
+            if det > 0.0 && det.is_finite() && feasible(alpha, beta) {
+                let t = trial(alpha, beta, None);
+                if t.squares < best.squares {
+                    best = t;
+                    damping = (damping / 10.0).max(1e-12);
+                    improved = true;
+                    break;
+                }
+            }
+            damping *= 10.0;
+        }
+        if !improved || best.squares == 0.0 || done(&best) {
+            break;
+        }
+    }
+    best
+}
+
+/// [`free_handle_segment`]'s least squares for handle times `alpha`,
+/// `beta`; its residuals (each point's, coordinate by coordinate) pushed
+/// onto `residuals` when given.
+fn handle_trial(
+    ts: &[f64],
+    values: &[Point],
+    dim: usize,
+    [a, b]: [usize; 2],
+    alpha: f64,
+    beta: f64,
+    mut residuals: Option<&mut Vec<f64>>,
+) -> HandleTrial {
+    let (ta, tb) = (ts[a], ts[b]);
+    let span = tb - ta;
+    let x = [ta, ta + alpha * span, tb - beta * span, tb];
+    let us: Vec<f64> = (a + 1..b)
+        .map(|i| super::animation::bezier_parameter(&x, ts[i]))
+        .collect();
+    // The normal equations of the two handle values, shared by every
+    // coordinate.
+    let (mut m11, mut m12, mut m22) = (0.0, 0.0, 0.0);
+    let mut r1 = [0.0; super::MAX_DIM];
+    let mut r2 = [0.0; super::MAX_DIM];
+    for (k, &u) in us.iter().enumerate() {
+        let v = 1.0 - u;
+        let (b1, b2) = (3.0 * v * v * u, 3.0 * v * u * u);
+        let (e0, e3) = (v * v * v, u * u * u);
+        m11 += b1 * b1;
+        m12 += b1 * b2;
+        m22 += b2 * b2;
+        for d in 0..dim {
+            let rest = values[a + 1 + k][d] - e0 * values[a][d] - e3 * values[b][d];
+            r1[d] += b1 * rest;
+            r2[d] += b2 * rest;
+        }
+    }
+    let one = us.len() == 1;
+    let pull = 1e-14 * (m11 + m22).max(1e-300);
+    let (m11, m22) = (m11 + pull, m22 + pull);
+    let det = m11 * m22 - m12 * m12;
+    let mut right = [0.0; super::MAX_DIM];
+    let mut left = [0.0; super::MAX_DIM];
+    for d in 0..dim {
+        let chord = values[b][d] - values[a][d];
+        let (g1, g2) = (values[a][d] + alpha * chord, values[b][d] - beta * chord);
+        let (q1, q2) = (r1[d] + pull * g1, r2[d] + pull * g2);
+        right[d] = (m22 * q1 - m12 * q2) / det;
+        left[d] = (m11 * q2 - m12 * q1) / det;
+        if one {
+            // The nearest handles to g with b1 h1 + b2 h2 = rest: g moved
+            // along (b1, b2).
+            let (u, v) = (us[0], 1.0 - us[0]);
+            let (b1, b2) = (3.0 * v * v * u, 3.0 * v * u * u);
+            let rest = values[a + 1][d] - v * v * v * values[a][d] - u * u * u * values[b][d];
+            let lambda = (rest - b1 * g1 - b2 * g2) / (b1 * b1 + b2 * b2);
+            (right[d], left[d]) = (g1 + lambda * b1, g2 + lambda * b2);
+        }
+        if !(right[d].is_finite() && left[d].is_finite()) || us.is_empty() {
+            (right[d], left[d]) = (g1, g2);
+        }
+    }
+    let (mut squares, mut error) = (0.0, 0.0f64);
+    for (k, &u) in us.iter().enumerate() {
+        let v = 1.0 - u;
+        let mut at = [0.0; super::MAX_DIM];
+        for d in 0..dim {
+            at[d] = v * v * v * values[a][d]
+                + 3.0 * v * u * (v * right[d] + u * left[d])
+                + u * u * u * values[b][d];
+        }
+        if let Some(r) = residuals.as_mut() {
+            r.extend((0..dim).map(|d| values[a + 1 + k][d] - at[d]));
+        }
+        let e = distance(&at, &values[a + 1 + k], dim);
+        squares += e * e;
+        error = error.max(e);
+    }
+    if !error.is_finite() {
+        error = f64::INFINITY;
+        squares = f64::INFINITY;
+    }
+    HandleTrial {
+        alpha,
+        beta,
+        right,
+        left,
+        squares,
+        error,
+    }
+}
+
 /// How far over the tolerance a segment may be before no farther end is
 /// tried ([`fewest_segments`]).
 const HOPELESS: f64 = 4.0;
@@ -890,6 +1167,48 @@ mod tests {
 
     fn points(ys: &[f64]) -> Vec<Point> {
         ys.iter().map(|&y| [y, 0.0, 0.0, 0.0]).collect()
+    }
+
+    /// The baked F-curve segment of tests/fixtures/fit/make_points.py:
+    /// frames 1 to 25, values 0 to 2, handles (8, 0.5) and (17, 2.0), at
+    /// every frame (u by bisection, as the script finds it).
+    fn baked_segment() -> (Vec<f64>, Vec<Point>) {
+        baked([1.0, 8.0, 17.0, 25.0], [0.0, 0.5, 2.0, 2.0])
+    }
+
+    fn baked(x: [f64; 4], y: [f64; 4]) -> (Vec<f64>, Vec<Point>) {
+        let bezier = |p: [f64; 4], u: f64| {
+            let v = 1.0 - u;
+            v * v * v * p[0] + 3.0 * v * v * u * p[1] + 3.0 * v * u * u * p[2] + u * u * u * p[3]
+        };
+        let mut ts = Vec::new();
+        let mut values = Vec::new();
+        for frame in x[0] as i32..=x[3] as i32 {
+            let (mut lo, mut hi) = (0.0, 1.0);
+            for _ in 0..200 {
+                let mid = (lo + hi) / 2.0;
+                if bezier(x, mid) < frame as f64 {
+                    lo = mid
+                } else {
+                    hi = mid
+                }
+            }
+            ts.push((frame as f64 - x[0]) / 24.0);
+            values.push([bezier(y, (lo + hi) / 2.0), 0.0, 0.0, 0.0]);
+        }
+        (ts, values)
+    }
+
+    #[test]
+    fn a_free_handle_segment_recovers_the_bezier_it_samples() {
+        let (ts, values) = baked_segment();
+        let fit = free_handle_segment(&ts, &values, 1, [0, 24], 0.0);
+        // The handles' times and values: (8 - 1) / 24 s after the first
+        // key at 0.5, (25 - 17) / 24 s before the second at 2.0.
+        assert!(fit.error < 1e-12, "{fit:?}");
+        assert!((fit.right.0 - 7.0 / 24.0).abs() < 1e-9, "{fit:?}");
+        assert!((fit.left.0 - 16.0 / 24.0).abs() < 1e-9, "{fit:?}");
+        assert!((fit.right.1[0] - 0.5).abs() < 1e-9 && (fit.left.1[0] - 2.0).abs() < 1e-9);
     }
 
     #[test]

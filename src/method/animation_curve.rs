@@ -10,7 +10,7 @@
 //! compute theirs and ignore a given one, as Blender recomputes them.
 
 use super::keys::per_dimension;
-use super::{About, Built, Degree, Input, KeyRule, Kind, Method, NoParams};
+use super::{About, Built, Degree, Fitting, Input, KeyRule, Kind, Method, NoParams};
 use crate::api::animation::{KeyHandle, KeyInterpolation};
 use crate::api::easing;
 use crate::curve::Point;
@@ -48,6 +48,7 @@ impl Method for AnimationCurveMethod {
         min_keys_rule: "1",
     };
     type Params = NoParams;
+    const FITTING: Option<Fitting> = Some(Fitting::FreeHandles);
 
     fn keys(_: &NoParams) -> Result<KeyRule, Error> {
         Ok(KeyRule::timed(1).reading(FIELDS))

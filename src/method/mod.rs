@@ -265,6 +265,9 @@ pub enum Fitting {
     /// Control points by least squares on knots at chosen points'
     /// times (`bspline`).
     ControlPoints,
+    /// Bezier segments in (t, value) with free handles, each fitted alone
+    /// between chosen points (`animation_curve`).
+    FreeHandles,
 }
 
 /// What the request gives a method to build from.
