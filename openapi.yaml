@@ -906,6 +906,11 @@ paths:
         keys a shortest path over the segments within the tolerance (where
         affordable; else each reaching as far as it can); they carry
         `in_tangent` / `out_tangent`, one direction, two lengths.
+        composite_bezier fitted at time: each segment alone, its handles at
+        the thirds of its time with values by least squares, the keys a
+        shortest path over the segments within the tolerance; each key's
+        `in_tangent` and `out_tangent` its own (a composite Bezier sampled
+        densely gives its keys back).
         animation_curve keys are Blender F-curve keys with free handles
         (`handle_type: "free"`, `left_handle` / `right_handle` as `{t,
         value}`): each segment a Bezier in (t, value) fitted alone (its
@@ -913,7 +918,7 @@ paths:
         by least squares at the points' times), the keys a shortest path
         over the segments within the tolerance; a curve baked from such keys
         gives its keys back. The others,
-        and hermite and composite_bezier fitted at time (C1 `tangent`s by
+        and hermite fitted at time (C1 `tangent`s by
         least squares over all the points): the worst point of each
         interval still over made a key until none is, then each key removed
         whose removal keeps every point within. bspline's keys are its
@@ -929,8 +934,8 @@ paths:
           against the smoothed values, and `smoothing` in the answer gives
           each coordinate's lambda and the errors against the points as
           recorded.
-        - `corners` (`{"angle": degrees}`, hermite and composite_bezier
-          fitted by distance, and animation_curve): where the points turn by
+        - `corners` (`{"angle": degrees}`, hermite, composite_bezier and
+          animation_curve, by distance or at time): where the points turn by
           more than the angle within a stretch of twice the tolerance, the
           point is a key whose `in_tangent` and `out_tangent` (an F-curve
           key's handles) follow the stroke in and out (a broken tangent);

@@ -642,6 +642,40 @@ async fn animation_curve_recovers_a_baked_fcurves_keys() {
     }
 }
 
+/// A composite Bezier of 4 keys with broken tangents, sampled densely by
+/// /v1/sample: its fit at time gives the 4 keys back, at their times.
+#[tokio::test]
+async fn composite_bezier_recovers_a_curve_of_its_own_kind() {
+    let s = unhurried().await;
+    let keyframes = json!([
+        {"t": 0, "value": [0, 0], "out_tangent": [1, 2]},
+        {"t": 1, "value": [1, 1], "in_tangent": [2, 0], "out_tangent": [0, -1]},
+        {"t": 2.5, "value": [3, 0], "in_tangent": [1, 1], "out_tangent": [1, -2]},
+        {"t": 4, "value": [2, 2], "in_tangent": [-1, 0]}
+    ]);
+    let ts: Vec<f64> = (0..=120).map(|k| k as f64 / 30.0).collect();
+    let sampled = s
+        .sample(
+            &json!({"method": "composite_bezier", "keyframes": keyframes, "samples": {"t": ts}}),
+        )
+        .await;
+    let points: Vec<Value> = ts
+        .iter()
+        .zip(sampled["values"].as_array().unwrap())
+        .map(|(t, v)| json!({"t": t, "value": v}))
+        .collect();
+    let body = json!({"method": "composite_bezier", "points": points, "tolerance": 1e-9});
+    let fit = fit_and_check(&s, &body).await;
+    assert_eq!(fit["tolerance_met"], true);
+    let times: Vec<f64> = fit["keyframes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|k| k["t"].as_f64().unwrap())
+        .collect();
+    assert_eq!(times, [0.0, 1.0, 2.5, 4.0], "{fit}");
+}
+
 #[tokio::test]
 async fn the_catalogue_says_which_methods_fit() {
     let s = unhurried().await;
@@ -945,9 +979,55 @@ async fn corners_break_the_tangents_and_nothing_rings_beside_them() {
             );
         }
     }
-    // Corners are for fits of the shape with per-key tangents.
-    let timed = json!({"method": "hermite", "points": sets["channel"], "tolerance": 0.1, "corners": {"angle": 60}});
-    s.post("/v1/fit", &timed)
+    // At time too: the zig-zag drawn at 100 points a second, each method's
+    // key at a corner arriving and leaving by tangents of its own.
+    let zigzag = sets["zigzag"].as_array().unwrap();
+    let timed: Vec<Value> = zigzag
+        .iter()
+        .enumerate()
+        .map(|(i, p)| json!({"t": i as f64 / 100.0, "value": p["value"]}))
+        .collect();
+    for method in ["hermite", "composite_bezier", "animation_curve"] {
+        let body =
+            json!({"method": method, "points": timed, "tolerance": 0.5, "corners": {"angle": 60}});
+        let fit = fit_and_check(&s, &body).await;
+        assert_eq!(
+            (fit["tolerance_met"].as_bool(), fit["error"].as_str()),
+            (Some(true), Some("at_time"))
+        );
+        for k in [30, 60, 90, 120, 150, 180] {
+            let key = fit["keyframes"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .find(|key| key["t"].as_f64() == Some(k as f64 / 100.0))
+                .unwrap_or_else(|| panic!("{method}: no key at point {k}: {fit}"));
+            let side = |field: &str, handle: &str, sign: f64| -> Vec<f64> {
+                match key.get(field) {
+                    Some(m) => row(m),
+                    None => row(&key[handle]["value"])
+                        .iter()
+                        .zip(row(&key["value"]))
+                        .map(|(h, p)| sign * (h - p))
+                        .collect(),
+                }
+            };
+            let (a, b) = (
+                side("in_tangent", "left_handle", -1.0),
+                side("out_tangent", "right_handle", 1.0),
+            );
+            let cos = a.iter().zip(&b).map(|(a, b)| a * b).sum::<f64>()
+                / (euclid(&a, &[0.0, 0.0]) * euclid(&b, &[0.0, 0.0]));
+            assert!(
+                cos < 0.5,
+                "{method} at time: the tangent at point {k} turns by {} degrees",
+                cos.acos().to_degrees()
+            );
+        }
+    }
+    // Corners are for methods with per-key tangents.
+    let spline = json!({"method": "cubic_spline", "points": sets["channel"], "tolerance": 0.1, "corners": {"angle": 60}});
+    s.post("/v1/fit", &spline)
         .await
         .assert_problem(422, Some("/corners"));
     let linear = json!({"method": "linear", "points": sets["square"], "tolerance": 1, "corners": {"angle": 60}});

@@ -80,6 +80,17 @@ struct Points {
     scalar: bool,
 }
 
+impl Points {
+    /// `data` as a key's value (or tangent, or handle) of these points.
+    fn vector(&self, data: Point) -> Vector {
+        Vector {
+            len: self.dim,
+            data,
+            scalar: self.scalar,
+        }
+    }
+}
+
 /// What is asked of the keys.
 #[derive(Clone, Copy)]
 struct Goal {
@@ -195,21 +206,23 @@ pub fn fit(req: &FitRequest, limits: &Limits, deadline: Deadline) -> Result<Fitt
     })
 }
 
-/// The corners of the points, for a fit that breaks tangents there: the
-/// shape fits of hermite and composite_bezier, and animation_curve's
-/// (422 at `/corners` else).
+/// The corners of the points, for a fit that breaks tangents there:
+/// hermite's, composite_bezier's and animation_curve's (422 at `/corners`
+/// else).
 fn corners_of(
     points: &Points,
     corners: Corners,
     goal: &Goal,
     method: &dyn Entry,
 ) -> Result<Vec<fit::Corner>, Error> {
-    let shape =
-        method.fitting() == Some(Fitting::Tangents) && goal.measure == ErrorMeasure::Distance;
-    if !(shape || method.fitting() == Some(Fitting::FreeHandles)) {
+    let per_key = matches!(
+        method.fitting(),
+        Some(Fitting::Tangents | Fitting::Handles | Fitting::FreeHandles)
+    );
+    if !per_key {
         return Err(Error::unprocessable(
             "/corners",
-            "corners break the tangents of hermite and composite_bezier keys fitted by distance (a stroke's shape: points without t, or error \"distance\"), and of animation_curve keys",
+            "corners break the tangents of keys that have their own: hermite, composite_bezier and animation_curve",
         ));
     }
     if goal.tolerance == 0.0 {
@@ -549,11 +562,14 @@ impl Fitter<'_> {
                 .refined(keys, goal, Exactness::Bound(goal.tolerance))?
                 .0);
         }
-        let shape_alone = self.method.fitting() == Some(Fitting::Tangents)
-            && goal.measure == ErrorMeasure::Distance
+        let fitting = self.method.fitting();
+        let tangents = matches!(fitting, Some(Fitting::Tangents | Fitting::Handles));
+        let shape_alone =
+            tangents && goal.measure == ErrorMeasure::Distance && goal.tolerance > 0.0;
+        let timed_handles = fitting == Some(Fitting::Handles)
+            && goal.measure == ErrorMeasure::AtTime
             && goal.tolerance > 0.0;
-        let free_handles =
-            self.method.fitting() == Some(Fitting::FreeHandles) && goal.tolerance > 0.0;
+        let free_handles = fitting == Some(Fitting::FreeHandles) && goal.tolerance > 0.0;
         let Points {
             ts, values, dim, ..
         } = self.points;
@@ -570,6 +586,9 @@ impl Fitter<'_> {
                 fit::free_handle_segment(ts, values, *dim, ends, goal.tolerance).error
             };
             Some(self.segment_keys(goal.tolerance, error, FREE_SEGMENTS_WORK)?)
+        } else if timed_handles {
+            let error = |ends: [usize; 2]| fit::thirds_segment(ts, values, *dim, ends).error;
+            Some(self.segment_keys(goal.tolerance, error, FEWEST_SEGMENTS_WORK)?)
         } else {
             None
         };
@@ -770,16 +789,9 @@ impl Fitter<'_> {
     /// as `/v1/sample` would.
     fn curve(&self, keys: &[usize]) -> Result<Candidate, Error> {
         let Points {
-            ts,
-            values,
-            dim,
-            scalar,
+            ts, values, dim, ..
         } = self.points;
-        let vector = |data: Point| Vector {
-            len: *dim,
-            data,
-            scalar: *scalar,
-        };
+        let vector = |data: Point| self.points.vector(data);
         let fitting = self.method.fitting();
         let mut fitted: Vec<FittedKey> = keys
             .iter()
@@ -791,12 +803,43 @@ impl Fitter<'_> {
             .collect();
         match (fitting, self.measure) {
             (Some(Fitting::Tangents), ErrorMeasure::AtTime) => {
-                let tangents = fit::hermite_tangents(ts, values, *dim, keys);
-                for (key, m) in fitted.iter_mut().zip(tangents) {
-                    key.tangent = Some(vector(m));
+                // Each stretch between corners has its own C1 tangents: a
+                // corner key arrives by the one before's and leaves by the
+                // one after's.
+                let corner = |k: usize| self.corners.iter().any(|c| c.at == k);
+                let mut start = 0;
+                for end in 1..keys.len() {
+                    if end + 1 < keys.len() && !corner(keys[end]) {
+                        continue;
+                    }
+                    let part = &keys[start..=end];
+                    let tangents = fit::hermite_tangents(ts, values, *dim, part);
+                    for (j, m) in tangents.into_iter().enumerate() {
+                        let (k, key) = (part[j], &mut fitted[start + j]);
+                        match (corner(k), j) {
+                            (true, 0) => key.out_tangent = Some(vector(m)),
+                            (true, _) if j + 1 == part.len() => key.in_tangent = Some(vector(m)),
+                            _ => key.tangent = Some(vector(m)),
+                        }
+                    }
+                    start = end;
                 }
             }
-            (Some(Fitting::Tangents), ErrorMeasure::Distance) => {
+            (Some(Fitting::Handles), ErrorMeasure::AtTime) => {
+                for (s, w) in keys.windows(2).enumerate() {
+                    let segment = fit::thirds_segment(ts, values, *dim, [w[0], w[1]]);
+                    let span = ts[w[1]] - ts[w[0]];
+                    let (mut out, mut into) =
+                        ([0.0; crate::curve::MAX_DIM], [0.0; crate::curve::MAX_DIM]);
+                    for d in 0..*dim {
+                        out[d] = 3.0 * (segment.right.1[d] - values[w[0]][d]) / span;
+                        into[d] = 3.0 * (values[w[1]][d] - segment.left.1[d]) / span;
+                    }
+                    fitted[s].out_tangent = Some(vector(out));
+                    fitted[s + 1].in_tangent = Some(vector(into));
+                }
+            }
+            (Some(Fitting::Tangents | Fitting::Handles), ErrorMeasure::Distance) => {
                 let (arriving, leaving) = self.directions();
                 let sides = fit::aligned_tangents(
                     ts,
@@ -894,18 +937,11 @@ impl Fitter<'_> {
     /// so that an extension beyond them is straight on.
     fn free_handles(&self, keys: &[usize], fitted: &mut [FittedKey]) {
         let Points {
-            ts,
-            values,
-            dim,
-            scalar,
+            ts, values, dim, ..
         } = self.points;
         let handle = |t: f64, data: Point| KeyHandle {
             t,
-            value: Vector {
-                len: *dim,
-                data,
-                scalar: *scalar,
-            },
+            value: self.points.vector(data),
         };
         let tol = self.tolerance.unwrap_or(0.0);
         for (s, w) in keys.windows(2).enumerate() {

@@ -766,6 +766,21 @@ fn projected_newton(
     best
 }
 
+/// The segment of [`free_handle_segment`] with its handles' times at the
+/// thirds of its own (a cubic in t: the Hermite piece whose end tangents
+/// are three times each handle's offset over the span), their values by
+/// the same least squares.
+pub fn thirds_segment(ts: &[f64], values: &[Point], dim: usize, [a, b]: [usize; 2]) -> FreeSegment {
+    let third = 1.0 / 3.0;
+    let best = handle_trial(ts, values, dim, [a, b], third, third, None);
+    let span = ts[b] - ts[a];
+    FreeSegment {
+        right: (ts[a] + third * span, best.right),
+        left: (ts[b] - third * span, best.left),
+        error: best.error,
+    }
+}
+
 /// [`free_handle_segment`]'s least squares for handle times `alpha`,
 /// `beta`; its residuals (each point's, coordinate by coordinate) pushed
 /// onto `residuals` when given.

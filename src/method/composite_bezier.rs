@@ -33,7 +33,7 @@ impl Method for CompositeBezier {
         min_keys_rule: "2",
     };
     type Params = CompositeBezierParams;
-    const FITTING: Option<Fitting> = Some(Fitting::Tangents);
+    const FITTING: Option<Fitting> = Some(Fitting::Handles);
 
     fn keys(_: &CompositeBezierParams) -> Result<KeyRule, Error> {
         Ok(KeyRule::timed(2).reading(&[

@@ -260,8 +260,13 @@ pub enum Fitting {
     /// `catmull_rom`).
     Through,
     /// A cubic Hermite through chosen points with the least-squares C1
-    /// tangents (`hermite`, `composite_bezier`).
+    /// tangents at time, G1 ones (Schneider's) by distance (`hermite`).
     Tangents,
+    /// Cubic Bezier pieces through chosen points, each key's two handles
+    /// its own: each segment fitted alone at time (the handles at thirds
+    /// of its time, so a Hermite piece with its own end tangents), G1 as
+    /// [`Fitting::Tangents`] by distance (`composite_bezier`).
+    Handles,
     /// Control points by least squares on knots at chosen points'
     /// times (`bspline`).
     ControlPoints,
