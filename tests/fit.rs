@@ -676,6 +676,49 @@ async fn composite_bezier_recovers_a_curve_of_its_own_kind() {
     assert_eq!(times, [0.0, 1.0, 2.5, 4.0], "{fit}");
 }
 
+/// Cubic splines of 6 keys at uneven times (natural, not-a-knot), sampled
+/// at every 0.05 by /v1/sample: each fit needs no more than its 6 keys,
+/// the natural one's at their times.
+#[tokio::test]
+async fn cubic_spline_recovers_a_curve_of_its_own_kind() {
+    let s = unhurried().await;
+    let keyframes = json!([
+        {"t": 0, "value": [0, 1]}, {"t": 0.8, "value": [2, -1]}, {"t": 1.5, "value": [1, 3]},
+        {"t": 2.75, "value": [-2, 0]}, {"t": 3.6, "value": [0.5, 0.5]}, {"t": 5, "value": [3, 2]}
+    ]);
+    let ts: Vec<f64> = (0..=100).map(|k| k as f64 / 20.0).collect();
+    for bc in ["natural", "not_a_knot"] {
+        let params = json!({"bc": bc});
+        let sampled = s
+            .sample(&json!({"method": "cubic_spline", "params": params, "keyframes": keyframes, "samples": {"t": ts}}))
+            .await;
+        let points: Vec<Value> = ts
+            .iter()
+            .zip(sampled["values"].as_array().unwrap())
+            .map(|(t, v)| json!({"t": t, "value": v}))
+            .collect();
+        let body = json!({"method": "cubic_spline", "params": params, "points": points, "tolerance": 1e-9});
+        let fit = fit_and_check(&s, &body).await;
+        assert_eq!(fit["tolerance_met"], true);
+        let times: Vec<f64> = fit["keyframes"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|k| k["t"].as_f64().unwrap())
+            .collect();
+        if bc == "natural" {
+            assert_eq!(times, [0.0, 0.8, 1.5, 2.75, 3.6, 5.0], "{bc}: {fit}");
+        } else {
+            // Not-a-knot: the pieces do not break at the second key or the
+            // one before the last, so any point of theirs serves as that key.
+            assert!(
+                times.len() <= 6 && times.contains(&1.5) && times.contains(&2.75),
+                "{bc}: {fit}"
+            );
+        }
+    }
+}
+
 #[tokio::test]
 async fn the_catalogue_says_which_methods_fit() {
     let s = unhurried().await;

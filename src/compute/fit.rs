@@ -43,6 +43,10 @@ const OPTIMAL_POLYLINE_WORK: usize = 300_000_000;
 /// reach is kept instead: about a tenth of a second.
 const FEWEST_SEGMENTS_WORK: usize = 4_000_000;
 
+/// A spline fit starts from the breaks of a piecewise cubic when there are
+/// at most one in this many points.
+const FEW_BREAKS: usize = 8;
+
 /// The same for animation_curve's free-handle segments, each of which
 /// is tried at up to hundreds of handle times.
 const FREE_SEGMENTS_WORK: usize = FEWEST_SEGMENTS_WORK / 32;
@@ -717,11 +721,25 @@ impl Fitter<'_> {
     }
 
     /// The keys refinement starts from: the first and last points, and
-    /// points evenly between where the method needs more keys.
+    /// points evenly between where the method needs more keys; for a curve
+    /// through its keys (a spline), the points beside the breaks of a
+    /// piecewise cubic when the points have few (at most one in
+    /// [`FEW_BREAKS`]): a spline through a superset of its own keys is
+    /// itself (natural or not-a-knot: the same conditions hold of it), so
+    /// pruning then leaves its keys.
     fn first_keys(&self) -> Vec<usize> {
         let n = self.points.values.len();
         let m = self.least.max(2);
         let mut keys: Vec<usize> = (0..m).map(|i| i * (n - 1) / (m - 1)).collect();
+        if self.method.fitting() == Some(Fitting::Through) {
+            let Points {
+                ts, values, dim, ..
+            } = self.points;
+            let breaks = fit::cubic_breaks(ts, values, *dim);
+            if breaks.len() * FEW_BREAKS <= n {
+                keys.extend(breaks);
+            }
+        }
         keys.extend(self.corners.iter().map(|c| c.at));
         keys.sort_unstable();
         keys.dedup();

@@ -766,6 +766,38 @@ fn projected_newton(
     best
 }
 
+/// The points beside the breaks of a piecewise cubic: the middle three of
+/// every five consecutive points whose fourth divided difference
+/// (`sum_j f_j / prod_{k != j} (t_j - t_k)`, zero on one cubic) is over
+/// 1e4 times its rounding (eps times the values' size times the sum of the
+/// weights' sizes). A break at a point gives the two points either side of
+/// it and itself.
+pub fn cubic_breaks(ts: &[f64], values: &[Point], dim: usize) -> Vec<usize> {
+    let n = ts.len();
+    let mut out = Vec::new();
+    for i in 0..n.saturating_sub(4) {
+        let w = &ts[i..i + 5];
+        let weights: [f64; 5] = std::array::from_fn(|j| {
+            1.0 / (0..5)
+                .filter(|&k| k != j)
+                .map(|k| w[j] - w[k])
+                .product::<f64>()
+        });
+        let size: f64 = weights.iter().map(|x| x.abs()).sum();
+        let broken = (0..dim).any(|d| {
+            let difference: f64 = (0..5).map(|j| weights[j] * values[i + j][d]).sum();
+            let scale = (0..5).map(|j| values[i + j][d].abs()).fold(0.0, f64::max);
+            difference.abs() > 1e4 * f64::EPSILON * scale * size
+        });
+        if broken {
+            out.extend(i + 1..i + 4);
+        }
+    }
+    out.sort_unstable();
+    out.dedup();
+    out
+}
+
 /// The segment of [`free_handle_segment`] with its handles' times at the
 /// thirds of its own (a cubic in t: the Hermite piece whose end tangents
 /// are three times each handle's offset over the span), their values by
@@ -1212,6 +1244,24 @@ mod tests {
             values.push([bezier(y, (lo + hi) / 2.0), 0.0, 0.0, 0.0]);
         }
         (ts, values)
+    }
+
+    #[test]
+    fn cubic_breaks_are_found_beside_a_jump_of_the_third_derivative() {
+        // t^3, and past t = 1 also 2 (t - 1)^3: one break, at point 10.
+        let ts: Vec<f64> = (0..=20).map(|k| k as f64 / 10.0).collect();
+        let f = |t: f64| {
+            t * t * t
+                + if t > 1.0 {
+                    2.0 * (t - 1.0).powi(3)
+                } else {
+                    0.0
+                }
+        };
+        let values: Vec<Point> = ts.iter().map(|&t| [f(t), 1.0 - t * t, 0.0, 0.0]).collect();
+        assert_eq!(cubic_breaks(&ts, &values, 2), vec![8, 9, 10, 11, 12]);
+        let smooth: Vec<Point> = ts.iter().map(|&t| [t * t * t - t, 0.0, 0.0, 0.0]).collect();
+        assert!(cubic_breaks(&ts, &smooth, 1).is_empty());
     }
 
     #[test]

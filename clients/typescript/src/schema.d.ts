@@ -387,7 +387,10 @@ export interface paths {
          *     and hermite fitted at time (C1 `tangent`s by
          *     least squares over all the points): the worst point of each
          *     interval still over made a key until none is, then each key removed
-         *     whose removal keeps every point within. bspline's keys are its
+         *     whose removal keeps every point within (cubic_spline and
+         *     catmull_rom start from the points beside the breaks of a piecewise
+         *     cubic when the points have few, so a cubic spline sampled densely
+         *     gives its keys back). bspline's keys are its
          *     control points, by least squares on clamped knots at points' times,
          *     each interval still over halved by a knot; `params` then holds the
          *     `degree` and the `knots` (in t, so `/v1/sample` evaluates the curve
