@@ -78,8 +78,9 @@ info:
       (a clock past its keys is a 422); `extend` is a 422 (it continues a
       curve's end pieces). A clock time within 4 ulp of an end key is that
       key. Camera tracks take no `fps`, `duration` or `gltf` (the clock
-      and the animation's `gltf` decide them) and, for now, no `easing` or
-      `arc_length` (422; /v1/camera-path retimes a camera). Curve and
+      and the animation's `gltf` decide them); one retimed by `easing` or
+      `arc_length` flies on its own clock over its keys' span, as
+      /v1/camera-path shows it, and is sampled at the animation's. Curve and
       rotation track names are `object.property` (the object without
       three.js's reserved `[ ] : /`); a camera track's name has no `.`.
       The clip's `duration` is the clock's last time. In glTF a channel is

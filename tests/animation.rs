@@ -192,6 +192,22 @@ async fn retimed_tracks_follow_their_own_grid() {
 /// A camera track's three tracks are `/v1/camera-path`'s frames at the same
 /// fps: positions and fov bit for bit, orientations as rotations (the
 /// track keeps each on the side of the one before).
+/// A clip of the camera track `cam` at 12 fps, and the frames of the same
+/// flight from `/v1/camera-path` at 12 fps.
+async fn clip_and_flight(s: &common::Server, camera: &Value) -> (Value, Vec<Value>) {
+    let clip = animation(
+        s,
+        &json!({"samples": {"fps": 12}, "tracks": [{"name": "cam", "camera": camera}]}),
+    )
+    .await;
+    let mut path = camera.clone();
+    path["fps"] = json!(12);
+    let r = s.post("/v1/camera-path", &path).await;
+    assert_eq!(r.status, 200, "{}", r.text);
+    let frames = r.json()["frames"].as_array().unwrap().clone();
+    (clip, frames)
+}
+
 #[tokio::test]
 async fn camera_tracks_are_camera_path_frames() {
     let s = start().await;
@@ -206,16 +222,7 @@ async fn camera_tracks_are_camera_path_frames() {
             "orientation": "follow", "bank": 0.5, "look_ahead": 0.2}),
     ];
     for camera in cameras {
-        let clip = animation(
-            &s,
-            &json!({"samples": {"fps": 12}, "tracks": [{"name": "cam", "camera": camera}]}),
-        )
-        .await;
-        let mut path = camera.clone();
-        path["fps"] = json!(12);
-        let r = s.post("/v1/camera-path", &path).await;
-        assert_eq!(r.status, 200, "{}", r.text);
-        let frames = r.json()["frames"].as_array().unwrap().clone();
+        let (clip, frames) = clip_and_flight(&s, &camera).await;
         assert_eq!(clip["count"], frames.len());
         let positions = floats(&track(&clip, "cam.position")["values"]);
         let rotations = floats(&track(&clip, "cam.quaternion")["values"]);
@@ -237,6 +244,57 @@ async fn camera_tracks_are_camera_path_frames() {
 
 /// A squad rotation track is the camera path's squad on the same keys,
 /// the same numbers.
+/// A camera retimed by arc length or an easing flies on its own clock:
+/// its frames on the animation's clock are `/v1/camera-path`'s at the same
+/// times, to 1e-12 of the scene (each frame's grid offset is the clock
+/// time's, divided by the clock's scale, where /v1/camera-path multiplies
+/// a frame number: the last bits may differ).
+#[tokio::test]
+async fn retimed_camera_tracks_are_camera_path_frames() {
+    let s = start().await;
+    let keys = json!([
+        {"t": 0, "position": [0, 1, 0]}, {"t": 1, "position": [4, 1, 2]},
+        {"t": 2, "position": [6, 2, 6]}, {"t": 3, "position": [3, 1, 9]}]);
+    let cameras = [
+        json!({"keyframes": keys, "orientation": "follow", "bank": 0.5, "look_ahead": 0.2,
+               "parameterization": "arc_length"}),
+        json!({"keyframes": keys, "orientation": "follow", "easing": "ease_in_out_cubic"}),
+        json!({"keyframes": keys, "orientation": "follow", "parameterization": "arc_length",
+               "easing": "ease_in_quad"}),
+    ];
+    for camera in cameras {
+        let (clip, frames) = clip_and_flight(&s, &camera).await;
+        assert_eq!(clip["count"], frames.len(), "{camera}");
+        let positions = floats(&track(&clip, "cam.position")["values"]);
+        let rotations = floats(&track(&clip, "cam.quaternion")["values"]);
+        let times = floats(&track(&clip, "cam.position")["times"]);
+        for (k, frame) in frames.iter().enumerate() {
+            let time = frame["time"].as_f64().unwrap();
+            assert!(
+                (time - times[k]).abs() <= 1e-12 * 3.0,
+                "frame {k}: {time} {}",
+                times[k]
+            );
+            for (a, b) in floats(&frame["position"])
+                .iter()
+                .zip(&positions[3 * k..3 * k + 3])
+            {
+                assert!(
+                    (a - b).abs() <= 1e-12 * 10.0,
+                    "frame {k} of {camera}: {a} {b}"
+                );
+            }
+            let q = floats(&frame["orientation"]);
+            let got = &rotations[4 * k..4 * k + 4];
+            let dot: f64 = q.iter().zip(got).map(|(a, b)| a * b).sum();
+            assert!(
+                (dot.abs() - 1.0).abs() <= 1e-12,
+                "frame {k} of {camera}: {q:?} {got:?}"
+            );
+        }
+    }
+}
+
 #[tokio::test]
 async fn squad_is_the_camera_paths() {
     let s = start().await;

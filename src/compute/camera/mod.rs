@@ -10,7 +10,7 @@ use serde_json::value::RawValue;
 
 use crate::api::{
     CameraFrame, CameraKeyframe, CameraOrientation, CameraRequest, FovInterpolation, GltfOptions,
-    Keyframe, RawParams, SampleRequest, Samples, Vector, parse,
+    Keyframe, Parameterization, RawParams, SampleRequest, Samples, Vector, parse,
 };
 use crate::curve::catmull_rom::Timing;
 use crate::curve::rig::{RigError, RotationMinimizingFrames, jet_at};
@@ -196,11 +196,24 @@ impl CameraPlan {
         limits: &Limits,
         deadline: Deadline,
     ) -> Result<Self, Error> {
-        let frames = Samples {
-            t: Some(times),
+        // A flight retimed by arc length or an easing keeps its own grid's
+        // clock (over its keys' span, as /v1/camera-path shows it without a
+        // duration), its frames moved to the times asked.
+        let retimed = req.parameterization == Parameterization::ArcLength || req.easing.is_some();
+        if !retimed {
+            let frames = Samples {
+                t: Some(times),
+                ..Default::default()
+            };
+            return Self::with_frames(req, frames, DEFAULT_FPS, limits, deadline);
+        }
+        let own = Samples {
+            count: Some(2),
             ..Default::default()
         };
-        Self::with_frames(req, frames, DEFAULT_FPS, limits, deadline)
+        let mut plan = Self::with_frames(req, own, DEFAULT_FPS, limits, deadline)?;
+        plan.position = plan.position.on_clock(&times);
+        Ok(plan)
     }
 
     fn with_frames(

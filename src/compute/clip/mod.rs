@@ -19,9 +19,7 @@ use crate::api::clip::{
     AnimationRequest, CameraTrack, RotationKey, RotationTrack, Track, TrackType,
 };
 use crate::api::parse::Object;
-use crate::api::{
-    CameraRequest, CurveTrack, GltfOptions, Parameterization, SampleRequest, Samples, parse,
-};
+use crate::api::{CameraRequest, CurveTrack, GltfOptions, SampleRequest, Samples, parse};
 use crate::curve::euler::{EulerOrder, quaternion_of_euler};
 use crate::curve::rotation::{OrientationTrack, unit_quaternion};
 use crate::curve::sampling::{self, Extrapolate, snap_to_ends};
@@ -623,19 +621,6 @@ fn read_camera(text: &str, limits: &Limits) -> Result<Read, Error> {
     on_clock("fps", camera.fps.is_some())?;
     on_clock("duration", camera.duration.is_some())?;
     on_clock("gltf", camera.gltf.is_some())?;
-    let retimed = [
-        (
-            "parameterization",
-            camera.parameterization == Parameterization::ArcLength,
-        ),
-        ("easing", camera.easing.is_some()),
-    ];
-    if let Some((field, _)) = retimed.iter().find(|(_, given)| *given) {
-        return Err(Error::unprocessable(
-            format!("/camera/{field}"),
-            "a camera track is sampled at the animation's clock times; a camera retimed by arc length or an easing is not (yet): retime it with /v1/camera-path, or send it as curve and rotation tracks",
-        ));
-    }
     Ok(Read::Camera(track.name, Box::new(camera)))
 }
 

@@ -46,12 +46,15 @@ enum Offsets {
     Explicit(Vec<f64>),
     /// Offsets from the start, in time or (with a length) in distance.
     Grid(Grid),
+    /// Such offsets, each given: a retimed plan's grid at another clock's
+    /// times ([`SamplePlan::on_clock`]).
+    Given(Vec<f64>),
 }
 
 impl Offsets {
     fn len(&self) -> usize {
         match self {
-            Offsets::Explicit(t) => t.len(),
+            Offsets::Explicit(t) | Offsets::Given(t) => t.len(),
             Offsets::Grid(g) => g.len(),
         }
     }
@@ -357,7 +360,7 @@ impl SamplePlan {
     /// Offset k before easing (explicit t: the time itself).
     fn grid_offset(&self, k: usize) -> f64 {
         match &self.offsets {
-            Offsets::Explicit(t) => t[k],
+            Offsets::Explicit(t) | Offsets::Given(t) => t[k],
             Offsets::Grid(g) => g.get(k),
         }
     }
@@ -433,16 +436,36 @@ impl SamplePlan {
     /// gives samples, at any time; held at the ends of the grid).
     pub fn parameter_at_clock(&self, clock: f64) -> f64 {
         let [a, b] = self.domain;
-        let o = match self.by_distance {
-            true if self.clock_scale > 0.0 => (clock - a) / self.clock_scale,
-            true => self.span,
-            false => clock - a,
-        };
-        let eased = self.eased(o.clamp(0.0, self.span));
+        let eased = self.eased(self.grid_offset_at_clock(clock));
         match self.table.as_ref().filter(|_| self.by_distance) {
             Some(table) => table.parameter_at(self.curve.as_ref(), eased, &mut 0),
             None => self.grid_time()(eased).clamp(a, b),
         }
+    }
+
+    /// The grid offset (before easing) shown at clock time `clock`, held at
+    /// the grid's ends.
+    fn grid_offset_at_clock(&self, clock: f64) -> f64 {
+        let o = match self.by_distance {
+            true if self.clock_scale > 0.0 => (clock - self.domain[0]) / self.clock_scale,
+            true => self.span,
+            false => clock - self.domain[0],
+        };
+        o.clamp(0.0, self.span)
+    }
+
+    /// The plan with its samples at the clock times `clock` instead of its
+    /// grid's: each the grid offset [`SamplePlan::parameter_at_clock`] maps
+    /// it to, so that a retimed flight's frames fall on another clock
+    /// (`/v1/animation`'s camera tracks), their clock, rates and look-ahead
+    /// its own.
+    pub fn on_clock(mut self, clock: &[f64]) -> Self {
+        let offsets = clock
+            .iter()
+            .map(|&c| self.grid_offset_at_clock(c))
+            .collect();
+        self.offsets = Offsets::Given(offsets);
+        self
     }
 
     /// Whether each sample's t is its clock time (no arc length, no easing).
@@ -710,6 +733,7 @@ pub fn clock_times(spec: &Samples, [a, b]: [f64; 2], limits: &Limits) -> Result<
     let (offsets, span, _) = grid(spec, b - a, None, a, limits)?;
     Ok(match offsets {
         Offsets::Explicit(t) => t,
+        Offsets::Given(o) => o.iter().map(|&o| a + o).collect(),
         Offsets::Grid(grid) => {
             let exact_end = span == b - a;
             let mut times = Vec::with_capacity(grid.len());
