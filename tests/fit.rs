@@ -642,6 +642,32 @@ async fn animation_curve_recovers_a_baked_fcurves_keys() {
     }
 }
 
+/// `curve` (method, params, keyframes) sampled by /v1/sample at `ts`, and
+/// its method's fit of those points within 1e-9, checked: the fit and its
+/// keys' times.
+async fn fit_of_samples(s: &common::Server, mut curve: Value, ts: &[f64]) -> (Value, Vec<f64>) {
+    curve["samples"] = json!({"t": ts});
+    let sampled = s.sample(&curve).await;
+    let points: Vec<Value> = ts
+        .iter()
+        .zip(sampled["values"].as_array().unwrap())
+        .map(|(t, v)| json!({"t": t, "value": v}))
+        .collect();
+    let mut body = json!({"method": curve["method"], "points": points, "tolerance": 1e-9});
+    if let Some(params) = curve.get("params") {
+        body["params"] = params.clone();
+    }
+    let fit = fit_and_check(s, &body).await;
+    assert_eq!(fit["tolerance_met"], true);
+    let times = fit["keyframes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|k| k["t"].as_f64().unwrap())
+        .collect();
+    (fit, times)
+}
+
 /// A composite Bezier of 4 keys with broken tangents, sampled densely by
 /// /v1/sample: its fit at time gives the 4 keys back, at their times.
 #[tokio::test]
@@ -654,25 +680,8 @@ async fn composite_bezier_recovers_a_curve_of_its_own_kind() {
         {"t": 4, "value": [2, 2], "in_tangent": [-1, 0]}
     ]);
     let ts: Vec<f64> = (0..=120).map(|k| k as f64 / 30.0).collect();
-    let sampled = s
-        .sample(
-            &json!({"method": "composite_bezier", "keyframes": keyframes, "samples": {"t": ts}}),
-        )
-        .await;
-    let points: Vec<Value> = ts
-        .iter()
-        .zip(sampled["values"].as_array().unwrap())
-        .map(|(t, v)| json!({"t": t, "value": v}))
-        .collect();
-    let body = json!({"method": "composite_bezier", "points": points, "tolerance": 1e-9});
-    let fit = fit_and_check(&s, &body).await;
-    assert_eq!(fit["tolerance_met"], true);
-    let times: Vec<f64> = fit["keyframes"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|k| k["t"].as_f64().unwrap())
-        .collect();
+    let curve = json!({"method": "composite_bezier", "keyframes": keyframes});
+    let (fit, times) = fit_of_samples(&s, curve, &ts).await;
     assert_eq!(times, [0.0, 1.0, 2.5, 4.0], "{fit}");
 }
 
@@ -688,24 +697,8 @@ async fn cubic_spline_recovers_a_curve_of_its_own_kind() {
     ]);
     let ts: Vec<f64> = (0..=100).map(|k| k as f64 / 20.0).collect();
     for bc in ["natural", "not_a_knot"] {
-        let params = json!({"bc": bc});
-        let sampled = s
-            .sample(&json!({"method": "cubic_spline", "params": params, "keyframes": keyframes, "samples": {"t": ts}}))
-            .await;
-        let points: Vec<Value> = ts
-            .iter()
-            .zip(sampled["values"].as_array().unwrap())
-            .map(|(t, v)| json!({"t": t, "value": v}))
-            .collect();
-        let body = json!({"method": "cubic_spline", "params": params, "points": points, "tolerance": 1e-9});
-        let fit = fit_and_check(&s, &body).await;
-        assert_eq!(fit["tolerance_met"], true);
-        let times: Vec<f64> = fit["keyframes"]
-            .as_array()
-            .unwrap()
-            .iter()
-            .map(|k| k["t"].as_f64().unwrap())
-            .collect();
+        let curve = json!({"method": "cubic_spline", "params": {"bc": bc}, "keyframes": keyframes});
+        let (fit, times) = fit_of_samples(&s, curve, &ts).await;
         if bc == "natural" {
             assert_eq!(times, [0.0, 0.8, 1.5, 2.75, 3.6, 5.0], "{bc}: {fit}");
         } else {

@@ -689,11 +689,18 @@ pub fn free_handle_segment(
             best = projected_newton(best, trial, within);
         }
     }
-    let span = ts[b] - ts[a];
-    FreeSegment {
-        right: (ts[a] + best.alpha * span, best.right),
-        left: (ts[b] - best.beta * span, best.left),
-        error: best.error,
+    best.segment(ts, [a, b])
+}
+
+impl HandleTrial {
+    /// The segment from point `a` to point `b` with these handles.
+    fn segment(&self, ts: &[f64], [a, b]: [usize; 2]) -> FreeSegment {
+        let span = ts[b] - ts[a];
+        FreeSegment {
+            right: (ts[a] + self.alpha * span, self.right),
+            left: (ts[b] - self.beta * span, self.left),
+            error: self.error,
+        }
     }
 }
 
@@ -804,13 +811,7 @@ pub fn cubic_breaks(ts: &[f64], values: &[Point], dim: usize) -> Vec<usize> {
 /// the same least squares.
 pub fn thirds_segment(ts: &[f64], values: &[Point], dim: usize, [a, b]: [usize; 2]) -> FreeSegment {
     let third = 1.0 / 3.0;
-    let best = handle_trial(ts, values, dim, [a, b], third, third, None);
-    let span = ts[b] - ts[a];
-    FreeSegment {
-        right: (ts[a] + third * span, best.right),
-        left: (ts[b] - third * span, best.left),
-        error: best.error,
-    }
+    handle_trial(ts, values, dim, [a, b], third, third, None).segment(ts, [a, b])
 }
 
 /// [`free_handle_segment`]'s least squares for handle times `alpha`,
