@@ -2160,6 +2160,42 @@ components:
           $ref: "#/components/schemas/Transform"
           description: An affine map of the resulting curve.
       additionalProperties: false
+    AnimationCurveFitRequest:
+      title: FitRequest with method animation_curve
+      type: object
+      required: [method, points]
+      properties:
+        corners:
+          $ref: "#/components/schemas/Corners"
+          description: "hermite and composite_bezier fitted by distance (the shape of a\nstroke): where the points turn by more than this within a short\nstretch, a key breaks its tangent. Absent: no broken tangents."
+        error:
+          $ref: "#/components/schemas/ErrorMeasure"
+          description: "How a point's error is measured (default at_time with t, distance\nwithout)."
+        max_keys:
+          type: integer
+          description: "The most keys the answer may have, >= 2 (with tolerance: a fit that\nneeds more answers with these many and `tolerance_met: false`)."
+          minimum: 2
+        method:
+          const: animation_curve
+        parameterize:
+          $ref: "#/components/schemas/Parameterize"
+          description: "Points without t: how t is assigned over [0, 1] (not with t)."
+        params:
+          $ref: "#/components/schemas/NoParams"
+        points:
+          type: array
+          description: "2 or more points of one dimension (1 to 4), at most the keyframe limit."
+          items:
+            $ref: "#/components/schemas/FitPoint"
+          minItems: 2
+        smoothing:
+          $ref: "#/components/schemas/Smoothing"
+          description: "For noisy points (5 or more): the keys are fitted to the cubic\nsmoothing spline of the points (each coordinate in t), within\n`tolerance` of it; the errors are reported against both."
+        tolerance:
+          type: number
+          description: "The largest error allowed at any point, > 0, in the values' units."
+          exclusiveMinimum: 0
+      additionalProperties: false
     AnimationCurveKeyframe:
       type: object
       description: One keyframe (or control point) of a curve.
@@ -2851,6 +2887,42 @@ components:
           $ref: "#/components/schemas/Transform"
           description: An affine map of the resulting curve.
       additionalProperties: false
+    BsplineFitRequest:
+      title: FitRequest with method bspline
+      type: object
+      required: [method, points]
+      properties:
+        corners:
+          $ref: "#/components/schemas/Corners"
+          description: "hermite and composite_bezier fitted by distance (the shape of a\nstroke): where the points turn by more than this within a short\nstretch, a key breaks its tangent. Absent: no broken tangents."
+        error:
+          $ref: "#/components/schemas/ErrorMeasure"
+          description: "How a point's error is measured (default at_time with t, distance\nwithout)."
+        max_keys:
+          type: integer
+          description: "The most keys the answer may have, >= 2 (with tolerance: a fit that\nneeds more answers with these many and `tolerance_met: false`)."
+          minimum: 2
+        method:
+          const: bspline
+        parameterize:
+          $ref: "#/components/schemas/Parameterize"
+          description: "Points without t: how t is assigned over [0, 1] (not with t)."
+        params:
+          $ref: "#/components/schemas/BsplineParams"
+        points:
+          type: array
+          description: "2 or more points of one dimension (1 to 4), at most the keyframe limit."
+          items:
+            $ref: "#/components/schemas/FitPoint"
+          minItems: 2
+        smoothing:
+          $ref: "#/components/schemas/Smoothing"
+          description: "For noisy points (5 or more): the keys are fitted to the cubic\nsmoothing spline of the points (each coordinate in t), within\n`tolerance` of it; the errors are reported against both."
+        tolerance:
+          type: number
+          description: "The largest error allowed at any point, > 0, in the values' units."
+          exclusiveMinimum: 0
+      additionalProperties: false
     BsplineKeyframe:
       type: object
       description: One keyframe (or control point) of a curve.
@@ -3199,6 +3271,42 @@ components:
         - type: string
           const: clamp
           description: Phantom points equal to the end points.
+    CatmullRomFitRequest:
+      title: FitRequest with method catmull_rom
+      type: object
+      required: [method, points]
+      properties:
+        corners:
+          $ref: "#/components/schemas/Corners"
+          description: "hermite and composite_bezier fitted by distance (the shape of a\nstroke): where the points turn by more than this within a short\nstretch, a key breaks its tangent. Absent: no broken tangents."
+        error:
+          $ref: "#/components/schemas/ErrorMeasure"
+          description: "How a point's error is measured (default at_time with t, distance\nwithout)."
+        max_keys:
+          type: integer
+          description: "The most keys the answer may have, >= 2 (with tolerance: a fit that\nneeds more answers with these many and `tolerance_met: false`)."
+          minimum: 2
+        method:
+          const: catmull_rom
+        parameterize:
+          $ref: "#/components/schemas/Parameterize"
+          description: "Points without t: how t is assigned over [0, 1] (not with t)."
+        params:
+          $ref: "#/components/schemas/CatmullRomParams"
+        points:
+          type: array
+          description: "2 or more points of one dimension (1 to 4), at most the keyframe limit."
+          items:
+            $ref: "#/components/schemas/FitPoint"
+          minItems: 2
+        smoothing:
+          $ref: "#/components/schemas/Smoothing"
+          description: "For noisy points (5 or more): the keys are fitted to the cubic\nsmoothing spline of the points (each coordinate in t), within\n`tolerance` of it; the errors are reported against both."
+        tolerance:
+          type: number
+          description: "The largest error allowed at any point, > 0, in the values' units."
+          exclusiveMinimum: 0
+      additionalProperties: false
     CatmullRomKeyframe:
       type: object
       description: One keyframe (or control point) of a curve.
@@ -3572,6 +3680,42 @@ components:
           $ref: "#/components/schemas/Transform"
           description: An affine map of the resulting curve.
       additionalProperties: false
+    CompositeBezierFitRequest:
+      title: FitRequest with method composite_bezier
+      type: object
+      required: [method, points]
+      properties:
+        corners:
+          $ref: "#/components/schemas/Corners"
+          description: "hermite and composite_bezier fitted by distance (the shape of a\nstroke): where the points turn by more than this within a short\nstretch, a key breaks its tangent. Absent: no broken tangents."
+        error:
+          $ref: "#/components/schemas/ErrorMeasure"
+          description: "How a point's error is measured (default at_time with t, distance\nwithout)."
+        max_keys:
+          type: integer
+          description: "The most keys the answer may have, >= 2 (with tolerance: a fit that\nneeds more answers with these many and `tolerance_met: false`)."
+          minimum: 2
+        method:
+          const: composite_bezier
+        parameterize:
+          $ref: "#/components/schemas/Parameterize"
+          description: "Points without t: how t is assigned over [0, 1] (not with t)."
+        params:
+          $ref: "#/components/schemas/CompositeBezierParams"
+        points:
+          type: array
+          description: "2 or more points of one dimension (1 to 4), at most the keyframe limit."
+          items:
+            $ref: "#/components/schemas/FitPoint"
+          minItems: 2
+        smoothing:
+          $ref: "#/components/schemas/Smoothing"
+          description: "For noisy points (5 or more): the keys are fitted to the cubic\nsmoothing spline of the points (each coordinate in t), within\n`tolerance` of it; the errors are reported against both."
+        tolerance:
+          type: number
+          description: "The largest error allowed at any point, > 0, in the values' units."
+          exclusiveMinimum: 0
+      additionalProperties: false
     CompositeBezierKeyframe:
       type: object
       description: One keyframe (or control point) of a curve.
@@ -3869,6 +4013,42 @@ components:
           $ref: "#/components/schemas/Transform"
           description: An affine map of the resulting curve.
       additionalProperties: false
+    CubicSplineFitRequest:
+      title: FitRequest with method cubic_spline
+      type: object
+      required: [method, points]
+      properties:
+        corners:
+          $ref: "#/components/schemas/Corners"
+          description: "hermite and composite_bezier fitted by distance (the shape of a\nstroke): where the points turn by more than this within a short\nstretch, a key breaks its tangent. Absent: no broken tangents."
+        error:
+          $ref: "#/components/schemas/ErrorMeasure"
+          description: "How a point's error is measured (default at_time with t, distance\nwithout)."
+        max_keys:
+          type: integer
+          description: "The most keys the answer may have, >= 2 (with tolerance: a fit that\nneeds more answers with these many and `tolerance_met: false`)."
+          minimum: 2
+        method:
+          const: cubic_spline
+        parameterize:
+          $ref: "#/components/schemas/Parameterize"
+          description: "Points without t: how t is assigned over [0, 1] (not with t)."
+        params:
+          $ref: "#/components/schemas/CubicSplineParams"
+        points:
+          type: array
+          description: "2 or more points of one dimension (1 to 4), at most the keyframe limit."
+          items:
+            $ref: "#/components/schemas/FitPoint"
+          minItems: 2
+        smoothing:
+          $ref: "#/components/schemas/Smoothing"
+          description: "For noisy points (5 or more): the keys are fitted to the cubic\nsmoothing spline of the points (each coordinate in t), within\n`tolerance` of it; the errors are reported against both."
+        tolerance:
+          type: number
+          description: "The largest error allowed at any point, > 0, in the values' units."
+          exclusiveMinimum: 0
+      additionalProperties: false
     CubicSplineKeyframe:
       type: object
       description: One keyframe (or control point) of a curve.
@@ -4107,43 +4287,25 @@ components:
           $ref: "#/components/schemas/Vector"
       additionalProperties: false
     FitRequest:
-      type: object
       description: "Body of `POST /v1/fit`."
-      required: [method, points]
-      properties:
-        corners:
-          $ref: "#/components/schemas/Corners"
-          description: "hermite and composite_bezier fitted by distance (the shape of a\nstroke): where the points turn by more than this within a short\nstretch, a key breaks its tangent. Absent: no broken tangents."
-        error:
-          $ref: "#/components/schemas/ErrorMeasure"
-          description: "How a point's error is measured (default at_time with t, distance\nwithout)."
-        max_keys:
-          type: integer
-          description: "The most keys the answer may have, >= 2 (with tolerance: a fit that\nneeds more answers with these many and `tolerance_met: false`)."
-          minimum: 2
-        method:
-          $ref: "#/components/schemas/FitMethod"
-          description: "The method whose keys are fitted (`GET /v1/methods` says which fit)."
-        parameterize:
-          $ref: "#/components/schemas/Parameterize"
-          description: "Points without t: how t is assigned over [0, 1] (not with t)."
-        params:
-          type: object
-          description: "The method's params, as /v1/sample takes them (GET /v1/methods has each method's schema)."
-        points:
-          type: array
-          description: "2 or more points of one dimension (1 to 4), at most the keyframe limit."
-          items:
-            $ref: "#/components/schemas/FitPoint"
-          minItems: 2
-        smoothing:
-          $ref: "#/components/schemas/Smoothing"
-          description: "For noisy points (5 or more): the keys are fitted to the cubic\nsmoothing spline of the points (each coordinate in t), within\n`tolerance` of it; the errors are reported against both."
-        tolerance:
-          type: number
-          description: "The largest error allowed at any point, > 0, in the values' units."
-          exclusiveMinimum: 0
-      additionalProperties: false
+      discriminator:
+        mapping:
+          animation_curve: "#/components/schemas/AnimationCurveFitRequest"
+          bspline: "#/components/schemas/BsplineFitRequest"
+          catmull_rom: "#/components/schemas/CatmullRomFitRequest"
+          composite_bezier: "#/components/schemas/CompositeBezierFitRequest"
+          cubic_spline: "#/components/schemas/CubicSplineFitRequest"
+          hermite: "#/components/schemas/HermiteFitRequest"
+          linear: "#/components/schemas/LinearFitRequest"
+        propertyName: method
+      oneOf:
+        - $ref: "#/components/schemas/LinearFitRequest"
+        - $ref: "#/components/schemas/HermiteFitRequest"
+        - $ref: "#/components/schemas/CubicSplineFitRequest"
+        - $ref: "#/components/schemas/CatmullRomFitRequest"
+        - $ref: "#/components/schemas/CompositeBezierFitRequest"
+        - $ref: "#/components/schemas/BsplineFitRequest"
+        - $ref: "#/components/schemas/AnimationCurveFitRequest"
     FovInterpolation:
       description: "`fov_interpolation` of `/v1/camera-path`."
       oneOf:
@@ -4396,6 +4558,42 @@ components:
         transform:
           $ref: "#/components/schemas/Transform"
           description: An affine map of the resulting curve.
+      additionalProperties: false
+    HermiteFitRequest:
+      title: FitRequest with method hermite
+      type: object
+      required: [method, points]
+      properties:
+        corners:
+          $ref: "#/components/schemas/Corners"
+          description: "hermite and composite_bezier fitted by distance (the shape of a\nstroke): where the points turn by more than this within a short\nstretch, a key breaks its tangent. Absent: no broken tangents."
+        error:
+          $ref: "#/components/schemas/ErrorMeasure"
+          description: "How a point's error is measured (default at_time with t, distance\nwithout)."
+        max_keys:
+          type: integer
+          description: "The most keys the answer may have, >= 2 (with tolerance: a fit that\nneeds more answers with these many and `tolerance_met: false`)."
+          minimum: 2
+        method:
+          const: hermite
+        parameterize:
+          $ref: "#/components/schemas/Parameterize"
+          description: "Points without t: how t is assigned over [0, 1] (not with t)."
+        params:
+          $ref: "#/components/schemas/NoParams"
+        points:
+          type: array
+          description: "2 or more points of one dimension (1 to 4), at most the keyframe limit."
+          items:
+            $ref: "#/components/schemas/FitPoint"
+          minItems: 2
+        smoothing:
+          $ref: "#/components/schemas/Smoothing"
+          description: "For noisy points (5 or more): the keys are fitted to the cubic\nsmoothing spline of the points (each coordinate in t), within\n`tolerance` of it; the errors are reported against both."
+        tolerance:
+          type: number
+          description: "The largest error allowed at any point, > 0, in the values' units."
+          exclusiveMinimum: 0
       additionalProperties: false
     HermiteKeyframe:
       type: object
@@ -5382,6 +5580,42 @@ components:
         transform:
           $ref: "#/components/schemas/Transform"
           description: An affine map of the resulting curve.
+      additionalProperties: false
+    LinearFitRequest:
+      title: FitRequest with method linear
+      type: object
+      required: [method, points]
+      properties:
+        corners:
+          $ref: "#/components/schemas/Corners"
+          description: "hermite and composite_bezier fitted by distance (the shape of a\nstroke): where the points turn by more than this within a short\nstretch, a key breaks its tangent. Absent: no broken tangents."
+        error:
+          $ref: "#/components/schemas/ErrorMeasure"
+          description: "How a point's error is measured (default at_time with t, distance\nwithout)."
+        max_keys:
+          type: integer
+          description: "The most keys the answer may have, >= 2 (with tolerance: a fit that\nneeds more answers with these many and `tolerance_met: false`)."
+          minimum: 2
+        method:
+          const: linear
+        parameterize:
+          $ref: "#/components/schemas/Parameterize"
+          description: "Points without t: how t is assigned over [0, 1] (not with t)."
+        params:
+          $ref: "#/components/schemas/NoParams"
+        points:
+          type: array
+          description: "2 or more points of one dimension (1 to 4), at most the keyframe limit."
+          items:
+            $ref: "#/components/schemas/FitPoint"
+          minItems: 2
+        smoothing:
+          $ref: "#/components/schemas/Smoothing"
+          description: "For noisy points (5 or more): the keys are fitted to the cubic\nsmoothing spline of the points (each coordinate in t), within\n`tolerance` of it; the errors are reported against both."
+        tolerance:
+          type: number
+          description: "The largest error allowed at any point, > 0, in the values' units."
+          exclusiveMinimum: 0
       additionalProperties: false
     LinearKeyframe:
       type: object

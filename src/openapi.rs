@@ -99,7 +99,8 @@ fn tangent_forms(properties: Option<&Value>) -> Option<Value> {
     ]))
 }
 
-/// A request schema specialised to one method.
+/// A request schema specialised to one method; `keyframe` names the schema
+/// of its keyframes (a fit request has none).
 fn method_request(
     base: &Value,
     title: &str,
@@ -107,7 +108,7 @@ fn method_request(
     method_field: &str,
     required_method: bool,
     params: &Value,
-    keyframe: &str,
+    keyframe: Option<&str>,
 ) -> Value {
     let rule = method.default_rule();
     let mut out = base.clone();
@@ -122,7 +123,8 @@ fn method_request(
     if let Some(Value::Object(props)) = obj.get_mut("properties") {
         props.insert(method_field.into(), json!({"const": method.name()}));
         props.insert("params".into(), params.clone());
-        if let Some(Value::Object(keys)) = props.get_mut("keyframes") {
+        if let (Some(keyframe), Some(Value::Object(keys))) = (keyframe, props.get_mut("keyframes"))
+        {
             keys.insert("items".into(), reference(keyframe));
             keys.insert("minItems".into(), json!(rule.min));
             if let Some(max) = rule.max {
@@ -175,30 +177,11 @@ pub fn components() -> Map<String, Value> {
         target.remove("type");
         target.extend(reference("Method").as_object().cloned().unwrap_or_default());
     }
-    // A fit's method is one of those that fit.
-    if let Some(Value::Object(method)) = defs
-        .get_mut("FitRequest")
-        .and_then(|f| f.pointer_mut("/properties/method"))
-    {
-        method.remove("type");
-        method.extend(
-            reference("FitMethod")
-                .as_object()
-                .cloned()
-                .unwrap_or_default(),
-        );
-    }
-    // Its params are the method's, as /v1/sample's are; the schema of
-    // each is in /v1/methods (a fit's request is not split by method).
-    if let Some(params) = defs
-        .get_mut("FitRequest")
-        .and_then(|f| f.pointer_mut("/properties/params"))
-    {
-        *params = json!({
-            "type": "object",
-            "description": "The method's params, as /v1/sample takes them (GET /v1/methods has each method's schema).",
-        });
-    }
+    // A fit's request, as /v1/sample's, is one request per method that
+    // fits, each with that method's params.
+    let fit = take(&mut defs, "FitRequest");
+    let fit_union = fit_request_union(&fit, &params, &mut defs);
+    defs.insert("FitRequest".into(), fit_union);
     defs.insert(
         "FitMethod".into(),
         json!({
@@ -264,7 +247,7 @@ fn curve_request_union(
         let p = pascal(m.name());
         let name = format!("{p}{kind}");
         let keyframe = format!("{p}Keyframe");
-        let schema = method_request(base, kind, *m, "method", true, params, &keyframe);
+        let schema = method_request(base, kind, *m, "method", true, params, Some(&keyframe));
         alternatives.insert(name.clone(), schema);
         one_of.push(reference(&name));
         mapping.insert(
@@ -275,6 +258,35 @@ fn curve_request_union(
     let description = base.get("description").cloned().unwrap_or(Value::Null);
     json!({
         "description": description,
+        "oneOf": one_of,
+        "discriminator": {"propertyName": "method", "mapping": mapping},
+    })
+}
+
+/// The fit request as a `oneOf` of one request per method that fits,
+/// discriminated by `method`; each method's request goes in `alternatives`.
+fn fit_request_union(
+    base: &Value,
+    params: &[Value],
+    alternatives: &mut Map<String, Value>,
+) -> Value {
+    let mut one_of = Vec::new();
+    let mut mapping = Map::new();
+    for (m, params) in METHODS.iter().zip(params) {
+        if m.fitting().is_none() {
+            continue;
+        }
+        let name = format!("{}FitRequest", pascal(m.name()));
+        let schema = method_request(base, "FitRequest", *m, "method", true, params, None);
+        alternatives.insert(name.clone(), schema);
+        one_of.push(reference(&name));
+        mapping.insert(
+            m.name().into(),
+            json!(format!("#{}/{name}", schema::COMPONENTS)),
+        );
+    }
+    json!({
+        "description": base.get("description").cloned().unwrap_or(Value::Null),
         "oneOf": one_of,
         "discriminator": {"propertyName": "method", "mapping": mapping},
     })
@@ -319,7 +331,7 @@ fn camera_request_union(
             "position_method",
             !default,
             params,
-            &format!("{p}CameraKeyframe"),
+            Some(&format!("{p}CameraKeyframe")),
         );
         if let Some(Value::Object(keys)) = schema.pointer_mut("/properties/keyframes") {
             // Camera keys are timed whatever the method: the at-least-one rule stands.

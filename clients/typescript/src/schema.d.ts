@@ -989,6 +989,43 @@ export interface components {
             /** @description An affine map of the resulting curve. */
             transform?: components["schemas"]["Transform"];
         };
+        /** FitRequest with method animation_curve */
+        AnimationCurveFitRequest: {
+            /**
+             * @description hermite and composite_bezier fitted by distance (the shape of a
+             *     stroke): where the points turn by more than this within a short
+             *     stretch, a key breaks its tangent. Absent: no broken tangents.
+             */
+            corners?: components["schemas"]["Corners"];
+            /**
+             * @description How a point's error is measured (default at_time with t, distance
+             *     without).
+             */
+            error?: components["schemas"]["ErrorMeasure"];
+            /**
+             * @description The most keys the answer may have, >= 2 (with tolerance: a fit that
+             *     needs more answers with these many and `tolerance_met: false`).
+             */
+            max_keys?: number;
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            method: "animation_curve";
+            /** @description Points without t: how t is assigned over [0, 1] (not with t). */
+            parameterize?: components["schemas"]["Parameterize"];
+            params?: components["schemas"]["NoParams"];
+            /** @description 2 or more points of one dimension (1 to 4), at most the keyframe limit. */
+            points: components["schemas"]["FitPoint"][];
+            /**
+             * @description For noisy points (5 or more): the keys are fitted to the cubic
+             *     smoothing spline of the points (each coordinate in t), within
+             *     `tolerance` of it; the errors are reported against both.
+             */
+            smoothing?: components["schemas"]["Smoothing"];
+            /** @description The largest error allowed at any point, > 0, in the values' units. */
+            tolerance?: number;
+        };
         /** @description One keyframe (or control point) of a curve. */
         AnimationCurveKeyframe: {
             /**
@@ -1579,6 +1616,43 @@ export interface components {
             /** @description An affine map of the resulting curve. */
             transform?: components["schemas"]["Transform"];
         };
+        /** FitRequest with method bspline */
+        BsplineFitRequest: {
+            /**
+             * @description hermite and composite_bezier fitted by distance (the shape of a
+             *     stroke): where the points turn by more than this within a short
+             *     stretch, a key breaks its tangent. Absent: no broken tangents.
+             */
+            corners?: components["schemas"]["Corners"];
+            /**
+             * @description How a point's error is measured (default at_time with t, distance
+             *     without).
+             */
+            error?: components["schemas"]["ErrorMeasure"];
+            /**
+             * @description The most keys the answer may have, >= 2 (with tolerance: a fit that
+             *     needs more answers with these many and `tolerance_met: false`).
+             */
+            max_keys?: number;
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            method: "bspline";
+            /** @description Points without t: how t is assigned over [0, 1] (not with t). */
+            parameterize?: components["schemas"]["Parameterize"];
+            params?: components["schemas"]["BsplineParams"];
+            /** @description 2 or more points of one dimension (1 to 4), at most the keyframe limit. */
+            points: components["schemas"]["FitPoint"][];
+            /**
+             * @description For noisy points (5 or more): the keys are fitted to the cubic
+             *     smoothing spline of the points (each coordinate in t), within
+             *     `tolerance` of it; the errors are reported against both.
+             */
+            smoothing?: components["schemas"]["Smoothing"];
+            /** @description The largest error allowed at any point, > 0, in the values' units. */
+            tolerance?: number;
+        };
         /** @description One keyframe (or control point) of a curve. */
         BsplineKeyframe: {
             value: components["schemas"]["Vector"];
@@ -1863,6 +1937,43 @@ export interface components {
         };
         /** @description How the open ends get their outer neighbours. */
         CatmullRomEnds: "reflect" | "clamp";
+        /** FitRequest with method catmull_rom */
+        CatmullRomFitRequest: {
+            /**
+             * @description hermite and composite_bezier fitted by distance (the shape of a
+             *     stroke): where the points turn by more than this within a short
+             *     stretch, a key breaks its tangent. Absent: no broken tangents.
+             */
+            corners?: components["schemas"]["Corners"];
+            /**
+             * @description How a point's error is measured (default at_time with t, distance
+             *     without).
+             */
+            error?: components["schemas"]["ErrorMeasure"];
+            /**
+             * @description The most keys the answer may have, >= 2 (with tolerance: a fit that
+             *     needs more answers with these many and `tolerance_met: false`).
+             */
+            max_keys?: number;
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            method: "catmull_rom";
+            /** @description Points without t: how t is assigned over [0, 1] (not with t). */
+            parameterize?: components["schemas"]["Parameterize"];
+            params?: components["schemas"]["CatmullRomParams"];
+            /** @description 2 or more points of one dimension (1 to 4), at most the keyframe limit. */
+            points: components["schemas"]["FitPoint"][];
+            /**
+             * @description For noisy points (5 or more): the keys are fitted to the cubic
+             *     smoothing spline of the points (each coordinate in t), within
+             *     `tolerance` of it; the errors are reported against both.
+             */
+            smoothing?: components["schemas"]["Smoothing"];
+            /** @description The largest error allowed at any point, > 0, in the values' units. */
+            tolerance?: number;
+        };
         /** @description One keyframe (or control point) of a curve. */
         CatmullRomKeyframe: {
             /**
@@ -2175,6 +2286,43 @@ export interface components {
             /** @description An affine map of the resulting curve. */
             transform?: components["schemas"]["Transform"];
         };
+        /** FitRequest with method composite_bezier */
+        CompositeBezierFitRequest: {
+            /**
+             * @description hermite and composite_bezier fitted by distance (the shape of a
+             *     stroke): where the points turn by more than this within a short
+             *     stretch, a key breaks its tangent. Absent: no broken tangents.
+             */
+            corners?: components["schemas"]["Corners"];
+            /**
+             * @description How a point's error is measured (default at_time with t, distance
+             *     without).
+             */
+            error?: components["schemas"]["ErrorMeasure"];
+            /**
+             * @description The most keys the answer may have, >= 2 (with tolerance: a fit that
+             *     needs more answers with these many and `tolerance_met: false`).
+             */
+            max_keys?: number;
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            method: "composite_bezier";
+            /** @description Points without t: how t is assigned over [0, 1] (not with t). */
+            parameterize?: components["schemas"]["Parameterize"];
+            params?: components["schemas"]["CompositeBezierParams"];
+            /** @description 2 or more points of one dimension (1 to 4), at most the keyframe limit. */
+            points: components["schemas"]["FitPoint"][];
+            /**
+             * @description For noisy points (5 or more): the keys are fitted to the cubic
+             *     smoothing spline of the points (each coordinate in t), within
+             *     `tolerance` of it; the errors are reported against both.
+             */
+            smoothing?: components["schemas"]["Smoothing"];
+            /** @description The largest error allowed at any point, > 0, in the values' units. */
+            tolerance?: number;
+        };
         /** @description One keyframe (or control point) of a curve. */
         CompositeBezierKeyframe: {
             /** @description The absolute position of the handle before the key (Blender / SVG style). */
@@ -2442,6 +2590,43 @@ export interface components {
             /** @description An affine map of the resulting curve. */
             transform?: components["schemas"]["Transform"];
         };
+        /** FitRequest with method cubic_spline */
+        CubicSplineFitRequest: {
+            /**
+             * @description hermite and composite_bezier fitted by distance (the shape of a
+             *     stroke): where the points turn by more than this within a short
+             *     stretch, a key breaks its tangent. Absent: no broken tangents.
+             */
+            corners?: components["schemas"]["Corners"];
+            /**
+             * @description How a point's error is measured (default at_time with t, distance
+             *     without).
+             */
+            error?: components["schemas"]["ErrorMeasure"];
+            /**
+             * @description The most keys the answer may have, >= 2 (with tolerance: a fit that
+             *     needs more answers with these many and `tolerance_met: false`).
+             */
+            max_keys?: number;
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            method: "cubic_spline";
+            /** @description Points without t: how t is assigned over [0, 1] (not with t). */
+            parameterize?: components["schemas"]["Parameterize"];
+            params?: components["schemas"]["CubicSplineParams"];
+            /** @description 2 or more points of one dimension (1 to 4), at most the keyframe limit. */
+            points: components["schemas"]["FitPoint"][];
+            /**
+             * @description For noisy points (5 or more): the keys are fitted to the cubic
+             *     smoothing spline of the points (each coordinate in t), within
+             *     `tolerance` of it; the errors are reported against both.
+             */
+            smoothing?: components["schemas"]["Smoothing"];
+            /** @description The largest error allowed at any point, > 0, in the values' units. */
+            tolerance?: number;
+        };
         /** @description One keyframe (or control point) of a curve. */
         CubicSplineKeyframe: {
             /**
@@ -2604,40 +2789,7 @@ export interface components {
             value: components["schemas"]["Vector"];
         };
         /** @description Body of `POST /v1/fit`. */
-        FitRequest: {
-            /**
-             * @description hermite and composite_bezier fitted by distance (the shape of a
-             *     stroke): where the points turn by more than this within a short
-             *     stretch, a key breaks its tangent. Absent: no broken tangents.
-             */
-            corners?: components["schemas"]["Corners"];
-            /**
-             * @description How a point's error is measured (default at_time with t, distance
-             *     without).
-             */
-            error?: components["schemas"]["ErrorMeasure"];
-            /**
-             * @description The most keys the answer may have, >= 2 (with tolerance: a fit that
-             *     needs more answers with these many and `tolerance_met: false`).
-             */
-            max_keys?: number;
-            /** @description The method whose keys are fitted (`GET /v1/methods` says which fit). */
-            method: components["schemas"]["FitMethod"];
-            /** @description Points without t: how t is assigned over [0, 1] (not with t). */
-            parameterize?: components["schemas"]["Parameterize"];
-            /** @description The method's params, as /v1/sample takes them (GET /v1/methods has each method's schema). */
-            params?: Record<string, never>;
-            /** @description 2 or more points of one dimension (1 to 4), at most the keyframe limit. */
-            points: components["schemas"]["FitPoint"][];
-            /**
-             * @description For noisy points (5 or more): the keys are fitted to the cubic
-             *     smoothing spline of the points (each coordinate in t), within
-             *     `tolerance` of it; the errors are reported against both.
-             */
-            smoothing?: components["schemas"]["Smoothing"];
-            /** @description The largest error allowed at any point, > 0, in the values' units. */
-            tolerance?: number;
-        };
+        FitRequest: components["schemas"]["LinearFitRequest"] | components["schemas"]["HermiteFitRequest"] | components["schemas"]["CubicSplineFitRequest"] | components["schemas"]["CatmullRomFitRequest"] | components["schemas"]["CompositeBezierFitRequest"] | components["schemas"]["BsplineFitRequest"] | components["schemas"]["AnimationCurveFitRequest"];
         /** @description `fov_interpolation` of `/v1/camera-path`. */
         FovInterpolation: "linear" | "position";
         /**
@@ -2840,6 +2992,43 @@ export interface components {
             params?: components["schemas"]["NoParams"];
             /** @description An affine map of the resulting curve. */
             transform?: components["schemas"]["Transform"];
+        };
+        /** FitRequest with method hermite */
+        HermiteFitRequest: {
+            /**
+             * @description hermite and composite_bezier fitted by distance (the shape of a
+             *     stroke): where the points turn by more than this within a short
+             *     stretch, a key breaks its tangent. Absent: no broken tangents.
+             */
+            corners?: components["schemas"]["Corners"];
+            /**
+             * @description How a point's error is measured (default at_time with t, distance
+             *     without).
+             */
+            error?: components["schemas"]["ErrorMeasure"];
+            /**
+             * @description The most keys the answer may have, >= 2 (with tolerance: a fit that
+             *     needs more answers with these many and `tolerance_met: false`).
+             */
+            max_keys?: number;
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            method: "hermite";
+            /** @description Points without t: how t is assigned over [0, 1] (not with t). */
+            parameterize?: components["schemas"]["Parameterize"];
+            params?: components["schemas"]["NoParams"];
+            /** @description 2 or more points of one dimension (1 to 4), at most the keyframe limit. */
+            points: components["schemas"]["FitPoint"][];
+            /**
+             * @description For noisy points (5 or more): the keys are fitted to the cubic
+             *     smoothing spline of the points (each coordinate in t), within
+             *     `tolerance` of it; the errors are reported against both.
+             */
+            smoothing?: components["schemas"]["Smoothing"];
+            /** @description The largest error allowed at any point, > 0, in the values' units. */
+            tolerance?: number;
         };
         /** @description One keyframe (or control point) of a curve. */
         HermiteKeyframe: {
@@ -3662,6 +3851,43 @@ export interface components {
             params?: components["schemas"]["NoParams"];
             /** @description An affine map of the resulting curve. */
             transform?: components["schemas"]["Transform"];
+        };
+        /** FitRequest with method linear */
+        LinearFitRequest: {
+            /**
+             * @description hermite and composite_bezier fitted by distance (the shape of a
+             *     stroke): where the points turn by more than this within a short
+             *     stretch, a key breaks its tangent. Absent: no broken tangents.
+             */
+            corners?: components["schemas"]["Corners"];
+            /**
+             * @description How a point's error is measured (default at_time with t, distance
+             *     without).
+             */
+            error?: components["schemas"]["ErrorMeasure"];
+            /**
+             * @description The most keys the answer may have, >= 2 (with tolerance: a fit that
+             *     needs more answers with these many and `tolerance_met: false`).
+             */
+            max_keys?: number;
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            method: "linear";
+            /** @description Points without t: how t is assigned over [0, 1] (not with t). */
+            parameterize?: components["schemas"]["Parameterize"];
+            params?: components["schemas"]["NoParams"];
+            /** @description 2 or more points of one dimension (1 to 4), at most the keyframe limit. */
+            points: components["schemas"]["FitPoint"][];
+            /**
+             * @description For noisy points (5 or more): the keys are fitted to the cubic
+             *     smoothing spline of the points (each coordinate in t), within
+             *     `tolerance` of it; the errors are reported against both.
+             */
+            smoothing?: components["schemas"]["Smoothing"];
+            /** @description The largest error allowed at any point, > 0, in the values' units. */
+            tolerance?: number;
         };
         /** @description One keyframe (or control point) of a curve. */
         LinearKeyframe: {
