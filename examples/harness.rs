@@ -16,7 +16,8 @@
 //! yardstick's body through the whole application (`http::router`: its
 //! middleware, extractor and handler) without sockets, and reads the
 //! answer's body (`ROUTE=/v1/animation` for another endpoint, with
-//! `BODY_FILE`). Each prints the
+//! `BODY_FILE`; `ACCEPT=application/octet-stream` for f32 rows). Each
+//! prints the
 //! time per repetition; `benches/alternate.sh` runs two builds in turn.
 
 #[path = "../benches/common/mod.rs"]
@@ -123,6 +124,7 @@ fn through_the_router(body: &[u8], reps: usize) {
     let app = inbetween::http::router(state);
     let body = axum::body::Bytes::copy_from_slice(body);
     let route = std::env::var("ROUTE").unwrap_or_else(|_| "/v1/sample".into());
+    let accept = std::env::var("ACCEPT").unwrap_or_else(|_| "application/json".into());
     runtime.block_on(async {
         let started = Instant::now();
         let mut total = 0;
@@ -130,6 +132,7 @@ fn through_the_router(body: &[u8], reps: usize) {
             let request = axum::http::Request::post(route.as_str())
                 .header("content-type", "application/json")
                 .header("host", "localhost")
+                .header("accept", accept.as_str())
                 .body(axum::body::Body::from(body.clone()))
                 .expect("a request");
             let response = app.clone().oneshot(request).await.expect("an answer");

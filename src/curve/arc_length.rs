@@ -4,9 +4,11 @@
 //! Each segment's speed is interpolated at 17 Chebyshev–Lobatto points (a
 //! degree-16 Chebyshev series, Trefethen, "Approximation Theory and
 //! Approximation Practice", ch. 3) and integrated term by term; a segment
-//! whose last two coefficients are not below 1e-13 of its largest (plus
-//! what rounding the nodes can put there, at most 1e-10) is halved, and the
-//! pieces that converge are the table's leaves. The nodes are offsets from
+//! whose last two coefficients are not below 3.2e-12 of its largest
+//! (which puts its distances within 1e-13 of its length:
+//! [`SPEED_TOLERANCE`]), plus what rounding the nodes can put there (at
+//! most 1e-10), is halved, and the pieces that converge are the table's
+//! leaves. The nodes are offsets from
 //! the segment's start, which the curve evaluates without forming t where
 //! it can ([`Curve::evaluate_run_at_offsets`]): far from t = 0 (times in
 //! Unix seconds) t's grid is coarse, and nodes rounded to it put noise
@@ -21,10 +23,11 @@
 //! Newton starts from the cubic Hermite interpolant of `t(s)` between the
 //! Lobatto points in `t` (whose distances and speeds the leaf gives), and
 //! stops when its residual, or Taylor's bound on it after a step, is within
-//! 1e-15 of the leaf's length: one step, as a rule. When the caller asks
-//! for many parameters (at least [`INVERSE_SERIES_MIN`] per segment),
-//! each leaf keeps its inverse `t(s)` as a Chebyshev series through its
-//! values at the Lobatto points in `s`, so that a sample by distance is
+//! 1e-15 of the leaf's length: one step, as a rule. A leaf that will hold
+//! many of the parameters the caller asks for (at least
+//! [`LEAF_INVERSE_MIN`], [`inverse_density`]) keeps its inverse `t(s)` as
+//! a Chebyshev series through its values at the Lobatto points in `s`, so
+//! that a sample by distance is
 //! one Clenshaw sum (those values solved for as above, the 15 interior
 //! points in lockstep; the derivative is the speed series). Otherwise the
 //! leaf keeps its speeds at the Lobatto points, and each parameter is
@@ -36,7 +39,7 @@ use std::time::Instant;
 use super::sampling::SampleSet;
 use super::search::locate;
 use super::solve::{Bracket, safeguarded_newton};
-use super::{Curve, Order, RoughPoint, largest_magnitude, norm};
+use super::{Curve, MAX_DIM, Order, RoughPoint, largest_magnitude, norm};
 
 /// Gauss–Legendre nodes on [-1, 1] (8 points, exact to degree 15).
 const NODES: [f64; 8] = [
@@ -60,8 +63,16 @@ const WEIGHTS: [f64; 8] = [
     0.101_228_536_290_376_26,
 ];
 
-/// Relative tolerance of the adaptive quadrature, per segment.
+/// Relative tolerance of a distance: of the adaptive quadrature, per
+/// segment, and of a leaf's distances and their inverse, per leaf.
 const TOLERANCE: f64 = 1e-13;
+/// Relative tolerance of a leaf's speed series, for [`TOLERANCE`] in its
+/// distances: the distance from the leaf's start is the series' integral,
+/// in which a term `c_k T_k` becomes `c_k (T_(k+1) / (k+1) - T_(k-1) /
+/// (k-1)) / 2` over x in [-1, 1] (times `half`), so the neglected terms
+/// weigh `1 / DEGREE` as much as in the speed, against a length of `2 half
+/// c_0`.
+const SPEED_TOLERANCE: f64 = 2.0 * DEGREE as f64 * TOLERANCE;
 /// The most a leaf's convergence test allows for rounding its nodes to t's
 /// grid ([`node_noise`]), relative to its largest coefficient: a leaf that
 /// would need more is halved, as one that has not converged is.
@@ -73,8 +84,12 @@ const MAX_DEPTH: u32 = 24;
 /// Chebyshev degree of a leaf's speed (17 evaluations per leaf).
 const DEGREE: usize = 16;
 /// Halvings of a segment before a speed that will not converge (a kink, an
-/// infinite end) is left to Gauss–Legendre.
-const SERIES_DEPTH: u32 = 6;
+/// infinite end, a turn that nearly stops just beyond the leaf) is left to
+/// Gauss–Legendre.
+const SERIES_DEPTH: u32 = 10;
+/// [`SERIES_DEPTH`] for a leaf whose nodes' rounding is above
+/// `SPEED_TOLERANCE` ([`rounding`]): halving only makes that larger.
+const NOISY_SERIES_DEPTH: u32 = 6;
 /// Coefficients of one leaf while it is built: the speed's (DEGREE + 1),
 /// its integral's (DEGREE + 2), then the inverse's (DEGREE + 1) or, when
 /// there is none, the speeds at the Lobatto points.
@@ -598,12 +613,18 @@ fn clenshaw_t_and_u_lanes<const N: usize>(
 /// Targets of one leaf whose inverse series are summed together (or which
 /// are solved for together, [`ArcLengthTable::solve_in_leaf`]).
 const BATCH: usize = 16;
-/// Parameters asked for per segment from which a table makes each leaf's
-/// inverse series (15 Newton solves and a transform per leaf, then one sum
-/// per parameter) rather than solving for each parameter (a Newton solve
-/// from its Hermite guess, [`ArcLengthTable::solve_in_leaf`]). Measured:
-/// see docs/performance.md.
+/// Parameters a leaf is expected to hold from which it makes its inverse
+/// series (15 Newton solves and a transform, then one sum per parameter)
+/// rather than solving for each parameter (a Newton solve from its
+/// Hermite guess, [`ArcLengthTable::solve_in_leaf`]). Measured: see
+/// docs/performance.md.
+const LEAF_INVERSE_MIN: f64 = 32.0;
+/// Parameters asked for per segment from which every leaf makes its
+/// inverse series, for a curve whose breaks tell nothing of its length
+/// ([`inverse_density`]).
 const INVERSE_SERIES_MIN: f64 = 12.0;
+/// The most chords [`inverse_density`] measures a curve's length with.
+const DENSITY_CHORDS: usize = 8192;
 
 /// The table of [`cosines`], computed once.
 fn lobatto_cosines() -> &'static [[f64; DEGREE + 1]; DEGREE + 1] {
@@ -818,17 +839,17 @@ impl LobattoInverse {
 /// scaled to t, and the inverse `x(y)` of the distance (y in [-1, 1] over
 /// the leaf's length) as a series through its values at the same points.
 /// Returns the length, the inverse's terms that count (0: it did not
-/// converge, or `with_inverse` is false and it was not made) and whether
-/// the speed series converged.
+/// converge, or it was not made), whether the speed series converged, and
+/// whether rounding the nodes weighs more than `SPEED_TOLERANCE` in it.
 fn leaf_series(
     curve: &dyn Curve,
     segment: usize,
     (a, b): (f64, f64),
-    with_inverse: bool,
+    inverse_density: f64,
     cos: &[[f64; DEGREE + 1]; DEGREE + 1],
     set: &mut SampleSet,
     out: &mut [f64; PER_LEAF],
-) -> (f64, usize, bool) {
+) -> (f64, usize, bool, bool) {
     // The nodes as offsets from the segment's start (see the module doc).
     let (oa, ob) = offsets_of(curve, segment, a, b);
     let (mid, half) = (0.5 * (oa + ob), 0.5 * (b - a));
@@ -856,8 +877,9 @@ fn leaf_series(
     integral[0] = -at_start;
     let length: f64 = integral.iter().sum();
     let noise = rounding(speed_c, node_noise(scale, half));
-    let smooth = converged(speed_c, noise);
+    let smooth = converged(speed_c, SPEED_TOLERANCE, noise);
     let terms = 'inverse: {
+        let with_inverse = length * inverse_density >= LEAF_INVERSE_MIN;
         if !(with_inverse && length > 0.0 && length.is_finite() && smooth) {
             break 'inverse 0;
         }
@@ -881,7 +903,7 @@ fn leaf_series(
         coefficients(&g, cos, inverse);
         // The inverse's nodes are in the leaf's own variable, which nothing
         // rounds; but it inverts the speed series, rounding's noise and all.
-        if !converged(inverse, noise) {
+        if !converged(inverse, TOLERANCE, noise) {
             break 'inverse 0;
         }
         terms_that_count(inverse)
@@ -890,7 +912,7 @@ fn leaf_series(
         // No inverse series: the leaf keeps its speeds instead.
         inverse.copy_from_slice(&f);
     }
-    (length, terms, smooth)
+    (length, terms, smooth, noise > SPEED_TOLERANCE)
 }
 
 /// How many of a series' terms count: up to its last above 1e-16 of its
@@ -903,12 +925,11 @@ fn terms_that_count(c: &[f64]) -> usize {
 }
 
 /// Whether a leaf's series has converged: its last two coefficients are
-/// below `TOLERANCE` of its largest (the interpolant then matches the
-/// speed, and its integral the length, to about that), plus `rounding`
-/// (relative, from [`rounding`]).
-fn converged(c: &[f64], rounding: f64) -> bool {
+/// below `tolerance` of its largest (the interpolant then matches the
+/// function to about that), plus `rounding` (relative, from [`rounding`]).
+fn converged(c: &[f64], tolerance: f64, rounding: f64) -> bool {
     let largest = largest_magnitude(c);
-    c[DEGREE - 1].abs() + c[DEGREE].abs() <= (TOLERANCE + rounding) * largest
+    c[DEGREE - 1].abs() + c[DEGREE].abs() <= (tolerance + rounding) * largest
 }
 
 /// What rounding the nodes (see [`node_noise`]) can put into the last two
@@ -985,7 +1006,9 @@ struct TableBuilder<'a> {
     series: Vec<f64>,
     /// The distance up to the last leaf.
     s: f64,
-    with_inverse: bool,
+    /// At least the parameters asked for per unit of distance
+    /// ([`inverse_density`]).
+    inverse_density: f64,
     budget: Budget,
     stack: Vec<(f64, f64, u32)>,
     parts: Vec<(f64, f64, f64)>,
@@ -1051,22 +1074,27 @@ impl TableBuilder<'_> {
 
     /// A piece with a smooth speed (but for 1-D turns): series leaves,
     /// halved until each converges; one that will not by [`SERIES_DEPTH`]
-    /// (a kink, an infinite end) is left to Gauss–Legendre.
+    /// (or [`NOISY_SERIES_DEPTH`]) is left to Gauss–Legendre.
     fn smooth_piece(&mut self, segment: usize, (lo, hi): (f64, f64)) -> Result<(), ArcLengthError> {
         let cos = lobatto_cosines();
         // Depth first, left before right, so leaves stay in order.
         self.stack.push((lo, hi, 0));
         while let Some((lo, hi, depth)) = self.stack.pop() {
-            let (length, inverse, smooth) = leaf_series(
+            let (length, inverse, smooth, noisy) = leaf_series(
                 self.curve,
                 segment,
                 (lo, hi),
-                self.with_inverse,
+                self.inverse_density,
                 cos,
                 &mut self.set,
                 &mut self.buffer,
             );
-            if !length.is_finite() || (!smooth && depth >= SERIES_DEPTH) {
+            let deepest = if noisy {
+                NOISY_SERIES_DEPTH
+            } else {
+                SERIES_DEPTH
+            };
+            if !length.is_finite() || (!smooth && depth >= deepest) {
                 // An infinite speed at an end (a vertical tangent) or a
                 // kink (a 1-D turn): Gauss–Legendre, whose nodes are
                 // inside, adaptively.
@@ -1137,12 +1165,45 @@ impl TableBuilder<'_> {
     }
 }
 
+/// About how many of `inversions` parameters, spread evenly in distance,
+/// fall in each unit of `curve`'s length (an estimate that decides only
+/// the work, not the answer): over the length of a polygon through its
+/// breaks, at most [`DENSITY_CHORDS`] chords (each no longer than its
+/// arc). Without a positive chord (a closed single segment), every leaf
+/// is taken to have `inversions` / `INVERSE_SERIES_MIN` per segment or
+/// none.
+fn inverse_density(curve: &dyn Curve, inversions: usize) -> f64 {
+    let (breaks, segments) = (curve.breaks(), curve.segment_count());
+    let stride = segments.div_ceil(DENSITY_CHORDS).max(1);
+    let point = |segment: usize, t: f64| curve.evaluate(segment, t, Order::Value).value;
+    let vertices: Vec<_> = (0..segments)
+        .step_by(stride)
+        .map(|i| point(i, breaks[i]))
+        .chain((segments > 0).then(|| point(segments - 1, breaks[segments])))
+        .collect();
+    let chords: f64 = vertices
+        .windows(2)
+        .map(|pq| {
+            let d: [f64; MAX_DIM] = std::array::from_fn(|k| pq[1][k] - pq[0][k]);
+            norm(&d[..curve.dimension()])
+        })
+        .sum();
+    let density = inversions as f64 / chords;
+    if density.is_finite() {
+        density
+    } else if inversions as f64 >= INVERSE_SERIES_MIN * curve.segment_count() as f64 {
+        f64::INFINITY
+    } else {
+        0.0
+    }
+}
+
 impl ArcLengthTable {
     /// Integrates every segment of `curve`: a segment whose speed series
     /// has not converged is halved, down to `MAX_DEPTH`. `inversions` is
-    /// how many parameters the caller means to ask for by distance: each
-    /// leaf's inverse series is made only when they are at least
-    /// [`INVERSE_SERIES_MIN`] per segment (else each is solved for on the
+    /// how many parameters the caller means to ask for by distance: a
+    /// leaf's inverse series is made only when it will hold at least
+    /// [`LEAF_INVERSE_MIN`] of them (else each is solved for on the
     /// integral series, see [`ArcLengthTable::parameters_at`]).
     pub fn new(
         curve: &dyn Curve,
@@ -1157,7 +1218,7 @@ impl ArcLengthTable {
             leaves: Vec::with_capacity(segments),
             series: Vec::with_capacity(KEPT_PER_LEAF * segments),
             s: 0.0,
-            with_inverse: inversions as f64 >= INVERSE_SERIES_MIN * segments as f64,
+            inverse_density: inverse_density(curve, inversions),
             budget: Budget::new(deadline, MAX_LEAVES.min(affordable as usize)),
             stack: Vec::new(),
             parts: Vec::new(),
@@ -1759,7 +1820,8 @@ mod tests {
         let mut out = [0.0; PER_LEAF];
         // A quarter of it, which one leaf of 17 points integrates to 1e-13.
         let (half, mid) = (0.125, 0.125);
-        let (length, terms, _) = leaf_series(&c, 0, (0.0, 0.25), true, &cos, &mut set, &mut out);
+        let (length, terms, ..) =
+            leaf_series(&c, 0, (0.0, 0.25), f64::INFINITY, &cos, &mut set, &mut out);
         assert!(terms > 0, "{length} {terms}");
         assert!((length - s_of(0.25)).abs() <= 1e-13 * length);
         let offsets: [f64; DEGREE + 1] = std::array::from_fn(|j| mid + half * cos[j][1]);
