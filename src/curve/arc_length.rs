@@ -1608,6 +1608,57 @@ mod tests {
         }
     }
 
+    #[test]
+    fn rough_keys_agree_with_gauss_legendre_with_and_without_inverse_series() {
+        // 40 keys at random over [-3, 3]^3 (a fixed LCG), uneven gaps, and
+        // slopes of central differences with a component zeroed at random
+        // (pchip's flat extrema): speeds that nearly stop past breaks, 9
+        // leaves a segment. At 400 parameters a segment a few leaves keep
+        // an inverse series (7 of 355: most of those that try find theirs
+        // not converged) and the rest solve for each parameter.
+        let mut state = 29u64;
+        let mut uniform = move || {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let n: usize = 40;
+        let mut ts = vec![0.0];
+        for _ in 1..n {
+            let gap = 0.2 + 1.3 * uniform();
+            ts.push(ts.last().unwrap() + gap);
+        }
+        let values: Vec<super::super::Point> = (0..n)
+            .map(|_| std::array::from_fn(|d| if d < 3 { 6.0 * uniform() - 3.0 } else { 0.0 }))
+            .collect();
+        let slopes: Vec<super::super::Point> = (0..n)
+            .map(|i| {
+                let (a, b) = (i.saturating_sub(1), (i + 1).min(n - 1));
+                std::array::from_fn(|d| {
+                    let m = (values[b][d] - values[a][d]) / (ts[b] - ts[a]);
+                    if d < 3 && uniform() > 0.3 { m } else { 0.0 }
+                })
+            })
+            .collect();
+        let c = from_slopes(&ts, &values, &slopes, 3);
+        let far = Instant::now() + std::time::Duration::from_secs(60);
+        let table = ArcLengthTable::new(&c, far, 400 * (n - 1)).unwrap();
+        let series: Vec<_> = table.leaves.iter().filter(|l| l.gauss.is_none()).collect();
+        let with = series.iter().filter(|l| l.inverse > 0).count();
+        assert!(
+            with > 0 && with < series.len(),
+            "{with} of {}",
+            series.len()
+        );
+        assert!(
+            table.leaves.len() >= 4 * (n - 1),
+            "{} leaves",
+            table.leaves.len()
+        );
+        agree_with_gauss_legendre(&c, &ts, &table);
+    }
+
     fn agree_with_gauss_legendre(c: &dyn Curve, ts: &[f64], table: &ArcLengthTable) {
         let far = Instant::now() + std::time::Duration::from_secs(60);
         // The independent reference: adaptive 8-point Gauss-Legendre per segment.
