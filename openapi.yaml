@@ -2887,14 +2887,22 @@ components:
           $ref: "#/components/schemas/Transform"
           description: An affine map of the resulting curve.
       additionalProperties: false
+    BsplineFitParams:
+      type: object
+      description: "Params of a `bspline` fit: the degree only (the fit chooses clamped knots at the points' times, unweighted and open)."
+      properties:
+        degree:
+          type: integer
+          description: "Polynomial degree; needs degree + 1 control points."
+          default: 3
+          maximum: 10
+          minimum: 1
+      additionalProperties: false
     BsplineFitRequest:
       title: FitRequest with method bspline
       type: object
       required: [method, points]
       properties:
-        corners:
-          $ref: "#/components/schemas/Corners"
-          description: "hermite and composite_bezier fitted by distance (the shape of a\nstroke): where the points turn by more than this within a short\nstretch, a key breaks its tangent. Absent: no broken tangents."
         error:
           $ref: "#/components/schemas/ErrorMeasure"
           description: "How a point's error is measured (default at_time with t, distance\nwithout)."
@@ -2908,7 +2916,7 @@ components:
           $ref: "#/components/schemas/Parameterize"
           description: "Points without t: how t is assigned over [0, 1] (not with t)."
         params:
-          $ref: "#/components/schemas/BsplineParams"
+          $ref: "#/components/schemas/BsplineFitParams"
         points:
           type: array
           description: "2 or more points of one dimension (1 to 4), at most the keyframe limit."
@@ -3276,9 +3284,6 @@ components:
       type: object
       required: [method, points]
       properties:
-        corners:
-          $ref: "#/components/schemas/Corners"
-          description: "hermite and composite_bezier fitted by distance (the shape of a\nstroke): where the points turn by more than this within a short\nstretch, a key breaks its tangent. Absent: no broken tangents."
         error:
           $ref: "#/components/schemas/ErrorMeasure"
           description: "How a point's error is measured (default at_time with t, distance\nwithout)."
@@ -4018,9 +4023,6 @@ components:
       type: object
       required: [method, points]
       properties:
-        corners:
-          $ref: "#/components/schemas/Corners"
-          description: "hermite and composite_bezier fitted by distance (the shape of a\nstroke): where the points turn by more than this within a short\nstretch, a key breaks its tangent. Absent: no broken tangents."
         error:
           $ref: "#/components/schemas/ErrorMeasure"
           description: "How a point's error is measured (default at_time with t, distance\nwithout)."
@@ -5586,9 +5588,6 @@ components:
       type: object
       required: [method, points]
       properties:
-        corners:
-          $ref: "#/components/schemas/Corners"
-          description: "hermite and composite_bezier fitted by distance (the shape of a\nstroke): where the points turn by more than this within a short\nstretch, a key breaks its tangent. Absent: no broken tangents."
         error:
           $ref: "#/components/schemas/ErrorMeasure"
           description: "How a point's error is measured (default at_time with t, distance\nwithout)."

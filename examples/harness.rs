@@ -124,15 +124,18 @@ fn through_the_router(body: &[u8], reps: usize) {
     let app = inbetween::http::router(state);
     let body = axum::body::Bytes::copy_from_slice(body);
     let route = std::env::var("ROUTE").unwrap_or_else(|_| "/v1/sample".into());
-    let accept = std::env::var("ACCEPT").unwrap_or_else(|_| "application/json".into());
+    let accept = std::env::var("ACCEPT").ok();
     runtime.block_on(async {
         let started = Instant::now();
         let mut total = 0;
         for _ in 0..reps {
-            let request = axum::http::Request::post(route.as_str())
+            let mut request = axum::http::Request::post(route.as_str())
                 .header("content-type", "application/json")
-                .header("host", "localhost")
-                .header("accept", accept.as_str())
+                .header("host", "localhost");
+            if let Some(accept) = &accept {
+                request = request.header("accept", accept.as_str());
+            }
+            let request = request
                 .body(axum::body::Body::from(body.clone()))
                 .expect("a request");
             let response = app.clone().oneshot(request).await.expect("an answer");

@@ -15,7 +15,7 @@ use crate::api::{
     CameraKeyframe, CameraRequest, CoefficientsRequest, EasingRequest, FitRequest, Keyframe,
     QueryRequest, SampleRequest,
 };
-use crate::method::{Entry, KeyRule, METHODS};
+use crate::method::{Entry, Fitting, KeyRule, METHODS};
 use crate::schema;
 
 /// The line after which the document is generated (inside `components.schemas`).
@@ -241,43 +241,83 @@ fn curve_request_union(
     params: &[Value],
     alternatives: &mut Map<String, Value>,
 ) -> Value {
-    let mut one_of = Vec::new();
-    let mut mapping = Map::new();
-    for (m, params) in METHODS.iter().zip(params) {
-        let p = pascal(m.name());
-        let name = format!("{p}{kind}");
-        let keyframe = format!("{p}Keyframe");
+    let requests = METHODS.iter().zip(params).map(|(m, params)| {
+        let keyframe = format!("{}Keyframe", pascal(m.name()));
         let schema = method_request(base, kind, *m, "method", true, params, Some(&keyframe));
-        alternatives.insert(name.clone(), schema);
-        one_of.push(reference(&name));
-        mapping.insert(
-            m.name().into(),
-            json!(format!("#{}/{name}", schema::COMPONENTS)),
-        );
-    }
-    let description = base.get("description").cloned().unwrap_or(Value::Null);
-    json!({
-        "description": description,
-        "oneOf": one_of,
-        "discriminator": {"propertyName": "method", "mapping": mapping},
-    })
+        (*m, schema)
+    });
+    request_union(kind, base, requests, alternatives)
 }
 
-/// The fit request as a `oneOf` of one request per method that fits,
-/// discriminated by `method`; each method's request goes in `alternatives`.
+/// The fit request as a `oneOf` of one request per method that fits: its
+/// params those the fit takes (a B-spline's degree only: the fit chooses
+/// its knots), `corners` only where a fit breaks tangents at keys. Each
+/// method's request goes in `alternatives`, where its params' schemas are.
 fn fit_request_union(
     base: &Value,
     params: &[Value],
     alternatives: &mut Map<String, Value>,
 ) -> Value {
+    let mut requests = Vec::new();
+    for (m, params) in METHODS.iter().zip(params) {
+        let Some(fitting) = m.fitting() else { continue };
+        let params = match fitting {
+            Fitting::ControlPoints => degree_only(*m, params, alternatives),
+            _ => params.clone(),
+        };
+        let mut schema = method_request(base, "FitRequest", *m, "method", true, &params, None);
+        let per_key = matches!(
+            fitting,
+            Fitting::Tangents | Fitting::Handles | Fitting::FreeHandles
+        );
+        if let (false, Some(Value::Object(props))) = (per_key, schema.get_mut("properties")) {
+            props.remove("corners");
+        }
+        requests.push((*m, schema));
+    }
+    request_union("FitRequest", base, requests.into_iter(), alternatives)
+}
+
+/// `method`'s params schema (a reference into `definitions`) kept to its
+/// `degree`, as a definition of its own; the reference to it.
+fn degree_only(method: &dyn Entry, params: &Value, definitions: &mut Map<String, Value>) -> Value {
+    let name = format!("{}FitParams", pascal(method.name()));
+    let target = params
+        .get("$ref")
+        .and_then(Value::as_str)
+        .and_then(|r| r.rsplit('/').next())
+        .and_then(|n| definitions.get(n))
+        .cloned();
+    let mut schema = target.unwrap_or_else(|| json!({"type": "object"}));
+    if let Some(Value::Object(props)) = schema.get_mut("properties") {
+        props.retain(|k, _| k == "degree");
+    }
+    if let Some(obj) = schema.as_object_mut() {
+        obj.insert(
+            "description".into(),
+            json!(format!(
+                "Params of a `{}` fit: the degree only (the fit chooses clamped knots at the points' times, unweighted and open).",
+                method.name()
+            )),
+        );
+        obj.insert("additionalProperties".into(), json!(false));
+    }
+    definitions.insert(name.clone(), schema);
+    reference(&name)
+}
+
+/// `requests` (each method's schema) as `kind`'s `oneOf`, discriminated by
+/// `method`, each under `{Method}{kind}` in `alternatives`.
+fn request_union(
+    kind: &str,
+    base: &Value,
+    requests: impl Iterator<Item = (&'static dyn Entry, Value)>,
+    alternatives: &mut Map<String, Value>,
+) -> Value {
     let mut one_of = Vec::new();
     let mut mapping = Map::new();
-    for (m, params) in METHODS.iter().zip(params) {
-        if m.fitting().is_none() {
-            continue;
-        }
-        let name = format!("{}FitRequest", pascal(m.name()));
-        let schema = method_request(base, "FitRequest", *m, "method", true, params, None);
+    for (m, schema) in requests {
+        let name = format!("{}{kind}", pascal(m.name()));
         alternatives.insert(name.clone(), schema);
         one_of.push(reference(&name));
         mapping.insert(

@@ -25,11 +25,12 @@
 //! stops when its residual, or Taylor's bound on it after a step, is within
 //! 1e-15 of the leaf's length: one step, as a rule. A leaf that will hold
 //! many of the parameters the caller asks for (at least
-//! [`LEAF_INVERSE_MIN`], [`inverse_density`]) keeps its inverse `t(s)` as
-//! a Chebyshev series through its values at the Lobatto points in `s`, so
-//! that a sample by distance is
-//! one Clenshaw sum (those values solved for as above, the 15 interior
-//! points in lockstep; the derivative is the speed series). Otherwise the
+//! [`LEAF_INVERSE_MIN`], [`inverse_density`]), and whose speed series
+//! promises an inverse that converges, makes its inverse `t(s)` as a
+//! Chebyshev series through its values at the Lobatto points in `s` (those
+//! values solved for as above, the 15 interior points in lockstep; the
+//! derivative is the speed series), and keeps it if it converges: a sample
+//! by distance is then one Clenshaw sum. Otherwise the
 //! leaf keeps its speeds at the Lobatto points, and each parameter is
 //! solved for (the derivative is the integral series' own, a series of
 //! U_k), up to 16 of a leaf in lockstep.
@@ -39,7 +40,7 @@ use std::time::Instant;
 use super::sampling::SampleSet;
 use super::search::locate;
 use super::solve::{Bracket, safeguarded_newton};
-use super::{Curve, MAX_DIM, Order, RoughPoint, largest_magnitude, norm};
+use super::{Curve, Order, RoughPoint, distance, largest_magnitude, norm};
 
 /// Gauss–Legendre nodes on [-1, 1] (8 points, exact to degree 15).
 const NODES: [f64; 8] = [
@@ -66,8 +67,8 @@ const WEIGHTS: [f64; 8] = [
 /// Relative tolerance of a distance: of the adaptive quadrature, per
 /// segment, and of a leaf's distances and their inverse, per leaf.
 const TOLERANCE: f64 = 1e-13;
-/// Relative tolerance of a leaf's speed series, for [`TOLERANCE`] in its
-/// distances: the distance from the leaf's start is the series' integral,
+/// Relative tolerance of a leaf's speed series, for about [`TOLERANCE`] in
+/// its distances: the distance from the leaf's start is the series' integral,
 /// in which a term `c_k T_k` becomes `c_k (T_(k+1) / (k+1) - T_(k-1) /
 /// (k-1)) / 2` over x in [-1, 1] (times `half`), so the neglected terms
 /// weigh `1 / DEGREE` as much as in the speed, against a length of `2 half
@@ -879,7 +880,11 @@ fn leaf_series(
     let noise = rounding(speed_c, node_noise(scale, half));
     let smooth = converged(speed_c, SPEED_TOLERANCE, noise);
     let terms = 'inverse: {
-        let with_inverse = length * inverse_density >= LEAF_INVERSE_MIN;
+        // An inverse is tried where it will serve enough parameters and
+        // the speed's tail promises one that converges (the inverse's tail
+        // is about the speed's over DEGREE, as the integral's is).
+        let with_inverse = length * inverse_density >= LEAF_INVERSE_MIN
+            && converged(speed_c, DEGREE as f64 * TOLERANCE, noise);
         if !(with_inverse && length > 0.0 && length.is_finite() && smooth) {
             break 'inverse 0;
         }
@@ -958,7 +963,8 @@ fn rounding(speed_c: &[f64], node_noise: f64) -> f64 {
 /// computed them at ([`Curve::evaluate_run_at_offsets`]: the offsets from
 /// the segment's start, or t): half an ulp of it, doubled for the curve's
 /// own arithmetic on it (`t - break`, `offset / h`), over `half`. Far from
-/// 0 in t (a leaf 0.1 long at t = 10000: 4.4e-11) it exceeds `TOLERANCE`,
+/// 0 in t (a leaf 0.1 long at t = 10000: 4.4e-11) it exceeds
+/// `SPEED_TOLERANCE`,
 /// and no halving brings the series below it: halving only makes it
 /// larger.
 fn node_noise(scale: f64, half: f64) -> f64 {
@@ -1095,9 +1101,9 @@ impl TableBuilder<'_> {
                 SERIES_DEPTH
             };
             if !length.is_finite() || (!smooth && depth >= deepest) {
-                // An infinite speed at an end (a vertical tangent) or a
-                // kink (a 1-D turn): Gauss–Legendre, whose nodes are
-                // inside, adaptively.
+                // An infinite speed at an end (a vertical tangent), a kink
+                // (a 1-D turn) or a turn that nearly stops just past the
+                // leaf: Gauss–Legendre, whose nodes are inside, adaptively.
                 let mut parts = std::mem::take(&mut self.parts);
                 parts.clear();
                 gauss_parts(
@@ -1168,30 +1174,31 @@ impl TableBuilder<'_> {
 /// About how many of `inversions` parameters, spread evenly in distance,
 /// fall in each unit of `curve`'s length (an estimate that decides only
 /// the work, not the answer): over the length of a polygon through its
-/// breaks, at most [`DENSITY_CHORDS`] chords (each no longer than its
-/// arc). Without a positive chord (a closed single segment), every leaf
-/// is taken to have `inversions` / `INVERSE_SERIES_MIN` per segment or
-/// none.
+/// breaks, at most [`DENSITY_CHORDS`] chords (each no longer than its arc
+/// where the curve is continuous; across a jump, longer, which only makes
+/// fewer inverse series). Without a positive chord (a closed single
+/// segment), every leaf makes its inverse series when `inversions` are at
+/// least [`INVERSE_SERIES_MIN`] per segment, none otherwise.
 fn inverse_density(curve: &dyn Curve, inversions: usize) -> f64 {
+    if inversions == 0 {
+        return 0.0;
+    }
     let (breaks, segments) = (curve.breaks(), curve.segment_count());
     let stride = segments.div_ceil(DENSITY_CHORDS).max(1);
     let point = |segment: usize, t: f64| curve.evaluate(segment, t, Order::Value).value;
-    let vertices: Vec<_> = (0..segments)
+    let mut vertices = (0..segments)
         .step_by(stride)
         .map(|i| point(i, breaks[i]))
-        .chain((segments > 0).then(|| point(segments - 1, breaks[segments])))
-        .collect();
-    let chords: f64 = vertices
-        .windows(2)
-        .map(|pq| {
-            let d: [f64; MAX_DIM] = std::array::from_fn(|k| pq[1][k] - pq[0][k]);
-            norm(&d[..curve.dimension()])
-        })
-        .sum();
+        .chain((segments > 0).then(|| point(segments - 1, breaks[segments])));
+    let first = vertices.next();
+    let (chords, _) = vertices.fold((0.0, first), |(sum, previous), p| match previous {
+        Some(q) => (sum + distance(&q, &p, curve.dimension()), Some(p)),
+        None => (sum, Some(p)),
+    });
     let density = inversions as f64 / chords;
     if density.is_finite() {
         density
-    } else if inversions as f64 >= INVERSE_SERIES_MIN * curve.segment_count() as f64 {
+    } else if inversions as f64 >= INVERSE_SERIES_MIN * segments as f64 {
         f64::INFINITY
     } else {
         0.0
@@ -1200,7 +1207,9 @@ fn inverse_density(curve: &dyn Curve, inversions: usize) -> f64 {
 
 impl ArcLengthTable {
     /// Integrates every segment of `curve`: a segment whose speed series
-    /// has not converged is halved, down to `MAX_DEPTH`. `inversions` is
+    /// has not converged is halved, down to [`SERIES_DEPTH`] (or
+    /// [`NOISY_SERIES_DEPTH`]), then left to Gauss–Legendre, halved down to
+    /// `MAX_DEPTH`. `inversions` is
     /// how many parameters the caller means to ask for by distance: a
     /// leaf's inverse series is made only when it will hold at least
     /// [`LEAF_INVERSE_MIN`] of them (else each is solved for on the
@@ -1614,8 +1623,9 @@ mod tests {
         // slopes of central differences with a component zeroed at random
         // (pchip's flat extrema): speeds that nearly stop past breaks, 9
         // leaves a segment. At 400 parameters a segment a few leaves keep
-        // an inverse series (7 of 355: most of those that try find theirs
-        // not converged) and the rest solve for each parameter.
+        // an inverse series (7 of 355: the others' speeds are too rough
+        // for one, or they hold too few) and the rest solve for each
+        // parameter.
         let mut state = 29u64;
         let mut uniform = move || {
             state = state
@@ -1695,9 +1705,10 @@ mod tests {
     fn far_from_zero_rounding_does_not_halve_leaves() {
         // The parabola over t in [10000, 10000.25], evaluated at t: its
         // nodes round to t's grid (ulp 1.8e-12, 1.5e-11 of a leaf's half),
-        // which puts about 1e-12 of noise into each leaf's speed series,
-        // above TOLERANCE; halving cannot remove it. It must cost no more
-        // than [0, 0.25].
+        // which puts about 1e-12 of noise into each leaf's series: below
+        // SPEED_TOLERANCE, above the inverse series' TOLERANCE, where
+        // halving cannot remove it (without the allowance no leaf would
+        // keep its inverse). It must cost no more than [0, 0.25].
         let far = Instant::now() + std::time::Duration::from_secs(60);
         let near = ArcLengthTable::new(&parabola_over([0.0, 0.25]), far, usize::MAX).unwrap();
         let c = InT(parabola_over([10000.0, 10000.25]));

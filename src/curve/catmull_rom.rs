@@ -37,7 +37,7 @@
 //! 0/0.
 
 use super::hermite::hermite_cubic;
-use super::{MAX_DIM, PiecewisePolynomial, Point, norm};
+use super::{MAX_DIM, PiecewisePolynomial, Point, distance, norm};
 
 /// How the open ends get their outer neighbours.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -81,15 +81,6 @@ pub struct CatmullRomOptions {
 /// A knot interval at most this fraction of the largest in its segment's
 /// window is degenerate (three.js's 1e-4, taken relative to the data).
 const MIN_RELATIVE_SPACING: f64 = 1e-4;
-
-/// The Euclidean distance, without overflow or underflow ([`norm`]).
-fn distance(a: &Point, b: &Point, dim: usize) -> f64 {
-    let mut difference = [0.0; MAX_DIM];
-    for d in 0..dim {
-        difference[d] = a[d] - b[d];
-    }
-    norm(&difference[..dim])
-}
 
 /// The knot spacings of segment `[Q1, Q2]` and its neighbours, `(dt0, dt1, dt2)`,
 /// after the relative guard; `None` when the segment's own is degenerate.

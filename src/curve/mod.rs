@@ -313,6 +313,16 @@ pub trait Curve: Send + Sync {
     }
 }
 
+/// The Euclidean distance of the first `dim` coordinates, without overflow
+/// or underflow ([`norm`]).
+pub fn distance(a: &Point, b: &Point, dim: usize) -> f64 {
+    let mut difference = [0.0; MAX_DIM];
+    for d in 0..dim {
+        difference[d] = a[d] - b[d];
+    }
+    norm(&difference[..dim])
+}
+
 /// The Euclidean length of `v`, its squares summed in order (the one sum
 /// that speeds use, so that a speed is the same number however it was
 /// evaluated). Where that sum over- or underflows (components beyond 1e154

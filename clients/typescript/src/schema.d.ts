@@ -1616,14 +1616,16 @@ export interface components {
             /** @description An affine map of the resulting curve. */
             transform?: components["schemas"]["Transform"];
         };
+        /** @description Params of a `bspline` fit: the degree only (the fit chooses clamped knots at the points' times, unweighted and open). */
+        BsplineFitParams: {
+            /**
+             * @description Polynomial degree; needs degree + 1 control points.
+             * @default 3
+             */
+            degree?: number;
+        };
         /** FitRequest with method bspline */
         BsplineFitRequest: {
-            /**
-             * @description hermite and composite_bezier fitted by distance (the shape of a
-             *     stroke): where the points turn by more than this within a short
-             *     stretch, a key breaks its tangent. Absent: no broken tangents.
-             */
-            corners?: components["schemas"]["Corners"];
             /**
              * @description How a point's error is measured (default at_time with t, distance
              *     without).
@@ -1641,7 +1643,7 @@ export interface components {
             method: "bspline";
             /** @description Points without t: how t is assigned over [0, 1] (not with t). */
             parameterize?: components["schemas"]["Parameterize"];
-            params?: components["schemas"]["BsplineParams"];
+            params?: components["schemas"]["BsplineFitParams"];
             /** @description 2 or more points of one dimension (1 to 4), at most the keyframe limit. */
             points: components["schemas"]["FitPoint"][];
             /**
@@ -1939,12 +1941,6 @@ export interface components {
         CatmullRomEnds: "reflect" | "clamp";
         /** FitRequest with method catmull_rom */
         CatmullRomFitRequest: {
-            /**
-             * @description hermite and composite_bezier fitted by distance (the shape of a
-             *     stroke): where the points turn by more than this within a short
-             *     stretch, a key breaks its tangent. Absent: no broken tangents.
-             */
-            corners?: components["schemas"]["Corners"];
             /**
              * @description How a point's error is measured (default at_time with t, distance
              *     without).
@@ -2592,12 +2588,6 @@ export interface components {
         };
         /** FitRequest with method cubic_spline */
         CubicSplineFitRequest: {
-            /**
-             * @description hermite and composite_bezier fitted by distance (the shape of a
-             *     stroke): where the points turn by more than this within a short
-             *     stretch, a key breaks its tangent. Absent: no broken tangents.
-             */
-            corners?: components["schemas"]["Corners"];
             /**
              * @description How a point's error is measured (default at_time with t, distance
              *     without).
@@ -3854,12 +3844,6 @@ export interface components {
         };
         /** FitRequest with method linear */
         LinearFitRequest: {
-            /**
-             * @description hermite and composite_bezier fitted by distance (the shape of a
-             *     stroke): where the points turn by more than this within a short
-             *     stretch, a key breaks its tangent. Absent: no broken tangents.
-             */
-            corners?: components["schemas"]["Corners"];
             /**
              * @description How a point's error is measured (default at_time with t, distance
              *     without).
