@@ -266,10 +266,7 @@ fn fit_request_union(
             _ => params.clone(),
         };
         let mut schema = method_request(base, "FitRequest", *m, "method", true, &params, None);
-        let per_key = matches!(
-            fitting,
-            Fitting::Tangents | Fitting::Handles | Fitting::FreeHandles
-        );
+        let per_key = fitting.has_key_tangents();
         if let (false, Some(Value::Object(props))) = (per_key, schema.get_mut("properties")) {
             props.remove("corners");
         }

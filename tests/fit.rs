@@ -955,6 +955,27 @@ fn to_polyline(p: &[f64], points: &[Vec<f64>]) -> f64 {
         .fold(f64::INFINITY, f64::min)
 }
 
+/// The cosine of the turn at a 2-D key between the way it arrives and the
+/// way it leaves: its in and out tangents, or (an F-curve key) from its
+/// left handle to it and from it to its right handle.
+fn turn_cosine(key: &Value) -> f64 {
+    let side = |field: &str, handle: &str, sign: f64| -> Vec<f64> {
+        match key.get(field) {
+            Some(m) => row(m),
+            None => row(&key[handle]["value"])
+                .iter()
+                .zip(row(&key["value"]))
+                .map(|(h, p)| sign * (h - p))
+                .collect(),
+        }
+    };
+    let (a, b) = (
+        side("in_tangent", "left_handle", -1.0),
+        side("out_tangent", "right_handle", 1.0),
+    );
+    a.iter().zip(&b).map(|(a, b)| a * b).sum::<f64>()
+        / (euclid(&a, &[0.0, 0.0]) * euclid(&b, &[0.0, 0.0]))
+}
 #[tokio::test]
 async fn corners_break_the_tangents_and_nothing_rings_beside_them() {
     let s = unhurried().await;
@@ -980,20 +1001,7 @@ async fn corners_break_the_tangents_and_nothing_rings_beside_them() {
                     .iter()
                     .find(|key| row(&key["value"]) == values[k])
                     .unwrap_or_else(|| panic!("{name} {method}: no key at point {k}: {fit}"));
-                let handle_side = |h: &Value, sign: f64| -> Vec<f64> {
-                    let (h, at) = (row(&h["value"]), row(&key["value"]));
-                    h.iter().zip(&at).map(|(h, p)| sign * (h - p)).collect()
-                };
-                let (a, b) = if method == "animation_curve" {
-                    (
-                        handle_side(&key["left_handle"], -1.0),
-                        handle_side(&key["right_handle"], 1.0),
-                    )
-                } else {
-                    (row(&key["in_tangent"]), row(&key["out_tangent"]))
-                };
-                let cos = a.iter().zip(&b).map(|(a, b)| a * b).sum::<f64>()
-                    / (euclid(&a, &[0.0, 0.0]) * euclid(&b, &[0.0, 0.0]));
+                let cos = turn_cosine(key);
                 assert!(
                     cos < 0.5,
                     "{name} {method}: the tangent at point {k} turns by {} degrees",
@@ -1038,22 +1046,7 @@ async fn corners_break_the_tangents_and_nothing_rings_beside_them() {
                 .iter()
                 .find(|key| key["t"].as_f64() == Some(k as f64 / 100.0))
                 .unwrap_or_else(|| panic!("{method}: no key at point {k}: {fit}"));
-            let side = |field: &str, handle: &str, sign: f64| -> Vec<f64> {
-                match key.get(field) {
-                    Some(m) => row(m),
-                    None => row(&key[handle]["value"])
-                        .iter()
-                        .zip(row(&key["value"]))
-                        .map(|(h, p)| sign * (h - p))
-                        .collect(),
-                }
-            };
-            let (a, b) = (
-                side("in_tangent", "left_handle", -1.0),
-                side("out_tangent", "right_handle", 1.0),
-            );
-            let cos = a.iter().zip(&b).map(|(a, b)| a * b).sum::<f64>()
-                / (euclid(&a, &[0.0, 0.0]) * euclid(&b, &[0.0, 0.0]));
+            let cos = turn_cosine(key);
             assert!(
                 cos < 0.5,
                 "{method} at time: the tangent at point {k} turns by {} degrees",

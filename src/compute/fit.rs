@@ -20,6 +20,7 @@ use crate::api::{
     Smoothing, SmoothingReport, Vector,
 };
 use crate::curve::animation::HandleType;
+use crate::curve::composite_bezier::handle_derivative;
 use crate::curve::fit::{self, FitStop, PolylineTest};
 use crate::curve::nearest::{Prepared, distance};
 use crate::curve::roots::{Stop, Work};
@@ -219,11 +220,7 @@ fn corners_of(
     goal: &Goal,
     method: &dyn Entry,
 ) -> Result<Vec<fit::Corner>, Error> {
-    let per_key = matches!(
-        method.fitting(),
-        Some(Fitting::Tangents | Fitting::Handles | Fitting::FreeHandles)
-    );
-    if !per_key {
+    if !method.fitting().is_some_and(Fitting::has_key_tangents) {
         return Err(Error::unprocessable(
             "/corners",
             "corners break the tangents of keys that have their own: hermite, composite_bezier and animation_curve",
@@ -847,12 +844,8 @@ impl Fitter<'_> {
                 for (s, w) in keys.windows(2).enumerate() {
                     let segment = fit::thirds_segment(ts, values, *dim, [w[0], w[1]]);
                     let span = ts[w[1]] - ts[w[0]];
-                    let (mut out, mut into) =
-                        ([0.0; crate::curve::MAX_DIM], [0.0; crate::curve::MAX_DIM]);
-                    for d in 0..*dim {
-                        out[d] = 3.0 * (segment.right.1[d] - values[w[0]][d]) / span;
-                        into[d] = 3.0 * (values[w[1]][d] - segment.left.1[d]) / span;
-                    }
+                    let out = handle_derivative(&values[w[0]], &segment.right.1, span, *dim);
+                    let into = handle_derivative(&segment.left.1, &values[w[1]], span, *dim);
                     fitted[s].out_tangent = Some(vector(out));
                     fitted[s + 1].in_tangent = Some(vector(into));
                 }

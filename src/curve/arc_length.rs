@@ -5,12 +5,11 @@
 //! degree-16 Chebyshev series, Trefethen, "Approximation Theory and
 //! Approximation Practice", ch. 3) and integrated term by term; a segment
 //! whose last two coefficients are not below 3.2e-12 of its largest
-//! (which puts its distances within 1e-13 of its length:
+//! (which puts its distances within about 1e-13 of its length:
 //! [`SPEED_TOLERANCE`]), plus what rounding the nodes can put there (at
 //! most 1e-10), is halved, and the pieces that converge are the table's
-//! leaves. The nodes are offsets from
-//! the segment's start, which the curve evaluates without forming t where
-//! it can ([`Curve::evaluate_run_at_offsets`]): far from t = 0 (times in
+//! leaves. The nodes are offsets from the segment's start, which the
+//! curve evaluates without forming t where it can ([`Curve::evaluate_run_at_offsets`]): far from t = 0 (times in
 //! Unix seconds) t's grid is coarse, and nodes rounded to it put noise
 //! into the series that no halving removes. Distances and their
 //! inverse then cost no evaluation of the curve: `s(t)` is the leaf's
@@ -30,10 +29,10 @@
 //! Chebyshev series through its values at the Lobatto points in `s` (those
 //! values solved for as above, the 15 interior points in lockstep; the
 //! derivative is the speed series), and keeps it if it converges: a sample
-//! by distance is then one Clenshaw sum. Otherwise the
-//! leaf keeps its speeds at the Lobatto points, and each parameter is
-//! solved for (the derivative is the integral series' own, a series of
-//! U_k), up to 16 of a leaf in lockstep.
+//! by distance is then one Clenshaw sum. Otherwise the leaf keeps its
+//! speeds at the Lobatto points, and each parameter is solved for (the
+//! derivative is the integral series' own, a series of U_k), up to 16 of a
+//! leaf in lockstep.
 
 use std::time::Instant;
 
@@ -964,9 +963,8 @@ fn rounding(speed_c: &[f64], node_noise: f64) -> f64 {
 /// the segment's start, or t): half an ulp of it, doubled for the curve's
 /// own arithmetic on it (`t - break`, `offset / h`), over `half`. Far from
 /// 0 in t (a leaf 0.1 long at t = 10000: 4.4e-11) it exceeds
-/// `SPEED_TOLERANCE`,
-/// and no halving brings the series below it: halving only makes it
-/// larger.
+/// `SPEED_TOLERANCE`, and no halving brings the series below it: halving
+/// only makes it larger.
 fn node_noise(scale: f64, half: f64) -> f64 {
     f64::EPSILON * scale / half
 }
@@ -1012,8 +1010,8 @@ struct TableBuilder<'a> {
     series: Vec<f64>,
     /// The distance up to the last leaf.
     s: f64,
-    /// At least the parameters asked for per unit of distance
-    /// ([`inverse_density`]).
+    /// About how many of the parameters asked for fall in each unit of
+    /// distance ([`inverse_density`]).
     inverse_density: f64,
     budget: Budget,
     stack: Vec<(f64, f64, u32)>,
@@ -1178,23 +1176,24 @@ impl TableBuilder<'_> {
 /// where the curve is continuous; across a jump, longer, which only makes
 /// fewer inverse series). Without a positive chord (a closed single
 /// segment), every leaf makes its inverse series when `inversions` are at
-/// least [`INVERSE_SERIES_MIN`] per segment, none otherwise.
+/// least [`INVERSE_SERIES_MIN`] per segment, none otherwise; none without
+/// inversions or segments.
 fn inverse_density(curve: &dyn Curve, inversions: usize) -> f64 {
-    if inversions == 0 {
+    let (breaks, segments) = (curve.breaks(), curve.segment_count());
+    if inversions == 0 || segments == 0 {
         return 0.0;
     }
-    let (breaks, segments) = (curve.breaks(), curve.segment_count());
     let stride = segments.div_ceil(DENSITY_CHORDS).max(1);
     let point = |segment: usize, t: f64| curve.evaluate(segment, t, Order::Value).value;
-    let mut vertices = (0..segments)
+    let (mut chords, mut previous) = (0.0, point(0, breaks[0]));
+    let vertices = (stride..segments)
         .step_by(stride)
         .map(|i| point(i, breaks[i]))
-        .chain((segments > 0).then(|| point(segments - 1, breaks[segments])));
-    let first = vertices.next();
-    let (chords, _) = vertices.fold((0.0, first), |(sum, previous), p| match previous {
-        Some(q) => (sum + distance(&q, &p, curve.dimension()), Some(p)),
-        None => (sum, Some(p)),
-    });
+        .chain([point(segments - 1, breaks[segments])]);
+    for p in vertices {
+        chords += distance(&previous, &p, curve.dimension());
+        previous = p;
+    }
     let density = inversions as f64 / chords;
     if density.is_finite() {
         density
@@ -1209,11 +1208,10 @@ impl ArcLengthTable {
     /// Integrates every segment of `curve`: a segment whose speed series
     /// has not converged is halved, down to [`SERIES_DEPTH`] (or
     /// [`NOISY_SERIES_DEPTH`]), then left to Gauss–Legendre, halved down to
-    /// `MAX_DEPTH`. `inversions` is
-    /// how many parameters the caller means to ask for by distance: a
-    /// leaf's inverse series is made only when it will hold at least
-    /// [`LEAF_INVERSE_MIN`] of them (else each is solved for on the
-    /// integral series, see [`ArcLengthTable::parameters_at`]).
+    /// `MAX_DEPTH`. `inversions` is how many parameters the caller means to
+    /// ask for by distance: a leaf's inverse series is made only when it
+    /// will hold at least [`LEAF_INVERSE_MIN`] of them (else each is solved
+    /// for on the integral series, see [`ArcLengthTable::parameters_at`]).
     pub fn new(
         curve: &dyn Curve,
         deadline: Instant,

@@ -131,16 +131,23 @@ pub fn composite_bezier(
             let (h_in, h_out) = (times[i] - times[i - 1], times[i + 1] - times[i]);
             let arriving = &control[4 * (i - 1) + 2];
             let leaving = &control[4 * i + 1];
-            let mut d_in = [0.0; MAX_DIM];
-            let mut d_out = [0.0; MAX_DIM];
-            for d in 0..dim {
-                d_in[d] = 3.0 * (values[i][d] - arriving[d]) / h_in;
-                d_out[d] = 3.0 * (leaving[d] - values[i][d]) / h_out;
-            }
+            let d_in = handle_derivative(arriving, &values[i], h_in, dim);
+            let d_out = handle_derivative(&values[i], leaving, h_out, dim);
             classify(&d_in[..dim], &d_out[..dim])
         })
         .collect();
     (BezierSpline::new(times.to_vec(), dim, 3, control), joins)
+}
+
+/// The derivative at a cubic Bezier piece's end, from the control point
+/// `from` to `to` (one of them the key, the other its handle) over a piece
+/// `h` long in t: `3 (to - from) / h`.
+pub fn handle_derivative(from: &Point, to: &Point, h: f64, dim: usize) -> Point {
+    let mut out = [0.0; MAX_DIM];
+    for d in 0..dim {
+        out[d] = 3.0 * (to[d] - from[d]) / h;
+    }
+    out
 }
 
 /// C1 when the one-sided derivatives agree (to 1e-12 relative), G1 when they

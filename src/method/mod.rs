@@ -275,6 +275,14 @@ pub enum Fitting {
     FreeHandles,
 }
 
+impl Fitting {
+    /// Whether each fitted key has tangents (or handles) of its own, which
+    /// `corners` break.
+    pub fn has_key_tangents(self) -> bool {
+        matches!(self, Self::Tangents | Self::Handles | Self::FreeHandles)
+    }
+}
+
 /// What the request gives a method to build from.
 #[derive(Debug, Clone, Copy)]
 pub struct Context<'a> {
